@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+# -O2: the ECS benchmarks are specified at -O2, and GCC 12 gives false -Wrestrict positives at -O3.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags")
+project(Facet VERSION 0.1.0 DESCRIPTION "Data-driven ECS game engine runtime with a PBR OpenGL 4.5 renderer"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FACET_BUILD_TESTS "Build the test and benchmark suites" ON)
+option(FACET_BUILD_EDITOR "Build the Dear ImGui editor" ON)
+option(FACET_WERROR "Treat warnings in Facet's own code as errors" ON)
+option(FACET_GL_DEBUG "Route KHR_debug output to the log and make GL errors fatal" OFF)
+option(FACET_ASSERTIONS "Keep FACET_ASSERT checks in optimised builds" OFF)
+
+find_program(FACET_CCACHE ccache)
+if(FACET_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${FACET_CCACHE}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(FacetDependencies)
+include(FacetModule)
+include(FacetEmbed)
+
+add_subdirectory(runtime/core)
+add_subdirectory(ecs)
+add_subdirectory(content)
+add_subdirectory(render)
+add_subdirectory(runtime)
+if(FACET_BUILD_EDITOR)
+  add_subdirectory(editor)
+endif()
+if(FACET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

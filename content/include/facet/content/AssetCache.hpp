@@ -1,0 +1,68 @@
+#pragma once
+// AssetCache: loads each mesh and texture once and hands out handles (index + generation) that components store.
+// Asset references are URIs: "builtin:<name>" for procedural content (builtin:sphere, builtin:cube, builtin:plane,
+// builtin:torus, builtin:cylinder) or a path relative to a content root (the directory of the scene file that
+// names it). Paths may not be absolute or escape the content root. Mesh files are read with OpenMesh (.obj, .off,
+// .ply, .stl); images with OpenImageIO. The same file (by canonical path) loaded twice yields the same handle.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <facet/content/Image.hpp>
+#include <facet/content/MeshData.hpp>
+#include <facet/core/Error.hpp>
+#include <facet/core/AssetHandles.hpp>
+
+namespace facet::content {
+
+enum class ColorSpace { Srgb, Linear };
+
+struct MeshAsset {
+    std::string builtinName;      // non-empty for builtin:<name>
+    std::filesystem::path file;   // canonical path for file assets
+    MeshData data;
+};
+
+struct TextureAsset {
+    std::filesystem::path file;  // canonical path
+    ColorSpace colorSpace = ColorSpace::Srgb;
+    ImageRgba8 image;
+};
+
+class AssetCache {
+public:
+    // `field` names the referencing field in errors (e.g. "/entities/2/components/MeshRenderer/mesh").
+    core::Expected<MeshHandle> loadMesh(std::string_view uri, const std::filesystem::path& contentRoot,
+                                             const std::string& field = "mesh");
+    core::Expected<TextureHandle> loadTexture(std::string_view uri, const std::filesystem::path& contentRoot,
+                                                   ColorSpace colorSpace, const std::string& field = "texture");
+    // Registers an in-memory mesh (tests, generated content); it has no URI and cannot be saved by reference.
+    MeshHandle addMesh(MeshData data);
+
+    const MeshAsset* mesh(MeshHandle h) const;
+    const TextureAsset* texture(TextureHandle h) const;
+    std::size_t meshCount() const { return meshes_.size(); }
+    std::size_t textureCount() const { return textures_.size(); }
+
+    // The URI that names the asset for a scene saved in `sceneDir`: builtin:<name> or a relative path.
+    // Fails for in-memory meshes.
+    core::Expected<std::string> uriFor(MeshHandle h, const std::filesystem::path& sceneDir) const;
+    core::Expected<std::string> uriFor(TextureHandle h, const std::filesystem::path& sceneDir) const;
+
+    // Resolves a relative URI under `contentRoot`, refusing absolute paths and escapes.
+    static core::Expected<std::filesystem::path> resolve(std::string_view uri, const std::filesystem::path& contentRoot,
+                                                         const std::string& field);
+
+private:
+    std::vector<MeshAsset> meshes_;
+    std::vector<TextureAsset> textures_;
+    std::unordered_map<std::string, std::uint32_t> meshByKey_;
+    std::unordered_map<std::string, std::uint32_t> textureByKey_;
+};
+
+// Builds the procedural mesh `name` (sphere, cube, plane, torus, cylinder); fails for unknown names.
+core::Expected<MeshData> makeBuiltinMesh(std::string_view name);
+
+}  // namespace facet::content

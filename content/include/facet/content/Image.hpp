@@ -1,0 +1,36 @@
+#pragma once
+// Images in memory and on disk through OpenImageIO. Pixels are stored top row first.
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include <facet/core/Error.hpp>
+
+namespace facet::content {
+
+// 8-bit RGBA, values as stored in the file (sRGB-encoded for colour images).
+struct ImageRgba8 {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> pixels;  // width * height * 4
+};
+
+// 32-bit float RGBA, linear.
+struct ImageRgbaF {
+    int width = 0;
+    int height = 0;
+    std::vector<float> pixels;  // width * height * 4
+};
+
+// Largest width or height accepted from a file or a request (keeps absurd sizes from allocating gigabytes).
+inline constexpr int kMaxImageDimension = 16384;
+
+// Writes by extension: .png (8-bit), .jpg, .tga; atomic (never leaves a partial file at `path`).
+core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgba8& image);
+// Writes by extension: .exr (half by default, float when `fullFloat`), .hdr; atomic.
+core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgbaF& image, bool fullFloat = false);
+
+// Reads any format OpenImageIO knows, converted to 8-bit RGBA (missing channels: grey -> RGB, alpha = 255).
+core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path);
+
+}  // namespace facet::content

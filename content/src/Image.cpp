@@ -1,0 +1,87 @@
+// Image file IO via OpenImageIO. Writes go to a temporary file in the same directory, then rename over the target,
+// so a failed write leaves the previous file intact. OIIO picks the format from the file name, so the temporary
+// keeps the real extension.
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdio>
+
+#include <facet/content/Image.hpp>
+
+namespace facet::content {
+namespace {
+
+std::filesystem::path temporaryBeside(const std::filesystem::path& path) {
+    std::string name = ".";
+    name += path.stem().string();
+    name += ".tmp-";
+    name += std::to_string(::getpid());
+    name += path.extension().string();
+    std::filesystem::path tmp = path;
+    tmp.replace_filename(name);
+    return tmp;
+}
+
+core::Expected<void> writePixels(const std::filesystem::path& path, int width, int height, OIIO::TypeDesc type,
+                                 OIIO::TypeDesc fileType, const void* data) {
+    if (width <= 0 || height <= 0 || width > kMaxImageDimension || height > kMaxImageDimension)
+        return core::fail(path.string(), "", "invalid image size " + std::to_string(width) + "x" + std::to_string(height));
+    const std::filesystem::path tmp = temporaryBeside(path);
+    auto out = OIIO::ImageOutput::create(tmp.string());
+    if (!out) return core::fail(path.string(), "", "unsupported image format '" + path.extension().string() + "'");
+    OIIO::ImageSpec spec(width, height, 4, fileType);
+    if (!out->open(tmp.string(), spec)) return core::fail(path.string(), "", "cannot open for writing: " + out->geterror());
+    const bool ok = out->write_image(type, data) && out->close();
+    if (!ok) {
+        const std::string reason = out->geterror();
+        std::remove(tmp.c_str());
+        return core::fail(path.string(), "", "write failed: " + reason);
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::remove(tmp.c_str());
+        return core::fail(path.string(), "", "rename failed: " + ec.message());
+    }
+    return {};
+}
+
+}  // namespace
+
+core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgba8& image) {
+    return writePixels(path, image.width, image.height, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8,
+                       image.pixels.data());
+}
+
+core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgbaF& image, bool fullFloat) {
+    return writePixels(path, image.width, image.height, OIIO::TypeDesc::FLOAT,
+                       fullFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF, image.pixels.data());
+}
+
+core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) return core::fail(path.string(), "", "cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
+        return core::fail(path.string(), "", "image size " + std::to_string(spec.width) + "x" +
+                                                 std::to_string(spec.height) + " is out of range");
+    const int channels = spec.nchannels;
+    std::vector<std::uint8_t> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
+        return core::fail(path.string(), "", "decode failed: " + in->geterror());
+    ImageRgba8 image{spec.width, spec.height, std::vector<std::uint8_t>(std::size_t(spec.width) * spec.height * 4)};
+    for (std::size_t i = 0; i < std::size_t(spec.width) * spec.height; ++i) {
+        const std::uint8_t* s = &raw[i * std::size_t(channels)];
+        std::uint8_t* d = &image.pixels[i * 4];
+        d[0] = s[0];
+        d[1] = channels >= 3 ? s[1] : s[0];
+        d[2] = channels >= 3 ? s[2] : s[0];
+        d[3] = channels == 4 ? s[3] : (channels == 2 ? s[1] : 255);
+    }
+    return image;
+}
+
+}  // namespace facet::content

@@ -1,0 +1,438 @@
+// Scene JSON reader and writer, both driven by the field lists in ComponentFields.hpp.
+// Reading happens in two phases: parse + validate every entity into records, then create entities. A bad file
+// therefore leaves the registry untouched. Floats are written with the fewest digits that read back as the same
+// float, so saved files stay readable and the round trip is exact.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <optional>
+
+#include <facet/content/SceneFormat.hpp>
+#include <facet/core/File.hpp>
+#include <facet/ecs/Hierarchy.hpp>
+
+#include "ComponentFields.hpp"
+
+namespace facet::content {
+namespace {
+
+using nlohmann::json;
+using ojson = nlohmann::ordered_json;  // written files keep declaration order
+using fields::Range;
+
+std::string typeName(const json& j) { return j.type_name(); }
+
+// ---------------------------------------------------------------------------------------------------- reading
+
+struct FieldReader {
+    const json& object;
+    std::string path;  // JSON pointer of `object`
+    const std::string& file;
+    const std::filesystem::path& contentRoot;
+    AssetCache& assets;
+    std::optional<core::Error> error;
+    std::vector<std::string> known;
+
+    const json* find(std::string_view name) {
+        known.emplace_back(name);
+        if (error) return nullptr;
+        auto it = object.find(std::string(name));
+        return it == object.end() ? nullptr : &*it;
+    }
+    // Asset errors name the asset file; re-home them on the scene file and field, keeping the asset's path.
+    void assetFailed(core::Error e) {
+        if (error) return;
+        if (!e.file.empty() && e.file != file) e.message += " ('" + e.file + "')";
+        e.file = file;
+        error = std::move(e);
+    }
+    void failAt(std::string_view name, std::string message) {
+        if (!error) error = core::Error{file, path + "/" + std::string(name), std::move(message)};
+    }
+    bool readFloat(std::string_view name, const json& j, float& out, Range range) {
+        if (!j.is_number()) {
+            failAt(name, "expected a number, found " + typeName(j));
+            return false;
+        }
+        const double d = j.get<double>();
+        const auto f = static_cast<float>(d);
+        if (!std::isfinite(d) || !std::isfinite(f)) {
+            failAt(name, "number is not finite as a 32-bit float");
+            return false;
+        }
+        if (f < range.min || f > range.max) {
+            failAt(name, "value " + std::to_string(f) + " is outside [" + std::to_string(range.min) + ", " +
+                             std::to_string(range.max) + "]");
+            return false;
+        }
+        out = f;
+        return true;
+    }
+    template <int N>
+    bool readArray(std::string_view name, const json& j, float* out, Range range) {
+        if (!j.is_array() || j.size() != N) {
+            failAt(name, "expected an array of " + std::to_string(N) + " numbers, found " +
+                             (j.is_array() ? "an array of " + std::to_string(j.size()) : typeName(j)));
+            return false;
+        }
+        for (int i = 0; i < N; ++i)
+            if (!readFloat(std::string(name) + "/" + std::to_string(i), j[std::size_t(i)], out[i], range)) return false;
+        return true;
+    }
+
+    void operator()(std::string_view name, float& v, Range range) {
+        if (const json* j = find(name)) readFloat(name, *j, v, range);
+    }
+    void operator()(std::string_view name, vec3& v, Range range) {
+        if (const json* j = find(name)) readArray<3>(name, *j, &v.x, range);
+    }
+    void operator()(std::string_view name, vec4& v, Range range) {
+        if (const json* j = find(name)) readArray<4>(name, *j, &v.x, range);
+    }
+    void operator()(std::string_view name, quat& q, Range range) {
+        const json* j = find(name);
+        float xyzw[4];
+        if (!j || !readArray<4>(name, *j, xyzw, range)) return;
+        const quat read(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+        const float len = glm::length(read);
+        if (!(len > 1e-6f)) return failAt(name, "rotation quaternion has zero length");
+        if (std::abs(len - 1.0f) > 1e-3f) return failAt(name, "rotation quaternion is not unit length (" + std::to_string(len) + ")");
+        q = read;
+    }
+    void operator()(std::string_view name, bool& v) {
+        const json* j = find(name);
+        if (!j) return;
+        if (!j->is_boolean()) return failAt(name, "expected true or false, found " + typeName(*j));
+        v = j->get<bool>();
+    }
+    template <class E>
+        requires std::is_enum_v<E>
+    void operator()(std::string_view name, E& v) {
+        const json* j = find(name);
+        if (!j) return;
+        const auto& names = fields::EnumNames<E>::names;
+        std::string expected;
+        for (std::size_t i = 0; i < names.size(); ++i) expected += (i ? ", \"" : "\"") + std::string(names[i]) + "\"";
+        if (!j->is_string()) return failAt(name, "expected one of " + expected + ", found " + typeName(*j));
+        const std::string s = j->get<std::string>();
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == s) {
+                v = static_cast<E>(i);
+                return;
+            }
+        failAt(name, "unknown value \"" + s + "\", expected one of " + expected);
+    }
+    void operator()(std::string_view name, fields::MeshRef ref) {
+        const json* j = find(name);
+        if (!j) return;
+        if (!j->is_string()) return failAt(name, "expected a mesh path or builtin:<name>, found " + typeName(*j));
+        auto handle = assets.loadMesh(j->get<std::string>(), contentRoot, path + "/" + std::string(name));
+        if (!handle) return assetFailed(handle.error());
+        ref.handle = *handle;
+    }
+    void operator()(std::string_view name, fields::TextureRef ref) {
+        const json* j = find(name);
+        if (!j) return;
+        if (!j->is_string()) return failAt(name, "expected an image path, found " + typeName(*j));
+        auto handle = assets.loadTexture(j->get<std::string>(), contentRoot, ref.colorSpace, path + "/" + std::string(name));
+        if (!handle) return assetFailed(handle.error());
+        ref.handle = *handle;
+    }
+
+    // After describe(): every key of the object must be a known field.
+    void rejectUnknownKeys() {
+        if (error) return;
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            if (std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
+            std::string list;
+            for (std::size_t i = 0; i < known.size(); ++i) list += (i ? ", " : "") + known[i];
+            failAt(it.key(), "unknown field (expected one of: " + list + ")");
+            return;
+        }
+    }
+};
+
+struct EntityRecord {
+    std::optional<std::string> name;
+    std::optional<std::int64_t> id;
+    std::optional<json> parent;  // string (name) or integer (id)
+    std::string pointer;
+    fields::SceneComponents components;
+    std::array<bool, std::tuple_size_v<fields::SceneComponents>> present{};
+};
+
+template <std::size_t I = 0>
+std::optional<core::Error> readComponent(const std::string& key, const json& value, EntityRecord& rec,
+                                         const std::string& pointer, const std::string& file,
+                                         const std::filesystem::path& root, AssetCache& assets, bool& matched) {
+    if constexpr (I < std::tuple_size_v<fields::SceneComponents>) {
+        using T = std::tuple_element_t<I, fields::SceneComponents>;
+        if (key != fields::componentName<T>())
+            return readComponent<I + 1>(key, value, rec, pointer, file, root, assets, matched);
+        matched = true;
+        if (!value.is_object()) return core::Error{file, pointer, "expected an object, found " + typeName(value)};
+        FieldReader reader{value, pointer, file, root, assets, std::nullopt, {}};
+        fields::describe(reader, std::get<I>(rec.components));
+        reader.rejectUnknownKeys();
+        rec.present[I] = true;
+        return reader.error;
+    } else {
+        return std::nullopt;
+    }
+}
+
+std::string knownComponentList() {
+    std::string out;
+    fields::SceneComponents protos;
+    std::apply([&](auto&... c) { ((out += (out.empty() ? "" : ", ") + std::string(fields::componentName<std::decay_t<decltype(c)>>())), ...); },
+               protos);
+    return out;
+}
+
+core::Expected<EntityRecord> readEntity(const json& j, const std::string& pointer, const std::string& file,
+                                        const std::filesystem::path& root, AssetCache& assets) {
+    if (!j.is_object()) return core::fail(file, pointer, "expected an entity object, found " + typeName(j));
+    EntityRecord rec;
+    rec.pointer = pointer;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string& key = it.key();
+        const json& v = it.value();
+        const std::string at = pointer + "/" + key;
+        if (key == "name") {
+            if (!v.is_string()) return core::fail(file, at, "expected a string, found " + typeName(v));
+            rec.name = v.get<std::string>();
+        } else if (key == "id") {
+            if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
+                return core::fail(file, at, "expected a non-negative integer id");
+            rec.id = v.get<std::int64_t>();
+        } else if (key == "parent") {
+            if (!v.is_string() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
+                return core::fail(file, at, "expected an entity name or a non-negative integer id, found " + typeName(v));
+            rec.parent = v;
+        } else if (key == "components") {
+            if (!v.is_object()) return core::fail(file, at, "expected an object of components, found " + typeName(v));
+            for (auto c = v.begin(); c != v.end(); ++c) {
+                bool matched = false;
+                if (auto err = readComponent(c.key(), c.value(), rec, at + "/" + c.key(), file, root, assets, matched))
+                    return std::unexpected(*err);
+                if (!matched)
+                    return core::fail(file, at + "/" + c.key(),
+                                      "unknown component '" + c.key() + "' (known: " + knownComponentList() + ")");
+            }
+        } else {
+            return core::fail(file, at, "unknown entity field (expected name, id, parent, components)");
+        }
+    }
+    return rec;
+}
+
+// ---------------------------------------------------------------------------------------------------- writing
+
+// The shortest decimal that reads back as exactly `f`.
+ojson floatJson(float f) {
+    char buf[32];
+    for (int precision = 6; precision <= 9; ++precision) {
+        std::snprintf(buf, sizeof buf, "%.*g", precision, static_cast<double>(f));
+        if (std::strtof(buf, nullptr) == f) break;
+    }
+    return ojson(std::strtod(buf, nullptr));
+}
+
+struct FieldWriter {
+    ojson& object;
+    const AssetCache& assets;
+    const std::filesystem::path& sceneDir;
+    std::optional<core::Error> error;
+
+    void operator()(std::string_view name, float v, Range) { object[std::string(name)] = floatJson(v); }
+    void operator()(std::string_view name, const vec3& v, Range) {
+        object[std::string(name)] = ojson::array({floatJson(v.x), floatJson(v.y), floatJson(v.z)});
+    }
+    void operator()(std::string_view name, const vec4& v, Range) {
+        object[std::string(name)] = ojson::array({floatJson(v.x), floatJson(v.y), floatJson(v.z), floatJson(v.w)});
+    }
+    void operator()(std::string_view name, const quat& q, Range) {
+        object[std::string(name)] = ojson::array({floatJson(q.x), floatJson(q.y), floatJson(q.z), floatJson(q.w)});
+    }
+    void operator()(std::string_view name, bool v) { object[std::string(name)] = v; }
+    template <class E>
+        requires std::is_enum_v<E>
+    void operator()(std::string_view name, E v) {
+        object[std::string(name)] = std::string(fields::EnumNames<E>::names[static_cast<std::size_t>(v)]);
+    }
+    template <class Ref>
+    void writeRef(std::string_view name, const Ref& handle) {
+        if (handle.isNull()) return;
+        auto uri = assets.uriFor(handle, sceneDir);
+        if (!uri) {
+            if (!error) error = core::Error{"", std::string(name), uri.error().message};
+            return;
+        }
+        object[std::string(name)] = *uri;
+    }
+    void operator()(std::string_view name, fields::MeshRef ref) { writeRef(name, ref.handle); }
+    void operator()(std::string_view name, fields::TextureRef ref) { writeRef(name, ref.handle); }
+};
+
+}  // namespace
+
+core::Expected<std::vector<ecs::Entity>> loadSceneFromText(std::string_view text, const std::string& file,
+                                                           const std::filesystem::path& contentRoot,
+                                                           ecs::Registry& registry, AssetCache& assets) {
+    json doc = json::parse(text, nullptr, false);
+    if (doc.is_discarded()) {
+        // Parse again with exceptions only to learn where it failed; this is the cold error path.
+        try {
+            const json ignored = json::parse(text);
+            (void)ignored;
+        } catch (const json::parse_error& e) {
+            return core::fail(file, "", std::string("malformed JSON at byte ") + std::to_string(e.byte) + ": " + e.what());
+        }
+        return core::fail(file, "", "malformed JSON");
+    }
+    if (!doc.is_object()) return core::fail(file, "", "expected a JSON object at the top level, found " + typeName(doc));
+    for (auto it = doc.begin(); it != doc.end(); ++it)
+        if (it.key() != "version" && it.key() != "entities" && it.key() != "description")
+            return core::fail(file, "/" + it.key(), "unknown top-level field (expected version, description, entities)");
+    const auto version = doc.find("version");
+    if (version == doc.end()) return core::fail(file, "/version", "missing; this build reads version " + std::to_string(kSceneFormatVersion));
+    if (!version->is_number_integer() || version->get<std::int64_t>() != kSceneFormatVersion)
+        return core::fail(file, "/version", "unsupported version " + version->dump() + " (this build reads " +
+                                                std::to_string(kSceneFormatVersion) + ")");
+    if (auto d = doc.find("description"); d != doc.end() && !d->is_string())
+        return core::fail(file, "/description", "expected a string, found " + typeName(*d));
+    const auto entities = doc.find("entities");
+    if (entities == doc.end()) return core::fail(file, "/entities", "missing");
+    if (!entities->is_array()) return core::fail(file, "/entities", "expected an array, found " + typeName(*entities));
+
+    // Phase 1: parse and validate everything.
+    std::vector<EntityRecord> records;
+    std::map<std::int64_t, std::size_t> byId;
+    std::map<std::string, std::vector<std::size_t>> byName;
+    for (std::size_t i = 0; i < entities->size(); ++i) {
+        auto rec = readEntity((*entities)[i], "/entities/" + std::to_string(i), file, contentRoot, assets);
+        if (!rec) return std::unexpected(rec.error());
+        if (rec->id) {
+            if (!byId.emplace(*rec->id, i).second)
+                return core::fail(file, rec->pointer + "/id", "duplicate id " + std::to_string(*rec->id));
+        }
+        if (rec->name) byName[*rec->name].push_back(i);
+        records.push_back(std::move(*rec));
+    }
+    std::vector<std::optional<std::size_t>> parentOf(records.size());
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        if (!records[i].parent) continue;
+        const json& p = *records[i].parent;
+        const std::string at = records[i].pointer + "/parent";
+        if (p.is_string()) {
+            const auto it = byName.find(p.get<std::string>());
+            if (it == byName.end()) return core::fail(file, at, "no entity is named \"" + p.get<std::string>() + "\"");
+            if (it->second.size() > 1)
+                return core::fail(file, at, "name \"" + p.get<std::string>() + "\" is not unique; refer to the parent by id");
+            parentOf[i] = it->second.front();
+        } else {
+            const auto it = byId.find(p.get<std::int64_t>());
+            if (it == byId.end()) return core::fail(file, at, "no entity has id " + p.dump());
+            parentOf[i] = it->second;
+        }
+    }
+    for (std::size_t i = 0; i < records.size(); ++i) {  // reject cycles before touching the registry
+        std::size_t steps = 0;
+        for (auto a = parentOf[i]; a; a = parentOf[*a])
+            if (++steps > records.size() || *a == i)
+                return core::fail(file, records[i].pointer + "/parent", "parent chain forms a cycle");
+    }
+
+    // Phase 2: create.
+    std::vector<ecs::Entity> created;
+    created.reserve(records.size());
+    for (EntityRecord& rec : records) {
+        const ecs::Entity e = registry.create();
+        if (rec.name) registry.emplace<ecs::Name>(e, ecs::Name{*rec.name});
+        std::apply([&](auto&... c) {
+            std::size_t k = 0;
+            ((rec.present[k++] ? (void)registry.emplace<std::decay_t<decltype(c)>>(e, c) : (void)0), ...);
+        }, rec.components);
+        created.push_back(e);
+    }
+    for (std::size_t i = 0; i < records.size(); ++i)
+        if (parentOf[i]) ecs::setParent(registry, created[i], created[*parentOf[i]]);
+    return created;
+}
+
+core::Expected<std::vector<ecs::Entity>> loadScene(const std::filesystem::path& file, ecs::Registry& registry,
+                                                   AssetCache& assets) {
+    auto text = core::readFile(file, std::size_t(256) << 20);
+    if (!text) return std::unexpected(text.error());
+    return loadSceneFromText(*text, file.string(), file.parent_path().empty() ? "." : file.parent_path(), registry, assets);
+}
+
+core::Expected<std::string> sceneToText(const ecs::Registry& registry, const AssetCache& assets,
+                                        const std::filesystem::path& sceneDir) {
+    std::vector<ecs::Entity> order;
+    registry.eachEntity([&](ecs::Entity e) { order.push_back(e); });
+    std::map<std::uint64_t, std::size_t> idOf;
+    std::map<std::string, int> nameCount;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        idOf[order[i].packed()] = i;
+        if (const auto* n = registry.tryGet<ecs::Name>(order[i])) ++nameCount[n->value];
+    }
+    ojson entities = ojson::array();
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const ecs::Entity e = order[i];
+        ojson j = ojson::object();
+        j["id"] = i;
+        if (const auto* n = registry.tryGet<ecs::Name>(e)) j["name"] = n->value;
+        const ecs::Entity parent = ecs::parentOf(registry, e);
+        if (!parent.isNull()) {
+            const auto* pn = registry.tryGet<ecs::Name>(parent);
+            if (pn && !pn->value.empty() && nameCount[pn->value] == 1)
+                j["parent"] = pn->value;
+            else
+                j["parent"] = idOf[parent.packed()];
+        }
+        ojson components = ojson::object();
+        std::optional<core::Error> error;
+        fields::SceneComponents protos;
+        std::apply([&](auto&... proto) {
+            ([&] {
+                using T = std::decay_t<decltype(proto)>;
+                const T* c = registry.tryGet<T>(e);
+                if (!c || error) return;
+                ojson fieldsJson = ojson::object();
+                FieldWriter writer{fieldsJson, assets, sceneDir, std::nullopt};
+                T copy = *c;
+                fields::describe(writer, copy);
+                if (writer.error) {
+                    error = *writer.error;
+                    error->field = "/entities/" + std::to_string(i) + "/components/" +
+                                   std::string(fields::componentName<T>()) + "/" + error->field;
+                }
+                components[std::string(fields::componentName<T>())] = std::move(fieldsJson);
+            }(), ...);
+        }, protos);
+        if (error) return std::unexpected(*error);
+        if (!components.empty()) j["components"] = std::move(components);
+        entities.push_back(std::move(j));
+    }
+    ojson doc = ojson::object();
+    doc["version"] = kSceneFormatVersion;
+    doc["entities"] = std::move(entities);
+    return doc.dump(2) + "\n";
+}
+
+core::Expected<void> saveScene(const std::filesystem::path& file, const ecs::Registry& registry, const AssetCache& assets) {
+    const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+    auto text = sceneToText(registry, assets, dir);
+    if (!text) {
+        core::Error e = text.error();
+        e.file = file.string();
+        return std::unexpected(e);
+    }
+    return core::writeFileAtomic(file, *text);
+}
+
+}  // namespace facet::content

@@ -1,0 +1,1 @@
+facet_module(NAME ecs DEPS facet::core)

@@ -1,0 +1,97 @@
+#pragma once
+// The engine's component vocabulary: plain structs with defaults and public fields. Behaviour lives in systems.
+// Units: metres, radians, seconds; light intensity as KHR_lights_punctual (candela for point and spot lights,
+// lux for directional lights); colours are linear RGB. Conventions: right-handed, +Y up, -Z forward (glTF).
+#include <string>
+
+#include <facet/core/AssetHandles.hpp>
+#include <facet/core/Math.hpp>
+#include <facet/ecs/Entity.hpp>
+
+namespace facet::ecs {
+
+using facet::MeshHandle;     // owned by content::AssetCache
+using facet::TextureHandle;  // owned by content::AssetCache
+
+struct Name {
+    std::string value;
+    friend bool operator==(const Name&, const Name&) = default;
+};
+
+// Local transform relative to the parent (or the world for roots). World = T * R * S.
+struct Transform {
+    vec3 translation{0.0f};
+    quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // unit quaternion (w, x, y, z)
+    vec3 scale{1.0f};
+    friend bool operator==(const Transform&, const Transform&) = default;
+};
+
+struct Parent {
+    Entity entity;
+    friend bool operator==(const Parent&, const Parent&) = default;
+};
+
+// Derived by updateWorldTransforms(); never serialized.
+struct WorldTransform {
+    mat4 matrix{1.0f};
+    friend bool operator==(const WorldTransform&, const WorldTransform&) = default;
+};
+
+// Perspective camera looking down its local -Z with an infinite far plane (reversed-Z depth).
+// Exposure follows the physical camera: EV100 = log2(N^2 / t * 100 / S) (Lagarde & de Rousiers 2014, sec. 5.1).
+struct Camera {
+    float verticalFov = 0.8726646f;  // radians (50 degrees)
+    float nearPlane = 0.05f;         // metres, > 0
+    float aperture = 2.8f;           // f-number N
+    float shutter = 1.0f / 60.0f;    // seconds t
+    float iso = 800.0f;              // sensitivity S
+    friend bool operator==(const Camera&, const Camera&) = default;
+};
+
+enum class LightType { Point, Spot, Directional };
+enum class LightFalloff {
+    InverseSquare,           // I / d^2 times a smooth window reaching 0 at `range` (KHR_lights_punctual)
+    ConstantLinearQuadratic  // I / (c + l d + q d^2), the classic OpenGL model, for artistic control
+};
+
+struct Light {
+    LightType type = LightType::Point;
+    vec3 color{1.0f};                 // linear RGB
+    float intensity = 100.0f;         // candela (point, spot) or lux (directional)
+    float range = 0.0f;               // metres; 0 means unlimited
+    float innerConeAngle = 0.0f;      // radians, spot only; 0 <= inner < outer
+    float outerConeAngle = 0.7853982f;  // radians, spot only; <= pi/2
+    bool castsShadows = true;
+    LightFalloff falloff = LightFalloff::InverseSquare;
+    vec3 attenuation{1.0f, 0.0f, 1.0f};  // (constant, linear, quadratic), used by ConstantLinearQuadratic
+    friend bool operator==(const Light&, const Light&) = default;
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// glTF 2.0 metallic-roughness material. Texture handles may be null (then the factor alone applies).
+struct Material {
+    vec4 baseColorFactor{1.0f};  // linear RGBA
+    float metallic = 1.0f;       // [0, 1]
+    float roughness = 1.0f;      // perceptual roughness [0, 1]; alpha = roughness^2
+    vec3 emissive{0.0f};         // linear RGB factor
+    float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength multiplier (nits per unit emissive)
+    TextureHandle baseColorTexture;         // sRGB
+    TextureHandle metallicRoughnessTexture;  // linear: G = roughness, B = metallic
+    TextureHandle normalTexture;             // linear tangent-space normal
+    float normalScale = 1.0f;
+    TextureHandle occlusionTexture;  // linear: R = occlusion
+    float occlusionStrength = 1.0f;
+    TextureHandle emissiveTexture;  // sRGB
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    friend bool operator==(const Material&, const Material&) = default;
+};
+
+struct MeshRenderer {
+    MeshHandle mesh;
+    friend bool operator==(const MeshRenderer&, const MeshRenderer&) = default;
+};
+
+}  // namespace facet::ecs

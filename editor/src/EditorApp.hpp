@@ -1,0 +1,45 @@
+#pragma once
+// The editor: a GLFW window showing the scene through the runtime's renderer, with Dear ImGui panels to pick an
+// entity, edit its components, and load or save scenes. Loading replaces the current scene only when the new
+// file loads cleanly; saving is atomic (the old file survives a failed save).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <facet/render/Renderer.hpp>
+#include <facet/runtime/Engine.hpp>
+#include <facet/runtime/GlContext.hpp>
+
+namespace facet::editor {
+
+struct EditorOptions {
+    std::string scene = "showcase";
+    int frames = 0;          // > 0: quit after this many frames (automated runs)
+    std::string screenshot;  // with frames: write the final window contents (UI included) here
+};
+
+class EditorApp {
+public:
+    static core::Expected<std::unique_ptr<EditorApp>> create(const EditorOptions& options);
+    ~EditorApp();
+    // Runs until the window closes (or options.frames have been shown). Returns the exit status.
+    int run();
+
+private:
+    EditorApp() = default;
+    void drawUi();
+    void loadScene(const std::string& path);
+    void saveScene(const std::string& path);
+
+    EditorOptions options_;
+    std::unique_ptr<runtime::GlContext> context_;
+    std::unique_ptr<runtime::Engine> engine_;
+    std::unique_ptr<render::Renderer> renderer_;
+    std::string sceneName_;
+    std::string status_;
+    char pathBuffer_[512] = {};
+    ecs::Entity selected_;
+    render::FrameStats lastStats_;
+};
+
+}  // namespace facet::editor

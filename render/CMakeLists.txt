@@ -1,0 +1,8 @@
+facet_module(NAME render DEPS facet::core facet::content PRIVATE_DEPS PkgConfig::EPOXY)
+# render/extract/ is the only part of render that reads the ECS.
+target_link_libraries(facet_render PUBLIC facet::ecs)
+file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl"
+     "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert" "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag"
+     "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp")
+facet_embed(facet_render FUNCTION facet::render::embeddedShaders BASE "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+            FILES ${shader_files})

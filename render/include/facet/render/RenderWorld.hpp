@@ -1,0 +1,78 @@
+#pragma once
+// RenderWorld: everything one frame needs, copied out of the ECS by render/extract/ and read (only) by passes.
+// Struct-of-arrays, rebuilt every frame, never cached. A pass can be tested with a hand-built RenderWorld.
+#include <cstdint>
+#include <vector>
+
+#include <facet/core/AssetHandles.hpp>
+#include <facet/core/Math.hpp>
+
+namespace facet::render {
+
+struct RenderCamera {
+    mat4 view{1.0f};        // world -> view (right-handed, looking down -Z)
+    mat4 projection{1.0f};  // reversed-Z, infinite far plane
+    vec3 position{0.0f};    // world, metres
+    float nearPlane = 0.05f;
+    float verticalFov = 0.87f;  // radians
+    float ev100 = 0.0f;
+    float exposure = 1.0f;  // 1 / (1.2 * 2^EV100): scene luminance (nits) -> [0, 1]-ish display-referred
+};
+
+// Packed exactly as the GLSL GpuLight in render/shaders/include/frame.glsl (std430, 80 bytes).
+struct GpuLight {
+    vec4 positionRange{0.0f};   // xyz world position, w range (0: unlimited)
+    vec4 directionType{0.0f};   // xyz unit direction of travel, w type (0 point, 1 spot, 2 directional)
+    vec4 colorIntensity{0.0f};  // rgb colour * intensity (cd or lux)
+    vec4 spotFalloff{0.0f};     // x cone scale, y cone offset, z falloff mode (0 inverse square, 1 CLQ)
+    vec4 attenuation{0.0f};     // constant, linear, quadratic
+};
+static_assert(sizeof(GpuLight) == 80);
+
+enum class RenderAlphaMode : std::uint8_t { Opaque, Mask, Blend };
+
+struct RenderMaterial {
+    vec4 baseColor{1.0f};
+    vec3 emissive{0.0f};  // colour * strength, nits
+    float metallic = 1.0f;
+    float roughness = 1.0f;
+    float normalScale = 1.0f;
+    float occlusionStrength = 1.0f;
+    float alphaCutoff = 0.5f;
+    RenderAlphaMode alphaMode = RenderAlphaMode::Opaque;
+    bool doubleSided = false;
+    TextureHandle baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
+};
+
+// One entry per mesh instance; all arrays have size() entries.
+struct DrawList {
+    std::vector<mat4> model;          // 64 B: object -> world
+    std::vector<mat3> normalMatrix;   // 36 B: inverse-transpose of model's upper 3x3
+    std::vector<MeshHandle> mesh;     //  8 B
+    std::vector<std::uint32_t> material;  // 4 B: index into RenderWorld::materials
+    std::size_t size() const { return mesh.size(); }
+    void clear();
+    void push(const mat4& m, MeshHandle h, std::uint32_t materialIndex);
+};
+
+struct RenderWorld {
+    RenderCamera camera;
+    std::vector<GpuLight> lights;
+    std::vector<RenderMaterial> materials;
+    DrawList draws;
+};
+
+// Physical exposure (Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 5.1):
+//   EV100 = log2(N^2 / t * 100 / S),   exposure = 1 / (1.2 * 2^EV100)   (saturation-based sensitivity)
+float ev100FromCamera(float aperture, float shutterSeconds, float iso);
+float exposureFromEv100(float ev100);
+
+// Reversed-Z perspective with an infinite far plane: depth = near / -z_view (1 at the near plane, 0 at infinity).
+mat4 reversedZInfinitePerspective(float verticalFov, float aspect, float nearPlane);
+
+// Fills a GpuLight; directions and cone angles as the Light component documents.
+enum class LightKind : std::uint8_t { Point = 0, Spot = 1, Directional = 2 };
+GpuLight packLight(LightKind kind, const vec3& position, const vec3& direction, const vec3& color, float intensity,
+                   float range, float innerCone, float outerCone, bool constantLinearQuadratic, const vec3& clq);
+
+}  // namespace facet::render

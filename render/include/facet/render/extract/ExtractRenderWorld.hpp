@@ -1,0 +1,20 @@
+#pragma once
+// Render extraction: the only code in render/ that reads the ECS (read-only), as Bevy's extract stage.
+// Expects WorldTransform to be up to date (run ecs::updateWorldTransforms first).
+#include <optional>
+
+#include <facet/ecs/Registry.hpp>
+#include <facet/render/RenderWorld.hpp>
+
+namespace facet::render {
+
+struct ExtractSettings {
+    float aspect = 16.0f / 9.0f;
+    std::optional<float> ev100Override;  // replaces the camera's physical exposure when set
+};
+
+// The active camera is the Camera entity with the lowest index. A scene with no camera gets a default one that
+// frames the scene's draws (and a warning). Entities with non-finite world matrices are skipped with a warning.
+RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSettings& settings);
+
+}  // namespace facet::render

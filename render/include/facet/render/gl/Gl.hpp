@@ -1,0 +1,193 @@
+#pragma once
+// The GL 4.5 layer: RAII objects created with direct state access, and the few commands passes issue.
+// This header (and render/src/gl/) is the only place Facet talks to OpenGL; it does not include GL headers,
+// so enums cross it as the small Facet enums below.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <facet/core/Error.hpp>
+#include <facet/core/Math.hpp>
+#include <facet/render/gl/Handle.hpp>
+
+namespace facet::render::gl {
+
+namespace detail {
+void deleteBuffer(std::uint32_t);
+void deleteTexture(std::uint32_t);
+void deleteFramebuffer(std::uint32_t);
+void deleteVertexArray(std::uint32_t);
+void deleteProgram(std::uint32_t);
+void deleteQuery(std::uint32_t);
+}  // namespace detail
+
+enum class Format { Rgba8, Srgb8Alpha8, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8 };
+
+class Buffer {
+public:
+    Buffer() = default;
+    // Immutable-size storage; `dynamic` allows update().
+    static Buffer create(std::size_t bytes, const void* data, bool dynamic);
+    void update(std::size_t offset, std::size_t bytes, const void* data);
+    void read(std::size_t offset, std::size_t bytes, void* out) const;
+    std::size_t size() const { return size_; }
+    std::uint32_t name() const { return name_.get(); }
+
+private:
+    GlName<detail::deleteBuffer> name_;
+    std::size_t size_ = 0;
+};
+
+struct SamplerDesc {
+    bool linear = true;
+    bool mipmapped = false;
+    bool repeat = false;
+    float anisotropy = 1.0f;
+};
+
+class Texture2D {
+public:
+    Texture2D() = default;
+    static Texture2D create(int width, int height, Format format, int levels = 1, SamplerDesc sampler = {});
+    // Uploads RGBA8 pixels, top row first, to level 0. GL puts the first uploaded row at v = 0, which is exactly
+    // glTF's top-left UV origin, so images are uploaded unflipped.
+    void uploadRgba8(const std::uint8_t* pixels);
+    void generateMipmaps();
+    int width() const { return width_; }
+    int height() const { return height_; }
+    Format format() const { return format_; }
+    std::uint32_t name() const { return name_.get(); }
+    explicit operator bool() const { return bool(name_); }
+
+private:
+    GlName<detail::deleteTexture> name_;
+    int width_ = 0, height_ = 0;
+    Format format_ = Format::Rgba8;
+};
+
+class Framebuffer {
+public:
+    Framebuffer() = default;
+    // Colour attachments in order; depth (may be null). Fails with the GL completeness status.
+    static core::Expected<Framebuffer> create(std::span<const Texture2D* const> colors, const Texture2D* depth);
+    void bind() const;
+    std::uint32_t name() const { return name_.get(); }
+    // Reads attachment `index` as RGBA (bottom row first, as GL stores it).
+    void readRgba8(int index, int width, int height, std::uint8_t* out) const;
+    void readRgbaF(int index, int width, int height, float* out) const;
+
+private:
+    GlName<detail::deleteFramebuffer> name_;
+};
+
+struct VertexAttribute {
+    std::uint32_t location;
+    int components;               // float components
+    std::uint32_t offset;         // bytes into the vertex
+};
+
+class VertexArray {
+public:
+    VertexArray() = default;
+    // Interleaved float vertex buffer + 32-bit index buffer.
+    static VertexArray create(const Buffer& vertices, std::uint32_t stride, std::span<const VertexAttribute> attributes,
+                              const Buffer* indices);
+    // An empty VAO for attribute-less draws (full-screen triangle).
+    static VertexArray createEmpty();
+    void bind() const;
+    std::uint32_t name() const { return name_.get(); }
+
+private:
+    GlName<detail::deleteVertexArray> name_;
+};
+
+enum class ShaderStage { Vertex, Fragment, Compute };
+
+struct ShaderSource {
+    ShaderStage stage;
+    std::string name;  // for error messages
+    std::string text;
+};
+
+class Program {
+public:
+    Program() = default;
+    // Compiles and links; the error carries the shader name and the driver's log.
+    static core::Expected<Program> create(std::span<const ShaderSource> sources);
+    void use() const;
+    int uniformLocation(std::string_view name) const;
+    void set(int location, float v) const;
+    void set(int location, int v) const;
+    void set(int location, std::uint32_t v) const;
+    void set(int location, const vec2& v) const;
+    void set(int location, const vec3& v) const;
+    void set(int location, const vec4& v) const;
+    void set(int location, const mat3& v) const;
+    void set(int location, const mat4& v) const;
+    std::uint32_t name() const { return name_.get(); }
+    explicit operator bool() const { return bool(name_); }
+
+private:
+    GlName<detail::deleteProgram> name_;
+};
+
+// GL_TIME_ELAPSED query; result() waits for the GPU.
+class TimerQuery {
+public:
+    static TimerQuery create();
+    void begin();
+    void end();
+    double milliseconds() const;
+    bool used() const { return used_; }
+
+private:
+    GlName<detail::deleteQuery> name_;
+    bool used_ = false;
+};
+
+// Fixed-function state a pass asks for; applyState() changes only what differs from the last applied state.
+enum class DepthTest { Off, Greater, GreaterEqual, Equal };
+enum class Cull { None, Back };
+enum class Blend { Off, Alpha, Additive };
+struct PipelineState {
+    DepthTest depthTest = DepthTest::Off;
+    bool depthWrite = false;
+    Cull cull = Cull::None;
+    Blend blend = Blend::Off;
+    bool operator==(const PipelineState&) const = default;
+};
+
+// Commands.
+void applyState(const PipelineState& state);
+void invalidateStateCache();
+void setViewport(int x, int y, int width, int height);
+void bindDefaultFramebuffer();
+void clearColor(const Framebuffer& fb, int attachment, const vec4& color);
+void clearDepth(const Framebuffer& fb, float depth);
+void bindTexture(std::uint32_t unit, const Texture2D& texture);
+void bindUniformBuffer(std::uint32_t binding, const Buffer& buffer);
+void bindStorageBuffer(std::uint32_t binding, const Buffer& buffer);
+void drawIndexed(std::uint32_t indexCount);
+void drawFullscreenTriangle();
+void dispatchCompute(std::uint32_t x, std::uint32_t y, std::uint32_t z);
+void storageBarrier();
+void finish();
+void blitToDefault(const Framebuffer& source, int width, int height);
+// Reads the default framebuffer's back buffer as RGBA8, bottom row first (window screenshots).
+void readDefaultFramebufferRgba8(int width, int height, std::uint8_t* out);
+
+// Once per context: reversed-Z clip control, seamless cubemaps, and (when `debugOutput`) KHR_debug routed to the log.
+void initializeContext(bool debugOutput);
+
+struct ContextInfo {
+    std::string vendor, renderer, version, glsl;
+    int maxTextureSize = 0, maxUniformBlockSize = 0, maxSsboBindings = 0, maxComputeInvocations = 0;
+    int maxSamples = 0;
+};
+ContextInfo queryContextInfo();
+
+// Count of GL errors reported through KHR_debug (and glGetError) since the last call; resets the count.
+int takeErrorCount();
+
+}  // namespace facet::render::gl

@@ -1,0 +1,79 @@
+// Forward shading: every light for every fragment (the reference path), Cook-Torrance GGX + Lambert.
+// Output is pre-exposed linear radiance (radiance * exposure, as Filament does) so that bright scenes stay far
+// from the fp16 limit; it is clamped below that limit so no pixel becomes Inf.
+// Variant defines: HAS_BASE_COLOR_MAP, HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP,
+// HAS_EMISSIVE_MAP, ALPHA_MASK, DEBUG_LAMBERT (outputs only the Lambert term E * albedo / pi, for tests).
+#include "frame.glsl"
+#include "brdf.glsl"
+#include "lighting.glsl"
+
+in vec3 vWorldPosition;
+in vec3 vNormal;
+in vec4 vTangent;
+in vec2 vUv;
+
+layout(location = 2) uniform vec4 uBaseColor;
+layout(location = 3) uniform vec4 uEmissive;            // rgb * strength, in nits
+layout(location = 4) uniform vec4 uMaterialParams;      // metallic, roughness, normal scale, occlusion strength
+layout(location = 5) uniform float uAlphaCutoff;
+
+layout(binding = 0) uniform sampler2D uBaseColorMap;
+layout(binding = 1) uniform sampler2D uMetallicRoughnessMap;
+layout(binding = 2) uniform sampler2D uNormalMap;
+layout(binding = 4) uniform sampler2D uEmissiveMap;
+
+layout(location = 0) out vec4 outColor;
+
+const float MAX_PRE_EXPOSED = 64512.0;  // largest fp16 below 65504 that rounding cannot push to Inf
+
+void main() {
+    vec4 baseColor = uBaseColor;
+#ifdef HAS_BASE_COLOR_MAP
+    baseColor *= texture(uBaseColorMap, vUv);
+#endif
+#ifdef ALPHA_MASK
+    if (baseColor.a < uAlphaCutoff) discard;
+#endif
+    float metallic = uMaterialParams.x;
+    float roughness = uMaterialParams.y;
+#ifdef HAS_METALLIC_ROUGHNESS_MAP
+    vec4 mr = texture(uMetallicRoughnessMap, vUv);
+    roughness *= mr.g;
+    metallic *= mr.b;
+#endif
+    vec3 n = normalize(vNormal);
+#ifdef HAS_NORMAL_MAP
+    vec3 t = normalize(vTangent.xyz - n * dot(n, vTangent.xyz));
+    vec3 b = cross(n, t) * vTangent.w;
+    vec3 tn = texture(uNormalMap, vUv).xyz * 2.0 - 1.0;
+    tn.xy *= uMaterialParams.z;
+    n = normalize(mat3(t, b, n) * tn);
+#endif
+    if (!gl_FrontFacing) n = -n;  // double-sided materials shade their back faces with the flipped normal
+    vec3 emissive = uEmissive.rgb;
+#ifdef HAS_EMISSIVE_MAP
+    emissive *= texture(uEmissiveMap, vUv).rgb;
+#endif
+
+    vec3 v = normalize(uCameraPositionExposure.xyz - vWorldPosition);
+    vec3 diffuseColor = baseColor.rgb * (1.0 - metallic);
+    vec3 f0 = mix(vec3(0.04), baseColor.rgb, metallic);
+
+    vec3 radiance = vec3(0.0);
+    for (uint i = 0u; i < uCounts.x; ++i) {
+        vec3 l;
+        vec3 E = incidentIlluminance(lights[i], vWorldPosition, l);
+        float NoL = clamp(dot(n, l), 0.0, 1.0);
+        if (NoL <= 0.0) continue;
+#ifdef DEBUG_LAMBERT
+        radiance += diffuseColor * (1.0 / PI) * E * NoL;
+#else
+        BrdfLobes f = evaluateBrdf(n, v, l, roughness, f0, diffuseColor);
+        radiance += (f.diffuse + f.specular) * E * NoL;
+#endif
+    }
+#ifndef DEBUG_LAMBERT
+    radiance += emissive;
+#endif
+    outColor = vec4(min(radiance * uCameraPositionExposure.w, vec3(MAX_PRE_EXPOSED)), baseColor.a);
+}

@@ -1,0 +1,23 @@
+#include "frame.glsl"
+
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec4 aTangent;
+layout(location = 3) in vec2 aUv;
+
+layout(location = 0) uniform mat4 uModel;
+layout(location = 1) uniform mat3 uNormalMatrix;
+
+out vec3 vWorldPosition;
+out vec3 vNormal;
+out vec4 vTangent;
+out vec2 vUv;
+
+void main() {
+    vec4 world = uModel * vec4(aPosition, 1.0);
+    vWorldPosition = world.xyz;
+    vNormal = uNormalMatrix * aNormal;
+    vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
+    vUv = aUv;
+    gl_Position = uViewProjection * world;
+}

@@ -1,0 +1,41 @@
+// Punctual light evaluation shared by every render path (needs frame.glsl and brdf.glsl first).
+// Point and spot lights are in candela: illuminance at distance d, perpendicular to the light, is I / d^2.
+// Directional lights are in lux. (KHR_lights_punctual; Lagarde & de Rousiers 2014, sec. 4.)
+
+// Smooth window that takes a light to exactly zero at its range (Karis 2013, "Real Shading in UE4").
+float rangeWindow(float distanceSquared, float range) {
+    if (range <= 0.0) return 1.0;
+    float ratio2 = distanceSquared / (range * range);
+    float w = clamp(1.0 - ratio2 * ratio2, 0.0, 1.0);
+    return w * w;
+}
+
+// Illuminance (lux, per colour channel) that light `i` delivers perpendicular to the direction `l` (unit, from P
+// towards the light) at world position P. The cosine at the receiver is not included.
+vec3 incidentIlluminance(GpuLight light, vec3 P, out vec3 l) {
+    uint type = uint(light.directionType.w);
+    if (type == LIGHT_DIRECTIONAL) {
+        l = -light.directionType.xyz;
+        return light.colorIntensity.rgb;
+    }
+    vec3 toLight = light.positionRange.xyz - P;
+    float d2 = max(dot(toLight, toLight), 1e-8);
+    l = toLight * inversesqrt(d2);
+    float falloff;
+    if (uint(light.spotFalloff.z) == FALLOFF_CLQ) {
+        float d = sqrt(d2);
+        vec3 k = light.attenuation.xyz;
+        falloff = 1.0 / max(k.x + k.y * d + k.z * d2, 1e-4);
+    } else {
+        // 1 cm minimum distance keeps a light that touches a surface finite (Filament does the same).
+        falloff = 1.0 / max(d2, 1e-4);
+    }
+    falloff *= rangeWindow(d2, light.positionRange.w);
+    if (type == LIGHT_SPOT) {
+        float cd = dot(light.directionType.xyz, -l);
+        float cone = clamp(cd * light.spotFalloff.x + light.spotFalloff.y, 0.0, 1.0);
+        falloff *= cone * cone;
+    }
+    // Capped so that absurd intensities at tiny distances stay finite (an Inf here would become NaN in 0 * Inf).
+    return min(light.colorIntensity.rgb * falloff, vec3(1e30));
+}

@@ -1,0 +1,22 @@
+#pragma once
+// CPU mirror of the std140 FrameData block in render/shaders/include/frame.glsl.
+#include <cstdint>
+
+#include <facet/core/Math.hpp>
+
+namespace facet::render {
+
+struct FrameUniforms {
+    mat4 view;
+    mat4 projection;
+    mat4 viewProjection;
+    vec4 cameraPositionExposure;  // xyz position, w exposure
+    glm::uvec4 counts;            // x light count
+};
+static_assert(sizeof(FrameUniforms) == 3 * 64 + 16 + 16);
+
+// Binding points shared with the shaders.
+inline constexpr std::uint32_t kFrameUniformBinding = 0;
+inline constexpr std::uint32_t kLightStorageBinding = 0;
+
+}  // namespace facet::render

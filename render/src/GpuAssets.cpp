@@ -1,0 +1,63 @@
+// Mesh and texture upload. Vertex data is interleaved for the forward pass's single vertex binding.
+#include <algorithm>
+#include <bit>
+#include <vector>
+
+#include <facet/core/Log.hpp>
+
+#include "GpuAssets.hpp"
+
+namespace facet::render {
+
+const GpuMesh* GpuAssets::mesh(MeshHandle handle, const content::AssetCache& assets) {
+    if (auto it = meshes_.find(handle.index); it != meshes_.end()) return &it->second;
+    if (failedMeshes_.count(handle.index)) return nullptr;
+    const content::MeshAsset* asset = assets.mesh(handle);
+    auto valid = asset ? content::validateMesh(asset->data, "mesh") : core::Expected<void>{};
+    if (!asset || !valid) {
+        core::logWarning(asset ? "mesh not drawable: " + valid.error().toString() : "draw references a stale mesh handle");
+        failedMeshes_[handle.index] = true;
+        return nullptr;
+    }
+    const content::MeshData& m = asset->data;
+    std::vector<float> interleaved;
+    interleaved.reserve(m.vertexCount() * 12);
+    for (std::size_t i = 0; i < m.vertexCount(); ++i) {
+        const vec3& p = m.positions[i];
+        const vec3& n = m.normals[i];
+        const vec4 t = m.tangents.empty() ? vec4(1.0f, 0.0f, 0.0f, 1.0f) : m.tangents[i];
+        const vec2 uv = m.uvs.empty() ? vec2(0.0f) : m.uvs[i];
+        interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y, t.z, t.w, uv.x, uv.y});
+    }
+    GpuMesh g;
+    g.vertices = gl::Buffer::create(interleaved.size() * sizeof(float), interleaved.data(), false);
+    g.indices = gl::Buffer::create(m.indices.size() * sizeof(std::uint32_t), m.indices.data(), false);
+    const gl::VertexAttribute attributes[] = {{0, 3, 0}, {1, 3, 12}, {2, 4, 24}, {3, 2, 40}};
+    g.vertexArray = gl::VertexArray::create(g.vertices, 48, attributes, &g.indices);
+    g.indexCount = static_cast<std::uint32_t>(m.indices.size());
+    bytes_ += g.vertices.size() + g.indices.size();
+    return &meshes_.emplace(handle.index, std::move(g)).first->second;
+}
+
+const gl::Texture2D* GpuAssets::texture(TextureHandle handle, const content::AssetCache& assets) {
+    if (handle.isNull()) return nullptr;
+    if (auto it = textures_.find(handle.index); it != textures_.end()) return &it->second;
+    if (failedTextures_.count(handle.index)) return nullptr;
+    const content::TextureAsset* asset = assets.texture(handle);
+    if (!asset || asset->image.width <= 0 || asset->image.height <= 0) {
+        core::logWarning("material references a stale or empty texture");
+        failedTextures_[handle.index] = true;
+        return nullptr;
+    }
+    const int w = asset->image.width, h = asset->image.height;
+    const int levels = 1 + static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(w, h)))) - 1;
+    gl::Texture2D t = gl::Texture2D::create(
+        w, h, asset->colorSpace == content::ColorSpace::Srgb ? gl::Format::Srgb8Alpha8 : gl::Format::Rgba8, levels,
+        gl::SamplerDesc{true, true, true, 8.0f});
+    t.uploadRgba8(asset->image.pixels.data());
+    t.generateMipmaps();
+    bytes_ += std::size_t(w) * std::size_t(h) * 4 * 4 / 3;
+    return &textures_.emplace(handle.index, std::move(t)).first->second;
+}
+
+}  // namespace facet::render

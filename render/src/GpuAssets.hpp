@@ -1,0 +1,33 @@
+#pragma once
+// GPU copies of content assets, made on first use and kept for the renderer's lifetime. Keyed by the asset
+// handle; a mesh or texture that cannot be uploaded is remembered as failed so it is reported once.
+#include <cstdint>
+#include <unordered_map>
+
+#include <facet/content/AssetCache.hpp>
+#include <facet/render/gl/Gl.hpp>
+
+namespace facet::render {
+
+struct GpuMesh {
+    gl::Buffer vertices;  // interleaved: position (3f), normal (3f), tangent (4f), uv (2f) = 48 bytes
+    gl::Buffer indices;   // uint32
+    gl::VertexArray vertexArray;
+    std::uint32_t indexCount = 0;
+};
+
+class GpuAssets {
+public:
+    // nullptr when the handle is stale or the mesh invalid.
+    const GpuMesh* mesh(MeshHandle handle, const content::AssetCache& assets);
+    const gl::Texture2D* texture(TextureHandle handle, const content::AssetCache& assets);
+    std::size_t bytesAllocated() const { return bytes_; }
+
+private:
+    std::unordered_map<std::uint32_t, GpuMesh> meshes_;
+    std::unordered_map<std::uint32_t, gl::Texture2D> textures_;
+    std::unordered_map<std::uint32_t, bool> failedMeshes_, failedTextures_;
+    std::size_t bytes_ = 0;
+};
+
+}  // namespace facet::render

@@ -1,0 +1,54 @@
+// Render-world helpers: draw list bookkeeping, exposure, projection, light packing.
+#include <algorithm>
+#include <cmath>
+
+#include <facet/render/RenderWorld.hpp>
+
+namespace facet::render {
+
+void DrawList::clear() {
+    model.clear();
+    normalMatrix.clear();
+    mesh.clear();
+    material.clear();
+}
+
+void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex) {
+    model.push_back(m);
+    normalMatrix.push_back(glm::transpose(glm::inverse(mat3(m))));
+    mesh.push_back(h);
+    material.push_back(materialIndex);
+}
+
+float ev100FromCamera(float aperture, float shutterSeconds, float iso) {
+    return std::log2((aperture * aperture) / shutterSeconds * 100.0f / iso);
+}
+
+float exposureFromEv100(float ev100) { return 1.0f / (1.2f * std::exp2(ev100)); }
+
+mat4 reversedZInfinitePerspective(float verticalFov, float aspect, float nearPlane) {
+    const float f = 1.0f / std::tan(verticalFov * 0.5f);
+    mat4 p(0.0f);
+    p[0][0] = f / aspect;
+    p[1][1] = f;
+    p[2][3] = -1.0f;      // w_clip = -z_view
+    p[3][2] = nearPlane;  // z_clip = near
+    return p;
+}
+
+GpuLight packLight(LightKind kind, const vec3& position, const vec3& direction, const vec3& color, float intensity,
+                   float range, float innerCone, float outerCone, bool constantLinearQuadratic, const vec3& clq) {
+    GpuLight g;
+    g.positionRange = vec4(position, range);
+    g.directionType = vec4(glm::normalize(direction), float(static_cast<int>(kind)));
+    g.colorIntensity = vec4(glm::min(color * intensity, vec3(1e30f)), 0.0f);  // finite even for absurd inputs
+    // KHR_lights_punctual's recommended smooth cone: scale/offset so that cos(outer) -> 0 and cos(inner) -> 1.
+    const float cosOuter = std::cos(outerCone);
+    const float cosInner = std::cos(std::min(innerCone, outerCone));
+    const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
+    g.spotFalloff = vec4(scale, -cosOuter * scale, constantLinearQuadratic ? 1.0f : 0.0f, 0.0f);
+    g.attenuation = vec4(clq, 0.0f);
+    return g;
+}
+
+}  // namespace facet::render

@@ -1,0 +1,141 @@
+// Renderer: owns GPU state for a context and runs the frame's passes in order, timing each with a GL query.
+// (The frame graph of the renderer-core issue replaces the fixed pass list.)
+#include <algorithm>
+#include <chrono>
+
+#include <facet/core/Log.hpp>
+#include <facet/render/Renderer.hpp>
+
+#include "FrameUniforms.hpp"
+#include "GpuAssets.hpp"
+#include "RenderTargets.hpp"
+#include "passes/ForwardPass.hpp"
+#include "passes/TonemapPass.hpp"
+
+namespace facet::render {
+
+struct Renderer::Impl {
+    RendererSettings settings;
+    ShaderLibrary shaders;
+    GpuAssets gpu;
+    RenderTargets targets;
+    gl::Buffer frameUniforms;
+    gl::Buffer lights;
+    ForwardPass forward;
+    TonemapPass tonemap;
+    gl::TimerQuery forwardTimer, tonemapTimer;
+    float lastExposure = 1.0f;
+    bool reportedSkips = false;
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+namespace {
+int clampDimension(int v) { return std::clamp(v, 1, content::kMaxImageDimension); }
+}  // namespace
+
+core::Expected<std::unique_ptr<Renderer>> Renderer::create(const RendererSettings& settings) {
+    auto impl = std::make_unique<Impl>();
+    impl->settings = settings;
+    impl->settings.width = clampDimension(settings.width);
+    impl->settings.height = clampDimension(settings.height);
+    auto targets = RenderTargets::create(impl->settings.width, impl->settings.height);
+    if (!targets) return std::unexpected(targets.error());
+    impl->targets = std::move(*targets);
+    impl->frameUniforms = gl::Buffer::create(sizeof(FrameUniforms), nullptr, true);
+    impl->forwardTimer = gl::TimerQuery::create();
+    impl->tonemapTimer = gl::TimerQuery::create();
+    return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+core::Expected<void> Renderer::resize(int width, int height) {
+    width = clampDimension(width);
+    height = clampDimension(height);
+    if (width == impl_->targets.width && height == impl_->targets.height) return {};
+    auto targets = RenderTargets::create(width, height);
+    if (!targets) return std::unexpected(targets.error());
+    impl_->targets = std::move(*targets);
+    impl_->settings.width = width;
+    impl_->settings.height = height;
+    return {};
+}
+
+int Renderer::width() const { return impl_->targets.width; }
+int Renderer::height() const { return impl_->targets.height; }
+ShaderLibrary& Renderer::shaders() { return impl_->shaders; }
+
+core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const content::AssetCache& assets) {
+    const auto start = std::chrono::steady_clock::now();
+    Impl& s = *impl_;
+
+    FrameUniforms frame{};
+    frame.view = world.camera.view;
+    frame.projection = world.camera.projection;
+    frame.viewProjection = world.camera.projection * world.camera.view;
+    frame.cameraPositionExposure = vec4(world.camera.position, world.camera.exposure);
+    frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), 0, 0, 0);
+    s.frameUniforms.update(0, sizeof frame, &frame);
+    const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
+    if (s.lights.size() < lightBytes) s.lights = gl::Buffer::create(lightBytes * 2, nullptr, true);
+    s.lights.update(0, world.lights.size() * sizeof(GpuLight), world.lights.data());
+    gl::bindUniformBuffer(kFrameUniformBinding, s.frameUniforms);
+    gl::bindStorageBuffer(kLightStorageBinding, s.lights);
+    s.lastExposure = world.camera.exposure;
+
+    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView};
+    if (s.settings.gpuTimings) s.forwardTimer.begin();
+    const std::size_t skipped = s.forward.execute(world, ctx);
+    if (s.settings.gpuTimings) s.forwardTimer.end();
+    if (skipped && !s.reportedSkips) {
+        core::logWarning(std::to_string(skipped) + " draws were skipped (see earlier messages)");
+        s.reportedSkips = true;
+    }
+    if (s.settings.gpuTimings) s.tonemapTimer.begin();
+    auto tonemapped = s.tonemap.execute(ctx);
+    if (s.settings.gpuTimings) s.tonemapTimer.end();
+    if (!tonemapped) return std::unexpected(tonemapped.error());
+
+    FrameStats stats;
+    stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats.drawCount = world.draws.size() - skipped;
+    stats.lightCount = world.lights.size();
+    stats.shaderVariants = s.shaders.variantCount();
+    if (s.settings.gpuTimings) {
+        stats.passes.push_back({"forward", s.forwardTimer.milliseconds()});
+        stats.passes.push_back({"tonemap", s.tonemapTimer.milliseconds()});
+    }
+    return stats;
+}
+
+content::ImageRgba8 Renderer::readColor() const {
+    const RenderTargets& t = impl_->targets;
+    content::ImageRgba8 image{t.width, t.height, std::vector<std::uint8_t>(std::size_t(t.width) * t.height * 4)};
+    std::vector<std::uint8_t> bottomUp(image.pixels.size());
+    t.displayFramebuffer.readRgba8(0, t.width, t.height, bottomUp.data());
+    const std::size_t row = std::size_t(t.width) * 4;
+    for (int y = 0; y < t.height; ++y)
+        std::copy_n(&bottomUp[std::size_t(t.height - 1 - y) * row], row, &image.pixels[std::size_t(y) * row]);
+    return image;
+}
+
+content::ImageRgbaF Renderer::readHdr() const {
+    const RenderTargets& t = impl_->targets;
+    content::ImageRgbaF image{t.width, t.height, std::vector<float>(std::size_t(t.width) * t.height * 4)};
+    std::vector<float> bottomUp(image.pixels.size());
+    t.hdrFramebuffer.readRgbaF(0, t.width, t.height, bottomUp.data());
+    const std::size_t row = std::size_t(t.width) * 4;
+    const float unexpose = 1.0f / impl_->lastExposure;
+    for (int y = 0; y < t.height; ++y) {
+        const float* src = &bottomUp[std::size_t(t.height - 1 - y) * row];
+        float* dst = &image.pixels[std::size_t(y) * row];
+        for (std::size_t i = 0; i < row; ++i) dst[i] = (i % 4 == 3) ? src[i] : src[i] * unexpose;
+    }
+    return image;
+}
+
+void Renderer::presentToDefaultFramebuffer() const {
+    gl::blitToDefault(impl_->targets.displayFramebuffer, impl_->targets.width, impl_->targets.height);
+}
+
+}  // namespace facet::render

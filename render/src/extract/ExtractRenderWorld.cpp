@@ -1,0 +1,115 @@
+// ECS -> RenderWorld. Materials are de-duplicated per entity (one RenderMaterial per drawn entity for now);
+// entities with a MeshRenderer but no Material get the glTF default material.
+#include <cmath>
+#include <limits>
+
+#include <facet/core/Log.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+
+namespace facet::render {
+namespace {
+
+RenderMaterial toRenderMaterial(const ecs::Material& m) {
+    RenderMaterial r;
+    r.baseColor = m.baseColorFactor;
+    r.emissive = m.emissive * m.emissiveStrength;
+    r.metallic = m.metallic;
+    r.roughness = m.roughness;
+    r.normalScale = m.normalScale;
+    r.occlusionStrength = m.occlusionStrength;
+    r.alphaCutoff = m.alphaCutoff;
+    r.alphaMode = static_cast<RenderAlphaMode>(static_cast<int>(m.alphaMode));
+    r.doubleSided = m.doubleSided;
+    r.baseColorTexture = m.baseColorTexture;
+    r.metallicRoughnessTexture = m.metallicRoughnessTexture;
+    r.normalTexture = m.normalTexture;
+    r.occlusionTexture = m.occlusionTexture;
+    r.emissiveTexture = m.emissiveTexture;
+    return r;
+}
+
+// Rigid part of a world matrix (camera scale would skew the view).
+mat4 rigidInverse(const mat4& world) {
+    const vec3 x = glm::normalize(vec3(world[0])), y0 = vec3(world[1]);
+    const vec3 z = glm::normalize(glm::cross(x, y0));
+    const vec3 y = glm::cross(z, x);
+    mat4 r(vec4(x, 0.0f), vec4(y, 0.0f), vec4(z, 0.0f), world[3]);
+    return glm::inverse(r);
+}
+
+}  // namespace
+
+RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSettings& settings) {
+    RenderWorld world;
+    std::size_t skipped = 0;
+
+    registry.each<ecs::MeshRenderer, ecs::WorldTransform>(
+        [&](ecs::Entity e, const ecs::MeshRenderer& mr, const ecs::WorldTransform& wt) {
+            if (mr.mesh.isNull()) return;
+            if (!isFinite(wt.matrix)) {
+                ++skipped;
+                return;
+            }
+            const ecs::Material* m = registry.tryGet<ecs::Material>(e);
+            world.materials.push_back(m ? toRenderMaterial(*m) : toRenderMaterial(ecs::Material{}));
+            world.draws.push(wt.matrix, mr.mesh, static_cast<std::uint32_t>(world.materials.size() - 1));
+        });
+
+    registry.each<ecs::Light, ecs::WorldTransform>([&](ecs::Entity, const ecs::Light& l, const ecs::WorldTransform& wt) {
+        if (!isFinite(wt.matrix)) {
+            ++skipped;
+            return;
+        }
+        if (l.intensity <= 0.0f) return;
+        const vec3 position(wt.matrix[3]);
+        const vec3 forward = -vec3(wt.matrix[2]);  // lights shine down their local -Z
+        if (!(glm::length(forward) > 0.0f)) {
+            ++skipped;
+            return;
+        }
+        world.lights.push_back(packLight(static_cast<LightKind>(static_cast<int>(l.type)), position, forward, l.color,
+                                         l.intensity, l.range, l.innerConeAngle, l.outerConeAngle,
+                                         l.falloff == ecs::LightFalloff::ConstantLinearQuadratic, l.attenuation));
+    });
+
+    // Active camera: lowest entity index, for a deterministic choice.
+    const ecs::Camera* camera = nullptr;
+    mat4 cameraWorld(1.0f);
+    std::uint32_t cameraIndex = std::numeric_limits<std::uint32_t>::max();
+    registry.each<ecs::Camera, ecs::WorldTransform>([&](ecs::Entity e, const ecs::Camera& c, const ecs::WorldTransform& wt) {
+        if (e.index < cameraIndex && isFinite(wt.matrix)) {
+            cameraIndex = e.index;
+            camera = &c;
+            cameraWorld = wt.matrix;
+        }
+    });
+    ecs::Camera cam;
+    if (camera) {
+        cam = *camera;
+    } else {
+        // Frame the draws' origins from +Z so that a scene without a camera still shows something.
+        vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        for (const mat4& m : world.draws.model) {
+            lo = glm::min(lo, vec3(m[3]));
+            hi = glm::max(hi, vec3(m[3]));
+        }
+        const vec3 center = world.draws.size() ? (lo + hi) * 0.5f : vec3(0.0f);
+        const float radius = world.draws.size() ? glm::length(hi - lo) * 0.5f + 1.0f : 1.0f;
+        const float distance = radius / std::sin(cam.verticalFov * 0.5f);
+        cameraWorld = glm::translate(mat4(1.0f), center + vec3(0.0f, 0.0f, distance));
+        core::logWarning("scene has no camera; using a default camera framing the scene");
+    }
+    world.camera.view = rigidInverse(cameraWorld);
+    world.camera.position = vec3(cameraWorld[3]);
+    world.camera.nearPlane = cam.nearPlane;
+    world.camera.verticalFov = cam.verticalFov;
+    world.camera.projection = reversedZInfinitePerspective(cam.verticalFov, settings.aspect, cam.nearPlane);
+    world.camera.ev100 = settings.ev100Override ? *settings.ev100Override : ev100FromCamera(cam.aperture, cam.shutter, cam.iso);
+    world.camera.exposure = exposureFromEv100(world.camera.ev100);
+
+    if (skipped) core::logWarning(std::to_string(skipped) + " entities with non-finite transforms were not rendered");
+    return world;
+}
+
+}  // namespace facet::render

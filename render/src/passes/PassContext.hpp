@@ -1,0 +1,20 @@
+#pragma once
+// What every pass gets: the shader library, GPU assets, the frame's targets and per-frame buffers.
+#include <facet/content/AssetCache.hpp>
+#include <facet/render/Renderer.hpp>
+#include <facet/render/ShaderLibrary.hpp>
+
+#include "../GpuAssets.hpp"
+#include "../RenderTargets.hpp"
+
+namespace facet::render {
+
+struct PassContext {
+    ShaderLibrary& shaders;
+    GpuAssets& gpu;
+    const content::AssetCache& assets;
+    RenderTargets& targets;
+    DebugView debugView;
+};
+
+}  // namespace facet::render

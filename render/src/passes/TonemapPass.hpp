@@ -1,0 +1,15 @@
+#pragma once
+// TonemapPass: pre-exposed HDR -> ACES fitted curve -> sRGB encoding, into the display target.
+#include "PassContext.hpp"
+
+namespace facet::render {
+
+class TonemapPass {
+public:
+    core::Expected<void> execute(PassContext& ctx);
+
+private:
+    gl::VertexArray empty_;
+};
+
+}  // namespace facet::render

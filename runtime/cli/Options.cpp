@@ -1,0 +1,131 @@
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <facet/content/Image.hpp>
+
+#include "Options.hpp"
+
+namespace facet::cli {
+namespace {
+
+core::Expected<long> parseInteger(const std::string& option, const std::string& text, long lo, long hi) {
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE)
+        return core::fail("", option, "expected an integer, got '" + text + "'");
+    if (v < lo || v > hi)
+        return core::fail("", option, std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+}
+
+core::Expected<float> parseNumber(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    const float v = std::strtof(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v)) return core::fail("", option, "expected a finite number, got '" + text + "'");
+    return v;
+}
+
+bool isImageExtension(const std::string& ext, bool& hdr) {
+    hdr = ext == ".exr" || ext == ".hdr";
+    return hdr || ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga";
+}
+
+}  // namespace
+
+core::Expected<std::pair<int, int>> parseSize(const std::string& text) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) return core::fail("", "--size", "expected WIDTHxHEIGHT, got '" + text + "'");
+    auto w = parseInteger("--size", text.substr(0, x), 1, content::kMaxImageDimension);
+    if (!w) return std::unexpected(w.error());
+    auto h = parseInteger("--size", text.substr(x + 1), 1, content::kMaxImageDimension);
+    if (!h) return std::unexpected(h.error());
+    return std::pair<int, int>{int(*w), int(*h)};
+}
+
+core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>& args) {
+    RenderOptions o;
+    bool sceneSet = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> core::Expected<std::string> {
+            if (i + 1 >= args.size()) return core::fail("", a, "needs a value");
+            return args[++i];
+        };
+        if (a == "-h" || a == "--help") {
+            o.help = true;
+        } else if (a == "-o" || a == "--output") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            o.output = *v;
+        } else if (a == "--size") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            auto s = parseSize(*v);
+            if (!s) return std::unexpected(s.error());
+            o.width = s->first;
+            o.height = s->second;
+        } else if (a == "--frames") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            auto n = parseInteger(a, *v, 1, 100000);
+            if (!n) return std::unexpected(n.error());
+            o.frames = int(*n);
+        } else if (a == "--exposure") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            auto n = parseNumber(a, *v);
+            if (!n) return std::unexpected(n.error());
+            if (std::abs(*n) > 64.0f) return core::fail("", a, "EV100 must be within [-64, 64]");
+            o.ev100 = *n;
+        } else if (a == "--hdr-bits") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            if (*v != "16" && *v != "32") return core::fail("", a, "expected 16 or 32, got '" + *v + "'");
+            o.hdrBits = std::stoi(*v);
+        } else if (a == "--debug-view") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            if (*v == "none") o.debugView = render::DebugView::None;
+            else if (*v == "lambert") o.debugView = render::DebugView::Lambert;
+            else return core::fail("", a, "expected none or lambert, got '" + *v + "'");
+        } else if (a == "--headless") {
+            o.context = runtime::ContextKind::Headless;
+        } else if (a == "--window") {
+            o.context = runtime::ContextKind::Window;
+        } else if (!a.empty() && a[0] == '-') {
+            return core::fail("", a, "unknown option (see facet render --help)");
+        } else if (!sceneSet) {
+            o.scene = a;
+            sceneSet = true;
+        } else {
+            return core::fail("", a, "unexpected argument: only one SCENE may be given");
+        }
+    }
+    if (o.help) return o;
+    if (o.output.empty()) return core::fail("", "--output", "missing: facet render [SCENE] -o OUT.png");
+    bool hdr = false;
+    std::string ext = std::filesystem::path(o.output).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (!isImageExtension(ext, hdr))
+        return core::fail("", "--output", "unsupported extension '" + ext + "' (use .png, .jpg, .tga, .exr or .hdr)");
+    const auto dir = std::filesystem::path(o.output).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+        return core::fail("", "--output", "directory '" + dir.string() + "' does not exist");
+    return o;
+}
+
+core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& args) {
+    InfoOptions o;
+    for (const std::string& a : args) {
+        if (a == "-h" || a == "--help") o.help = true;
+        else if (a == "--headless") o.context = runtime::ContextKind::Headless;
+        else if (a == "--window") o.context = runtime::ContextKind::Window;
+        else return core::fail("", a, "unknown option (see facet info --help)");
+    }
+    return o;
+}
+
+}  // namespace facet::cli

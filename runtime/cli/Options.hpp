@@ -1,0 +1,38 @@
+#pragma once
+// Command-line parsing for `facet`. Each subcommand's options are validated here, before any file is read or any
+// context is created, and errors name the option.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <facet/core/Error.hpp>
+#include <facet/render/Renderer.hpp>
+#include <facet/runtime/GlContext.hpp>
+
+namespace facet::cli {
+
+struct RenderOptions {
+    std::string scene = "showcase";
+    std::string output;
+    int width = 1280;
+    int height = 720;
+    int frames = 1;
+    std::optional<float> ev100;
+    int hdrBits = 16;
+    render::DebugView debugView = render::DebugView::None;
+    runtime::ContextKind context = runtime::ContextKind::Auto;
+    bool help = false;
+};
+
+struct InfoOptions {
+    runtime::ContextKind context = runtime::ContextKind::Auto;
+    bool help = false;
+};
+
+core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>& args);
+core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& args);
+
+// "WxH" with each side in [1, 16384].
+core::Expected<std::pair<int, int>> parseSize(const std::string& text);
+
+}  // namespace facet::cli

@@ -1,0 +1,1 @@
+facet_module(NAME core DEPS glm::glm Threads::Threads)

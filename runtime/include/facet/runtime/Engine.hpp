@@ -1,0 +1,58 @@
+#pragma once
+// The engine loop: a fixed-timestep simulation with a variable-rate render (Fiedler, "Fix Your Timestep!").
+// update(frameSeconds) accumulates real time, runs the fixed systems once per whole timestep (at most
+// maxFixedStepsPerFrame, dropping the rest so a stall cannot spiral), then the per-frame systems, then
+// transform propagation, so that render extraction sees current world matrices.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <facet/content/AssetCache.hpp>
+#include <facet/core/Error.hpp>
+#include <facet/ecs/Registry.hpp>
+
+namespace facet::runtime {
+
+struct EngineSettings {
+    double fixedTimestep = 1.0 / 60.0;  // seconds
+    int maxFixedStepsPerFrame = 8;
+};
+
+class Engine {
+public:
+    using System = std::function<void(ecs::Registry&, double dtSeconds)>;
+
+    explicit Engine(EngineSettings settings = {});
+
+    // Systems run in registration order.
+    void addFixedSystem(std::string name, System system);
+    void addFrameSystem(std::string name, System system);
+    void update(double frameSeconds);
+
+    // Loads a built-in scene by name, or a scene file, adding its entities to the registry.
+    core::Expected<void> loadScene(std::string_view sceneOrFile);
+
+    ecs::Registry& registry() { return registry_; }
+    const ecs::Registry& registry() const { return registry_; }
+    content::AssetCache& assets() { return assets_; }
+    const content::AssetCache& assets() const { return assets_; }
+    std::uint64_t fixedStepCount() const { return fixedSteps_; }
+    double simulatedSeconds() const { return double(fixedSteps_) * settings_.fixedTimestep; }
+    double interpolationAlpha() const { return accumulator_ / settings_.fixedTimestep; }
+
+private:
+    struct NamedSystem {
+        std::string name;
+        System run;
+    };
+    EngineSettings settings_;
+    ecs::Registry registry_;
+    content::AssetCache assets_;
+    std::vector<NamedSystem> fixedSystems_, frameSystems_;
+    double accumulator_ = 0.0;
+    std::uint64_t fixedSteps_ = 0;
+};
+
+}  // namespace facet::runtime

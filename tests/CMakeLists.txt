@@ -1,0 +1,55 @@
+# Test suites. Every test runs through ctest; GL tests use a headless EGL context (llvmpipe on CI), so they
+# need no display. GL-debug builds (the ci preset) fail any test that triggers a GL error.
+include(GoogleTest)
+
+add_library(facet_test_support STATIC support/GlTestContext.cpp support/ImageCompare.cpp support/TempDir.cpp)
+target_include_directories(facet_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_link_libraries(facet_test_support PUBLIC facet::runtime GTest::gtest OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+facet_warnings(facet_test_support)
+
+# facet_test(<name> SOURCES ... [LABELS ...])
+function(facet_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE facet_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FACET_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
+    FACET_CLI_PATH="$<TARGET_FILE:facet>")
+  facet_warnings(${name})
+  target_compile_options(${name} PRIVATE -Wno-double-promotion)  # tests mix float and double freely
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+file(GLOB core_tests CONFIGURE_DEPENDS unit/core/*.cpp)
+file(GLOB ecs_tests CONFIGURE_DEPENDS unit/ecs/*.cpp)
+file(GLOB content_tests CONFIGURE_DEPENDS unit/content/*.cpp)
+file(GLOB render_tests CONFIGURE_DEPENDS unit/render/*.cpp)
+file(GLOB runtime_tests CONFIGURE_DEPENDS unit/runtime/*.cpp)
+facet_test(facet_core_tests SOURCES ${core_tests} LABELS unit)
+facet_test(facet_ecs_tests SOURCES ${ecs_tests} LABELS unit)
+facet_test(facet_content_tests SOURCES ${content_tests} LABELS unit)
+facet_test(facet_render_tests SOURCES ${render_tests} LABELS "unit;gpu")
+facet_test(facet_runtime_tests SOURCES ${runtime_tests} LABELS "unit;cli")
+add_dependencies(facet_runtime_tests facet)
+facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu")
+# One test per tests/golden/*.json: relink (and so re-discover the tests) whenever that set changes.
+file(GLOB golden_specs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/golden/*.json")
+set_property(TARGET facet_capture_tests APPEND PROPERTY LINK_DEPENDS ${golden_specs})
+
+# Goldens are only ever rewritten on request: `cmake --build --preset ci --target update-goldens`.
+add_custom_target(update-goldens
+  COMMAND ${CMAKE_COMMAND} -E env FACET_UPDATE_GOLDENS=1 $<TARGET_FILE:facet_capture_tests>
+  DEPENDS facet_capture_tests
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+  COMMENT "Re-rendering every golden image in tests/golden/ (review the diff before committing)")
+
+# The editor end to end in a real (virtual) X window: opens the showcase, draws three frames with its UI and
+# writes a screenshot, failing on any GL error.
+find_program(FACET_XVFB_RUN xvfb-run)
+if(FACET_BUILD_EDITOR AND FACET_XVFB_RUN)
+  add_test(NAME editor.smoke
+    COMMAND sh -c "rm -f editor-smoke.png && ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:facet-editor> showcase --frames 3 --screenshot editor-smoke.png && test -s editor-smoke.png"
+    WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+  set_tests_properties(editor.smoke PROPERTIES LABELS "editor;gpu" TIMEOUT 120)
+endif()

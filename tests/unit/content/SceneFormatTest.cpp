@@ -1,0 +1,233 @@
+#include <gtest/gtest.h>
+
+#include <facet/content/BuiltinScenes.hpp>
+#include <facet/content/SceneFormat.hpp>
+#include <facet/core/File.hpp>
+#include <facet/ecs/Hierarchy.hpp>
+
+#include "TempDir.hpp"
+
+using namespace facet;
+using ecs::Entity;
+
+namespace {
+
+// Adding a field to a component changes its size: extend makeEverything() and the scene format, then update these.
+static_assert(sizeof(ecs::Transform) == 40);
+static_assert(sizeof(ecs::Camera) == 20);
+static_assert(sizeof(ecs::Light) == 52);
+static_assert(sizeof(ecs::Material) == 100);
+static_assert(sizeof(ecs::MeshRenderer) == 8);
+
+void writeTinyPng(const std::filesystem::path& path, std::uint8_t value) {
+    content::ImageRgba8 img{2, 2, std::vector<std::uint8_t>(16, value)};
+    ASSERT_TRUE(content::writeImage(path, img));
+}
+
+// Every serialised field of every component set away from its default, with floats that do not print exactly.
+struct Everything {
+    ecs::Transform transform{vec3(0.1f, -1e30f, 1e-30f), glm::normalize(quat(0.3f, -0.4f, 0.5f, 0.7f)), vec3(1.0f / 3.0f, 2.5f, 7.0f)};
+    ecs::Camera camera{0.9f, 0.013f, 5.6f, 1.0f / 250.0f, 3200.0f};
+    ecs::Light light{ecs::LightType::Spot, vec3(0.25f, 0.5f, 1.0f / 7.0f), 1234.567f, 42.0f, 0.1f, 0.6f, false,
+                     ecs::LightFalloff::ConstantLinearQuadratic, vec3(1.5f, 0.25f, 0.125f)};
+    ecs::Material material;
+    ecs::MeshRenderer meshRenderer;
+};
+
+}  // namespace
+
+class SceneFormatTest : public ::testing::Test {
+protected:
+    test::TempDir dir;
+    content::AssetCache assets;
+    ecs::Registry registry;
+};
+
+TEST_F(SceneFormatTest, EveryFieldRoundTripsExactly) {
+    std::filesystem::create_directories(dir / "textures");
+    writeTinyPng(dir / "textures/base.png", 10);
+    writeTinyPng(dir / "textures/mr.png", 20);
+    writeTinyPng(dir / "textures/normal.png", 30);
+    writeTinyPng(dir / "textures/ao.png", 40);
+    writeTinyPng(dir / "textures/emissive.png", 50);
+    test::writeText(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+
+    Everything all;
+    auto& m = all.material;
+    m.baseColorFactor = vec4(0.1f, 0.2f, 0.3f, 0.4f);
+    m.metallic = 0.7f;
+    m.roughness = 0.0f;
+    m.emissive = vec3(0.5f, 0.25f, 3.0f);
+    m.emissiveStrength = 17.5f;
+    m.baseColorTexture = *assets.loadTexture("textures/base.png", dir.path(), content::ColorSpace::Srgb);
+    m.metallicRoughnessTexture = *assets.loadTexture("textures/mr.png", dir.path(), content::ColorSpace::Linear);
+    m.normalTexture = *assets.loadTexture("textures/normal.png", dir.path(), content::ColorSpace::Linear);
+    m.normalScale = -0.75f;
+    m.occlusionTexture = *assets.loadTexture("textures/ao.png", dir.path(), content::ColorSpace::Linear);
+    m.occlusionStrength = 0.3f;
+    m.emissiveTexture = *assets.loadTexture("textures/emissive.png", dir.path(), content::ColorSpace::Srgb);
+    m.alphaMode = ecs::AlphaMode::Mask;
+    m.alphaCutoff = 0.33f;
+    m.doubleSided = true;
+    all.meshRenderer.mesh = *assets.loadMesh("tri.obj", dir.path());
+
+    const Entity root = registry.create();
+    registry.emplace<ecs::Name>(root, ecs::Name{"Root \"quoted\" ünïcode"});
+    registry.emplace<ecs::Transform>(root, all.transform);
+    registry.emplace<ecs::Camera>(root, all.camera);
+    const Entity child = registry.create();
+    registry.emplace<ecs::Name>(child, ecs::Name{"Child"});
+    registry.emplace<ecs::Light>(child, all.light);
+    registry.emplace<ecs::Material>(child, all.material);
+    registry.emplace<ecs::MeshRenderer>(child, all.meshRenderer);
+    ecs::setParent(registry, child, root);
+    const Entity anonymous = registry.create();  // no name: parent must be written by id
+    const Entity builtin = registry.create();
+    registry.emplace<ecs::MeshRenderer>(builtin, ecs::MeshRenderer{*assets.loadMesh("builtin:torus", {})});
+    ecs::setParent(registry, builtin, anonymous);
+
+    const auto file = dir / "scene.json";
+    ASSERT_TRUE(content::saveScene(file, registry, assets));
+
+    ecs::Registry loaded;
+    content::AssetCache loadedAssets;
+    auto entities = content::loadScene(file, loaded, loadedAssets);
+    ASSERT_TRUE(entities) << entities.error().toString();
+    ASSERT_EQ(entities->size(), 4u);
+    const Entity r = (*entities)[0], c = (*entities)[1], a = (*entities)[2], b = (*entities)[3];
+    EXPECT_EQ(loaded.get<ecs::Name>(r), registry.get<ecs::Name>(root));
+    EXPECT_EQ(loaded.get<ecs::Transform>(r), all.transform);
+    EXPECT_EQ(loaded.get<ecs::Camera>(r), all.camera);
+    EXPECT_EQ(loaded.get<ecs::Light>(c), all.light);
+    EXPECT_EQ(loaded.get<ecs::Material>(c), all.material);  // same load order -> same texture handles
+    EXPECT_EQ(ecs::parentOf(loaded, c), r);
+    EXPECT_EQ(ecs::parentOf(loaded, b), a);
+    EXPECT_FALSE(loaded.has<ecs::Name>(a));
+    const ecs::Material& lm = loaded.get<ecs::Material>(c);
+    for (auto [h1, h2] : {std::pair{m.baseColorTexture, lm.baseColorTexture}, {m.normalTexture, lm.normalTexture},
+                          {m.emissiveTexture, lm.emissiveTexture}, {m.occlusionTexture, lm.occlusionTexture},
+                          {m.metallicRoughnessTexture, lm.metallicRoughnessTexture}}) {
+        EXPECT_EQ(assets.texture(h1)->file, loadedAssets.texture(h2)->file);
+        EXPECT_EQ(assets.texture(h1)->colorSpace, loadedAssets.texture(h2)->colorSpace);
+    }
+    EXPECT_EQ(loadedAssets.mesh(loaded.get<ecs::MeshRenderer>(c).mesh)->file, assets.mesh(all.meshRenderer.mesh)->file);
+    EXPECT_EQ(loadedAssets.mesh(loaded.get<ecs::MeshRenderer>(b).mesh)->builtinName, "torus");
+
+    // Saving what was loaded reproduces the file byte for byte.
+    auto again = content::sceneToText(loaded, loadedAssets, dir.path());
+    ASSERT_TRUE(again);
+    EXPECT_EQ(*again, *core::readFile(file));
+}
+
+TEST_F(SceneFormatTest, FloatsAreWrittenShort) {
+    const Entity e = registry.create();
+    registry.emplace<ecs::Transform>(e, ecs::Transform{vec3(0.1f, 0.5f, 100.0f)});
+    auto text = content::sceneToText(registry, assets, dir.path());
+    ASSERT_TRUE(text);
+    EXPECT_NE(text->find("0.1,"), std::string::npos) << *text;
+    EXPECT_EQ(text->find("0.10000000149"), std::string::npos) << *text;
+}
+
+TEST_F(SceneFormatTest, BuiltinShowcaseLoads) {
+    auto entities = content::loadBuiltinScene("showcase", registry, assets);
+    ASSERT_TRUE(entities) << entities.error().toString();
+    int spheres = 0, lights = 0, cameras = 0;
+    registry.each<ecs::MeshRenderer>([&](Entity, const ecs::MeshRenderer& mr) {
+        spheres += assets.mesh(mr.mesh)->builtinName == "sphere";
+    });
+    registry.each<ecs::Light>([&](Entity, const ecs::Light&) { ++lights; });
+    registry.each<ecs::Camera>([&](Entity, const ecs::Camera&) { ++cameras; });
+    EXPECT_GE(spheres, 25);
+    EXPECT_GE(lights, 4);
+    EXPECT_EQ(cameras, 1);
+    EXPECT_FALSE(content::loadBuiltinScene("no-such-scene", registry, assets));
+}
+
+// ------------------------------------------------------------------------------------------ bad input
+
+struct BadScene {
+    const char* what;  // also the test name
+    std::string json;
+    std::string field;    // expected JSON pointer
+    std::string message;  // expected substring of the message
+};
+
+class SceneFormatBadInputTest : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(SceneFormatBadInputTest, NamesFileAndFieldAndLeavesRegistryUntouched) {
+    const BadScene& bad = GetParam();
+    test::TempDir dir;
+    const auto file = dir / "bad.json";
+    test::writeText(file, bad.json);
+    ecs::Registry registry;
+    const Entity existing = registry.create();
+    content::AssetCache assets;
+    auto r = content::loadScene(file, registry, assets);
+    ASSERT_FALSE(r) << bad.what;
+    EXPECT_EQ(r.error().file, file.string()) << bad.what;
+    EXPECT_EQ(r.error().field, bad.field) << bad.what << ": " << r.error().toString();
+    EXPECT_NE(r.error().message.find(bad.message), std::string::npos) << bad.what << ": " << r.error().toString();
+    EXPECT_EQ(registry.aliveCount(), 1u) << "a failed load must not create entities";
+    EXPECT_TRUE(registry.valid(existing));
+}
+
+namespace {
+std::string scene(const std::string& entities) { return R"({"version": 1, "entities": [)" + entities + "]}"; }
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SceneFormatBadInputTest,
+    ::testing::Values(
+        BadScene{"malformed JSON", R"({"version": 1, "entities": [ {)", "", "malformed JSON"},
+        BadScene{"not an object", "[1, 2]", "", "expected a JSON object"},
+        BadScene{"missing version", R"({"entities": []})", "/version", "missing"},
+        BadScene{"future version", R"({"version": 99, "entities": []})", "/version", "unsupported version 99"},
+        BadScene{"unknown top-level", R"({"version": 1, "entities": [], "extra": 1})", "/extra", "unknown top-level"},
+        BadScene{"unknown component", scene(R"({"components": {"Rigidbody": {}}})"), "/entities/0/components/Rigidbody",
+                 "unknown component 'Rigidbody'"},
+        BadScene{"wrong field type", scene(R"({"components": {"Light": {"intensity": "bright"}}})"),
+                 "/entities/0/components/Light/intensity", "expected a number, found string"},
+        BadScene{"wrong array length", scene(R"({"components": {"Transform": {"translation": [1, 2]}}})"),
+                 "/entities/0/components/Transform/translation", "array of 3"},
+        BadScene{"unknown field", scene(R"({"components": {"Camera": {"fov": 1}}})"), "/entities/0/components/Camera/fov",
+                 "unknown field"},
+        BadScene{"out of range", scene(R"({"components": {"Material": {"roughness": 1.5}}})"),
+                 "/entities/0/components/Material/roughness", "outside [0"},
+        BadScene{"overflows float", scene(R"({"components": {"Transform": {"scale": [1, 1e39, 1]}}})"),
+                 "/entities/0/components/Transform/scale/1", "not finite"},
+        BadScene{"zero quaternion", scene(R"({"components": {"Transform": {"rotation": [0, 0, 0, 0]}}})"),
+                 "/entities/0/components/Transform/rotation", "zero length"},
+        BadScene{"bad enum", scene(R"({"components": {"Light": {"type": "area"}}})"), "/entities/0/components/Light/type",
+                 "unknown value \"area\""},
+        BadScene{"missing mesh file", scene(R"({"components": {"MeshRenderer": {"mesh": "missing.obj"}}})"),
+                 "/entities/0/components/MeshRenderer/mesh", "mesh file not found"},
+        BadScene{"unknown builtin", scene(R"({"components": {"MeshRenderer": {"mesh": "builtin:teapot"}}})"),
+                 "/entities/0/components/MeshRenderer/mesh", "unknown built-in mesh 'teapot'"},
+        BadScene{"escaping path", scene(R"({"components": {"MeshRenderer": {"mesh": "../../etc/passwd"}}})"),
+                 "/entities/0/components/MeshRenderer/mesh", "escapes the content root"},
+        BadScene{"absolute path", scene(R"({"components": {"MeshRenderer": {"mesh": "/etc/passwd"}}})"),
+                 "/entities/0/components/MeshRenderer/mesh", "must be relative"},
+        BadScene{"missing texture", scene(R"({"components": {"Material": {"normalTexture": "n.png"}}})"),
+                 "/entities/0/components/Material/normalTexture", "image file not found"},
+        BadScene{"unknown parent", scene(R"({"name": "a", "parent": "b"})"), "/entities/0/parent", "no entity is named \"b\""},
+        BadScene{"ambiguous parent", scene(R"({"name": "a"}, {"name": "a"}, {"parent": "a"})"), "/entities/2/parent",
+                 "not unique"},
+        BadScene{"parent cycle", scene(R"({"id": 0, "parent": 1}, {"id": 1, "parent": 0})"), "/entities/0/parent", "cycle"},
+        BadScene{"duplicate id", scene(R"({"id": 3}, {"id": 3})"), "/entities/1/id", "duplicate id 3"},
+        BadScene{"entity not object", scene("42"), "/entities/0", "expected an entity object"},
+        BadScene{"unknown entity field", scene(R"({"tags": []})"), "/entities/0/tags", "unknown entity field"}));
+
+TEST(SceneFormatSaveTest, SaveFailureKeepsTheOldFile) {
+    test::TempDir dir;
+    const auto file = dir / "scene.json";
+    test::writeText(file, "{\"old\": true}");
+    ecs::Registry registry;
+    content::AssetCache assets;
+    const Entity e = registry.create();
+    registry.emplace<ecs::MeshRenderer>(e, ecs::MeshRenderer{assets.addMesh(content::MeshData{})});  // in-memory: unsaveable
+    auto r = content::saveScene(file, registry, assets);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().file, file.string());
+    EXPECT_EQ(r.error().field, "/entities/0/components/MeshRenderer/mesh");
+    EXPECT_EQ(*core::readFile(file), "{\"old\": true}");
+}

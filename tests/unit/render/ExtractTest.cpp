@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Hierarchy.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+
+using namespace facet;
+
+TEST(ExposureTest, Ev100FollowsTheSunny16RuleAndFrostbiteScale) {
+    // f/16, 1/100 s, ISO 100 is EV100 = log2(256 * 100) = 14.64 (Lagarde 2014, sec. 5.1).
+    EXPECT_NEAR(render::ev100FromCamera(16.0f, 0.01f, 100.0f), std::log2(25600.0f), 1e-4f);
+    // Doubling ISO lowers EV100 by one stop.
+    EXPECT_NEAR(render::ev100FromCamera(2.8f, 1.0f / 60, 800.0f) - render::ev100FromCamera(2.8f, 1.0f / 60, 1600.0f), 1.0f, 1e-5f);
+    EXPECT_NEAR(render::exposureFromEv100(0.0f), 1.0f / 1.2f, 1e-7f);
+    EXPECT_NEAR(render::exposureFromEv100(1.0f), 1.0f / 2.4f, 1e-7f);
+}
+
+TEST(ProjectionTest, ReversedZInfiniteMapsNearToOneAndInfinityToZero) {
+    const mat4 p = render::reversedZInfinitePerspective(1.0f, 16.0f / 9.0f, 0.1f);
+    auto depth = [&](float z) {
+        const vec4 c = p * vec4(0, 0, z, 1);
+        return c.z / c.w;
+    };
+    EXPECT_NEAR(depth(-0.1f), 1.0f, 1e-6f);
+    EXPECT_NEAR(depth(-1.0f), 0.1f, 1e-6f);
+    EXPECT_NEAR(depth(-1e7f), 0.0f, 1e-7f);
+    EXPECT_GT(depth(-1e7f), 0.0f) << "still in front of the far 'plane' at infinity";
+    const vec4 edge = p * vec4(0, std::tan(0.5f) * 5.0f, -5.0f, 1);
+    EXPECT_NEAR(edge.y / edge.w, 1.0f, 1e-5f) << "vertical fov reaches the top of the screen";
+}
+
+TEST(ExtractTest, PicksLowestIndexCameraAndPacksLightsAndDraws) {
+    ecs::Registry r;
+    const auto cam1 = r.create(), cam2 = r.create();
+    r.emplace<ecs::Transform>(cam1, ecs::Transform{vec3(1, 2, 3)});
+    r.emplace<ecs::Camera>(cam1, ecs::Camera{0.5f, 0.2f, 16.0f, 0.01f, 100.0f});
+    r.emplace<ecs::Transform>(cam2, ecs::Transform{vec3(9, 9, 9)});
+    r.emplace<ecs::Camera>(cam2);
+    const auto spot = r.create();
+    r.emplace<ecs::Transform>(spot, ecs::Transform{vec3(0, 5, 0), glm::angleAxis(-kPi / 2, vec3(1, 0, 0))});
+    ecs::Light l;
+    l.type = ecs::LightType::Spot;
+    l.color = vec3(1, 0.5f, 0.25f);
+    l.intensity = 100.0f;
+    l.innerConeAngle = 0.2f;
+    l.outerConeAngle = 0.4f;
+    r.emplace<ecs::Light>(spot, l);
+    const auto off = r.create();
+    r.emplace<ecs::Transform>(off);
+    r.emplace<ecs::Light>(off, ecs::Light{.intensity = 0.0f});  // contributes nothing: not extracted
+    const auto mesh = r.create();
+    r.emplace<ecs::Transform>(mesh, ecs::Transform{vec3(0, 0, -4)});
+    r.emplace<ecs::MeshRenderer>(mesh, ecs::MeshRenderer{MeshHandle{0, 0}});
+    const auto broken = r.create();
+    r.emplace<ecs::Transform>(broken, ecs::Transform{vec3(INFINITY, 0, 0)});
+    r.emplace<ecs::MeshRenderer>(broken, ecs::MeshRenderer{MeshHandle{0, 0}});
+    ecs::updateWorldTransforms(r);
+
+    const auto w = render::extractRenderWorld(r, {});
+    EXPECT_EQ(w.camera.position, vec3(1, 2, 3));
+    EXPECT_NEAR(w.camera.ev100, std::log2(25600.0f), 1e-4f);
+    ASSERT_EQ(w.lights.size(), 1u);
+    const auto& g = w.lights[0];
+    EXPECT_EQ(g.directionType.w, 1.0f);
+    EXPECT_NEAR(glm::length(vec3(g.directionType) - vec3(0, -1, 0)), 0.0f, 1e-6f);
+    EXPECT_EQ(vec3(g.colorIntensity), vec3(100, 50, 25));
+    // Cone: cos(outer) maps to 0, cos(inner) maps to 1.
+    EXPECT_NEAR(std::cos(0.4f) * g.spotFalloff.x + g.spotFalloff.y, 0.0f, 1e-5f);
+    EXPECT_NEAR(std::cos(0.2f) * g.spotFalloff.x + g.spotFalloff.y, 1.0f, 1e-4f);
+    ASSERT_EQ(w.draws.size(), 1u) << "the entity with an infinite transform is skipped";
+    const auto w2 = render::extractRenderWorld(r, {.aspect = 1.0f, .ev100Override = 3.0f});
+    EXPECT_EQ(w2.camera.ev100, 3.0f);
+}
+
+TEST(ExtractTest, SceneWithoutCameraGetsOneThatSeesTheDraws) {
+    ecs::Registry r;
+    const auto mesh = r.create();
+    r.emplace<ecs::Transform>(mesh, ecs::Transform{vec3(10, 0, 0)});
+    r.emplace<ecs::MeshRenderer>(mesh, ecs::MeshRenderer{MeshHandle{0, 0}});
+    ecs::updateWorldTransforms(r);
+    const auto w = render::extractRenderWorld(r, {});
+    const vec4 clip = w.camera.projection * w.camera.view * vec4(10, 0, 0, 1);
+    EXPECT_GT(clip.w, 0.0f);
+    EXPECT_LE(std::abs(clip.x / clip.w), 1.0f);
+    EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);
+}

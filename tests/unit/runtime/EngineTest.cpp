@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <facet/ecs/Components.hpp>
+#include <facet/runtime/Engine.hpp>
+
+using namespace facet;
+
+TEST(EngineTest, FixedStepsFollowAccumulatedTimeAndSystemsRunInOrder) {
+    runtime::Engine engine({.fixedTimestep = 0.01, .maxFixedStepsPerFrame = 8});
+    std::vector<std::string> order;
+    engine.addFixedSystem("a", [&](ecs::Registry&, double dt) {
+        EXPECT_EQ(dt, 0.01);
+        order.push_back("a");
+    });
+    engine.addFixedSystem("b", [&](ecs::Registry&, double) { order.push_back("b"); });
+    engine.addFrameSystem("frame", [&](ecs::Registry&, double dt) { order.push_back("frame:" + std::to_string(int(dt * 1000))); });
+    engine.update(0.025);  // two whole steps, 5 ms carried over
+    EXPECT_EQ(engine.fixedStepCount(), 2u);
+    EXPECT_EQ(order, (std::vector<std::string>{"a", "b", "a", "b", "frame:25"}));
+    engine.update(0.005);  // the carried 5 ms completes a third step
+    EXPECT_EQ(engine.fixedStepCount(), 3u);
+    EXPECT_NEAR(engine.interpolationAlpha(), 0.0, 1e-9);
+}
+
+TEST(EngineTest, StallsDoNotSpiral) {
+    runtime::Engine engine({.fixedTimestep = 0.01, .maxFixedStepsPerFrame = 4});
+    engine.update(10.0);  // a 10 s hitch
+    EXPECT_EQ(engine.fixedStepCount(), 4u);
+    engine.update(0.0);
+    EXPECT_LE(engine.fixedStepCount(), 5u);
+    engine.update(-1.0);  // nonsense input is ignored
+    engine.update(NAN);
+    EXPECT_LE(engine.fixedStepCount(), 5u);
+}
+
+TEST(EngineTest, UpdatePropagatesTransformsForSystemsChanges) {
+    runtime::Engine engine;
+    const auto e = engine.registry().create();
+    engine.registry().emplace<ecs::Transform>(e);
+    engine.addFixedSystem("move", [&](ecs::Registry& r, double dt) { r.get<ecs::Transform>(e).translation.x += float(dt); });
+    engine.update(1.0 / 60.0);
+    EXPECT_NEAR(engine.registry().get<ecs::WorldTransform>(e).matrix[3].x, 1.0f / 60.0f, 1e-6f);
+}
+
+TEST(EngineTest, LoadSceneReportsMissingFiles) {
+    runtime::Engine engine;
+    auto r = engine.loadScene("/nonexistent/scene.json");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().file, "/nonexistent/scene.json");
+    ASSERT_TRUE(engine.loadScene("showcase"));
+    EXPECT_GT(engine.registry().aliveCount(), 25u);
+}
