@@ -18,7 +18,13 @@ function(facet_test name)
     FACET_CLI_PATH="$<TARGET_FILE:facet>")
   facet_warnings(${name})
   target_compile_options(${name} PRIVATE -Wno-double-promotion)  # tests mix float and double freely
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${T_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS)
+  # gtest_discover_tests (CMake 3.25) flattens list-valued properties, so labels are set by a second include
+  # file that ctest reads after the discovered tests.
+  set(label_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${label_script}"
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_script}")
 endfunction()
 
 file(GLOB core_tests CONFIGURE_DEPENDS unit/core/*.cpp)

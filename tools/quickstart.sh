@@ -6,4 +6,5 @@ cd "$root"
 tools/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target facet
-build/release/runtime/facet render showcase -o showcase.png --headless "$@"
+# Three frames: the first compiles shaders and uploads meshes; the others give steady-state CPU and GPU times.
+build/release/runtime/facet render showcase -o showcase.png --headless --frames 3 "$@"

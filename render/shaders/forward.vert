@@ -7,6 +7,7 @@ layout(location = 3) in vec2 aUv;
 
 layout(location = 0) uniform mat4 uModel;
 layout(location = 1) uniform mat3 uNormalMatrix;
+layout(location = 6) uniform float uDeterminantSign;  // -1 for mirrored transforms: the bitangent flips too
 
 out vec3 vWorldPosition;
 out vec3 vNormal;
@@ -17,7 +18,7 @@ void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
     vWorldPosition = world.xyz;
     vNormal = uNormalMatrix * aNormal;
-    vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
+    vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w * uDeterminantSign);
     vUv = aUv;
     gl_Position = uViewProjection * world;
 }

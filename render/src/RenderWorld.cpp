@@ -9,13 +9,25 @@ namespace facet::render {
 void DrawList::clear() {
     model.clear();
     normalMatrix.clear();
+    mirrored.clear();
     mesh.clear();
     material.clear();
 }
 
+mat3 normalMatrixOf(const mat4& model) {
+    // The cofactor matrix, det(M) * M^-T, transforms normals like the inverse transpose but stays finite for
+    // singular M (a zero scale on one axis still leaves the other two): columns are the cross products of
+    // pairs of M's columns. Multiplying by sign(det) keeps normals outward under mirroring; the shader
+    // normalises, so the magnitude does not matter.
+    const vec3 c0(model[0]), c1(model[1]), c2(model[2]);
+    mat3 cofactor(glm::cross(c1, c2), glm::cross(c2, c0), glm::cross(c0, c1));
+    return glm::dot(c0, glm::cross(c1, c2)) < 0.0f ? -cofactor : cofactor;
+}
+
 void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex) {
     model.push_back(m);
-    normalMatrix.push_back(glm::transpose(glm::inverse(mat3(m))));
+    normalMatrix.push_back(normalMatrixOf(m));
+    mirrored.push_back(glm::determinant(mat3(m)) < 0.0f);
     mesh.push_back(h);
     material.push_back(materialIndex);
 }

@@ -288,6 +288,7 @@ void applyState(const PipelineState& s) {
                 glBlendFunc(GL_ONE, GL_ONE);
         }
     }
+    if (!gStateValid || s.frontFaceClockwise != gState.frontFaceClockwise) glFrontFace(s.frontFaceClockwise ? GL_CW : GL_CCW);
     gState = s;
     gStateValid = true;
 }

@@ -70,7 +70,7 @@ std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx) {
         }
         const gl::Program& p = **program;
         gl::applyState({gl::DepthTest::Greater, !blend, m.doubleSided ? gl::Cull::None : gl::Cull::Back,
-                        blend ? gl::Blend::Alpha : gl::Blend::Off});
+                        blend ? gl::Blend::Alpha : gl::Blend::Off, draws.mirrored[i] != 0});
         p.use();
         p.set(0, draws.model[i]);
         p.set(1, draws.normalMatrix[i]);
@@ -78,6 +78,7 @@ std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx) {
         p.set(3, vec4(m.emissive, 0.0f));
         p.set(4, vec4(m.metallic, m.roughness, m.normalScale, m.occlusionStrength));
         p.set(5, m.alphaCutoff);
+        p.set(6, draws.mirrored[i] ? -1.0f : 1.0f);
         if (tex.baseColor) gl::bindTexture(0, *tex.baseColor);
         if (tex.metallicRoughness) gl::bindTexture(1, *tex.metallicRoughness);
         if (tex.normal) gl::bindTexture(2, *tex.normal);

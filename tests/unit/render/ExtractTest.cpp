@@ -86,3 +86,16 @@ TEST(ExtractTest, SceneWithoutCameraGetsOneThatSeesTheDraws) {
     EXPECT_LE(std::abs(clip.x / clip.w), 1.0f);
     EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);
 }
+
+TEST(NormalMatrixTest, FiniteForSingularAndOutwardForMirrored) {
+    const mat3 flat = render::normalMatrixOf(glm::scale(mat4(1.0f), vec3(2.0f, 0.0f, 3.0f)));
+    const vec3 up = glm::normalize(flat * vec3(0, 1, 0));
+    EXPECT_TRUE(isFinite(vec4(up, 0.0f)));
+    EXPECT_NEAR(up.y, 1.0f, 1e-6f) << "a disc flattened along y still faces +y";
+    const mat3 mirror = render::normalMatrixOf(glm::scale(mat4(1.0f), vec3(-1.0f, 1.0f, 1.0f)));
+    EXPECT_NEAR(glm::normalize(mirror * vec3(1, 0, 0)).x, -1.0f, 1e-6f) << "the +x normal of a mirrored mesh points to -x";
+    const mat4 skew = glm::rotate(glm::scale(mat4(1.0f), vec3(1.0f, 4.0f, 0.5f)), 0.7f, vec3(1, 1, 0));
+    const mat3 reference = glm::transpose(glm::inverse(mat3(skew)));
+    for (const vec3& n : {vec3(1, 0, 0), vec3(0, 1, 0), glm::normalize(vec3(1, 2, 3))})
+        EXPECT_LT(glm::length(glm::normalize(render::normalMatrixOf(skew) * n) - glm::normalize(reference * n)), 1e-5f);
+}

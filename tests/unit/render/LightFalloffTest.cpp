@@ -210,3 +210,51 @@ TEST_F(LightFalloffTest, HugeAndTinyIntensitiesStayFinite) {
         for (float v : r.hdr.pixels) ASSERT_TRUE(std::isfinite(v)) << "intensity " << intensity;
     }
 }
+
+namespace {
+content::ImageRgbaF renderSphere(const vec3& scale) {
+    runtime::Engine engine;
+    auto& r = engine.registry();
+    const ecs::Entity camera = r.create();
+    r.emplace<ecs::Transform>(camera, ecs::Transform{vec3(0, 0, 4)});
+    r.emplace<ecs::Camera>(camera);
+    const ecs::Entity sphere = r.create();
+    r.emplace<ecs::Transform>(sphere, ecs::Transform{vec3(0), quat(1, 0, 0, 0), scale});
+    r.emplace<ecs::MeshRenderer>(sphere, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:sphere", {})});
+    ecs::Material m;
+    m.metallic = 0.0f;
+    m.roughness = 0.3f;
+    r.emplace<ecs::Material>(sphere, m);
+    const ecs::Entity light = r.create();
+    r.emplace<ecs::Transform>(light, ecs::Transform{vec3(0, 2, 3)});  // on the x = 0 mirror plane
+    r.emplace<ecs::Light>(light, pointLight(50.0f));
+    render::RendererSettings settings;
+    settings.width = settings.height = 64;
+    auto renderer = render::Renderer::create(settings);
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    options.ev100Override = 0.0f;
+    auto result = runtime::renderFrames(engine, **renderer, options);
+    EXPECT_TRUE(result);
+    return result->hdr;
+}
+}  // namespace
+
+TEST_F(LightFalloffTest, MirroredTransformsShadeLikeTheirUnmirroredTwin) {
+    // A sphere mirrored in x (negative determinant) is the same surface: same image, not culled inside out.
+    const auto normal = renderSphere(vec3(1.0f));
+    const auto mirrored = renderSphere(vec3(-1.0f, 1.0f, 1.0f));
+    double lit = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < normal.pixels.size(); i += 4) {
+        lit += normal.pixels[i];
+        worst = std::max(worst, double(std::abs(normal.pixels[i] - mirrored.pixels[i])) / (normal.pixels[i] + 1e-3));
+    }
+    EXPECT_GT(lit, 1.0) << "the sphere must be visible and lit";
+    EXPECT_LT(worst, 0.01);
+}
+
+TEST_F(LightFalloffTest, ZeroScaleAxisStaysFiniteAndVisible) {
+    // Flattening a sphere to a disc (scale y = 0) makes the model matrix singular; normals must stay finite.
+    const auto flat = renderSphere(vec3(1.0f, 0.0f, 1.0f));
+    for (float v : flat.pixels) ASSERT_TRUE(std::isfinite(v));
+}

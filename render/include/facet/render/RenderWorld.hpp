@@ -47,7 +47,8 @@ struct RenderMaterial {
 // One entry per mesh instance; all arrays have size() entries.
 struct DrawList {
     std::vector<mat4> model;          // 64 B: object -> world
-    std::vector<mat3> normalMatrix;   // 36 B: inverse-transpose of model's upper 3x3
+    std::vector<mat3> normalMatrix;   // 36 B: cofactor of model's upper 3x3 (see normalMatrixOf)
+    std::vector<std::uint8_t> mirrored;  // 1 B: det < 0, so triangles wind clockwise on screen
     std::vector<MeshHandle> mesh;     //  8 B
     std::vector<std::uint32_t> material;  // 4 B: index into RenderWorld::materials
     std::size_t size() const { return mesh.size(); }
@@ -61,6 +62,9 @@ struct RenderWorld {
     std::vector<RenderMaterial> materials;
     DrawList draws;
 };
+
+// Normal transform for `model`: finite for singular matrices and outward-facing under mirroring.
+mat3 normalMatrixOf(const mat4& model);
 
 // Physical exposure (Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", sec. 5.1):
 //   EV100 = log2(N^2 / t * 100 / S),   exposure = 1 / (1.2 * 2^EV100)   (saturation-based sensitivity)

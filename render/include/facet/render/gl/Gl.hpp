@@ -155,6 +155,7 @@ struct PipelineState {
     bool depthWrite = false;
     Cull cull = Cull::None;
     Blend blend = Blend::Off;
+    bool frontFaceClockwise = false;  // for mirrored (negative determinant) transforms
     bool operator==(const PipelineState&) const = default;
 };
 
