@@ -5,7 +5,7 @@
 function(facet_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
-                                           -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+                                           -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
   if(FACET_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -59,3 +59,13 @@ if(FACET_BUILD_EDITOR AND FACET_XVFB_RUN)
     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
   set_tests_properties(editor.smoke PROPERTIES LABELS "editor;gpu" TIMEOUT 120)
 endif()
+
+# Benchmarks (Google Benchmark): built with the tests, run by hand, never timed in ctest.
+add_executable(facet_ecs_bench bench/EcsBench.cpp)
+target_link_libraries(facet_ecs_bench PRIVATE facet::ecs benchmark::benchmark)
+facet_warnings(facet_ecs_bench)
+target_compile_options(facet_ecs_bench PRIVATE -Wno-double-promotion)
+# A smoke run (one short repetition of every case) keeps the benchmark code from rotting; it asserts nothing
+# about time.
+add_test(NAME bench.ecs.smoke COMMAND facet_ecs_bench --benchmark_min_time=0.001 --benchmark_filter=10000|Propagate)
+set_tests_properties(bench.ecs.smoke PROPERTIES LABELS "bench" TIMEOUT 300)

@@ -1,6 +1,5 @@
-// Hierarchy bookkeeping and world-transform propagation.
-// Propagation memoises each entity's world matrix in a per-call array indexed by entity slot, with a
-// "visiting" mark that detects cycles left by bad data (setParent itself never creates one).
+// Hierarchy links and incremental transform propagation (see Hierarchy.hpp).
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -8,37 +7,103 @@
 #include <facet/ecs/Hierarchy.hpp>
 
 namespace facet::ecs {
+namespace {
 
-Entity parentOf(const Registry& registry, Entity e) {
-    const Parent* p = registry.tryGet<Parent>(e);
-    return p && registry.valid(p->entity) ? p->entity : kNullEntity;
+struct HierarchyState {
+    bool observing = false;
+};
+
+void detach(Registry& r, Entity child) {
+    Hierarchy& h = r.get<Hierarchy>(child);
+    if (r.valid(h.parent)) {
+        Hierarchy& p = r.get<Hierarchy>(h.parent);
+        if (r.valid(h.prevSibling))
+            r.get<Hierarchy>(h.prevSibling).nextSibling = h.nextSibling;
+        else
+            p.firstChild = h.nextSibling;
+        if (r.valid(h.nextSibling)) r.get<Hierarchy>(h.nextSibling).prevSibling = h.prevSibling;
+        --p.childCount;
+    }
+    h.parent = h.prevSibling = h.nextSibling = kNullEntity;
 }
 
-bool setParent(Registry& registry, Entity child, Entity parent) {
-    if (!registry.valid(child)) return false;
-    if (parent.isNull()) {
-        registry.remove<Parent>(child);
-        return true;
+// Plain destroy (or removing Hierarchy) unlinks the node; its children become roots and are re-propagated.
+void onHierarchyRemoved(Registry& r, Entity e) {
+    detach(r, e);
+    Hierarchy& h = r.get<Hierarchy>(e);
+    for (Entity c = h.firstChild; r.valid(c);) {
+        Hierarchy& ch = r.get<Hierarchy>(c);
+        const Entity next = ch.nextSibling;
+        ch.parent = ch.prevSibling = ch.nextSibling = kNullEntity;
+        r.markChanged<Hierarchy>(c);
+        c = next;
     }
-    if (!registry.valid(parent)) return false;
-    for (Entity a = parent; !a.isNull(); a = parentOf(registry, a))
+    h.firstChild = kNullEntity;
+    h.childCount = 0;
+}
+
+void ensureObserver(Registry& r) {
+    HierarchyState& state = r.context<HierarchyState>();
+    if (state.observing) return;
+    state.observing = true;
+    r.onRemove<Hierarchy>(onHierarchyRemoved);
+}
+
+}  // namespace
+
+Entity parentOf(const Registry& registry, Entity e) {
+    const Hierarchy* h = registry.tryGet<Hierarchy>(e);
+    return h && registry.valid(h->parent) ? h->parent : kNullEntity;
+}
+
+bool setParent(Registry& r, Entity child, Entity parent) {
+    if (!r.valid(child) || (!parent.isNull() && !r.valid(parent))) return false;
+    for (Entity a = parent; !a.isNull(); a = parentOf(r, a))
         if (a == child) return false;
-    registry.emplace<Parent>(child, Parent{parent});
+    ensureObserver(r);
+    // Add the components first: emplace may move rows, so references are taken only afterwards.
+    if (!r.has<Hierarchy>(child)) r.emplace<Hierarchy>(child);
+    if (!parent.isNull() && !r.has<Hierarchy>(parent)) r.emplace<Hierarchy>(parent);
+    detach(r, child);
+    if (!parent.isNull()) {
+        Hierarchy& p = r.get<Hierarchy>(parent);
+        Hierarchy& h = r.get<Hierarchy>(child);
+        h.parent = parent;
+        h.nextSibling = p.firstChild;
+        if (r.valid(p.firstChild)) r.get<Hierarchy>(p.firstChild).prevSibling = child;
+        p.firstChild = child;
+        ++p.childCount;
+    }
+    r.markChanged<Hierarchy>(child);
     return true;
 }
 
-std::vector<Entity> childrenOf(const Registry& registry, Entity e) {
+std::vector<Entity> childrenOf(const Registry& r, Entity e) {
     std::vector<Entity> out;
-    registry.each<Parent>([&](Entity child, const Parent& p) {
-        if (p.entity == e) out.push_back(child);
-    });
+    if (const Hierarchy* h = r.tryGet<Hierarchy>(e))
+        for (Entity c = h->firstChild; r.valid(c); c = r.get<Hierarchy>(c).nextSibling) out.push_back(c);
     return out;
 }
 
-void destroyRecursive(Registry& registry, Entity e) {
-    if (!registry.valid(e)) return;
-    for (Entity child : childrenOf(registry, e)) destroyRecursive(registry, child);
-    registry.destroy(e);
+void forEachByDepth(const Registry& r, const std::function<void(Entity, std::uint32_t)>& f) {
+    std::vector<Entity> level, next;
+    r.each<Hierarchy>([&](Entity e, const Hierarchy& h) {
+        if (!r.valid(h.parent)) level.push_back(e);
+    });
+    for (std::uint32_t depth = 0; !level.empty(); ++depth) {
+        for (Entity e : level) {
+            f(e, depth);
+            for (Entity c : childrenOf(r, e)) next.push_back(c);
+        }
+        level.swap(next);
+        next.clear();
+    }
+}
+
+void destroyRecursive(Registry& r, Entity e) {
+    std::vector<Entity> subtree;
+    forEachInSubtree(r, e, [&](Entity x) { subtree.push_back(x); });
+    for (auto it = subtree.rbegin(); it != subtree.rend(); ++it) r.destroy(*it);
 }
 
 mat4 localMatrix(const Transform& t) {
@@ -51,54 +116,100 @@ mat4 localMatrix(const Transform& t) {
 }
 
 namespace {
-enum class Mark : std::uint8_t { Unvisited, Visiting, Done };
 
 struct Propagation {
-    Registry& registry;
-    std::vector<Mark> marks;
-    std::vector<mat4> world;
-    std::size_t problems = 0;
+    Registry& r;
+    std::size_t updated = 0;
+    std::size_t nonFinite = 0;
 
-    const mat4& resolve(Entity e) {
-        Mark& mark = marks[e.index];
-        if (mark == Mark::Done) return world[e.index];
-        if (mark == Mark::Visiting) {  // cycle: cut it here
-            ++problems;
-            world[e.index] = mat4(1.0f);
-            return world[e.index];
-        }
-        mark = Mark::Visiting;
-        mat4 local(1.0f);
-        if (const Transform* t = registry.tryGet<Transform>(e)) {
-            if (isFinite(t->translation) && isFinite(t->rotation) && isFinite(t->scale)) {
-                local = localMatrix(*t);
-            } else {
-                // Poison the subtree on purpose: extraction skips non-finite world matrices (with a warning),
-                // so a broken transform hides its subtree instead of drawing it somewhere arbitrary.
-                local = mat4(std::numeric_limits<float>::quiet_NaN());
-                ++problems;
+    mat4 local(Entity e, bool& hasTransform) {
+        const Transform* t = r.tryGet<Transform>(e);
+        hasTransform = t != nullptr;
+        if (!t) return mat4(1.0f);
+        if (isFinite(t->translation) && isFinite(t->rotation) && isFinite(t->scale)) return localMatrix(*t);
+        // Poison the subtree on purpose: extraction skips non-finite world matrices (with a warning), so a broken
+        // transform hides its subtree instead of drawing it somewhere arbitrary.
+        ++nonFinite;
+        return mat4(std::numeric_limits<float>::quiet_NaN());
+    }
+
+    // Recomputes `root` (whose parent's world matrix is `parentWorld`) and its whole subtree.
+    void subtree(Entity root, const mat4& parentWorld) {
+        std::vector<std::pair<Entity, mat4>> stack{{root, parentWorld}};
+        while (!stack.empty()) {
+            auto [e, pw] = stack.back();
+            stack.pop_back();
+            bool hasTransform = false;
+            const mat4 world = pw * local(e, hasTransform);
+            if (hasTransform) {
+                if (WorldTransform* w = r.tryGet<WorldTransform>(e))
+                    w->matrix = world;
+                else
+                    r.emplace<WorldTransform>(e, WorldTransform{world});
+                ++updated;
             }
+            if (const Hierarchy* h = r.tryGet<Hierarchy>(e))
+                for (Entity c = h->firstChild; r.valid(c); c = r.get<Hierarchy>(c).nextSibling) stack.emplace_back(c, world);
         }
-        const Entity parent = parentOf(registry, e);
-        const mat4 result = parent.isNull() ? local : resolve(parent) * local;
-        world[e.index] = result;
-        marks[e.index] = Mark::Done;
-        return world[e.index];
+    }
+
+    mat4 worldOfParent(Entity e) {
+        const Entity p = parentOf(r, e);
+        if (p.isNull()) return mat4(1.0f);
+        if (const WorldTransform* w = r.tryGet<WorldTransform>(p)) return w->matrix;
+        return worldOfParent(p);  // a parent without Transform passes its own parent's world through
+    }
+
+    void report() const {
+        if (nonFinite)
+            core::logWarning(std::to_string(nonFinite) + " entities have a non-finite transform; their subtrees are not rendered");
     }
 };
+
 }  // namespace
 
-std::size_t updateWorldTransforms(Registry& registry) {
-    std::uint32_t slots = 0;
-    registry.eachEntity([&](Entity e) { slots = std::max(slots, e.index + 1); });
-    Propagation prop{registry, std::vector<Mark>(slots, Mark::Unvisited), std::vector<mat4>(slots), 0};
-    std::vector<Entity> targets;
-    registry.each<Transform>([&](Entity e, Transform&) { targets.push_back(e); });
-    for (Entity e : targets) registry.emplace<WorldTransform>(e, WorldTransform{prop.resolve(e)});
-    if (prop.problems)
-        core::logWarning(std::to_string(prop.problems) +
-                         " entities have a cyclic parent chain (cut: treated as a root) or a non-finite transform (not rendered)");
-    return targets.size();
+std::size_t updateAllWorldTransforms(Registry& r) {
+    Propagation prop{r};
+    std::vector<Entity> roots;
+    r.each<Transform>([&](Entity e, const Transform&) {
+        if (parentOf(r, e).isNull()) roots.push_back(e);
+    });
+    r.each<Hierarchy>([&](Entity e, const Hierarchy& h) {  // roots without a Transform still pass identity down
+        if (!r.valid(h.parent) && !r.has<Transform>(e)) roots.push_back(e);
+    });
+    for (Entity e : roots) prop.subtree(e, mat4(1.0f));
+    prop.report();
+    return prop.updated;
+}
+
+std::size_t updateWorldTransforms(Registry& r) {
+    if (!r.tracksChanges<Transform>() || !r.tracksChanges<Hierarchy>()) {
+        r.trackChanges<Transform>();
+        r.trackChanges<Hierarchy>();
+        return updateAllWorldTransforms(r);
+    }
+    std::vector<Entity> changed = r.takeChanged<Transform>();
+    std::vector<Entity> relinked = r.takeChanged<Hierarchy>();
+    changed.insert(changed.end(), relinked.begin(), relinked.end());
+    if (changed.empty()) return 0;
+    // Mark the changed entities; a changed entity with a changed ancestor is covered by that ancestor's subtree.
+    std::vector<std::uint8_t> mark(r.slotCount(), 0);
+    for (Entity e : changed)
+        if (r.valid(e)) mark[e.index] = 1;
+    Propagation prop{r};
+    for (Entity e : changed) {
+        if (!r.valid(e) || mark[e.index] != 1) continue;
+        mark[e.index] = 2;  // handled (duplicates in the list are skipped)
+        bool coveredByAncestor = false;
+        for (Entity a = parentOf(r, e); !a.isNull(); a = parentOf(r, a))
+            if (mark[a.index]) {
+                coveredByAncestor = true;
+                break;
+            }
+        if (!coveredByAncestor) prop.subtree(e, prop.worldOfParent(e));
+    }
+    prop.report();
+    return prop.updated;
 }
 
 }  // namespace facet::ecs

@@ -115,10 +115,15 @@ void EditorApp::drawUi() {
             std::strncpy(buf, n->value.c_str(), sizeof buf - 1);
             if (ImGui::InputText("name", buf, sizeof buf)) n->value = buf;
         }
-        if (auto* t = registry.tryGet<ecs::Transform>(selected_); t && ImGui::CollapsingHeader("Transform", ImGuiTreeNodeFlags_DefaultOpen)) inspect(*t);
-        if (auto* c = registry.tryGet<ecs::Camera>(selected_); c && ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) inspect(*c);
-        if (auto* l = registry.tryGet<ecs::Light>(selected_); l && ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) inspect(*l);
-        if (auto* m = registry.tryGet<ecs::Material>(selected_); m && ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) inspect(*m, engine_->assets());
+        // Edits go through markChanged so that change detection (and transform propagation) sees them.
+        if (auto* t = registry.tryGet<ecs::Transform>(selected_); t && ImGui::CollapsingHeader("Transform", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*t))
+            registry.markChanged<ecs::Transform>(selected_);
+        if (auto* c = registry.tryGet<ecs::Camera>(selected_); c && ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*c))
+            registry.markChanged<ecs::Camera>(selected_);
+        if (auto* l = registry.tryGet<ecs::Light>(selected_); l && ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*l))
+            registry.markChanged<ecs::Light>(selected_);
+        if (auto* m = registry.tryGet<ecs::Material>(selected_); m && ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*m, engine_->assets()))
+            registry.markChanged<ecs::Material>(selected_);
         if (auto* mr = registry.tryGet<ecs::MeshRenderer>(selected_); mr && ImGui::CollapsingHeader("MeshRenderer", ImGuiTreeNodeFlags_DefaultOpen)) inspect(*mr, engine_->assets());
         ImGui::Separator();
         if (!registry.has<ecs::Transform>(selected_) && ImGui::Button("Add Transform")) registry.emplace<ecs::Transform>(selected_);

@@ -75,13 +75,41 @@ TEST(HierarchyTest, NonFiniteTransformsMarkTheirWholeSubtreeNonFinite) {
     EXPECT_TRUE(near(vec3(r.get<ecs::WorldTransform>(sibling).matrix[3]), vec3(0, 3, 0)));
 }
 
-TEST(HierarchyTest, CyclesLeftByRawEditsAreCutNotLoopedForever) {
+TEST(HierarchyTest, PlainDestroyUnlinksAndOrphansBecomeRoots) {
     ecs::Registry r;
-    const Entity a = r.create(), b = r.create();
-    r.emplace<ecs::Transform>(a);
-    r.emplace<ecs::Transform>(b);
-    r.emplace<ecs::Parent>(a, ecs::Parent{b});  // bypasses setParent's check
-    r.emplace<ecs::Parent>(b, ecs::Parent{a});
-    EXPECT_EQ(ecs::updateWorldTransforms(r), 2u);
-    EXPECT_TRUE(isFinite(r.get<ecs::WorldTransform>(a).matrix));
+    const Entity p = r.create(), a = r.create(), b = r.create(), c = r.create(), grandchild = r.create();
+    for (Entity e : {p, a, b, c, grandchild}) r.emplace<ecs::Transform>(e, ecs::Transform{vec3(1, 0, 0)});
+    ecs::setParent(r, a, p);
+    ecs::setParent(r, b, p);
+    ecs::setParent(r, c, p);
+    ecs::setParent(r, grandchild, b);
+    ecs::updateWorldTransforms(r);
+    EXPECT_TRUE(near(vec3(r.get<ecs::WorldTransform>(grandchild).matrix[3]), vec3(3, 0, 0)));
+    r.destroy(b);  // middle sibling
+    EXPECT_EQ(ecs::childrenOf(r, p).size(), 2u);
+    EXPECT_EQ(r.get<ecs::Hierarchy>(p).childCount, 2u);
+    EXPECT_EQ(ecs::parentOf(r, grandchild), ecs::kNullEntity);
+    ecs::updateWorldTransforms(r);
+    EXPECT_TRUE(near(vec3(r.get<ecs::WorldTransform>(grandchild).matrix[3]), vec3(1, 0, 0))) << "re-propagated as a root";
+}
+
+TEST(HierarchyTest, ReparentingMovesTheWholeSubtree) {
+    ecs::Registry r;
+    const Entity a = r.create(), b = r.create(), child = r.create(), leaf = r.create();
+    r.emplace<ecs::Transform>(a, ecs::Transform{vec3(10, 0, 0)});
+    r.emplace<ecs::Transform>(b, ecs::Transform{vec3(0, 10, 0)});
+    r.emplace<ecs::Transform>(child, ecs::Transform{vec3(1, 0, 0)});
+    r.emplace<ecs::Transform>(leaf, ecs::Transform{vec3(0, 0, 1)});
+    ecs::setParent(r, child, a);
+    ecs::setParent(r, leaf, child);
+    ecs::updateWorldTransforms(r);
+    EXPECT_TRUE(near(vec3(r.get<ecs::WorldTransform>(leaf).matrix[3]), vec3(11, 0, 1)));
+    ecs::setParent(r, child, b);
+    EXPECT_EQ(ecs::childrenOf(r, a).size(), 0u);
+    ecs::updateWorldTransforms(r);
+    EXPECT_TRUE(near(vec3(r.get<ecs::WorldTransform>(leaf).matrix[3]), vec3(1, 10, 1)));
+    r.patch<ecs::Transform>(b, [](ecs::Transform& t) { t.translation.y = 20; });
+    EXPECT_EQ(ecs::updateWorldTransforms(r), 3u) << "only b's subtree is recomputed";
+    EXPECT_TRUE(near(vec3(r.get<ecs::WorldTransform>(leaf).matrix[3]), vec3(1, 20, 1)));
+    EXPECT_EQ(ecs::updateWorldTransforms(r), 0u) << "nothing changed";
 }

@@ -19,6 +19,10 @@ struct Velocity {
 };
 struct Tag {};
 struct NeverAdded {};
+struct Flag {  // sparse storage: toggled often
+    static constexpr ecs::Storage kStorage = ecs::Storage::Sparse;
+    int value = 0;
+};
 }  // namespace
 
 TEST(RegistryTest, DestroyedIdsAreStaleAndSlotsAreReusedWithANewVersion) {
@@ -88,10 +92,11 @@ TEST(RegistryTest, EachVisitsExactlyTheEntitiesWithAllComponents) {
 TEST(RegistryTest, RandomOperationsMatchAReferenceModel) {
     ecs::Registry r;
     std::map<std::uint64_t, std::pair<Entity, std::optional<int>>> model;  // packed id -> (entity, Position.x)
+    std::map<std::uint64_t, int> flags;                                     // packed id -> Flag.value (sparse)
     std::vector<Entity> dead;
     std::mt19937 rng(1234);
     for (int step = 0; step < 20000; ++step) {
-        const int op = int(rng() % 5);
+        const int op = int(rng() % 7);
         if (op == 0 || model.empty()) {
             const Entity e = r.create();
             ASSERT_FALSE(model.count(e.packed()));
@@ -102,7 +107,15 @@ TEST(RegistryTest, RandomOperationsMatchAReferenceModel) {
             if (op == 1) {
                 ASSERT_TRUE(r.destroy(e));
                 dead.push_back(e);
+                flags.erase(e.packed());
                 model.erase(it);
+            } else if (op == 5) {
+                const int v = int(rng() % 1000);
+                r.emplace<Flag>(e, Flag{v});
+                flags[e.packed()] = v;
+            } else if (op == 6) {
+                r.remove<Flag>(e);
+                flags.erase(e.packed());
             } else if (op == 2) {
                 const int v = int(rng() % 1000);
                 r.emplace<Position>(e, Position{float(v), 0, 0});
@@ -131,6 +144,20 @@ TEST(RegistryTest, RandomOperationsMatchAReferenceModel) {
             ASSERT_EQ(withPosition, std::size_t(std::count_if(model.begin(), model.end(),
                                                               [](auto& kv) { return kv.second.second.has_value(); })));
             for (const Entity& d : dead) ASSERT_FALSE(r.valid(d));
+            std::size_t flagged = 0;
+            r.each<Flag>([&](Entity e, Flag& f) {
+                ASSERT_EQ(flags.at(e.packed()), f.value);
+                ++flagged;
+            });
+            ASSERT_EQ(flagged, flags.size());
+            std::size_t both = 0;
+            r.each<Position, Flag>([&](Entity e, Position&, Flag&) {
+                ASSERT_TRUE(model.at(e.packed()).second.has_value());
+                ++both;
+            });
+            std::size_t expectedBoth = 0;
+            for (auto& [id, f] : flags) expectedBoth += model.at(id).second.has_value();
+            ASSERT_EQ(both, expectedBoth);
         }
     }
 }

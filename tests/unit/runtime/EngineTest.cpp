@@ -37,7 +37,9 @@ TEST(EngineTest, UpdatePropagatesTransformsForSystemsChanges) {
     runtime::Engine engine;
     const auto e = engine.registry().create();
     engine.registry().emplace<ecs::Transform>(e);
-    engine.addFixedSystem("move", [&](ecs::Registry& r, double dt) { r.get<ecs::Transform>(e).translation.x += float(dt); });
+    engine.addFixedSystem("move", [&](ecs::Registry& r, double dt) {
+        r.patch<ecs::Transform>(e, [&](ecs::Transform& t) { t.translation.x += float(dt); });
+    });
     engine.update(1.0 / 60.0);
     EXPECT_NEAR(engine.registry().get<ecs::WorldTransform>(e).matrix[3].x, 1.0f / 60.0f, 1e-6f);
 }

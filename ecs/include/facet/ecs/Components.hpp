@@ -2,6 +2,7 @@
 // The engine's component vocabulary: plain structs with defaults and public fields. Behaviour lives in systems.
 // Units: metres, radians, seconds; light intensity as KHR_lights_punctual (candela for point and spot lights,
 // lux for directional lights); colours are linear RGB. Conventions: right-handed, +Y up, -Z forward (glTF).
+#include <cstdint>
 #include <string>
 
 #include <facet/core/AssetHandles.hpp>
@@ -26,9 +27,15 @@ struct Transform {
     friend bool operator==(const Transform&, const Transform&) = default;
 };
 
-struct Parent {
-    Entity entity;
-    friend bool operator==(const Parent&, const Parent&) = default;
+// Hierarchy links, maintained by the functions in Hierarchy.hpp (setParent, destroyRecursive): do not edit
+// the fields directly. Children form a doubly linked sibling list, so reparenting is O(1).
+struct Hierarchy {
+    Entity parent;
+    Entity firstChild;
+    Entity prevSibling;
+    Entity nextSibling;
+    std::uint32_t childCount = 0;
+    friend bool operator==(const Hierarchy&, const Hierarchy&) = default;
 };
 
 // Derived by updateWorldTransforms(); never serialized.

@@ -1,134 +1,289 @@
 #pragma once
-// Registry: owns entities and one Storage per component type. Checked access (valid, tryGet, has) tolerates
-// stale or null ids; get() is the unchecked fast path for systems, asserted in debug builds.
+// Registry: entities and their components.
 //
-// Structural changes (create/destroy/emplace/remove) while iterating a view over the same component types are
-// not allowed in this first cut: they may reorder the storage being walked. Collect entities first.
+// Storage is hybrid, chosen per component type (see ComponentType.hpp): Table components live in archetype
+// tables (contiguous columns, linear iteration), Sparse components in sparse sets (O(1) add/remove without
+// moving the entity). Entity ids are index + version; every checked access (valid, tryGet, has) detects stale
+// ids. get() is the unchecked fast path, asserted in debug builds.
+//
+// Structural changes (create, destroy, emplace, remove) are not allowed while a query iterates (asserted): record
+// them in a CommandBuffer and apply it at a sync point. Observers run synchronously on add (after the value
+// exists), on change (patch / markChanged / emplace over an existing value) and on remove (before the value is
+// destroyed), in registration order; they must not make structural changes either.
+//
+// Change detection: the registry has a change tick, advanced by advanceTick(). Every value records the tick it
+// was last added or changed at; queries can filter on it, and trackChanges<T>() additionally keeps a list of
+// the entities whose T changed (drained by takeChanged<T>()), so a system can visit only what changed.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include <facet/core/Assert.hpp>
+#include <facet/ecs/Archetype.hpp>
+#include <facet/ecs/ComponentType.hpp>
 #include <facet/ecs/Entity.hpp>
-#include <facet/ecs/Storage.hpp>
 
 namespace facet::ecs {
 
-namespace detail {
-inline std::uint32_t nextComponentTypeId() {
-    static std::atomic<std::uint32_t> next{0};
-    return next++;
-}
+// Query argument: the component may be absent; the callback receives a pointer (null when absent).
 template <class T>
-std::uint32_t componentTypeId() {
-    static const std::uint32_t id = nextComponentTypeId();
-    return id;
-}
-}  // namespace detail
+struct Optional {};
+
+template <class... Ts>
+class Query;
 
 class Registry {
 public:
-    Registry() = default;
+    using Observer = std::function<void(Registry&, Entity)>;
+
+    Registry();
+    ~Registry();
     Registry(const Registry&) = delete;
     Registry& operator=(const Registry&) = delete;
-    Registry(Registry&&) = default;
-    Registry& operator=(Registry&&) = default;
 
+    // ------------------------------------------------------------------ entities
     Entity create();
-    // Destroys e and all its components. Returns false (and does nothing) for a stale or null id.
+    // Creates an entity that starts with the given (Table or Sparse) components: one row write, no moves.
+    template <class... Ts>
+    Entity create(Ts&&... components);
+    // Destroys e and its components. Returns false (and does nothing) for a stale or null id.
     bool destroy(Entity e);
     bool valid(Entity e) const {
-        return e.index < versions_.size() && alive_[e.index] && versions_[e.index] == e.version;
+        return e.index < records_.size() && records_[e.index].alive && records_[e.index].version == e.version;
     }
-    std::size_t aliveCount() const { return aliveCount_; }
+    std::size_t aliveCount() const { return alive_; }
+    // One past the largest entity index ever used (size for per-entity side tables).
+    std::size_t slotCount() const { return records_.size(); }
     void clear();
+    void reserve(std::size_t entities);
+    // Calls f(Entity) for every live entity in index order.
+    template <class F>
+    void eachEntity(F&& f) const {
+        for (std::uint32_t i = 0; i < records_.size(); ++i)
+            if (records_[i].alive) f(Entity{i, records_[i].version});
+    }
 
+    // ------------------------------------------------------------------ components
     template <class T, class... Args>
-    T& emplace(Entity e, Args&&... args) {
-        FACET_ASSERT(valid(e));
-        return storage<T>().emplace(e, std::forward<Args>(args)...);
-    }
+    T& emplace(Entity e, Args&&... args);
     template <class T>
-    void remove(Entity e) {
-        if (auto* s = findStorage<T>()) s->remove(e);
-    }
+    bool remove(Entity e);
     template <class T>
-    bool has(Entity e) const {
-        const auto* s = findStorage<T>();
-        return s && valid(e) && s->contains(e);
-    }
+    bool has(Entity e) const { return valid(e) && hasUnchecked(e, componentId<T>()); }
     template <class T>
     T* tryGet(Entity e) {
-        auto* s = findStorage<T>();
-        return s && valid(e) ? s->tryGet(e) : nullptr;
+        return valid(e) ? static_cast<T*>(getUnchecked(e, componentId<T>())) : nullptr;
     }
     template <class T>
     const T* tryGet(Entity e) const {
-        const auto* s = findStorage<T>();
-        return s && valid(e) ? s->tryGet(e) : nullptr;
+        return const_cast<Registry*>(this)->tryGet<T>(e);
     }
     template <class T>
     T& get(Entity e) {
         FACET_ASSERT(valid(e));
-        return storage<T>().get(e);
+        void* p = getUnchecked(e, componentId<T>());
+        FACET_ASSERT(p != nullptr);
+        return *static_cast<T*>(p);
     }
     template <class T>
     const T& get(Entity e) const {
-        FACET_ASSERT(valid(e) && findStorage<T>());
-        return findStorage<T>()->get(e);
+        return const_cast<Registry*>(this)->get<T>(e);
     }
+    // Modifies a component through f(T&), then marks it changed (ticks, change list, observers).
+    template <class T, class F>
+    bool patch(Entity e, F&& f) {
+        T* c = tryGet<T>(e);
+        if (!c) return false;
+        f(*c);
+        markChanged(e, componentId<T>());
+        return true;
+    }
+    template <class T>
+    void markChanged(Entity e) { markChanged(e, componentId<T>()); }
 
-    // Calls f(Entity, Ts&...) for every entity that has all of Ts, walking the smallest storage.
+    // ------------------------------------------------------------------ type-erased access (reflection, prefabs)
+    void* getRaw(Entity e, ComponentId id) { return valid(e) ? getUnchecked(e, id) : nullptr; }
+    const void* getRaw(Entity e, ComponentId id) const { return const_cast<Registry*>(this)->getRaw(e, id); }
+    // Adds a value-initialised component (or returns the existing one); null for a stale id.
+    void* emplaceRaw(Entity e, ComponentId id);
+    bool removeRaw(Entity e, ComponentId id);
+    void markChanged(Entity e, ComponentId id);
+    std::vector<ComponentId> componentsOf(Entity e) const;
+
+    // ------------------------------------------------------------------ iteration
+    // Calls f(Entity, T&...) for every entity with all Ts (Optional<T> passes T*, null when absent).
     template <class... Ts, class F>
-    void each(F&& f) {
-        static_assert(sizeof...(Ts) > 0);
-        std::tuple<Storage<Ts>*...> stores{findStorage<Ts>()...};
-        bool any_missing = false;
-        std::apply([&](auto*... s) { any_missing = ((s == nullptr) || ...); }, stores);
-        if (any_missing) return;
-        const StorageBase* smallest = nullptr;
-        std::apply([&](auto*... s) { ((smallest = (!smallest || s->size() < smallest->size()) ? s : smallest), ...); },
-                   stores);
-        const std::vector<Entity>& candidates = smallest->entities();
-        for (std::size_t i = candidates.size(); i-- > 0;) {
-            const Entity e = candidates[i];
-            if ((std::get<Storage<Ts>*>(stores)->contains(e) && ...)) f(e, std::get<Storage<Ts>*>(stores)->get(e)...);
-        }
-    }
+    void each(F&& f);
+    // Read-only iteration of a const registry: f gets const references.
     template <class... Ts, class F>
     void each(F&& f) const {
-        const_cast<Registry*>(this)->each<Ts...>(
-            [&](Entity e, Ts&... c) { f(e, static_cast<const Ts&>(c)...); });
+        const_cast<Registry*>(this)->each<const Ts...>(std::forward<F>(f));
+    }
+    template <class... Ts>
+    Query<Ts...> query();
+
+    // ------------------------------------------------------------------ change detection and observers
+    std::uint32_t tick() const { return tick_; }
+    std::uint32_t advanceTick() { return ++tick_; }
+    template <class T>
+    void trackChanges() { trackChanges(componentId<T>()); }
+    template <class T>
+    bool tracksChanges() const { return tracked_.test(componentId<T>()); }
+    void trackChanges(ComponentId id);
+    // Entities whose T was added or changed since the last call (may contain duplicates and stale ids).
+    template <class T>
+    std::vector<Entity> takeChanged() { return takeChanged(componentId<T>()); }
+    std::vector<Entity> takeChanged(ComponentId id);
+    template <class T>
+    void onAdd(Observer o) { observers(componentId<T>()).added.push_back(std::move(o)); }
+    template <class T>
+    void onChange(Observer o) { observers(componentId<T>()).changed.push_back(std::move(o)); }
+    template <class T>
+    void onRemove(Observer o) { observers(componentId<T>()).removed.push_back(std::move(o)); }
+
+    // True while a query iterates: structural changes are refused (asserted) then.
+    bool iterating() const { return iterating_.load(std::memory_order_relaxed) > 0; }
+
+    // A registry-owned singleton of type T (system state, settings), created on first use.
+    template <class T>
+    T& context() {
+        const ComponentId id = componentId<T>();
+        if (contexts_.size() <= id) contexts_.resize(std::size_t(id) + 1);
+        if (!contexts_[id]) contexts_[id] = std::shared_ptr<void>(new T(), [](void* p) { delete static_cast<T*>(p); });
+        return *static_cast<T*>(contexts_[id].get());
     }
 
-    // Calls f(Entity) for every live entity in index order.
-    template <class F>
-    void eachEntity(F&& f) const {
-        for (std::uint32_t i = 0; i < versions_.size(); ++i)
-            if (alive_[i]) f(Entity{i, versions_[i]});
-    }
+    // Storage statistics (benchmarks, docs, tests).
+    std::size_t archetypeCount() const { return archetypes_.size(); }
 
 private:
-    template <class T>
-    Storage<T>& storage() {
-        const std::uint32_t id = detail::componentTypeId<T>();
-        if (id >= storages_.size()) storages_.resize(std::size_t(id) + 1);
-        if (!storages_[id]) storages_[id] = std::make_unique<Storage<T>>();
-        return static_cast<Storage<T>&>(*storages_[id]);
-    }
-    template <class T>
-    Storage<T>* findStorage() const {
-        const std::uint32_t id = detail::componentTypeId<T>();
-        return id < storages_.size() ? static_cast<Storage<T>*>(storages_[id].get()) : nullptr;
-    }
+    template <class... Ts>
+    friend class Query;
 
-    std::vector<std::uint32_t> versions_;
-    std::vector<std::uint8_t> alive_;
+    struct Record {
+        std::uint32_t archetype = 0;
+        std::uint32_t row = 0;
+        std::uint32_t version = 0;
+        bool alive = false;
+    };
+    struct ObserverLists {
+        std::vector<Observer> added, changed, removed;
+    };
+    struct IterationGuard {
+        Registry& r;
+        explicit IterationGuard(Registry& reg) : r(reg) { r.iterating_.fetch_add(1, std::memory_order_relaxed); }
+        ~IterationGuard() { r.iterating_.fetch_sub(1, std::memory_order_relaxed); }
+    };
+
+    Entity allocateEntity();
+    detail::Archetype& archetypeFor(const ComponentMask& mask);
+    std::uint32_t addEdge(detail::Archetype& from, ComponentId id);
+    std::uint32_t removeEdge(detail::Archetype& from, ComponentId id);
+    // Moves e's row from its archetype to `to`: shared columns relocate, dropped ones are destroyed, new ones are
+    // left uninitialised. Returns the new row.
+    std::uint32_t moveRow(Entity e, std::uint32_t to);
+    detail::SparseSet& sparse(ComponentId id);
+    bool hasUnchecked(Entity e, ComponentId id) const;
+    void* getUnchecked(Entity e, ComponentId id);
+    // Construct-in-place helpers: return uninitialised storage for a new value of `id` on e.
+    void* insertUninitialised(Entity e, ComponentId id);
+    void afterAdd(Entity e, ComponentId id);
+    ObserverLists& observers(ComponentId id);
+    void notify(const std::vector<Observer>& list, Entity e);
+    void assertNotIterating() const { FACET_ASSERT(!iterating() && "structural change during iteration: use a CommandBuffer"); }
+
+    detail::PodVector<Record> records_;
     std::vector<std::uint32_t> freeList_;
-    std::size_t aliveCount_ = 0;
-    std::vector<std::unique_ptr<StorageBase>> storages_;
+    std::size_t alive_ = 0;
+    std::vector<std::unique_ptr<detail::Archetype>> archetypes_;
+    std::unordered_map<std::size_t, std::vector<std::uint32_t>> archetypeByHash_;
+    std::vector<std::unique_ptr<detail::SparseSet>> sparse_;  // by component id
+    std::vector<ObserverLists> observers_;                    // by component id
+    ComponentMask observed_;                                  // ids with any observer
+    ComponentMask tracked_;                                   // ids with a change list
+    std::vector<std::vector<Entity>> changedLists_;           // by component id
+    std::vector<std::shared_ptr<void>> contexts_;           // by type id
+    std::uint32_t tick_ = 1;
+    std::atomic<int> iterating_{0};
 };
+
+// ---------------------------------------------------------------------------------------------- templates
+
+template <class T, class... Args>
+T& Registry::emplace(Entity e, Args&&... args) {
+    FACET_ASSERT(valid(e));
+    const ComponentId id = componentId<T>();
+    if (void* existing = getUnchecked(e, id)) {
+        T& c = *static_cast<T*>(existing);
+        c = T{std::forward<Args>(args)...};
+        markChanged(e, id);
+        return c;
+    }
+    assertNotIterating();
+    T* c = ::new (insertUninitialised(e, id)) T{std::forward<Args>(args)...};
+    afterAdd(e, id);
+    return *c;
+}
+
+template <class T>
+bool Registry::remove(Entity e) {
+    return valid(e) && removeRaw(e, componentId<T>());
+}
+
+template <class... Ts>
+Entity Registry::create(Ts&&... components) {
+    assertNotIterating();
+    if constexpr (sizeof...(Ts) == 0) {
+        return create();
+    } else {
+        const Entity e = allocateEntity();
+        // Walk the cached add-edges from the empty archetype: a few array loads, no hashing.
+        std::uint32_t target = 0;
+        ((detail::storageOf<std::remove_cvref_t<Ts>>() == Storage::Table
+              ? void(target = addEdge(*archetypes_[target], componentId<Ts>()))
+              : void()),
+         ...);
+        detail::Archetype& a = *archetypes_[target];
+        Record& rec = records_[e.index];
+        rec.archetype = a.index;
+        rec.row = a.pushRow(e);
+        auto place = [&](auto&& value) {
+            using T = std::remove_cvref_t<decltype(value)>;
+            const ComponentId id = componentId<T>();
+            void* slot;
+            if constexpr (detail::storageOf<T>() == Storage::Table) {
+                detail::ComponentColumn& col = *a.column(id);
+                slot = col.at(rec.row);
+                col.changed[rec.row] = tick_;
+            } else {
+                slot = sparse(id).insert(e, tick_);
+            }
+            ::new (slot) T(std::forward<decltype(value)>(value));
+        };
+        (place(std::forward<Ts>(components)), ...);
+        (afterAdd(e, componentId<Ts>()), ...);
+        return e;
+    }
+}
+
+}  // namespace facet::ecs
+
+#include <facet/ecs/Query.hpp>
+
+namespace facet::ecs {
+
+template <class... Ts, class F>
+void Registry::each(F&& f) {
+    Query<Ts...>(*this).each(std::forward<F>(f));
+}
+
+template <class... Ts>
+Query<Ts...> Registry::query() {
+    return Query<Ts...>(*this);
+}
 
 }  // namespace facet::ecs

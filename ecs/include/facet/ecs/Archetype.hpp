@@ -1,0 +1,124 @@
+#pragma once
+// Storage internals (used by Registry's templates; not meant to be touched directly).
+//
+// Archetype: one table per distinct set of Table-storage components. Each component is a column of contiguous
+// values; row r of every column, and entities[r], belong to the same entity. Iterating a query walks matching
+// tables column by column, which is as fast as a plain array loop. Adding or removing a Table component moves
+// the entity's row to the neighbouring archetype; the neighbour is cached per archetype and component id
+// ("edges"), so the move costs a few relocations and no lookup. Removal from a table swaps the last row into
+// the hole (rows are unordered).
+//
+// SparseSet: one per Sparse-storage component type: `dense` entities and values packed contiguously, a paged
+// sparse array maps entity index -> dense position + 1 (0 = absent).
+//
+// Both keep one change tick per value: the tick at which it was last added or changed.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <facet/ecs/ComponentMask.hpp>
+#include <facet/ecs/ComponentType.hpp>
+#include <facet/ecs/Entity.hpp>
+#include <facet/ecs/PodVector.hpp>
+
+namespace facet::ecs::detail {
+
+inline constexpr std::uint32_t kNone = 0xffffffffu;
+
+// A growable, type-erased array of one component type.
+class ComponentColumn {
+public:
+    explicit ComponentColumn(const ComponentType* type)
+        : type_(type), stride_(type->size), trivial_(type->trivial) {}
+    ComponentColumn(ComponentColumn&& o) noexcept;
+    ComponentColumn& operator=(ComponentColumn&&) = delete;
+    ComponentColumn(const ComponentColumn&) = delete;
+    ~ComponentColumn();
+
+    void* at(std::size_t i) { return data_ + i * stride_; }
+    const void* at(std::size_t i) const { return data_ + i * stride_; }
+    std::byte* data() { return data_; }
+    const ComponentType& type() const { return *type_; }
+    // Grows storage to hold at least `n` values, relocating existing ones (`size` of them are alive).
+    void reserve(std::size_t n, std::size_t size);
+    std::size_t capacity() const { return capacity_; }
+    // Relocates value `from` into the uninitialised slot `to`. Trivially copyable values are copied inline for
+    // the common small sizes (a memcpy call with a run-time size costs more than the copy itself).
+    void relocateTo(std::size_t from, ComponentColumn& dst, std::size_t to) {
+        void* d = dst.at(to);
+        const void* s = at(from);
+        if (trivial_) {
+            switch (stride_) {
+                case 4: std::memcpy(d, s, 4); break;
+                case 8: std::memcpy(d, s, 8); break;
+                case 12: std::memcpy(d, s, 12); break;
+                case 16: std::memcpy(d, s, 16); break;
+                case 0: break;
+                default: std::memcpy(d, s, stride_); break;
+            }
+        } else {
+            type_->relocate(d, const_cast<void*>(s));
+        }
+        dst.changed[to] = changed[from];
+    }
+    void destroyAt(std::size_t i) {
+        if (!trivial_) type_->destroy(at(i));
+    }
+
+    std::uint32_t* changed = nullptr;  // per value: tick of the last add, emplace, patch or markChanged
+
+private:
+    const ComponentType* type_;
+    std::size_t stride_;  // cached from type_: hot paths avoid the extra dependent load
+    bool trivial_;
+    std::byte* data_ = nullptr;
+    std::size_t capacity_ = 0;
+};
+
+struct Archetype {
+    std::uint32_t index = 0;
+    ComponentMask mask;
+    std::vector<ComponentId> ids;          // sorted
+    std::vector<ComponentColumn> columns;  // parallel to ids
+    std::vector<std::int16_t> columnOf;    // component id -> column index, -1 when absent (kMaxComponentTypes)
+    PodVector<Entity> entities;            // row -> entity
+    std::vector<std::uint32_t> addEdge;    // component id -> archetype with it added (kNone: not computed yet)
+    std::vector<std::uint32_t> removeEdge;
+
+    std::size_t size() const { return entities.size(); }
+    ComponentColumn* column(ComponentId id) {
+        const int c = columnOf[id];
+        return c >= 0 ? &columns[std::size_t(c)] : nullptr;
+    }
+    // Appends a row for `e` with every column slot uninitialised; returns the row.
+    std::uint32_t pushRow(Entity e);
+};
+
+class SparseSet {
+public:
+    explicit SparseSet(const ComponentType* type) : values_(type) {}
+    bool contains(Entity e) const {
+        const std::uint32_t p = e.index >> kPageBits;
+        if (p >= pages_.size() || !pages_[p]) return false;
+        const std::uint32_t slot = pages_[p][e.index & kPageMask];
+        return slot != 0 && dense_[slot - 1] == e;
+    }
+    std::uint32_t position(Entity e) const { return pages_[e.index >> kPageBits][e.index & kPageMask] - 1; }
+    void* get(Entity e) { return contains(e) ? values_.at(position(e)) : nullptr; }
+    // Adds an uninitialised slot for e (which must be absent) and returns it.
+    void* insert(Entity e, std::uint32_t tick);
+    // Destroys e's value (if present), moving the last value into its slot.
+    bool erase(Entity e);
+    std::size_t size() const { return dense_.size(); }
+    const std::vector<Entity>& entities() const { return dense_; }
+    ComponentColumn& values() { return values_; }
+
+private:
+    static constexpr std::uint32_t kPageBits = 12, kPageMask = (1u << kPageBits) - 1;
+    std::vector<std::unique_ptr<std::uint32_t[]>> pages_;
+    std::vector<Entity> dense_;
+    ComponentColumn values_;
+};
+
+}  // namespace facet::ecs::detail
