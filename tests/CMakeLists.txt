@@ -55,7 +55,7 @@ add_custom_target(update-goldens
 find_program(FACET_XVFB_RUN xvfb-run)
 if(FACET_BUILD_EDITOR AND FACET_XVFB_RUN)
   add_test(NAME editor.smoke
-    COMMAND sh -c "rm -f editor-smoke.png && ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:facet-editor> showcase --frames 3 --screenshot editor-smoke.png && test -s editor-smoke.png"
+    COMMAND sh -c "rm -f editor-smoke.png && ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:facet-editor> showcase --select 'Spot light' --frames 3 --screenshot editor-smoke.png && test -s editor-smoke.png"
     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
   set_tests_properties(editor.smoke PROPERTIES LABELS "editor;gpu" TIMEOUT 120)
 endif()

@@ -1,4 +1,5 @@
-// Scene JSON reader and writer, both driven by the field lists in ComponentFields.hpp.
+// Scene JSON reader and writer, both driven by component reflection (ecs/Reflection.hpp): every serialised
+// reflected component can appear in a scene with no code here.
 // Reading happens in two phases: parse + validate every entity into records, then create entities. A bad file
 // therefore leaves the registry untouched. Floats are written with the fewest digits that read back as the same
 // float, so saved files stay readable and the round trip is exact.
@@ -14,14 +15,19 @@
 #include <facet/core/File.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 
-#include "ComponentFields.hpp"
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Reflection.hpp>
 
 namespace facet::content {
 namespace {
 
 using nlohmann::json;
 using ojson = nlohmann::ordered_json;  // written files keep declaration order
-using fields::Range;
+
+struct Range {
+    float min, max;
+};
+Range rangeOf(const ecs::FieldInfo& f) { return {f.hints.min, f.hints.max}; }
 
 std::string typeName(const json& j) { return j.type_name(); }
 
@@ -108,38 +114,70 @@ struct FieldReader {
         if (!j->is_boolean()) return failAt(name, "expected true or false, found " + typeName(*j));
         v = j->get<bool>();
     }
-    template <class E>
-        requires std::is_enum_v<E>
-    void operator()(std::string_view name, E& v) {
+    void readEnum(std::string_view name, int& v, const std::vector<std::string>& names) {
         const json* j = find(name);
         if (!j) return;
-        const auto& names = fields::EnumNames<E>::names;
         std::string expected;
-        for (std::size_t i = 0; i < names.size(); ++i) expected += (i ? ", \"" : "\"") + std::string(names[i]) + "\"";
+        for (std::size_t i = 0; i < names.size(); ++i) expected += (i ? ", \"" : "\"") + names[i] + "\"";
         if (!j->is_string()) return failAt(name, "expected one of " + expected + ", found " + typeName(*j));
         const std::string s = j->get<std::string>();
         for (std::size_t i = 0; i < names.size(); ++i)
             if (names[i] == s) {
-                v = static_cast<E>(i);
+                v = int(i);
                 return;
             }
         failAt(name, "unknown value \"" + s + "\", expected one of " + expected);
     }
-    void operator()(std::string_view name, fields::MeshRef ref) {
+    void operator()(std::string_view name, std::string& v) {
+        const json* j = find(name);
+        if (!j) return;
+        if (!j->is_string()) return failAt(name, "expected a string, found " + typeName(*j));
+        v = j->get<std::string>();
+    }
+    void operator()(std::string_view name, int& v, Range range) {
+        const json* j = find(name);
+        if (!j) return;
+        if (!j->is_number_integer()) return failAt(name, "expected an integer, found " + typeName(*j));
+        const auto i = j->get<std::int64_t>();
+        if (double(i) < double(range.min) || double(i) > double(range.max)) return failAt(name, "value out of range");
+        v = int(i);
+    }
+    void readMesh(std::string_view name, MeshHandle& out) {
         const json* j = find(name);
         if (!j) return;
         if (!j->is_string()) return failAt(name, "expected a mesh path or builtin:<name>, found " + typeName(*j));
         auto handle = assets.loadMesh(j->get<std::string>(), contentRoot, path + "/" + std::string(name));
         if (!handle) return assetFailed(handle.error());
-        ref.handle = *handle;
+        out = *handle;
     }
-    void operator()(std::string_view name, fields::TextureRef ref) {
+    void readTexture(std::string_view name, TextureHandle& out, ColorSpace colorSpace) {
         const json* j = find(name);
         if (!j) return;
         if (!j->is_string()) return failAt(name, "expected an image path, found " + typeName(*j));
-        auto handle = assets.loadTexture(j->get<std::string>(), contentRoot, ref.colorSpace, path + "/" + std::string(name));
+        auto handle = assets.loadTexture(j->get<std::string>(), contentRoot, colorSpace, path + "/" + std::string(name));
         if (!handle) return assetFailed(handle.error());
-        ref.handle = *handle;
+        out = *handle;
+    }
+
+    // Reads every reflected field of `info` present in the object into `value`.
+    void readComponent(const ecs::ComponentInfo& info, void* value) {
+        for (const ecs::FieldInfo& f : info.fields) {
+            switch (f.kind) {
+                case ecs::FieldKind::Float: (*this)(f.name, ecs::fieldRef<float>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Bool: (*this)(f.name, ecs::fieldRef<bool>(value, f)); break;
+                case ecs::FieldKind::Int: (*this)(f.name, ecs::fieldRef<int>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Vec3: (*this)(f.name, ecs::fieldRef<vec3>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Vec4: (*this)(f.name, ecs::fieldRef<vec4>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Quat: (*this)(f.name, ecs::fieldRef<quat>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Enum: readEnum(f.name, ecs::fieldRef<int>(value, f), f.enumNames); break;
+                case ecs::FieldKind::String: (*this)(f.name, ecs::fieldRef<std::string>(value, f)); break;
+                case ecs::FieldKind::Mesh: readMesh(f.name, ecs::fieldRef<MeshHandle>(value, f)); break;
+                case ecs::FieldKind::Texture:
+                    readTexture(f.name, ecs::fieldRef<TextureHandle>(value, f), f.hints.srgb ? ColorSpace::Srgb : ColorSpace::Linear);
+                    break;
+            }
+        }
+        rejectUnknownKeys();
     }
 
     // After describe(): every key of the object must be a known field.
@@ -155,40 +193,47 @@ struct FieldReader {
     }
 };
 
+// A component value built while parsing, before any entity exists.
+class ComponentValue {
+public:
+    explicit ComponentValue(ecs::ComponentId id) : type_(&ecs::componentType(id)) {
+        storage_ = ::operator new(std::max<std::size_t>(type_->size, 1), std::align_val_t(std::max<std::size_t>(type_->align, 16)));
+        type_->construct(storage_);
+    }
+    ComponentValue(ComponentValue&& o) noexcept : type_(o.type_), storage_(std::exchange(o.storage_, nullptr)) {}
+    ComponentValue(const ComponentValue&) = delete;
+    ~ComponentValue() {
+        if (!storage_) return;
+        type_->destroy(storage_);
+        ::operator delete(storage_, std::align_val_t(std::max<std::size_t>(type_->align, 16)));
+    }
+    ecs::ComponentId id() const { return type_->id; }
+    void* get() { return storage_; }
+    // Copies the value into e's component (added when absent).
+    void copyTo(ecs::Registry& r, ecs::Entity e) const {
+        void* dst = r.emplaceRaw(e, type_->id);
+        type_->destroy(dst);
+        type_->copy(dst, storage_);
+        r.markChanged(e, type_->id);
+    }
+
+private:
+    const ecs::ComponentType* type_;
+    void* storage_;
+};
+
 struct EntityRecord {
     std::optional<std::string> name;
     std::optional<std::int64_t> id;
     std::optional<json> parent;  // string (name) or integer (id)
     std::string pointer;
-    fields::SceneComponents components;
-    std::array<bool, std::tuple_size_v<fields::SceneComponents>> present{};
+    std::vector<ComponentValue> components;
 };
-
-template <std::size_t I = 0>
-std::optional<core::Error> readComponent(const std::string& key, const json& value, EntityRecord& rec,
-                                         const std::string& pointer, const std::string& file,
-                                         const std::filesystem::path& root, AssetCache& assets, bool& matched) {
-    if constexpr (I < std::tuple_size_v<fields::SceneComponents>) {
-        using T = std::tuple_element_t<I, fields::SceneComponents>;
-        if (key != fields::componentName<T>())
-            return readComponent<I + 1>(key, value, rec, pointer, file, root, assets, matched);
-        matched = true;
-        if (!value.is_object()) return core::Error{file, pointer, "expected an object, found " + typeName(value)};
-        FieldReader reader{value, pointer, file, root, assets, std::nullopt, {}};
-        fields::describe(reader, std::get<I>(rec.components));
-        reader.rejectUnknownKeys();
-        rec.present[I] = true;
-        return reader.error;
-    } else {
-        return std::nullopt;
-    }
-}
 
 std::string knownComponentList() {
     std::string out;
-    fields::SceneComponents protos;
-    std::apply([&](auto&... c) { ((out += (out.empty() ? "" : ", ") + std::string(fields::componentName<std::decay_t<decltype(c)>>())), ...); },
-               protos);
+    for (const auto& c : ecs::reflectedComponents())
+        if (c.serialized) out += (out.empty() ? "" : ", ") + c.name;
     return out;
 }
 
@@ -215,12 +260,16 @@ core::Expected<EntityRecord> readEntity(const json& j, const std::string& pointe
         } else if (key == "components") {
             if (!v.is_object()) return core::fail(file, at, "expected an object of components, found " + typeName(v));
             for (auto c = v.begin(); c != v.end(); ++c) {
-                bool matched = false;
-                if (auto err = readComponent(c.key(), c.value(), rec, at + "/" + c.key(), file, root, assets, matched))
-                    return std::unexpected(*err);
-                if (!matched)
-                    return core::fail(file, at + "/" + c.key(),
-                                      "unknown component '" + c.key() + "' (known: " + knownComponentList() + ")");
+                const std::string cat = at + "/" + c.key();
+                const ecs::ComponentInfo* info = ecs::findReflected(c.key());
+                if (!info || !info->serialized)
+                    return core::fail(file, cat, "unknown component '" + c.key() + "' (known: " + knownComponentList() + ")");
+                if (!c.value().is_object()) return core::fail(file, cat, "expected an object, found " + typeName(c.value()));
+                ComponentValue value(info->id);
+                FieldReader reader{c.value(), cat, file, root, assets, std::nullopt, {}};
+                reader.readComponent(*info, value.get());
+                if (reader.error) return std::unexpected(*reader.error);
+                rec.components.push_back(std::move(value));
             }
         } else {
             return core::fail(file, at, "unknown entity field (expected name, id, parent, components)");
@@ -258,11 +307,8 @@ struct FieldWriter {
         object[std::string(name)] = ojson::array({floatJson(q.x), floatJson(q.y), floatJson(q.z), floatJson(q.w)});
     }
     void operator()(std::string_view name, bool v) { object[std::string(name)] = v; }
-    template <class E>
-        requires std::is_enum_v<E>
-    void operator()(std::string_view name, E v) {
-        object[std::string(name)] = std::string(fields::EnumNames<E>::names[static_cast<std::size_t>(v)]);
-    }
+    void operator()(std::string_view name, const std::string& v) { object[std::string(name)] = v; }
+    void operator()(std::string_view name, int v, Range) { object[std::string(name)] = v; }
     template <class Ref>
     void writeRef(std::string_view name, const Ref& handle) {
         if (handle.isNull()) return;
@@ -273,8 +319,26 @@ struct FieldWriter {
         }
         object[std::string(name)] = *uri;
     }
-    void operator()(std::string_view name, fields::MeshRef ref) { writeRef(name, ref.handle); }
-    void operator()(std::string_view name, fields::TextureRef ref) { writeRef(name, ref.handle); }
+    void writeComponent(const ecs::ComponentInfo& info, const void* value) {
+        for (const ecs::FieldInfo& f : info.fields) {
+            switch (f.kind) {
+                case ecs::FieldKind::Float: (*this)(f.name, ecs::fieldRef<float>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Bool: (*this)(f.name, ecs::fieldRef<bool>(value, f)); break;
+                case ecs::FieldKind::Int: (*this)(f.name, ecs::fieldRef<int>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Vec3: (*this)(f.name, ecs::fieldRef<vec3>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Vec4: (*this)(f.name, ecs::fieldRef<vec4>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Quat: (*this)(f.name, ecs::fieldRef<quat>(value, f), rangeOf(f)); break;
+                case ecs::FieldKind::Enum: {
+                    const int v = ecs::fieldRef<int>(value, f);
+                    object[f.name] = v >= 0 && std::size_t(v) < f.enumNames.size() ? ojson(f.enumNames[std::size_t(v)]) : ojson(v);
+                    break;
+                }
+                case ecs::FieldKind::String: (*this)(f.name, ecs::fieldRef<std::string>(value, f)); break;
+                case ecs::FieldKind::Mesh: writeRef(f.name, ecs::fieldRef<MeshHandle>(value, f)); break;
+                case ecs::FieldKind::Texture: writeRef(f.name, ecs::fieldRef<TextureHandle>(value, f)); break;
+            }
+        }
+    }
 };
 
 }  // namespace
@@ -352,10 +416,7 @@ core::Expected<std::vector<ecs::Entity>> loadSceneFromText(std::string_view text
     for (EntityRecord& rec : records) {
         const ecs::Entity e = registry.create();
         if (rec.name) registry.emplace<ecs::Name>(e, ecs::Name{*rec.name});
-        std::apply([&](auto&... c) {
-            std::size_t k = 0;
-            ((rec.present[k++] ? (void)registry.emplace<std::decay_t<decltype(c)>>(e, c) : (void)0), ...);
-        }, rec.components);
+        for (const ComponentValue& c : rec.components) c.copyTo(registry, e);
         created.push_back(e);
     }
     for (std::size_t i = 0; i < records.size(); ++i)
@@ -396,24 +457,19 @@ core::Expected<std::string> sceneToText(const ecs::Registry& registry, const Ass
         }
         ojson components = ojson::object();
         std::optional<core::Error> error;
-        fields::SceneComponents protos;
-        std::apply([&](auto&... proto) {
-            ([&] {
-                using T = std::decay_t<decltype(proto)>;
-                const T* c = registry.tryGet<T>(e);
-                if (!c || error) return;
-                ojson fieldsJson = ojson::object();
-                FieldWriter writer{fieldsJson, assets, sceneDir, std::nullopt};
-                T copy = *c;
-                fields::describe(writer, copy);
-                if (writer.error) {
-                    error = *writer.error;
-                    error->field = "/entities/" + std::to_string(i) + "/components/" +
-                                   std::string(fields::componentName<T>()) + "/" + error->field;
-                }
-                components[std::string(fields::componentName<T>())] = std::move(fieldsJson);
-            }(), ...);
-        }, protos);
+        for (const ecs::ComponentInfo& info : ecs::reflectedComponents()) {
+            const void* c = info.serialized ? registry.getRaw(e, info.id) : nullptr;
+            if (!c) continue;
+            ojson fieldsJson = ojson::object();
+            FieldWriter writer{fieldsJson, assets, sceneDir, std::nullopt};
+            writer.writeComponent(info, c);
+            if (writer.error) {
+                error = *writer.error;
+                error->field = "/entities/" + std::to_string(i) + "/components/" + info.name + "/" + error->field;
+                break;
+            }
+            components[info.name] = std::move(fieldsJson);
+        }
         if (error) return std::unexpected(*error);
         if (!components.empty()) j["components"] = std::move(components);
         entities.push_back(std::move(j));

@@ -22,6 +22,9 @@ core::Expected<std::unique_ptr<EditorApp>> EditorApp::create(const EditorOptions
     app->engine_ = std::make_unique<runtime::Engine>();
     if (auto loaded = app->engine_->loadScene(options.scene); !loaded) return std::unexpected(loaded.error());
     app->sceneName_ = options.scene;
+    app->engine_->registry().each<ecs::Name>([&](ecs::Entity e, const ecs::Name& n) {
+        if (n.value == options.select) app->selected_ = e;
+    });
     std::strncpy(app->pathBuffer_, options.scene.c_str(), sizeof app->pathBuffer_ - 1);
 
     runtime::ContextOptions ctx;
@@ -110,28 +113,7 @@ void EditorApp::drawUi() {
     ImGui::SetNextWindowSize(ImVec2(300, 600), ImGuiCond_FirstUseEver);
     ImGui::Begin("Inspector");
     if (registry.valid(selected_)) {
-        if (auto* n = registry.tryGet<ecs::Name>(selected_)) {
-            char buf[256] = {};
-            std::strncpy(buf, n->value.c_str(), sizeof buf - 1);
-            if (ImGui::InputText("name", buf, sizeof buf)) n->value = buf;
-        }
-        // Edits go through markChanged so that change detection (and transform propagation) sees them.
-        if (auto* t = registry.tryGet<ecs::Transform>(selected_); t && ImGui::CollapsingHeader("Transform", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*t))
-            registry.markChanged<ecs::Transform>(selected_);
-        if (auto* c = registry.tryGet<ecs::Camera>(selected_); c && ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*c))
-            registry.markChanged<ecs::Camera>(selected_);
-        if (auto* l = registry.tryGet<ecs::Light>(selected_); l && ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*l))
-            registry.markChanged<ecs::Light>(selected_);
-        if (auto* m = registry.tryGet<ecs::Material>(selected_); m && ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen) && inspect(*m, engine_->assets()))
-            registry.markChanged<ecs::Material>(selected_);
-        if (auto* mr = registry.tryGet<ecs::MeshRenderer>(selected_); mr && ImGui::CollapsingHeader("MeshRenderer", ImGuiTreeNodeFlags_DefaultOpen)) inspect(*mr, engine_->assets());
-        ImGui::Separator();
-        if (!registry.has<ecs::Transform>(selected_) && ImGui::Button("Add Transform")) registry.emplace<ecs::Transform>(selected_);
-        if (!registry.has<ecs::Light>(selected_) && ImGui::Button("Add Light")) registry.emplace<ecs::Light>(selected_);
-        if (!registry.has<ecs::Material>(selected_) && ImGui::Button("Add Material")) registry.emplace<ecs::Material>(selected_);
-        if (!registry.has<ecs::MeshRenderer>(selected_) && ImGui::Button("Add MeshRenderer (sphere)")) {
-            if (auto mesh = engine_->assets().loadMesh("builtin:sphere", {})) registry.emplace<ecs::MeshRenderer>(selected_, ecs::MeshRenderer{*mesh});
-        }
+        inspectEntity(registry, selected_, engine_->assets());
     } else {
         ImGui::TextUnformatted("Select an entity in the Scene panel.");
     }

@@ -16,6 +16,7 @@ struct EditorOptions {
     std::string scene = "showcase";
     int frames = 0;          // > 0: quit after this many frames (automated runs)
     std::string screenshot;  // with frames: write the final window contents (UI included) here
+    std::string select;      // name of an entity to select at start
 };
 
 class EditorApp {

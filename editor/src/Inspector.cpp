@@ -1,101 +1,125 @@
 #include <imgui.h>
 
-#include <cmath>
+#include <cstring>
+#include <string>
 
 #include "Inspector.hpp"
 
 namespace facet::editor {
 namespace {
 
-template <class E, std::size_t N>
-bool enumCombo(const char* label, E& value, const char* const (&names)[N]) {
-    int i = static_cast<int>(value);
-    const bool changed = ImGui::Combo(label, &i, names, int(N));
-    if (changed) value = static_cast<E>(i);
-    return changed;
+float dragSpeed(const ecs::FieldHints& h) {
+    const bool bounded = h.max < 1e30f && h.min > -1e30f;
+    return bounded ? (h.max - h.min) / 500.0f : 0.01f;
 }
 
-void textureLabel(const char* label, TextureHandle h, const content::AssetCache& assets) {
-    const content::TextureAsset* t = assets.texture(h);
-    ImGui::Text("%s: %s", label, t ? t->file.filename().c_str() : "(none)");
+std::string label(const ecs::FieldInfo& f) {
+    return f.hints.unit && *f.hints.unit ? f.name + " (" + f.hints.unit + ")" : f.name;
+}
+
+bool vectorWidget(const ecs::FieldInfo& f, float* v, int n) {
+    const std::string l = label(f);
+    if (f.hints.color) return n == 3 ? ImGui::ColorEdit3(l.c_str(), v, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)
+                                     : ImGui::ColorEdit4(l.c_str(), v, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+    const float lo = f.hints.min, hi = f.hints.max;
+    return n == 3 ? ImGui::DragFloat3(l.c_str(), v, dragSpeed(f.hints), lo, hi)
+                  : ImGui::DragFloat4(l.c_str(), v, dragSpeed(f.hints), lo, hi);
 }
 
 }  // namespace
 
-bool inspect(ecs::Transform& t) {
-    bool changed = ImGui::DragFloat3("translation (m)", &t.translation.x, 0.01f);
-    vec3 euler = glm::degrees(glm::eulerAngles(t.rotation));
-    if (ImGui::DragFloat3("rotation (deg, XYZ)", &euler.x, 0.5f)) {
-        t.rotation = glm::normalize(quat(glm::radians(euler)));
-        changed = true;
-    }
-    changed |= ImGui::DragFloat3("scale", &t.scale.x, 0.01f, -1000.0f, 1000.0f);
-    return changed;
-}
-
-bool inspect(ecs::Camera& c) {
-    float fovDeg = glm::degrees(c.verticalFov);
+bool inspectComponent(const ecs::ComponentInfo& info, void* c, const content::AssetCache& assets) {
     bool changed = false;
-    if (ImGui::SliderFloat("vertical fov (deg)", &fovDeg, 1.0f, 170.0f)) {
-        c.verticalFov = glm::radians(fovDeg);
-        changed = true;
+    for (const ecs::FieldInfo& f : info.fields) {
+        ImGui::PushID(f.name.c_str());
+        const std::string l = label(f);
+        switch (f.kind) {
+            case ecs::FieldKind::Float: {
+                float& v = ecs::fieldRef<float>(c, f);
+                if (f.hints.angle)
+                    changed |= ImGui::SliderAngle(f.name.c_str(), &v, glm::degrees(f.hints.min), glm::degrees(f.hints.max));
+                else
+                    changed |= ImGui::DragFloat(l.c_str(), &v, dragSpeed(f.hints), f.hints.min, f.hints.max, "%.4g");
+                break;
+            }
+            case ecs::FieldKind::Bool: changed |= ImGui::Checkbox(l.c_str(), &ecs::fieldRef<bool>(c, f)); break;
+            case ecs::FieldKind::Int: changed |= ImGui::DragInt(l.c_str(), &ecs::fieldRef<int>(c, f)); break;
+            case ecs::FieldKind::Vec3: changed |= vectorWidget(f, &ecs::fieldRef<vec3>(c, f).x, 3); break;
+            case ecs::FieldKind::Vec4: changed |= vectorWidget(f, &ecs::fieldRef<vec4>(c, f).x, 4); break;
+            case ecs::FieldKind::Quat: {
+                quat& q = ecs::fieldRef<quat>(c, f);
+                vec3 euler = glm::degrees(glm::eulerAngles(q));
+                if (ImGui::DragFloat3((f.name + " (deg, XYZ)").c_str(), &euler.x, 0.5f)) {
+                    q = glm::normalize(quat(glm::radians(euler)));
+                    changed = true;
+                }
+                break;
+            }
+            case ecs::FieldKind::Enum: {
+                int& v = ecs::fieldRef<int>(c, f);
+                const char* preview = v >= 0 && std::size_t(v) < f.enumNames.size() ? f.enumNames[std::size_t(v)].c_str() : "?";
+                if (ImGui::BeginCombo(l.c_str(), preview)) {
+                    for (std::size_t i = 0; i < f.enumNames.size(); ++i)
+                        if (ImGui::Selectable(f.enumNames[i].c_str(), int(i) == v)) {
+                            v = int(i);
+                            changed = true;
+                        }
+                    ImGui::EndCombo();
+                }
+                break;
+            }
+            case ecs::FieldKind::String: {
+                std::string& s = ecs::fieldRef<std::string>(c, f);
+                char buf[256] = {};
+                std::strncpy(buf, s.c_str(), sizeof buf - 1);
+                if (ImGui::InputText(l.c_str(), buf, sizeof buf)) {
+                    s = buf;
+                    changed = true;
+                }
+                break;
+            }
+            case ecs::FieldKind::Mesh: {
+                const content::MeshAsset* m = assets.mesh(ecs::fieldRef<MeshHandle>(c, f));
+                if (!m)
+                    ImGui::Text("%s: (none)", f.name.c_str());
+                else
+                    ImGui::Text("%s: %s (%zu triangles)", f.name.c_str(),
+                                m->builtinName.empty() ? m->file.filename().c_str() : ("builtin:" + m->builtinName).c_str(),
+                                m->data.triangleCount());
+                break;
+            }
+            case ecs::FieldKind::Texture: {
+                const content::TextureAsset* t = assets.texture(ecs::fieldRef<TextureHandle>(c, f));
+                ImGui::Text("%s: %s", f.name.c_str(), t ? t->file.filename().c_str() : "(none)");
+                break;
+            }
+        }
+        ImGui::PopID();
     }
-    changed |= ImGui::DragFloat("near plane (m)", &c.nearPlane, 0.001f, 1e-4f, 100.0f, "%.4f");
-    changed |= ImGui::DragFloat("aperture (f-stops)", &c.aperture, 0.05f, 0.5f, 64.0f);
-    changed |= ImGui::DragFloat("shutter (s)", &c.shutter, 0.0005f, 1e-5f, 30.0f, "%.5f");
-    changed |= ImGui::DragFloat("ISO", &c.iso, 10.0f, 25.0f, 409600.0f);
     return changed;
 }
 
-bool inspect(ecs::Light& l) {
-    static const char* const kTypes[] = {"point", "spot", "directional"};
-    static const char* const kFalloff[] = {"inverse square", "constant-linear-quadratic"};
-    bool changed = enumCombo("type", l.type, kTypes);
-    changed |= ImGui::ColorEdit3("color (linear)", &l.color.x, ImGuiColorEditFlags_Float);
-    changed |= ImGui::DragFloat(l.type == ecs::LightType::Directional ? "intensity (lux)" : "intensity (cd)", &l.intensity,
-                                1.0f, 0.0f, 1e9f);
-    changed |= ImGui::DragFloat("range (m, 0 = unlimited)", &l.range, 0.05f, 0.0f, 1e6f);
-    if (l.type == ecs::LightType::Spot) {
-        changed |= ImGui::SliderAngle("inner cone", &l.innerConeAngle, 0.0f, 90.0f);
-        changed |= ImGui::SliderAngle("outer cone", &l.outerConeAngle, 0.0f, 90.0f);
-        l.innerConeAngle = std::min(l.innerConeAngle, l.outerConeAngle);
+void inspectEntity(ecs::Registry& registry, ecs::Entity e, content::AssetCache& assets) {
+    for (const ecs::ComponentInfo& info : ecs::reflectedComponents()) {
+        void* c = registry.getRaw(e, info.id);
+        if (!c) continue;
+        ImGui::PushID(info.name.c_str());
+        if (ImGui::CollapsingHeader(info.name.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+            if (!info.description.empty()) ImGui::TextDisabled("%s", info.description.c_str());
+            if (inspectComponent(info, c, assets)) registry.markChanged(e, info.id);
+            if (ImGui::SmallButton("Remove component")) {
+                registry.removeRaw(e, info.id);
+                ImGui::PopID();
+                return;  // storage moved: stop drawing this entity this frame
+            }
+        }
+        ImGui::PopID();
     }
-    changed |= ImGui::Checkbox("casts shadows", &l.castsShadows);
-    changed |= enumCombo("falloff", l.falloff, kFalloff);
-    if (l.falloff == ecs::LightFalloff::ConstantLinearQuadratic)
-        changed |= ImGui::DragFloat3("constant, linear, quadratic", &l.attenuation.x, 0.01f, 0.0f, 100.0f);
-    return changed;
-}
-
-bool inspect(ecs::Material& m, const content::AssetCache& assets) {
-    static const char* const kAlpha[] = {"opaque", "mask", "blend"};
-    bool changed = ImGui::ColorEdit4("base color (linear)", &m.baseColorFactor.x, ImGuiColorEditFlags_Float);
-    changed |= ImGui::SliderFloat("metallic", &m.metallic, 0.0f, 1.0f);
-    changed |= ImGui::SliderFloat("roughness", &m.roughness, 0.0f, 1.0f);
-    changed |= ImGui::ColorEdit3("emissive", &m.emissive.x, ImGuiColorEditFlags_Float);
-    changed |= ImGui::DragFloat("emissive strength (nits)", &m.emissiveStrength, 0.1f, 0.0f, 1e6f);
-    changed |= enumCombo("alpha mode", m.alphaMode, kAlpha);
-    if (m.alphaMode == ecs::AlphaMode::Mask) changed |= ImGui::SliderFloat("alpha cutoff", &m.alphaCutoff, 0.0f, 1.0f);
-    changed |= ImGui::Checkbox("double sided", &m.doubleSided);
-    changed |= ImGui::DragFloat("normal scale", &m.normalScale, 0.01f, -10.0f, 10.0f);
-    changed |= ImGui::SliderFloat("occlusion strength", &m.occlusionStrength, 0.0f, 1.0f);
-    textureLabel("base color map", m.baseColorTexture, assets);
-    textureLabel("metallic-roughness map", m.metallicRoughnessTexture, assets);
-    textureLabel("normal map", m.normalTexture, assets);
-    textureLabel("occlusion map", m.occlusionTexture, assets);
-    textureLabel("emissive map", m.emissiveTexture, assets);
-    return changed;
-}
-
-bool inspect(ecs::MeshRenderer& mr, const content::AssetCache& assets) {
-    const content::MeshAsset* m = assets.mesh(mr.mesh);
-    if (!m) {
-        ImGui::TextUnformatted("mesh: (none)");
-    } else {
-        ImGui::Text("mesh: %s", m->builtinName.empty() ? m->file.filename().c_str() : ("builtin:" + m->builtinName).c_str());
-        ImGui::Text("%zu vertices, %zu triangles", m->data.vertexCount(), m->data.triangleCount());
+    if (ImGui::BeginCombo("##add", "Add component")) {
+        for (const ecs::ComponentInfo& info : ecs::reflectedComponents())
+            if (!registry.getRaw(e, info.id) && ImGui::Selectable(info.name.c_str())) registry.emplaceRaw(e, info.id);
+        ImGui::EndCombo();
     }
-    return false;
 }
 
 }  // namespace facet::editor

@@ -1,15 +1,18 @@
 #pragma once
-// Inspector widgets for the engine's components. Each returns true when the user changed a value.
-// (The ECS issue replaces these hand-written panels with ones generated from component reflection.)
+// The inspector, generated from component reflection: every reflected component an entity has gets a panel
+// with a widget per field (ranges, units, colours and angles from the field hints), so a newly reflected
+// component appears here with no editor code.
 #include <facet/content/AssetCache.hpp>
-#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Reflection.hpp>
+#include <facet/ecs/Registry.hpp>
 
 namespace facet::editor {
 
-bool inspect(ecs::Transform& t);
-bool inspect(ecs::Camera& c);
-bool inspect(ecs::Light& l);
-bool inspect(ecs::Material& m, const content::AssetCache& assets);
-bool inspect(ecs::MeshRenderer& mr, const content::AssetCache& assets);
+// Draws one component's fields; returns true when the user changed a value.
+bool inspectComponent(const ecs::ComponentInfo& info, void* component, const content::AssetCache& assets);
+
+// Panels for every reflected component of `e`, plus an "Add component" menu. Changes are reported to the
+// registry through markChanged, so change detection (and transform propagation) sees them.
+void inspectEntity(ecs::Registry& registry, ecs::Entity e, content::AssetCache& assets);
 
 }  // namespace facet::editor

@@ -10,9 +10,10 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-h" || a == "--help") {
-            std::puts("usage: facet-editor [SCENE] [--frames N] [--screenshot OUT.png]\n"
+            std::puts("usage: facet-editor [SCENE] [--select NAME] [--frames N] [--screenshot OUT.png]\n"
                       "Opens SCENE (a built-in scene name or a .json file; default showcase) in the editor.\n"
-                      "--frames N quits after N frames; --screenshot writes the last frame, UI included.");
+                      "--select NAME selects that entity; --frames N quits after N frames; --screenshot writes the last\n"
+                      "frame, UI included.");
             return 0;
         } else if (a == "--frames" && i + 1 < argc) {
             options.frames = std::atoi(argv[++i]);
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "facet-editor: error: --frames: expected a positive integer\n");
                 return 2;
             }
+        } else if (a == "--select" && i + 1 < argc) {
+            options.select = argv[++i];
         } else if (a == "--screenshot" && i + 1 < argc) {
             options.screenshot = argv[++i];
         } else if (!a.empty() && a[0] == '-') {

@@ -1,0 +1,55 @@
+// Reflection of the engine's components: the one place their serialised names, units and ranges are written.
+// The scene format, the editor and the glTF mapping all read these descriptions.
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Reflection.hpp>
+
+namespace facet::ecs {
+
+void registerEngineComponents() {
+    constexpr float kDeg = 0.017453292f;
+    constexpr float kMaxF = std::numeric_limits<float>::max();
+    reflect<Transform>("Transform", "Local translation, rotation and scale relative to the parent")
+        .field("translation", &Transform::translation, {.unit = "m"})
+        .field("rotation", &Transform::rotation)
+        .field("scale", &Transform::scale);
+    reflect<Camera>("Camera", "Perspective camera looking down local -Z; physical exposure")
+        .field("verticalFov", &Camera::verticalFov, {.min = 0.01f * kDeg, .max = 179.0f * kDeg, .unit = "rad", .angle = true})
+        .field("nearPlane", &Camera::nearPlane, {.min = 1e-6f, .max = 1e6f, .unit = "m"})
+        .field("aperture", &Camera::aperture, {.min = 0.5f, .max = 128.0f, .unit = "f-stops"})
+        .field("shutter", &Camera::shutter, {.min = 1e-6f, .max = 3600.0f, .unit = "s"})
+        .field("iso", &Camera::iso, {.min = 1.0f, .max = 1e6f, .unit = "ISO"});
+    reflect<Light>("Light", "Punctual light shining down local -Z (KHR_lights_punctual units)")
+        .field("type", &Light::type, {"point", "spot", "directional"})
+        .field("color", &Light::color, {.min = 0.0f, .color = true})
+        .field("intensity", &Light::intensity, {.min = 0.0f, .unit = "cd | lux"})
+        .field("range", &Light::range, {.min = 0.0f, .unit = "m"})
+        .field("innerConeAngle", &Light::innerConeAngle, {.min = 0.0f, .max = 90.0f * kDeg, .unit = "rad", .angle = true})
+        .field("outerConeAngle", &Light::outerConeAngle, {.min = 0.0f, .max = 90.0f * kDeg, .unit = "rad", .angle = true})
+        .field("castsShadows", &Light::castsShadows)
+        .field("falloff", &Light::falloff, {"inverse_square", "constant_linear_quadratic"})
+        .field("attenuation", &Light::attenuation, {.min = 0.0f});
+    reflect<Material>("Material", "glTF 2.0 metallic-roughness material")
+        .field("baseColorFactor", &Material::baseColorFactor, {.min = 0.0f, .color = true})
+        .field("metallic", &Material::metallic, {.min = 0.0f, .max = 1.0f})
+        .field("roughness", &Material::roughness, {.min = 0.0f, .max = 1.0f})
+        .field("emissive", &Material::emissive, {.min = 0.0f, .color = true})
+        .field("emissiveStrength", &Material::emissiveStrength, {.min = 0.0f, .unit = "nits"})
+        .field("baseColorTexture", &Material::baseColorTexture, {.srgb = true})
+        .field("metallicRoughnessTexture", &Material::metallicRoughnessTexture)
+        .field("normalTexture", &Material::normalTexture)
+        .field("normalScale", &Material::normalScale)
+        .field("occlusionTexture", &Material::occlusionTexture)
+        .field("occlusionStrength", &Material::occlusionStrength, {.min = 0.0f, .max = 1.0f})
+        .field("emissiveTexture", &Material::emissiveTexture, {.srgb = true})
+        .field("alphaMode", &Material::alphaMode, {"opaque", "mask", "blend"})
+        .field("alphaCutoff", &Material::alphaCutoff, {.min = 0.0f, .max = 1.0f})
+        .field("doubleSided", &Material::doubleSided);
+    reflect<MeshRenderer>("MeshRenderer", "Draws a mesh asset with the entity's Material")
+        .field("mesh", &MeshRenderer::mesh);
+    reflect<Name>("Name", "Entity name (the scene format stores it as the entity's name)")
+        .field("value", &Name::value)
+        .runtimeOnly();
+    (void)kMaxF;
+}
+
+}  // namespace facet::ecs
