@@ -1,4 +1,5 @@
 // Hierarchy links and incremental transform propagation (see Hierarchy.hpp).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -117,8 +118,17 @@ mat4 localMatrix(const Transform& t) {
 
 namespace {
 
+// Scratch memory kept per registry so incremental updates allocate nothing: a work stack and a stamp per entity
+// slot (an entity is marked in this update when its stamp equals the update's number).
+struct PropagationScratch {
+    std::vector<std::pair<Entity, mat4>> stack;
+    std::vector<std::uint32_t> stamp;
+    std::uint32_t update = 0;
+};
+
 struct Propagation {
     Registry& r;
+    PropagationScratch& scratch;
     std::size_t updated = 0;
     std::size_t nonFinite = 0;
 
@@ -135,7 +145,9 @@ struct Propagation {
 
     // Recomputes `root` (whose parent's world matrix is `parentWorld`) and its whole subtree.
     void subtree(Entity root, const mat4& parentWorld) {
-        std::vector<std::pair<Entity, mat4>> stack{{root, parentWorld}};
+        auto& stack = scratch.stack;
+        stack.clear();
+        stack.emplace_back(root, parentWorld);
         while (!stack.empty()) {
             auto [e, pw] = stack.back();
             stack.pop_back();
@@ -169,7 +181,7 @@ struct Propagation {
 }  // namespace
 
 std::size_t updateAllWorldTransforms(Registry& r) {
-    Propagation prop{r};
+    Propagation prop{r, r.context<PropagationScratch>()};
     std::vector<Entity> roots;
     r.each<Transform>([&](Entity e, const Transform&) {
         if (parentOf(r, e).isNull()) roots.push_back(e);
@@ -193,21 +205,31 @@ std::size_t updateWorldTransforms(Registry& r) {
     changed.insert(changed.end(), relinked.begin(), relinked.end());
     if (changed.empty()) return 0;
     // Mark the changed entities; a changed entity with a changed ancestor is covered by that ancestor's subtree.
-    std::vector<std::uint8_t> mark(r.slotCount(), 0);
+    PropagationScratch& scratch = r.context<PropagationScratch>();
+    if (scratch.stamp.size() < r.slotCount()) scratch.stamp.resize(r.slotCount(), 0);
+    if (++scratch.update == 0) {  // wrapped: clear old stamps
+        std::fill(scratch.stamp.begin(), scratch.stamp.end(), 0);
+        scratch.update = 1;
+    }
+    const std::uint32_t marked = scratch.update;
     for (Entity e : changed)
-        if (r.valid(e)) mark[e.index] = 1;
-    Propagation prop{r};
+        if (r.valid(e)) scratch.stamp[e.index] = marked;
+    Propagation prop{r, scratch};
+    std::vector<Entity> roots;
     for (Entity e : changed) {
-        if (!r.valid(e) || mark[e.index] != 1) continue;
-        mark[e.index] = 2;  // handled (duplicates in the list are skipped)
+        if (!r.valid(e) || scratch.stamp[e.index] != marked) continue;
         bool coveredByAncestor = false;
         for (Entity a = parentOf(r, e); !a.isNull(); a = parentOf(r, a))
-            if (mark[a.index]) {
+            if (scratch.stamp[a.index] == marked) {
                 coveredByAncestor = true;
                 break;
             }
-        if (!coveredByAncestor) prop.subtree(e, prop.worldOfParent(e));
+        if (!coveredByAncestor) roots.push_back(e);
     }
+    // Duplicates in the change list: recompute each root once.
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    for (Entity e : roots) prop.subtree(e, prop.worldOfParent(e));
     prop.report();
     return prop.updated;
 }

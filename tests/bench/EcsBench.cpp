@@ -7,6 +7,7 @@
 // Run: build/release/tests/facet_ecs_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct Velocity {
     float x = 0, y = 0, z = 0;
 };
 struct Mass {
+    float value = 1;
+};
+// The same data as a Sparse-storage component: the per-type choice for components that are toggled often.
+struct SparseMass {
+    static constexpr ecs::Storage kStorage = ecs::Storage::Sparse;
     float value = 1;
 };
 
@@ -116,6 +122,36 @@ void BM_D_AddRemoveMass(benchmark::State& state) {
     perEntity(state, state.range(0));
 }
 
+void BM_C_Sparse_IterateHalfWithMass(benchmark::State& state) {
+    ecs::Registry r;
+    for (std::int64_t i = 0; i < state.range(0); ++i) {
+        const Entity e = r.create(Position{float(i), 0, 0}, Velocity{1, 2, 3});
+        if (i & 1) r.emplace<SparseMass>(e, SparseMass{2});
+    }
+    auto q = r.query<Position, const Velocity, const SparseMass>();
+    for (auto _ : state) {
+        q.each([](Entity, Position& p, const Velocity& v, const SparseMass& m) {
+            const float k = kDt * m.value;
+            p.x += v.x * k;
+            p.y += v.y * k;
+            p.z += v.z * k;
+        });
+        benchmark::ClobberMemory();
+    }
+    perEntity(state, state.range(0) / 2);
+}
+
+void BM_D_Sparse_AddRemoveMass(benchmark::State& state) {
+    ecs::Registry r;
+    std::vector<Entity> entities;
+    for (std::int64_t i = 0; i < state.range(0); ++i) entities.push_back(r.create(Position{}, Velocity{}));
+    for (auto _ : state) {
+        for (Entity e : entities) r.emplace<SparseMass>(e, SparseMass{3});
+        for (Entity e : entities) r.remove<SparseMass>(e);
+    }
+    perEntity(state, state.range(0));
+}
+
 void BM_E_Destroy(benchmark::State& state) {
     std::vector<Entity> entities;
     for (auto _ : state) {
@@ -158,6 +194,24 @@ void BM_Propagate_Full(benchmark::State& state) {
     perEntity(state, std::int64_t(f.nodes.size()));
 }
 
+// 1% of the entities, chosen among leaves, so exactly 1% of world matrices need recomputing: the cost should be
+// ~1% of a full update plus the fixed per-update overhead.
+void BM_Propagate_OnePercentLeavesMoved(benchmark::State& state) {
+    Forest f;
+    std::vector<Entity> leaves;
+    for (Entity e : f.nodes)
+        if (ecs::childrenOf(f.r, e).empty()) leaves.push_back(e);
+    std::mt19937 rng(13);
+    std::shuffle(leaves.begin(), leaves.end(), rng);
+    leaves.resize(f.nodes.size() / 100);
+    for (auto _ : state) {
+        for (Entity e : leaves) f.r.patch<ecs::Transform>(e, [](ecs::Transform& t) { t.translation.x += 0.01f; });
+        benchmark::DoNotOptimize(ecs::updateWorldTransforms(f.r));
+    }
+    perEntity(state, std::int64_t(f.nodes.size()));
+}
+
+// 1% of the entities chosen anywhere: their descendants move too (about 4.6% of the forest).
 void BM_Propagate_OnePercentMoved(benchmark::State& state) {
     Forest f;
     std::mt19937 rng(11);
@@ -178,6 +232,9 @@ BENCHMARK(BM_B_Iterate)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_C_IterateHalfWithMass)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_D_AddRemoveMass)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_E_Destroy)->Arg(10'000)->Arg(1'000'000);
+BENCHMARK(BM_C_Sparse_IterateHalfWithMass)->Arg(10'000)->Arg(1'000'000);
+BENCHMARK(BM_D_Sparse_AddRemoveMass)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_Propagate_Full);
 BENCHMARK(BM_Propagate_OnePercentMoved);
+BENCHMARK(BM_Propagate_OnePercentLeavesMoved);
 BENCHMARK_MAIN();
