@@ -13,7 +13,12 @@ Engine::Engine(EngineSettings settings) : settings_(settings) {
     settings_.maxFixedStepsPerFrame = std::max(settings_.maxFixedStepsPerFrame, 1);
 }
 
-void Engine::addFixedSystem(std::string name, System system) { fixedSystems_.push_back({std::move(name), std::move(system)}); }
+void Engine::addFixedSystem(std::string name, System system) { addParallelSystem(std::move(name), std::move(system)).exclusive(); }
+
+ecs::Scheduler::SystemBuilder Engine::addParallelSystem(std::string name, System system) {
+    const double dt = settings_.fixedTimestep;
+    return scheduler_.add(std::move(name), [run = std::move(system), dt](ecs::Registry& r) { run(r, dt); });
+}
 void Engine::addFrameSystem(std::string name, System system) { frameSystems_.push_back({std::move(name), std::move(system)}); }
 
 void Engine::update(double frameSeconds) {
@@ -21,7 +26,11 @@ void Engine::update(double frameSeconds) {
     accumulator_ += frameSeconds;
     int steps = 0;
     while (accumulator_ >= settings_.fixedTimestep && steps < settings_.maxFixedStepsPerFrame) {
-        for (auto& s : fixedSystems_) s.run(registry_, settings_.fixedTimestep);
+        if (scheduler_.size()) {
+            if (!jobs_) jobs_ = std::make_unique<core::JobSystem>(settings_.threads);
+            scheduler_.run(registry_, *jobs_);
+        }
+        registry_.advanceTick();
         accumulator_ -= settings_.fixedTimestep;
         ++fixedSteps_;
         ++steps;

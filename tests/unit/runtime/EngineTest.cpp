@@ -52,3 +52,18 @@ TEST(EngineTest, LoadSceneReportsMissingFiles) {
     ASSERT_TRUE(engine.loadScene("showcase"));
     EXPECT_GT(engine.registry().aliveCount(), 25u);
 }
+
+TEST(EngineTest, ParallelSystemsDeclareAccessAndShareAStage) {
+    runtime::Engine engine({.fixedTimestep = 0.01, .maxFixedStepsPerFrame = 8, .threads = 2});
+    const auto e = engine.registry().create(ecs::Transform{}, ecs::Light{});
+    engine.addParallelSystem("spin", [&](ecs::Registry& r, double) {
+        r.patch<ecs::Transform>(e, [](ecs::Transform& t) { t.translation.x += 1; });
+    }).writes<ecs::Transform>();
+    engine.addParallelSystem("dim", [&](ecs::Registry& r, double) { r.get<ecs::Light>(e).intensity *= 0.5f; }).writes<ecs::Light>();
+    engine.addFixedSystem("serial", [](ecs::Registry&, double) {});
+    EXPECT_EQ(engine.scheduler().stages(), (std::vector<std::vector<std::string>>{{"spin", "dim"}, {"serial"}}));
+    engine.update(0.02);
+    EXPECT_EQ(engine.registry().get<ecs::Transform>(e).translation.x, 2.0f);
+    EXPECT_EQ(engine.registry().get<ecs::Light>(e).intensity, 25.0f);
+    EXPECT_NEAR(engine.registry().get<ecs::WorldTransform>(e).matrix[3].x, 2.0f, 1e-6f);
+}

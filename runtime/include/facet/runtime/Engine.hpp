@@ -5,19 +5,23 @@
 // transform propagation, so that render extraction sees current world matrices.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <facet/content/AssetCache.hpp>
 #include <facet/core/Error.hpp>
+#include <facet/core/JobSystem.hpp>
 #include <facet/ecs/Registry.hpp>
+#include <facet/ecs/Scheduler.hpp>
 
 namespace facet::runtime {
 
 struct EngineSettings {
     double fixedTimestep = 1.0 / 60.0;  // seconds
     int maxFixedStepsPerFrame = 8;
+    unsigned threads = 0;  // job system size for parallel systems; 0: one per hardware thread
 };
 
 class Engine {
@@ -26,9 +30,15 @@ public:
 
     explicit Engine(EngineSettings settings = {});
 
-    // Systems run in registration order.
+    // Fixed-step systems go through ecs::Scheduler. addFixedSystem registers an `exclusive` system (it may do
+    // anything, so it runs alone, in registration order); addParallelSystem returns the builder on which the
+    // system declares what it reads and writes, so that non-conflicting systems run concurrently. The step's
+    // dt is fixedTimestep. The builder is valid until the next add call.
     void addFixedSystem(std::string name, System system);
+    ecs::Scheduler::SystemBuilder addParallelSystem(std::string name, System system);
+    // Once per update, after the fixed steps, with the frame's real dt; in registration order.
     void addFrameSystem(std::string name, System system);
+    const ecs::Scheduler& scheduler() const { return scheduler_; }
     void update(double frameSeconds);
 
     // Loads a built-in scene by name, or a scene file, adding its entities to the registry.
@@ -50,7 +60,9 @@ private:
     EngineSettings settings_;
     ecs::Registry registry_;
     content::AssetCache assets_;
-    std::vector<NamedSystem> fixedSystems_, frameSystems_;
+    ecs::Scheduler scheduler_;
+    std::unique_ptr<core::JobSystem> jobs_;  // created on the first fixed step
+    std::vector<NamedSystem> frameSystems_;
     double accumulator_ = 0.0;
     std::uint64_t fixedSteps_ = 0;
 };
