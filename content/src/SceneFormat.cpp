@@ -162,20 +162,23 @@ struct FieldReader {
     // Reads every reflected field of `info` present in the object into `value`.
     void readComponent(const ecs::ComponentInfo& info, void* value) {
         for (const ecs::FieldInfo& f : info.fields) {
-            switch (f.kind) {
-                case ecs::FieldKind::Float: (*this)(f.name, ecs::fieldRef<float>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Bool: (*this)(f.name, ecs::fieldRef<bool>(value, f)); break;
-                case ecs::FieldKind::Int: (*this)(f.name, ecs::fieldRef<int>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Vec3: (*this)(f.name, ecs::fieldRef<vec3>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Vec4: (*this)(f.name, ecs::fieldRef<vec4>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Quat: (*this)(f.name, ecs::fieldRef<quat>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Enum: readEnum(f.name, ecs::fieldRef<int>(value, f), f.enumNames); break;
-                case ecs::FieldKind::String: (*this)(f.name, ecs::fieldRef<std::string>(value, f)); break;
-                case ecs::FieldKind::Mesh: readMesh(f.name, ecs::fieldRef<MeshHandle>(value, f)); break;
-                case ecs::FieldKind::Texture:
-                    readTexture(f.name, ecs::fieldRef<TextureHandle>(value, f), f.hints.srgb ? ColorSpace::Srgb : ColorSpace::Linear);
-                    break;
-            }
+            ecs::visitField(f, value, [&](auto& v) {
+                using T = std::remove_cvref_t<decltype(v)>;
+                if constexpr (std::is_same_v<T, MeshHandle>) {
+                    readMesh(f.name, v);
+                } else if constexpr (std::is_same_v<T, TextureHandle>) {
+                    readTexture(f.name, v, f.hints.srgb ? ColorSpace::Srgb : ColorSpace::Linear);
+                } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+                    (*this)(f.name, v);
+                } else if constexpr (std::is_same_v<T, int>) {
+                    if (f.kind == ecs::FieldKind::Enum)
+                        readEnum(f.name, v, f.enumNames);
+                    else
+                        (*this)(f.name, v, rangeOf(f));
+                } else {
+                    (*this)(f.name, v, rangeOf(f));
+                }
+            });
         }
         rejectUnknownKeys();
     }
@@ -308,7 +311,6 @@ struct FieldWriter {
     }
     void operator()(std::string_view name, bool v) { object[std::string(name)] = v; }
     void operator()(std::string_view name, const std::string& v) { object[std::string(name)] = v; }
-    void operator()(std::string_view name, int v, Range) { object[std::string(name)] = v; }
     template <class Ref>
     void writeRef(std::string_view name, const Ref& handle) {
         if (handle.isNull()) return;
@@ -321,22 +323,21 @@ struct FieldWriter {
     }
     void writeComponent(const ecs::ComponentInfo& info, const void* value) {
         for (const ecs::FieldInfo& f : info.fields) {
-            switch (f.kind) {
-                case ecs::FieldKind::Float: (*this)(f.name, ecs::fieldRef<float>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Bool: (*this)(f.name, ecs::fieldRef<bool>(value, f)); break;
-                case ecs::FieldKind::Int: (*this)(f.name, ecs::fieldRef<int>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Vec3: (*this)(f.name, ecs::fieldRef<vec3>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Vec4: (*this)(f.name, ecs::fieldRef<vec4>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Quat: (*this)(f.name, ecs::fieldRef<quat>(value, f), rangeOf(f)); break;
-                case ecs::FieldKind::Enum: {
-                    const int v = ecs::fieldRef<int>(value, f);
-                    object[f.name] = v >= 0 && std::size_t(v) < f.enumNames.size() ? ojson(f.enumNames[std::size_t(v)]) : ojson(v);
-                    break;
+            ecs::visitField(f, value, [&](const auto& v) {
+                using T = std::remove_cvref_t<decltype(v)>;
+                if constexpr (std::is_same_v<T, MeshHandle> || std::is_same_v<T, TextureHandle>) {
+                    writeRef(f.name, v);
+                } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+                    (*this)(f.name, v);
+                } else if constexpr (std::is_same_v<T, int>) {
+                    if (f.kind == ecs::FieldKind::Enum && v >= 0 && std::size_t(v) < f.enumNames.size())
+                        object[f.name] = f.enumNames[std::size_t(v)];
+                    else
+                        object[f.name] = v;
+                } else {
+                    (*this)(f.name, v, rangeOf(f));
                 }
-                case ecs::FieldKind::String: (*this)(f.name, ecs::fieldRef<std::string>(value, f)); break;
-                case ecs::FieldKind::Mesh: writeRef(f.name, ecs::fieldRef<MeshHandle>(value, f)); break;
-                case ecs::FieldKind::Texture: writeRef(f.name, ecs::fieldRef<TextureHandle>(value, f)); break;
-            }
+            });
         }
     }
 };

@@ -84,6 +84,18 @@ std::uint32_t Registry::removeEdge(Archetype& from, ComponentId id) {
     return from.removeEdge[id];
 }
 
+void Registry::fillHole(Archetype& a, std::uint32_t row) {
+    // The row's values are gone (relocated or destroyed): move the last row into it and drop the last slot.
+    const std::uint32_t last = static_cast<std::uint32_t>(a.entities.size() - 1);
+    if (row != last) {
+        for (auto& col : a.columns) col.relocateTo(last, col, row);
+        const Entity moved = a.entities[last];
+        a.entities[row] = moved;
+        records_[moved.index].row = row;
+    }
+    a.entities.pop_back();
+}
+
 std::uint32_t Registry::moveRow(Entity e, std::uint32_t toIndex) {
     Record& rec = records_[e.index];
     Archetype& src = *archetypes_[rec.archetype];
@@ -99,15 +111,7 @@ std::uint32_t Registry::moveRow(Entity e, std::uint32_t toIndex) {
         else
             from.destroyAt(row);
     }
-    // Fill the hole with the source's last row.
-    const std::uint32_t last = static_cast<std::uint32_t>(src.entities.size() - 1);
-    if (row != last) {
-        for (auto& col : src.columns) col.relocateTo(last, col, row);
-        const Entity moved = src.entities[last];
-        src.entities[row] = moved;
-        records_[moved.index].row = row;
-    }
-    src.entities.pop_back();
+    fillHole(src, row);
     rec.archetype = toIndex;
     rec.row = newRow;
     return newRow;
@@ -206,16 +210,8 @@ bool Registry::destroy(Entity e) {
         if (observed_.test(ComponentId(id))) notify(observers_[id].removed, e);
         sparse_[id]->erase(e);
     }
-    const std::uint32_t row = rec.row;
-    for (auto& col : a.columns) col.destroyAt(row);
-    const std::uint32_t last = static_cast<std::uint32_t>(a.entities.size() - 1);
-    if (row != last) {
-        for (auto& col : a.columns) col.relocateTo(last, col, row);
-        const Entity moved = a.entities[last];
-        a.entities[row] = moved;
-        records_[moved.index].row = row;
-    }
-    a.entities.pop_back();
+    for (auto& col : a.columns) col.destroyAt(rec.row);
+    fillHole(a, rec.row);
     rec.alive = false;
     ++rec.version;
     freeList_.push_back(e.index);

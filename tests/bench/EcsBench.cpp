@@ -95,42 +95,16 @@ void BM_B_Iterate(benchmark::State& state) {
     perEntity(state, state.range(0));
 }
 
-void BM_C_IterateHalfWithMass(benchmark::State& state) {
-    ecs::Registry r;
-    fill(r, state.range(0), true);
-    auto q = r.query<Position, const Velocity, const Mass>();
-    for (auto _ : state) {
-        q.each([](Entity, Position& p, const Velocity& v, const Mass& m) {
-            const float k = kDt * m.value;
-            p.x += v.x * k;
-            p.y += v.y * k;
-            p.z += v.z * k;
-        });
-        benchmark::ClobberMemory();
-    }
-    perEntity(state, state.range(0) / 2);
-}
-
-void BM_D_AddRemoveMass(benchmark::State& state) {
-    ecs::Registry r;
-    std::vector<Entity> entities;
-    for (std::int64_t i = 0; i < state.range(0); ++i) entities.push_back(r.create(Position{}, Velocity{}));
-    for (auto _ : state) {
-        for (Entity e : entities) r.emplace<Mass>(e, Mass{3});
-        for (Entity e : entities) r.remove<Mass>(e);
-    }
-    perEntity(state, state.range(0));
-}
-
-void BM_C_Sparse_IterateHalfWithMass(benchmark::State& state) {
+template <class MassType>
+void iterateHalfWithMass(benchmark::State& state) {
     ecs::Registry r;
     for (std::int64_t i = 0; i < state.range(0); ++i) {
         const Entity e = r.create(Position{float(i), 0, 0}, Velocity{1, 2, 3});
-        if (i & 1) r.emplace<SparseMass>(e, SparseMass{2});
+        if (i & 1) r.emplace<MassType>(e, MassType{2});
     }
-    auto q = r.query<Position, const Velocity, const SparseMass>();
+    auto q = r.query<Position, const Velocity, const MassType>();
     for (auto _ : state) {
-        q.each([](Entity, Position& p, const Velocity& v, const SparseMass& m) {
+        q.each([](Entity, Position& p, const Velocity& v, const MassType& m) {
             const float k = kDt * m.value;
             p.x += v.x * k;
             p.y += v.y * k;
@@ -140,17 +114,22 @@ void BM_C_Sparse_IterateHalfWithMass(benchmark::State& state) {
     }
     perEntity(state, state.range(0) / 2);
 }
+void BM_C_IterateHalfWithMass(benchmark::State& state) { iterateHalfWithMass<Mass>(state); }
+void BM_C_Sparse_IterateHalfWithMass(benchmark::State& state) { iterateHalfWithMass<SparseMass>(state); }
 
-void BM_D_Sparse_AddRemoveMass(benchmark::State& state) {
+template <class MassType>
+void addRemoveMass(benchmark::State& state) {
     ecs::Registry r;
     std::vector<Entity> entities;
     for (std::int64_t i = 0; i < state.range(0); ++i) entities.push_back(r.create(Position{}, Velocity{}));
     for (auto _ : state) {
-        for (Entity e : entities) r.emplace<SparseMass>(e, SparseMass{3});
-        for (Entity e : entities) r.remove<SparseMass>(e);
+        for (Entity e : entities) r.emplace<MassType>(e, MassType{3});
+        for (Entity e : entities) r.remove<MassType>(e);
     }
     perEntity(state, state.range(0));
 }
+void BM_D_AddRemoveMass(benchmark::State& state) { addRemoveMass<Mass>(state); }
+void BM_D_Sparse_AddRemoveMass(benchmark::State& state) { addRemoveMass<SparseMass>(state); }
 
 void BM_E_Destroy(benchmark::State& state) {
     std::vector<Entity> entities;

@@ -126,3 +126,26 @@ const F& fieldRef(const void* component, const FieldInfo& f) {
 }
 
 }  // namespace facet::ecs
+
+namespace facet::ecs {
+
+// Calls visit(value) with the field as its C++ type (float, bool, int, vec3, vec4, quat, std::string, MeshHandle,
+// TextureHandle; enums as int): the one switch over field kinds that readers, writers and widgets share.
+template <class Component, class V>
+decltype(auto) visitField(const FieldInfo& f, Component* component, V&& visit) {
+    switch (f.kind) {
+        case FieldKind::Float: return visit(fieldRef<float>(component, f));
+        case FieldKind::Bool: return visit(fieldRef<bool>(component, f));
+        case FieldKind::Int:
+        case FieldKind::Enum: return visit(fieldRef<int>(component, f));
+        case FieldKind::Vec3: return visit(fieldRef<vec3>(component, f));
+        case FieldKind::Vec4: return visit(fieldRef<vec4>(component, f));
+        case FieldKind::Quat: return visit(fieldRef<quat>(component, f));
+        case FieldKind::String: return visit(fieldRef<std::string>(component, f));
+        case FieldKind::Mesh: return visit(fieldRef<MeshHandle>(component, f));
+        case FieldKind::Texture: return visit(fieldRef<TextureHandle>(component, f));
+    }
+    return visit(fieldRef<float>(component, f));  // unreachable for valid kinds
+}
+
+}  // namespace facet::ecs

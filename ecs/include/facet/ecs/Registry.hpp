@@ -186,6 +186,7 @@ private:
     // Moves e's row from its archetype to `to`: shared columns relocate, dropped ones are destroyed, new ones are
     // left uninitialised. Returns the new row.
     std::uint32_t moveRow(Entity e, std::uint32_t to);
+    void fillHole(detail::Archetype& a, std::uint32_t row);
     detail::SparseSet& sparse(ComponentId id);
     bool hasUnchecked(Entity e, ComponentId id) const;
     void* getUnchecked(Entity e, ComponentId id);
