@@ -126,6 +126,15 @@ MeshHandle AssetCache::addMesh(MeshData data) {
     return MeshHandle{index, 0};
 }
 
+TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key) {
+    const std::string fullKey = key + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
+    if (auto it = textureByKey_.find(fullKey); it != textureByKey_.end()) return TextureHandle{it->second, 0};
+    const auto index = static_cast<std::uint32_t>(textures_.size());
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image)});
+    textureByKey_.emplace(fullKey, index);
+    return TextureHandle{index, 0};
+}
+
 const MeshAsset* AssetCache::mesh(MeshHandle h) const {
     return !h.isNull() && h.index < meshes_.size() && h.generation == 0 ? &meshes_[h.index] : nullptr;
 }
@@ -146,6 +155,7 @@ core::Expected<std::string> AssetCache::uriFor(MeshHandle h, const std::filesyst
 core::Expected<std::string> AssetCache::uriFor(TextureHandle h, const std::filesystem::path& sceneDir) const {
     const TextureAsset* t = texture(h);
     if (!t) return core::fail("", "", "stale or null texture handle");
+    if (t->file.empty()) return core::fail("", "", "embedded texture has no file to reference");
     std::error_code ec;
     return std::filesystem::relative(t->file, std::filesystem::weakly_canonical(sceneDir, ec), ec).generic_string();
 }

@@ -1,8 +1,12 @@
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include <facet/content/BuiltinScenes.hpp>
+#include <facet/content/GltfImporter.hpp>
+#include <facet/core/Log.hpp>
 #include <facet/content/SceneFormat.hpp>
+#include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 #include <facet/runtime/Engine.hpp>
 
@@ -40,7 +44,73 @@ void Engine::update(double frameSeconds) {
     ecs::updateWorldTransforms(registry_);
 }
 
+namespace {
+
+// A model file brings geometry but often no camera or light: add a camera that frames the model's bounds
+// (looking down -Z from the front, slightly above) and a three-point light rig scaled to its size.
+void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
+    vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    r.each<ecs::MeshRenderer, ecs::WorldTransform>([&](ecs::Entity, const ecs::MeshRenderer& mr, const ecs::WorldTransform& w) {
+        const content::MeshAsset* m = assets.mesh(mr.mesh);
+        if (!m || !isFinite(w.matrix)) return;
+        const content::Bounds b = m->data.bounds();
+        for (int i = 0; i < 8; ++i) {
+            const vec3 corner((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+            const vec3 p = vec3(w.matrix * vec4(corner, 1.0f));
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    });
+    if (lo.x > hi.x) lo = hi = vec3(0.0f);
+    const vec3 center = (lo + hi) * 0.5f;
+    const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
+    bool hasCamera = false, hasLight = false;
+    r.each<ecs::Camera>([&](ecs::Entity, const ecs::Camera&) { hasCamera = true; });
+    r.each<ecs::Light>([&](ecs::Entity, const ecs::Light&) { hasLight = true; });
+    if (!hasCamera) {
+        ecs::Camera cam;
+        cam.nearPlane = radius * 0.01f;
+        // f/1.4, 1/30 s, ISO 1600: EV100 1.9, which exposes the rig's few lux of illuminance to mid-grey.
+        cam.aperture = 1.4f;
+        cam.shutter = 1.0f / 30.0f;
+        cam.iso = 1600.0f;
+        const float distance = radius / std::sin(cam.verticalFov * 0.5f) * 1.1f;
+        const quat pitch = glm::angleAxis(-0.25f, vec3(1, 0, 0));
+        const vec3 eye = center + pitch * vec3(0, 0, distance);
+        r.create(ecs::Name{"Default camera"}, ecs::Transform{eye, pitch}, cam);
+    }
+    if (!hasLight) {
+        // Key, fill and rim as directional lights in lux, so they light any scale of model alike.
+        struct RigLight {
+            const char* name;
+            vec3 euler;
+            float lux;
+        } rig[] = {{"Key light", vec3(-0.6f, 0.5f, 0), 8.0f}, {"Fill light", vec3(-0.3f, -0.9f, 0), 3.0f},
+                   {"Rim light", vec3(-0.5f, 2.8f, 0), 4.0f}};
+        for (const RigLight& l : rig) {
+            ecs::Light light;
+            light.type = ecs::LightType::Directional;
+            light.intensity = l.lux;
+            r.create(ecs::Name{l.name}, ecs::Transform{vec3(0.0f), quat(l.euler)}, light);
+        }
+    }
+}
+
+bool isModelFile(std::string_view path) {
+    return path.ends_with(".gltf") || path.ends_with(".glb") || path.ends_with(".GLTF") || path.ends_with(".GLB");
+}
+
+}  // namespace
+
 core::Expected<void> Engine::loadScene(std::string_view sceneOrFile) {
+    if (isModelFile(sceneOrFile)) {
+        auto imported = content::importGltf(std::string(sceneOrFile), registry_, assets_);
+        if (!imported) return std::unexpected(imported.error());
+        ecs::updateWorldTransforms(registry_);
+        addViewingRig(registry_, assets_);
+        ecs::updateWorldTransforms(registry_);
+        return {};
+    }
     auto loaded = content::isBuiltinScene(sceneOrFile) ? content::loadBuiltinScene(sceneOrFile, registry_, assets_)
                                                        : content::loadScene(std::string(sceneOrFile), registry_, assets_);
     if (!loaded) return std::unexpected(loaded.error());

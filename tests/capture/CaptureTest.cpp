@@ -47,7 +47,7 @@ TEST_P(CaptureTest, MatchesGolden) {
     ASSERT_TRUE(specText) << specText.error().toString();
     const auto spec = nlohmann::json::parse(*specText);
     std::string scene = spec.at("scene").get<std::string>();
-    if (scene.ends_with(".json")) scene = (kSourceDir / scene).string();
+    if (scene.find('/') != std::string::npos) scene = (kSourceDir / scene).string();  // a path, not a built-in name
     const int width = spec.at("size").at(0).get<int>(), height = spec.at("size").at(1).get<int>();
     test::CompareTolerance tolerance;
     tolerance.channelThreshold = spec.at("tolerance").at("channel").get<double>() / 255.0;

@@ -145,3 +145,14 @@ TEST(RegistryContextTest, ContextIsAPerRegistrySingleton) {
     EXPECT_EQ(r1.context<Settings>().quality, 7);
     EXPECT_EQ(r2.context<Settings>().quality, 3);
 }
+
+TEST(ComponentTypeTest, QualifiedTypesShareTheirPlainTypesId) {
+    EXPECT_EQ(ecs::componentId<const A&>(), ecs::componentId<A>());
+    EXPECT_EQ(ecs::componentId<A&>(), ecs::componentId<A>());
+    EXPECT_EQ(ecs::componentId<const A>(), ecs::componentId<A>());
+    ecs::Registry r;
+    const A value{7};
+    const Entity e = r.create(value);  // Ts = const A&
+    ASSERT_TRUE(r.has<A>(e));
+    EXPECT_EQ(r.get<A>(e).v, 7);
+}

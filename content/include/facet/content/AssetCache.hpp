@@ -40,6 +40,8 @@ public:
                                                    ColorSpace colorSpace, const std::string& field = "texture");
     // Registers an in-memory mesh (tests, generated content); it has no URI and cannot be saved by reference.
     MeshHandle addMesh(MeshData data);
+    // Registers a decoded image under `key` (e.g. "model.glb#image3"); the same key returns the same handle.
+    TextureHandle addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key);
 
     const MeshAsset* mesh(MeshHandle h) const;
     const TextureAsset* texture(TextureHandle h) const;

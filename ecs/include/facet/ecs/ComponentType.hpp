@@ -69,11 +69,15 @@ ComponentType makeComponentType() {
 }  // namespace detail
 
 // The id of T (registered on first call, then a load of a function-local static).
+// const / reference variants forward to the plain type, so `const T&` and `T` share one id.
 template <class T>
 ComponentId componentId() {
-    using U = std::remove_cvref_t<T>;
-    static const ComponentId id = detail::registerComponentType(detail::makeComponentType<U>());
-    return id;
+    if constexpr (!std::is_same_v<T, std::remove_cvref_t<T>>) {
+        return componentId<std::remove_cvref_t<T>>();
+    } else {
+        static const ComponentId id = detail::registerComponentType(detail::makeComponentType<T>());
+        return id;
+    }
 }
 
 inline const ComponentType& componentType(ComponentId id) { return detail::gComponentTypes[id]; }

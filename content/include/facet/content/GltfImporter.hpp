@@ -1,0 +1,34 @@
+#pragma once
+// glTF 2.0 import (.gltf with external or data-URI buffers and images, .glb) through tinygltf.
+//
+// Nodes become entities with Transform and hierarchy (TRS, or a matrix decomposed into TRS; a matrix with shear
+// is rejected). Each mesh primitive becomes an entity with MeshRenderer and Material under its node; triangle
+// strips and fans are converted to triangles, points and lines are skipped with a warning. Accessors are read
+// with bounds checks (strides, normalised integers, sparse accessors); indices past the vertex count and
+// non-finite positions are errors. Missing normals are generated (area-weighted), tangents from the UVs.
+// Cameras (perspective) become Camera, KHR_lights_punctual lights become Light in the same units. Materials:
+// metallic-roughness factors and textures, normal scale, occlusion strength, emissive (+ KHR_materials_emissive
+// _strength), alpha mode and cutoff, double-sided. An unsupported extension in extensionsRequired fails with its
+// name; an unsupported optional one is a warning. Files referenced by the asset must stay inside its directory.
+//
+// Nothing is created in the registry unless the whole file imports.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <facet/content/AssetCache.hpp>
+#include <facet/core/Error.hpp>
+#include <facet/ecs/Registry.hpp>
+
+namespace facet::content {
+
+struct GltfImport {
+    std::vector<ecs::Entity> roots;     // the scene's root nodes
+    std::vector<ecs::Entity> entities;  // every entity created
+    std::vector<std::string> warnings;  // also logged
+    std::size_t cameras = 0, lights = 0, meshes = 0;
+};
+
+core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets);
+
+}  // namespace facet::content

@@ -1,0 +1,422 @@
+// glTF 2.0 importer (see GltfImporter.hpp). tinygltf parses the JSON/GLB and decodes images; file reads go
+// through our callback, which refuses paths outside the asset's directory. Then, in order: validate the node
+// graph, build meshes and materials, and only then create entities.
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <set>
+
+#include <facet/content/GltfImporter.hpp>
+#include <facet/core/File.hpp>
+#include <facet/core/Log.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Hierarchy.hpp>
+
+#include "GltfAccessor.hpp"
+
+namespace facet::content {
+namespace {
+
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+
+struct FsContext {
+    std::filesystem::path root;
+    std::string refused;  // the first refused path, for the error message
+};
+
+bool fileExists(const std::string& path, void* user) {
+    auto* ctx = static_cast<FsContext*>(user);
+    auto rel = std::filesystem::path(path).lexically_relative(ctx->root);
+    auto resolved = AssetCache::resolve(rel.generic_string(), ctx->root, "uri");
+    std::error_code ec;
+    return resolved && std::filesystem::is_regular_file(*resolved, ec);
+}
+
+std::string expandPath(const std::string& path, void*) { return path; }
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    auto* ctx = static_cast<FsContext*>(user);
+    const auto rel = std::filesystem::path(path).lexically_relative(ctx->root);
+    auto resolved = AssetCache::resolve(rel.generic_string(), ctx->root, "uri");
+    if (!resolved) {
+        if (ctx->refused.empty()) ctx->refused = path;
+        if (err) *err += resolved.error().message + "\n";
+        return false;
+    }
+    auto bytes = core::readFile(*resolved, std::size_t(1) << 30);
+    if (!bytes) {
+        if (err) *err += bytes.error().toString() + "\n";
+        return false;
+    }
+    out->assign(bytes->begin(), bytes->end());
+    return true;
+}
+
+bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err = "writing is not supported during import";
+    return false;
+}
+
+ImageRgba8 toRgba8(const tinygltf::Image& img) {
+    ImageRgba8 out{img.width, img.height, std::vector<std::uint8_t>(std::size_t(img.width) * std::size_t(img.height) * 4, 255)};
+    const int c = img.component;
+    const int bytes = img.bits == 16 ? 2 : 1;
+    for (std::size_t i = 0; i < std::size_t(img.width) * std::size_t(img.height); ++i) {
+        for (int k = 0; k < 4; ++k) {
+            const int src = c >= 3 ? (k < c ? k : -1) : (k < 3 ? 0 : (c == 2 ? 1 : -1));
+            if (src < 0) continue;
+            const std::size_t at = (i * std::size_t(c) + std::size_t(src)) * std::size_t(bytes);
+            if (at + std::size_t(bytes) > img.image.size()) continue;
+            out.pixels[i * 4 + std::size_t(k)] = bytes == 2 ? img.image[at + 1] : img.image[at];  // 16-bit: high byte (LE)
+        }
+    }
+    return out;
+}
+
+struct Importer {
+    const std::filesystem::path& file;
+    const std::string fileName;
+    tinygltf::Model model;
+    AssetCache& assets;
+    GltfImport result;
+    std::vector<std::vector<std::pair<MeshHandle, int>>> meshPrimitives;  // per glTF mesh: (mesh, material)
+    std::vector<ecs::Material> materials;
+
+    void warn(const std::string& message) {
+        result.warnings.push_back(message);
+        core::logWarning(fileName + ": " + message);
+    }
+
+    core::Expected<TextureHandle> texture(int index, ColorSpace cs, const std::string& field) {
+        if (index < 0) return TextureHandle{};
+        if (std::size_t(index) >= model.textures.size())
+            return core::fail(fileName, field, "texture " + std::to_string(index) + " does not exist");
+        const int source = model.textures[std::size_t(index)].source;
+        if (source < 0 || std::size_t(source) >= model.images.size())
+            return core::fail(fileName, field, "texture " + std::to_string(index) + " has no valid image");
+        const tinygltf::Image& img = model.images[std::size_t(source)];
+        if (img.width <= 0 || img.height <= 0 || img.image.empty()) {
+            warn(field + ": image " + std::to_string(source) + " could not be decoded; using no texture");
+            return TextureHandle{};
+        }
+        if (img.width > kMaxImageDimension || img.height > kMaxImageDimension)
+            return core::fail(fileName, field, "image " + std::to_string(source) + " is larger than 16384 on a side");
+        return assets.addTexture(toRgba8(img), cs, std::filesystem::absolute(file).string() + "#image" + std::to_string(source));
+    }
+
+    core::Expected<void> buildMaterials() {
+        for (std::size_t i = 0; i < model.materials.size(); ++i) {
+            const tinygltf::Material& g = model.materials[i];
+            const std::string at = "materials/" + std::to_string(i);
+            ecs::Material m;
+            const auto& pbr = g.pbrMetallicRoughness;
+            for (int c = 0; c < 4 && std::size_t(c) < pbr.baseColorFactor.size(); ++c) m.baseColorFactor[c] = float(pbr.baseColorFactor[std::size_t(c)]);
+            m.metallic = float(pbr.metallicFactor);
+            m.roughness = float(pbr.roughnessFactor);
+            for (int c = 0; c < 3 && std::size_t(c) < g.emissiveFactor.size(); ++c) m.emissive[c] = float(g.emissiveFactor[std::size_t(c)]);
+            if (auto it = g.extensions.find("KHR_materials_emissive_strength"); it != g.extensions.end() &&
+                                                                             it->second.Has("emissiveStrength"))
+                m.emissiveStrength = float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+            m.normalScale = float(g.normalTexture.scale);
+            m.occlusionStrength = float(g.occlusionTexture.strength);
+            m.alphaMode = g.alphaMode == "MASK" ? ecs::AlphaMode::Mask : g.alphaMode == "BLEND" ? ecs::AlphaMode::Blend : ecs::AlphaMode::Opaque;
+            m.alphaCutoff = float(g.alphaCutoff);
+            m.doubleSided = g.doubleSided;
+            struct Slot {
+                int index, texCoord;
+                const tinygltf::ExtensionMap* ext;
+                TextureHandle* out;
+                ColorSpace cs;
+                const char* name;
+            } slots[] = {
+                {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions, &m.baseColorTexture, ColorSpace::Srgb, "baseColorTexture"},
+                {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions, &m.metallicRoughnessTexture, ColorSpace::Linear, "metallicRoughnessTexture"},
+                {g.normalTexture.index, g.normalTexture.texCoord, &g.normalTexture.extensions, &m.normalTexture, ColorSpace::Linear, "normalTexture"},
+                {g.occlusionTexture.index, g.occlusionTexture.texCoord, &g.occlusionTexture.extensions, &m.occlusionTexture, ColorSpace::Linear, "occlusionTexture"},
+                {g.emissiveTexture.index, g.emissiveTexture.texCoord, &g.emissiveTexture.extensions, &m.emissiveTexture, ColorSpace::Srgb, "emissiveTexture"},
+            };
+            for (const Slot& s : slots) {
+                if (s.index < 0) continue;
+                if (s.texCoord != 0) warn(at + "/" + s.name + ": texCoord " + std::to_string(s.texCoord) + " is not supported yet; using TEXCOORD_0");
+                if (s.ext->count("KHR_texture_transform")) warn(at + "/" + s.name + ": KHR_texture_transform is not applied yet");
+                auto h = texture(s.index, s.cs, at + "/" + s.name);
+                if (!h) return std::unexpected(h.error());
+                *s.out = *h;
+            }
+            materials.push_back(m);
+        }
+        return {};
+    }
+
+    core::Expected<MeshData> primitive(const tinygltf::Primitive& p, const std::string& at) {
+        MeshData mesh;
+        auto pos = p.attributes.find("POSITION");
+        if (pos == p.attributes.end()) return core::fail(fileName, at, "primitive has no POSITION attribute");
+        auto positions = gltf::readFloats(model, pos->second, 3, fileName, at + "/attributes/POSITION");
+        if (!positions) return std::unexpected(positions.error());
+        const std::size_t n = positions->size() / 3;
+        for (std::size_t i = 0; i < n; ++i) {
+            const vec3 v((*positions)[3 * i], (*positions)[3 * i + 1], (*positions)[3 * i + 2]);
+            if (!isFinite(v)) return core::fail(fileName, at + "/attributes/POSITION", "vertex " + std::to_string(i) + " is not finite");
+            mesh.positions.push_back(v);
+        }
+        if (auto it = p.attributes.find("NORMAL"); it != p.attributes.end()) {
+            auto normals = gltf::readFloats(model, it->second, 3, fileName, at + "/attributes/NORMAL");
+            if (!normals) return std::unexpected(normals.error());
+            if (normals->size() != positions->size()) return core::fail(fileName, at + "/attributes/NORMAL", "count differs from POSITION");
+            std::size_t fixed = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                vec3 v((*normals)[3 * i], (*normals)[3 * i + 1], (*normals)[3 * i + 2]);
+                const float len = glm::length(v);
+                if (!std::isfinite(len) || len < 1e-6f) {
+                    v = vec3(0, 1, 0);
+                    ++fixed;
+                } else {
+                    v /= len;
+                }
+                mesh.normals.push_back(v);
+            }
+            if (fixed) warn(at + "/attributes/NORMAL: " + std::to_string(fixed) + " zero or non-finite normals replaced");
+        }
+        if (auto it = p.attributes.find("TEXCOORD_0"); it != p.attributes.end()) {
+            auto uvs = gltf::readFloats(model, it->second, 2, fileName, at + "/attributes/TEXCOORD_0");
+            if (!uvs) return std::unexpected(uvs.error());
+            if (uvs->size() / 2 != n) return core::fail(fileName, at + "/attributes/TEXCOORD_0", "count differs from POSITION");
+            for (std::size_t i = 0; i < n; ++i) mesh.uvs.emplace_back((*uvs)[2 * i], (*uvs)[2 * i + 1]);
+        }
+        std::vector<std::uint32_t> indices;
+        if (p.indices >= 0) {
+            auto read = gltf::readIndices(model, p.indices, fileName, at + "/indices");
+            if (!read) return std::unexpected(read.error());
+            indices = std::move(*read);
+            for (std::size_t i = 0; i < indices.size(); ++i)
+                if (indices[i] >= n)
+                    return core::fail(fileName, at + "/indices", "index " + std::to_string(indices[i]) + " at position " +
+                                                                     std::to_string(i) + " is past the vertex count " + std::to_string(n));
+        } else {
+            for (std::size_t i = 0; i < n; ++i) indices.push_back(std::uint32_t(i));
+        }
+        switch (p.mode) {
+            case TINYGLTF_MODE_TRIANGLES:
+            case -1:
+                indices.resize(indices.size() / 3 * 3);
+                mesh.indices = std::move(indices);
+                break;
+            case TINYGLTF_MODE_TRIANGLE_STRIP:
+                for (std::size_t i = 2; i < indices.size(); ++i) {
+                    // Every other triangle of a strip is wound the other way round.
+                    if (i % 2 == 0) mesh.indices.insert(mesh.indices.end(), {indices[i - 2], indices[i - 1], indices[i]});
+                    else mesh.indices.insert(mesh.indices.end(), {indices[i - 1], indices[i - 2], indices[i]});
+                }
+                break;
+            case TINYGLTF_MODE_TRIANGLE_FAN:
+                for (std::size_t i = 2; i < indices.size(); ++i) mesh.indices.insert(mesh.indices.end(), {indices[0], indices[i - 1], indices[i]});
+                break;
+            default:
+                return core::fail(fileName, at + "/mode", "points and lines are not drawn");
+        }
+        // Drop triangles that collapse to a line or point (their normals and tangents are undefined).
+        std::vector<std::uint32_t> kept;
+        for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+            const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+            if (glm::length(glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a])) > 0.0f)
+                kept.insert(kept.end(), {a, b, c});
+        }
+        if (kept.size() != mesh.indices.size()) warn(at + ": " + std::to_string((mesh.indices.size() - kept.size()) / 3) + " degenerate triangles removed");
+        mesh.indices = std::move(kept);
+        if (mesh.indices.empty()) return core::fail(fileName, at, "primitive has no triangles");
+        if (mesh.normals.empty()) computeNormals(mesh);
+        computeTangents(mesh);
+        return mesh;
+    }
+
+    core::Expected<void> buildMeshes() {
+        meshPrimitives.resize(model.meshes.size());
+        for (std::size_t mi = 0; mi < model.meshes.size(); ++mi) {
+            for (std::size_t pi = 0; pi < model.meshes[mi].primitives.size(); ++pi) {
+                const tinygltf::Primitive& p = model.meshes[mi].primitives[pi];
+                const std::string at = "meshes/" + std::to_string(mi) + "/primitives/" + std::to_string(pi);
+                if (p.mode == TINYGLTF_MODE_POINTS || p.mode == TINYGLTF_MODE_LINE || p.mode == TINYGLTF_MODE_LINE_LOOP ||
+                    p.mode == TINYGLTF_MODE_LINE_STRIP) {
+                    warn(at + ": points and lines are not drawn; skipped");
+                    continue;
+                }
+                if (!p.targets.empty()) warn(at + ": morph targets are ignored (the base mesh is imported)");
+                auto mesh = primitive(p, at);
+                if (!mesh) return std::unexpected(mesh.error());
+                if (p.material >= int(materials.size())) return core::fail(fileName, at + "/material", "material " + std::to_string(p.material) + " does not exist");
+                meshPrimitives[mi].emplace_back(assets.addMesh(std::move(*mesh)), p.material);
+                ++result.meshes;
+            }
+        }
+        return {};
+    }
+
+    core::Expected<ecs::Transform> nodeTransform(const tinygltf::Node& n, const std::string& at) {
+        ecs::Transform t;
+        if (n.matrix.size() == 16) {
+            mat4 m;
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r) m[c][r] = float(n.matrix[std::size_t(c * 4 + r)]);
+            if (!isFinite(m)) return core::fail(fileName, at + "/matrix", "matrix is not finite");
+            vec3 axes[3] = {vec3(m[0]), vec3(m[1]), vec3(m[2])};
+            vec3 scale(glm::length(axes[0]), glm::length(axes[1]), glm::length(axes[2]));
+            if (scale.x <= 0 || scale.y <= 0 || scale.z <= 0) return core::fail(fileName, at + "/matrix", "matrix has a zero scale axis");
+            for (int i = 0; i < 3; ++i) axes[i] /= scale[i];
+            if (std::abs(glm::dot(axes[0], axes[1])) > 1e-4f || std::abs(glm::dot(axes[1], axes[2])) > 1e-4f ||
+                std::abs(glm::dot(axes[0], axes[2])) > 1e-4f)
+                return core::fail(fileName, at + "/matrix", "matrix has shear, which a TRS transform cannot represent");
+            if (glm::dot(glm::cross(axes[0], axes[1]), axes[2]) < 0) {  // mirrored: put the flip into scale.x
+                scale.x = -scale.x;
+                axes[0] = -axes[0];
+            }
+            t.translation = vec3(m[3]);
+            t.rotation = glm::normalize(glm::quat_cast(mat3(axes[0], axes[1], axes[2])));
+            t.scale = scale;
+            return t;
+        }
+        if (n.translation.size() == 3) t.translation = vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2]));
+        if (n.rotation.size() == 4) t.rotation = glm::normalize(quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
+        if (n.scale.size() == 3) t.scale = vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2]));
+        if (!isFinite(t.translation) || !isFinite(t.rotation) || !isFinite(t.scale))
+            return core::fail(fileName, at, "translation, rotation or scale is not finite");
+        return t;
+    }
+
+    // Every node reachable from the scene roots exactly once (a node with two parents or a cycle is an error).
+    core::Expected<std::vector<int>> sceneRoots() {
+        std::vector<int> roots;
+        const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+        if (!model.scenes.empty() && std::size_t(sceneIndex) < model.scenes.size()) {
+            roots = model.scenes[std::size_t(sceneIndex)].nodes;
+        } else {
+            std::vector<bool> isChild(model.nodes.size(), false);
+            for (const auto& n : model.nodes)
+                for (int c : n.children)
+                    if (c >= 0 && std::size_t(c) < isChild.size()) isChild[std::size_t(c)] = true;
+            for (std::size_t i = 0; i < model.nodes.size(); ++i)
+                if (!isChild[i]) roots.push_back(int(i));
+            if (!model.nodes.empty() && roots.empty()) return core::fail(fileName, "nodes", "every node is some node's child: the node graph is cyclic");
+        }
+        std::vector<int> state(model.nodes.size(), 0);  // 0 unseen, 1 on the path, 2 done
+        std::function<core::Expected<void>(int, const std::string&)> visit = [&](int i, const std::string& at) -> core::Expected<void> {
+            if (i < 0 || std::size_t(i) >= model.nodes.size()) return core::fail(fileName, at, "node " + std::to_string(i) + " does not exist");
+            if (state[std::size_t(i)] == 1) return core::fail(fileName, "nodes/" + std::to_string(i), "node graph is cyclic");
+            if (state[std::size_t(i)] == 2) return core::fail(fileName, "nodes/" + std::to_string(i), "node has more than one parent");
+            state[std::size_t(i)] = 1;
+            for (int c : model.nodes[std::size_t(i)].children)
+                if (auto r = visit(c, "nodes/" + std::to_string(i) + "/children"); !r) return r;
+            state[std::size_t(i)] = 2;
+            return {};
+        };
+        for (int r : roots)
+            if (auto ok = visit(r, "scenes/" + std::to_string(sceneIndex) + "/nodes"); !ok) return std::unexpected(ok.error());
+        return roots;
+    }
+
+    ecs::Entity createNode(ecs::Registry& reg, int index, ecs::Entity parent, const ecs::Transform& t) {
+        const tinygltf::Node& n = model.nodes[std::size_t(index)];
+        const ecs::Entity e = reg.create(t);
+        result.entities.push_back(e);
+        if (!n.name.empty()) reg.emplace<ecs::Name>(e, ecs::Name{n.name});
+        if (!parent.isNull()) ecs::setParent(reg, e, parent);
+        if (n.camera >= 0 && std::size_t(n.camera) < model.cameras.size()) {
+            const tinygltf::Camera& c = model.cameras[std::size_t(n.camera)];
+            if (c.type == "perspective") {
+                ecs::Camera cam;
+                cam.verticalFov = float(std::clamp(c.perspective.yfov, 1e-4, 3.1));
+                cam.nearPlane = float(std::max(c.perspective.znear, 1e-6));
+                reg.emplace<ecs::Camera>(e, cam);
+                ++result.cameras;
+            } else {
+                warn("cameras/" + std::to_string(n.camera) + ": orthographic cameras are not supported; skipped");
+            }
+        }
+        if (auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light")) {
+            const int li = it->second.Get("light").GetNumberAsInt();
+            if (li >= 0 && std::size_t(li) < model.lights.size()) {
+                const tinygltf::Light& g = model.lights[std::size_t(li)];
+                ecs::Light l;
+                l.type = g.type == "spot" ? ecs::LightType::Spot : g.type == "directional" ? ecs::LightType::Directional : ecs::LightType::Point;
+                if (g.color.size() == 3) l.color = vec3(float(g.color[0]), float(g.color[1]), float(g.color[2]));
+                l.intensity = float(std::max(g.intensity, 0.0));
+                l.range = float(std::max(g.range, 0.0));
+                l.innerConeAngle = float(g.spot.innerConeAngle);
+                l.outerConeAngle = float(g.spot.outerConeAngle);
+                reg.emplace<ecs::Light>(e, l);
+                ++result.lights;
+            } else {
+                warn("nodes/" + std::to_string(index) + ": KHR_lights_punctual light " + std::to_string(li) + " does not exist");
+            }
+        }
+        if (n.mesh >= 0 && std::size_t(n.mesh) < meshPrimitives.size()) {
+            for (const auto& [mesh, material] : meshPrimitives[std::size_t(n.mesh)]) {
+                const ecs::Entity prim = reg.create(ecs::Transform{}, ecs::MeshRenderer{mesh},
+                                                    material >= 0 ? materials[std::size_t(material)] : ecs::Material{});
+                ecs::setParent(reg, prim, e);
+                result.entities.push_back(prim);
+            }
+        }
+        return e;
+    }
+};
+
+}  // namespace
+
+core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets) {
+    Importer im{file, file.string(), {}, assets, {}, {}, {}};
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return core::fail(file.string(), "", "file not found");
+    const std::filesystem::path root = std::filesystem::weakly_canonical(std::filesystem::absolute(file).parent_path(), ec);
+    FsContext fs{root, {}};
+    tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks({&fileExists, &expandPath, &readWholeFile, &writeWholeFile, &fs});
+    std::string err, warn;
+    auto bytes = core::readFile(file, std::size_t(1) << 31);
+    if (!bytes) return std::unexpected(bytes.error());
+    const bool binary = bytes->size() >= 4 && std::memcmp(bytes->data(), "glTF", 4) == 0;
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes->data());
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&im.model, &err, &warn, data, unsigned(bytes->size()), root.string())
+                           : loader.LoadASCIIFromString(&im.model, &err, &warn, bytes->data(), unsigned(bytes->size()), root.string());
+    if (!warn.empty()) im.warn(warn);
+    if (!ok) {
+        std::string message = err.empty() ? "not a valid glTF file" : err;
+        while (!message.empty() && message.back() == '\n') message.pop_back();
+        if (!fs.refused.empty()) message = "refused to read '" + fs.refused + "' outside the asset's directory; " + message;
+        return core::fail(file.string(), "", message);
+    }
+    // tinygltf treats an unreadable image as a warning; a path that leaves the asset's directory is refused outright.
+    for (std::size_t i = 0; i < im.model.images.size(); ++i) {
+        const std::string& uri = im.model.images[i].uri;
+        if (uri.empty() || uri.starts_with("data:")) continue;
+        if (auto resolved = AssetCache::resolve(uri, root, "images/" + std::to_string(i) + "/uri"); !resolved)
+            return core::fail(file.string(), resolved.error().field, resolved.error().message + " (outside the asset's directory)");
+    }
+    for (const std::string& ext : im.model.extensionsRequired)
+        if (!kSupportedExtensions.count(ext)) return core::fail(file.string(), "extensionsRequired", "required extension " + ext + " is not supported");
+    for (const std::string& ext : im.model.extensionsUsed)
+        if (!kSupportedExtensions.count(ext)) im.warn("extension " + ext + " is not supported; ignored");
+
+    auto roots = im.sceneRoots();
+    if (!roots) return std::unexpected(roots.error());
+    if (auto r = im.buildMaterials(); !r) return std::unexpected(r.error());
+    if (auto r = im.buildMeshes(); !r) return std::unexpected(r.error());
+    // Validate every node transform before creating anything.
+    std::vector<ecs::Transform> transforms;
+    for (std::size_t i = 0; i < im.model.nodes.size(); ++i) {
+        auto t = im.nodeTransform(im.model.nodes[i], "nodes/" + std::to_string(i));
+        if (!t) return std::unexpected(t.error());
+        transforms.push_back(*t);
+    }
+    std::function<void(int, ecs::Entity)> create = [&](int index, ecs::Entity parent) {
+        const ecs::Entity e = im.createNode(registry, index, parent, transforms[std::size_t(index)]);
+        if (parent.isNull()) im.result.roots.push_back(e);
+        for (int c : im.model.nodes[std::size_t(index)].children) create(c, e);
+    };
+    for (int r : *roots) create(r, ecs::kNullEntity);
+    return std::move(im.result);
+}
+
+}  // namespace facet::content
