@@ -69,3 +69,10 @@ target_compile_options(facet_ecs_bench PRIVATE -Wno-double-promotion)
 # about time.
 add_test(NAME bench.ecs.smoke COMMAND facet_ecs_bench --benchmark_min_time=0.001 --benchmark_filter=10000|Propagate)
 set_tests_properties(bench.ecs.smoke PROPERTIES LABELS "bench" TIMEOUT 300)
+
+add_executable(facet_content_bench bench/ContentBench.cpp)
+target_link_libraries(facet_content_bench PRIVATE facet::content benchmark::benchmark)
+target_compile_definitions(facet_content_bench PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+facet_warnings(facet_content_bench)
+add_test(NAME bench.content.smoke COMMAND facet_content_bench --benchmark_min_time=0.001 --benchmark_filter=256|Import)
+set_tests_properties(bench.content.smoke PROPERTIES LABELS "bench" TIMEOUT 300)

@@ -122,7 +122,7 @@ core::Expected<TextureHandle> AssetCache::loadTexture(std::string_view uri, cons
 
 MeshHandle AssetCache::addMesh(MeshData data) {
     const auto index = static_cast<std::uint32_t>(meshes_.size());
-    meshes_.push_back(MeshAsset{"", {}, std::move(data)});
+    meshes_.push_back(MeshAsset{"", {}, std::move(data), nullptr});
     return MeshHandle{index, 0};
 }
 
@@ -137,6 +137,13 @@ TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, co
 
 const MeshAsset* AssetCache::mesh(MeshHandle h) const {
     return !h.isNull() && h.index < meshes_.size() && h.generation == 0 ? &meshes_[h.index] : nullptr;
+}
+
+const MeshTopology* AssetCache::topology(MeshHandle h) const {
+    const MeshAsset* m = mesh(h);
+    if (!m) return nullptr;
+    if (!m->topology) m->topology = std::make_shared<const MeshTopology>(computeTopology(m->data));
+    return m->topology.get();
 }
 
 const TextureAsset* AssetCache::texture(TextureHandle h) const {

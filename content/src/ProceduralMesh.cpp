@@ -137,7 +137,9 @@ MeshData makeCylinder(float radius, float halfHeight, int segments) {
         // as a collapsed strip. Its UVs are the grid's; tangents follow from them like everywhere else.
         appendGrid(mesh,
                    {[&, side](float u, float v) {
-                        return radius * (1.0f - v) * around(side > 0 ? u : 1.0f - u) + vec3(0.0f, side * halfHeight, 0.0f);
+                        // Same expression as the side's rim, so rim vertices coincide bit for bit (welding by exact
+                        // position then closes the mesh); appendGrid orients each cap's triangles by its normal.
+                        return radius * (1.0f - v) * around(u) + vec3(0.0f, side * halfHeight, 0.0f);
                     },
                     [side](float, float) { return vec3(0.0f, side, 0.0f); }},
                    segments, 1);

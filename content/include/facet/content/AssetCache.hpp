@@ -5,6 +5,7 @@
 // names it). Paths may not be absolute or escape the content root. Mesh files are read with OpenMesh (.obj, .off,
 // .ply, .stl); images with OpenImageIO. The same file (by canonical path) loaded twice yields the same handle.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -12,6 +13,7 @@
 
 #include <facet/content/Image.hpp>
 #include <facet/content/MeshData.hpp>
+#include <facet/content/MeshTopology.hpp>
 #include <facet/core/Error.hpp>
 #include <facet/core/AssetHandles.hpp>
 
@@ -23,6 +25,7 @@ struct MeshAsset {
     std::string builtinName;      // non-empty for builtin:<name>
     std::filesystem::path file;   // canonical path for file assets
     MeshData data;
+    mutable std::shared_ptr<const MeshTopology> topology;  // computed on first request (AssetCache::topology)
 };
 
 struct TextureAsset {
@@ -44,6 +47,8 @@ public:
     TextureHandle addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key);
 
     const MeshAsset* mesh(MeshHandle h) const;
+    // The mesh's welded topology, computed once and cached with the asset; null for a stale handle.
+    const MeshTopology* topology(MeshHandle h) const;
     const TextureAsset* texture(TextureHandle h) const;
     std::size_t meshCount() const { return meshes_.size(); }
     std::size_t textureCount() const { return textures_.size(); }
