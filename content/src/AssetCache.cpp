@@ -4,6 +4,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <facet/content/AssetCache.hpp>
+#include <facet/core/Log.hpp>
 #include <facet/content/ProceduralMesh.hpp>
 
 namespace facet::content {
@@ -113,9 +114,15 @@ core::Expected<TextureHandle> AssetCache::loadTexture(std::string_view uri, cons
     const std::string key = resolved->string() + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(key); it != textureByKey_.end()) return TextureHandle{it->second, 0};
     auto image = readImageRgba8(*resolved);
-    if (!image) return core::fail(image.error().file, field, image.error().message);
+    bool placeholder = false;
+    if (!image) {
+        if (image.error().field == "size") return core::fail(image.error().file, field, image.error().message);
+        core::logWarning(image.error().toString() + " (" + field + "); using the placeholder texture");
+        image = placeholderImage();
+        placeholder = true;
+    }
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{*resolved, colorSpace, std::move(*image)});
+    textures_.push_back(TextureAsset{*resolved, colorSpace, std::move(*image), placeholder});
     textureByKey_.emplace(key, index);
     return TextureHandle{index, 0};
 }
@@ -130,7 +137,7 @@ TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, co
     const std::string fullKey = key + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(fullKey); it != textureByKey_.end()) return TextureHandle{it->second, 0};
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image)});
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image), false});
     textureByKey_.emplace(fullKey, index);
     return TextureHandle{index, 0};
 }

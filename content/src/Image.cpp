@@ -59,6 +59,19 @@ core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRg
                        fullFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF, image.pixels.data());
 }
 
+ImageRgba8 placeholderImage() {
+    ImageRgba8 img{8, 8, std::vector<std::uint8_t>(8 * 8 * 4, 255)};
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            std::uint8_t* p = &img.pixels[std::size_t(y * 8 + x) * 4];
+            const bool magenta = ((x / 2) + (y / 2)) % 2 == 0;
+            p[0] = magenta ? 255 : 0;
+            p[1] = 0;
+            p[2] = magenta ? 255 : 0;
+        }
+    return img;
+}
+
 core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
@@ -66,8 +79,8 @@ core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path) {
     if (!in) return core::fail(path.string(), "", "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
-        return core::fail(path.string(), "", "image size " + std::to_string(spec.width) + "x" +
-                                                 std::to_string(spec.height) + " is out of range");
+        return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" +
+                                                     std::to_string(spec.height) + " is out of range (1 to 16384 per side)");
     const int channels = spec.nchannels;
     std::vector<std::uint8_t> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))

@@ -98,8 +98,8 @@ struct Importer {
             return core::fail(fileName, field, "texture " + std::to_string(index) + " has no valid image");
         const tinygltf::Image& img = model.images[std::size_t(source)];
         if (img.width <= 0 || img.height <= 0 || img.image.empty()) {
-            warn(field + ": image " + std::to_string(source) + " could not be decoded; using no texture");
-            return TextureHandle{};
+            warn(field + ": image " + std::to_string(source) + " could not be read or decoded; using the placeholder texture");
+            return assets.addTexture(placeholderImage(), cs, "placeholder");
         }
         if (img.width > kMaxImageDimension || img.height > kMaxImageDimension)
             return core::fail(fileName, field, "image " + std::to_string(source) + " is larger than 16384 on a side");

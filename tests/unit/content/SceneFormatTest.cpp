@@ -3,6 +3,9 @@
 #include <facet/content/BuiltinScenes.hpp>
 #include <facet/content/SceneFormat.hpp>
 #include <facet/core/File.hpp>
+#include <facet/core/Log.hpp>
+
+#include <OpenImageIO/imageio.h>
 #include <facet/ecs/Hierarchy.hpp>
 
 #include "TempDir.hpp"
@@ -207,8 +210,6 @@ INSTANTIATE_TEST_SUITE_P(
                  "/entities/0/components/MeshRenderer/mesh", "escapes the content root"},
         BadScene{"absolute path", scene(R"({"components": {"MeshRenderer": {"mesh": "/etc/passwd"}}})"),
                  "/entities/0/components/MeshRenderer/mesh", "must be relative"},
-        BadScene{"missing texture", scene(R"({"components": {"Material": {"normalTexture": "n.png"}}})"),
-                 "/entities/0/components/Material/normalTexture", "image file not found"},
         BadScene{"unknown parent", scene(R"({"name": "a", "parent": "b"})"), "/entities/0/parent", "no entity is named \"b\""},
         BadScene{"ambiguous parent", scene(R"({"name": "a"}, {"name": "a"}, {"parent": "a"})"), "/entities/2/parent",
                  "not unique"},
@@ -230,4 +231,52 @@ TEST(SceneFormatSaveTest, SaveFailureKeepsTheOldFile) {
     EXPECT_EQ(r.error().file, file.string());
     EXPECT_EQ(r.error().field, "/entities/0/components/MeshRenderer/mesh");
     EXPECT_EQ(*core::readFile(file), "{\"old\": true}");
+}
+
+TEST(SceneFormatTextureTest, MissingTextureLoadsWithAPlaceholderAndKeepsItsReference) {
+    test::TempDir dir;
+    test::writeText(dir / "scene.json", R"({"version": 1, "entities": [{"components": {"Material": {"normalTexture": "n.png"}}}]})");
+    std::vector<std::string> warnings;
+    core::setLogSink([&](core::LogLevel level, std::string_view m) {
+        if (level == core::LogLevel::Warning) warnings.emplace_back(m);
+    });
+    ecs::Registry registry;
+    content::AssetCache assets;
+    auto loaded = content::loadScene(dir / "scene.json", registry, assets);
+    core::setLogSink(nullptr);
+    ASSERT_TRUE(loaded) << loaded.error().toString();
+    const content::TextureAsset* t = assets.texture(registry.get<ecs::Material>(loaded->front()).normalTexture);
+    ASSERT_NE(t, nullptr);
+    EXPECT_TRUE(t->placeholder);
+    EXPECT_EQ(t->image.width, 8);
+    EXPECT_EQ(t->image.pixels[0], 255);  // magenta
+    EXPECT_EQ(t->image.pixels[1], 0);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("n.png"), std::string::npos);
+    EXPECT_NE(warnings[0].find("normalTexture"), std::string::npos);
+    auto saved = content::sceneToText(registry, assets, dir.path());
+    ASSERT_TRUE(saved);
+    EXPECT_NE(saved->find("\"normalTexture\": \"n.png\""), std::string::npos) << "the reference is not lost";
+}
+
+TEST(SceneFormatTextureTest, AbsurdImageSizeIsAnErrorNotAPlaceholder) {
+    test::TempDir dir;
+    {  // 16385 x 1 is a legal PNG but over the 16384 limit: written with OIIO directly (our writer refuses it).
+        auto out = OIIO::ImageOutput::create((dir / "huge.png").string());
+        ASSERT_TRUE(out);
+        OIIO::ImageSpec spec(16385, 1, 4, OIIO::TypeDesc::UINT8);
+        ASSERT_TRUE(out->open((dir / "huge.png").string(), spec));
+        std::vector<std::uint8_t> pixels(16385 * 4, 9);
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+        out->close();
+    }
+    test::writeText(dir / "scene.json", R"({"version": 1, "entities": [{"components": {"Material": {"baseColorTexture": "huge.png"}}}]})");
+    ecs::Registry registry;
+    content::AssetCache assets;
+    auto loaded = content::loadScene(dir / "scene.json", registry, assets);
+    ASSERT_FALSE(loaded);
+    EXPECT_EQ(loaded.error().file, (dir / "scene.json").string());
+    EXPECT_EQ(loaded.error().field, "/entities/0/components/Material/baseColorTexture");
+    EXPECT_NE(loaded.error().message.find("out of range"), std::string::npos) << loaded.error().toString();
+    EXPECT_NE(loaded.error().message.find("huge.png"), std::string::npos) << loaded.error().toString();
 }

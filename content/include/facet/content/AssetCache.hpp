@@ -4,6 +4,8 @@
 // builtin:torus, builtin:cylinder) or a path relative to a content root (the directory of the scene file that
 // names it). Paths may not be absolute or escape the content root. Mesh files are read with OpenMesh (.obj, .off,
 // .ply, .stl); images with OpenImageIO. The same file (by canonical path) loaded twice yields the same handle.
+// A missing or unreadable image is logged and replaced by a visible placeholder (the scene still loads and still
+// references the file); an image of absurd size is an error.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -29,9 +31,10 @@ struct MeshAsset {
 };
 
 struct TextureAsset {
-    std::filesystem::path file;  // canonical path
+    std::filesystem::path file;  // canonical path (kept for placeholders too, so saving keeps the reference)
     ColorSpace colorSpace = ColorSpace::Srgb;
     ImageRgba8 image;
+    bool placeholder = false;  // the file was missing or unreadable: `image` is the magenta/black checker
 };
 
 class AssetCache {

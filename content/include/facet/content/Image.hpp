@@ -31,6 +31,10 @@ core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRg
 core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgbaF& image, bool fullFloat = false);
 
 // Reads any format OpenImageIO knows, converted to 8-bit RGBA (missing channels: grey -> RGB, alpha = 255).
+// A 0x0 or over-16384 image fails with field "size"; a missing or undecodable file with an empty field.
 core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path);
+
+// The visible stand-in for a texture that cannot be read: an 8x8 magenta/black checker.
+ImageRgba8 placeholderImage();
 
 }  // namespace facet::content
