@@ -5,6 +5,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include <facet/content/Image.hpp>
@@ -57,6 +58,37 @@ core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRg
 core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgbaF& image, bool fullFloat) {
     return writePixels(path, image.width, image.height, OIIO::TypeDesc::FLOAT,
                        fullFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF, image.pixels.data());
+}
+
+core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) return core::fail(path.string(), "", "cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
+        return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                                                     " is out of range (1 to 16384 per side)");
+    const int channels = spec.nchannels;
+    const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
+    std::vector<float> raw(texels * std::size_t(channels));
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+        return core::fail(path.string(), "", "decode failed: " + in->geterror());
+    ImageRgbaF image{spec.width, spec.height, std::vector<float>(texels * 4)};
+    for (std::size_t i = 0; i < texels; ++i) {
+        const float* s = &raw[i * std::size_t(channels)];
+        float* d = &image.pixels[i * 4];
+        d[0] = s[0];
+        d[1] = channels >= 3 ? s[1] : s[0];
+        d[2] = channels >= 3 ? s[2] : s[0];
+        d[3] = channels == 4 ? s[3] : 1.0f;
+        for (int c = 0; c < 4; ++c)
+            if (!std::isfinite(d[c]))
+                return core::fail(path.string(), "texel " + std::to_string(i % std::size_t(spec.width)) + "," +
+                                                     std::to_string(i / std::size_t(spec.width)),
+                                  "non-finite value");
+    }
+    return image;
 }
 
 ImageRgba8 placeholderImage() {

@@ -34,6 +34,11 @@ core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRg
 // A 0x0 or over-16384 image fails with field "size"; a missing or undecodable file with an empty field.
 core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path);
 
+// Reads an image as linear float RGBA (HDR environments: equirectangular .hdr/.exr). Values are as stored: no
+// transfer function is applied, so 8-bit sRGB files are not linearised here. Non-finite texels are errors naming
+// the first one (an environment with NaN would poison every reflection).
+core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path);
+
 // The visible stand-in for a texture that cannot be read: an 8x8 magenta/black checker.
 ImageRgba8 placeholderImage();
 
