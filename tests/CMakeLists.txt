@@ -2,6 +2,10 @@
 # need no display. GL-debug builds (the ci preset) fail any test that triggers a GL error.
 include(GoogleTest)
 
+# Real test content made by others lives beside the project (../shared/assets: Khronos glTF samples, malformed
+# glTF, HDR environments). CI has the same copy beside its clone; elsewhere point this at a copy.
+set(FACET_SHARED_ASSETS "${PROJECT_SOURCE_DIR}/../shared/assets" CACHE PATH "Shared test assets (glTF samples, HDRIs)")
+
 add_library(facet_test_support STATIC support/GlTestContext.cpp support/ImageCompare.cpp support/TempDir.cpp)
 target_include_directories(facet_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 target_link_libraries(facet_test_support PUBLIC facet::runtime GTest::gtest OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
@@ -15,7 +19,8 @@ function(facet_test name)
   target_compile_definitions(${name} PRIVATE
     FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FACET_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
-    FACET_CLI_PATH="$<TARGET_FILE:facet>")
+    FACET_CLI_PATH="$<TARGET_FILE:facet>"
+    FACET_SHARED_ASSETS_DIR="${FACET_SHARED_ASSETS}")
   facet_warnings(${name})
   target_compile_options(${name} PRIVATE -Wno-double-promotion)  # tests mix float and double freely
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS)
@@ -72,7 +77,7 @@ set_tests_properties(bench.ecs.smoke PROPERTIES LABELS "bench" TIMEOUT 300)
 
 add_executable(facet_content_bench bench/ContentBench.cpp)
 target_link_libraries(facet_content_bench PRIVATE facet::content benchmark::benchmark)
-target_compile_definitions(facet_content_bench PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(facet_content_bench PRIVATE FACET_SHARED_ASSETS_DIR="${FACET_SHARED_ASSETS}")
 facet_warnings(facet_content_bench)
 add_test(NAME bench.content.smoke COMMAND facet_content_bench --benchmark_min_time=0.001 --benchmark_filter=256|Import)
 set_tests_properties(bench.content.smoke PROPERTIES LABELS "bench" TIMEOUT 300)

@@ -47,7 +47,10 @@ TEST_P(CaptureTest, MatchesGolden) {
     ASSERT_TRUE(specText) << specText.error().toString();
     const auto spec = nlohmann::json::parse(*specText);
     std::string scene = spec.at("scene").get<std::string>();
-    if (scene.find('/') != std::string::npos) scene = (kSourceDir / scene).string();  // a path, not a built-in name
+    if (scene.starts_with("assets:"))  // the shared test assets beside the project
+        scene = (std::filesystem::path(FACET_SHARED_ASSETS_DIR) / scene.substr(7)).string();
+    else if (scene.find('/') != std::string::npos)  // a path in the source tree, not a built-in name
+        scene = (kSourceDir / scene).string();
     const int width = spec.at("size").at(0).get<int>(), height = spec.at("size").at(1).get<int>();
     test::CompareTolerance tolerance;
     tolerance.channelThreshold = spec.at("tolerance").at("channel").get<double>() / 255.0;

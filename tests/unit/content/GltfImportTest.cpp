@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kAssets = fs::path(FACET_SOURCE_DIR) / ".." / "shared" / "assets";
+const fs::path kAssets = FACET_SHARED_ASSETS_DIR;
 
 struct Imported {
     ecs::Registry registry;
@@ -44,7 +44,7 @@ bool mentions(const std::vector<std::string>& warnings, const std::string& what)
 }  // namespace
 
 TEST(GltfImportTest, SharedAssetsArePresent) {
-    ASSERT_TRUE(fs::is_directory(kAssets / "gltf")) << kAssets << " is missing: the glTF tests need ../shared/assets";
+    ASSERT_TRUE(fs::is_directory(kAssets / "gltf")) << kAssets << " is missing: the glTF tests need the shared assets (configure with -DFACET_SHARED_ASSETS=DIR)";
 }
 
 TEST(GltfImportTest, BoxTexturedInEveryContainer) {
