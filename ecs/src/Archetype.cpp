@@ -53,13 +53,6 @@ void ComponentColumn::reserve(std::size_t n, std::size_t size) {
     capacity_ = newCapacity;
 }
 
-std::uint32_t Archetype::pushRow(Entity e) {
-    const std::size_t row = entities.size();
-    if (!columns.empty() && row >= columns.front().capacity())
-        for (auto& c : columns) c.reserve(row + 1, row);
-    entities.push_back(e);
-    return static_cast<std::uint32_t>(row);
-}
 
 void* SparseSet::insert(Entity e, std::uint32_t tick) {
     const std::uint32_t p = e.index >> kPageBits;

@@ -163,12 +163,15 @@ void* Registry::emplaceRaw(Entity e, ComponentId id) {
 }
 
 bool Registry::removeRaw(Entity e, ComponentId id) {
-    if (!valid(e) || !hasUnchecked(e, id)) return false;
+    if (!valid(e)) return false;
+    const bool sparseStorage = componentType(id).storage == Storage::Sparse;
+    if (sparseStorage ? !(id < sparse_.size() && sparse_[id] && sparse_[id]->contains(e))
+                      : archetypes_[records_[e.index].archetype]->columnOf[id] < 0)
+        return false;
     assertNotIterating();
     if (observed_.test(id)) notify(observers_[id].removed, e);
-    if (componentType(id).storage == Storage::Sparse) return sparse_[id]->erase(e);
-    const Record& rec = records_[e.index];
-    moveRow(e, removeEdge(*archetypes_[rec.archetype], id));
+    if (sparseStorage) return sparse_[id]->erase(e);
+    moveRow(e, removeEdge(*archetypes_[records_[e.index].archetype], id));
     return true;
 }
 

@@ -92,7 +92,13 @@ struct Archetype {
         return c >= 0 ? &columns[std::size_t(c)] : nullptr;
     }
     // Appends a row for `e` with every column slot uninitialised; returns the row.
-    std::uint32_t pushRow(Entity e);
+    std::uint32_t pushRow(Entity e) {
+        const std::size_t row = entities.size();
+        if (!columns.empty() && row >= columns.front().capacity())
+            for (auto& c : columns) c.reserve(row + 1, row);
+        entities.push_back(e);
+        return static_cast<std::uint32_t>(row);
+    }
 };
 
 class SparseSet {
