@@ -133,6 +133,18 @@ MeshHandle AssetCache::addMesh(MeshData data) {
     return MeshHandle{index, 0};
 }
 
+MeshHandle AssetCache::findMesh(const std::string& key) const {
+    auto it = meshByKey_.find(key);
+    return it == meshByKey_.end() ? MeshHandle{} : MeshHandle{it->second, 0};
+}
+
+MeshHandle AssetCache::addMesh(MeshData data, const std::string& key) {
+    if (MeshHandle existing = findMesh(key)) return existing;
+    const MeshHandle h = addMesh(std::move(data));
+    meshByKey_.emplace(key, h.index);
+    return h;
+}
+
 TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key) {
     const std::string fullKey = key + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(fullKey); it != textureByKey_.end()) return TextureHandle{it->second, 0};

@@ -78,6 +78,7 @@ ImageRgba8 toRgba8(const tinygltf::Image& img) {
 struct Importer {
     const std::filesystem::path& file;
     const std::string fileName;
+    std::string canonicalFile;  // cache key prefix shared by every import of this file
     tinygltf::Model model;
     AssetCache& assets;
     GltfImport result;
@@ -103,7 +104,7 @@ struct Importer {
         }
         if (img.width > kMaxImageDimension || img.height > kMaxImageDimension)
             return core::fail(fileName, field, "image " + std::to_string(source) + " is larger than 16384 on a side");
-        return assets.addTexture(toRgba8(img), cs, std::filesystem::absolute(file).string() + "#image" + std::to_string(source));
+        return assets.addTexture(toRgba8(img), cs, canonicalFile + "#image" + std::to_string(source));
     }
 
     core::Expected<void> buildMaterials() {
@@ -244,10 +245,16 @@ struct Importer {
                     continue;
                 }
                 if (!p.targets.empty()) warn(at + ": morph targets are ignored (the base mesh is imported)");
-                auto mesh = primitive(p, at);
-                if (!mesh) return std::unexpected(mesh.error());
                 if (p.material >= int(materials.size())) return core::fail(fileName, at + "/material", "material " + std::to_string(p.material) + " does not exist");
-                meshPrimitives[mi].emplace_back(assets.addMesh(std::move(*mesh)), p.material);
+                // Importing the same file again shares its meshes (keyed by canonical path and primitive).
+                const std::string key = canonicalFile + "#mesh" + std::to_string(mi) + "/" + std::to_string(pi);
+                MeshHandle handle = assets.findMesh(key);
+                if (!handle) {
+                    auto mesh = primitive(p, at);
+                    if (!mesh) return std::unexpected(mesh.error());
+                    handle = assets.addMesh(std::move(*mesh), key);
+                }
+                meshPrimitives[mi].emplace_back(handle, p.material);
                 ++result.meshes;
             }
         }
@@ -366,7 +373,7 @@ struct Importer {
 }  // namespace
 
 core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets) {
-    Importer im{file, file.string(), {}, assets, {}, {}, {}};
+    Importer im{file, file.string(), std::filesystem::weakly_canonical(std::filesystem::absolute(file)).string(), {}, assets, {}, {}, {}};
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) return core::fail(file.string(), "", "file not found");
     const std::filesystem::path root = std::filesystem::weakly_canonical(std::filesystem::absolute(file).parent_path(), ec);

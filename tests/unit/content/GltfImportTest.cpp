@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include <facet/content/GltfImporter.hpp>
 #include <facet/ecs/Components.hpp>
@@ -217,4 +218,19 @@ TEST(GltfImportTest, HierarchyAndTransformsFollowTheNodes) {
         ++drawn;
     });
     EXPECT_EQ(drawn, 1u);
+}
+
+TEST(GltfImportTest, ImportingTheSameFileTwiceSharesMeshesAndTextures) {
+    ecs::Registry r;
+    content::AssetCache assets;
+    const fs::path file = kAssets / "gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
+    ASSERT_TRUE(content::importGltf(file, r, assets));
+    const std::size_t meshes = assets.meshCount(), textures = assets.textureCount();
+    ASSERT_TRUE(content::importGltf(kAssets / "gltf/BoxTextured/glTF-Binary/../glTF-Binary/BoxTextured.glb", r, assets));
+    EXPECT_EQ(assets.meshCount(), meshes);
+    EXPECT_EQ(assets.textureCount(), textures);
+    std::set<std::uint32_t> used;
+    r.each<ecs::MeshRenderer>([&](ecs::Entity, ecs::MeshRenderer& mr) { used.insert(mr.mesh.index); });
+    EXPECT_EQ(r.query<ecs::MeshRenderer>().count(), 2u);
+    EXPECT_EQ(used.size(), 1u) << "both instances draw the one shared mesh";
 }

@@ -46,6 +46,9 @@ public:
                                                    ColorSpace colorSpace, const std::string& field = "texture");
     // Registers an in-memory mesh (tests, generated content); it has no URI and cannot be saved by reference.
     MeshHandle addMesh(MeshData data);
+    // The mesh registered under `key` (e.g. "/abs/model.glb#mesh0/1"), if any: importers share meshes this way.
+    MeshHandle findMesh(const std::string& key) const;
+    MeshHandle addMesh(MeshData data, const std::string& key);
     // Registers a decoded image under `key` (e.g. "model.glb#image3"); the same key returns the same handle.
     TextureHandle addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key);
 
