@@ -1,4 +1,4 @@
-// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes.
+// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes, convert.
 // Exit status: 0 on success, 1 on a failure (bad input, missing file, GL error in GL-debug builds), 2 on a usage
 // error. A failed render writes no output file.
 #include <cstdio>
@@ -6,6 +6,8 @@
 #include <vector>
 
 #include <facet/content/BuiltinScenes.hpp>
+#include <facet/content/GltfExporter.hpp>
+#include <facet/content/SceneFormat.hpp>
 #include <facet/core/Log.hpp>
 #include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/Engine.hpp>
@@ -24,6 +26,7 @@ constexpr const char* kUsage =
     "  render [SCENE] -o OUT   render a built-in scene or a scene file to an image\n"
     "  info                    print the OpenGL vendor, renderer, version, limits and platform\n"
     "  scenes                  list the built-in scenes\n"
+    "  convert SCENE -o OUT    write a scene as glTF (.glb/.gltf) or the native JSON format (.json)\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -47,6 +50,12 @@ constexpr const char* kRenderUsage =
 constexpr const char* kInfoUsage =
     "usage: facet info [--headless | --window]\n"
     "Creates an OpenGL 4.5 core context and prints what it is and which platform created it.\n";
+
+constexpr const char* kConvertUsage =
+    "usage: facet convert SCENE -o OUT\n"
+    "SCENE is a built-in scene name, a .json scene or a .gltf/.glb model. OUT's extension picks the format:\n"
+    ".glb/.gltf (glTF 2.0 with embedded buffers and images) or .json (the native scene format). The write is\n"
+    "atomic: on failure any previous OUT is untouched.\n";
 
 constexpr const char* kScenesUsage = "usage: facet scenes\nLists the scenes built into this binary.\n";
 
@@ -191,6 +200,45 @@ int runInfo(const std::vector<std::string>& args) {
     return checkGlErrors();
 }
 
+int runConvert(const std::vector<std::string>& args) {
+    std::string scene, output;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "-h" || args[i] == "--help") {
+            std::fputs(kConvertUsage, stdout);
+            return 0;
+        }
+        if ((args[i] == "-o" || args[i] == "--output") && i + 1 < args.size()) {
+            output = args[++i];
+        } else if (!args[i].empty() && args[i][0] == '-') {
+            std::fprintf(stderr, "facet: error: %s: unknown option (see facet convert --help)\n", args[i].c_str());
+            return 2;
+        } else if (scene.empty()) {
+            scene = args[i];
+        } else {
+            std::fprintf(stderr, "facet: error: %s: unexpected argument\n", args[i].c_str());
+            return 2;
+        }
+    }
+    const std::string ext = std::filesystem::path(output).extension().string();
+    if (scene.empty() || output.empty() || (ext != ".glb" && ext != ".gltf" && ext != ".json")) {
+        std::fprintf(stderr, "facet: error: --output: expected facet convert SCENE -o OUT.glb|.gltf|.json\n");
+        return 2;
+    }
+    runtime::Engine engine;
+    if (auto loaded = engine.loadScene(scene); !loaded) {
+        printError(loaded.error());
+        return 1;
+    }
+    auto written = ext == ".json" ? content::saveScene(output, engine.registry(), engine.assets())
+                                  : content::exportGltf(output, engine.registry(), engine.assets());
+    if (!written) {
+        printError(written.error());
+        return 1;
+    }
+    std::printf("wrote %s (%zu entities)\n", output.c_str(), engine.registry().aliveCount());
+    return 0;
+}
+
 int runScenes(const std::vector<std::string>& args) {
     for (const auto& a : args) {
         if (a == "-h" || a == "--help") {
@@ -217,6 +265,7 @@ int main(int argc, char** argv) {
     if (command == "render") return runRender(args);
     if (command == "info") return runInfo(args);
     if (command == "scenes") return runScenes(args);
+    if (command == "convert") return runConvert(args);
     std::fprintf(stderr, "facet: error: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
 }

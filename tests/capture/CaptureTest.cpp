@@ -39,6 +39,7 @@ bool updating() {
 }  // namespace
 
 class CaptureTest : public test::GlTest, public ::testing::WithParamInterface<std::string> {};
+class CaptureSelfTestGl : public test::GlTest {};
 
 TEST_P(CaptureTest, MatchesGolden) {
     const std::string name = GetParam();
@@ -112,4 +113,32 @@ TEST(CaptureSelfTest, ComparisonDetectsASinglePixelChangeAboveThreshold) {
     EXPECT_TRUE(test::compareImages(a, b, {5.0 / 255.0, 0.1}).match) << test::compareImages(a, b, {5.0 / 255.0, 0.1}).message;
     b.pixels[80] = 0;
     EXPECT_FALSE(test::compareImages(a, b, {5.0 / 255.0, 0.1}).match) << "two pixels = 0.2% > 0.1%";
+}
+
+#include <facet/content/GltfExporter.hpp>
+
+#include "TempDir.hpp"
+
+// The showcase written to glTF and read back renders the same frame as the showcase itself: the exporter keeps
+// hierarchy, transforms, meshes, materials (incl. emissive strength), lights and the physical camera.
+TEST_F(CaptureSelfTestGl, ShowcaseThroughGlbRendersTheSameFrame) {
+    auto renderScene = [](runtime::Engine& engine) {
+        render::RendererSettings settings;
+        settings.width = 160;
+        settings.height = 90;
+        auto renderer = render::Renderer::create(settings);
+        EXPECT_TRUE(renderer);
+        auto result = runtime::renderFrames(engine, **renderer, {});
+        EXPECT_TRUE(result);
+        return result->color;
+    };
+    runtime::Engine original;
+    ASSERT_TRUE(original.loadScene("showcase"));
+    test::TempDir dir;
+    ASSERT_TRUE(content::exportGltf(dir / "showcase.glb", original.registry(), original.assets()));
+    runtime::Engine reimported;
+    ASSERT_TRUE(reimported.loadScene((dir / "showcase.glb").string()));
+    const auto a = renderScene(original), b = renderScene(reimported);
+    const auto cmp = test::compareImages(b, a, {});
+    EXPECT_TRUE(cmp.match) << cmp.message;
 }

@@ -174,8 +174,8 @@ struct Importer {
                 if (!std::isfinite(len) || len < 1e-6f) {
                     v = vec3(0, 1, 0);
                     ++fixed;
-                } else {
-                    v /= len;
+                } else if (std::abs(len - 1.0f) > 1e-6f) {
+                    v /= len;  // already-unit normals are kept bit for bit (so export -> import is exact)
                 }
                 mesh.normals.push_back(v);
             }
@@ -335,6 +335,15 @@ struct Importer {
                 ecs::Camera cam;
                 cam.verticalFov = float(std::clamp(c.perspective.yfov, 1e-4, 3.1));
                 cam.nearPlane = float(std::max(c.perspective.znear, 1e-6));
+                // Physical exposure written by Facet's exporter (glTF itself has none), validated like the JSON format.
+                auto extra = [&](const char* key, float& out, double lo, double hi) {
+                    if (!c.extras.IsObject() || !c.extras.Has(key) || !c.extras.Get(key).IsNumber()) return;
+                    const double v = c.extras.Get(key).GetNumberAsDouble();
+                    if (std::isfinite(v) && v >= lo && v <= hi) out = float(v);
+                };
+                extra("facetAperture", cam.aperture, 0.5f, 128.0f);
+                extra("facetShutter", cam.shutter, 1e-6f, 3600.0f);
+                extra("facetIso", cam.iso, 1.0f, 1e6f);
                 reg.emplace<ecs::Camera>(e, cam);
                 ++result.cameras;
             } else {

@@ -31,7 +31,7 @@ bool contains(const std::string& s, const std::string& what) { return s.find(wha
 }  // namespace
 
 TEST(CliTest, HelpForEverySubcommand) {
-    for (const char* cmd : {"--help", "render --help", "info --help", "scenes --help"}) {
+    for (const char* cmd : {"--help", "render --help", "info --help", "scenes --help", "convert --help"}) {
         const CliRun r = runFacet(cmd);
         EXPECT_EQ(r.exitCode, 0) << cmd;
         EXPECT_TRUE(contains(r.output, "usage: facet")) << cmd << ": " << r.output;
@@ -143,4 +143,20 @@ TEST(CliTest, RendersAGltfModelWithADefaultCameraAndLights) {
                                 "/malformed/assimp/RecursiveNodes/RecursiveNodes.gltf -o " + out.string() + "x.png --headless");
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_TRUE(contains(bad.output, "RecursiveNodes.gltf: nodes/0: node graph is cyclic")) << bad.output;
+}
+
+TEST(CliTest, ConvertsTheShowcaseToGlbAndRendersIt) {
+    facet::test::TempDir dir;
+    const auto glb = dir / "showcase.glb";
+    const CliRun r = runFacet("convert showcase -o " + glb.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    ASSERT_TRUE(std::filesystem::exists(glb));
+    const CliRun render = runFacet("render " + glb.string() + " -o " + (dir / "x.png").string() + " --size 32x18 --headless");
+    EXPECT_EQ(render.exitCode, 0) << render.output;
+    EXPECT_TRUE(contains(render.output, "lights 5")) << "the showcase's own lights survive: " << render.output;
+    EXPECT_EQ(runFacet("convert showcase -o " + (dir / "x.fbx").string()).exitCode, 2);
+    const CliRun json = runFacet("convert " + glb.string() + " -o " + (dir / "back.json").string());
+    EXPECT_EQ(json.exitCode, 1) << "imported meshes cannot be referenced from JSON yet: " << json.output;
+    EXPECT_TRUE(contains(json.output, "in-memory mesh")) << json.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "back.json"));
 }

@@ -1,0 +1,118 @@
+// import -> export -> import reproduces the same entities, transforms (to 1e-6), materials and mesh data
+// (bit-exact positions and indices), for every Khronos sample in the shared assets, through .glb and .gltf.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <facet/content/GltfExporter.hpp>
+#include <facet/content/GltfImporter.hpp>
+#include <facet/ecs/Components.hpp>
+
+#include "TempDir.hpp"
+
+using namespace facet;
+namespace fs = std::filesystem;
+
+namespace {
+
+void expectSameTexture(const content::AssetCache& a, TextureHandle ha, const content::AssetCache& b, TextureHandle hb,
+                       const char* slot) {
+    const content::TextureAsset* ta = a.texture(ha);
+    const content::TextureAsset* tb = b.texture(hb);
+    ASSERT_EQ(ta == nullptr, tb == nullptr) << slot;
+    if (!ta) return;
+    EXPECT_EQ(ta->colorSpace, tb->colorSpace) << slot;
+    EXPECT_EQ(ta->image.width, tb->image.width) << slot;
+    EXPECT_EQ(ta->image.pixels, tb->image.pixels) << slot << " pixels (PNG is lossless)";
+}
+
+void expectSameScene(const std::vector<ecs::Entity>& ea, ecs::Registry& ra, const content::AssetCache& aa,
+                     const std::vector<ecs::Entity>& eb, ecs::Registry& rb, const content::AssetCache& ab) {
+    ASSERT_EQ(ea.size(), eb.size());
+    for (std::size_t i = 0; i < ea.size(); ++i) {
+        SCOPED_TRACE("entity " + std::to_string(i));
+        const ecs::Entity a = ea[i], b = eb[i];
+        ASSERT_EQ(ra.has<ecs::Name>(a), rb.has<ecs::Name>(b));
+        if (ra.has<ecs::Name>(a)) {
+            EXPECT_EQ(ra.get<ecs::Name>(a), rb.get<ecs::Name>(b));
+        }
+        const auto& ta = ra.get<ecs::Transform>(a);
+        const auto& tb = rb.get<ecs::Transform>(b);
+        EXPECT_LT(glm::length(ta.translation - tb.translation), 1e-6f);
+        EXPECT_LT(glm::length(vec4(ta.rotation.x, ta.rotation.y, ta.rotation.z, ta.rotation.w) -
+                              vec4(tb.rotation.x, tb.rotation.y, tb.rotation.z, tb.rotation.w)), 1e-6f);
+        EXPECT_LT(glm::length(ta.scale - tb.scale), 1e-6f);
+        ASSERT_EQ(ra.has<ecs::Camera>(a), rb.has<ecs::Camera>(b));
+        if (ra.has<ecs::Camera>(a)) {
+            EXPECT_EQ(ra.get<ecs::Camera>(a), rb.get<ecs::Camera>(b));
+        }
+        ASSERT_EQ(ra.has<ecs::Light>(a), rb.has<ecs::Light>(b));
+        if (ra.has<ecs::Light>(a)) {
+            EXPECT_EQ(ra.get<ecs::Light>(a), rb.get<ecs::Light>(b));
+        }
+        ASSERT_EQ(ra.has<ecs::MeshRenderer>(a), rb.has<ecs::MeshRenderer>(b));
+        if (!ra.has<ecs::MeshRenderer>(a)) continue;
+        const content::MeshData& ma = aa.mesh(ra.get<ecs::MeshRenderer>(a).mesh)->data;
+        const content::MeshData& mb = ab.mesh(rb.get<ecs::MeshRenderer>(b).mesh)->data;
+        EXPECT_EQ(ma.positions, mb.positions) << "bit-exact positions";
+        EXPECT_EQ(ma.indices, mb.indices);
+        EXPECT_EQ(ma.normals, mb.normals);
+        EXPECT_EQ(ma.uvs, mb.uvs);
+        const ecs::Material& xa = ra.get<ecs::Material>(a);
+        const ecs::Material& xb = rb.get<ecs::Material>(b);
+        EXPECT_EQ(xa.baseColorFactor, xb.baseColorFactor);
+        EXPECT_EQ(xa.metallic, xb.metallic);
+        EXPECT_EQ(xa.roughness, xb.roughness);
+        EXPECT_EQ(xa.emissive, xb.emissive);
+        EXPECT_EQ(xa.emissiveStrength, xb.emissiveStrength);
+        EXPECT_EQ(xa.normalScale, xb.normalScale);
+        EXPECT_EQ(xa.occlusionStrength, xb.occlusionStrength);
+        EXPECT_EQ(xa.alphaMode, xb.alphaMode);
+        EXPECT_EQ(xa.alphaCutoff, xb.alphaCutoff);
+        EXPECT_EQ(xa.doubleSided, xb.doubleSided);
+        expectSameTexture(aa, xa.baseColorTexture, ab, xb.baseColorTexture, "baseColor");
+        expectSameTexture(aa, xa.metallicRoughnessTexture, ab, xb.metallicRoughnessTexture, "metallicRoughness");
+        expectSameTexture(aa, xa.normalTexture, ab, xb.normalTexture, "normal");
+        expectSameTexture(aa, xa.occlusionTexture, ab, xb.occlusionTexture, "occlusion");
+        expectSameTexture(aa, xa.emissiveTexture, ab, xb.emissiveTexture, "emissive");
+    }
+}
+
+}  // namespace
+
+TEST(GltfRoundTripTest, EverySampleModelSurvivesExportAndReimport) {
+    const fs::path samples = fs::path(FACET_SHARED_ASSETS_DIR) / "gltf";
+    test::TempDir dir;
+    std::size_t models = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(samples)) {
+        const auto ext = entry.path().extension();
+        if (ext != ".gltf" && ext != ".glb") continue;
+        SCOPED_TRACE(entry.path().string());
+        ecs::Registry ra;
+        content::AssetCache aa;
+        auto first = content::importGltf(entry.path(), ra, aa);
+        ASSERT_TRUE(first) << first.error().toString();
+        for (const char* container : {".glb", ".gltf"}) {
+            SCOPED_TRACE(container);
+            const fs::path out = dir / ("model" + std::to_string(models) + container);
+            auto written = content::exportGltf(out, ra, aa);
+            ASSERT_TRUE(written) << written.error().toString();
+            ecs::Registry rb;
+            content::AssetCache ab;
+            auto second = content::importGltf(out, rb, ab);
+            ASSERT_TRUE(second) << second.error().toString();
+            expectSameScene(first->entities, ra, aa, second->entities, rb, ab);
+        }
+        ++models;
+    }
+    EXPECT_GE(models, 20u);
+}
+
+TEST(GltfRoundTripTest, ExportRefusesOtherExtensionsAndNeverLeavesPartialFiles) {
+    test::TempDir dir;
+    ecs::Registry r;
+    content::AssetCache assets;
+    EXPECT_FALSE(content::exportGltf(dir / "scene.obj", r, assets));
+    EXPECT_FALSE(content::exportGltf(dir / "missing-dir" / "scene.glb", r, assets));
+    EXPECT_FALSE(fs::exists(dir / "missing-dir"));
+}
