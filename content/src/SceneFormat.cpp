@@ -15,6 +15,7 @@
 #include <facet/core/File.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 
+#include <facet/content/GltfImporter.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Reflection.hpp>
 
@@ -422,6 +423,28 @@ core::Expected<std::vector<ecs::Entity>> loadSceneFromText(std::string_view text
     }
     for (std::size_t i = 0; i < records.size(); ++i)
         if (parentOf[i]) ecs::setParent(registry, created[i], created[*parentOf[i]]);
+
+    // Phase 3: sub-scenes. A failure undoes everything this call created, so bad input still never half-loads.
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        const ecs::SceneInstance* instance = registry.tryGet<ecs::SceneInstance>(created[i]);
+        if (!instance) continue;
+        const std::string field = records[i].pointer + "/components/SceneInstance/source";
+        auto fail = [&](core::Error e) -> core::Expected<std::vector<ecs::Entity>> {
+            for (ecs::Entity c : created) ecs::destroyRecursive(registry, c);
+            if (e.file != file && !e.file.empty()) e.message = "'" + e.file + "': " + e.message;
+            e.file = file;
+            e.field = field;
+            return std::unexpected(std::move(e));
+        };
+        auto path = AssetCache::resolve(instance->source, contentRoot, field);
+        if (!path) return fail(path.error());
+        const std::string source = instance->source;  // the reference may move when components are added below
+        auto imported = importGltf(*path, registry, assets);
+        if (!imported) return fail(imported.error());
+        for (ecs::Entity e : imported->entities) registry.emplace<ecs::Instanced>(e, ecs::Instanced{created[i]});
+        for (ecs::Entity root : imported->roots) ecs::setParent(registry, root, created[i]);
+        (void)source;
+    }
     return created;
 }
 
@@ -435,7 +458,10 @@ core::Expected<std::vector<ecs::Entity>> loadScene(const std::filesystem::path& 
 core::Expected<std::string> sceneToText(const ecs::Registry& registry, const AssetCache& assets,
                                         const std::filesystem::path& sceneDir) {
     std::vector<ecs::Entity> order;
-    registry.eachEntity([&](ecs::Entity e) { order.push_back(e); });
+    // Entities a SceneInstance imported are not written: the instance's reference recreates them.
+    registry.eachEntity([&](ecs::Entity e) {
+        if (!registry.has<ecs::Instanced>(e)) order.push_back(e);
+    });
     std::map<std::uint64_t, std::size_t> idOf;
     std::map<std::string, int> nameCount;
     for (std::size_t i = 0; i < order.size(); ++i) {
@@ -449,7 +475,7 @@ core::Expected<std::string> sceneToText(const ecs::Registry& registry, const Ass
         j["id"] = i;
         if (const auto* n = registry.tryGet<ecs::Name>(e)) j["name"] = n->value;
         const ecs::Entity parent = ecs::parentOf(registry, e);
-        if (!parent.isNull()) {
+        if (!parent.isNull() && !registry.has<ecs::Instanced>(parent)) {
             const auto* pn = registry.tryGet<ecs::Name>(parent);
             if (pn && !pn->value.empty() && nameCount[pn->value] == 1)
                 j["parent"] = pn->value;

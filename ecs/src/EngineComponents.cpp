@@ -46,6 +46,8 @@ void registerEngineComponents() {
         .field("doubleSided", &Material::doubleSided);
     reflect<MeshRenderer>("MeshRenderer", "Draws a mesh asset with the entity's Material")
         .field("mesh", &MeshRenderer::mesh);
+    reflect<SceneInstance>("SceneInstance", "A glTF model imported under this entity when the scene loads")
+        .field("source", &SceneInstance::source);
     reflect<Name>("Name", "Entity name (the scene format stores it as the entity's name)")
         .field("value", &Name::value)
         .runtimeOnly();

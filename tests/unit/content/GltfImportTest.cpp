@@ -7,6 +7,7 @@
 #include <set>
 
 #include <facet/content/GltfImporter.hpp>
+#include <facet/content/SceneFormat.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 
@@ -233,4 +234,46 @@ TEST(GltfImportTest, ImportingTheSameFileTwiceSharesMeshesAndTextures) {
     r.each<ecs::MeshRenderer>([&](ecs::Entity, ecs::MeshRenderer& mr) { used.insert(mr.mesh.index); });
     EXPECT_EQ(r.query<ecs::MeshRenderer>().count(), 2u);
     EXPECT_EQ(used.size(), 1u) << "both instances draw the one shared mesh";
+}
+
+TEST(SceneInstanceTest, JsonScenesReferenceModelsAndSaveOnlyTheReference) {
+    test::TempDir dir;
+    fs::copy_file(kAssets / "gltf/BoxTextured/glTF-Binary/BoxTextured.glb", dir / "crate.glb");
+    test::writeText(dir / "level.json", R"({"version": 1, "entities": [
+        {"name": "Crate A", "components": {"Transform": {"translation": [2, 0, 0]}, "SceneInstance": {"source": "crate.glb"}}},
+        {"name": "Crate B", "components": {"Transform": {"translation": [-2, 0, 0]}, "SceneInstance": {"source": "crate.glb"}}}]})");
+    ecs::Registry r;
+    content::AssetCache assets;
+    auto loaded = content::loadScene(dir / "level.json", r, assets);
+    ASSERT_TRUE(loaded) << loaded.error().toString();
+    EXPECT_EQ(loaded->size(), 2u);
+    EXPECT_EQ(r.query<ecs::MeshRenderer>().count(), 2u);
+    EXPECT_EQ(assets.meshCount(), 1u) << "both instances share the model's mesh";
+    ecs::updateWorldTransforms(r);
+    r.each<ecs::MeshRenderer, ecs::WorldTransform>([&](ecs::Entity, auto&, auto& w) { EXPECT_EQ(std::abs(w.matrix[3].x), 2.0f); });
+
+    ASSERT_TRUE(content::saveScene(dir / "saved.json", r, assets));
+    ecs::Registry again;
+    content::AssetCache againAssets;
+    auto reloaded = content::loadScene(dir / "saved.json", again, againAssets);
+    ASSERT_TRUE(reloaded) << reloaded.error().toString();
+    EXPECT_EQ(reloaded->size(), 2u) << "imported entities were not written, only the references";
+    EXPECT_EQ(again.aliveCount(), r.aliveCount());
+}
+
+TEST(SceneInstanceTest, BadReferencesFailTheWholeLoad) {
+    test::TempDir dir;
+    test::writeText(dir / "broken.gltf", "{ not json");
+    for (const char* source : {"missing.glb", "../escape.glb", "broken.gltf"}) {
+        SCOPED_TRACE(source);
+        test::writeText(dir / "level.json", std::string(R"({"version": 1, "entities": [{"name": "ok"},
+            {"components": {"SceneInstance": {"source": ")") + source + R"("}}}]})");
+        ecs::Registry r;
+        content::AssetCache assets;
+        auto loaded = content::loadScene(dir / "level.json", r, assets);
+        ASSERT_FALSE(loaded);
+        EXPECT_EQ(loaded.error().file, (dir / "level.json").string());
+        EXPECT_EQ(loaded.error().field, "/entities/1/components/SceneInstance/source");
+        EXPECT_EQ(r.aliveCount(), 0u) << "nothing half-loaded";
+    }
 }

@@ -38,7 +38,15 @@ void randomise(const ecs::ComponentInfo& info, void* c, std::mt19937& rng, conte
                 ecs::fieldRef<quat>(c, f) = glm::normalize(quat(randomIn(rng, {}), randomIn(rng, {}), randomIn(rng, {}), 1.0f));
                 break;
             case ecs::FieldKind::Enum: ecs::fieldRef<int>(c, f) = int(f.enumNames.size() - 1); break;
-            case ecs::FieldKind::String: ecs::fieldRef<std::string>(c, f) = "value " + std::to_string(rng() % 1000); break;
+            case ecs::FieldKind::String:
+                if (info.id == ecs::componentId<ecs::SceneInstance>()) {  // must name a real model: it is imported on load
+                    std::filesystem::copy_file(std::filesystem::path(FACET_SHARED_ASSETS_DIR) / "gltf/Box/glTF-Embedded/Box.gltf",
+                                               dir / "box.gltf", std::filesystem::copy_options::overwrite_existing);
+                    ecs::fieldRef<std::string>(c, f) = "box.gltf";
+                } else {
+                    ecs::fieldRef<std::string>(c, f) = "value " + std::to_string(rng() % 1000);
+                }
+                break;
             case ecs::FieldKind::Mesh: ecs::fieldRef<MeshHandle>(c, f) = *assets.loadMesh("builtin:cylinder", {}); break;
             case ecs::FieldKind::Texture: {
                 const std::string name = f.name + ".png";

@@ -7,6 +7,7 @@
 
 #include <facet/core/AssetHandles.hpp>
 #include <facet/core/Math.hpp>
+#include <facet/ecs/ComponentType.hpp>
 #include <facet/ecs/Entity.hpp>
 
 namespace facet::ecs {
@@ -94,6 +95,19 @@ struct Material {
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
     friend bool operator==(const Material&, const Material&) = default;
+};
+
+// A glTF model placed as a sub-scene: loading the scene imports `source` (relative to the scene file) under this
+// entity; saving writes only this reference, never the imported entities (which carry Instanced).
+struct SceneInstance {
+    std::string source;
+    friend bool operator==(const SceneInstance&, const SceneInstance&) = default;
+};
+
+// Marks entities created by a SceneInstance (runtime-only; sparse, as it is only tested, never iterated hot).
+struct Instanced {
+    static constexpr Storage kStorage = Storage::Sparse;
+    Entity instance;
 };
 
 struct MeshRenderer {
