@@ -1,13 +1,18 @@
-// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes, convert.
+// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes, convert, bench.
 // Exit status: 0 on success, 1 on a failure (bad input, missing file, GL error in GL-debug builds), 2 on a usage
 // error. A failed render writes no output file.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include <facet/content/BuiltinScenes.hpp>
 #include <facet/content/GltfExporter.hpp>
+#include <facet/content/GltfImporter.hpp>
 #include <facet/content/SceneFormat.hpp>
+#include <facet/ecs/Components.hpp>
 #include <facet/core/Log.hpp>
 #include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/Engine.hpp>
@@ -27,6 +32,7 @@ constexpr const char* kUsage =
     "  info                    print the OpenGL vendor, renderer, version, limits and platform\n"
     "  scenes                  list the built-in scenes\n"
     "  convert SCENE -o OUT    write a scene as glTF (.glb/.gltf) or the native JSON format (.json)\n"
+    "  bench import FILE       time a glTF import phase by phase against tinygltf's bare load\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -56,6 +62,12 @@ constexpr const char* kConvertUsage =
     "SCENE is a built-in scene name, a .json scene or a .gltf/.glb model. OUT's extension picks the format:\n"
     ".glb/.gltf (glTF 2.0 with embedded buffers and images) or .json (the native scene format). The write is\n"
     "atomic: on failure any previous OUT is untouched.\n";
+
+constexpr const char* kBenchUsage =
+    "usage: facet bench import FILE [--runs N]\n"
+    "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
+    "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
+    "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
 
 constexpr const char* kScenesUsage = "usage: facet scenes\nLists the scenes built into this binary.\n";
 
@@ -239,6 +251,92 @@ int runConvert(const std::vector<std::string>& args) {
     return 0;
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+int runBench(const std::vector<std::string>& args) {
+    if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+        std::fputs(kBenchUsage, args.empty() ? stderr : stdout);
+        return args.empty() ? 2 : 0;
+    }
+    if (args[0] != "import" || args.size() < 2) {
+        std::fprintf(stderr, "facet: error: expected 'facet bench import FILE' (see facet bench --help)\n");
+        return 2;
+    }
+    const std::string file = args[1];
+    int runs = 7;
+    for (std::size_t i = 2; i < args.size(); ++i) {
+        if (args[i] == "--runs" && i + 1 < args.size()) {
+            runs = std::atoi(args[++i].c_str());
+            if (runs < 1 || runs > 1000) {
+                std::fprintf(stderr, "facet: error: --runs: expected 1 to 1000\n");
+                return 2;
+            }
+        } else {
+            std::fprintf(stderr, "facet: error: %s: unknown option (see facet bench --help)\n", args[i].c_str());
+            return 2;
+        }
+    }
+    std::vector<double> parse, decode, mesh, scene, topology, total, bare;
+    for (int run = 0; run < runs; ++run) {
+        ecs::Registry registry;
+        content::AssetCache assets;
+        const auto start = std::chrono::steady_clock::now();
+        auto imported = content::importGltf(file, registry, assets);
+        if (!imported) {
+            printError(imported.error());
+            return 1;
+        }
+        const double importMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const auto topoStart = std::chrono::steady_clock::now();
+        registry.each<ecs::MeshRenderer>([&](ecs::Entity, const ecs::MeshRenderer& mr) { (void)assets.topology(mr.mesh); });
+        topology.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - topoStart).count());
+        const auto& t = imported->timings;
+        parse.push_back(t.parseMs);
+        decode.push_back(t.decodeMs);
+        mesh.push_back(t.meshMs);
+        scene.push_back(t.sceneMs);
+        total.push_back(importMs + topology.back());
+        bare.push_back(content::tinygltfBareLoadMs(file));
+    }
+    // GPU: the first frame uploads meshes and textures and compiles the variants; the second is steady state.
+    double firstFrame = 0.0, secondFrame = 0.0;
+    runtime::Engine engine;
+    runtime::ContextOptions ctx;
+    ctx.kind = runtime::ContextKind::Headless;
+    if (auto loaded = engine.loadScene(file); !loaded) {
+        printError(loaded.error());
+        return 1;
+    }
+    if (auto context = runtime::createGlContext(ctx)) {
+        render::RendererSettings settings;
+        settings.width = 320;
+        settings.height = 180;
+        settings.gpuTimings = false;
+        if (auto renderer = render::Renderer::create(settings)) {
+            runtime::SceneRenderOptions ro;
+            ro.frames = 2;
+            if (auto r = runtime::renderFrames(engine, **renderer, ro); r && r->frames.size() == 2) {
+                firstFrame = r->frames[0].cpuMs;
+                secondFrame = r->frames[1].cpuMs;
+            }
+        }
+    }
+    std::printf("%s: median of %d runs\n", file.c_str(), runs);
+    std::printf("  parse           %9.3f ms\n", median(parse));
+    std::printf("  image decode    %9.3f ms\n", median(decode));
+    std::printf("  meshes          %9.3f ms\n", median(mesh));
+    std::printf("  scene           %9.3f ms\n", median(scene));
+    std::printf("  topology        %9.3f ms\n", median(topology));
+    std::printf("  full import     %9.3f ms (all of the above)\n", median(total));
+    std::printf("  tinygltf alone  %9.3f ms (parse + buffers + decode)\n", median(bare));
+    std::printf("  ratio           %9.2f x tinygltf's bare load\n", median(total) / std::max(median(bare), 1e-9));
+    std::printf("  GPU first frame %9.3f ms (upload + shader variants; steady frame %.3f ms)\n", firstFrame, secondFrame);
+    return 0;
+}
+
 int runScenes(const std::vector<std::string>& args) {
     for (const auto& a : args) {
         if (a == "-h" || a == "--help") {
@@ -266,6 +364,7 @@ int main(int argc, char** argv) {
     if (command == "info") return runInfo(args);
     if (command == "scenes") return runScenes(args);
     if (command == "convert") return runConvert(args);
+    if (command == "bench") return runBench(args);
     std::fprintf(stderr, "facet: error: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
 }

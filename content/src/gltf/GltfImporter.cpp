@@ -3,6 +3,7 @@
 // graph, build meshes and materials, and only then create entities.
 #include <tiny_gltf.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -25,6 +26,18 @@ struct FsContext {
     std::filesystem::path root;
     std::string refused;  // the first refused path, for the error message
 };
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Wraps tinygltf's own image decoder to time decoding apart from parsing.
+bool timedImageLoader(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int w, int h,
+                      const unsigned char* bytes, int size, void* user) {
+    const auto start = Clock::now();
+    const bool ok = tinygltf::LoadImageData(image, index, err, warn, w, h, bytes, size, nullptr);
+    *static_cast<double*>(user) += msSince(start);
+    return ok;
+}
 
 bool fileExists(const std::string& path, void* user) {
     auto* ctx = static_cast<FsContext*>(user);
@@ -389,6 +402,9 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
     FsContext fs{root, {}};
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandPath, &readWholeFile, &writeWholeFile, &fs});
+    double decodeMs = 0.0;
+    loader.SetImageLoader(&timedImageLoader, &decodeMs);
+    const auto parseStart = Clock::now();
     std::string err, warn;
     auto bytes = core::readFile(file, std::size_t(1) << 31);
     if (!bytes) return std::unexpected(bytes.error());
@@ -396,6 +412,8 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
     const auto* data = reinterpret_cast<const unsigned char*>(bytes->data());
     const bool ok = binary ? loader.LoadBinaryFromMemory(&im.model, &err, &warn, data, unsigned(bytes->size()), root.string())
                            : loader.LoadASCIIFromString(&im.model, &err, &warn, bytes->data(), unsigned(bytes->size()), root.string());
+    im.result.timings.decodeMs = decodeMs;
+    im.result.timings.parseMs = msSince(parseStart) - decodeMs;
     if (!warn.empty()) im.warn(warn);
     if (!ok) {
         std::string message = err.empty() ? "not a valid glTF file" : err;
@@ -417,8 +435,12 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
 
     auto roots = im.sceneRoots();
     if (!roots) return std::unexpected(roots.error());
+    const auto sceneStart = Clock::now();
     if (auto r = im.buildMaterials(); !r) return std::unexpected(r.error());
+    const auto meshStart = Clock::now();
     if (auto r = im.buildMeshes(); !r) return std::unexpected(r.error());
+    im.result.timings.meshMs = msSince(meshStart);
+    const auto nodesStart = Clock::now();
     // Validate every node transform before creating anything.
     std::vector<ecs::Transform> transforms;
     for (std::size_t i = 0; i < im.model.nodes.size(); ++i) {
@@ -432,7 +454,19 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
         for (int c : im.model.nodes[std::size_t(index)].children) create(c, e);
     };
     for (int r : *roots) create(r, ecs::kNullEntity);
+    im.result.timings.sceneMs = msSince(nodesStart) + std::chrono::duration<double, std::milli>(meshStart - sceneStart).count();
     return std::move(im.result);
+}
+
+double tinygltfBareLoadMs(const std::filesystem::path& file) {
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err, warn;
+    const auto start = Clock::now();
+    const bool binary = file.extension() == ".glb";
+    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
+                           : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
+    return ok ? msSince(start) : -1.0;
 }
 
 }  // namespace facet::content

@@ -160,3 +160,13 @@ TEST(CliTest, ConvertsTheShowcaseToGlbAndRendersIt) {
     EXPECT_TRUE(contains(json.output, "in-memory mesh")) << json.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "back.json"));
 }
+
+TEST(CliTest, BenchImportReportsEveryPhase) {
+    const std::string model = std::string(FACET_SHARED_ASSETS_DIR) + "/gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
+    const CliRun r = runFacet("bench import " + model + " --runs 2");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* phase : {"parse", "image decode", "meshes", "topology", "full import", "tinygltf alone", "ratio", "GPU first frame"})
+        EXPECT_TRUE(contains(r.output, phase)) << phase << ": " << r.output;
+    EXPECT_EQ(runFacet("bench import /nonexistent.glb").exitCode, 1);
+    EXPECT_EQ(runFacet("bench frobnicate").exitCode, 2);
+}

@@ -22,13 +22,25 @@
 
 namespace facet::content {
 
+struct GltfImportTimings {
+    double parseMs = 0.0;       // tinygltf: JSON/GLB parse, buffer loads (image decoding excluded)
+    double decodeMs = 0.0;      // image decoding (inside tinygltf's image callback)
+    double meshMs = 0.0;        // accessor reads, primitive conversion, normals and tangents
+    double sceneMs = 0.0;       // materials, textures into the cache, nodes -> entities
+};
+
 struct GltfImport {
     std::vector<ecs::Entity> roots;     // the scene's root nodes
     std::vector<ecs::Entity> entities;  // every entity created
     std::vector<std::string> warnings;  // also logged
     std::size_t cameras = 0, lights = 0, meshes = 0;
+    GltfImportTimings timings;
 };
 
 core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets);
+
+// Milliseconds tinygltf alone takes to load `file` with its default settings (parse + buffers + image decode),
+// the baseline `facet bench import` compares a full import against. Negative when tinygltf fails.
+double tinygltfBareLoadMs(const std::filesystem::path& file);
 
 }  // namespace facet::content
