@@ -236,6 +236,37 @@ int runConvert(const std::vector<std::string>& args) {
         std::fprintf(stderr, "facet: error: --output: expected facet convert SCENE -o OUT.glb|.gltf|.json\n");
         return 2;
     }
+    const bool modelIn = scene.ends_with(".glb") || scene.ends_with(".gltf");
+    if (modelIn && ext == ".json") {
+        // A model becomes a one-entity scene that references it (SceneInstance), so no mesh data is copied.
+        // The reference must stay inside the scene's directory, which is its content root.
+        std::error_code ec;
+        const auto outDir = std::filesystem::weakly_canonical(std::filesystem::absolute(output).parent_path(), ec);
+        const auto model = std::filesystem::weakly_canonical(std::filesystem::absolute(scene), ec);
+        const auto rel = model.lexically_relative(outDir);
+        if (rel.empty() || rel.begin()->string() == "..") {
+            printError({scene, "--output", "the model must be inside the output scene's directory to be referenced"});
+            return 1;
+        }
+        ecs::Registry registry;
+        content::AssetCache assets;
+        registry.create(ecs::Name{model.stem().string()}, ecs::Transform{}, ecs::SceneInstance{rel.generic_string()});
+        ecs::Registry check;  // prove the reference loads before writing it
+        content::AssetCache checkAssets;
+        if (auto text = content::sceneToText(registry, assets, outDir); !text) {
+            printError(text.error());
+            return 1;
+        } else if (auto loaded = content::loadSceneFromText(*text, output, outDir, check, checkAssets); !loaded) {
+            printError(loaded.error());
+            return 1;
+        }
+        if (auto saved = content::saveScene(output, registry, assets); !saved) {
+            printError(saved.error());
+            return 1;
+        }
+        std::printf("wrote %s (references %s)\n", output.c_str(), rel.generic_string().c_str());
+        return 0;
+    }
     runtime::Engine engine;
     if (auto loaded = engine.loadScene(scene); !loaded) {
         printError(loaded.error());

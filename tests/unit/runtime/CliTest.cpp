@@ -155,10 +155,17 @@ TEST(CliTest, ConvertsTheShowcaseToGlbAndRendersIt) {
     EXPECT_EQ(render.exitCode, 0) << render.output;
     EXPECT_TRUE(contains(render.output, "lights 5")) << "the showcase's own lights survive: " << render.output;
     EXPECT_EQ(runFacet("convert showcase -o " + (dir / "x.fbx").string()).exitCode, 2);
+    // A model converted to JSON becomes a scene that references it; rendering that scene shows the model.
     const CliRun json = runFacet("convert " + glb.string() + " -o " + (dir / "back.json").string());
-    EXPECT_EQ(json.exitCode, 1) << "imported meshes cannot be referenced from JSON yet: " << json.output;
-    EXPECT_TRUE(contains(json.output, "in-memory mesh")) << json.output;
-    EXPECT_FALSE(std::filesystem::exists(dir / "back.json"));
+    ASSERT_EQ(json.exitCode, 0) << json.output;
+    EXPECT_TRUE(contains(json.output, "references showcase.glb")) << json.output;
+    const CliRun again = runFacet("render " + (dir / "back.json").string() + " -o " + (dir / "y.png").string() + " --size 32x18 --headless");
+    EXPECT_EQ(again.exitCode, 0) << again.output;
+    EXPECT_TRUE(contains(again.output, "draws 29")) << again.output;
+    std::filesystem::create_directory(dir / "sub");
+    const CliRun outside = runFacet("convert " + glb.string() + " -o " + (dir / "sub" / "x.json").string());
+    EXPECT_EQ(outside.exitCode, 1) << outside.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "x.json"));
 }
 
 TEST(CliTest, BenchImportReportsEveryPhase) {
