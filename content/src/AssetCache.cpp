@@ -122,7 +122,7 @@ core::Expected<TextureHandle> AssetCache::loadTexture(std::string_view uri, cons
         placeholder = true;
     }
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{*resolved, colorSpace, std::move(*image), placeholder});
+    textures_.push_back(TextureAsset{*resolved, colorSpace, std::move(*image), placeholder, std::nullopt});
     textureByKey_.emplace(key, index);
     return TextureHandle{index, 0};
 }
@@ -145,11 +145,23 @@ MeshHandle AssetCache::addMesh(MeshData data, const std::string& key) {
     return h;
 }
 
+core::Expected<TextureHandle> AssetCache::proceduralTexture(const ProceduralTexture& params, ColorSpace colorSpace,
+                                                            const std::string& field) {
+    const std::string key = proceduralKey(params) + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
+    if (auto it = textureByKey_.find(key); it != textureByKey_.end()) return TextureHandle{it->second, 0};
+    auto image = generateProceduralTexture(params);
+    if (!image) return core::fail("", field + "/procedural/" + image.error().field, image.error().message);
+    const auto index = static_cast<std::uint32_t>(textures_.size());
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(*image), false, params});
+    textureByKey_.emplace(key, index);
+    return TextureHandle{index, 0};
+}
+
 TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key) {
     const std::string fullKey = key + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(fullKey); it != textureByKey_.end()) return TextureHandle{it->second, 0};
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image), false});
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image), false, std::nullopt});
     textureByKey_.emplace(fullKey, index);
     return TextureHandle{index, 0};
 }

@@ -154,8 +154,40 @@ struct FieldReader {
     void readTexture(std::string_view name, TextureHandle& out, ColorSpace colorSpace) {
         const json* j = find(name);
         if (!j) return;
-        if (!j->is_string()) return failAt(name, "expected an image path, found " + typeName(*j));
+        if (j->is_object()) return readProcedural(name, *j, out, colorSpace);
+        if (!j->is_string()) return failAt(name, "expected an image path or {\"procedural\": {...}}, found " + typeName(*j));
         auto handle = assets.loadTexture(j->get<std::string>(), contentRoot, colorSpace, path + "/" + std::string(name));
+        if (!handle) return assetFailed(handle.error());
+        out = *handle;
+    }
+
+    // {"procedural": {"pattern": "fbm", "scale": 8, "octaves": 5, "low": [..], "high": [..], ...}}
+    void readProcedural(std::string_view name, const json& j, TextureHandle& out, ColorSpace colorSpace) {
+        const std::string at = path + "/" + std::string(name);
+        auto params = j.find("procedural");
+        if (params == j.end() || !params->is_object() || j.size() != 1)
+            return failAt(name, "expected {\"procedural\": {...}}");
+        FieldReader sub{*params, at + "/procedural", file, contentRoot, assets, std::nullopt, {}};
+        ProceduralTexture p;
+        int pattern = int(p.pattern);
+        sub.readEnum("pattern", pattern, {"noise", "fbm", "checker", "stripes", "circles"});
+        p.pattern = ProceduralTexture::Pattern(pattern);
+        sub("resolution", p.resolution, Range{8, 4096});
+        sub("scale", p.scale, Range{1, 256});
+        sub("octaves", p.octaves, Range{1, 12});
+        sub("radius", p.radius, Range{1e-4f, 0.5f});
+        sub("edge", p.edge, Range{1e-4f, 0.5f});
+        int seed = int(p.seed);
+        sub("seed", seed, Range{0, 1e9f});
+        p.seed = std::uint32_t(seed);
+        sub("low", p.low, Range{0, 1});
+        sub("high", p.high, Range{0, 1});
+        sub.rejectUnknownKeys();
+        if (sub.error) {
+            if (!error) error = sub.error;
+            return;
+        }
+        auto handle = assets.proceduralTexture(p, colorSpace, at);
         if (!handle) return assetFailed(handle.error());
         out = *handle;
     }
@@ -312,9 +344,27 @@ struct FieldWriter {
     }
     void operator()(std::string_view name, bool v) { object[std::string(name)] = v; }
     void operator()(std::string_view name, const std::string& v) { object[std::string(name)] = v; }
+    void writeProcedural(std::string_view name, const ProceduralTexture& p) {
+        static const char* const kPatterns[] = {"noise", "fbm", "checker", "stripes", "circles"};
+        ojson params = ojson::object();
+        params["pattern"] = kPatterns[int(p.pattern)];
+        params["resolution"] = p.resolution;
+        params["scale"] = floatJson(p.scale);
+        params["octaves"] = p.octaves;
+        params["radius"] = floatJson(p.radius);
+        params["edge"] = floatJson(p.edge);
+        params["seed"] = p.seed;
+        params["low"] = ojson::array({floatJson(p.low.r), floatJson(p.low.g), floatJson(p.low.b), floatJson(p.low.a)});
+        params["high"] = ojson::array({floatJson(p.high.r), floatJson(p.high.g), floatJson(p.high.b), floatJson(p.high.a)});
+        object[std::string(name)] = ojson::object({{"procedural", std::move(params)}});
+    }
+
     template <class Ref>
     void writeRef(std::string_view name, const Ref& handle) {
         if (handle.isNull()) return;
+        if constexpr (std::is_same_v<Ref, TextureHandle>) {
+            if (const TextureAsset* t = assets.texture(handle); t && t->procedural) return writeProcedural(name, *t->procedural);
+        }
         auto uri = assets.uriFor(handle, sceneDir);
         if (!uri) {
             if (!error) error = core::Error{"", std::string(name), uri.error().message};

@@ -8,6 +8,7 @@
 // references the file); an image of absurd size is an error.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -16,6 +17,7 @@
 #include <facet/content/Image.hpp>
 #include <facet/content/MeshData.hpp>
 #include <facet/content/MeshTopology.hpp>
+#include <facet/content/ProceduralTexture.hpp>
 #include <facet/core/Error.hpp>
 #include <facet/core/AssetHandles.hpp>
 
@@ -35,6 +37,7 @@ struct TextureAsset {
     ColorSpace colorSpace = ColorSpace::Srgb;
     ImageRgba8 image;
     bool placeholder = false;  // the file was missing or unreadable: `image` is the magenta/black checker
+    std::optional<ProceduralTexture> procedural;  // set when generated from parameters (then `file` is empty)
 };
 
 class AssetCache {
@@ -49,6 +52,9 @@ public:
     // The mesh registered under `key` (e.g. "/abs/model.glb#mesh0/1"), if any: importers share meshes this way.
     MeshHandle findMesh(const std::string& key) const;
     MeshHandle addMesh(MeshData data, const std::string& key);
+    // Generates (once per parameter set and colour space) a procedural texture; errors name `field`.
+    core::Expected<TextureHandle> proceduralTexture(const ProceduralTexture& params, ColorSpace colorSpace,
+                                                    const std::string& field = "texture");
     // Registers a decoded image under `key` (e.g. "model.glb#image3"); the same key returns the same handle.
     TextureHandle addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key);
 
