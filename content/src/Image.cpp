@@ -6,6 +6,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <memory>
 #include <cstdio>
 
 #include <facet/content/Image.hpp>
@@ -60,15 +61,26 @@ core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRg
                        fullFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF, image.pixels.data());
 }
 
-core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
+namespace {
+// Opens an image for reading, refusing missing files and sizes outside [1, 16384] (field "size").
+core::Expected<std::unique_ptr<OIIO::ImageInput>> openImage(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
     auto in = OIIO::ImageInput::open(path.string());
     if (!in) return core::fail(path.string(), "", "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
-        return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                                                     " is out of range (1 to 16384 per side)");
+        return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" +
+                                                     std::to_string(spec.height) + " is out of range (1 to 16384 per side)");
+    return in;
+}
+}  // namespace
+
+core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
+    auto opened = openImage(path);
+    if (!opened) return std::unexpected(opened.error());
+    auto& in = *opened;
+    const OIIO::ImageSpec& spec = in->spec();
     const int channels = spec.nchannels;
     const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
     std::vector<float> raw(texels * std::size_t(channels));
@@ -105,14 +117,10 @@ ImageRgba8 placeholderImage() {
 }
 
 core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) return core::fail(path.string(), "", "cannot read image: " + OIIO::geterror());
+    auto opened = openImage(path);
+    if (!opened) return std::unexpected(opened.error());
+    auto& in = *opened;
     const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
-        return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" +
-                                                     std::to_string(spec.height) + " is out of range (1 to 16384 per side)");
     const int channels = spec.nchannels;
     std::vector<std::uint8_t> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
