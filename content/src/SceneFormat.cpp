@@ -488,12 +488,10 @@ core::Expected<std::vector<ecs::Entity>> loadSceneFromText(std::string_view text
         };
         auto path = AssetCache::resolve(instance->source, contentRoot, field);
         if (!path) return fail(path.error());
-        const std::string source = instance->source;  // the reference may move when components are added below
         auto imported = importGltf(*path, registry, assets);
         if (!imported) return fail(imported.error());
         for (ecs::Entity e : imported->entities) registry.emplace<ecs::Instanced>(e, ecs::Instanced{created[i]});
         for (ecs::Entity root : imported->roots) ecs::setParent(registry, root, created[i]);
-        (void)source;
     }
     return created;
 }

@@ -7,7 +7,6 @@ namespace facet::ecs {
 
 void registerEngineComponents() {
     constexpr float kDeg = 0.017453292f;
-    constexpr float kMaxF = std::numeric_limits<float>::max();
     reflect<Transform>("Transform", "Local translation, rotation and scale relative to the parent")
         .field("translation", &Transform::translation, {.unit = "m"})
         .field("rotation", &Transform::rotation)
@@ -51,7 +50,6 @@ void registerEngineComponents() {
     reflect<Name>("Name", "Entity name (the scene format stores it as the entity's name)")
         .field("value", &Name::value)
         .runtimeOnly();
-    (void)kMaxF;
 }
 
 }  // namespace facet::ecs

@@ -153,22 +153,21 @@ core::Expected<std::vector<std::uint32_t>> readIndices(const tinygltf::Model& m,
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         return core::fail(file, at, "indices must be unsigned byte, short or int");
-    auto values = readFloats(m, index, 1, file, field);  // exact for all index types (< 2^24 checked below)
-    if (!values) return std::unexpected(values.error());
-    std::vector<std::uint32_t> out;
-    out.reserve(values->size());
     if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT && a.bufferView >= 0 && !a.sparse.isSparse) {
-        // Floats cannot hold every 32-bit index: read them again exactly.
+        // Floats cannot hold every 32-bit index: read them exactly (with the same checks readFloats makes).
+        if (a.count > kMaxAccessorCount) return core::fail(file, at, "count " + std::to_string(a.count) + " is absurd");
         std::size_t stride = 0;
         auto data = viewData(m, a.bufferView, a.byteOffset, a.count, 4, stride, file, at);
         if (!data) return std::unexpected(data.error());
-        for (std::size_t i = 0; i < a.count; ++i) {
-            std::uint32_t v;
-            std::memcpy(&v, *data + i * stride, 4);
-            out.push_back(v);
-        }
+        std::vector<std::uint32_t> out(a.count);
+        for (std::size_t i = 0; i < a.count; ++i) std::memcpy(&out[i], *data + i * stride, 4);
         return out;
     }
+    // u8/u16 indices are exact as floats; so are sparse u32 indices below 2^24 (larger ones would round).
+    auto values = readFloats(m, index, 1, file, field);
+    if (!values) return std::unexpected(values.error());
+    std::vector<std::uint32_t> out;
+    out.reserve(values->size());
     for (float v : *values) out.push_back(std::uint32_t(v));
     return out;
 }

@@ -17,14 +17,30 @@ struct MaterialTextures {
     const gl::Texture2D* emissive = nullptr;
 };
 
-std::vector<std::string> variantDefines(const RenderMaterial& m, const MaterialTextures& t, DebugView debug) {
+// Variant features as bits, so the per-draw lookup is an integer key rather than a list of strings.
+enum VariantBit : std::uint32_t {
+    kBaseColorMap = 1u << 0,
+    kMetallicRoughnessMap = 1u << 1,
+    kNormalMap = 1u << 2,
+    kEmissiveMap = 1u << 3,
+    kAlphaMask = 1u << 4,
+    kDebugLambert = 1u << 5,
+};
+
+std::uint32_t variantBits(const RenderMaterial& m, const MaterialTextures& t, DebugView debug) {
+    return (t.baseColor ? kBaseColorMap : 0u) | (t.metallicRoughness ? kMetallicRoughnessMap : 0u) |
+           (t.normal ? kNormalMap : 0u) | (t.emissive ? kEmissiveMap : 0u) |
+           (m.alphaMode == RenderAlphaMode::Mask ? kAlphaMask : 0u) | (debug == DebugView::Lambert ? kDebugLambert : 0u);
+}
+
+std::vector<std::string> variantDefines(std::uint32_t bits) {
+    static constexpr std::pair<std::uint32_t, const char*> kNames[] = {
+        {kBaseColorMap, "HAS_BASE_COLOR_MAP"}, {kMetallicRoughnessMap, "HAS_METALLIC_ROUGHNESS_MAP"},
+        {kNormalMap, "HAS_NORMAL_MAP"},        {kEmissiveMap, "HAS_EMISSIVE_MAP"},
+        {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"}};
     std::vector<std::string> d;
-    if (t.baseColor) d.emplace_back("HAS_BASE_COLOR_MAP");
-    if (t.metallicRoughness) d.emplace_back("HAS_METALLIC_ROUGHNESS_MAP");
-    if (t.normal) d.emplace_back("HAS_NORMAL_MAP");
-    if (t.emissive) d.emplace_back("HAS_EMISSIVE_MAP");
-    if (m.alphaMode == RenderAlphaMode::Mask) d.emplace_back("ALPHA_MASK");
-    if (debug == DebugView::Lambert) d.emplace_back("DEBUG_LAMBERT");
+    for (const auto& [bit, name] : kNames)
+        if (bits & bit) d.emplace_back(name);
     return d;
 }
 
@@ -59,16 +75,18 @@ std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx) {
         MaterialTextures tex{ctx.gpu.texture(m.baseColorTexture, ctx.assets),
                              ctx.gpu.texture(m.metallicRoughnessTexture, ctx.assets),
                              ctx.gpu.texture(m.normalTexture, ctx.assets), ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
-        const auto defines = variantDefines(m, tex, ctx.debugView);
-        auto program = ctx.shaders.program(kFiles, defines);
-        if (!program) {
-            static bool reported = false;
-            if (!reported) core::logError(program.error().toString());
-            reported = true;
+        const std::uint32_t bits = variantBits(m, tex, ctx.debugView);
+        auto cached = programs_.find(bits);
+        if (cached == programs_.end()) {
+            auto program = ctx.shaders.program(kFiles, variantDefines(bits));
+            if (!program) core::logError(program.error().toString());  // once per variant: the failure is cached
+            cached = programs_.emplace(bits, program ? *program : nullptr).first;
+        }
+        if (!cached->second) {
             ++skipped;
             return;
         }
-        const gl::Program& p = **program;
+        const gl::Program& p = *cached->second;
         gl::applyState({gl::DepthTest::Greater, !blend, m.doubleSided ? gl::Cull::None : gl::Cull::Back,
                         blend ? gl::Blend::Alpha : gl::Blend::Off, draws.mirrored[i] != 0});
         p.use();
