@@ -1,5 +1,8 @@
 // Mesh validation and the generic normal/tangent generators.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include <facet/content/MeshData.hpp>
 
@@ -22,6 +25,7 @@ core::Expected<void> validateMesh(const MeshData& mesh, const std::string& name)
     if (!mesh.tangents.empty() && mesh.tangents.size() != n)
         return core::fail(name, "tangents", "count differs from positions");
     if (!mesh.uvs.empty() && mesh.uvs.size() != n) return core::fail(name, "uvs", "count differs from positions");
+    if (!mesh.uvs1.empty() && mesh.uvs1.size() != n) return core::fail(name, "uvs1", "count differs from positions");
     if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
         return core::fail(name, "indices", "index count " + std::to_string(mesh.indices.size()) +
                                                " is not a positive multiple of 3");
@@ -57,37 +61,88 @@ vec3 anyOrthogonal(const vec3& n) {
     const vec3 axis = std::abs(n.x) < 0.9f ? vec3(1.0f, 0.0f, 0.0f) : vec3(0.0f, 1.0f, 0.0f);
     return glm::normalize(glm::cross(axis, n));
 }
+
+float cornerAngle(const vec3& toB, const vec3& toC) {
+    const float lb = glm::length(toB), lc = glm::length(toC);
+    if (!(lb > 0.0f && lc > 0.0f)) return 0.0f;
+    return std::acos(std::clamp(glm::dot(toB, toC) / (lb * lc), -1.0f, 1.0f));
+}
+
+// Appends a copy of vertex `i` (every attribute) and returns its index.
+std::uint32_t duplicateVertex(MeshData& mesh, std::uint32_t i) {
+    mesh.positions.push_back(mesh.positions[i]);
+    mesh.normals.push_back(mesh.normals[i]);
+    mesh.uvs.push_back(mesh.uvs[i]);
+    if (!mesh.uvs1.empty()) mesh.uvs1.push_back(mesh.uvs1[i]);
+    return std::uint32_t(mesh.positions.size() - 1);
+}
 }  // namespace
 
 void computeTangents(MeshData& mesh) {
     const std::size_t n = mesh.positions.size();
-    std::vector<vec3> tan(n, vec3(0.0f)), bitan(n, vec3(0.0f));
-    if (mesh.uvs.size() == n) {
-        for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-            const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
-            const vec3 e1 = mesh.positions[i1] - mesh.positions[i0];
-            const vec3 e2 = mesh.positions[i2] - mesh.positions[i0];
-            const vec2 d1 = mesh.uvs[i1] - mesh.uvs[i0];
-            const vec2 d2 = mesh.uvs[i2] - mesh.uvs[i0];
-            const float det = d1.x * d2.y - d2.x * d1.y;
-            if (std::abs(det) < 1e-20f) continue;
-            const float r = 1.0f / det;
-            const vec3 sdir = (e1 * d2.y - e2 * d1.y) * r;
-            const vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
-            for (std::uint32_t i : {i0, i1, i2}) {
-                tan[i] += sdir;
-                bitan[i] += tdir;
-            }
+    if (mesh.uvs.size() != n) {
+        mesh.tangents.resize(n);
+        for (std::size_t i = 0; i < n; ++i) mesh.tangents[i] = vec4(anyOrthogonal(mesh.normals[i]), 1.0f);
+        return;
+    }
+    // Per vertex, one accumulator per handedness: [0] for w = +1, [1] for w = -1.
+    struct Accumulator {
+        vec3 sum{0.0f};
+        bool used = false;
+    };
+    std::vector<std::array<Accumulator, 2>> acc(n);
+    const std::size_t triangles = mesh.indices.size() / 3;
+    std::vector<std::int8_t> handedness(triangles, 0);  // 0: degenerate UVs, the corners follow their vertex
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const std::uint32_t v[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
+        const vec3 e1 = mesh.positions[v[1]] - mesh.positions[v[0]];
+        const vec3 e2 = mesh.positions[v[2]] - mesh.positions[v[0]];
+        const vec2 d1 = mesh.uvs[v[1]] - mesh.uvs[v[0]];
+        const vec2 d2 = mesh.uvs[v[2]] - mesh.uvs[v[0]];
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        if (!(std::abs(det) > 1e-20f) || !std::isfinite(det)) continue;
+        const vec3 dPdu = (e1 * d2.y - e2 * d1.y) / det;
+        // glTF's V runs down the image, so for a counter-clockwise triangle an unmirrored mapping has det < 0 and
+        // its bitangent cross(n, t) points up the image (-dP/dv): w = +1 (the glTF 2.0 spec's normalTexture: +Y up).
+        const int side = det < 0.0f ? 0 : 1;
+        handedness[t] = side == 0 ? 1 : -1;
+        for (int c = 0; c < 3; ++c) {
+            const std::uint32_t i = v[c];
+            const vec3& nrm = mesh.normals[i];
+            const vec3 projected = dPdu - nrm * glm::dot(nrm, dPdu);
+            const float len = glm::length(projected);
+            if (!(len > 0.0f) || !std::isfinite(len)) continue;
+            // Corner angle weighting makes the result independent of how a polygon was triangulated (MikkTSpace).
+            const float angle = cornerAngle(mesh.positions[v[(c + 1) % 3]] - mesh.positions[i],
+                                            mesh.positions[v[(c + 2) % 3]] - mesh.positions[i]);
+            acc[i][side].sum += projected / len * angle;
+            acc[i][side].used = true;
         }
     }
-    mesh.tangents.resize(n);
+    // A vertex shared by mirrored and unmirrored triangles (a UV mirror seam) becomes two vertices, one per
+    // handedness; averaging across the seam would cancel the tangents there.
+    std::vector<std::uint32_t> mirroredCopy(n, UINT32_MAX);
+    for (std::size_t i = 0; i < n; ++i)
+        if (acc[i][0].used && acc[i][1].used) mirroredCopy[i] = duplicateVertex(mesh, std::uint32_t(i));
+    for (std::size_t t = 0; t < triangles; ++t) {
+        if (handedness[t] != -1) continue;
+        for (int c = 0; c < 3; ++c) {
+            std::uint32_t& i = mesh.indices[3 * t + c];
+            if (mirroredCopy[i] != UINT32_MAX) i = mirroredCopy[i];
+        }
+    }
+    mesh.tangents.assign(mesh.positions.size(), vec4(0.0f));
+    auto finish = [&](std::size_t i, const Accumulator& a, float w) {
+        const float len = glm::length(a.sum);
+        mesh.tangents[i] = vec4(len > 1e-12f ? a.sum / len : anyOrthogonal(mesh.normals[i]), w);
+    };
     for (std::size_t i = 0; i < n; ++i) {
-        const vec3& nrm = mesh.normals[i];
-        vec3 t = tan[i] - nrm * glm::dot(nrm, tan[i]);
-        const float len = glm::length(t);
-        t = len > 1e-12f ? t / len : anyOrthogonal(nrm);
-        const float w = glm::dot(glm::cross(nrm, t), bitan[i]) < 0.0f ? -1.0f : 1.0f;
-        mesh.tangents[i] = vec4(t, w);
+        if (mirroredCopy[i] != UINT32_MAX) {
+            finish(i, acc[i][0], 1.0f);
+            finish(mirroredCopy[i], acc[i][1], -1.0f);
+        } else {
+            finish(i, acc[i][1].used ? acc[i][1] : acc[i][0], acc[i][1].used ? -1.0f : 1.0f);
+        }
     }
 }
 

@@ -192,6 +192,25 @@ struct FieldReader {
         out = *handle;
     }
 
+    // {"offset": [u, v], "rotation": radians, "scale": [u, v], "texCoord": 0 | 1}, each optional.
+    void readTextureTransform(std::string_view name, ecs::TextureTransform& out) {
+        const json* j = find(name);
+        if (!j) return;
+        if (!j->is_object()) return failAt(name, "expected {\"offset\", \"rotation\", \"scale\", \"texCoord\"}, found " + typeName(*j));
+        FieldReader sub{*j, path + "/" + std::string(name), file, contentRoot, assets, std::nullopt, {}};
+        ecs::TextureTransform t;
+        if (const json* v = sub.find("offset")) sub.readArray<2>("offset", *v, &t.offset.x, Range{-1e6f, 1e6f});
+        sub("rotation", t.rotation, Range{-1e6f, 1e6f});
+        if (const json* v = sub.find("scale")) sub.readArray<2>("scale", *v, &t.scale.x, Range{-1e6f, 1e6f});
+        sub("texCoord", t.texCoord, Range{0, 1});
+        sub.rejectUnknownKeys();
+        if (sub.error) {
+            if (!error) error = sub.error;
+            return;
+        }
+        out = t;
+    }
+
     // Reads every reflected field of `info` present in the object into `value`.
     void readComponent(const ecs::ComponentInfo& info, void* value) {
         for (const ecs::FieldInfo& f : info.fields) {
@@ -201,6 +220,8 @@ struct FieldReader {
                     readMesh(f.name, v);
                 } else if constexpr (std::is_same_v<T, TextureHandle>) {
                     readTexture(f.name, v, f.hints.srgb ? ColorSpace::Srgb : ColorSpace::Linear);
+                } else if constexpr (std::is_same_v<T, ecs::TextureTransform>) {
+                    readTextureTransform(f.name, v);
                 } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
                     (*this)(f.name, v);
                 } else if constexpr (std::is_same_v<T, int>) {
@@ -359,6 +380,13 @@ struct FieldWriter {
         object[std::string(name)] = ojson::object({{"procedural", std::move(params)}});
     }
 
+    void writeTextureTransform(std::string_view name, const ecs::TextureTransform& t) {
+        object[std::string(name)] = ojson::object({{"offset", ojson::array({floatJson(t.offset.x), floatJson(t.offset.y)})},
+                                                   {"rotation", floatJson(t.rotation)},
+                                                   {"scale", ojson::array({floatJson(t.scale.x), floatJson(t.scale.y)})},
+                                                   {"texCoord", t.texCoord}});
+    }
+
     template <class Ref>
     void writeRef(std::string_view name, const Ref& handle) {
         if (handle.isNull()) return;
@@ -378,6 +406,8 @@ struct FieldWriter {
                 using T = std::remove_cvref_t<decltype(v)>;
                 if constexpr (std::is_same_v<T, MeshHandle> || std::is_same_v<T, TextureHandle>) {
                     writeRef(f.name, v);
+                } else if constexpr (std::is_same_v<T, ecs::TextureTransform>) {
+                    if (!v.isDefault()) writeTextureTransform(f.name, v);  // the common case stays out of the file
                 } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
                     (*this)(f.name, v);
                 } else if constexpr (std::is_same_v<T, int>) {

@@ -40,6 +40,11 @@ void registerEngineComponents() {
         .field("occlusionTexture", &Material::occlusionTexture)
         .field("occlusionStrength", &Material::occlusionStrength, {.min = 0.0f, .max = 1.0f})
         .field("emissiveTexture", &Material::emissiveTexture, {.srgb = true})
+        .field("baseColorTransform", &Material::baseColorTransform)
+        .field("metallicRoughnessTransform", &Material::metallicRoughnessTransform)
+        .field("normalTransform", &Material::normalTransform)
+        .field("occlusionTransform", &Material::occlusionTransform)
+        .field("emissiveTransform", &Material::emissiveTransform)
         .field("alphaMode", &Material::alphaMode, {"opaque", "mask", "blend"})
         .field("alphaCutoff", &Material::alphaCutoff, {.min = 0.0f, .max = 1.0f})
         .field("doubleSided", &Material::doubleSided);

@@ -93,6 +93,17 @@ bool inspectComponent(const ecs::ComponentInfo& info, void* c, const content::As
                 ImGui::Text("%s: %s", f.name.c_str(), t ? t->file.filename().c_str() : "(none)");
                 break;
             }
+            case ecs::FieldKind::TextureTransform: {
+                ecs::TextureTransform& t = ecs::fieldRef<ecs::TextureTransform>(c, f);
+                if (ImGui::TreeNode(l.c_str())) {
+                    changed |= ImGui::DragFloat2("offset", &t.offset.x, 0.01f);
+                    changed |= ImGui::SliderAngle("rotation", &t.rotation, -180.0f, 180.0f);
+                    changed |= ImGui::DragFloat2("scale", &t.scale.x, 0.01f);
+                    changed |= ImGui::SliderInt("UV set", &t.texCoord, 0, 1);
+                    ImGui::TreePop();
+                }
+                break;
+            }
         }
         ImGui::PopID();
     }

@@ -11,11 +11,21 @@ in vec3 vWorldPosition;
 in vec3 vNormal;
 in vec4 vTangent;
 in vec2 vUv;
+in vec2 vUv1;
 
 layout(location = 2) uniform vec4 uBaseColor;
 layout(location = 3) uniform vec4 uEmissive;            // rgb * strength, in nits
 layout(location = 4) uniform vec4 uMaterialParams;      // metallic, roughness, normal scale, occlusion strength
 layout(location = 5) uniform float uAlphaCutoff;
+// Per texture slot, the KHR_texture_transform rows (a, b, tx, uvSet) and (c, d, ty, 0); locations 7..16.
+layout(location = 7) uniform vec4 uUvTransforms[10];
+const int SLOT_BASE_COLOR = 0, SLOT_METALLIC_ROUGHNESS = 1, SLOT_NORMAL = 2, SLOT_OCCLUSION = 3, SLOT_EMISSIVE = 4;
+
+vec2 slotUv(int slot) {
+    vec4 r0 = uUvTransforms[2 * slot], r1 = uUvTransforms[2 * slot + 1];
+    vec2 uv = r0.w > 0.5 ? vUv1 : vUv;
+    return vec2(dot(r0.xy, uv) + r0.z, dot(r1.xy, uv) + r1.z);
+}
 
 layout(binding = 0) uniform sampler2D uBaseColorMap;
 layout(binding = 1) uniform sampler2D uMetallicRoughnessMap;
@@ -29,7 +39,7 @@ const float MAX_PRE_EXPOSED = 64512.0;  // largest fp16 below 65504 that roundin
 void main() {
     vec4 baseColor = uBaseColor;
 #ifdef HAS_BASE_COLOR_MAP
-    baseColor *= texture(uBaseColorMap, vUv);
+    baseColor *= texture(uBaseColorMap, slotUv(SLOT_BASE_COLOR));
 #endif
 #ifdef ALPHA_MASK
     if (baseColor.a < uAlphaCutoff) discard;
@@ -37,7 +47,7 @@ void main() {
     float metallic = uMaterialParams.x;
     float roughness = uMaterialParams.y;
 #ifdef HAS_METALLIC_ROUGHNESS_MAP
-    vec4 mr = texture(uMetallicRoughnessMap, vUv);
+    vec4 mr = texture(uMetallicRoughnessMap, slotUv(SLOT_METALLIC_ROUGHNESS));
     roughness *= mr.g;
     metallic *= mr.b;
 #endif
@@ -45,14 +55,14 @@ void main() {
 #ifdef HAS_NORMAL_MAP
     vec3 t = normalize(vTangent.xyz - n * dot(n, vTangent.xyz));
     vec3 b = cross(n, t) * vTangent.w;
-    vec3 tn = texture(uNormalMap, vUv).xyz * 2.0 - 1.0;
+    vec3 tn = texture(uNormalMap, slotUv(SLOT_NORMAL)).xyz * 2.0 - 1.0;
     tn.xy *= uMaterialParams.z;
     n = normalize(mat3(t, b, n) * tn);
 #endif
     if (!gl_FrontFacing) n = -n;  // double-sided materials shade their back faces with the flipped normal
     vec3 emissive = uEmissive.rgb;
 #ifdef HAS_EMISSIVE_MAP
-    emissive *= texture(uEmissiveMap, vUv).rgb;
+    emissive *= texture(uEmissiveMap, slotUv(SLOT_EMISSIVE)).rgb;
 #endif
 
     vec3 v = normalize(uCameraPositionExposure.xyz - vWorldPosition);

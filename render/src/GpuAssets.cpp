@@ -21,19 +21,20 @@ const GpuMesh* GpuAssets::mesh(MeshHandle handle, const content::AssetCache& ass
     }
     const content::MeshData& m = asset->data;
     std::vector<float> interleaved;
-    interleaved.reserve(m.vertexCount() * 12);
+    interleaved.reserve(m.vertexCount() * 14);
     for (std::size_t i = 0; i < m.vertexCount(); ++i) {
         const vec3& p = m.positions[i];
         const vec3& n = m.normals[i];
         const vec4 t = m.tangents.empty() ? vec4(1.0f, 0.0f, 0.0f, 1.0f) : m.tangents[i];
         const vec2 uv = m.uvs.empty() ? vec2(0.0f) : m.uvs[i];
-        interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y, t.z, t.w, uv.x, uv.y});
+        const vec2 uv1 = m.uvs1.empty() ? uv : m.uvs1[i];  // a material asking for set 1 on a mesh without it gets set 0
+        interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y, t.z, t.w, uv.x, uv.y, uv1.x, uv1.y});
     }
     GpuMesh g;
     g.vertices = gl::Buffer::create(interleaved.size() * sizeof(float), interleaved.data(), false);
     g.indices = gl::Buffer::create(m.indices.size() * sizeof(std::uint32_t), m.indices.data(), false);
-    const gl::VertexAttribute attributes[] = {{0, 3, 0}, {1, 3, 12}, {2, 4, 24}, {3, 2, 40}};
-    g.vertexArray = gl::VertexArray::create(g.vertices, 48, attributes, &g.indices);
+    const gl::VertexAttribute attributes[] = {{0, 3, 0}, {1, 3, 12}, {2, 4, 24}, {3, 2, 40}, {4, 2, 48}};
+    g.vertexArray = gl::VertexArray::create(g.vertices, 56, attributes, &g.indices);
     g.indexCount = static_cast<std::uint32_t>(m.indices.size());
     bytes_ += g.vertices.size() + g.indices.size();
     return &meshes_.emplace(handle.index, std::move(g)).first->second;

@@ -1,5 +1,5 @@
 // glTF export (see GltfExporter.hpp). All vertex and index data goes into one buffer: per primitive, tightly packed
-// float3 positions and normals, float4 tangents, float2 UVs and uint32 indices, each in its own buffer view.
+// float3 positions and normals, float4 tangents, float2 UVs (both sets) and uint32 indices, each in its own buffer view.
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -75,6 +75,20 @@ struct Writer {
         return textureOf[h.index] = int(model.textures.size() - 1);
     }
 
+    // texCoord and, when not the identity, KHR_texture_transform on a textureInfo that references a texture.
+    template <class TextureInfo>
+    void transform(TextureInfo& info, const ecs::TextureTransform& t) {
+        if (info.index < 0) return;
+        info.texCoord = t.texCoord;
+        if (t.offset == vec2(0.0f) && t.rotation == 0.0f && t.scale == vec2(1.0f)) return;
+        using tinygltf::Value;
+        info.extensions["KHR_texture_transform"] = Value(Value::Object{
+            {"offset", Value(Value::Array{Value(double(t.offset.x)), Value(double(t.offset.y))})},
+            {"rotation", Value(double(t.rotation))},
+            {"scale", Value(Value::Array{Value(double(t.scale.x)), Value(double(t.scale.y))})}});
+        use("KHR_texture_transform");
+    }
+
     int material(const ecs::Material& m) {
         tinygltf::Material g;
         g.pbrMetallicRoughness.baseColorFactor = {m.baseColorFactor.r, m.baseColorFactor.g, m.baseColorFactor.b, m.baseColorFactor.a};
@@ -93,6 +107,11 @@ struct Writer {
                 tinygltf::Value(tinygltf::Value::Object{{"emissiveStrength", tinygltf::Value(double(m.emissiveStrength))}});
             use("KHR_materials_emissive_strength");
         }
+        transform(g.pbrMetallicRoughness.baseColorTexture, m.baseColorTransform);
+        transform(g.pbrMetallicRoughness.metallicRoughnessTexture, m.metallicRoughnessTransform);
+        transform(g.normalTexture, m.normalTransform);
+        transform(g.occlusionTexture, m.occlusionTransform);
+        transform(g.emissiveTexture, m.emissiveTransform);
         g.alphaMode = m.alphaMode == ecs::AlphaMode::Mask ? "MASK" : m.alphaMode == ecs::AlphaMode::Blend ? "BLEND" : "OPAQUE";
         g.alphaCutoff = m.alphaCutoff;
         g.doubleSided = m.doubleSided;
@@ -113,6 +132,7 @@ struct Writer {
         p.attributes["NORMAL"] = addAccessor(d.normals, 3, TINYGLTF_TYPE_VEC3, false);
         if (!d.tangents.empty()) p.attributes["TANGENT"] = addAccessor(d.tangents, 4, TINYGLTF_TYPE_VEC4, false);
         if (!d.uvs.empty()) p.attributes["TEXCOORD_0"] = addAccessor(d.uvs, 2, TINYGLTF_TYPE_VEC2, false);
+        if (!d.uvs1.empty()) p.attributes["TEXCOORD_1"] = addAccessor(d.uvs1, 2, TINYGLTF_TYPE_VEC2, false);
         tinygltf::Accessor idx;
         idx.bufferView = addView(d.indices.data(), d.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
         idx.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;

@@ -20,7 +20,8 @@
 namespace facet::content {
 namespace {
 
-const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
+                                                    "KHR_texture_transform"};
 
 struct FsContext {
     std::filesystem::path root;
@@ -120,6 +121,43 @@ struct Importer {
         return assets.addTexture(toRgba8(img), cs, canonicalFile + "#image" + std::to_string(source));
     }
 
+    // texCoord and KHR_texture_transform of one textureInfo. Bad values warn and fall back to the default, so a
+    // model with one odd texture still loads.
+    ecs::TextureTransform textureTransform(int texCoord, const tinygltf::ExtensionMap& extensions, const std::string& at) {
+        ecs::TextureTransform t;
+        auto useSet = [&](int set, const std::string& field) {
+            if (set == 0 || set == 1) t.texCoord = set;
+            else warn(field + ": TEXCOORD_" + std::to_string(set) + " is not supported (only sets 0 and 1); using TEXCOORD_0");
+        };
+        useSet(texCoord, at + "/texCoord");
+        auto it = extensions.find("KHR_texture_transform");
+        if (it == extensions.end()) return t;
+        const std::string ext = at + "/extensions/KHR_texture_transform";
+        const tinygltf::Value& v = it->second;
+        auto number = [&](const tinygltf::Value& n, const std::string& field, float& out) {
+            if (!n.IsNumber() || !std::isfinite(n.GetNumberAsDouble())) return warn(field + ": expected a finite number; ignored");
+            out = float(n.GetNumberAsDouble());
+        };
+        auto pair = [&](const char* key, vec2& out) {
+            if (!v.Has(key)) return;
+            const tinygltf::Value& a = v.Get(key);
+            if (!a.IsArray() || a.ArrayLen() != 2) return warn(ext + "/" + key + ": expected an array of 2 numbers; ignored");
+            vec2 read = out;
+            number(a.Get(0), ext + "/" + key + "/0", read.x);
+            number(a.Get(1), ext + "/" + key + "/1", read.y);
+            out = read;
+        };
+        pair("offset", t.offset);
+        pair("scale", t.scale);
+        if (v.Has("rotation")) number(v.Get("rotation"), ext + "/rotation", t.rotation);
+        if (v.Has("texCoord")) {
+            const tinygltf::Value& set = v.Get("texCoord");
+            if (set.IsInt()) useSet(set.Get<int>(), ext + "/texCoord");
+            else warn(ext + "/texCoord: expected an integer; ignored");
+        }
+        return t;
+    }
+
     core::Expected<void> buildMaterials() {
         for (std::size_t i = 0; i < model.materials.size(); ++i) {
             const tinygltf::Material& g = model.materials[i];
@@ -142,20 +180,21 @@ struct Importer {
                 int index, texCoord;
                 const tinygltf::ExtensionMap* ext;
                 TextureHandle* out;
+                ecs::TextureTransform* transform;
                 ColorSpace cs;
                 const char* name;
             } slots[] = {
-                {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions, &m.baseColorTexture, ColorSpace::Srgb, "baseColorTexture"},
-                {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions, &m.metallicRoughnessTexture, ColorSpace::Linear, "metallicRoughnessTexture"},
-                {g.normalTexture.index, g.normalTexture.texCoord, &g.normalTexture.extensions, &m.normalTexture, ColorSpace::Linear, "normalTexture"},
-                {g.occlusionTexture.index, g.occlusionTexture.texCoord, &g.occlusionTexture.extensions, &m.occlusionTexture, ColorSpace::Linear, "occlusionTexture"},
-                {g.emissiveTexture.index, g.emissiveTexture.texCoord, &g.emissiveTexture.extensions, &m.emissiveTexture, ColorSpace::Srgb, "emissiveTexture"},
+                {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions, &m.baseColorTexture, &m.baseColorTransform, ColorSpace::Srgb, "baseColorTexture"},
+                {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions, &m.metallicRoughnessTexture, &m.metallicRoughnessTransform, ColorSpace::Linear, "metallicRoughnessTexture"},
+                {g.normalTexture.index, g.normalTexture.texCoord, &g.normalTexture.extensions, &m.normalTexture, &m.normalTransform, ColorSpace::Linear, "normalTexture"},
+                {g.occlusionTexture.index, g.occlusionTexture.texCoord, &g.occlusionTexture.extensions, &m.occlusionTexture, &m.occlusionTransform, ColorSpace::Linear, "occlusionTexture"},
+                {g.emissiveTexture.index, g.emissiveTexture.texCoord, &g.emissiveTexture.extensions, &m.emissiveTexture, &m.emissiveTransform, ColorSpace::Srgb, "emissiveTexture"},
             };
             for (const Slot& s : slots) {
                 if (s.index < 0) continue;
-                if (s.texCoord != 0) warn(at + "/" + s.name + ": texCoord " + std::to_string(s.texCoord) + " is not supported yet; using TEXCOORD_0");
-                if (s.ext->count("KHR_texture_transform")) warn(at + "/" + s.name + ": KHR_texture_transform is not applied yet");
-                auto h = texture(s.index, s.cs, at + "/" + s.name);
+                const std::string slotAt = at + "/" + s.name;
+                *s.transform = textureTransform(s.texCoord, *s.ext, slotAt);
+                auto h = texture(s.index, s.cs, slotAt);
                 if (!h) return std::unexpected(h.error());
                 *s.out = *h;
             }
@@ -200,6 +239,34 @@ struct Importer {
             if (uvs->size() / 2 != n) return core::fail(fileName, at + "/attributes/TEXCOORD_0", "count differs from POSITION");
             for (std::size_t i = 0; i < n; ++i) mesh.uvs.emplace_back((*uvs)[2 * i], (*uvs)[2 * i + 1]);
         }
+        if (auto it = p.attributes.find("TEXCOORD_1"); it != p.attributes.end()) {
+            auto uvs = gltf::readFloats(model, it->second, 2, fileName, at + "/attributes/TEXCOORD_1");
+            if (!uvs) return std::unexpected(uvs.error());
+            if (uvs->size() / 2 != n) return core::fail(fileName, at + "/attributes/TEXCOORD_1", "count differs from POSITION");
+            for (std::size_t i = 0; i < n; ++i) mesh.uvs1.emplace_back((*uvs)[2 * i], (*uvs)[2 * i + 1]);
+        }
+        // Authored tangents are kept when every one is usable (unit xyz after normalising, w = +-1); otherwise
+        // the whole set is regenerated, since mixing two tangent conventions in one mesh would shade seams.
+        bool authoredTangents = false;
+        if (auto it = p.attributes.find("TANGENT"); it != p.attributes.end() && !mesh.normals.empty()) {
+            auto tangents = gltf::readFloats(model, it->second, 4, fileName, at + "/attributes/TANGENT");
+            if (!tangents) return std::unexpected(tangents.error());
+            if (tangents->size() / 4 != n) return core::fail(fileName, at + "/attributes/TANGENT", "count differs from POSITION");
+            std::size_t bad = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                vec3 t((*tangents)[4 * i], (*tangents)[4 * i + 1], (*tangents)[4 * i + 2]);
+                const float w = (*tangents)[4 * i + 3];
+                const float len = glm::length(t);
+                if (!std::isfinite(len) || len < 1e-6f || (w != 1.0f && w != -1.0f)) ++bad;
+                else if (std::abs(len - 1.0f) > 1e-6f) t /= len;
+                mesh.tangents.emplace_back(t, w);
+            }
+            authoredTangents = bad == 0;
+            if (bad) {
+                warn(at + "/attributes/TANGENT: " + std::to_string(bad) + " tangents are zero, non-finite or have w != +-1; regenerating all");
+                mesh.tangents.clear();
+            }
+        }
         std::vector<std::uint32_t> indices;
         if (p.indices >= 0) {
             auto read = gltf::readIndices(model, p.indices, fileName, at + "/indices");
@@ -242,7 +309,7 @@ struct Importer {
         mesh.indices = std::move(kept);
         if (mesh.indices.empty()) return core::fail(fileName, at, "primitive has no triangles");
         if (mesh.normals.empty()) computeNormals(mesh);
-        computeTangents(mesh);
+        if (!authoredTangents) computeTangents(mesh);
         return mesh;
     }
 

@@ -26,6 +26,14 @@ RenderMaterial toRenderMaterial(const ecs::Material& m) {
     r.normalTexture = m.normalTexture;
     r.occlusionTexture = m.occlusionTexture;
     r.emissiveTexture = m.emissiveTexture;
+    const ecs::TextureTransform* transforms[] = {&m.baseColorTransform, &m.metallicRoughnessTransform, &m.normalTransform,
+                                                 &m.occlusionTransform, &m.emissiveTransform};
+    for (std::size_t slot = 0; slot < 5; ++slot) {
+        vec3 row0, row1;
+        transforms[slot]->rows(row0, row1);
+        r.uvTransforms[2 * slot] = vec4(row0, float(transforms[slot]->texCoord));
+        r.uvTransforms[2 * slot + 1] = vec4(row1, 0.0f);
+    }
     return r;
 }
 

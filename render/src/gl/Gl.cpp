@@ -225,6 +225,9 @@ void Program::set(int l, std::uint32_t v) const { glProgramUniform1ui(name_.get(
 void Program::set(int l, const vec2& v) const { glProgramUniform2fv(name_.get(), l, 1, glm::value_ptr(v)); }
 void Program::set(int l, const vec3& v) const { glProgramUniform3fv(name_.get(), l, 1, glm::value_ptr(v)); }
 void Program::set(int l, const vec4& v) const { glProgramUniform4fv(name_.get(), l, 1, glm::value_ptr(v)); }
+void Program::set(int l, std::span<const vec4> v) const {
+    glProgramUniform4fv(name_.get(), l, GLsizei(v.size()), glm::value_ptr(v[0]));
+}
 void Program::set(int l, const mat3& v) const { glProgramUniformMatrix3fv(name_.get(), l, 1, GL_FALSE, glm::value_ptr(v)); }
 void Program::set(int l, const mat4& v) const { glProgramUniformMatrix4fv(name_.get(), l, 1, GL_FALSE, glm::value_ptr(v)); }
 

@@ -97,6 +97,7 @@ std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx) {
         p.set(4, vec4(m.metallic, m.roughness, m.normalScale, m.occlusionStrength));
         p.set(5, m.alphaCutoff);
         p.set(6, draws.mirrored[i] ? -1.0f : 1.0f);
+        p.set(7, std::span<const vec4>(m.uvTransforms));
         if (tex.baseColor) gl::bindTexture(0, *tex.baseColor);
         if (tex.metallicRoughness) gl::bindTexture(1, *tex.metallicRoughness);
         if (tex.normal) gl::bindTexture(2, *tex.normal);

@@ -76,12 +76,27 @@ TEST(GltfImportTest, CamerasLightsAndWarningsForUnsupportedFeatures) {
     ASSERT_TRUE(cams->result) << cams->result.error().toString();
     EXPECT_EQ(cams->result->cameras, 1u);
     EXPECT_TRUE(mentions(cams->result->warnings, "orthographic"));
-    auto tt = import(kAssets / "gltf/TextureTransformTest/glTF/TextureTransformTest.gltf");
-    ASSERT_TRUE(tt->result);
-    EXPECT_TRUE(mentions(tt->result->warnings, "KHR_texture_transform"));
     auto morph = import(kAssets / "gltf/MorphStressTest/glTF/MorphStressTest.gltf");
     ASSERT_TRUE(morph->result);
     EXPECT_TRUE(mentions(morph->result->warnings, "morph targets"));
+}
+
+TEST(GltfImportTest, TextureTransformsAndUvSetsAreImported) {
+    auto tt = import(kAssets / "gltf/TextureTransformTest/glTF/TextureTransformTest.gltf");
+    ASSERT_TRUE(tt->result) << tt->result.error().toString();
+    EXPECT_FALSE(mentions(tt->result->warnings, "KHR_texture_transform"));
+    // Values as the file states them (materials "Offset UV", "Rotation", "All").
+    bool offset = false, rotation = false, all = false;
+    tt->registry.each<ecs::Material>([&](ecs::Entity, const ecs::Material& m) {
+        const ecs::TextureTransform& t = m.baseColorTransform;
+        offset |= t.offset == vec2(0.5f, 0.5f) && t.rotation == 0.0f && t.scale == vec2(1.0f);
+        rotation |= t.offset == vec2(0.0f) && std::abs(t.rotation - 0.39269908f) < 1e-7f && t.scale == vec2(1.0f);
+        all |= t.offset == vec2(-0.2f, -0.1f) && std::abs(t.rotation - 0.3f) < 1e-7f && t.scale == vec2(1.5f);
+        EXPECT_EQ(t.texCoord, 0);
+    });
+    EXPECT_TRUE(offset);
+    EXPECT_TRUE(rotation);
+    EXPECT_TRUE(all);
 }
 
 TEST(GltfImportTest, EveryPrimitiveModeImportsOrIsSkippedWithAWarning) {

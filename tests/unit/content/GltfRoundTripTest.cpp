@@ -58,6 +58,8 @@ void expectSameScene(const std::vector<ecs::Entity>& ea, ecs::Registry& ra, cons
         EXPECT_EQ(ma.indices, mb.indices);
         EXPECT_EQ(ma.normals, mb.normals);
         EXPECT_EQ(ma.uvs, mb.uvs);
+        EXPECT_EQ(ma.uvs1, mb.uvs1);
+        EXPECT_EQ(ma.tangents, mb.tangents);
         const ecs::Material& xa = ra.get<ecs::Material>(a);
         const ecs::Material& xb = rb.get<ecs::Material>(b);
         EXPECT_EQ(xa.baseColorFactor, xb.baseColorFactor);
@@ -70,6 +72,11 @@ void expectSameScene(const std::vector<ecs::Entity>& ea, ecs::Registry& ra, cons
         EXPECT_EQ(xa.alphaMode, xb.alphaMode);
         EXPECT_EQ(xa.alphaCutoff, xb.alphaCutoff);
         EXPECT_EQ(xa.doubleSided, xb.doubleSided);
+        EXPECT_EQ(xa.baseColorTransform, xb.baseColorTransform);
+        EXPECT_EQ(xa.metallicRoughnessTransform, xb.metallicRoughnessTransform);
+        EXPECT_EQ(xa.normalTransform, xb.normalTransform);
+        EXPECT_EQ(xa.occlusionTransform, xb.occlusionTransform);
+        EXPECT_EQ(xa.emissiveTransform, xb.emissiveTransform);
         expectSameTexture(aa, xa.baseColorTexture, ab, xb.baseColorTexture, "baseColor");
         expectSameTexture(aa, xa.metallicRoughnessTexture, ab, xb.metallicRoughnessTexture, "metallicRoughness");
         expectSameTexture(aa, xa.normalTexture, ab, xb.normalTexture, "normal");

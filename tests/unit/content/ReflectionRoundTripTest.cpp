@@ -48,6 +48,12 @@ void randomise(const ecs::ComponentInfo& info, void* c, std::mt19937& rng, conte
                 }
                 break;
             case ecs::FieldKind::Mesh: ecs::fieldRef<MeshHandle>(c, f) = *assets.loadMesh("builtin:cylinder", {}); break;
+            case ecs::FieldKind::TextureTransform: {
+                auto& t = ecs::fieldRef<ecs::TextureTransform>(c, f);
+                t = {vec2(float(rng() % 100) * 0.01f, -0.25f), float(rng() % 628) * 0.01f, vec2(2.5f, float(rng() % 7 + 1)),
+                     int(rng() % 2)};
+                break;
+            }
             case ecs::FieldKind::Texture: {
                 const std::string name = f.name + ".png";
                 content::ImageRgba8 img{1, 1, {1, 2, 3, 255}};
@@ -74,6 +80,8 @@ bool fieldEqual(const ecs::FieldInfo& f, const void* a, const void* b, const con
         case ecs::FieldKind::Mesh:
             return assetsA.mesh(ecs::fieldRef<MeshHandle>(a, f))->builtinName ==
                    assetsB.mesh(ecs::fieldRef<MeshHandle>(b, f))->builtinName;
+        case ecs::FieldKind::TextureTransform:
+            return ecs::fieldRef<ecs::TextureTransform>(a, f) == ecs::fieldRef<ecs::TextureTransform>(b, f);
         case ecs::FieldKind::Texture: {
             const auto* ta = assetsA.texture(ecs::fieldRef<TextureHandle>(a, f));
             const auto* tb = assetsB.texture(ecs::fieldRef<TextureHandle>(b, f));

@@ -19,7 +19,7 @@ namespace {
 static_assert(sizeof(ecs::Transform) == 40);
 static_assert(sizeof(ecs::Camera) == 20);
 static_assert(sizeof(ecs::Light) == 52);
-static_assert(sizeof(ecs::Material) == 100);
+static_assert(sizeof(ecs::Material) == 220);
 static_assert(sizeof(ecs::MeshRenderer) == 8);
 
 void writeTinyPng(const std::filesystem::path& path, std::uint8_t value) {
@@ -69,6 +69,11 @@ TEST_F(SceneFormatTest, EveryFieldRoundTripsExactly) {
     m.occlusionTexture = *assets.loadTexture("textures/ao.png", dir.path(), content::ColorSpace::Linear);
     m.occlusionStrength = 0.3f;
     m.emissiveTexture = *assets.loadTexture("textures/emissive.png", dir.path(), content::ColorSpace::Srgb);
+    m.baseColorTransform = {vec2(0.1f, -0.2f), 0.3f, vec2(2.0f, 0.7f), 1};
+    m.metallicRoughnessTransform.texCoord = 1;
+    m.normalTransform.rotation = -1.1f;
+    m.occlusionTransform.offset = vec2(0.5f, 0.0f);
+    m.emissiveTransform.scale = vec2(3.0f, 3.0f);
     m.alphaMode = ecs::AlphaMode::Mask;
     m.alphaCutoff = 0.33f;
     m.doubleSided = true;

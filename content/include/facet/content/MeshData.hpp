@@ -20,7 +20,8 @@ struct MeshData {
     std::vector<vec3> positions;  // metres
     std::vector<vec3> normals;    // unit length
     std::vector<vec4> tangents;   // unit xyz, w = handedness
-    std::vector<vec2> uvs;        // texture coordinates, glTF convention (origin top-left)
+    std::vector<vec2> uvs;        // TEXCOORD_0, glTF convention (origin top-left, V down the image)
+    std::vector<vec2> uvs1;       // TEXCOORD_1 (e.g. lightmaps, detail maps); empty when the mesh has none
     std::vector<std::uint32_t> indices;  // counter-clockwise front faces, 3 per triangle
 
     std::size_t vertexCount() const { return positions.size(); }
@@ -34,8 +35,13 @@ core::Expected<void> validateMesh(const MeshData& mesh, const std::string& name)
 // Area-weighted smooth normals from the triangles (replaces mesh.normals).
 void computeNormals(MeshData& mesh);
 
-// Per-vertex tangents from the UV parameterisation, accumulated per triangle and Gram-Schmidt orthogonalised
-// against the normal (Lengyel 2001). Vertices without usable UVs get an arbitrary tangent orthogonal to the normal.
+// Per-vertex tangents from the TEXCOORD_0 parameterisation with the defining properties of MikkTSpace
+// (Mikkelsen 2008, "Simulation of Wrinkled Surfaces Revisited", sec. 4): each triangle's dP/du is projected onto
+// the plane of each corner's vertex normal, normalised and weighted by the corner's angle; triangles are grouped
+// per vertex by UV handedness, and a vertex used by both mirrored and unmirrored triangles is split in two (so
+// this may append vertices and rewrite indices). w follows glTF: bitangent = cross(normal, tangent) * w points up
+// the image (-dP/dv). Triangles with degenerate UVs take their vertices' tangents; vertices with no usable UVs
+// get an arbitrary tangent orthogonal to the normal.
 void computeTangents(MeshData& mesh);
 
 }  // namespace facet::content

@@ -9,6 +9,7 @@
 #include <facet/core/Math.hpp>
 #include <facet/ecs/ComponentType.hpp>
 #include <facet/ecs/Entity.hpp>
+#include <facet/ecs/TextureTransform.hpp>
 
 namespace facet::ecs {
 
@@ -91,6 +92,9 @@ struct Material {
     TextureHandle occlusionTexture;  // linear: R = occlusion
     float occlusionStrength = 1.0f;
     TextureHandle emissiveTexture;  // sRGB
+    // UV set and KHR_texture_transform of each texture above.
+    TextureTransform baseColorTransform, metallicRoughnessTransform, normalTransform, occlusionTransform,
+        emissiveTransform;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;

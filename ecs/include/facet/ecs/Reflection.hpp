@@ -18,10 +18,11 @@
 #include <facet/core/AssetHandles.hpp>
 #include <facet/core/Math.hpp>
 #include <facet/ecs/ComponentType.hpp>
+#include <facet/ecs/TextureTransform.hpp>
 
 namespace facet::ecs {
 
-enum class FieldKind { Float, Bool, Int, Vec3, Vec4, Quat, Enum, String, Mesh, Texture };
+enum class FieldKind { Float, Bool, Int, Vec3, Vec4, Quat, Enum, String, Mesh, Texture, TextureTransform };
 
 struct FieldHints {
     float min = -std::numeric_limits<float>::max();  // valid range (inclusive) for numbers and vector components
@@ -61,6 +62,7 @@ constexpr FieldKind fieldKindOf() {
     else if constexpr (std::is_same_v<F, std::string>) return FieldKind::String;
     else if constexpr (std::is_same_v<F, MeshHandle>) return FieldKind::Mesh;
     else if constexpr (std::is_same_v<F, TextureHandle>) return FieldKind::Texture;
+    else if constexpr (std::is_same_v<F, TextureTransform>) return FieldKind::TextureTransform;
     else static_assert(sizeof(F) == 0, "unsupported field type: enums need their value names");
 }
 }  // namespace detail
@@ -130,7 +132,7 @@ const F& fieldRef(const void* component, const FieldInfo& f) {
 namespace facet::ecs {
 
 // Calls visit(value) with the field as its C++ type (float, bool, int, vec3, vec4, quat, std::string, MeshHandle,
-// TextureHandle; enums as int): the one switch over field kinds that readers, writers and widgets share.
+// TextureHandle, TextureTransform; enums as int): the one switch over field kinds that readers, writers and widgets share.
 template <class Component, class V>
 decltype(auto) visitField(const FieldInfo& f, Component* component, V&& visit) {
     switch (f.kind) {
@@ -144,6 +146,7 @@ decltype(auto) visitField(const FieldInfo& f, Component* component, V&& visit) {
         case FieldKind::String: return visit(fieldRef<std::string>(component, f));
         case FieldKind::Mesh: return visit(fieldRef<MeshHandle>(component, f));
         case FieldKind::Texture: return visit(fieldRef<TextureHandle>(component, f));
+        case FieldKind::TextureTransform: return visit(fieldRef<TextureTransform>(component, f));
     }
     return visit(fieldRef<float>(component, f));  // unreachable for valid kinds
 }

@@ -1,6 +1,7 @@
 #pragma once
 // RenderWorld: everything one frame needs, copied out of the ECS by render/extract/ and read (only) by passes.
 // Struct-of-arrays, rebuilt every frame, never cached. A pass can be tested with a hand-built RenderWorld.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,8 @@ struct RenderMaterial {
     RenderAlphaMode alphaMode = RenderAlphaMode::Opaque;
     bool doubleSided = false;
     TextureHandle baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
+    // Per texture slot (the order above), its UV transform as two rows: (a, b, tx, uvSet) and (c, d, ty, 0).
+    std::array<vec4, 10> uvTransforms{vec4(1, 0, 0, 0), vec4(0, 1, 0, 0), vec4(1, 0, 0, 0), vec4(0, 1, 0, 0), vec4(1, 0, 0, 0), vec4(0, 1, 0, 0), vec4(1, 0, 0, 0), vec4(0, 1, 0, 0), vec4(1, 0, 0, 0), vec4(0, 1, 0, 0)};
 };
 
 // One entry per mesh instance; all arrays have size() entries.

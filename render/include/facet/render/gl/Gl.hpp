@@ -123,6 +123,7 @@ public:
     void set(int location, const vec2& v) const;
     void set(int location, const vec3& v) const;
     void set(int location, const vec4& v) const;
+    void set(int location, std::span<const vec4> v) const;  // a vec4 array starting at `location`
     void set(int location, const mat3& v) const;
     void set(int location, const mat4& v) const;
     std::uint32_t name() const { return name_.get(); }
