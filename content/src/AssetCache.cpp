@@ -113,16 +113,17 @@ core::Expected<TextureHandle> AssetCache::loadTexture(std::string_view uri, cons
     if (!resolved) return std::unexpected(resolved.error());
     const std::string key = resolved->string() + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(key); it != textureByKey_.end()) return TextureHandle{it->second, 0};
-    auto image = readImageRgba8(*resolved);
+    auto image = readTextureImage(*resolved);
     bool placeholder = false;
     if (!image) {
         if (image.error().field == "size") return core::fail(image.error().file, field, image.error().message);
         core::logWarning(image.error().toString() + " (" + field + "); using the placeholder texture");
-        image = placeholderImage();
+        image = TextureImage{placeholderImage(), {}, {}};
         placeholder = true;
     }
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{*resolved, colorSpace, std::move(*image), placeholder, std::nullopt});
+    textures_.push_back(TextureAsset{*resolved, colorSpace, std::move(image->rgba8), std::move(image->rgba16),
+                                     std::move(image->rgbaF), placeholder, std::nullopt});
     textureByKey_.emplace(key, index);
     return TextureHandle{index, 0};
 }
@@ -152,16 +153,17 @@ core::Expected<TextureHandle> AssetCache::proceduralTexture(const ProceduralText
     auto image = generateProceduralTexture(params);
     if (!image) return core::fail("", field + "/procedural/" + image.error().field, image.error().message);
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{{}, colorSpace, std::move(*image), false, params});
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(*image), {}, {}, false, params});
     textureByKey_.emplace(key, index);
     return TextureHandle{index, 0};
 }
 
-TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key) {
+TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key,
+                                     std::vector<std::uint16_t> pixels16) {
     const std::string fullKey = key + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(fullKey); it != textureByKey_.end()) return TextureHandle{it->second, 0};
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image), false, std::nullopt});
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image), std::move(pixels16), {}, false, std::nullopt});
     textureByKey_.emplace(fullKey, index);
     return TextureHandle{index, 0};
 }

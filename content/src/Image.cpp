@@ -5,6 +5,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <cstdio>
@@ -33,6 +34,9 @@ core::Expected<void> writePixels(const std::filesystem::path& path, int width, i
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) return core::fail(path.string(), "", "unsupported image format '" + path.extension().string() + "'");
     OIIO::ImageSpec spec(width, height, 4, fileType);
+    // Our pixels carry straight (unassociated) alpha, as glTF and PNG define it; without this OIIO would treat
+    // them as premultiplied and divide colour by alpha on the way out.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(tmp.string(), spec)) return core::fail(path.string(), "", "cannot open for writing: " + out->geterror());
     const bool ok = out->write_image(type, data) && out->close();
     if (!ok) {
@@ -66,7 +70,11 @@ namespace {
 core::Expected<std::unique_ptr<OIIO::ImageInput>> openImage(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
-    auto in = OIIO::ImageInput::open(path.string());
+    // Keep straight alpha as stored: by default OIIO premultiplies colour by alpha on read, which would darken
+    // every partly transparent texel of a glTF texture (glTF 2.0 spec: colour is not premultiplied).
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path.string(), &config);
     if (!in) return core::fail(path.string(), "", "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
@@ -101,6 +109,61 @@ core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
                                   "non-finite value");
     }
     return image;
+}
+
+namespace {
+// Expands 1-4 channel texels to RGBA: grey -> RGB, grey+alpha, missing alpha = `one`.
+template <class T>
+std::vector<T> expandToRgba(const std::vector<T>& raw, std::size_t texels, int channels, T one) {
+    std::vector<T> out(texels * 4);
+    for (std::size_t i = 0; i < texels; ++i) {
+        const T* s = &raw[i * std::size_t(channels)];
+        T* d = &out[i * 4];
+        d[0] = s[0];
+        d[1] = channels >= 3 ? s[1] : s[0];
+        d[2] = channels >= 3 ? s[2] : s[0];
+        d[3] = channels == 4 ? s[3] : (channels == 2 ? s[1] : one);
+    }
+    return out;
+}
+}  // namespace
+
+core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path) {
+    auto opened = openImage(path);
+    if (!opened) return std::unexpected(opened.error());
+    auto& in = *opened;
+    const OIIO::ImageSpec& spec = in->spec();
+    const OIIO::TypeDesc::BASETYPE base = OIIO::TypeDesc::BASETYPE(spec.format.basetype);
+    const bool isFloat = base == OIIO::TypeDesc::HALF || base == OIIO::TypeDesc::FLOAT || base == OIIO::TypeDesc::DOUBLE;
+    const bool is8 = base == OIIO::TypeDesc::UINT8 || base == OIIO::TypeDesc::INT8;
+    if (is8) {
+        auto img = readImageRgba8(path);
+        if (!img) return std::unexpected(img.error());
+        return TextureImage{std::move(*img), {}, {}};
+    }
+    const int channels = spec.nchannels;
+    const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
+    TextureImage out;
+    out.rgba8 = {spec.width, spec.height, std::vector<std::uint8_t>(texels * 4)};
+    if (isFloat) {
+        std::vector<float> raw(texels * std::size_t(channels));
+        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+            return core::fail(path.string(), "", "decode failed: " + in->geterror());
+        out.rgbaF = expandToRgba(raw, texels, channels, 1.0f);
+        for (std::size_t i = 0; i < out.rgbaF.size(); ++i) {
+            if (!std::isfinite(out.rgbaF[i]))
+                return core::fail(path.string(), "texel " + std::to_string(i / 4 % std::size_t(spec.width)) + "," +
+                                                     std::to_string(i / 4 / std::size_t(spec.width)), "non-finite value");
+            out.rgba8.pixels[i] = std::uint8_t(std::lround(std::clamp(out.rgbaF[i], 0.0f, 1.0f) * 255.0f));
+        }
+    } else {
+        std::vector<std::uint16_t> raw(texels * std::size_t(channels));
+        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT16, raw.data()))
+            return core::fail(path.string(), "", "decode failed: " + in->geterror());
+        out.rgba16 = expandToRgba(raw, texels, channels, std::uint16_t(65535));
+        for (std::size_t i = 0; i < out.rgba16.size(); ++i) out.rgba8.pixels[i] = std::uint8_t((out.rgba16[i] * 255u + 32767u) / 65535u);
+    }
+    return out;
 }
 
 ImageRgba8 placeholderImage() {

@@ -1,6 +1,7 @@
 // Mesh and texture upload. Vertex data is interleaved for the forward pass's single vertex binding.
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <vector>
 
 #include <facet/core/Log.hpp>
@@ -51,13 +52,40 @@ const gl::Texture2D* GpuAssets::texture(TextureHandle handle, const content::Ass
         return nullptr;
     }
     const int w = asset->image.width, h = asset->image.height;
-    const int levels = 1 + static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(w, h)))) - 1;
-    gl::Texture2D t = gl::Texture2D::create(
-        w, h, asset->colorSpace == content::ColorSpace::Srgb ? gl::Format::Srgb8Alpha8 : gl::Format::Rgba8, levels,
-        gl::SamplerDesc{true, true, true, 8.0f});
-    t.uploadRgba8(asset->image.pixels.data());
+    const int levels = static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(w, h))));
+    const gl::SamplerDesc sampler{true, true, true, 8.0f};
+    const bool srgb = asset->colorSpace == content::ColorSpace::Srgb;
+    const std::size_t texels = std::size_t(w) * std::size_t(h);
+    gl::Texture2D t;
+    std::size_t bytesPerTexel = 4;
+    if (!asset->pixelsFloat.empty()) {
+        // Float sources are linear already, whatever the slot; half float keeps HDR emissive maps' range.
+        t = gl::Texture2D::create(w, h, gl::Format::Rgba16F, levels, sampler);
+        std::vector<float> clamped(asset->pixelsFloat);
+        for (float& v : clamped) v = std::clamp(v, -65504.0f, 65504.0f);
+        t.uploadRgbaF(clamped.data());
+        bytesPerTexel = 8;
+    } else if (!asset->pixels16.empty() && !srgb) {
+        t = gl::Texture2D::create(w, h, gl::Format::Rgba16, levels, sampler);  // 16-bit data maps stay exact
+        t.uploadRgba16(asset->pixels16.data());
+        bytesPerTexel = 8;
+    } else if (!asset->pixels16.empty()) {
+        // GL has no 16-bit sRGB format: decode to linear on the CPU (IEC 61966-2-1) and keep it in half float,
+        // whose 11-bit significand holds the linear values of a 16-bit sRGB ramp better than 8-bit sRGB storage.
+        std::vector<float> linear(texels * 4);
+        for (std::size_t i = 0; i < linear.size(); ++i) {
+            const float c = float(asset->pixels16[i]) / 65535.0f;
+            linear[i] = i % 4 == 3 ? c : (c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f));
+        }
+        t = gl::Texture2D::create(w, h, gl::Format::Rgba16F, levels, sampler);
+        t.uploadRgbaF(linear.data());
+        bytesPerTexel = 8;
+    } else {
+        t = gl::Texture2D::create(w, h, srgb ? gl::Format::Srgb8Alpha8 : gl::Format::Rgba8, levels, sampler);
+        t.uploadRgba8(asset->image.pixels.data());
+    }
     t.generateMipmaps();
-    bytes_ += std::size_t(w) * std::size_t(h) * 4 * 4 / 3;
+    bytes_ += texels * bytesPerTexel * 4 / 3;
     return &textures_.emplace(handle.index, std::move(t)).first->second;
 }
 

@@ -10,7 +10,7 @@
 namespace facet::render {
 
 struct GpuMesh {
-    gl::Buffer vertices;  // interleaved: position (3f), normal (3f), tangent (4f), uv (2f) = 48 bytes
+    gl::Buffer vertices;  // interleaved: position (3f), normal (3f), tangent (4f), uv0 (2f), uv1 (2f) = 56 bytes
     gl::Buffer indices;   // uint32
     gl::VertexArray vertexArray;
     std::uint32_t indexCount = 0;

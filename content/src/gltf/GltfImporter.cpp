@@ -73,17 +73,33 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
     return false;
 }
 
-ImageRgba8 toRgba8(const tinygltf::Image& img) {
-    ImageRgba8 out{img.width, img.height, std::vector<std::uint8_t>(std::size_t(img.width) * std::size_t(img.height) * 4, 255)};
+// tinygltf's decoded pixels as RGBA: 8-bit, plus the full 16-bit values for 16-bit images (stb_image decodes them
+// to native-endian uint16, little-endian here).
+struct DecodedImage {
+    ImageRgba8 rgba8;
+    std::vector<std::uint16_t> rgba16;
+};
+DecodedImage toRgba(const tinygltf::Image& img) {
+    const std::size_t texels = std::size_t(img.width) * std::size_t(img.height);
+    DecodedImage out{{img.width, img.height, std::vector<std::uint8_t>(texels * 4, 255)}, {}};
     const int c = img.component;
-    const int bytes = img.bits == 16 ? 2 : 1;
-    for (std::size_t i = 0; i < std::size_t(img.width) * std::size_t(img.height); ++i) {
+    const bool deep = img.bits == 16;
+    const std::size_t bytes = deep ? 2 : 1;
+    if (deep) out.rgba16.assign(texels * 4, 65535);
+    for (std::size_t i = 0; i < texels; ++i) {
         for (int k = 0; k < 4; ++k) {
             const int src = c >= 3 ? (k < c ? k : -1) : (k < 3 ? 0 : (c == 2 ? 1 : -1));
             if (src < 0) continue;
-            const std::size_t at = (i * std::size_t(c) + std::size_t(src)) * std::size_t(bytes);
-            if (at + std::size_t(bytes) > img.image.size()) continue;
-            out.pixels[i * 4 + std::size_t(k)] = bytes == 2 ? img.image[at + 1] : img.image[at];  // 16-bit: high byte (LE)
+            const std::size_t at = (i * std::size_t(c) + std::size_t(src)) * bytes;
+            if (at + bytes > img.image.size()) continue;
+            const std::size_t dst = i * 4 + std::size_t(k);
+            if (!deep) {
+                out.rgba8.pixels[dst] = img.image[at];
+                continue;
+            }
+            const std::uint16_t v = std::uint16_t(img.image[at] | (img.image[at + 1] << 8));
+            out.rgba16[dst] = v;
+            out.rgba8.pixels[dst] = std::uint8_t((v * 255u + 32767u) / 65535u);
         }
     }
     return out;
@@ -118,7 +134,9 @@ struct Importer {
         }
         if (img.width > kMaxImageDimension || img.height > kMaxImageDimension)
             return core::fail(fileName, field, "image " + std::to_string(source) + " is larger than 16384 on a side");
-        return assets.addTexture(toRgba8(img), cs, canonicalFile + "#image" + std::to_string(source));
+        DecodedImage decoded = toRgba(img);
+        return assets.addTexture(std::move(decoded.rgba8), cs, canonicalFile + "#image" + std::to_string(source),
+                                 std::move(decoded.rgba16));
     }
 
     // texCoord and KHR_texture_transform of one textureInfo. Bad values warn and fall back to the default, so a

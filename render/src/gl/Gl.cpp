@@ -23,6 +23,7 @@ GLenum internalFormat(Format f) {
     switch (f) {
         case Format::Rgba8: return GL_RGBA8;
         case Format::Srgb8Alpha8: return GL_SRGB8_ALPHA8;
+        case Format::Rgba16: return GL_RGBA16;
         case Format::Rgba16F: return GL_RGBA16F;
         case Format::Rgba32F: return GL_RGBA32F;
         case Format::Depth32F: return GL_DEPTH_COMPONENT32F;
@@ -81,6 +82,27 @@ void Texture2D::uploadRgba8(const std::uint8_t* pixels) {
     if (!name_) return;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage2D(name_.get(), 0, 0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+}
+
+void Texture2D::uploadRgba16(const std::uint16_t* pixels) {
+    if (!name_) return;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTextureSubImage2D(name_.get(), 0, 0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_SHORT, pixels);
+}
+
+void Texture2D::uploadRgbaF(const float* pixels) {
+    if (!name_) return;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage2D(name_.get(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, pixels);
+}
+
+std::vector<float> Texture2D::readRgbaF(int level) const {
+    const int w = std::max(1, width_ >> level), h = std::max(1, height_ >> level);
+    std::vector<float> out(std::size_t(w) * std::size_t(h) * 4);
+    if (!name_) return out;
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(name_.get(), level, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(float)), out.data());
+    return out;
 }
 
 void Texture2D::generateMipmaps() {

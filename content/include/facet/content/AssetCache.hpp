@@ -35,7 +35,11 @@ struct MeshAsset {
 struct TextureAsset {
     std::filesystem::path file;  // canonical path (kept for placeholders too, so saving keeps the reference)
     ColorSpace colorSpace = ColorSpace::Srgb;
-    ImageRgba8 image;
+    ImageRgba8 image;  // always present (8-bit view: previews, export, the GPU copy of 8-bit sources)
+    // Full-precision texels of deeper sources, uploaded instead of `image` (see TextureImage): 16-bit integer
+    // files keep their 16 bits, float files (EXR, HDR) their float values. At most one is non-empty.
+    std::vector<std::uint16_t> pixels16;
+    std::vector<float> pixelsFloat;
     bool placeholder = false;  // the file was missing or unreadable: `image` is the magenta/black checker
     std::optional<ProceduralTexture> procedural;  // set when generated from parameters (then `file` is empty)
 };
@@ -56,7 +60,8 @@ public:
     core::Expected<TextureHandle> proceduralTexture(const ProceduralTexture& params, ColorSpace colorSpace,
                                                     const std::string& field = "texture");
     // Registers a decoded image under `key` (e.g. "model.glb#image3"); the same key returns the same handle.
-    TextureHandle addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key);
+    TextureHandle addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key,
+                             std::vector<std::uint16_t> pixels16 = {});
 
     const MeshAsset* mesh(MeshHandle h) const;
     // The mesh's welded topology, computed once and cached with the asset; null for a stale handle.

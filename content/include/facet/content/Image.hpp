@@ -39,6 +39,16 @@ core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path);
 // the first one (an environment with NaN would poison every reflection).
 core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path);
 
+// An image for use as a texture, at the precision of its file: `rgba8` always (previews, export), plus the full
+// data when the file holds more than 8 bits per channel: `rgba16` (unsigned normalised, 9-16-bit integer files
+// such as 16-bit PNG) or `rgbaF` (float files: EXR, HDR; linear). At most one of the two is non-empty.
+struct TextureImage {
+    ImageRgba8 rgba8;
+    std::vector<std::uint16_t> rgba16;  // width * height * 4
+    std::vector<float> rgbaF;           // width * height * 4
+};
+core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path);
+
 // The visible stand-in for a texture that cannot be read: an 8x8 magenta/black checker.
 ImageRgba8 placeholderImage();
 

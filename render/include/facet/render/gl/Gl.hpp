@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <facet/core/Error.hpp>
 #include <facet/core/Math.hpp>
@@ -22,7 +23,7 @@ void deleteProgram(std::uint32_t);
 void deleteQuery(std::uint32_t);
 }  // namespace detail
 
-enum class Format { Rgba8, Srgb8Alpha8, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8 };
+enum class Format { Rgba8, Srgb8Alpha8, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8 };
 
 class Buffer {
 public:
@@ -53,6 +54,10 @@ public:
     // Uploads RGBA8 pixels, top row first, to level 0. GL puts the first uploaded row at v = 0, which is exactly
     // glTF's top-left UV origin, so images are uploaded unflipped.
     void uploadRgba8(const std::uint8_t* pixels);
+    void uploadRgba16(const std::uint16_t* pixels);  // unsigned normalised 16-bit
+    void uploadRgbaF(const float* pixels);           // converted to the texture's format by GL
+    // Reads one mip level back as float RGBA (tests, offline bakes).
+    std::vector<float> readRgbaF(int level = 0) const;
     void generateMipmaps();
     int width() const { return width_; }
     int height() const { return height_; }
