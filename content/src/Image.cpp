@@ -82,36 +82,7 @@ core::Expected<std::unique_ptr<OIIO::ImageInput>> openImage(const std::filesyste
                                                      std::to_string(spec.height) + " is out of range (1 to 16384 per side)");
     return in;
 }
-}  // namespace
 
-core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
-    auto opened = openImage(path);
-    if (!opened) return std::unexpected(opened.error());
-    auto& in = *opened;
-    const OIIO::ImageSpec& spec = in->spec();
-    const int channels = spec.nchannels;
-    const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
-    std::vector<float> raw(texels * std::size_t(channels));
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-        return core::fail(path.string(), "", "decode failed: " + in->geterror());
-    ImageRgbaF image{spec.width, spec.height, std::vector<float>(texels * 4)};
-    for (std::size_t i = 0; i < texels; ++i) {
-        const float* s = &raw[i * std::size_t(channels)];
-        float* d = &image.pixels[i * 4];
-        d[0] = s[0];
-        d[1] = channels >= 3 ? s[1] : s[0];
-        d[2] = channels >= 3 ? s[2] : s[0];
-        d[3] = channels == 4 ? s[3] : 1.0f;
-        for (int c = 0; c < 4; ++c)
-            if (!std::isfinite(d[c]))
-                return core::fail(path.string(), "texel " + std::to_string(i % std::size_t(spec.width)) + "," +
-                                                     std::to_string(i / std::size_t(spec.width)),
-                                  "non-finite value");
-    }
-    return image;
-}
-
-namespace {
 // Expands 1-4 channel texels to RGBA: grey -> RGB, grey+alpha, missing alpha = `one`.
 template <class T>
 std::vector<T> expandToRgba(const std::vector<T>& raw, std::size_t texels, int channels, T one) {
@@ -127,6 +98,26 @@ std::vector<T> expandToRgba(const std::vector<T>& raw, std::size_t texels, int c
     return out;
 }
 }  // namespace
+
+core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
+    auto opened = openImage(path);
+    if (!opened) return std::unexpected(opened.error());
+    auto& in = *opened;
+    const OIIO::ImageSpec& spec = in->spec();
+    const int channels = spec.nchannels;
+    const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
+    std::vector<float> raw(texels * std::size_t(channels));
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+        return core::fail(path.string(), "", "decode failed: " + in->geterror());
+    ImageRgbaF image{spec.width, spec.height, expandToRgba(raw, texels, channels, 1.0f)};
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        if (!std::isfinite(image.pixels[i]))
+            return core::fail(path.string(), "texel " + std::to_string(i / 4 % std::size_t(spec.width)) + "," +
+                                                 std::to_string(i / 4 / std::size_t(spec.width)),
+                              "non-finite value");
+    return image;
+}
+
 
 core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path) {
     auto opened = openImage(path);
@@ -146,16 +137,11 @@ core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path)
     TextureImage out;
     out.rgba8 = {spec.width, spec.height, std::vector<std::uint8_t>(texels * 4)};
     if (isFloat) {
-        std::vector<float> raw(texels * std::size_t(channels));
-        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-            return core::fail(path.string(), "", "decode failed: " + in->geterror());
-        out.rgbaF = expandToRgba(raw, texels, channels, 1.0f);
-        for (std::size_t i = 0; i < out.rgbaF.size(); ++i) {
-            if (!std::isfinite(out.rgbaF[i]))
-                return core::fail(path.string(), "texel " + std::to_string(i / 4 % std::size_t(spec.width)) + "," +
-                                                     std::to_string(i / 4 / std::size_t(spec.width)), "non-finite value");
+        auto image = readImageRgbaF(path);
+        if (!image) return std::unexpected(image.error());
+        out.rgbaF = std::move(image->pixels);
+        for (std::size_t i = 0; i < out.rgbaF.size(); ++i)
             out.rgba8.pixels[i] = std::uint8_t(std::lround(std::clamp(out.rgbaF[i], 0.0f, 1.0f) * 255.0f));
-        }
     } else {
         std::vector<std::uint16_t> raw(texels * std::size_t(channels));
         if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT16, raw.data()))
@@ -188,15 +174,8 @@ core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path) {
     std::vector<std::uint8_t> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
         return core::fail(path.string(), "", "decode failed: " + in->geterror());
-    ImageRgba8 image{spec.width, spec.height, std::vector<std::uint8_t>(std::size_t(spec.width) * spec.height * 4)};
-    for (std::size_t i = 0; i < std::size_t(spec.width) * spec.height; ++i) {
-        const std::uint8_t* s = &raw[i * std::size_t(channels)];
-        std::uint8_t* d = &image.pixels[i * 4];
-        d[0] = s[0];
-        d[1] = channels >= 3 ? s[1] : s[0];
-        d[2] = channels >= 3 ? s[2] : s[0];
-        d[3] = channels == 4 ? s[3] : (channels == 2 ? s[1] : 255);
-    }
+    ImageRgba8 image{spec.width, spec.height,
+                     expandToRgba(raw, std::size_t(spec.width) * std::size_t(spec.height), channels, std::uint8_t(255))};
     return image;
 }
 
