@@ -97,27 +97,38 @@ std::vector<T> expandToRgba(const std::vector<T>& raw, std::size_t texels, int c
     }
     return out;
 }
+
+// Decodes the whole image as RGBA texels of type T (OIIO converts from the file's type).
+template <class T>
+struct DecodedRgba {
+    int width = 0, height = 0;
+    std::vector<T> pixels;
+};
+template <class T>
+core::Expected<DecodedRgba<T>> decodeRgba(OIIO::ImageInput& in, const std::filesystem::path& path, OIIO::TypeDesc type, T one) {
+    const OIIO::ImageSpec& spec = in.spec();
+    const int channels = spec.nchannels;
+    const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
+    std::vector<T> raw(texels * std::size_t(channels));
+    if (!in.read_image(0, 0, 0, channels, type, raw.data()))
+        return core::fail(path.string(), "", "decode failed: " + in.geterror());
+    return DecodedRgba<T>{spec.width, spec.height, expandToRgba(raw, texels, channels, one)};
+}
 }  // namespace
 
 core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
     auto opened = openImage(path);
     if (!opened) return std::unexpected(opened.error());
-    auto& in = *opened;
-    const OIIO::ImageSpec& spec = in->spec();
-    const int channels = spec.nchannels;
-    const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
-    std::vector<float> raw(texels * std::size_t(channels));
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-        return core::fail(path.string(), "", "decode failed: " + in->geterror());
-    ImageRgbaF image{spec.width, spec.height, expandToRgba(raw, texels, channels, 1.0f)};
+    auto decoded = decodeRgba(**opened, path, OIIO::TypeDesc::FLOAT, 1.0f);
+    if (!decoded) return std::unexpected(decoded.error());
+    ImageRgbaF image{decoded->width, decoded->height, std::move(decoded->pixels)};
+    const std::size_t width = std::size_t(image.width);
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
         if (!std::isfinite(image.pixels[i]))
-            return core::fail(path.string(), "texel " + std::to_string(i / 4 % std::size_t(spec.width)) + "," +
-                                                 std::to_string(i / 4 / std::size_t(spec.width)),
+            return core::fail(path.string(), "texel " + std::to_string(i / 4 % width) + "," + std::to_string(i / 4 / width),
                               "non-finite value");
     return image;
 }
-
 
 core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path) {
     auto opened = openImage(path);
@@ -132,7 +143,6 @@ core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path)
         if (!img) return std::unexpected(img.error());
         return TextureImage{std::move(*img), {}, {}};
     }
-    const int channels = spec.nchannels;
     const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
     TextureImage out;
     out.rgba8 = {spec.width, spec.height, std::vector<std::uint8_t>(texels * 4)};
@@ -143,10 +153,9 @@ core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path)
         for (std::size_t i = 0; i < out.rgbaF.size(); ++i)
             out.rgba8.pixels[i] = std::uint8_t(std::lround(std::clamp(out.rgbaF[i], 0.0f, 1.0f) * 255.0f));
     } else {
-        std::vector<std::uint16_t> raw(texels * std::size_t(channels));
-        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT16, raw.data()))
-            return core::fail(path.string(), "", "decode failed: " + in->geterror());
-        out.rgba16 = expandToRgba(raw, texels, channels, std::uint16_t(65535));
+        auto decoded = decodeRgba(*in, path, OIIO::TypeDesc::UINT16, std::uint16_t(65535));
+        if (!decoded) return std::unexpected(decoded.error());
+        out.rgba16 = std::move(decoded->pixels);
         for (std::size_t i = 0; i < out.rgba16.size(); ++i) out.rgba8.pixels[i] = std::uint8_t((out.rgba16[i] * 255u + 32767u) / 65535u);
     }
     return out;
@@ -168,14 +177,9 @@ ImageRgba8 placeholderImage() {
 core::Expected<ImageRgba8> readImageRgba8(const std::filesystem::path& path) {
     auto opened = openImage(path);
     if (!opened) return std::unexpected(opened.error());
-    auto& in = *opened;
-    const OIIO::ImageSpec& spec = in->spec();
-    const int channels = spec.nchannels;
-    std::vector<std::uint8_t> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
-        return core::fail(path.string(), "", "decode failed: " + in->geterror());
-    ImageRgba8 image{spec.width, spec.height,
-                     expandToRgba(raw, std::size_t(spec.width) * std::size_t(spec.height), channels, std::uint8_t(255))};
+    auto decoded = decodeRgba(**opened, path, OIIO::TypeDesc::UINT8, std::uint8_t(255));
+    if (!decoded) return std::unexpected(decoded.error());
+    ImageRgba8 image{decoded->width, decoded->height, std::move(decoded->pixels)};
     return image;
 }
 
