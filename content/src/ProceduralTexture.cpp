@@ -41,6 +41,32 @@ float smoothstep(float a, float b, float x) {
     return t * t * (3.0f - 2.0f * t);
 }
 
+float shapeDistance(const SdfShape2D& s, vec2 p) {
+    const vec2 q = p - s.center;
+    if (s.kind == SdfShape2D::Kind::Circle) return glm::length(q) - s.size.x;
+    // Rounded box: distance to the box shrunk by the corner radius, minus that radius (exact outside and inside).
+    const vec2 d = glm::abs(q) - (s.size - vec2(s.rounding));
+    return glm::length(glm::max(d, vec2(0.0f))) + std::min(std::max(d.x, d.y), 0.0f) - s.rounding;
+}
+
+// Polynomial smooth minimum (Quilez 2013): equals min(a, b) when |a - b| >= k, blends within k.
+float smoothMin(float a, float b, float k) {
+    const float h = std::clamp(0.5f + 0.5f * (b - a) / k, 0.0f, 1.0f);
+    return glm::mix(b, a, h) - k * h * (1.0f - h);
+}
+
+float combine(float a, float b, const SdfShape2D& s) {
+    switch (s.op) {
+        case SdfShape2D::Op::Union: return std::min(a, b);
+        case SdfShape2D::Op::Subtract: return std::max(a, -b);
+        case SdfShape2D::Op::Intersect: return std::max(a, b);
+        case SdfShape2D::Op::SmoothUnion: return smoothMin(a, b, s.k);
+        case SdfShape2D::Op::SmoothSubtract: return -smoothMin(-a, b, s.k);
+        case SdfShape2D::Op::SmoothIntersect: return -smoothMin(-a, -b, s.k);
+    }
+    return a;
+}
+
 float pattern(const ProceduralTexture& p, float u, float v) {
     const float x = u * p.scale, y = v * p.scale;
     const int period = std::max(1, int(std::lround(p.scale)));
@@ -64,6 +90,12 @@ float pattern(const ProceduralTexture& p, float u, float v) {
             const float d = std::sqrt(cx * cx + cy * cy) - p.radius;
             return 1.0f - smoothstep(-p.edge, p.edge, d);
         }
+        case ProceduralTexture::Pattern::Shapes: {
+            const vec2 cell(x - std::floor(x) - 0.5f, y - std::floor(y) - 0.5f);
+            float d = shapeDistance(p.shapes[0], cell);
+            for (std::size_t i = 1; i < p.shapes.size(); ++i) d = combine(d, shapeDistance(p.shapes[i], cell), p.shapes[i]);
+            return 1.0f - smoothstep(-p.edge, p.edge, d);
+        }
     }
     return 0.0f;
 }
@@ -76,6 +108,19 @@ core::Expected<ImageRgba8> generateProceduralTexture(const ProceduralTexture& p)
     if (p.octaves < 1 || p.octaves > 12) return core::fail("", "octaves", "must be in [1, 12]");
     if (!(p.radius > 0.0f && p.radius <= 0.5f)) return core::fail("", "radius", "must be in (0, 0.5]");
     if (!(p.edge > 0.0f && p.edge <= 0.5f)) return core::fail("", "edge", "must be in (0, 0.5]");
+    if (p.pattern == ProceduralTexture::Pattern::Shapes && (p.shapes.empty() || p.shapes.size() > kMaxSdfShapes2D))
+        return core::fail("", "shapes", "the shapes pattern needs 1 to 16 shapes");
+    for (std::size_t i = 0; i < p.shapes.size(); ++i) {
+        const SdfShape2D& s = p.shapes[i];
+        const std::string at = "shapes/" + std::to_string(i);
+        if (!std::isfinite(s.center.x) || !std::isfinite(s.center.y) || std::abs(s.center.x) > 1.0f || std::abs(s.center.y) > 1.0f)
+            return core::fail("", at + "/center", "must be finite and within [-1, 1]");
+        if (!(s.size.x > 0.0f && s.size.x <= 1.0f && (s.kind == SdfShape2D::Kind::Circle || (s.size.y > 0.0f && s.size.y <= 1.0f))))
+            return core::fail("", at + "/size", "must be in (0, 1]");
+        if (!(s.rounding >= 0.0f && s.rounding <= std::min(s.size.x, s.size.y)))
+            return core::fail("", at + "/rounding", "must be in [0, the smaller half extent]");
+        if (!(s.k > 0.0f && s.k <= 0.5f)) return core::fail("", at + "/k", "must be in (0, 0.5]");
+    }
     ImageRgba8 img{p.resolution, p.resolution, std::vector<std::uint8_t>(std::size_t(p.resolution) * std::size_t(p.resolution) * 4)};
     for (int j = 0; j < p.resolution; ++j)
         for (int i = 0; i < p.resolution; ++i) {
@@ -93,7 +138,13 @@ std::string proceduralKey(const ProceduralTexture& p) {
                   p.resolution, double(p.scale), p.octaves, double(p.radius), double(p.edge), p.seed, double(p.low.r),
                   double(p.low.g), double(p.low.b), double(p.low.a), double(p.high.r), double(p.high.g), double(p.high.b),
                   double(p.high.a));
-    return buf;
+    std::string key = buf;
+    for (const SdfShape2D& s : p.shapes) {
+        std::snprintf(buf, sizeof buf, "|%d,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g", int(s.kind), double(s.center.x),
+                      double(s.center.y), double(s.size.x), double(s.size.y), double(s.rounding), int(s.op), double(s.k));
+        key += buf;
+    }
+    return key;
 }
 
 }  // namespace facet::content

@@ -170,7 +170,7 @@ struct FieldReader {
         FieldReader sub{*params, at + "/procedural", file, contentRoot, assets, std::nullopt, {}};
         ProceduralTexture p;
         int pattern = int(p.pattern);
-        sub.readEnum("pattern", pattern, {"noise", "fbm", "checker", "stripes", "circles"});
+        sub.readEnum("pattern", pattern, {"noise", "fbm", "checker", "stripes", "circles", "shapes"});
         p.pattern = ProceduralTexture::Pattern(pattern);
         sub("resolution", p.resolution, Range{8, 4096});
         sub("scale", p.scale, Range{1, 256});
@@ -182,6 +182,7 @@ struct FieldReader {
         p.seed = std::uint32_t(seed);
         sub("low", p.low, Range{0, 1});
         sub("high", p.high, Range{0, 1});
+        if (const json* shapes = sub.find("shapes")) sub.readShapes(*shapes, p.shapes);
         sub.rejectUnknownKeys();
         if (sub.error) {
             if (!error) error = sub.error;
@@ -209,6 +210,36 @@ struct FieldReader {
             return;
         }
         out = t;
+    }
+
+    // "shapes": [{"kind": "circle", "center": [u, v], "radius": r, "op": "smoothUnion", "k": 0.05},
+    //            {"kind": "box", "center": [u, v], "halfExtents": [x, y], "rounding": r, "op": "subtract"}, ...]
+    void readShapes(const json& j, std::vector<SdfShape2D>& out) {
+        if (!j.is_array() || j.empty() || j.size() > kMaxSdfShapes2D)
+            return failAt("shapes", "expected an array of 1 to 16 shapes");
+        for (std::size_t i = 0; i < j.size() && !error; ++i) {
+            const std::string at = path + "/shapes/" + std::to_string(i);
+            if (!j[i].is_object()) return failAt("shapes/" + std::to_string(i), "expected a shape object");
+            FieldReader s{j[i], at, file, contentRoot, assets, std::nullopt, {}};
+            SdfShape2D shape;
+            int kind = 0, op = 0;
+            s.readEnum("kind", kind, {"circle", "box"});
+            shape.kind = SdfShape2D::Kind(kind);
+            if (const json* v = s.find("center")) s.readArray<2>("center", *v, &shape.center.x, Range{-1, 1});
+            if (shape.kind == SdfShape2D::Kind::Circle) {
+                s("radius", shape.size.x, Range{1e-4f, 1});
+                shape.size.y = shape.size.x;
+            } else {
+                if (const json* v = s.find("halfExtents")) s.readArray<2>("halfExtents", *v, &shape.size.x, Range{1e-4f, 1});
+                s("rounding", shape.rounding, Range{0, 1});
+            }
+            s.readEnum("op", op, {"union", "subtract", "intersect", "smoothUnion", "smoothSubtract", "smoothIntersect"});
+            shape.op = SdfShape2D::Op(op);
+            s("k", shape.k, Range{1e-4f, 0.5f});
+            s.rejectUnknownKeys();
+            if (s.error) error = s.error;
+            out.push_back(shape);
+        }
     }
 
     // Reads every reflected field of `info` present in the object into `value`.
@@ -366,7 +397,9 @@ struct FieldWriter {
     void operator()(std::string_view name, bool v) { object[std::string(name)] = v; }
     void operator()(std::string_view name, const std::string& v) { object[std::string(name)] = v; }
     void writeProcedural(std::string_view name, const ProceduralTexture& p) {
-        static const char* const kPatterns[] = {"noise", "fbm", "checker", "stripes", "circles"};
+        static const char* const kPatterns[] = {"noise", "fbm", "checker", "stripes", "circles", "shapes"};
+        static const char* const kKinds[] = {"circle", "box"};
+        static const char* const kOps[] = {"union", "subtract", "intersect", "smoothUnion", "smoothSubtract", "smoothIntersect"};
         ojson params = ojson::object();
         params["pattern"] = kPatterns[int(p.pattern)];
         params["resolution"] = p.resolution;
@@ -377,6 +410,24 @@ struct FieldWriter {
         params["seed"] = p.seed;
         params["low"] = ojson::array({floatJson(p.low.r), floatJson(p.low.g), floatJson(p.low.b), floatJson(p.low.a)});
         params["high"] = ojson::array({floatJson(p.high.r), floatJson(p.high.g), floatJson(p.high.b), floatJson(p.high.a)});
+        if (!p.shapes.empty()) {
+            ojson shapes = ojson::array();
+            for (const SdfShape2D& s : p.shapes) {
+                ojson o = ojson::object();
+                o["kind"] = kKinds[int(s.kind)];
+                o["center"] = ojson::array({floatJson(s.center.x), floatJson(s.center.y)});
+                if (s.kind == SdfShape2D::Kind::Circle) {
+                    o["radius"] = floatJson(s.size.x);
+                } else {
+                    o["halfExtents"] = ojson::array({floatJson(s.size.x), floatJson(s.size.y)});
+                    o["rounding"] = floatJson(s.rounding);
+                }
+                o["op"] = kOps[int(s.op)];
+                o["k"] = floatJson(s.k);
+                shapes.push_back(std::move(o));
+            }
+            params["shapes"] = std::move(shapes);
+        }
         object[std::string(name)] = ojson::object({{"procedural", std::move(params)}});
     }
 

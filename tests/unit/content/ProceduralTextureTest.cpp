@@ -97,3 +97,90 @@ TEST(ProceduralTextureTest, ScenesReferenceThemByParametersAndSaveThemBack) {
     ASSERT_FALSE(bad);
     EXPECT_EQ(bad.error().field, "/entities/0/components/Material/baseColorTexture/procedural/pattern");
 }
+
+namespace {
+float valueAt(const ProceduralTexture& p, float u, float v) {
+    auto img = content::generateProceduralTexture(p);
+    EXPECT_TRUE(img) << img.error().toString();
+    return red(*img, int(u * float(p.resolution)), int(v * float(p.resolution)));
+}
+ProceduralTexture shapesPattern(std::vector<content::SdfShape2D> shapes) {
+    ProceduralTexture p;
+    p.pattern = ProceduralTexture::Pattern::Shapes;
+    p.resolution = 200;
+    p.scale = 1;
+    p.edge = 0.005f;
+    p.shapes = std::move(shapes);
+    return p;
+}
+using Kind = content::SdfShape2D::Kind;
+using Op = content::SdfShape2D::Op;
+}  // namespace
+
+TEST(ProceduralTextureTest, SdfShapesCombineByTheirOperators) {
+    // A disc of radius 0.3 with a 0.1 x 0.1 box cut from its middle: a ring with a square hole.
+    const content::SdfShape2D disc{Kind::Circle, vec2(0.0f), vec2(0.3f), 0.0f, Op::Union, 0.05f};
+    const content::SdfShape2D hole{Kind::Box, vec2(0.0f), vec2(0.1f), 0.0f, Op::Subtract, 0.05f};
+    const ProceduralTexture cut = shapesPattern({disc, hole});
+    EXPECT_EQ(valueAt(cut, 0.5f, 0.5f), 0.0f) << "inside the subtracted box";
+    EXPECT_EQ(valueAt(cut, 0.5f + 0.2f, 0.5f), 1.0f) << "in the disc, outside the box";
+    EXPECT_EQ(valueAt(cut, 0.5f + 0.4f, 0.5f), 0.0f) << "outside the disc";
+    // Intersection keeps only the box.
+    content::SdfShape2D keep = hole;
+    keep.op = Op::Intersect;
+    const ProceduralTexture both = shapesPattern({disc, keep});
+    EXPECT_EQ(valueAt(both, 0.5f, 0.5f), 1.0f);
+    EXPECT_EQ(valueAt(both, 0.5f + 0.2f, 0.5f), 0.0f);
+    // Two discs 0.3 apart with radius 0.12: a hard union leaves a gap at the midpoint, a smooth union of
+    // radius 0.15 bridges it (smooth min lies below both distances by up to k/4 where they are equal).
+    content::SdfShape2D left{Kind::Circle, vec2(-0.15f, 0.0f), vec2(0.12f), 0.0f, Op::Union, 0.15f};
+    content::SdfShape2D right = left;
+    right.center.x = 0.15f;
+    EXPECT_EQ(valueAt(shapesPattern({left, right}), 0.5f, 0.5f), 0.0f);
+    right.op = Op::SmoothUnion;
+    EXPECT_EQ(valueAt(shapesPattern({left, right}), 0.5f, 0.5f), 1.0f);
+    EXPECT_EQ(valueAt(shapesPattern({left, right}), 0.5f, 0.5f + 0.3f), 0.0f) << "far away both stay outside";
+    // Rounded box corners are cut: the corner point of a 0.2 box with rounding 0.1 is outside.
+    const content::SdfShape2D rounded{Kind::Box, vec2(0.0f), vec2(0.2f), 0.1f, Op::Union, 0.05f};
+    EXPECT_EQ(valueAt(shapesPattern({rounded}), 0.5f + 0.19f, 0.5f + 0.19f), 0.0f);
+    EXPECT_EQ(valueAt(shapesPattern({rounded}), 0.5f + 0.19f, 0.5f), 1.0f);
+}
+
+TEST(ProceduralTextureTest, SdfShapesRoundTripThroughScenesAndRejectBadValues) {
+    ecs::Registry r;
+    content::AssetCache assets;
+    const std::string scene = R"({"version": 1, "entities": [{"components": {"Material": {
+        "metallicRoughnessTexture": {"procedural": {"pattern": "shapes", "resolution": 16, "shapes": [
+            {"kind": "circle", "center": [0.1, -0.1], "radius": 0.3},
+            {"kind": "box", "halfExtents": [0.2, 0.05], "rounding": 0.02, "op": "smoothSubtract", "k": 0.04}]}}}}}]})";
+    auto loaded = content::loadSceneFromText(scene, "inline", {}, r, assets);
+    ASSERT_TRUE(loaded) << loaded.error().toString();
+    const auto* t = assets.texture(r.get<ecs::Material>(loaded->front()).metallicRoughnessTexture);
+    ASSERT_TRUE(t && t->procedural);
+    ASSERT_EQ(t->procedural->shapes.size(), 2u);
+    EXPECT_EQ(t->procedural->shapes[1].op, Op::SmoothSubtract);
+    EXPECT_EQ(t->procedural->shapes[1].size, vec2(0.2f, 0.05f));
+    auto text = content::sceneToText(r, assets, {});
+    ASSERT_TRUE(text);
+    ecs::Registry again;
+    content::AssetCache againAssets;
+    auto reloaded = content::loadSceneFromText(*text, "saved", {}, again, againAssets);
+    ASSERT_TRUE(reloaded) << reloaded.error().toString();
+    EXPECT_EQ(againAssets.texture(again.get<ecs::Material>(reloaded->front()).metallicRoughnessTexture)->procedural, t->procedural);
+
+    const std::pair<const char*, const char*> bad[] = {
+        {R"("shapes": [])", "/shapes"},
+        {R"("shapes": [{"kind": "star"}])", "/shapes/0/kind"},
+        {R"("shapes": [{"kind": "circle", "radius": -1}])", "/shapes/0/radius"},
+        {R"("shapes": [{"kind": "box", "op": "xor"}])", "/shapes/0/op"},
+        {R"("shapes": [{"kind": "box", "halfExtents": [0.1, 0.1], "rounding": 0.5}])", "/shapes/0/rounding"},
+    };
+    for (const auto& [body, field] : bad) {
+        SCOPED_TRACE(body);
+        const std::string text2 = std::string(R"({"version": 1, "entities": [{"components": {"Material": {"baseColorTexture": {"procedural": {"pattern": "shapes", )") +
+                                  body + "}}}}}]}";
+        auto result = content::loadSceneFromText(text2, "inline", {}, r, assets);
+        ASSERT_FALSE(result);
+        EXPECT_EQ(result.error().field, std::string("/entities/0/components/Material/baseColorTexture/procedural") + field);
+    }
+}
