@@ -14,6 +14,17 @@ namespace {
 float red(const content::ImageRgba8& img, int x, int y) {
     return float(img.pixels[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * 4]) / 255.0f;
 }
+// Saves the scene in `r`, loads it again and checks the first entity's texture slot has the same parameters.
+void expectSavedAndReloaded(const ecs::Registry& r, const content::AssetCache& assets, TextureHandle ecs::Material::*slot,
+                            const ProceduralTexture& expected) {
+    auto text = content::sceneToText(r, assets, {});
+    ASSERT_TRUE(text);
+    ecs::Registry again;
+    content::AssetCache againAssets;
+    auto reloaded = content::loadSceneFromText(*text, "saved", {}, again, againAssets);
+    ASSERT_TRUE(reloaded) << reloaded.error().toString();
+    EXPECT_EQ(againAssets.texture(again.get<ecs::Material>(reloaded->front()).*slot)->procedural, expected);
+}
 }  // namespace
 
 TEST(ProceduralTextureTest, CheckerAndCirclesFollowTheirDefinitions) {
@@ -85,13 +96,7 @@ TEST(ProceduralTextureTest, ScenesReferenceThemByParametersAndSaveThemBack) {
     ASSERT_TRUE(t && t->procedural);
     EXPECT_EQ(t->image.width, 32);
     EXPECT_EQ(t->image.pixels[0], 255) << "first stripe is low = red";
-    auto text = content::sceneToText(r, assets, {});
-    ASSERT_TRUE(text);
-    ecs::Registry again;
-    content::AssetCache againAssets;
-    auto reloaded = content::loadSceneFromText(*text, "saved", {}, again, againAssets);
-    ASSERT_TRUE(reloaded) << reloaded.error().toString();
-    EXPECT_EQ(againAssets.texture(again.get<ecs::Material>(reloaded->front()).baseColorTexture)->procedural, t->procedural);
+    expectSavedAndReloaded(r, assets, &ecs::Material::baseColorTexture, *t->procedural);
     auto bad = content::loadSceneFromText(R"({"version": 1, "entities": [{"components": {"Material": {
         "baseColorTexture": {"procedural": {"pattern": "voronoi"}}}}}]})", "inline", {}, r, assets);
     ASSERT_FALSE(bad);
@@ -160,13 +165,7 @@ TEST(ProceduralTextureTest, SdfShapesRoundTripThroughScenesAndRejectBadValues) {
     ASSERT_EQ(t->procedural->shapes.size(), 2u);
     EXPECT_EQ(t->procedural->shapes[1].op, Op::SmoothSubtract);
     EXPECT_EQ(t->procedural->shapes[1].size, vec2(0.2f, 0.05f));
-    auto text = content::sceneToText(r, assets, {});
-    ASSERT_TRUE(text);
-    ecs::Registry again;
-    content::AssetCache againAssets;
-    auto reloaded = content::loadSceneFromText(*text, "saved", {}, again, againAssets);
-    ASSERT_TRUE(reloaded) << reloaded.error().toString();
-    EXPECT_EQ(againAssets.texture(again.get<ecs::Material>(reloaded->front()).metallicRoughnessTexture)->procedural, t->procedural);
+    expectSavedAndReloaded(r, assets, &ecs::Material::metallicRoughnessTexture, *t->procedural);
 
     const std::pair<const char*, const char*> bad[] = {
         {R"("shapes": [])", "/shapes"},
