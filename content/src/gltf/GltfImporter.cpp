@@ -16,6 +16,7 @@
 #include <facet/ecs/Hierarchy.hpp>
 
 #include "GltfAccessor.hpp"
+#include "GltfTypeCheck.hpp"
 
 namespace facet::content {
 namespace {
@@ -500,6 +501,8 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
     im.result.timings.decodeMs = decodeMs;
     im.result.timings.parseMs = msSince(parseStart) - decodeMs;
     if (!warn.empty()) im.warn(warn);
+    const std::string_view text(bytes->data(), bytes->size());
+    for (const std::string& problem : gltf::checkJsonTypes(binary ? gltf::glbJsonChunk(text) : text)) im.warn(problem);
     if (!ok) {
         std::string message = err.empty() ? "not a valid glTF file" : err;
         while (!message.empty() && message.back() == '\n') message.pop_back();

@@ -292,3 +292,25 @@ TEST(SceneInstanceTest, BadReferencesFailTheWholeLoad) {
         EXPECT_EQ(r.aliveCount(), 0u) << "nothing half-loaded";
     }
 }
+
+TEST(GltfImportTest, MistypedPropertiesWarnWithTheirJsonPath) {
+    const fs::path dir = kAssets / "malformed/assimp/wrongTypes";
+    const std::pair<const char*, const char*> cases[] = {
+        {"badArray.gltf", "meshes/0/primitives: expected an array of objects, found an object"},
+        {"badExtension.gltf", "materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform: expected an object"},
+        {"badNumber.gltf", "materials/0/normalTexture/scale: expected a number, found a string"},
+        {"badObject.gltf", "materials/0/pbrMetallicRoughness: expected an object, found an array"},
+        {"badString.gltf", "scenes/0/name: expected a string, found a number"},
+        {"badUint.gltf", "materials/0/pbrMetallicRoughness/baseColorTexture/index: expected a non-negative integer, found the negative integer -1"},
+    };
+    for (const auto& [file, warning] : cases) {
+        SCOPED_TRACE(file);
+        auto im = import(dir / file);
+        ASSERT_TRUE(im->result) << im->result.error().toString();
+        EXPECT_TRUE(mentions(im->result->warnings, warning));
+    }
+    // A well-formed sample gets no type warnings.
+    auto box = import(kAssets / "gltf/BoxTextured/glTF-Binary/BoxTextured.glb");
+    ASSERT_TRUE(box->result);
+    EXPECT_FALSE(mentions(box->result->warnings, "expected"));
+}
