@@ -48,6 +48,16 @@ void registerEngineComponents() {
         .field("alphaMode", &Material::alphaMode, {"opaque", "mask", "blend"})
         .field("alphaCutoff", &Material::alphaCutoff, {.min = 0.0f, .max = 1.0f})
         .field("doubleSided", &Material::doubleSided);
+    reflect<Environment>("Environment", "Distant light: an equirectangular HDR map or a procedural sky (IBL and background)")
+        .field("map", &Environment::map)
+        .field("intensity", &Environment::intensity, {.min = 0.0f, .max = 1e9f, .unit = "nits"})
+        .field("rotation", &Environment::rotation, {.min = -kPi * 2, .max = kPi * 2, .angle = true})
+        .field("zenith", &Environment::zenith, {.min = 0.0f, .max = 1e6f, .color = true})
+        .field("horizon", &Environment::horizon, {.min = 0.0f, .max = 1e6f, .color = true})
+        .field("ground", &Environment::ground, {.min = 0.0f, .max = 1e6f, .color = true})
+        .field("sunDirection", &Environment::sunDirection, {.min = -1.0f, .max = 1.0f})
+        .field("sunAngularRadius", &Environment::sunAngularRadius, {.min = 0.0f, .max = 0.5f, .angle = true})
+        .field("sunRadiance", &Environment::sunRadiance, {.min = 0.0f, .max = 1e6f});
     reflect<MeshRenderer>("MeshRenderer", "Draws a mesh asset with the entity's Material")
         .field("mesh", &MeshRenderer::mesh);
     reflect<SceneInstance>("SceneInstance", "A glTF model imported under this entity when the scene loads")

@@ -1,11 +1,17 @@
 // Forward shading: every light for every fragment (the reference path), Cook-Torrance GGX + Lambert.
 // Output is pre-exposed linear radiance (radiance * exposure, as Filament does) so that bright scenes stay far
 // from the fp16 limit; it is clamped below that limit so no pixel becomes Inf.
-// Variant defines: HAS_BASE_COLOR_MAP, HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP,
-// HAS_EMISSIVE_MAP, ALPHA_MASK, DEBUG_LAMBERT (outputs only the Lambert term E * albedo / pi, for tests).
+// Variant defines: HAS_BASE_COLOR_MAP, HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP, HAS_OCCLUSION_MAP,
+// HAS_EMISSIVE_MAP, HAS_IBL, ALPHA_MASK, DEBUG_LAMBERT (outputs only the Lambert term E * albedo / pi, for tests).
+// Specular is multiplied by the multiscatter energy compensation 1 + f0 (1 / E(1) - 1), E(1) = A + B from the
+// DFG table (Fdez-Aguera 2019, "A Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting";
+// Kulla and Conty 2017), for punctual and image-based light alike.
 #include "frame.glsl"
 #include "brdf.glsl"
 #include "lighting.glsl"
+#ifdef HAS_IBL
+#include "environment.glsl"
+#endif
 
 in vec3 vWorldPosition;
 in vec3 vNormal;
@@ -30,7 +36,9 @@ vec2 slotUv(int slot) {
 layout(binding = 0) uniform sampler2D uBaseColorMap;
 layout(binding = 1) uniform sampler2D uMetallicRoughnessMap;
 layout(binding = 2) uniform sampler2D uNormalMap;
+layout(binding = 3) uniform sampler2D uOcclusionMap;
 layout(binding = 4) uniform sampler2D uEmissiveMap;
+layout(binding = 7) uniform sampler2D uDfg;  // (A, B) of the split sum at (n.v, perceptual roughness)
 
 layout(location = 0) out vec4 outColor;
 
@@ -68,6 +76,10 @@ void main() {
     vec3 v = normalize(uCameraPositionExposure.xyz - vWorldPosition);
     vec3 diffuseColor = baseColor.rgb * (1.0 - metallic);
     vec3 f0 = mix(vec3(0.04), baseColor.rgb, metallic);
+    float NoV = max(dot(n, v), MIN_N_DOT_V);
+    float clampedRoughness = clampRoughness(roughness);
+    vec2 dfg = textureLod(uDfg, vec2(NoV, clampedRoughness), 0.0).rg;
+    vec3 energyCompensation = 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
 
     vec3 radiance = vec3(0.0);
     for (uint i = 0u; i < uCounts.x; ++i) {
@@ -79,9 +91,24 @@ void main() {
         radiance += diffuseColor * (1.0 / PI) * E * NoL;
 #else
         BrdfLobes f = evaluateBrdf(n, v, l, roughness, f0, diffuseColor);
-        radiance += (f.diffuse + f.specular) * E * NoL;
+        radiance += (f.diffuse + f.specular * energyCompensation) * E * NoL;
 #endif
     }
+#if defined(HAS_IBL) && !defined(DEBUG_LAMBERT)
+    {
+        vec3 specularAlbedo = f0 * dfg.x + dfg.y;  // single-scattering directional albedo E(f0)
+        vec3 irradiance = shIrradiance(toEnvironment(n), uSh);
+        vec3 r = reflect(-v, n);
+        vec3 prefiltered = textureLod(uSpecularEnvironment, toEnvironment(r), clampedRoughness * uEnvironmentParams.w).rgb;
+        // Diffuse gets the energy the specular lobe did not reflect (Filament's IBL split).
+        vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (1.0 - specularAlbedo) +
+                   prefiltered * specularAlbedo * energyCompensation;
+#ifdef HAS_OCCLUSION_MAP
+        ibl *= 1.0 + uMaterialParams.w * (texture(uOcclusionMap, slotUv(SLOT_OCCLUSION)).r - 1.0);
+#endif
+        radiance += ibl * uEnvironmentParams.x;
+    }
+#endif
 #ifndef DEBUG_LAMBERT
     radiance += emissive;
 #endif

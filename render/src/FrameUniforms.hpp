@@ -15,8 +15,20 @@ struct FrameUniforms {
 };
 static_assert(sizeof(FrameUniforms) == 3 * 64 + 16 + 16);
 
+// CPU mirror of the std140 EnvironmentData block in render/shaders/include/environment.glsl.
+struct EnvironmentUniforms {
+    vec4 sh[9];
+    vec4 params;  // intensity, cos(rotation), sin(rotation), max specular lod
+};
+static_assert(sizeof(EnvironmentUniforms) == 10 * 16);
+
 // Binding points shared with the shaders.
 inline constexpr std::uint32_t kFrameUniformBinding = 0;
+inline constexpr std::uint32_t kEnvironmentUniformBinding = 1;
+// Texture units with a fixed meaning in every pass (material maps use 0-4).
+inline constexpr std::uint32_t kSpecularEnvironmentUnit = 5;
+inline constexpr std::uint32_t kSourceEnvironmentUnit = 6;
+inline constexpr std::uint32_t kDfgUnit = 7;
 inline constexpr std::uint32_t kLightStorageBinding = 0;
 
 }  // namespace facet::render

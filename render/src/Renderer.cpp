@@ -1,7 +1,9 @@
 // Renderer: owns GPU state for a context and runs the frame's passes in order, timing each with a GL query.
-// (The frame graph of the renderer-core issue replaces the fixed pass list.)
+// (The frame graph of the renderer-core issue replaces the fixed pass list.) Image-based lighting is baked when
+// a scene's environment first appears or changes, and not at all for scenes without one.
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include <facet/core/Log.hpp>
 #include <facet/render/Renderer.hpp>
@@ -9,7 +11,9 @@
 #include "FrameUniforms.hpp"
 #include "GpuAssets.hpp"
 #include "RenderTargets.hpp"
+#include "ibl/EnvironmentLighting.hpp"
 #include "passes/ForwardPass.hpp"
+#include "passes/SkyPass.hpp"
 #include "passes/TonemapPass.hpp"
 
 namespace facet::render {
@@ -21,7 +25,12 @@ struct Renderer::Impl {
     RenderTargets targets;
     gl::Buffer frameUniforms;
     gl::Buffer lights;
+    gl::Buffer environmentUniforms;
+    gl::Texture2D dfg;
+    std::optional<ibl::BakedEnvironment> environment;
+    std::optional<RenderEnvironment> bakedFrom;
     ForwardPass forward;
+    SkyPass sky;
     TonemapPass tonemap;
     gl::TimerQuery forwardTimer, tonemapTimer;
     float lastExposure = 1.0f;
@@ -44,6 +53,10 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::create(const RendererSetting
     if (!targets) return std::unexpected(targets.error());
     impl->targets = std::move(*targets);
     impl->frameUniforms = gl::Buffer::create(sizeof(FrameUniforms), nullptr, true);
+    impl->environmentUniforms = gl::Buffer::create(sizeof(EnvironmentUniforms), nullptr, true);
+    auto dfg = ibl::bakeDfgLut(impl->shaders);
+    if (!dfg) return std::unexpected(dfg.error());
+    impl->dfg = std::move(*dfg);
     impl->forwardTimer = gl::TimerQuery::create();
     impl->tonemapTimer = gl::TimerQuery::create();
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
@@ -69,6 +82,30 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     const auto start = std::chrono::steady_clock::now();
     Impl& s = *impl_;
 
+    FrameStats stats;
+    // Bakes first: they use the compute bindings (storage buffer 0, image unit 0) that the frame binds below.
+    if (world.environment) {
+        if (!s.bakedFrom || !s.bakedFrom->sameBakeAs(*world.environment)) {
+            auto baked = ibl::bakeEnvironment(*world.environment, assets, s.shaders, s.settings.ibl);
+            if (!baked) return std::unexpected(baked.error());
+            s.environment = std::move(*baked);
+            s.bakedFrom = world.environment;
+            stats.environmentBakeMs = s.environment->bakeMs;
+        }
+        EnvironmentUniforms env{};
+        std::copy(s.environment->sh.begin(), s.environment->sh.end(), env.sh);
+        env.params = vec4(world.environment->intensity, std::cos(world.environment->rotation),
+                          std::sin(world.environment->rotation), float(s.environment->specular.levels() - 1));
+        s.environmentUniforms.update(0, sizeof env, &env);
+        gl::bindUniformBuffer(kEnvironmentUniformBinding, s.environmentUniforms);
+        gl::bindTexture(kSpecularEnvironmentUnit, s.environment->specular);
+        gl::bindTexture(kSourceEnvironmentUnit, s.environment->source);
+    } else if (s.environment) {
+        s.environment.reset();  // a scene without an environment keeps no IBL memory
+        s.bakedFrom.reset();
+    }
+    gl::bindTexture(kDfgUnit, s.dfg);
+
     FrameUniforms frame{};
     frame.view = world.camera.view;
     frame.projection = world.camera.projection;
@@ -83,9 +120,15 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     gl::bindStorageBuffer(kLightStorageBinding, s.lights);
     s.lastExposure = world.camera.exposure;
 
-    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView};
+
+    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, world.environment.has_value()};
+    core::Expected<void> skyResult;
+    auto drawSky = [&] {
+        if (world.environment && s.settings.debugView == DebugView::None) skyResult = s.sky.execute(ctx);
+    };
     if (s.settings.gpuTimings) s.forwardTimer.begin();
-    const std::size_t skipped = s.forward.execute(world, ctx);
+    const std::size_t skipped = s.forward.execute(world, ctx, drawSky);
+    if (!skyResult) return std::unexpected(skyResult.error());
     if (s.settings.gpuTimings) s.forwardTimer.end();
     if (skipped && !s.reportedSkips) {
         core::logWarning(std::to_string(skipped) + " draws were skipped (see earlier messages)");
@@ -96,7 +139,6 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     if (s.settings.gpuTimings) s.tonemapTimer.end();
     if (!tonemapped) return std::unexpected(tonemapped.error());
 
-    FrameStats stats;
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.drawCount = world.draws.size() - skipped;
     stats.lightCount = world.lights.size();

@@ -47,7 +47,8 @@ void Engine::update(double frameSeconds) {
 namespace {
 
 // A model file brings geometry but often no camera or light: add a camera that frames the model's bounds
-// (looking down -Z from the front, slightly above) and a three-point light rig scaled to its size.
+// (looking down -Z from the front, slightly above), a three-point light rig scaled to its size, and the default
+// procedural sky when the model brings no environment.
 void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
     vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     r.each<ecs::MeshRenderer, ecs::WorldTransform>([&](ecs::Entity, const ecs::MeshRenderer& mr, const ecs::WorldTransform& w) {
@@ -64,8 +65,9 @@ void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
     if (lo.x > hi.x) lo = hi = vec3(0.0f);
     const vec3 center = (lo + hi) * 0.5f;
     const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
-    bool hasCamera = false, hasLight = false;
+    bool hasCamera = false, hasLight = false, hasEnvironment = false;
     r.each<ecs::Camera>([&](ecs::Entity, const ecs::Camera&) { hasCamera = true; });
+    r.each<ecs::Environment>([&](ecs::Entity, const ecs::Environment&) { hasEnvironment = true; });
     r.each<ecs::Light>([&](ecs::Entity, const ecs::Light&) { hasLight = true; });
     if (!hasCamera) {
         ecs::Camera cam;
@@ -78,6 +80,13 @@ void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
         const quat pitch = glm::angleAxis(-0.25f, vec3(1, 0, 0));
         const vec3 eye = center + pitch * vec3(0, 0, distance);
         r.create(ecs::Name{"Default camera"}, ecs::Transform{eye, pitch}, cam);
+    }
+    if (!hasEnvironment) {
+        // The default procedural sky as ambient light and reflections: 0.5 nits at the horizon gives ~1.5 lux
+        // of fill, under the key light's 8 lux.
+        ecs::Environment sky;
+        sky.intensity = 0.5f;
+        r.create(ecs::Name{"Default sky"}, sky);
     }
     if (!hasLight) {
         // Key, fill and rim as directional lights in lux, so they light any scale of model alike.

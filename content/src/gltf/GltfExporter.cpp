@@ -234,6 +234,22 @@ core::Expected<void> exportGltf(const std::filesystem::path& file, const ecs::Re
         if (ecs::parentOf(registry, e).isNull() && (registry.has<ecs::Transform>(e) || registry.has<ecs::Hierarchy>(e)))
             scene.nodes.push_back(w.node(e));
     });
+    // glTF has no environment lighting: Facet keeps its Environment in the scene's extras (others ignore it).
+    const ecs::Environment* env = nullptr;
+    registry.each<ecs::Environment>([&](ecs::Entity, const ecs::Environment& e) {
+        if (!env) env = &e;
+    });
+    if (env) {
+        using tinygltf::Value;
+        auto v3 = [](const vec3& v) { return Value(Value::Array{Value(double(v.x)), Value(double(v.y)), Value(double(v.z))}); };
+        Value::Object o{{"intensity", Value(double(env->intensity))}, {"rotation", Value(double(env->rotation))},
+                        {"zenith", v3(env->zenith)}, {"horizon", v3(env->horizon)}, {"ground", v3(env->ground)},
+                        {"sunDirection", v3(env->sunDirection)}, {"sunAngularRadius", Value(double(env->sunAngularRadius))},
+                        {"sunRadiance", Value(double(env->sunRadiance))}};
+        if (!env->map.isNull())
+            if (auto uri = assets.uriFor(env->map, std::filesystem::absolute(file).parent_path())) o["map"] = Value(*uri);
+        scene.extras = Value(Value::Object{{"facetEnvironment", Value(std::move(o))}});
+    }
     w.model.scenes.push_back(scene);
     w.model.defaultScene = 0;
     if (w.model.buffers[0].data.empty()) w.model.buffers.clear();

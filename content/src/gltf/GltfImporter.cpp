@@ -422,6 +422,55 @@ struct Importer {
         return roots;
     }
 
+    // The Environment that Facet's exporter keeps in the default scene's extras; invalid values warn and keep
+    // their defaults.
+    void createEnvironment(ecs::Registry& reg, const std::filesystem::path& root) {
+        const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+        if (model.scenes.empty() || std::size_t(sceneIndex) >= model.scenes.size()) return;
+        const tinygltf::Value& extras = model.scenes[std::size_t(sceneIndex)].extras;
+        if (!extras.IsObject() || !extras.Has("facetEnvironment")) return;
+        const tinygltf::Value& o = extras.Get("facetEnvironment");
+        const std::string at = "scenes/" + std::to_string(sceneIndex) + "/extras/facetEnvironment";
+        if (!o.IsObject()) return warn(at + ": expected an object; ignored");
+        ecs::Environment env;
+        auto number = [&](const char* key, float& out, double lo, double hi) {
+            if (!o.Has(key)) return;
+            const tinygltf::Value& v = o.Get(key);
+            const double d = v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
+            if (std::isfinite(d) && d >= lo && d <= hi) out = float(d);
+            else warn(at + "/" + key + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]; ignored");
+        };
+        auto triple = [&](const char* key, vec3& out, double lo, double hi) {
+            if (!o.Has(key)) return;
+            const tinygltf::Value& v = o.Get(key);
+            vec3 read = out;
+            bool ok = v.IsArray() && v.ArrayLen() == 3;
+            for (int i = 0; ok && i < 3; ++i) {
+                const double d = v.Get(i).IsNumber() ? v.Get(i).GetNumberAsDouble() : std::nan("");
+                ok = std::isfinite(d) && d >= lo && d <= hi;
+                read[i] = float(d);
+            }
+            if (ok) out = read;
+            else warn(at + "/" + key + ": expected 3 numbers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]; ignored");
+        };
+        number("intensity", env.intensity, 0.0, 1e9);
+        number("rotation", env.rotation, -2 * kPi, 2 * kPi);
+        triple("zenith", env.zenith, 0.0, 1e6);
+        triple("horizon", env.horizon, 0.0, 1e6);
+        triple("ground", env.ground, 0.0, 1e6);
+        triple("sunDirection", env.sunDirection, -1.0, 1.0);
+        number("sunAngularRadius", env.sunAngularRadius, 0.0, 0.5);
+        number("sunRadiance", env.sunRadiance, 0.0, 1e6);
+        if (o.Has("map") && o.Get("map").IsString()) {
+            auto map = assets.loadTexture(o.Get("map").Get<std::string>(), root, ColorSpace::Linear, at + "/map");
+            if (map) env.map = *map;
+            else warn(map.error().toString());
+        }
+        const ecs::Entity e = reg.create(ecs::Name{"Environment"}, env);
+        result.entities.push_back(e);
+        result.roots.push_back(e);
+    }
+
     ecs::Entity createNode(ecs::Registry& reg, int index, ecs::Entity parent, const ecs::Transform& t) {
         const tinygltf::Node& n = model.nodes[std::size_t(index)];
         const ecs::Entity e = reg.create(t);
@@ -542,6 +591,7 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
         for (int c : im.model.nodes[std::size_t(index)].children) create(c, e);
     };
     for (int r : *roots) create(r, ecs::kNullEntity);
+    im.createEnvironment(registry, root);
     im.result.timings.sceneMs = msSince(nodesStart) + std::chrono::duration<double, std::milli>(meshStart - sceneStart).count();
     return std::move(im.result);
 }

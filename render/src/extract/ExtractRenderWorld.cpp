@@ -81,6 +81,30 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
                                          l.falloff == ecs::LightFalloff::ConstantLinearQuadratic, l.attenuation));
     });
 
+    // Environment: the one with the lowest entity index, like the camera.
+    std::uint32_t environmentIndex = std::numeric_limits<std::uint32_t>::max();
+    std::size_t environments = 0;
+    registry.each<ecs::Environment>([&](ecs::Entity e, const ecs::Environment& env) {
+        ++environments;
+        if (e.index >= environmentIndex) return;
+        environmentIndex = e.index;
+        RenderEnvironment r;
+        r.map = env.map;
+        auto finiteOr0 = [](const vec3& v) { return isFinite(v) ? glm::max(v, vec3(0.0f)) : vec3(0.0f); };
+        r.zenith = finiteOr0(env.zenith);
+        r.horizon = finiteOr0(env.horizon);
+        r.ground = finiteOr0(env.ground);
+        const float sunLength = glm::length(env.sunDirection);
+        r.sunDirection = std::isfinite(sunLength) && sunLength > 0.0f ? env.sunDirection / sunLength : vec3(0.0f, 1.0f, 0.0f);
+        r.sunCosRadius = env.sunAngularRadius > 0.0f && std::isfinite(env.sunAngularRadius)
+                             ? std::cos(std::min(env.sunAngularRadius, 0.5f)) : 1.0f;
+        r.sunRadiance = std::isfinite(env.sunRadiance) ? std::max(env.sunRadiance, 0.0f) : 0.0f;
+        r.intensity = std::isfinite(env.intensity) ? std::max(env.intensity, 0.0f) : 0.0f;
+        r.rotation = std::isfinite(env.rotation) ? env.rotation : 0.0f;
+        world.environment = r;
+    });
+    if (environments > 1) core::logWarning(std::to_string(environments) + " Environment components; using the first");
+
     // Active camera: lowest entity index, for a deterministic choice.
     const ecs::Camera* camera = nullptr;
     mat4 cameraWorld(1.0f);

@@ -105,6 +105,41 @@ std::vector<float> Texture2D::readRgbaF(int level) const {
     return out;
 }
 
+TextureCube TextureCube::create(int size, Format format, int levels, SamplerDesc sampler) {
+    TextureCube t;
+    GLuint name = 0;
+    glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &name);
+    t.name_ = GlName<detail::deleteTexture>(name);
+    t.size_ = size;
+    t.levels_ = std::max(levels, 1);
+    t.format_ = format;
+    glTextureStorage2D(name, t.levels_, internalFormat(format), size, size);
+    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, t.levels_ > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, sampler.linear ? GL_LINEAR : GL_NEAREST);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTextureParameteri(name, wrap, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+std::vector<float> TextureCube::readRgbaF(int level) const {
+    const int s = std::max(1, size_ >> level);
+    std::vector<float> out(std::size_t(s) * std::size_t(s) * 6 * 4);
+    if (!name_) return out;
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(name_.get(), level, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(float)), out.data());
+    return out;
+}
+
+void TextureCube::uploadRgbaF(int level, const float* sixFaces) {
+    if (!name_) return;
+    const int s = std::max(1, size_ >> level);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage3D(name_.get(), level, 0, 0, 0, s, s, 6, GL_RGBA, GL_FLOAT, sixFaces);
+}
+
+void TextureCube::generateMipmaps() {
+    if (name_) glGenerateTextureMipmap(name_.get());
+}
+
 void Texture2D::generateMipmaps() {
     if (name_) glGenerateTextureMipmap(name_.get());
 }
@@ -331,6 +366,21 @@ void clearDepth(const Framebuffer& fb, float depth) {
     glClearNamedFramebufferfv(fb.name(), GL_DEPTH, 0, &depth);
 }
 void bindTexture(std::uint32_t unit, const Texture2D& texture) { glBindTextureUnit(unit, texture.name()); }
+void bindTexture(std::uint32_t unit, const TextureCube& texture) { glBindTextureUnit(unit, texture.name()); }
+
+namespace {
+GLenum accessOf(ImageAccess a) {
+    return a == ImageAccess::Read ? GL_READ_ONLY : a == ImageAccess::Write ? GL_WRITE_ONLY : GL_READ_WRITE;
+}
+}  // namespace
+
+void bindImage(std::uint32_t unit, const Texture2D& texture, int level, ImageAccess access) {
+    glBindImageTexture(unit, texture.name(), level, GL_FALSE, 0, accessOf(access), internalFormat(texture.format()));
+}
+void bindImage(std::uint32_t unit, const TextureCube& texture, int level, ImageAccess access) {
+    glBindImageTexture(unit, texture.name(), level, GL_TRUE, 0, accessOf(access), internalFormat(texture.format()));
+}
+void imageBarrier() { glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT); }
 void bindUniformBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_UNIFORM_BUFFER, binding, b.name()); }
 void bindStorageBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, b.name()); }
 void drawIndexed(std::uint32_t indexCount) { glDrawElements(GL_TRIANGLES, GLsizei(indexCount), GL_UNSIGNED_INT, nullptr); }

@@ -14,6 +14,7 @@ struct MaterialTextures {
     const gl::Texture2D* baseColor = nullptr;
     const gl::Texture2D* metallicRoughness = nullptr;
     const gl::Texture2D* normal = nullptr;
+    const gl::Texture2D* occlusion = nullptr;  // only looked up when the scene has image-based light to occlude
     const gl::Texture2D* emissive = nullptr;
 };
 
@@ -25,19 +26,23 @@ enum VariantBit : std::uint32_t {
     kEmissiveMap = 1u << 3,
     kAlphaMask = 1u << 4,
     kDebugLambert = 1u << 5,
+    kIbl = 1u << 6,
+    kOcclusionMap = 1u << 7,
 };
 
-std::uint32_t variantBits(const RenderMaterial& m, const MaterialTextures& t, DebugView debug) {
+std::uint32_t variantBits(const RenderMaterial& m, const MaterialTextures& t, DebugView debug, bool ibl) {
     return (t.baseColor ? kBaseColorMap : 0u) | (t.metallicRoughness ? kMetallicRoughnessMap : 0u) |
            (t.normal ? kNormalMap : 0u) | (t.emissive ? kEmissiveMap : 0u) |
-           (m.alphaMode == RenderAlphaMode::Mask ? kAlphaMask : 0u) | (debug == DebugView::Lambert ? kDebugLambert : 0u);
+           (m.alphaMode == RenderAlphaMode::Mask ? kAlphaMask : 0u) | (debug == DebugView::Lambert ? kDebugLambert : 0u) |
+           (ibl ? kIbl : 0u) | (ibl && t.occlusion ? kOcclusionMap : 0u);
 }
 
 std::vector<std::string> variantDefines(std::uint32_t bits) {
     static constexpr std::pair<std::uint32_t, const char*> kNames[] = {
         {kBaseColorMap, "HAS_BASE_COLOR_MAP"}, {kMetallicRoughnessMap, "HAS_METALLIC_ROUGHNESS_MAP"},
         {kNormalMap, "HAS_NORMAL_MAP"},        {kEmissiveMap, "HAS_EMISSIVE_MAP"},
-        {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"}};
+        {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
+        {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -46,7 +51,7 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
 
 }  // namespace
 
-std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx) {
+std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx, const std::function<void()>& beforeBlended) {
     RenderTargets& t = ctx.targets;
     t.hdrFramebuffer.bind();
     gl::setViewport(0, 0, t.width, t.height);
@@ -74,8 +79,10 @@ std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx) {
         }
         MaterialTextures tex{ctx.gpu.texture(m.baseColorTexture, ctx.assets),
                              ctx.gpu.texture(m.metallicRoughnessTexture, ctx.assets),
-                             ctx.gpu.texture(m.normalTexture, ctx.assets), ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
-        const std::uint32_t bits = variantBits(m, tex, ctx.debugView);
+                             ctx.gpu.texture(m.normalTexture, ctx.assets),
+                             ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,
+                             ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
+        const std::uint32_t bits = variantBits(m, tex, ctx.debugView, ctx.environment);
         auto cached = programs_.find(bits);
         if (cached == programs_.end()) {
             auto program = ctx.shaders.program(kFiles, variantDefines(bits));
@@ -101,11 +108,13 @@ std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx) {
         if (tex.baseColor) gl::bindTexture(0, *tex.baseColor);
         if (tex.metallicRoughness) gl::bindTexture(1, *tex.metallicRoughness);
         if (tex.normal) gl::bindTexture(2, *tex.normal);
+        if (tex.occlusion) gl::bindTexture(3, *tex.occlusion);
         if (tex.emissive) gl::bindTexture(4, *tex.emissive);
         mesh->vertexArray.bind();
         gl::drawIndexed(mesh->indexCount);
     };
     for (std::size_t i : opaque) drawOne(i, false);
+    if (beforeBlended) beforeBlended();
     for (std::size_t i : blended) drawOne(i, true);
     return skipped;
 }

@@ -15,6 +15,7 @@ struct PassContext {
     const content::AssetCache& assets;
     RenderTargets& targets;
     DebugView debugView;
+    bool environment = false;  // IBL inputs are bound (EnvironmentData, cube maps): shade with them
 };
 
 }  // namespace facet::render

@@ -76,6 +76,23 @@ struct Light {
     friend bool operator==(const Light&, const Light&) = default;
 };
 
+// Distant lighting for image-based lighting and the background: an equirectangular HDR image, or, when `map` is
+// null, a procedural sky (zenith-to-horizon gradient over a ground colour, optional sun disc). Radiances are
+// relative and scaled by `intensity` (nits). The first Environment entity in a scene is used; a scene without
+// one has no ambient light and runs no IBL work.
+struct Environment {
+    TextureHandle map;              // linear equirectangular (.hdr, .exr)
+    float intensity = 1.0f;         // nits per unit of map / sky value
+    float rotation = 0.0f;          // radians about +Y
+    vec3 zenith{0.25f, 0.45f, 0.9f};   // procedural sky
+    vec3 horizon{0.8f, 0.85f, 0.9f};
+    vec3 ground{0.3f, 0.27f, 0.24f};
+    vec3 sunDirection{0.4f, 0.6f, -0.7f};  // towards the sun (normalised on use)
+    float sunAngularRadius = 0.0f;  // radians; 0: no sun disc
+    float sunRadiance = 0.0f;       // relative, like the colours above
+    friend bool operator==(const Environment&, const Environment&) = default;
+};
+
 enum class AlphaMode { Opaque, Mask, Blend };
 
 // glTF 2.0 metallic-roughness material. Texture handles may be null (then the factor alone applies).

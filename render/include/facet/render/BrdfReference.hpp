@@ -19,4 +19,9 @@ glm::dvec3 fresnelSchlick(const glm::dvec3& f0, double VoH);
 Lobes evaluateBrdf(const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l, double perceptualRoughness,
                    const glm::dvec3& f0, const glm::dvec3& diffuseColor);
 
+// Split-sum DFG terms (A, B) with E(f0) = f0 A + B (Karis 2013), estimated independently of the GPU table:
+// visible-normal sampling (Heitz 2018, "Sampling the GGX Distribution of Visible Normals") on a stratified
+// `samplesPerAxis`^2 grid, where f cos / pdf = F * G2 / G1(v). Roughness is clamped as in the shader.
+glm::dvec2 splitSumDfg(double NoV, double perceptualRoughness, int samplesPerAxis = 256);
+
 }  // namespace facet::render::reference

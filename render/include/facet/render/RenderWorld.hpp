@@ -3,6 +3,7 @@
 // Struct-of-arrays, rebuilt every frame, never cached. A pass can be tested with a hand-built RenderWorld.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <facet/core/AssetHandles.hpp>
@@ -59,8 +60,26 @@ struct DrawList {
     void push(const mat4& m, MeshHandle h, std::uint32_t materialIndex);
 };
 
+// The scene's distant light (ecs::Environment), with the sky parameters that the bake depends on. Intensity and
+// rotation are applied while shading, so changing them never re-bakes.
+struct RenderEnvironment {
+    TextureHandle map;  // null: procedural sky
+    vec3 zenith{0.0f}, horizon{0.0f}, ground{0.0f};
+    vec3 sunDirection{0.0f, 1.0f, 0.0f};  // unit, towards the sun
+    float sunCosRadius = 1.0f;             // cos of the sun's angular radius (1: no sun)
+    float sunRadiance = 0.0f;
+    float intensity = 1.0f;  // shading-time
+    float rotation = 0.0f;   // shading-time, radians about +Y
+    // Whether `other` needs a new bake (everything except intensity and rotation).
+    bool sameBakeAs(const RenderEnvironment& other) const {
+        return map == other.map && zenith == other.zenith && horizon == other.horizon && ground == other.ground &&
+               sunDirection == other.sunDirection && sunCosRadius == other.sunCosRadius && sunRadiance == other.sunRadiance;
+    }
+};
+
 struct RenderWorld {
     RenderCamera camera;
+    std::optional<RenderEnvironment> environment;
     std::vector<GpuLight> lights;
     std::vector<RenderMaterial> materials;
     DrawList draws;

@@ -9,6 +9,7 @@
 #include <facet/content/AssetCache.hpp>
 #include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
+#include <facet/render/IblSettings.hpp>
 #include <facet/render/RenderWorld.hpp>
 #include <facet/render/ShaderLibrary.hpp>
 
@@ -24,6 +25,7 @@ struct RendererSettings {
     int height = 720;
     DebugView debugView = DebugView::None;
     bool gpuTimings = true;  // GL timer queries per pass (read back at the end of the frame)
+    IblSettings ibl;             // image-based lighting bake quality (scenes with an Environment)
 };
 
 struct PassTiming {
@@ -37,6 +39,7 @@ struct FrameStats {
     std::size_t drawCount = 0;
     std::size_t lightCount = 0;
     std::size_t shaderVariants = 0;  // compiled so far
+    double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting
 };
 
 class Renderer {

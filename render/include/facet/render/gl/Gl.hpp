@@ -71,6 +71,28 @@ private:
     Format format_ = Format::Rgba8;
 };
 
+// A cube map with a full or partial mip chain. Faces are in GL order (+X, -X, +Y, -Y, +Z, -Z); compute shaders
+// write them as a layered image (imageCube).
+class TextureCube {
+public:
+    TextureCube() = default;
+    static TextureCube create(int size, Format format, int levels, SamplerDesc sampler = {});
+    // One mip level, all six faces in GL order, as float RGBA (tests, disk cache).
+    std::vector<float> readRgbaF(int level) const;
+    void uploadRgbaF(int level, const float* sixFaces);
+    void generateMipmaps();
+    int size() const { return size_; }
+    int levels() const { return levels_; }
+    Format format() const { return format_; }
+    std::uint32_t name() const { return name_.get(); }
+    explicit operator bool() const { return bool(name_); }
+
+private:
+    GlName<detail::deleteTexture> name_;
+    int size_ = 0, levels_ = 0;
+    Format format_ = Format::Rgba16F;
+};
+
 class Framebuffer {
 public:
     Framebuffer() = default;
@@ -173,6 +195,13 @@ void bindDefaultFramebuffer();
 void clearColor(const Framebuffer& fb, int attachment, const vec4& color);
 void clearDepth(const Framebuffer& fb, float depth);
 void bindTexture(std::uint32_t unit, const Texture2D& texture);
+void bindTexture(std::uint32_t unit, const TextureCube& texture);
+// Binds one mip level for image load/store from compute shaders (cube maps layered, as imageCube).
+enum class ImageAccess { Read, Write, ReadWrite };
+void bindImage(std::uint32_t unit, const Texture2D& texture, int level, ImageAccess access);
+void bindImage(std::uint32_t unit, const TextureCube& texture, int level, ImageAccess access);
+// Makes image stores visible to later texture fetches and image loads.
+void imageBarrier();
 void bindUniformBuffer(std::uint32_t binding, const Buffer& buffer);
 void bindStorageBuffer(std::uint32_t binding, const Buffer& buffer);
 void drawIndexed(std::uint32_t indexCount);

@@ -1,0 +1,210 @@
+// IBL bakes (see EnvironmentLighting.hpp). Every step runs in a compute shader; the CPU only reads back the nine
+// SH coefficients to window them.
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+
+#include "EnvironmentLighting.hpp"
+
+namespace facet::render::ibl {
+namespace {
+
+std::uint32_t groups(int size) { return std::uint32_t((size + 7) / 8); }
+
+// The environment image as linear float RGBA, whatever precision its file had.
+std::vector<float> linearTexels(const content::TextureAsset& t) {
+    if (!t.pixelsFloat.empty()) return t.pixelsFloat;
+    std::vector<float> out(t.image.pixels.size());
+    const bool srgb = t.colorSpace == content::ColorSpace::Srgb;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const float c = t.pixels16.empty() ? float(t.image.pixels[i]) / 255.0f : float(t.pixels16[i]) / 65535.0f;
+        out[i] = (!srgb || i % 4 == 3) ? c : (c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f));
+    }
+    return out;
+}
+
+core::Expected<void> renderSourceCube(const RenderEnvironment& env, const content::AssetCache& assets, ShaderLibrary& shaders,
+                                      const gl::TextureCube& cube) {
+    const int size = cube.size();
+    if (env.map) {
+        const content::TextureAsset* t = assets.texture(env.map);
+        if (!t) return core::fail("", "Environment/map", "stale environment texture handle");
+        std::vector<float> texels = linearTexels(*t);
+        for (float& v : texels) v = std::clamp(std::isfinite(v) ? v : 0.0f, 0.0f, 64512.0f);
+        const int w = t->image.width, h = t->image.height;
+        const int levels = int(std::bit_width(unsigned(std::max(w, h))));
+        gl::Texture2D equirect = gl::Texture2D::create(w, h, gl::Format::Rgba16F, levels, {true, true, true, 1.0f});
+        equirect.uploadRgbaF(texels.data());
+        equirect.generateMipmaps();
+        static constexpr std::string_view kFiles[] = {"ibl/equirect_to_cube.comp"};
+        auto program = shaders.program(kFiles);
+        if (!program) return std::unexpected(program.error());
+        (*program)->use();
+        (*program)->set(0, size);
+        // A face spans a quarter of the image's width; 2x2 samples per cube texel.
+        (*program)->set(1, std::max(0.0f, std::log2(float(w) / (4.0f * float(size) * 2.0f))));
+        gl::bindTexture(0, equirect);
+        gl::bindImage(0, cube, 0, gl::ImageAccess::Write);
+        gl::dispatchCompute(groups(size), groups(size), 6);
+        gl::imageBarrier();
+        return {};
+    }
+    static constexpr std::string_view kFiles[] = {"ibl/sky.comp"};
+    auto program = shaders.program(kFiles);
+    if (!program) return std::unexpected(program.error());
+    const gl::Program& p = **program;
+    p.use();
+    p.set(0, size);
+    p.set(1, env.zenith);
+    p.set(2, env.horizon);
+    p.set(3, env.ground);
+    p.set(4, vec4(env.sunDirection, env.sunCosRadius));
+    p.set(5, vec3(env.sunRadiance));
+    gl::bindImage(0, cube, 0, gl::ImageAccess::Write);
+    gl::dispatchCompute(groups(size), groups(size), 6);
+    gl::imageBarrier();
+    return {};
+}
+
+core::Expected<std::array<vec4, 9>> projectSh(ShaderLibrary& shaders, const gl::TextureCube& source, int level) {
+    static constexpr std::string_view kFiles[] = {"ibl/sh_project.comp"};
+    auto program = shaders.program(kFiles);
+    if (!program) return std::unexpected(program.error());
+    gl::Buffer coefficients = gl::Buffer::create(9 * sizeof(vec4), nullptr, true);
+    (*program)->use();
+    (*program)->set(0, level);
+    (*program)->set(1, std::max(1, source.size() >> level));
+    gl::bindTexture(0, source);
+    gl::bindStorageBuffer(0, coefficients);
+    gl::dispatchCompute(1, 1, 1);
+    gl::storageBarrier();
+    std::array<vec4, 9> out{};
+    coefficients.read(0, sizeof out, out.data());
+    return out;
+}
+
+int bandOf(int k) { return k == 0 ? 0 : k < 4 ? 1 : 2; }
+
+}  // namespace
+
+std::array<float, 9> shBasis(const vec3& d) {
+    return {0.282095f,
+            0.488603f * d.y,
+            0.488603f * d.z,
+            0.488603f * d.x,
+            1.092548f * d.x * d.y,
+            1.092548f * d.y * d.z,
+            0.315392f * (3.0f * d.z * d.z - 1.0f),
+            1.092548f * d.x * d.z,
+            0.546274f * (d.x * d.x - d.y * d.y)};
+}
+
+std::vector<vec3> fibonacciSphere(int n) {
+    std::vector<vec3> d;
+    d.reserve(std::size_t(std::max(n, 0)));
+    for (int i = 0; i < n; ++i) {
+        const float z = 1.0f - 2.0f * (float(i) + 0.5f) / float(n);
+        const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+        const float phi = float(i) * 2.39996323f;  // the golden angle
+        d.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
+    }
+    return d;
+}
+
+vec3 evaluateShIrradiance(const std::array<vec4, 9>& c, const vec3& d) {
+    const std::array<float, 9> y = shBasis(d);
+    vec3 e(0.0f);
+    for (std::size_t k = 0; k < 9; ++k) e += vec3(c[k]) * y[k];
+    return e;
+}
+
+float windowShIrradiance(std::array<vec4, 9>& c) {
+    const float kA[3] = {kPi, 2.0f * kPi / 3.0f, kPi / 4.0f};
+    for (int k = 0; k < 9; ++k) c[std::size_t(k)] *= kA[bandOf(k)];
+    static const std::vector<vec3> kDirections = fibonacciSphere(2562);
+    auto windowed = [&](float s) {
+        std::array<vec4, 9> w = c;
+        for (int k = 0; k < 9; ++k) {
+            const int l = bandOf(k);
+            w[std::size_t(k)] *= std::exp(-s * float(l * (l + 1)));
+        }
+        return w;
+    };
+    auto minimum = [&](const std::array<vec4, 9>& w) {
+        float m = std::numeric_limits<float>::max();
+        for (const vec3& d : kDirections) {
+            const vec3 e = evaluateShIrradiance(w, d);
+            m = std::min({m, e.x, e.y, e.z});
+        }
+        return m;
+    };
+    if (minimum(c) >= 0.0f) return 0.0f;
+    float lo = 0.0f, hi = 1.0f;
+    while (minimum(windowed(hi)) < 0.0f && hi < 64.0f) hi *= 2.0f;
+    for (int i = 0; i < 24; ++i) {
+        const float mid = 0.5f * (lo + hi);
+        (minimum(windowed(mid)) < 0.0f ? lo : hi) = mid;
+    }
+    c = windowed(hi);
+    return hi;
+}
+
+core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& env, const content::AssetCache& assets,
+                                                 ShaderLibrary& shaders, const IblSettings& settings) {
+    const auto start = std::chrono::steady_clock::now();
+    BakedEnvironment out;
+    const int sourceLevels = int(std::bit_width(unsigned(settings.sourceSize)));
+    out.source = gl::TextureCube::create(settings.sourceSize, gl::Format::Rgba16F, sourceLevels);
+    if (auto r = renderSourceCube(env, assets, shaders, out.source); !r) return std::unexpected(r.error());
+    out.source.generateMipmaps();
+
+    auto sh = projectSh(shaders, out.source, std::min(settings.shSourceLevel, sourceLevels - 1));
+    if (!sh) return std::unexpected(sh.error());
+    out.sh = *sh;
+    out.shWindow = windowShIrradiance(out.sh);
+
+    out.specular = gl::TextureCube::create(settings.specularSize, gl::Format::Rgba16F, settings.specularLevels);
+    static constexpr std::string_view kPrefilter[] = {"ibl/prefilter.comp"};
+    auto program = shaders.program(kPrefilter);
+    if (!program) return std::unexpected(program.error());
+    const gl::Program& p = **program;
+    p.use();
+    gl::bindTexture(0, out.source);
+    for (int level = 0; level < settings.specularLevels; ++level) {
+        const int size = std::max(1, settings.specularSize >> level);
+        p.set(0, size);
+        p.set(1, settings.specularLevels > 1 ? float(level) / float(settings.specularLevels - 1) : 0.0f);
+        p.set(2, settings.specularSamples);
+        p.set(3, settings.sourceSize);
+        p.set(4, settings.filteredImportanceSampling ? 1 : 0);
+        gl::bindImage(0, out.specular, level, gl::ImageAccess::Write);
+        gl::dispatchCompute(groups(size), groups(size), 6);
+    }
+    gl::imageBarrier();
+    gl::finish();  // a one-time bake: its honest cost includes the GPU work
+    auto cubeBytes = [](int size, int levels) {
+        std::size_t b = 0;
+        for (int l = 0; l < levels; ++l) b += 6 * std::size_t(std::max(1, size >> l)) * std::size_t(std::max(1, size >> l)) * 8;
+        return b;
+    };
+    out.bytes = cubeBytes(settings.sourceSize, sourceLevels) + cubeBytes(settings.specularSize, settings.specularLevels);
+    out.bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+core::Expected<gl::Texture2D> bakeDfgLut(ShaderLibrary& shaders, int size, std::uint32_t samples) {
+    static constexpr std::string_view kFiles[] = {"ibl/dfg.comp"};
+    auto program = shaders.program(kFiles);
+    if (!program) return std::unexpected(program.error());
+    gl::Texture2D lut = gl::Texture2D::create(size, size, gl::Format::Rgba16F, 1, {true, false, false, 1.0f});
+    (*program)->use();
+    (*program)->set(0, size);
+    (*program)->set(1, samples);
+    gl::bindImage(0, lut, 0, gl::ImageAccess::Write);
+    gl::dispatchCompute(groups(size), groups(size), 1);
+    gl::imageBarrier();
+    return lut;
+}
+
+}  // namespace facet::render::ibl

@@ -1,0 +1,49 @@
+#pragma once
+// Image-based lighting, baked on the GPU from a RenderEnvironment (seed 000: "cache entire hemispheres of
+// incoming light on startup"):
+//   source    the environment as a cube map (equirectangular image resampled, or the procedural sky), mipmapped
+//   specular  GGX-prefiltered radiance, one roughness per mip (perceptual roughness = level / (levels - 1))
+//   sh        9 SH coefficients of irradiance (radiance projected, convolved with the clamped cosine), windowed
+//             just enough that irradiance is nowhere negative
+// and the split-sum DFG table shared by every material (also drives multiscatter energy compensation).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <facet/content/AssetCache.hpp>
+#include <facet/core/Error.hpp>
+#include <facet/render/IblSettings.hpp>
+#include <facet/render/RenderWorld.hpp>
+#include <facet/render/ShaderLibrary.hpp>
+#include <facet/render/gl/Gl.hpp>
+
+namespace facet::render::ibl {
+
+
+struct BakedEnvironment {
+    gl::TextureCube source;
+    gl::TextureCube specular;
+    std::array<vec4, 9> sh{};  // irradiance coefficients (rgb), environment units before `intensity`
+    float shWindow = 0.0f;     // window strength applied (0: none); see windowShIrradiance
+    double bakeMs = 0.0;       // CPU wall time of the bake, including the GPU wait
+    std::size_t bytes = 0;     // GPU memory of the two cube maps
+};
+
+core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& environment, const content::AssetCache& assets,
+                                                 ShaderLibrary& shaders, const IblSettings& settings = {});
+
+// RG = (A, B) of the split sum at (n.v, perceptual roughness) texel centres; `size` x `size`, RGBA16F.
+core::Expected<gl::Texture2D> bakeDfgLut(ShaderLibrary& shaders, int size = 64, std::uint32_t samples = 1024);
+
+// Irradiance SH from radiance SH: E_lm = A_l L_lm (A = pi, 2pi/3, pi/4; Ramamoorthi and Hanrahan 2001), then a
+// window w_l = exp(-s l (l + 1)) with the smallest s (found by bisection) for which E >= 0 at 2,562 directions
+// on a Fibonacci sphere. A bright sun otherwise rings into negative irradiance on the far side. Returns s.
+float windowShIrradiance(std::array<vec4, 9>& coefficients);
+// The 9 real SH basis functions at unit direction d (the CPU mirror of shBasis in sh.glsl).
+std::array<float, 9> shBasis(const vec3& d);
+// n near-uniform directions on the unit sphere (golden-angle spiral).
+std::vector<vec3> fibonacciSphere(int n);
+// Evaluates irradiance SH at unit direction n (the CPU mirror of shIrradiance in sh.glsl, without the clamp).
+vec3 evaluateShIrradiance(const std::array<vec4, 9>& coefficients, const vec3& n);
+
+}  // namespace facet::render::ibl
