@@ -121,7 +121,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     s.lastExposure = world.camera.exposure;
 
 
-    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, world.environment.has_value()};
+    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper,
+                    world.environment.has_value()};
     core::Expected<void> skyResult;
     auto drawSky = [&] {
         if (world.environment && s.settings.debugView == DebugView::None) skyResult = s.sky.execute(ctx);

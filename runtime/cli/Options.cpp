@@ -90,6 +90,13 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             if (*v == "none") o.debugView = render::DebugView::None;
             else if (*v == "lambert") o.debugView = render::DebugView::Lambert;
             else return core::fail("", a, "expected none or lambert, got '" + *v + "'");
+        } else if (a == "--tonemap") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            if (*v == "aces") o.tonemapper = render::Tonemapper::AcesFitted;
+            else if (*v == "neutral") o.tonemapper = render::Tonemapper::PbrNeutral;
+            else if (*v == "agx") o.tonemapper = render::Tonemapper::AgX;
+            else return core::fail("", a, "expected aces, neutral or agx, got '" + *v + "'");
         } else if (a == "--headless") {
             o.context = runtime::ContextKind::Headless;
         } else if (a == "--window") {

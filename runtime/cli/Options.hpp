@@ -20,6 +20,7 @@ struct RenderOptions {
     std::optional<float> ev100;
     int hdrBits = 16;
     render::DebugView debugView = render::DebugView::None;
+    render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;
     runtime::ContextKind context = runtime::ContextKind::Auto;
     bool help = false;
 };

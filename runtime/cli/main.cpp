@@ -50,6 +50,7 @@ constexpr const char* kRenderUsage =
     "  --exposure EV       EV100 to expose with, replacing the camera's aperture/shutter/ISO\n"
     "  --hdr-bits 16|32    EXR precision (default 16, half float)\n"
     "  --debug-view MODE   none (default) or lambert (diffuse term only)\n"
+    "  --tonemap CURVE     aces (default, ACES fitted), neutral (Khronos PBR Neutral) or agx\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
 
@@ -124,6 +125,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.width = options->width;
     settings.height = options->height;
     settings.debugView = options->debugView;
+    settings.tonemapper = options->tonemapper;
     auto renderer = render::Renderer::create(settings);
     if (!renderer) {
         printError(renderer.error());

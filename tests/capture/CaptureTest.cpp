@@ -62,6 +62,12 @@ TEST_P(CaptureTest, MatchesGolden) {
     render::RendererSettings settings;
     settings.width = width;
     settings.height = height;
+    if (spec.contains("tonemap")) {
+        const std::string curve = spec["tonemap"].get<std::string>();
+        settings.tonemapper = curve == "neutral" ? render::Tonemapper::PbrNeutral
+                              : curve == "agx"   ? render::Tonemapper::AgX
+                                                 : render::Tonemapper::AcesFitted;
+    }
     auto renderer = render::Renderer::create(settings);
     ASSERT_TRUE(renderer) << renderer.error().toString();
     runtime::SceneRenderOptions options;

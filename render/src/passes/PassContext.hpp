@@ -15,6 +15,7 @@ struct PassContext {
     const content::AssetCache& assets;
     RenderTargets& targets;
     DebugView debugView;
+    Tonemapper tonemapper = Tonemapper::AcesFitted;
     bool environment = false;  // IBL inputs are bound (EnvironmentData, cube maps): shade with them
 };
 

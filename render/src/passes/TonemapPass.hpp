@@ -1,5 +1,5 @@
 #pragma once
-// TonemapPass: pre-exposed HDR -> ACES fitted curve -> sRGB encoding, into the display target.
+// TonemapPass: pre-exposed HDR -> the selected tone curve -> sRGB encoding, into the display target.
 #include "PassContext.hpp"
 
 namespace facet::render {

@@ -20,10 +20,18 @@ enum class DebugView {
     Lambert,  // only E * albedo / pi per light: no Fresnel, no specular, no emission (falloff tests)
 };
 
+// Display transform of the HDR image (render/shaders/include/tonemap.glsl).
+enum class Tonemapper {
+    AcesFitted,  // Hill's ACES RRT+ODT fit: filmic contrast, hue shifts in saturated highlights
+    PbrNeutral,  // Khronos PBR Neutral: base colours reproduce under unit light; for product/material views
+    AgX,         // Sobotka's AgX: 16.5 stops log-encoded, soft highlight roll-off
+};
+
 struct RendererSettings {
     int width = 1280;
     int height = 720;
     DebugView debugView = DebugView::None;
+    Tonemapper tonemapper = Tonemapper::AcesFitted;
     bool gpuTimings = true;  // GL timer queries per pass (read back at the end of the frame)
     IblSettings ibl;             // image-based lighting bake quality (scenes with an Environment)
 };
