@@ -40,6 +40,7 @@ core::Expected<std::unique_ptr<EditorApp>> EditorApp::create(const EditorOptions
     render::RendererSettings settings;
     settings.width = w;
     settings.height = h;
+    settings.gpuTimings = render::RendererSettings::GpuTimings::Pipelined;  // never stall the interactive loop
     auto renderer = render::Renderer::create(settings);
     if (!renderer) return std::unexpected(renderer.error());
     app->renderer_ = std::move(*renderer);
@@ -126,7 +127,8 @@ void EditorApp::drawUi() {
     ImGui::Text("cpu %.2f ms", lastStats_.cpuMs);
     for (const auto& p : lastStats_.passes) {
         ImGui::SameLine();
-        ImGui::Text("| %s %.2f ms", p.name.c_str(), p.gpuMs);
+        auto it = lastGpuMs_.find(p.name);
+        ImGui::Text("| %s %.2f ms", p.name.c_str(), it == lastGpuMs_.end() ? 0.0 : it->second);
     }
     ImGui::End();
 }
@@ -145,7 +147,11 @@ int EditorApp::run() {
         render::ExtractSettings extract;
         extract.aspect = float(renderer_->width()) / float(std::max(renderer_->height(), 1));
         auto stats = renderer_->render(render::extractRenderWorld(engine_->registry(), extract), engine_->assets());
-        if (stats) lastStats_ = *stats;
+        if (stats) {
+            lastStats_ = *stats;
+            for (const auto& p : stats->passes)
+                if (p.gpuMs >= 0.0) lastGpuMs_[p.name] = p.gpuMs;  // pipelined results arrive a few frames late
+        }
         render::gl::bindDefaultFramebuffer();
         renderer_->presentToDefaultFramebuffer();
         render::gl::invalidateStateCache();  // ImGui's back end changes GL state behind the cache

@@ -2,6 +2,7 @@
 // The editor: a GLFW window showing the scene through the runtime's renderer, with Dear ImGui panels to pick an
 // entity, edit its components, and load or save scenes. Loading replaces the current scene only when the new
 // file loads cleanly; saving is atomic (the old file survives a failed save).
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,6 +42,7 @@ private:
     char pathBuffer_[512] = {};
     ecs::Entity selected_;
     render::FrameStats lastStats_;
+    std::map<std::string, double> lastGpuMs_;  // newest GPU time per pass
 };
 
 }  // namespace facet::editor

@@ -1,6 +1,7 @@
-// Renderer: owns GPU state for a context and runs the frame's passes in order, timing each with a GL query.
-// (The frame graph of the renderer-core issue replaces the fixed pass list.) Image-based lighting is baked when
-// a scene's environment first appears or changes, and not at all for scenes without one.
+// Renderer: owns GPU state for a context; each frame it declares the passes the RenderWorld needs in a frame
+// graph (opaque, sky when there is an environment, transparent when there are blended draws, tonemap), which
+// culls, allocates and times them. Image-based lighting is baked when a scene's environment first appears or
+// changes, and not at all for scenes without one.
 #include <algorithm>
 #include <chrono>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "FrameUniforms.hpp"
 #include "GpuAssets.hpp"
 #include "RenderTargets.hpp"
+#include "graph/FrameGraph.hpp"
 #include "ibl/EnvironmentLighting.hpp"
 #include "passes/ForwardPass.hpp"
 #include "passes/SkyPass.hpp"
@@ -32,7 +34,9 @@ struct Renderer::Impl {
     ForwardPass forward;
     SkyPass sky;
     TonemapPass tonemap;
-    gl::TimerQuery forwardTimer, tonemapTimer;
+    graph::TexturePool pool;
+    graph::PassTimers timers;
+    std::uint64_t frame = 0;
     float lastExposure = 1.0f;
     bool reportedSkips = false;
 };
@@ -57,8 +61,6 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::create(const RendererSetting
     auto dfg = ibl::bakeDfgLut(impl->shaders);
     if (!dfg) return std::unexpected(dfg.error());
     impl->dfg = std::move(*dfg);
-    impl->forwardTimer = gl::TimerQuery::create();
-    impl->tonemapTimer = gl::TimerQuery::create();
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
@@ -69,6 +71,7 @@ core::Expected<void> Renderer::resize(int width, int height) {
     auto targets = RenderTargets::create(width, height);
     if (!targets) return std::unexpected(targets.error());
     impl_->targets = std::move(*targets);
+    impl_->pool.invalidateFramebuffers();  // the old targets' GL names may be reused by the new ones
     impl_->settings.width = width;
     impl_->settings.height = height;
     return {};
@@ -123,31 +126,70 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
 
     PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper,
                     world.environment.has_value()};
-    core::Expected<void> skyResult;
-    auto drawSky = [&] {
-        if (world.environment && s.settings.debugView == DebugView::None) skyResult = s.sky.execute(ctx);
-    };
-    if (s.settings.gpuTimings) s.forwardTimer.begin();
-    const std::size_t skipped = s.forward.execute(world, ctx, drawSky);
-    if (!skyResult) return std::unexpected(skyResult.error());
-    if (s.settings.gpuTimings) s.forwardTimer.end();
+    s.forward.prepare(world);
+    const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
+    s.timers.setEnabled(timed);
+    s.timers.beginFrame(s.frame);
+
+    graph::FrameGraph frameGraph(s.pool, s.timers);
+    const graph::ResourceId hdr = frameGraph.importTexture("hdr", s.targets.hdr);
+    const graph::ResourceId depth = frameGraph.importTexture("depth", s.targets.depth);
+    const graph::ResourceId display = frameGraph.importTexture("display", s.targets.display);
+    core::Expected<void> failure;
+    frameGraph.addPass("opaque", [&](graph::PassBuilder& b) { b.writeColor(hdr); b.writeDepth(depth); },
+                       [&](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer()); });
+    if (world.environment && s.settings.debugView == DebugView::None) {
+        frameGraph.addPass("sky",
+                           [&](graph::PassBuilder& b) { b.read(hdr); b.read(depth); b.writeColor(hdr); b.writeDepth(depth); },
+                           [&](const graph::PassResources&) {
+                               if (auto r = s.sky.execute(ctx); !r) failure = r;
+                           });
+    }
+    if (s.forward.hasBlended()) {
+        frameGraph.addPass("transparent",
+                           [&](graph::PassBuilder& b) { b.read(hdr); b.read(depth); b.writeColor(hdr); b.writeDepth(depth); },
+                           [&](const graph::PassResources&) { s.forward.drawBlended(world, ctx); });
+    }
+    frameGraph.addPass("tonemap", [&](graph::PassBuilder& b) { b.read(hdr); b.writeColor(display); },
+                       [&](const graph::PassResources&) {
+                           if (auto r = s.tonemap.execute(ctx); !r) failure = r;
+                       });
+    frameGraph.markOutput(display);
+    frameGraph.markOutput(hdr);  // readHdr() may read it after the frame
+    if (auto compiled = frameGraph.compile(); !compiled) return std::unexpected(compiled.error());
+    const std::vector<graph::PassRecord> records = frameGraph.execute();
+    if (!failure) return std::unexpected(failure.error());
+    s.pool.endFrame();
+    const std::size_t skipped = s.forward.skipped();
     if (skipped && !s.reportedSkips) {
         core::logWarning(std::to_string(skipped) + " draws were skipped (see earlier messages)");
         s.reportedSkips = true;
     }
-    if (s.settings.gpuTimings) s.tonemapTimer.begin();
-    auto tonemapped = s.tonemap.execute(ctx);
-    if (s.settings.gpuTimings) s.tonemapTimer.end();
-    if (!tonemapped) return std::unexpected(tonemapped.error());
+
+    const std::vector<graph::PassTiming> timings =
+        timed ? s.timers.collect(s.settings.gpuTimings == RendererSettings::GpuTimings::Blocking) : std::vector<graph::PassTiming>{};
+    for (const graph::PassRecord& r : records) {
+        if (r.culled) {
+            stats.culledPasses.push_back(r.name);
+            continue;
+        }
+        PassTiming t{r.name, -1.0, r.cpuMs};
+        // The newest available measurement of this pass (this frame's when blocking).
+        for (const graph::PassTiming& g : timings)
+            if (g.name == r.name) t.gpuMs = g.gpuMs;
+        stats.passes.push_back(t);
+    }
+    ++s.frame;
 
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.drawCount = world.draws.size() - skipped;
     stats.lightCount = world.lights.size();
     stats.shaderVariants = s.shaders.variantCount();
-    if (s.settings.gpuTimings) {
-        stats.passes.push_back({"forward", s.forwardTimer.milliseconds()});
-        stats.passes.push_back({"tonemap", s.tonemapTimer.milliseconds()});
-    }
+    stats.memory.targets = s.targets.bytes();
+    stats.memory.transient = s.pool.bytes();
+    stats.memory.assets = s.gpu.bytesAllocated();
+    stats.memory.environment = std::size_t(s.dfg.width()) * std::size_t(s.dfg.height()) * 8 +
+                               (s.environment ? s.environment->bytes : 0);
     return stats;
 }
 

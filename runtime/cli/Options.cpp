@@ -97,6 +97,8 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             else if (*v == "neutral") o.tonemapper = render::Tonemapper::PbrNeutral;
             else if (*v == "agx") o.tonemapper = render::Tonemapper::AgX;
             else return core::fail("", a, "expected aces, neutral or agx, got '" + *v + "'");
+        } else if (a == "--stats") {
+            o.stats = true;
         } else if (a == "--headless") {
             o.context = runtime::ContextKind::Headless;
         } else if (a == "--window") {

@@ -19,6 +19,7 @@ struct RenderOptions {
     int frames = 1;
     std::optional<float> ev100;
     int hdrBits = 16;
+    bool stats = false;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;
     runtime::ContextKind context = runtime::ContextKind::Auto;

@@ -51,6 +51,7 @@ constexpr const char* kRenderUsage =
     "  --hdr-bits 16|32    EXR precision (default 16, half float)\n"
     "  --debug-view MODE   none (default) or lambert (diffuse term only)\n"
     "  --tonemap CURVE     aces (default, ACES fitted), neutral (Khronos PBR Neutral) or agx\n"
+    "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
 
@@ -158,23 +159,61 @@ int runRender(const std::vector<std::string>& args) {
     // The first frame compiles shaders and uploads meshes, so it is reported on its own; GPU timer results of a
     // context's first frame are unreliable on some drivers (llvmpipe), so GPU times come from later frames.
     std::printf("frame 1 (compiles shaders, uploads meshes): cpu %.3f ms\n", frames.front().cpuMs);
-    if (frames.size() > 1) {
-        double cpu = 0.0;
-        std::vector<double> gpu(last.passes.size(), 0.0);
-        for (std::size_t f = 1; f < frames.size(); ++f) {
-            cpu += frames[f].cpuMs;
-            for (std::size_t p = 0; p < gpu.size() && p < frames[f].passes.size(); ++p) gpu[p] += frames[f].passes[p].gpuMs;
+    // Steady state: frames 2..N. A pass's GPU mean covers the frames where it was measured.
+    const std::size_t first = frames.size() > 1 ? 1 : 0;
+    const double n = double(frames.size() - first);
+    struct PassMean {
+        std::string name;
+        double gpu = 0.0, cpu = 0.0;
+        int gpuSamples = 0;
+    };
+    std::vector<PassMean> passes;
+    double cpu = 0.0, update = 0.0, extract = 0.0, bake = 0.0;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+        bake += frames[f].environmentBakeMs;
+        if (f < first) continue;
+        cpu += frames[f].cpuMs;
+        update += result->updateMs[f];
+        extract += result->extractMs[f];
+        for (const render::PassTiming& p : frames[f].passes) {
+            auto it = std::find_if(passes.begin(), passes.end(), [&](const PassMean& m) { return m.name == p.name; });
+            if (it == passes.end()) it = passes.insert(passes.end(), PassMean{p.name});
+            it->cpu += p.cpuMs;
+            if (p.gpuMs >= 0.0) {
+                it->gpu += p.gpuMs;
+                ++it->gpuSamples;
+            }
         }
-        const double n = double(frames.size() - 1);
+    }
+    if (frames.size() > 1) {
         std::printf("frames 2..%zu (mean): cpu %.3f ms", frames.size(), cpu / n);
         double total = 0.0;
-        for (std::size_t p = 0; p < gpu.size(); ++p) {
-            std::printf(" | gpu %s %.3f ms", last.passes[p].name.c_str(), gpu[p] / n);
-            total += gpu[p] / n;
+        for (const PassMean& p : passes) {
+            if (!p.gpuSamples) continue;
+            std::printf(" | gpu %s %.3f ms", p.name.c_str(), p.gpu / p.gpuSamples);
+            total += p.gpu / p.gpuSamples;
         }
         std::printf(" | gpu total %.3f ms\n", total);
     } else {
         std::printf("(render with --frames 2 or more for steady-state CPU and GPU frame times)\n");
+    }
+    if (options->stats) {
+        std::printf("passes run (%s):\n", frames.size() > 1 ? "mean of frames 2..N" : "frame 1");
+        std::printf("  %-14s %10s %10s\n", "pass", "gpu ms", "cpu ms");
+        for (const PassMean& p : passes) {
+            if (p.gpuSamples) std::printf("  %-14s %10.3f %10.3f\n", p.name.c_str(), p.gpu / p.gpuSamples, p.cpu / n);
+            else std::printf("  %-14s %10s %10.3f\n", p.name.c_str(), "-", p.cpu / n);
+        }
+        std::string culled;
+        for (const std::string& c : last.culledPasses) culled += (culled.empty() ? "" : ", ") + c;
+        std::printf("passes culled: %s\n", culled.empty() ? "none" : culled.c_str());
+        std::printf("cpu stages (mean): update %.3f ms | extract %.3f ms | render submit %.3f ms | environment bake %.1f ms "
+                    "(once)\n", update / n, extract / n, cpu / n, bake);
+        auto mb = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
+        std::printf("gpu memory: targets %.2f MiB | transient %.2f MiB | assets %.2f MiB | environment %.2f MiB | "
+                    "total %.2f MiB\n", mb(last.memory.targets), mb(last.memory.transient), mb(last.memory.assets),
+                    mb(last.memory.environment), mb(last.memory.total()));
+        std::printf("shader variants compiled: %zu\n", last.shaderVariants);
     }
     std::printf("wrote %s\n", options->output.c_str());
     return 0;
@@ -347,7 +386,7 @@ int runBench(const std::vector<std::string>& args) {
         render::RendererSettings settings;
         settings.width = 320;
         settings.height = 180;
-        settings.gpuTimings = false;
+        settings.gpuTimings = render::RendererSettings::GpuTimings::Off;
         if (auto renderer = render::Renderer::create(settings)) {
             runtime::SceneRenderOptions ro;
             ro.frames = 2;

@@ -2,6 +2,14 @@
 // Point and spot lights are in candela: illuminance at distance d, perpendicular to the light, is I / d^2.
 // Directional lights are in lux. (KHR_lights_punctual; Lagarde & de Rousiers 2014, sec. 4.)
 
+// HAS_POINT_LIGHTS, HAS_SPOT_LIGHTS, HAS_DIRECTIONAL_LIGHTS name the light kinds the frame has, so only their
+// code is compiled; a shader that names none gets all three.
+#if !defined(HAS_POINT_LIGHTS) && !defined(HAS_SPOT_LIGHTS) && !defined(HAS_DIRECTIONAL_LIGHTS)
+#define HAS_POINT_LIGHTS
+#define HAS_SPOT_LIGHTS
+#define HAS_DIRECTIONAL_LIGHTS
+#endif
+
 // Smooth window that takes a light to exactly zero at its range (Karis 2013, "Real Shading in UE4").
 float rangeWindow(float distanceSquared, float range) {
     if (range <= 0.0) return 1.0;
@@ -14,10 +22,12 @@ float rangeWindow(float distanceSquared, float range) {
 // towards the light) at world position P. The cosine at the receiver is not included.
 vec3 incidentIlluminance(GpuLight light, vec3 P, out vec3 l) {
     uint type = uint(light.directionType.w);
+#ifdef HAS_DIRECTIONAL_LIGHTS
     if (type == LIGHT_DIRECTIONAL) {
         l = -light.directionType.xyz;
         return light.colorIntensity.rgb;
     }
+#endif
     vec3 toLight = light.positionRange.xyz - P;
     float d2 = max(dot(toLight, toLight), 1e-8);
     l = toLight * inversesqrt(d2);
@@ -31,11 +41,13 @@ vec3 incidentIlluminance(GpuLight light, vec3 P, out vec3 l) {
         falloff = 1.0 / max(d2, 1e-4);
     }
     falloff *= rangeWindow(d2, light.positionRange.w);
+#ifdef HAS_SPOT_LIGHTS
     if (type == LIGHT_SPOT) {
         float cd = dot(light.directionType.xyz, -l);
         float cone = clamp(cd * light.spotFalloff.x + light.spotFalloff.y, 0.0, 1.0);
         falloff *= cone * cone;
     }
+#endif
     // Capped so that absurd intensities at tiny distances stay finite (an Inf here would become NaN in 0 * Inf).
     return min(light.colorIntensity.rgb * falloff, vec3(1e30));
 }

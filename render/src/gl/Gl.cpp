@@ -302,6 +302,12 @@ void TimerQuery::end() {
     glEndQuery(GL_TIME_ELAPSED);
     used_ = true;
 }
+bool TimerQuery::resultAvailable() const {
+    if (!used_) return false;
+    GLuint available = 0;
+    glGetQueryObjectuiv(name_.get(), GL_QUERY_RESULT_AVAILABLE, &available);
+    return available != 0;
+}
 double TimerQuery::milliseconds() const {
     if (!used_) return 0.0;
     GLuint64 ns = 0;

@@ -42,7 +42,9 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kBaseColorMap, "HAS_BASE_COLOR_MAP"}, {kMetallicRoughnessMap, "HAS_METALLIC_ROUGHNESS_MAP"},
         {kNormalMap, "HAS_NORMAL_MAP"},        {kEmissiveMap, "HAS_EMISSIVE_MAP"},
         {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
-        {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"}};
+        {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
+        {kPointLights, "HAS_POINT_LIGHTS"},    {kSpotLights, "HAS_SPOT_LIGHTS"},
+        {kDirectionalLights, "HAS_DIRECTIONAL_LIGHTS"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -51,72 +53,79 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
 
 }  // namespace
 
-std::size_t ForwardPass::execute(const RenderWorld& world, PassContext& ctx, const std::function<void()>& beforeBlended) {
-    RenderTargets& t = ctx.targets;
-    t.hdrFramebuffer.bind();
-    gl::setViewport(0, 0, t.width, t.height);
-    gl::clearColor(t.hdrFramebuffer, 0, vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    gl::clearDepth(t.hdrFramebuffer, 0.0f);  // reversed-Z: 0 is infinitely far
-
-    // Order: opaque/mask by material then near-to-far; blend far-to-near.
+void ForwardPass::prepare(const RenderWorld& world) {
+    // Order: opaque/mask near-to-far (early depth rejection); blend far-to-near.
     const DrawList& draws = world.draws;
     std::vector<float> viewDepth(draws.size());
     for (std::size_t i = 0; i < draws.size(); ++i) viewDepth[i] = -(world.camera.view * draws.model[i][3]).z;
-    std::vector<std::size_t> opaque, blended;
+    opaque_.clear();
+    blended_.clear();
     for (std::size_t i = 0; i < draws.size(); ++i)
-        (world.materials[draws.material[i]].alphaMode == RenderAlphaMode::Blend ? blended : opaque).push_back(i);
-    std::stable_sort(opaque.begin(), opaque.end(), [&](std::size_t a, std::size_t b) { return viewDepth[a] < viewDepth[b]; });
-    std::stable_sort(blended.begin(), blended.end(), [&](std::size_t a, std::size_t b) { return viewDepth[a] > viewDepth[b]; });
+        (world.materials[draws.material[i]].alphaMode == RenderAlphaMode::Blend ? blended_ : opaque_).push_back(i);
+    std::stable_sort(opaque_.begin(), opaque_.end(), [&](std::size_t a, std::size_t b) { return viewDepth[a] < viewDepth[b]; });
+    std::stable_sort(blended_.begin(), blended_.end(), [&](std::size_t a, std::size_t b) { return viewDepth[a] > viewDepth[b]; });
+    lightBits_ = 0;
+    for (const GpuLight& l : world.lights) {
+        const auto kind = static_cast<LightKind>(static_cast<std::uint32_t>(l.directionType.w));
+        lightBits_ |= kind == LightKind::Point ? kPointLights : kind == LightKind::Spot ? kSpotLights : kDirectionalLights;
+    }
+    skipped_ = 0;
+}
 
+void ForwardPass::drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
+    gl::clearColor(target, 0, vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    gl::clearDepth(target, 0.0f);  // reversed-Z: 0 is infinitely far
+    for (std::size_t i : opaque_) draw(world, ctx, i, false);
+}
+
+void ForwardPass::drawBlended(const RenderWorld& world, PassContext& ctx) {
+    for (std::size_t i : blended_) draw(world, ctx, i, true);
+}
+
+void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i, bool blend) {
     static constexpr std::string_view kFiles[] = {"forward.vert", "forward.frag"};
-    std::size_t skipped = 0;
-    auto drawOne = [&](std::size_t i, bool blend) {
-        const RenderMaterial& m = world.materials[draws.material[i]];
-        const GpuMesh* mesh = ctx.gpu.mesh(draws.mesh[i], ctx.assets);
-        if (!mesh) {
-            ++skipped;
-            return;
-        }
-        MaterialTextures tex{ctx.gpu.texture(m.baseColorTexture, ctx.assets),
-                             ctx.gpu.texture(m.metallicRoughnessTexture, ctx.assets),
-                             ctx.gpu.texture(m.normalTexture, ctx.assets),
-                             ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,
-                             ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
-        const std::uint32_t bits = variantBits(m, tex, ctx.debugView, ctx.environment);
-        auto cached = programs_.find(bits);
-        if (cached == programs_.end()) {
-            auto program = ctx.shaders.program(kFiles, variantDefines(bits));
-            if (!program) core::logError(program.error().toString());  // once per variant: the failure is cached
-            cached = programs_.emplace(bits, program ? *program : nullptr).first;
-        }
-        if (!cached->second) {
-            ++skipped;
-            return;
-        }
-        const gl::Program& p = *cached->second;
-        gl::applyState({gl::DepthTest::Greater, !blend, m.doubleSided ? gl::Cull::None : gl::Cull::Back,
-                        blend ? gl::Blend::Alpha : gl::Blend::Off, draws.mirrored[i] != 0});
-        p.use();
-        p.set(0, draws.model[i]);
-        p.set(1, draws.normalMatrix[i]);
-        p.set(2, m.baseColor);
-        p.set(3, vec4(m.emissive, 0.0f));
-        p.set(4, vec4(m.metallic, m.roughness, m.normalScale, m.occlusionStrength));
-        p.set(5, m.alphaCutoff);
-        p.set(6, draws.mirrored[i] ? -1.0f : 1.0f);
-        p.set(7, std::span<const vec4>(m.uvTransforms));
-        if (tex.baseColor) gl::bindTexture(0, *tex.baseColor);
-        if (tex.metallicRoughness) gl::bindTexture(1, *tex.metallicRoughness);
-        if (tex.normal) gl::bindTexture(2, *tex.normal);
-        if (tex.occlusion) gl::bindTexture(3, *tex.occlusion);
-        if (tex.emissive) gl::bindTexture(4, *tex.emissive);
-        mesh->vertexArray.bind();
-        gl::drawIndexed(mesh->indexCount);
-    };
-    for (std::size_t i : opaque) drawOne(i, false);
-    if (beforeBlended) beforeBlended();
-    for (std::size_t i : blended) drawOne(i, true);
-    return skipped;
+    const DrawList& draws = world.draws;
+    const RenderMaterial& m = world.materials[draws.material[i]];
+    const GpuMesh* mesh = ctx.gpu.mesh(draws.mesh[i], ctx.assets);
+    if (!mesh) {
+        ++skipped_;
+        return;
+    }
+    MaterialTextures tex{ctx.gpu.texture(m.baseColorTexture, ctx.assets),
+                         ctx.gpu.texture(m.metallicRoughnessTexture, ctx.assets),
+                         ctx.gpu.texture(m.normalTexture, ctx.assets),
+                         ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,
+                         ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
+    const std::uint32_t bits = variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_;
+    auto cached = programs_.find(bits);
+    if (cached == programs_.end()) {
+        auto program = ctx.shaders.program(kFiles, variantDefines(bits));
+        if (!program) core::logError(program.error().toString());  // once per variant: the failure is cached
+        cached = programs_.emplace(bits, program ? *program : nullptr).first;
+    }
+    if (!cached->second) {
+        ++skipped_;
+        return;
+    }
+    const gl::Program& p = *cached->second;
+    gl::applyState({gl::DepthTest::Greater, !blend, m.doubleSided ? gl::Cull::None : gl::Cull::Back,
+                    blend ? gl::Blend::Alpha : gl::Blend::Off, draws.mirrored[i] != 0});
+    p.use();
+    p.set(0, draws.model[i]);
+    p.set(1, draws.normalMatrix[i]);
+    p.set(2, m.baseColor);
+    p.set(3, vec4(m.emissive, 0.0f));
+    p.set(4, vec4(m.metallic, m.roughness, m.normalScale, m.occlusionStrength));
+    p.set(5, m.alphaCutoff);
+    p.set(6, draws.mirrored[i] ? -1.0f : 1.0f);
+    p.set(7, std::span<const vec4>(m.uvTransforms));
+    if (tex.baseColor) gl::bindTexture(0, *tex.baseColor);
+    if (tex.metallicRoughness) gl::bindTexture(1, *tex.metallicRoughness);
+    if (tex.normal) gl::bindTexture(2, *tex.normal);
+    if (tex.occlusion) gl::bindTexture(3, *tex.occlusion);
+    if (tex.emissive) gl::bindTexture(4, *tex.emissive);
+    mesh->vertexArray.bind();
+    gl::drawIndexed(mesh->indexCount);
 }
 
 }  // namespace facet::render

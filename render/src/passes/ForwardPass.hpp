@@ -3,7 +3,7 @@
 // alpha-masked geometry front-to-back by shader variant, then alpha-blended geometry back-to-front without
 // depth writes. Every fragment loops over every light (the reference path that later paths must match).
 #include <cstdint>
-#include <functional>
+#include <vector>
 #include <unordered_map>
 
 #include <facet/render/RenderWorld.hpp>
@@ -12,16 +12,30 @@
 
 namespace facet::render {
 
+// Variant bits of the forward shader that depend on the frame (light kinds present) rather than the material.
+inline constexpr std::uint32_t kPointLights = 1u << 8, kSpotLights = 1u << 9, kDirectionalLights = 1u << 10;
+
 class ForwardPass {
 public:
-    // Returns the number of draws skipped (missing mesh or shader variant). `beforeBlended` runs between the
-    // opaque and the blended draws (the sky background, which blended surfaces must cover).
-    std::size_t execute(const RenderWorld& world, PassContext& ctx, const std::function<void()>& beforeBlended = {});
+    // Sorts the frame's draws into opaque (near to far) and blended (far to near) lists, and notes which light
+    // kinds exist so that only their code is compiled into the shader variants.
+    void prepare(const RenderWorld& world);
+    bool hasBlended() const { return !blended_.empty(); }
+    // Clears `target` (colour black, depth to the reversed-Z far value 0) and draws opaque and masked geometry.
+    void drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);
+    // Alpha-blended geometry, without depth writes.
+    void drawBlended(const RenderWorld& world, PassContext& ctx);
+    // Draws skipped this frame (missing mesh or shader variant).
+    std::size_t skipped() const { return skipped_; }
 
 private:
+    void draw(const RenderWorld& world, PassContext& ctx, std::size_t index, bool blend);
     // Program per variant bit set (null: failed to build); programs are owned by the ShaderLibrary, which
     // outlives the pass.
     std::unordered_map<std::uint32_t, const gl::Program*> programs_;
+    std::vector<std::size_t> opaque_, blended_;
+    std::uint32_t lightBits_ = 0;
+    std::size_t skipped_ = 0;
 };
 
 }  // namespace facet::render

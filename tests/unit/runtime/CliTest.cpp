@@ -59,7 +59,7 @@ TEST(CliTest, RendersPngOfTheRequestedSizeAndPrintsTimings) {
     const CliRun r = runFacet("render showcase -o " + out.string() + " --size 64x36 --frames 2 --headless");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "GL renderer:")) << r.output;
-    EXPECT_TRUE(contains(r.output, "gpu forward")) << r.output;
+    EXPECT_TRUE(contains(r.output, "gpu opaque")) << r.output;
     auto in = OIIO::ImageInput::open(out.string());
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().width, 64);

@@ -32,18 +32,32 @@ struct RendererSettings {
     int height = 720;
     DebugView debugView = DebugView::None;
     Tonemapper tonemapper = Tonemapper::AcesFitted;
-    bool gpuTimings = true;  // GL timer queries per pass (read back at the end of the frame)
+    // GL timer queries per pass. Blocking: read back at the end of the frame (this frame's numbers, a stall;
+    // the CLI and tests). Pipelined: read when ready, typically two frames later, without stalling (editor).
+    enum class GpuTimings { Off, Pipelined, Blocking } gpuTimings = GpuTimings::Blocking;
     IblSettings ibl;             // image-based lighting bake quality (scenes with an Environment)
 };
 
 struct PassTiming {
     std::string name;
-    double gpuMs = 0.0;
+    double gpuMs = -1.0;  // < 0: not measured (timings off, not yet available, or a driver's unreliable first frame)
+    double cpuMs = 0.0;   // CPU time recording the pass
+};
+
+// GPU memory the renderer holds, by owner (bytes).
+struct GpuMemory {
+    std::size_t targets = 0;      // persistent frame targets (HDR, depth, display)
+    std::size_t transient = 0;    // frame graph pool
+    std::size_t assets = 0;       // meshes and textures
+    std::size_t environment = 0;  // IBL cube maps and the DFG table
+    std::size_t total() const { return targets + transient + assets + environment; }
 };
 
 struct FrameStats {
     double cpuMs = 0.0;  // CPU time spent in Renderer::render (submission)
-    std::vector<PassTiming> passes;
+    std::vector<PassTiming> passes;        // passes that ran, in order
+    std::vector<std::string> culledPasses;  // declared but culled (their outputs were not needed)
+    GpuMemory memory;
     std::size_t drawCount = 0;
     std::size_t lightCount = 0;
     std::size_t shaderVariants = 0;  // compiled so far

@@ -24,6 +24,12 @@ public:
     core::Expected<const gl::Program*> program(std::span<const std::string_view> files,
                                                std::span<const std::string> defines = {});
     std::size_t variantCount() const { return programs_.size(); }
+    // Every variant built so far as "file;file;|DEFINE;DEFINE;" (tests: which features a scene compiled).
+    std::vector<std::string> variantKeys() const {
+        std::vector<std::string> keys;
+        for (const auto& [key, program] : programs_) keys.push_back(key);
+        return keys;
+    }
 
     // The full source text for one stage file: #version, defines, then the file with includes expanded.
     static core::Expected<std::string> expand(std::string_view file, std::span<const std::string> defines);

@@ -23,6 +23,7 @@ struct SceneRenderResult {
     content::ImageRgba8 color;
     content::ImageRgbaF hdr;  // filled when readHdr
     std::vector<render::FrameStats> frames;
+    std::vector<double> updateMs, extractMs;  // per frame: engine update (simulation), render extraction
 };
 
 core::Expected<SceneRenderResult> renderFrames(Engine& engine, render::Renderer& renderer,

@@ -167,6 +167,8 @@ public:
     void begin();
     void end();
     double milliseconds() const;
+    bool resultAvailable() const;  // without waiting
+    explicit operator bool() const { return bool(name_); }
     bool used() const { return used_; }
 
 private:

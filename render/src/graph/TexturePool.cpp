@@ -1,0 +1,71 @@
+#include <algorithm>
+
+#include "TexturePool.hpp"
+
+namespace facet::render::graph {
+
+std::size_t bytesOf(const TextureDesc& d) {
+    std::size_t texel = 4;
+    switch (d.format) {
+        case gl::Format::Rgba8:
+        case gl::Format::Srgb8Alpha8:
+        case gl::Format::Depth32F: texel = 4; break;
+        case gl::Format::Rgba16:
+        case gl::Format::Rgba16F:
+        case gl::Format::Depth32FStencil8: texel = 8; break;
+        case gl::Format::Rgba32F: texel = 16; break;
+    }
+    return std::size_t(d.width) * std::size_t(d.height) * texel;
+}
+
+const gl::Texture2D* TexturePool::acquire(const TextureDesc& desc) {
+    for (Entry& e : entries_)
+        if (!e.inUse && e.desc == desc) {
+            e.inUse = true;
+            e.lastFrame = frame_;
+            return e.texture.get();
+        }
+    Entry e{desc, std::make_unique<gl::Texture2D>(gl::Texture2D::create(desc.width, desc.height, desc.format, 1,
+                                                                         {false, false, false, 1.0f})),
+            true, frame_};
+    entries_.push_back(std::move(e));
+    return entries_.back().texture.get();
+}
+
+void TexturePool::release(const gl::Texture2D* texture) {
+    for (Entry& e : entries_)
+        if (e.texture.get() == texture) e.inUse = false;
+}
+
+core::Expected<const gl::Framebuffer*> TexturePool::framebuffer(const std::vector<const gl::Texture2D*>& colors,
+                                                                const gl::Texture2D* depth) {
+    std::vector<std::uint32_t> key;
+    for (const gl::Texture2D* c : colors) key.push_back(c->name());
+    key.push_back(depth ? depth->name() : 0u);
+    if (auto it = framebuffers_.find(key); it != framebuffers_.end()) return &it->second;
+    auto fb = gl::Framebuffer::create(colors, depth);
+    if (!fb) return std::unexpected(fb.error());
+    return &framebuffers_.emplace(std::move(key), std::move(*fb)).first->second;
+}
+
+void TexturePool::endFrame(int keepFrames) {
+    ++frame_;
+    for (auto it = entries_.begin(); it != entries_.end();) {
+        if (!it->inUse && frame_ - it->lastFrame > std::uint64_t(keepFrames)) {
+            const std::uint32_t name = it->texture->name();
+            std::erase_if(framebuffers_, [&](const auto& f) { return std::find(f.first.begin(), f.first.end(), name) != f.first.end(); });
+            it = entries_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    for (Entry& e : entries_) e.inUse = false;
+}
+
+std::size_t TexturePool::bytes() const {
+    std::size_t b = 0;
+    for (const Entry& e : entries_) b += bytesOf(e.desc);
+    return b;
+}
+
+}  // namespace facet::render::graph

@@ -1,0 +1,144 @@
+// The frame graph culls what nobody reads and pools transient textures; the renderer declares only the passes
+// and compiles only the shader variants a scene needs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <facet/ecs/Components.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "graph/FrameGraph.hpp"
+
+using namespace facet;
+using render::graph::FrameGraph;
+using render::graph::PassBuilder;
+using render::graph::PassResources;
+using render::graph::ResourceId;
+
+namespace {
+class FrameGraphTest : public test::GlTest {};
+
+const render::graph::TextureDesc kSmall{16, 16, render::gl::Format::Rgba16F};
+}  // namespace
+
+TEST_F(FrameGraphTest, CullsPassesWhoseOutputsNobodyReadsAndPoolsTransients) {
+    render::graph::TexturePool pool;
+    render::graph::PassTimers timers;
+    render::gl::Texture2D output = render::gl::Texture2D::create(16, 16, render::gl::Format::Rgba8);
+    std::vector<std::string> ran;
+    const render::gl::Texture2D* firstFrameTexture = nullptr;
+    for (int frame = 0; frame < 2; ++frame) {
+        FrameGraph g(pool, timers);
+        const ResourceId out = g.importTexture("output", output);
+        ResourceId a = 0, unused = 0, b = 0;
+        g.addPass("makes a", [&](PassBuilder& p) { a = p.createTexture("a", kSmall); p.writeColor(a); },
+                  [&](const PassResources& r) {
+                      ran.push_back("makes a");
+                      if (frame == 0) firstFrameTexture = &r.texture(a);
+                      else EXPECT_EQ(&r.texture(a), firstFrameTexture) << "the pool reuses last frame's texture";
+                  });
+        g.addPass("debug view", [&](PassBuilder& p) { unused = p.createTexture("debug", kSmall); p.writeColor(unused); },
+                  [&](const PassResources&) { ran.push_back("debug view"); });
+        g.addPass("uses a", [&](PassBuilder& p) { p.read(a); b = p.createTexture("b", kSmall); p.writeColor(b); },
+                  [&](const PassResources&) { ran.push_back("uses a"); });
+        g.addPass("final", [&](PassBuilder& p) { p.read(b); p.writeColor(out); }, [&](const PassResources& r) {
+            ran.push_back("final");
+            EXPECT_TRUE(r.framebuffer());
+        });
+        g.markOutput(out);
+        ASSERT_TRUE(g.compile());
+        const auto records = g.execute();
+        ASSERT_EQ(records.size(), 4u);
+        EXPECT_TRUE(records[1].culled) << "nobody reads the debug target";
+        EXPECT_FALSE(records[0].culled || records[2].culled || records[3].culled);
+        pool.endFrame();
+    }
+    EXPECT_EQ(ran, (std::vector<std::string>{"makes a", "uses a", "final", "makes a", "uses a", "final"}));
+    // "a" and "b" overlap in "uses a", so they need two textures; the culled debug target none.
+    EXPECT_EQ(pool.textureCount(), 2u);
+    EXPECT_EQ(pool.bytes(), 2 * render::graph::bytesOf(kSmall));
+}
+
+TEST_F(FrameGraphTest, TransientsWithDisjointLifetimesShareOneTexture) {
+    render::graph::TexturePool pool;
+    render::graph::PassTimers timers;
+    render::gl::Texture2D output = render::gl::Texture2D::create(16, 16, render::gl::Format::Rgba8);
+    FrameGraph g(pool, timers);
+    const ResourceId out = g.importTexture("output", output);
+    ResourceId a = 0, b = 0, c = 0;
+    const render::gl::Texture2D *ta = nullptr, *tc = nullptr;
+    g.addPass("a", [&](PassBuilder& p) { a = p.createTexture("a", kSmall); p.writeColor(a); }, [&](const PassResources& r) { ta = &r.texture(a); });
+    g.addPass("b", [&](PassBuilder& p) { p.read(a); b = p.createTexture("b", kSmall); p.writeColor(b); }, [](const PassResources&) {});
+    g.addPass("c", [&](PassBuilder& p) { p.read(b); c = p.createTexture("c", kSmall); p.writeColor(c); }, [&](const PassResources& r) { tc = &r.texture(c); });
+    g.addPass("out", [&](PassBuilder& p) { p.read(c); p.writeColor(out); }, [](const PassResources&) {});
+    g.markOutput(out);
+    ASSERT_TRUE(g.compile());
+    g.execute();
+    EXPECT_EQ(ta, tc) << "a is dead once b is written, so c reuses its texture";
+    EXPECT_EQ(pool.textureCount(), 2u);
+}
+
+namespace {
+struct SceneRun {
+    render::FrameStats stats;
+    std::vector<std::string> variants;
+};
+
+SceneRun renderScene(bool rich) {
+    runtime::Engine engine;
+    auto& r = engine.registry();
+    r.create(ecs::Transform{vec3(0, 0, 4)}, ecs::Camera{});
+    ecs::Material opaque;
+    r.create(ecs::Transform{}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:sphere", {})}, opaque);
+    ecs::Light point;
+    r.create(ecs::Transform{vec3(2, 2, 2)}, point);
+    if (rich) {
+        ecs::Material glass;
+        glass.alphaMode = ecs::AlphaMode::Blend;
+        glass.baseColorFactor.a = 0.5f;
+        r.create(ecs::Transform{vec3(1, 0, 0)}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:cube", {})}, glass);
+        ecs::Light spot;
+        spot.type = ecs::LightType::Spot;
+        r.create(ecs::Transform{vec3(0, 3, 0)}, spot);
+        r.create(ecs::Environment{});
+    }
+    render::RendererSettings settings;
+    settings.width = 64;
+    settings.height = 36;
+    auto renderer = render::Renderer::create(settings);
+    EXPECT_TRUE(renderer);
+    auto result = runtime::renderFrames(engine, **renderer, {});
+    EXPECT_TRUE(result) << result.error().toString();
+    return {result->frames.back(), (*renderer)->shaders().variantKeys()};
+}
+
+bool anyVariantWith(const std::vector<std::string>& keys, const std::string& define) {
+    return std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return k.find(define + ";") != std::string::npos; });
+}
+std::vector<std::string> passNames(const render::FrameStats& s) {
+    std::vector<std::string> names;
+    for (const auto& p : s.passes) names.push_back(p.name);
+    return names;
+}
+}  // namespace
+
+TEST_F(FrameGraphTest, ASceneRunsAndCompilesOnlyWhatItUses) {
+    const SceneRun plain = renderScene(false);
+    EXPECT_EQ(passNames(plain.stats), (std::vector<std::string>{"opaque", "tonemap"}));
+    for (const char* define : {"HAS_IBL", "HAS_SPOT_LIGHTS", "HAS_DIRECTIONAL_LIGHTS", "HAS_OCCLUSION_MAP"})
+        EXPECT_FALSE(anyVariantWith(plain.variants, define)) << define;
+    EXPECT_TRUE(anyVariantWith(plain.variants, "HAS_POINT_LIGHTS"));
+    for (const std::string& k : plain.variants)  // the DFG table serves every material; no environment bake ran
+        if (k.starts_with("ibl/")) {
+            EXPECT_EQ(k, "ibl/dfg.comp;|");
+        }
+    EXPECT_EQ(plain.stats.memory.environment, 64u * 64u * 8u) << "only the DFG table";
+
+    const SceneRun rich = renderScene(true);
+    EXPECT_EQ(passNames(rich.stats), (std::vector<std::string>{"opaque", "sky", "transparent", "tonemap"}));
+    EXPECT_TRUE(anyVariantWith(rich.variants, "HAS_IBL"));
+    EXPECT_TRUE(anyVariantWith(rich.variants, "HAS_SPOT_LIGHTS"));
+    EXPECT_GT(rich.stats.memory.environment, plain.stats.memory.environment);
+    for (const auto& p : rich.stats.passes) EXPECT_GE(p.cpuMs, 0.0) << p.name;
+}
