@@ -2,7 +2,7 @@
 // Output is pre-exposed linear radiance (radiance * exposure, as Filament does) so that bright scenes stay far
 // from the fp16 limit; it is clamped below that limit so no pixel becomes Inf.
 // Variant defines: HAS_BASE_COLOR_MAP, HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP, HAS_OCCLUSION_MAP,
-// HAS_EMISSIVE_MAP, HAS_IBL, ALPHA_MASK, DEBUG_LAMBERT (outputs only the Lambert term E * albedo / pi, for tests).
+// HAS_EMISSIVE_MAP, HAS_IBL, CLUSTERED (forward+ light lists), ALPHA_MASK, DEBUG_LAMBERT (outputs only the Lambert term E * albedo / pi, for tests).
 // Specular is multiplied by the multiscatter energy compensation 1 + f0 (1 / E(1) - 1), E(1) = A + B from the
 // DFG table (Fdez-Aguera 2019, "A Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting";
 // Kulla and Conty 2017), for punctual and image-based light alike.
@@ -11,6 +11,9 @@
 #include "lighting.glsl"
 #ifdef HAS_IBL
 #include "environment.glsl"
+#endif
+#ifdef CLUSTERED
+#include "clusters.glsl"
 #endif
 
 in vec3 vWorldPosition;
@@ -82,7 +85,20 @@ void main() {
     vec3 energyCompensation = 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
 
     vec3 radiance = vec3(0.0);
-    for (uint i = 0u; i < uCounts.x; ++i) {
+#ifdef CLUSTERED
+    // Forward+: the lights listed for this fragment's cluster, then the unlimited ones.
+    uint cluster = clusterOf(gl_FragCoord.xy, -(uView * vec4(vWorldPosition, 1.0)).z);
+    uint clusterCount = clusterCounts[cluster];
+    uint lightCount = clusterCount + uClusterLights.x;
+#else
+    uint lightCount = uCounts.x;
+#endif
+    for (uint k = 0u; k < lightCount; ++k) {
+#ifdef CLUSTERED
+        uint i = k < clusterCount ? clusterIndices[cluster * uClusterGrid.w + k] : globalLights[k - clusterCount];
+#else
+        uint i = k;
+#endif
         vec3 l;
         vec3 E = incidentIlluminance(lights[i], vWorldPosition, l);
         float NoL = clamp(dot(n, l), 0.0, 1.0);

@@ -12,6 +12,7 @@
 #include "FrameUniforms.hpp"
 #include "GpuAssets.hpp"
 #include "RenderTargets.hpp"
+#include "clusters/ClusterCulling.hpp"
 #include "graph/FrameGraph.hpp"
 #include "ibl/EnvironmentLighting.hpp"
 #include "passes/ForwardPass.hpp"
@@ -39,6 +40,8 @@ struct Renderer::Impl {
     std::uint64_t frame = 0;
     float lastExposure = 1.0f;
     bool reportedSkips = false;
+    bool reportedOverflow = false;
+    clusters::ClusterCulling clusters;
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -124,9 +127,11 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     s.lastExposure = world.camera.exposure;
 
 
-    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper,
+    const bool clustered = s.settings.path == RenderPath::ForwardPlus;
+    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
                     world.environment.has_value()};
     s.forward.prepare(world);
+    if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
     s.timers.setEnabled(timed);
     s.timers.beginFrame(s.frame);
@@ -136,6 +141,13 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     const graph::ResourceId depth = frameGraph.importTexture("depth", s.targets.depth);
     const graph::ResourceId display = frameGraph.importTexture("display", s.targets.display);
     core::Expected<void> failure;
+    if (clustered) {
+        // Writes the cluster light lists (buffers, which the graph does not track): never culled.
+        frameGraph.addPass("light culling", [](graph::PassBuilder& b) { b.sideEffect(); }, [&](const graph::PassResources&) {
+            if (auto r = s.clusters.cull(s.shaders); !r) failure = r;
+            s.clusters.bind();
+        });
+    }
     frameGraph.addPass("opaque", [&](graph::PassBuilder& b) { b.writeColor(hdr); b.writeDepth(depth); },
                        [&](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer()); });
     if (world.environment && s.settings.debugView == DebugView::None) {
@@ -180,6 +192,21 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
         stats.passes.push_back(t);
     }
     ++s.frame;
+    if (clustered) {
+        stats.clusters = s.clusters.grid().count();
+        if (s.settings.gpuTimings == RendererSettings::GpuTimings::Blocking) {
+            const clusters::CullCounters c = s.clusters.readCounters();
+            stats.clusterEntries = c.listedEntries;
+            stats.clusterDroppedEntries = c.droppedEntries;
+            stats.clustersOverflowing = c.overflowingClusters;
+            if (c.droppedEntries && !s.reportedOverflow) {
+                core::logWarning(std::to_string(c.overflowingClusters) + " clusters hold more than " +
+                                 std::to_string(s.settings.clusters.maxLightsPerCluster) + " lights; " +
+                                 std::to_string(c.droppedEntries) + " light entries were not shaded (raise the capacity)");
+                s.reportedOverflow = true;
+            }
+        }
+    }
 
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.drawCount = world.draws.size() - skipped;
@@ -187,6 +214,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     stats.shaderVariants = s.shaders.variantCount();
     stats.memory.targets = s.targets.bytes();
     stats.memory.transient = s.pool.bytes();
+    stats.memory.lightLists = clustered ? s.clusters.bytes() : 0;
     stats.memory.assets = s.gpu.bytesAllocated();
     stats.memory.environment = std::size_t(s.dfg.width()) * std::size_t(s.dfg.height()) * 8 +
                                (s.environment ? s.environment->bytes : 0);

@@ -97,6 +97,12 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             else if (*v == "neutral") o.tonemapper = render::Tonemapper::PbrNeutral;
             else if (*v == "agx") o.tonemapper = render::Tonemapper::AgX;
             else return core::fail("", a, "expected aces, neutral or agx, got '" + *v + "'");
+        } else if (a == "--path") {
+            auto v = value();
+            if (!v) return std::unexpected(v.error());
+            if (*v == "forward") o.path = render::RenderPath::Forward;
+            else if (*v == "forward_plus") o.path = render::RenderPath::ForwardPlus;
+            else return core::fail("", a, "expected forward or forward_plus, got '" + *v + "'");
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a == "--headless") {

@@ -19,7 +19,8 @@ struct RenderOptions {
     int frames = 1;
     std::optional<float> ev100;
     int hdrBits = 16;
-    bool stats = false;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
+    bool stats = false;
+    render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;
     runtime::ContextKind context = runtime::ContextKind::Auto;

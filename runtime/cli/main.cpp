@@ -51,6 +51,7 @@ constexpr const char* kRenderUsage =
     "  --hdr-bits 16|32    EXR precision (default 16, half float)\n"
     "  --debug-view MODE   none (default) or lambert (diffuse term only)\n"
     "  --tonemap CURVE     aces (default, ACES fitted), neutral (Khronos PBR Neutral) or agx\n"
+    "  --path PATH         forward (default: every light per fragment) or forward_plus (clustered light culling)\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
@@ -127,6 +128,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.height = options->height;
     settings.debugView = options->debugView;
     settings.tonemapper = options->tonemapper;
+    settings.path = options->path;
     auto renderer = render::Renderer::create(settings);
     if (!renderer) {
         printError(renderer.error());
@@ -211,8 +213,11 @@ int runRender(const std::vector<std::string>& args) {
                     "(once)\n", update / n, extract / n, cpu / n, bake);
         auto mb = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
         std::printf("gpu memory: targets %.2f MiB | transient %.2f MiB | assets %.2f MiB | environment %.2f MiB | "
-                    "total %.2f MiB\n", mb(last.memory.targets), mb(last.memory.transient), mb(last.memory.assets),
-                    mb(last.memory.environment), mb(last.memory.total()));
+                    "light lists %.2f MiB | total %.2f MiB\n", mb(last.memory.targets), mb(last.memory.transient),
+                    mb(last.memory.assets), mb(last.memory.environment), mb(last.memory.lightLists), mb(last.memory.total()));
+        if (last.clusters)
+            std::printf("clusters: %u | light entries %u | overflowing clusters %u | entries dropped %u\n", last.clusters,
+                        last.clusterEntries, last.clustersOverflowing, last.clusterDroppedEntries);
         std::printf("shader variants compiled: %zu\n", last.shaderVariants);
     }
     std::printf("wrote %s\n", options->output.c_str());

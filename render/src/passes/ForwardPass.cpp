@@ -44,7 +44,7 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
         {kPointLights, "HAS_POINT_LIGHTS"},    {kSpotLights, "HAS_SPOT_LIGHTS"},
-        {kDirectionalLights, "HAS_DIRECTIONAL_LIGHTS"}};
+        {kDirectionalLights, "HAS_DIRECTIONAL_LIGHTS"}, {kClustered, "CLUSTERED"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -96,7 +96,7 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
                          ctx.gpu.texture(m.normalTexture, ctx.assets),
                          ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,
                          ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
-    const std::uint32_t bits = variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_;
+    const std::uint32_t bits = variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ | (ctx.clustered ? kClustered : 0u);
     auto cached = programs_.find(bits);
     if (cached == programs_.end()) {
         auto program = ctx.shaders.program(kFiles, variantDefines(bits));

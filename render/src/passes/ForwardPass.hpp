@@ -13,7 +13,8 @@
 namespace facet::render {
 
 // Variant bits of the forward shader that depend on the frame (light kinds present) rather than the material.
-inline constexpr std::uint32_t kPointLights = 1u << 8, kSpotLights = 1u << 9, kDirectionalLights = 1u << 10;
+inline constexpr std::uint32_t kPointLights = 1u << 8, kSpotLights = 1u << 9, kDirectionalLights = 1u << 10,
+                               kClustered = 1u << 11;
 
 class ForwardPass {
 public:

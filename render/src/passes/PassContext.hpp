@@ -16,6 +16,7 @@ struct PassContext {
     RenderTargets& targets;
     DebugView debugView;
     Tonemapper tonemapper = Tonemapper::AcesFitted;
+    bool clustered = false;  // forward+ light lists are bound (include/clusters.glsl)
     bool environment = false;  // IBL inputs are bound (EnvironmentData, cube maps): shade with them
 };
 

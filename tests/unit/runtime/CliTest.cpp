@@ -120,6 +120,7 @@ TEST(CliTest, BadOptionsAreUsageErrorsNamingTheOption) {
                           Case{"render -o " + out + " --frames -3", "--frames"},
                           Case{"render -o " + out + " --exposure nan", "--exposure"},
                           Case{"render -o " + out + " --tonemap filmic", "--tonemap"},
+                          Case{"render -o " + out + " --path deferred_maybe", "--path"},
                           Case{"render -o " + out + " --bogus", "--bogus"}, Case{"render", "--output"},
                           Case{"render -o /nonexistent/dir/x.png", "--output"}}) {
         const CliRun r = runFacet(c.args);

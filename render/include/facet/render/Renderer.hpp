@@ -9,6 +9,7 @@
 #include <facet/content/AssetCache.hpp>
 #include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
+#include <facet/render/ClusterSettings.hpp>
 #include <facet/render/IblSettings.hpp>
 #include <facet/render/RenderWorld.hpp>
 #include <facet/render/ShaderLibrary.hpp>
@@ -32,6 +33,8 @@ struct RendererSettings {
     int height = 720;
     DebugView debugView = DebugView::None;
     Tonemapper tonemapper = Tonemapper::AcesFitted;
+    RenderPath path = RenderPath::Forward;
+    ClusterSettings clusters;  // forward+
     // GL timer queries per pass. Blocking: read back at the end of the frame (this frame's numbers, a stall;
     // the CLI and tests). Pipelined: read when ready, typically two frames later, without stalling (editor).
     enum class GpuTimings { Off, Pipelined, Blocking } gpuTimings = GpuTimings::Blocking;
@@ -50,7 +53,8 @@ struct GpuMemory {
     std::size_t transient = 0;    // frame graph pool
     std::size_t assets = 0;       // meshes and textures
     std::size_t environment = 0;  // IBL cube maps and the DFG table
-    std::size_t total() const { return targets + transient + assets + environment; }
+    std::size_t lightLists = 0;   // forward+ cluster lists
+    std::size_t total() const { return targets + transient + assets + environment + lightLists; }
 };
 
 struct FrameStats {
@@ -62,6 +66,11 @@ struct FrameStats {
     std::size_t lightCount = 0;
     std::size_t shaderVariants = 0;  // compiled so far
     double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting
+    // Forward+ light culling (zero on the forward path). Counters are read only with blocking GPU timings.
+    std::uint32_t clusters = 0;
+    std::uint32_t clusterEntries = 0;          // light entries listed over all clusters
+    std::uint32_t clusterDroppedEntries = 0;   // entries past a cluster's capacity (lights missing there)
+    std::uint32_t clustersOverflowing = 0;
 };
 
 class Renderer {

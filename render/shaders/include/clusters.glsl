@@ -1,0 +1,24 @@
+// Clustered light lists (render/src/clusters/ClusterGrid.hpp; filled by cluster_cull.comp). Needs frame.glsl.
+layout(std140, binding = 2) uniform ClusterData {
+    uvec4 uClusterGrid;    // tiles x, tiles y, slices, list capacity per cluster
+    vec4 uClusterParams;   // near, far, slices / log(far / near), tile size in pixels
+    uvec4 uClusterLights;  // x: global light count, y: ranged light count
+};
+
+#ifdef CLUSTER_CULL
+layout(std430, binding = 1) writeonly buffer ClusterCounts { uint clusterCounts[]; };
+layout(std430, binding = 2) writeonly buffer ClusterIndices { uint clusterIndices[]; };
+#else
+layout(std430, binding = 1) readonly buffer ClusterCounts { uint clusterCounts[]; };
+layout(std430, binding = 2) readonly buffer ClusterIndices { uint clusterIndices[]; };
+#endif
+layout(std430, binding = 3) readonly buffer GlobalLights { uint globalLights[]; };
+layout(std430, binding = 4) readonly buffer RangedLights { uint rangedLights[]; };
+
+// Cluster of a fragment from its window position and view distance (positive, metres).
+uint clusterOf(vec2 fragCoord, float viewDistance) {
+    uvec2 tile = min(uvec2(fragCoord / uClusterParams.w), uClusterGrid.xy - 1u);
+    float s = log(max(viewDistance, uClusterParams.x) / uClusterParams.x) * uClusterParams.z;
+    uint slice = min(uint(max(s, 0.0)), uClusterGrid.z - 1u);
+    return (slice * uClusterGrid.y + tile.y) * uClusterGrid.x + tile.x;
+}

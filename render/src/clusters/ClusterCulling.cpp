@@ -1,0 +1,91 @@
+#include <cmath>
+
+#include "ClusterCulling.hpp"
+
+namespace facet::render::clusters {
+namespace {
+struct ClusterUniforms {
+    glm::uvec4 grid;    // tiles x, tiles y, slices, capacity
+    vec4 params;        // near, far, slices / log(far / near), tile size
+    glm::uvec4 lights;  // global count, ranged count
+};
+static_assert(sizeof(ClusterUniforms) == 48);
+
+constexpr std::uint32_t kClusterUniformBinding = 2;
+constexpr std::uint32_t kCountsBinding = 1, kIndicesBinding = 2, kGlobalBinding = 3, kRangedBinding = 4, kStatsBinding = 5;
+
+// Grows `buffer` to hold `bytes` (never shrinks within a run, so steady frames allocate nothing).
+void ensure(gl::Buffer& buffer, std::size_t bytes) {
+    bytes = std::max<std::size_t>(bytes, 16);
+    if (buffer.size() < bytes) buffer = gl::Buffer::create(bytes, nullptr, true);
+}
+}  // namespace
+
+void ClusterCulling::prepare(const RenderWorld& world, int width, int height, const ClusterSettings& settings) {
+    width_ = width;
+    height_ = height;
+    sets_ = splitLights(world.lights);
+    grid_ = makeGrid(width, height, settings, world.camera, world.lights, sets_);
+    const ClusterUniforms u{{grid_.tilesX, grid_.tilesY, grid_.slices, grid_.maxPerCluster},
+                            {grid_.nearPlane, grid_.farPlane, float(grid_.slices) / std::log(grid_.farPlane / grid_.nearPlane),
+                             float(grid_.tileSize)},
+                            {std::uint32_t(sets_.global.size()), std::uint32_t(sets_.ranged.size()), 0u, 0u}};
+    ensure(uniforms_, sizeof u);
+    uniforms_.update(0, sizeof u, &u);
+    ensure(counts_, std::size_t(grid_.count()) * 4);
+    ensure(indices_, std::size_t(grid_.count()) * grid_.maxPerCluster * 4);
+    ensure(global_, sets_.global.size() * 4);
+    global_.update(0, sets_.global.size() * 4, sets_.global.data());
+    ensure(ranged_, sets_.ranged.size() * 4);
+    ranged_.update(0, sets_.ranged.size() * 4, sets_.ranged.data());
+    ensure(stats_, 16);
+    const std::uint32_t zero[4] = {0, 0, 0, 0};
+    stats_.update(0, sizeof zero, zero);
+}
+
+core::Expected<void> ClusterCulling::cull(ShaderLibrary& shaders) {
+    static constexpr std::string_view kFiles[] = {"cluster_cull.comp"};
+    auto program = shaders.program(kFiles);
+    if (!program) return std::unexpected(program.error());
+    gl::bindUniformBuffer(kClusterUniformBinding, uniforms_);
+    gl::bindStorageBuffer(kCountsBinding, counts_);
+    gl::bindStorageBuffer(kIndicesBinding, indices_);
+    gl::bindStorageBuffer(kGlobalBinding, global_);
+    gl::bindStorageBuffer(kRangedBinding, ranged_);
+    gl::bindStorageBuffer(kStatsBinding, stats_);
+    (*program)->use();
+    (*program)->set(0, vec2(float(width_), float(height_)));
+    gl::dispatchCompute((grid_.count() + 63) / 64, 1, 1);
+    gl::storageBarrier();
+    return {};
+}
+
+void ClusterCulling::bind() const {
+    gl::bindUniformBuffer(kClusterUniformBinding, uniforms_);
+    gl::bindStorageBuffer(kCountsBinding, counts_);
+    gl::bindStorageBuffer(kIndicesBinding, indices_);
+    gl::bindStorageBuffer(kGlobalBinding, global_);
+}
+
+CullCounters ClusterCulling::readCounters() const {
+    std::uint32_t s[4] = {0, 0, 0, 0};
+    stats_.read(0, sizeof s, s);
+    return {s[0], s[1], s[2]};
+}
+
+std::vector<std::vector<std::uint32_t>> ClusterCulling::readLists() const {
+    std::vector<std::uint32_t> counts(grid_.count()), indices(std::size_t(grid_.count()) * grid_.maxPerCluster);
+    counts_.read(0, counts.size() * 4, counts.data());
+    indices_.read(0, indices.size() * 4, indices.data());
+    std::vector<std::vector<std::uint32_t>> lists(grid_.count());
+    for (std::uint32_t c = 0; c < grid_.count(); ++c)
+        lists[c].assign(indices.begin() + std::ptrdiff_t(c) * grid_.maxPerCluster,
+                        indices.begin() + std::ptrdiff_t(c) * grid_.maxPerCluster + counts[c]);
+    return lists;
+}
+
+std::size_t ClusterCulling::bytes() const {
+    return uniforms_.size() + counts_.size() + indices_.size() + global_.size() + ranged_.size() + stats_.size();
+}
+
+}  // namespace facet::render::clusters

@@ -1,0 +1,42 @@
+#pragma once
+// GPU side of clustered light culling: uploads the frame's grid and light lists, dispatches
+// cluster_cull.comp, and binds the per-cluster lists for forward+ shading (include/clusters.glsl).
+#include <cstdint>
+#include <vector>
+
+#include <facet/core/Error.hpp>
+#include <facet/render/ShaderLibrary.hpp>
+#include <facet/render/gl/Gl.hpp>
+
+#include "ClusterGrid.hpp"
+
+namespace facet::render::clusters {
+
+struct CullCounters {
+    std::uint32_t droppedEntries = 0;      // light entries past a cluster's capacity
+    std::uint32_t overflowingClusters = 0;
+    std::uint32_t listedEntries = 0;       // entries stored, all clusters
+};
+
+class ClusterCulling {
+public:
+    // Grid and lists for this frame (the light buffer itself is the renderer's, bound at its usual binding).
+    void prepare(const RenderWorld& world, int width, int height, const ClusterSettings& settings);
+    core::Expected<void> cull(ShaderLibrary& shaders);
+    // Binds the lists and the ClusterData block for shading.
+    void bind() const;
+    const Grid& grid() const { return grid_; }
+    const LightSets& sets() const { return sets_; }
+    CullCounters readCounters() const;  // waits for the GPU
+    // Per cluster, the light indices the GPU listed (tests).
+    std::vector<std::vector<std::uint32_t>> readLists() const;
+    std::size_t bytes() const;
+
+private:
+    Grid grid_;
+    LightSets sets_;
+    int width_ = 1, height_ = 1;
+    gl::Buffer uniforms_, counts_, indices_, global_, ranged_, stats_;
+};
+
+}  // namespace facet::render::clusters

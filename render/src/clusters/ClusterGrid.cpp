@@ -1,0 +1,102 @@
+#include <algorithm>
+#include <cmath>
+
+#include "ClusterGrid.hpp"
+
+namespace facet::render::clusters {
+namespace {
+float cosOuterOf(const GpuLight& l) { return -l.spotFalloff.y / l.spotFalloff.x; }
+bool isRanged(const GpuLight& l) { return std::uint32_t(l.directionType.w) != 2u && l.positionRange.w > 0.0f; }
+}  // namespace
+
+LightSets splitLights(const std::vector<GpuLight>& lights) {
+    LightSets s;
+    for (std::uint32_t i = 0; i < lights.size(); ++i) (isRanged(lights[i]) ? s.ranged : s.global).push_back(i);
+    return s;
+}
+
+Grid makeGrid(int width, int height, const ClusterSettings& settings, const RenderCamera& camera,
+              const std::vector<GpuLight>& lights, const LightSets& sets) {
+    Grid g;
+    g.width = std::max(width, 1);
+    g.height = std::max(height, 1);
+    g.tileSize = std::max(settings.tileSize, 4);
+    g.tilesX = std::uint32_t((g.width + g.tileSize - 1) / g.tileSize);
+    g.tilesY = std::uint32_t((g.height + g.tileSize - 1) / g.tileSize);
+    g.slices = std::uint32_t(std::clamp(settings.slices, 1, 128));
+    g.maxPerCluster = std::max<std::uint32_t>(settings.maxLightsPerCluster, 1);
+    g.nearPlane = camera.nearPlane;
+    float farthest = 2.0f * g.nearPlane;
+    for (std::uint32_t i : sets.ranged) {
+        const vec3 p = vec3(camera.view * vec4(vec3(lights[i].positionRange), 1.0f));
+        farthest = std::max(farthest, -p.z + lights[i].positionRange.w);
+    }
+    g.farPlane = farthest;
+    return g;
+}
+
+Aabb clusterBounds(const Grid& g, const mat4& projection, std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+    // Slice k spans view distances near * (far / near)^(k / slices) .. ^((k + 1) / slices).
+    const float ratio = g.farPlane / g.nearPlane;
+    const float d0 = g.nearPlane * std::pow(ratio, float(z) / float(g.slices));
+    const float d1 = g.nearPlane * std::pow(ratio, float(z + 1) / float(g.slices));
+    const float x0 = float(int(x) * g.tileSize) / float(g.width) * 2.0f - 1.0f;
+    const float x1 = std::min(float(int(x + 1) * g.tileSize) / float(g.width), 1.0f) * 2.0f - 1.0f;
+    const float y0 = float(int(y) * g.tileSize) / float(g.height) * 2.0f - 1.0f;
+    const float y1 = std::min(float(int(y + 1) * g.tileSize) / float(g.height), 1.0f) * 2.0f - 1.0f;
+    Aabb box{vec3(std::numeric_limits<float>::max()), vec3(-std::numeric_limits<float>::max())};
+    for (float d : {d0, d1})
+        for (float nx : {x0, x1})
+            for (float ny : {y0, y1}) {
+                const vec3 p(nx * d / projection[0][0], ny * d / projection[1][1], -d);
+                box.min = glm::min(box.min, p);
+                box.max = glm::max(box.max, p);
+            }
+    return box;
+}
+
+bool lightMayTouch(const GpuLight& l, const mat4& view, const Aabb& box) {
+    const vec3 c = vec3(view * vec4(vec3(l.positionRange), 1.0f));
+    const float range = l.positionRange.w;
+    const vec3 closest = glm::clamp(c, box.min, box.max);
+    const vec3 toBox = closest - c;
+    if (glm::dot(toBox, toBox) > range * range) return false;
+    if (std::uint32_t(l.directionType.w) != 1u) return true;
+    // Spot: cone against the box's bounding sphere.
+    const vec3 axis = glm::normalize(mat3(view) * vec3(l.directionType));
+    const vec3 center = (box.min + box.max) * 0.5f;
+    const float radius = glm::length(box.max - center);
+    const vec3 v = center - c;
+    const float lenSq = glm::dot(v, v);
+    const float along = glm::dot(v, axis);
+    const float cosA = std::clamp(cosOuterOf(l), -1.0f, 1.0f), sinA = std::sqrt(std::max(0.0f, 1.0f - cosA * cosA));
+    const float closestDistance = cosA * std::sqrt(std::max(lenSq - along * along, 0.0f)) - along * sinA;
+    return !(closestDistance > radius || along > radius + range || along < -radius);
+}
+
+bool lightReaches(const GpuLight& l, const mat4& view, const vec3& p) {
+    const vec3 c = vec3(view * vec4(vec3(l.positionRange), 1.0f));
+    const vec3 d = p - c;
+    const float range = l.positionRange.w;
+    if (glm::dot(d, d) >= range * range) return false;  // the range window is exactly zero from `range` on
+    if (std::uint32_t(l.directionType.w) != 1u) return true;
+    const vec3 axis = glm::normalize(mat3(view) * vec3(l.directionType));
+    const float len = glm::length(d);
+    return len == 0.0f || glm::dot(d / len, axis) > cosOuterOf(l);
+}
+
+std::vector<std::vector<std::uint32_t>> cullOnCpu(const Grid& g, const RenderCamera& camera,
+                                                  const std::vector<GpuLight>& lights, const LightSets& sets) {
+    std::vector<std::vector<std::uint32_t>> out(g.count());
+    for (std::uint32_t z = 0; z < g.slices; ++z)
+        for (std::uint32_t y = 0; y < g.tilesY; ++y)
+            for (std::uint32_t x = 0; x < g.tilesX; ++x) {
+                const Aabb box = clusterBounds(g, camera.projection, x, y, z);
+                auto& list = out[g.index(x, y, z)];
+                for (std::uint32_t i : sets.ranged)
+                    if (lightMayTouch(lights[i], camera.view, box)) list.push_back(i);
+            }
+    return out;
+}
+
+}  // namespace facet::render::clusters

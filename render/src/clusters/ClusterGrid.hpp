@@ -1,0 +1,56 @@
+#pragma once
+// Froxel clusters for light culling: screen tiles of `tileSize` pixels times depth slices spaced exponentially
+// between the near plane and `far` (the farthest view distance any ranged light reaches), as in Olsson et al.
+// 2012, "Clustered Deferred and Forward Shading". Cluster bounds are view-space AABBs of the tile's frustum
+// slice. A light is listed in a cluster when its range sphere meets the AABB and, for spot lights, when its
+// cone meets the AABB's bounding sphere (Wronski 2017, "Cull that cone!"): both tests are conservative.
+// Lights without a range (and directional lights) reach everything and are shaded from a global list.
+// The compute shader render/shaders/cluster_cull.comp implements the same tests; this is the CPU reference.
+#include <cstdint>
+#include <vector>
+
+#include <facet/core/Math.hpp>
+#include <facet/render/ClusterSettings.hpp>
+#include <facet/render/RenderWorld.hpp>
+
+namespace facet::render::clusters {
+
+struct Grid {
+    std::uint32_t tilesX = 1, tilesY = 1, slices = 1;
+    std::uint32_t maxPerCluster = 256;
+    int tileSize = 64;
+    int width = 1, height = 1;
+    float nearPlane = 0.1f, farPlane = 100.0f;
+    std::uint32_t count() const { return tilesX * tilesY * slices; }
+    std::uint32_t index(std::uint32_t x, std::uint32_t y, std::uint32_t z) const { return (z * tilesY + y) * tilesX + x; }
+};
+
+struct Aabb {
+    vec3 min{0.0f}, max{0.0f};
+};
+
+// Light indices split by how they are culled.
+struct LightSets {
+    std::vector<std::uint32_t> ranged;  // point and spot lights with a range: culled per cluster
+    std::vector<std::uint32_t> global;  // directional and unlimited lights: shaded everywhere
+};
+LightSets splitLights(const std::vector<GpuLight>& lights);
+
+// The grid for a frame; `far` is the largest view distance that a ranged light reaches (at least 2 x near).
+Grid makeGrid(int width, int height, const ClusterSettings& settings, const RenderCamera& camera,
+              const std::vector<GpuLight>& lights, const LightSets& sets);
+
+// View-space bounds of cluster (x, y, z).
+Aabb clusterBounds(const Grid& grid, const mat4& projection, std::uint32_t x, std::uint32_t y, std::uint32_t z);
+
+// Whether light `l` (world space) may reach cluster bounds `box` (view space).
+bool lightMayTouch(const GpuLight& l, const mat4& view, const Aabb& box);
+
+// Whether the light reaches view-space point p at all (its range and cone), the exact per-point test.
+bool lightReaches(const GpuLight& l, const mat4& view, const vec3& p);
+
+// CPU culling: per cluster, the ranged light indices in ascending order (uncapped).
+std::vector<std::vector<std::uint32_t>> cullOnCpu(const Grid& grid, const RenderCamera& camera,
+                                                  const std::vector<GpuLight>& lights, const LightSets& sets);
+
+}  // namespace facet::render::clusters

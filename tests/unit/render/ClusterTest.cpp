@@ -1,0 +1,171 @@
+// Clustered light culling: the GPU lists against the CPU implementation of the same tests, conservativeness
+// against the exact per-point test, overflow accounting, and forward+ rendering the same frame as forward.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include <facet/ecs/Components.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "FrameUniforms.hpp"
+#include "GlTestContext.hpp"
+#include "ImageCompare.hpp"
+#include "clusters/ClusterCulling.hpp"
+
+using namespace facet;
+namespace cl = render::clusters;
+
+namespace {
+class ClusterTest : public test::GlTest {};
+
+// A field of boxes on a ground plane under `count` small-range point and spot lights, seen from above and ahead.
+void buildLightField(runtime::Engine& engine, int count, std::uint32_t seed) {
+    auto& r = engine.registry();
+    r.create(ecs::Transform{vec3(0, 6, 14), glm::angleAxis(-0.45f, vec3(1, 0, 0))}, ecs::Camera{0.9f, 0.1f, 2.0f, 1.0f / 60.0f, 100.0f});
+    ecs::Material ground;
+    ground.metallic = 0.0f;
+    ground.roughness = 0.6f;
+    r.create(ecs::Transform{vec3(0), quat(1, 0, 0, 0), vec3(40, 1, 40)}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {})}, ground);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    ecs::Material box = ground;
+    box.roughness = 0.3f;
+    for (int i = 0; i < 40; ++i)
+        r.create(ecs::Transform{vec3(u(rng) * 12, 0.5f, u(rng) * 12 - 2)}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:cube", {})}, box);
+    for (int i = 0; i < count; ++i) {
+        ecs::Light l;
+        l.type = i % 3 == 0 ? ecs::LightType::Spot : ecs::LightType::Point;
+        l.color = vec3(0.5f + 0.5f * u(rng), 0.5f + 0.5f * u(rng), 0.5f + 0.5f * u(rng));
+        l.intensity = 2.0f + 2.0f * u(rng);
+        l.range = 1.5f + u(rng);
+        l.outerConeAngle = 0.6f;
+        r.create(ecs::Transform{vec3(u(rng) * 14, 0.6f + 0.5f * u(rng), u(rng) * 14 - 2), glm::angleAxis(-1.3f, vec3(1, 0, 0))}, l);
+    }
+}
+
+render::RenderWorld extractField(runtime::Engine& engine, float aspect) {
+    engine.update(0.0);
+    render::ExtractSettings es;
+    es.aspect = aspect;
+    return render::extractRenderWorld(engine.registry(), es);
+}
+}  // namespace
+
+TEST_F(ClusterTest, GpuListsMatchTheCpuCullingAndAreConservative) {
+    runtime::Engine engine;
+    buildLightField(engine, 300, 7);
+    const int width = 320, height = 180;
+    const render::RenderWorld world = extractField(engine, float(width) / float(height));
+    render::ShaderLibrary shaders;
+    render::FrameUniforms frame{};
+    frame.view = world.camera.view;
+    frame.projection = world.camera.projection;
+    frame.viewProjection = world.camera.projection * world.camera.view;
+    frame.counts = glm::uvec4(std::uint32_t(world.lights.size()), 0, 0, 0);
+    auto frameBuffer = render::gl::Buffer::create(sizeof frame, &frame, false);
+    auto lights = render::gl::Buffer::create(world.lights.size() * sizeof(render::GpuLight), world.lights.data(), false);
+    render::gl::bindUniformBuffer(render::kFrameUniformBinding, frameBuffer);
+    render::gl::bindStorageBuffer(render::kLightStorageBinding, lights);
+
+    cl::ClusterCulling culling;
+    render::ClusterSettings settings;
+    settings.tileSize = 32;
+    settings.slices = 16;
+    culling.prepare(world, width, height, settings);
+    ASSERT_TRUE(culling.cull(shaders));
+    const auto gpu = culling.readLists();
+    const auto cpu = cl::cullOnCpu(culling.grid(), world.camera, world.lights, culling.sets());
+    ASSERT_EQ(gpu.size(), cpu.size());
+    std::size_t listed = 0, mismatched = 0;
+    for (std::size_t c = 0; c < gpu.size(); ++c) {
+        std::vector<std::uint32_t> g = gpu[c];
+        std::sort(g.begin(), g.end());
+        listed += g.size();
+        std::vector<std::uint32_t> diff;
+        std::set_symmetric_difference(g.begin(), g.end(), cpu[c].begin(), cpu[c].end(), std::back_inserter(diff));
+        mismatched += diff.size();
+    }
+    ASSERT_GT(listed, 500u);
+    // fp32 on both sides; a light exactly on a cluster boundary may land either way.
+    EXPECT_LE(double(mismatched), 0.002 * double(listed)) << mismatched << " of " << listed;
+
+    // Conservative: sample points inside each cluster's frustum slice; every light that reaches one of them
+    // must be listed there. Count listed lights that reach none of the samples (false positives, an upper
+    // bound at this sampling density).
+    const cl::Grid& grid = culling.grid();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::size_t missing = 0, reachedListed = 0;
+    for (std::uint32_t z = 0; z < grid.slices; ++z)
+        for (std::uint32_t y = 0; y < grid.tilesY; ++y)
+            for (std::uint32_t x = 0; x < grid.tilesX; ++x) {
+                const auto& list = gpu[grid.index(x, y, z)];
+                std::vector<bool> reached(list.size(), false);
+                const float ratio = grid.farPlane / grid.nearPlane;
+                for (int s = 0; s < 64; ++s) {
+                    const float px = std::min((float(x) + u(rng)) * float(grid.tileSize), float(width) - 1e-3f);
+                    const float py = std::min((float(y) + u(rng)) * float(grid.tileSize), float(height) - 1e-3f);
+                    const float d = grid.nearPlane * std::pow(ratio, (float(z) + u(rng)) / float(grid.slices));
+                    const float ndcX = px / float(width) * 2 - 1, ndcY = py / float(height) * 2 - 1;
+                    const vec3 p(ndcX * d / world.camera.projection[0][0], ndcY * d / world.camera.projection[1][1], -d);
+                    for (std::uint32_t i : culling.sets().ranged) {
+                        if (!cl::lightReaches(world.lights[i], world.camera.view, p)) continue;
+                        auto it = std::find(list.begin(), list.end(), i);
+                        if (it == list.end()) ++missing;
+                        else reached[std::size_t(it - list.begin())] = true;
+                    }
+                }
+                reachedListed += std::size_t(std::count(reached.begin(), reached.end(), true));
+            }
+    EXPECT_EQ(missing, 0u) << "a light reaching a point of a cluster is missing from its list";
+    std::printf("cluster lists: %zu entries over %u clusters; false positives (reach no sampled point) %.1f%%\n", listed,
+                grid.count(), 100.0 * (1.0 - double(reachedListed) / double(listed)));
+    EXPECT_EQ(culling.readCounters().droppedEntries, 0u);
+}
+
+TEST_F(ClusterTest, OverflowingClustersAreCountedNotSilent) {
+    runtime::Engine engine;
+    buildLightField(engine, 200, 11);
+    render::RendererSettings settings;
+    settings.width = 160;
+    settings.height = 90;
+    settings.path = render::RenderPath::ForwardPlus;
+    settings.clusters.maxLightsPerCluster = 2;
+    auto renderer = render::Renderer::create(settings);
+    ASSERT_TRUE(renderer);
+    auto result = runtime::renderFrames(engine, **renderer, {});
+    ASSERT_TRUE(result) << result.error().toString();
+    const render::FrameStats& s = result->frames.back();
+    EXPECT_GT(s.clustersOverflowing, 0u);
+    EXPECT_GT(s.clusterDroppedEntries, 0u);
+    EXPECT_LE(s.clusterEntries, s.clusters * 2u);
+}
+
+namespace {
+content::ImageRgba8 renderPath(runtime::Engine& engine, render::RenderPath path, int w, int h) {
+    render::RendererSettings settings;
+    settings.width = w;
+    settings.height = h;
+    settings.path = path;
+    auto renderer = render::Renderer::create(settings);
+    EXPECT_TRUE(renderer);
+    auto result = runtime::renderFrames(engine, **renderer, {});
+    EXPECT_TRUE(result) << result.error().toString();
+    return result->color;
+}
+}  // namespace
+
+TEST_F(ClusterTest, ForwardPlusRendersWhatForwardRenders) {
+    runtime::Engine showcase;
+    ASSERT_TRUE(showcase.loadScene("showcase"));
+    runtime::Engine field;
+    buildLightField(field, 400, 5);
+    for (runtime::Engine* e : {&showcase, &field}) {
+        const auto reference = renderPath(*e, render::RenderPath::Forward, 320, 180);
+        const auto clustered = renderPath(*e, render::RenderPath::ForwardPlus, 320, 180);
+        const auto cmp = test::compareImages(clustered, reference, {});
+        EXPECT_TRUE(cmp.match) << cmp.message;
+    }
+}
