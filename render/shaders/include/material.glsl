@@ -1,0 +1,76 @@
+// Material evaluation shared by the forward and G-buffer passes: the glTF metallic-roughness inputs of one
+// fragment, from the per-draw uniforms and the texture maps the variant has (HAS_BASE_COLOR_MAP,
+// HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP, HAS_OCCLUSION_MAP, HAS_EMISSIVE_MAP, ALPHA_MASK).
+in vec3 vWorldPosition;
+in vec3 vNormal;
+in vec4 vTangent;
+in vec2 vUv;
+in vec2 vUv1;
+
+layout(location = 2) uniform vec4 uBaseColor;
+layout(location = 3) uniform vec4 uEmissive;        // rgb * strength, in nits
+layout(location = 4) uniform vec4 uMaterialParams;  // metallic, roughness, normal scale, occlusion strength
+layout(location = 5) uniform float uAlphaCutoff;
+// Per texture slot, the KHR_texture_transform rows (a, b, tx, uvSet) and (c, d, ty, 0); locations 7..16.
+layout(location = 7) uniform vec4 uUvTransforms[10];
+const int SLOT_BASE_COLOR = 0, SLOT_METALLIC_ROUGHNESS = 1, SLOT_NORMAL = 2, SLOT_OCCLUSION = 3, SLOT_EMISSIVE = 4;
+
+layout(binding = 0) uniform sampler2D uBaseColorMap;
+layout(binding = 1) uniform sampler2D uMetallicRoughnessMap;
+layout(binding = 2) uniform sampler2D uNormalMap;
+layout(binding = 3) uniform sampler2D uOcclusionMap;
+layout(binding = 4) uniform sampler2D uEmissiveMap;
+
+vec2 slotUv(int slot) {
+    vec4 r0 = uUvTransforms[2 * slot], r1 = uUvTransforms[2 * slot + 1];
+    vec2 uv = r0.w > 0.5 ? vUv1 : vUv;
+    return vec2(dot(r0.xy, uv) + r0.z, dot(r1.xy, uv) + r1.z);
+}
+
+struct Surface {
+    vec4 baseColor;   // linear rgb, alpha
+    float metallic;
+    float roughness;  // perceptual, unclamped
+    float occlusion;  // 1: unoccluded (applies to image-based light)
+    vec3 n;           // unit shading normal, facing the viewer's side for double-sided back faces
+    vec3 emissive;    // nits
+};
+
+// Discards alpha-masked fragments below the cutoff.
+Surface sampleSurface() {
+    Surface s;
+    s.baseColor = uBaseColor;
+#ifdef HAS_BASE_COLOR_MAP
+    s.baseColor *= texture(uBaseColorMap, slotUv(SLOT_BASE_COLOR));
+#endif
+#ifdef ALPHA_MASK
+    if (s.baseColor.a < uAlphaCutoff) discard;
+#endif
+    s.metallic = uMaterialParams.x;
+    s.roughness = uMaterialParams.y;
+#ifdef HAS_METALLIC_ROUGHNESS_MAP
+    vec4 mr = texture(uMetallicRoughnessMap, slotUv(SLOT_METALLIC_ROUGHNESS));
+    s.roughness *= mr.g;
+    s.metallic *= mr.b;
+#endif
+    vec3 n = normalize(vNormal);
+#ifdef HAS_NORMAL_MAP
+    vec3 t = normalize(vTangent.xyz - n * dot(n, vTangent.xyz));
+    vec3 b = cross(n, t) * vTangent.w;
+    vec3 tn = texture(uNormalMap, slotUv(SLOT_NORMAL)).xyz * 2.0 - 1.0;
+    tn.xy *= uMaterialParams.z;
+    // A zero-length texel (a (0.5, 0.5, 0.5) hole in the map) keeps the geometric normal instead of a NaN.
+    if (dot(tn, tn) > 1e-8) n = normalize(mat3(t, b, n) * tn);
+#endif
+    if (!gl_FrontFacing) n = -n;  // double-sided materials shade their back faces with the flipped normal
+    s.n = n;
+    s.occlusion = 1.0;
+#ifdef HAS_OCCLUSION_MAP
+    s.occlusion = 1.0 + uMaterialParams.w * (texture(uOcclusionMap, slotUv(SLOT_OCCLUSION)).r - 1.0);
+#endif
+    s.emissive = uEmissive.rgb;
+#ifdef HAS_EMISSIVE_MAP
+    s.emissive *= texture(uEmissiveMap, slotUv(SLOT_EMISSIVE)).rgb;
+#endif
+    return s;
+}

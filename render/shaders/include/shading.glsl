@@ -1,0 +1,59 @@
+// Radiance leaving a surface point towards the viewer from every light (every light, or the cluster's lights
+// with CLUSTERED) and, with HAS_IBL, the environment; shared by the forward and deferred lighting passes.
+// Specular is multiplied by the multiscatter energy compensation 1 + f0 (1 / E(1) - 1), E(1) = A + B from the
+// DFG table (Fdez-Aguera 2019, "A Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting";
+// Kulla and Conty 2017), for punctual and image-based light alike. DEBUG_LAMBERT returns only the Lambert term
+// E * albedo / pi of the punctual lights (falloff tests). Needs frame.glsl, brdf.glsl, lighting.glsl, and
+// environment.glsl / clusters.glsl for their variants.
+layout(binding = 7) uniform sampler2D uDfg;  // (A, B) of the split sum at (n.v, perceptual roughness)
+
+vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughness, float occlusion, vec2 fragCoord) {
+    vec3 v = normalize(uCameraPositionExposure.xyz - P);
+    vec3 diffuseColor = baseColor * (1.0 - metallic);
+    vec3 f0 = mix(vec3(0.04), baseColor, metallic);
+    float NoV = max(dot(n, v), MIN_N_DOT_V);
+    float clampedRoughness = clampRoughness(roughness);
+    vec2 dfg = textureLod(uDfg, vec2(NoV, clampedRoughness), 0.0).rg;
+    vec3 energyCompensation = 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
+
+    vec3 radiance = vec3(0.0);
+#ifdef CLUSTERED
+    // The lights listed for this point's cluster, then the unlimited ones.
+    uint cluster = clusterOf(fragCoord, -(uView * vec4(P, 1.0)).z);
+    uint clusterCount = clusterCounts[cluster];
+    uint lightCount = clusterCount + uClusterLights.x;
+#else
+    uint lightCount = uCounts.x;
+#endif
+    for (uint k = 0u; k < lightCount; ++k) {
+#ifdef CLUSTERED
+        uint i = k < clusterCount ? clusterIndices[cluster * uClusterGrid.w + k] : globalLights[k - clusterCount];
+#else
+        uint i = k;
+#endif
+        vec3 l;
+        vec3 E = incidentIlluminance(lights[i], P, l);
+        float NoL = clamp(dot(n, l), 0.0, 1.0);
+        if (NoL <= 0.0) continue;
+#ifdef DEBUG_LAMBERT
+        radiance += diffuseColor * (1.0 / PI) * E * NoL;
+#else
+        BrdfLobes f = evaluateBrdf(n, v, l, roughness, f0, diffuseColor);
+        radiance += (f.diffuse + f.specular * energyCompensation) * E * NoL;
+#endif
+    }
+#if defined(HAS_IBL) && !defined(DEBUG_LAMBERT)
+    vec3 specularAlbedo = f0 * dfg.x + dfg.y;  // single-scattering directional albedo E(f0)
+    vec3 irradiance = shIrradiance(toEnvironment(n), uSh);
+    vec3 r = reflect(-v, n);
+    vec3 prefiltered = textureLod(uSpecularEnvironment, toEnvironment(r), clampedRoughness * uEnvironmentParams.w).rgb;
+    // Diffuse gets the energy the specular lobe did not reflect (Filament's IBL split).
+    vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (1.0 - specularAlbedo) + prefiltered * specularAlbedo * energyCompensation;
+    radiance += ibl * occlusion * uEnvironmentParams.x;
+#endif
+    return radiance;
+}
+
+const float MAX_PRE_EXPOSED = 64512.0;  // largest fp16 below 65504 that rounding cannot push to Inf
+
+vec3 preExpose(vec3 radiance) { return min(radiance * uCameraPositionExposure.w, vec3(MAX_PRE_EXPOSED)); }
