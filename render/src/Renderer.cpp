@@ -15,6 +15,7 @@
 #include "clusters/ClusterCulling.hpp"
 #include "graph/FrameGraph.hpp"
 #include "ibl/EnvironmentLighting.hpp"
+#include "passes/DeferredLightingPass.hpp"
 #include "passes/ForwardPass.hpp"
 #include "passes/SkyPass.hpp"
 #include "passes/TonemapPass.hpp"
@@ -33,6 +34,7 @@ struct Renderer::Impl {
     std::optional<ibl::BakedEnvironment> environment;
     std::optional<RenderEnvironment> bakedFrom;
     ForwardPass forward;
+    DeferredLightingPass deferredLighting;
     SkyPass sky;
     TonemapPass tonemap;
     graph::TexturePool pool;
@@ -127,7 +129,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     s.lastExposure = world.camera.exposure;
 
 
-    const bool clustered = s.settings.path == RenderPath::ForwardPlus;
+    const bool deferred = s.settings.path == RenderPath::Deferred;
+    const bool clustered = s.settings.path == RenderPath::ForwardPlus || deferred;  // deferred lighting is clustered
     PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
                     world.environment.has_value()};
     s.forward.prepare(world);
@@ -148,8 +151,39 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
             s.clusters.bind();
         });
     }
-    frameGraph.addPass("opaque", [&](graph::PassBuilder& b) { b.writeColor(hdr); b.writeDepth(depth); },
-                       [&](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer()); });
+    if (deferred) {
+        // G-buffer, 12 bytes per pixel of colour (docs/architecture.md): transient, pooled across frames.
+        const int w = s.targets.width, h = s.targets.height;
+        graph::ResourceId g0 = 0, g1 = 0, g2 = 0;
+        frameGraph.addPass("gbuffer",
+                           [&](graph::PassBuilder& b) {
+                               g0 = b.createTexture("gbuffer base colour", {w, h, gl::Format::Srgb8Alpha8});
+                               g1 = b.createTexture("gbuffer normal", {w, h, gl::Format::Rg16});
+                               g2 = b.createTexture("gbuffer material", {w, h, gl::Format::Rgba8});
+                               b.writeColor(g0);
+                               b.writeColor(g1);
+                               b.writeColor(g2);
+                               b.writeColor(hdr);  // emission
+                               b.writeDepth(depth);
+                           },
+                           [&](const graph::PassResources& r) { s.forward.drawGBuffer(world, ctx, *r.framebuffer()); });
+        frameGraph.addPass("deferred lighting",
+                           [&](graph::PassBuilder& b) {
+                               b.read(g0);
+                               b.read(g1);
+                               b.read(g2);
+                               b.read(depth);
+                               b.read(hdr);
+                               b.writeColor(hdr);
+                           },
+                           [&, g0, g1, g2](const graph::PassResources& r) {
+                               const GBufferTextures g{&r.texture(g0), &r.texture(g1), &r.texture(g2), &s.targets.depth};
+                               if (auto e = s.deferredLighting.execute(ctx, g, s.forward.lightBits()); !e) failure = e;
+                           });
+    } else {
+        frameGraph.addPass("opaque", [&](graph::PassBuilder& b) { b.writeColor(hdr); b.writeDepth(depth); },
+                           [&](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer()); });
+    }
     if (world.environment && s.settings.debugView == DebugView::None) {
         frameGraph.addPass("sky",
                            [&](graph::PassBuilder& b) { b.read(hdr); b.read(depth); b.writeColor(hdr); b.writeDepth(depth); },

@@ -102,7 +102,8 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             if (!v) return std::unexpected(v.error());
             if (*v == "forward") o.path = render::RenderPath::Forward;
             else if (*v == "forward_plus") o.path = render::RenderPath::ForwardPlus;
-            else return core::fail("", a, "expected forward or forward_plus, got '" + *v + "'");
+            else if (*v == "deferred") o.path = render::RenderPath::Deferred;
+            else return core::fail("", a, "expected forward, forward_plus or deferred, got '" + *v + "'");
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a == "--headless") {

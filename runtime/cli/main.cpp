@@ -51,7 +51,8 @@ constexpr const char* kRenderUsage =
     "  --hdr-bits 16|32    EXR precision (default 16, half float)\n"
     "  --debug-view MODE   none (default) or lambert (diffuse term only)\n"
     "  --tonemap CURVE     aces (default, ACES fitted), neutral (Khronos PBR Neutral) or agx\n"
-    "  --path PATH         forward (default: every light per fragment) or forward_plus (clustered light culling)\n"
+    "  --path PATH         forward (default: every light per fragment), forward_plus (clustered light culling)\n"
+    "                      or deferred (G-buffer + clustered lighting pass; transparent surfaces forward+)\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";

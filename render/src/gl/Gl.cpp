@@ -23,6 +23,7 @@ GLenum internalFormat(Format f) {
     switch (f) {
         case Format::Rgba8: return GL_RGBA8;
         case Format::Srgb8Alpha8: return GL_SRGB8_ALPHA8;
+        case Format::Rg16: return GL_RG16;
         case Format::Rgba16: return GL_RGBA16;
         case Format::Rgba16F: return GL_RGBA16F;
         case Format::Rgba32F: return GL_RGBA32F;
@@ -386,6 +387,7 @@ void bindImage(std::uint32_t unit, const Texture2D& texture, int level, ImageAcc
 void bindImage(std::uint32_t unit, const TextureCube& texture, int level, ImageAccess access) {
     glBindImageTexture(unit, texture.name(), level, GL_TRUE, 0, accessOf(access), internalFormat(texture.format()));
 }
+void setFramebufferSrgb(bool enabled) { enabled ? glEnable(GL_FRAMEBUFFER_SRGB) : glDisable(GL_FRAMEBUFFER_SRGB); }
 void imageBarrier() { glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT); }
 void bindUniformBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_UNIFORM_BUFFER, binding, b.name()); }
 void bindStorageBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, b.name()); }

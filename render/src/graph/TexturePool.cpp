@@ -9,6 +9,7 @@ std::size_t bytesOf(const TextureDesc& d) {
     switch (d.format) {
         case gl::Format::Rgba8:
         case gl::Format::Srgb8Alpha8:
+        case gl::Format::Rg16:
         case gl::Format::Depth32F: texel = 4; break;
         case gl::Format::Rgba16:
         case gl::Format::Rgba16F:

@@ -28,13 +28,14 @@ enum VariantBit : std::uint32_t {
     kDebugLambert = 1u << 5,
     kIbl = 1u << 6,
     kOcclusionMap = 1u << 7,
+    kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
 std::uint32_t variantBits(const RenderMaterial& m, const MaterialTextures& t, DebugView debug, bool ibl) {
     return (t.baseColor ? kBaseColorMap : 0u) | (t.metallicRoughness ? kMetallicRoughnessMap : 0u) |
            (t.normal ? kNormalMap : 0u) | (t.emissive ? kEmissiveMap : 0u) |
            (m.alphaMode == RenderAlphaMode::Mask ? kAlphaMask : 0u) | (debug == DebugView::Lambert ? kDebugLambert : 0u) |
-           (ibl ? kIbl : 0u) | (ibl && t.occlusion ? kOcclusionMap : 0u);
+           (ibl ? kIbl : 0u) | (t.occlusion ? kOcclusionMap : 0u);
 }
 
 std::vector<std::string> variantDefines(std::uint32_t bits) {
@@ -78,12 +79,21 @@ void ForwardPass::drawOpaque(const RenderWorld& world, PassContext& ctx, const g
     for (std::size_t i : opaque_) draw(world, ctx, i, false);
 }
 
+void ForwardPass::drawGBuffer(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
+    for (int attachment = 0; attachment < 4; ++attachment) gl::clearColor(target, attachment, vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    gl::clearDepth(target, 0.0f);
+    gl::setFramebufferSrgb(true);  // base colour is stored sRGB-encoded (8 bits where the eye needs them)
+    for (std::size_t i : opaque_) draw(world, ctx, i, false, true);
+    gl::setFramebufferSrgb(false);
+}
+
 void ForwardPass::drawBlended(const RenderWorld& world, PassContext& ctx) {
     for (std::size_t i : blended_) draw(world, ctx, i, true);
 }
 
-void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i, bool blend) {
-    static constexpr std::string_view kFiles[] = {"forward.vert", "forward.frag"};
+void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i, bool blend, bool gbuffer) {
+    static constexpr std::string_view kForward[] = {"forward.vert", "forward.frag"};
+    static constexpr std::string_view kGBuffer[] = {"forward.vert", "gbuffer.frag"};
     const DrawList& draws = world.draws;
     const RenderMaterial& m = world.materials[draws.material[i]];
     const GpuMesh* mesh = ctx.gpu.mesh(draws.mesh[i], ctx.assets);
@@ -96,10 +106,13 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
                          ctx.gpu.texture(m.normalTexture, ctx.assets),
                          ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,
                          ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
-    const std::uint32_t bits = variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ | (ctx.clustered ? kClustered : 0u);
+    // The G-buffer variant has only material features; lighting features belong to the lighting pass.
+    const std::uint32_t bits = gbuffer ? (variantBits(m, tex, ctx.debugView, ctx.environment) & ~kIbl) | kGBufferVariant
+                                       : variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ |
+                                             (ctx.clustered ? kClustered : 0u);
     auto cached = programs_.find(bits);
     if (cached == programs_.end()) {
-        auto program = ctx.shaders.program(kFiles, variantDefines(bits));
+        auto program = ctx.shaders.program(gbuffer ? std::span(kGBuffer) : std::span(kForward), variantDefines(bits & ~kGBufferVariant));
         if (!program) core::logError(program.error().toString());  // once per variant: the failure is cached
         cached = programs_.emplace(bits, program ? *program : nullptr).first;
     }

@@ -24,13 +24,17 @@ public:
     bool hasBlended() const { return !blended_.empty(); }
     // Clears `target` (colour black, depth to the reversed-Z far value 0) and draws opaque and masked geometry.
     void drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);
+    // Deferred geometry pass: clears `target` (the three G-buffer targets, the HDR target, depth) and writes the
+    // opaque and masked geometry's material inputs and emission (gbuffer.frag).
+    void drawGBuffer(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);
     // Alpha-blended geometry, without depth writes.
     void drawBlended(const RenderWorld& world, PassContext& ctx);
     // Draws skipped this frame (missing mesh or shader variant).
     std::size_t skipped() const { return skipped_; }
+    std::uint32_t lightBits() const { return lightBits_; }
 
 private:
-    void draw(const RenderWorld& world, PassContext& ctx, std::size_t index, bool blend);
+    void draw(const RenderWorld& world, PassContext& ctx, std::size_t index, bool blend, bool gbuffer = false);
     // Program per variant bit set (null: failed to build); programs are owned by the ShaderLibrary, which
     // outlives the pass.
     std::unordered_map<std::uint32_t, const gl::Program*> programs_;

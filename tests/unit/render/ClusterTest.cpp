@@ -157,15 +157,26 @@ content::ImageRgba8 renderPath(runtime::Engine& engine, render::RenderPath path,
 }
 }  // namespace
 
-TEST_F(ClusterTest, ForwardPlusRendersWhatForwardRenders) {
+TEST_F(ClusterTest, EveryPathRendersWhatForwardRenders) {
+    // The showcase (IBL, sky, emission, procedural textures), a 400-light field, and the materials scene (every
+    // texture map, alpha mask and blend, double-sided): forward+ and deferred against the forward reference.
     runtime::Engine showcase;
     ASSERT_TRUE(showcase.loadScene("showcase"));
     runtime::Engine field;
     buildLightField(field, 400, 5);
-    for (runtime::Engine* e : {&showcase, &field}) {
-        const auto reference = renderPath(*e, render::RenderPath::Forward, 320, 180);
-        const auto clustered = renderPath(*e, render::RenderPath::ForwardPlus, 320, 180);
-        const auto cmp = test::compareImages(clustered, reference, {});
-        EXPECT_TRUE(cmp.match) << cmp.message;
+    runtime::Engine materials;
+    ASSERT_TRUE(materials.loadScene(std::string(FACET_SOURCE_DIR) + "/tests/scenes/materials.json"));
+    const std::pair<const char*, runtime::Engine*> scenes[] = {{"showcase", &showcase}, {"light field", &field}, {"materials", &materials}};
+    for (const auto& [name, engine] : scenes) {
+        SCOPED_TRACE(name);
+        const auto reference = renderPath(*engine, render::RenderPath::Forward, 320, 180);
+        for (render::RenderPath path : {render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+            SCOPED_TRACE(path == render::RenderPath::Deferred ? "deferred" : "forward+");
+            const auto other = renderPath(*engine, path, 320, 180);
+            const auto cmp = test::compareImages(other, reference, {});
+            EXPECT_TRUE(cmp.match) << cmp.message;
+            std::printf("%s, %s vs forward: %s\n", name, path == render::RenderPath::Deferred ? "deferred" : "forward+",
+                        cmp.message.c_str());
+        }
     }
 }

@@ -7,6 +7,7 @@ namespace facet::render {
 enum class RenderPath {
     Forward,      // every light for every fragment: the reference the other paths must match
     ForwardPlus,  // lights culled per froxel cluster by a compute pass, then shaded forward
+    Deferred,     // G-buffer, then one clustered lighting pass; transparent surfaces drawn forward+ on top
 };
 
 struct ClusterSettings {

@@ -23,7 +23,7 @@ void deleteProgram(std::uint32_t);
 void deleteQuery(std::uint32_t);
 }  // namespace detail
 
-enum class Format { Rgba8, Srgb8Alpha8, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8 };
+enum class Format { Rgba8, Srgb8Alpha8, Rg16, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8 };
 
 class Buffer {
 public:
@@ -202,6 +202,9 @@ void bindTexture(std::uint32_t unit, const TextureCube& texture);
 enum class ImageAccess { Read, Write, ReadWrite };
 void bindImage(std::uint32_t unit, const Texture2D& texture, int level, ImageAccess access);
 void bindImage(std::uint32_t unit, const TextureCube& texture, int level, ImageAccess access);
+// Linear -> sRGB encoding on writes to sRGB-format attachments (the G-buffer's base colour); off by default so
+// that the display target, which the tonemap pass encodes itself, is never encoded twice.
+void setFramebufferSrgb(bool enabled);
 // Makes image stores visible to later texture fetches and image loads.
 void imageBarrier();
 void bindUniformBuffer(std::uint32_t binding, const Buffer& buffer);

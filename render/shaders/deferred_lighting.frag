@@ -1,0 +1,36 @@
+// Deferred lighting: one full-screen pass reads the G-buffer, rebuilds each pixel's world position from depth
+// and shades it with the cluster's lights and the environment (the same include/shading.glsl as forward),
+// added onto the emitted radiance already in the HDR target. Pixels without geometry (depth 0) are skipped.
+#include "frame.glsl"
+#include "brdf.glsl"
+#include "lighting.glsl"
+#ifdef HAS_IBL
+#include "environment.glsl"
+#endif
+#include "clusters.glsl"
+#include "octahedral.glsl"
+#include "shading.glsl"
+
+layout(binding = 8) uniform sampler2D uGBaseColor;
+layout(binding = 9) uniform sampler2D uGNormal;
+layout(binding = 10) uniform sampler2D uGMaterial;
+layout(binding = 11) uniform sampler2D uGDepth;
+
+in vec2 vUv;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float depth = texelFetch(uGDepth, pixel, 0).r;
+    if (depth <= 0.0) discard;  // reversed-Z: 0 is the cleared far value
+    // Reversed-Z infinite perspective: depth = near / distance along -Z, near = projection[3][2].
+    float distance = uProjection[3][2] / depth;
+    vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uGDepth, 0)) * 2.0 - 1.0;
+    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
+    vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
+    vec3 baseColor = texelFetch(uGBaseColor, pixel, 0).rgb;
+    vec3 n = octDecode(texelFetch(uGNormal, pixel, 0).rg);
+    vec4 material = texelFetch(uGMaterial, pixel, 0);
+    vec3 radiance = shadeSurface(P, n, baseColor, material.r, material.g, material.b, gl_FragCoord.xy);
+    outColor = vec4(preExpose(radiance), 0.0);
+}

@@ -1,0 +1,35 @@
+#include "DeferredLightingPass.hpp"
+#include "ForwardPass.hpp"
+
+namespace facet::render {
+
+core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBufferTextures& g, std::uint32_t lightBits) {
+    constexpr std::uint32_t kIblBit = 1u << 0, kLambertBit = 1u << 1;
+    const std::uint32_t key = lightBits | (ctx.environment ? kIblBit : 0u) | (ctx.debugView == DebugView::Lambert ? kLambertBit : 0u);
+    auto cached = programs_.find(key);
+    if (cached == programs_.end()) {
+        std::vector<std::string> defines;
+        if (lightBits & kPointLights) defines.emplace_back("HAS_POINT_LIGHTS");
+        if (lightBits & kSpotLights) defines.emplace_back("HAS_SPOT_LIGHTS");
+        if (lightBits & kDirectionalLights) defines.emplace_back("HAS_DIRECTIONAL_LIGHTS");
+        if (key & kIblBit) defines.emplace_back("HAS_IBL");
+        if (key & kLambertBit) defines.emplace_back("DEBUG_LAMBERT");
+        defines.emplace_back("CLUSTERED");
+        static constexpr std::string_view kFiles[] = {"fullscreen.vert", "deferred_lighting.frag"};
+        auto program = ctx.shaders.program(kFiles, defines);
+        if (!program) return std::unexpected(program.error());
+        cached = programs_.emplace(key, *program).first;
+    }
+    if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
+    gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Additive, false});
+    cached->second->use();
+    gl::bindTexture(8, *g.baseColor);
+    gl::bindTexture(9, *g.normal);
+    gl::bindTexture(10, *g.material);
+    gl::bindTexture(11, *g.depth);
+    empty_.bind();
+    gl::drawFullscreenTriangle();
+    return {};
+}
+
+}  // namespace facet::render
