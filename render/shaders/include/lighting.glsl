@@ -29,16 +29,20 @@ vec3 incidentIlluminance(GpuLight light, vec3 P, out vec3 l) {
     }
 #endif
     vec3 toLight = light.positionRange.xyz - P;
-    float d2 = max(dot(toLight, toLight), 1e-8);
+    float d2 = max(dot(toLight, toLight), 1e-30);
     l = toLight * inversesqrt(d2);
+    // Minimum distance for the falloff, so a light that touches a surface stays finite: a thousandth of the
+    // light's range, which scales with the scene (a fixed 1 cm, as Filament uses, would flatten the falloff of
+    // a millimetre-sized scene), or 1 cm for lights without a range.
+    float range = light.positionRange.w;
+    float minD2 = range > 0.0 ? 1e-6 * range * range : 1e-4;
     float falloff;
     if (uint(light.spotFalloff.z) == FALLOFF_CLQ) {
         float d = sqrt(d2);
         vec3 k = light.attenuation.xyz;
         falloff = 1.0 / max(k.x + k.y * d + k.z * d2, 1e-4);
     } else {
-        // 1 cm minimum distance keeps a light that touches a surface finite (Filament does the same).
-        falloff = 1.0 / max(d2, 1e-4);
+        falloff = 1.0 / max(d2, minD2);
     }
     falloff *= rangeWindow(d2, light.positionRange.w);
 #ifdef HAS_SPOT_LIGHTS

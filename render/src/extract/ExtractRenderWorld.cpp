@@ -132,8 +132,13 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
         cameraWorld = glm::translate(mat4(1.0f), center + vec3(0.0f, 0.0f, distance));
         core::logWarning("scene has no camera; using a default camera framing the scene");
     }
+    // Re-base everything on the camera (see RenderWorld::origin).
+    world.origin = vec3(cameraWorld[3]);
+    for (mat4& m : world.draws.model) m[3] = vec4(vec3(m[3]) - world.origin, 1.0f);
+    for (GpuLight& l : world.lights) l.positionRange = vec4(vec3(l.positionRange) - world.origin, l.positionRange.w);
+    cameraWorld[3] = vec4(0.0f, 0.0f, 0.0f, 1.0f);
     world.camera.view = rigidInverse(cameraWorld);
-    world.camera.position = vec3(cameraWorld[3]);
+    world.camera.position = vec3(0.0f);
     world.camera.nearPlane = cam.nearPlane;
     world.camera.verticalFov = cam.verticalFov;
     world.camera.projection = reversedZInfinitePerspective(cam.verticalFov, settings.aspect, cam.nearPlane);

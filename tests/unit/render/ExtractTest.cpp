@@ -59,12 +59,15 @@ TEST(ExtractTest, PicksLowestIndexCameraAndPacksLightsAndDraws) {
     ecs::updateWorldTransforms(r);
 
     const auto w = render::extractRenderWorld(r, {});
-    EXPECT_EQ(w.camera.position, vec3(1, 2, 3));
+    EXPECT_EQ(w.origin, vec3(1, 2, 3)) << "render space is camera-relative";
+    EXPECT_EQ(w.camera.position, vec3(0.0f));
+    EXPECT_EQ(vec3(w.camera.view[3]), vec3(0.0f)) << "the view matrix is a rotation only";
     EXPECT_NEAR(w.camera.ev100, std::log2(25600.0f), 1e-4f);
     ASSERT_EQ(w.lights.size(), 1u);
     const auto& g = w.lights[0];
     EXPECT_EQ(g.directionType.w, 1.0f);
     EXPECT_NEAR(glm::length(vec3(g.directionType) - vec3(0, -1, 0)), 0.0f, 1e-6f);
+    EXPECT_EQ(vec3(g.positionRange), vec3(0, 5, 0) - vec3(1, 2, 3));
     EXPECT_EQ(vec3(g.colorIntensity), vec3(100, 50, 25));
     // Cone: cos(outer) maps to 0, cos(inner) maps to 1.
     EXPECT_NEAR(std::cos(0.4f) * g.spotFalloff.x + g.spotFalloff.y, 0.0f, 1e-5f);
@@ -81,7 +84,7 @@ TEST(ExtractTest, SceneWithoutCameraGetsOneThatSeesTheDraws) {
     r.emplace<ecs::MeshRenderer>(mesh, ecs::MeshRenderer{MeshHandle{0, 0}});
     ecs::updateWorldTransforms(r);
     const auto w = render::extractRenderWorld(r, {});
-    const vec4 clip = w.camera.projection * w.camera.view * vec4(10, 0, 0, 1);
+    const vec4 clip = w.camera.projection * w.camera.view * vec4(vec3(10, 0, 0) - w.origin, 1.0f);
     EXPECT_GT(clip.w, 0.0f);
     EXPECT_LE(std::abs(clip.x / clip.w), 1.0f);
     EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);

@@ -74,7 +74,8 @@ vec3 planePoint(const render::RenderWorld& w, int x, int y) {
     const float ndcX = (float(x) + 0.5f) / kSize * 2.0f - 1.0f;
     const float ndcY = 1.0f - (float(y) + 0.5f) / kSize * 2.0f;
     const vec4 nearP = inv * vec4(ndcX, ndcY, 1.0f, 1.0f), farP = inv * vec4(ndcX, ndcY, 0.5f, 1.0f);
-    const vec3 a = vec3(nearP) / nearP.w, b = vec3(farP) / farP.w;
+    // Render space is camera-relative: back to world space before meeting the y = 0 plane.
+    const vec3 a = vec3(nearP) / nearP.w + w.origin, b = vec3(farP) / farP.w + w.origin;
     const float t = a.y / (a.y - b.y);
     return a + (b - a) * t;
 }
@@ -133,7 +134,7 @@ TEST_F(LightFalloffTest, FullBrdfMatchesReferencePerPixel) {
     const float roughness = 0.4f;
     buildPlaneScene(s, pointLight(15.0f), lp, quat(1, 0, 0, 0), roughness);
     const Rendered r = renderPlane(s, render::DebugView::None);
-    const glm::dvec3 cam = glm::dvec3(r.world.camera.position);
+    const glm::dvec3 cam = glm::dvec3(r.world.camera.position + r.world.origin);
     expectPixels(r, [&](const vec3& p) {
         const glm::dvec3 P(p), L = glm::dvec3(lp) - P;
         const double d2 = glm::dot(L, L);

@@ -12,9 +12,9 @@
 namespace facet::render {
 
 struct RenderCamera {
-    mat4 view{1.0f};        // world -> view (right-handed, looking down -Z)
+    mat4 view{1.0f};        // render space -> view (right-handed, looking down -Z); a rotation only
     mat4 projection{1.0f};  // reversed-Z, infinite far plane
-    vec3 position{0.0f};    // world, metres
+    vec3 position{0.0f};    // render space: always the origin (camera-relative rendering)
     float nearPlane = 0.05f;
     float verticalFov = 0.87f;  // radians
     float ev100 = 0.0f;
@@ -77,7 +77,12 @@ struct RenderEnvironment {
     }
 };
 
+// Camera-relative rendering: every position in a RenderWorld (draw matrices, lights, the camera) is relative to
+// `origin`, the camera's world position, subtracted on the CPU where both are exact floats. The GPU then works
+// with small numbers near the viewer, so a scene 1e5 m from the world origin renders as stably as one at it
+// (a float at 1e5 m has 8 mm steps; view-space maths on such values would jitter by that much).
 struct RenderWorld {
+    vec3 origin{0.0f};  // world position of render space's origin (the camera)
     RenderCamera camera;
     std::optional<RenderEnvironment> environment;
     std::vector<GpuLight> lights;

@@ -1,0 +1,133 @@
+// Numerical hard cases: the hard-cases scene (roughness 0 and 1, grazing silhouettes, a light lying on the
+// floor) re-rendered 1e5 m from the origin, at 1e-4 and 1e4 scale, and at 1e-6 and 1e6 intensity with the
+// exposure compensated, must match the plain render; a zero-length normal-map texel must not produce NaN.
+// Every render's HDR buffer is checked for NaN/Inf.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <facet/content/Image.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Hierarchy.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "ImageCompare.hpp"
+#include "TempDir.hpp"
+
+using namespace facet;
+
+namespace {
+class StabilityTest : public test::GlTest {};
+
+const std::string kScene = std::string(FACET_SOURCE_DIR) + "/tests/scenes/hard_cases.json";
+
+struct Variant {
+    float scale = 1.0f;
+    vec3 offset{0.0f};
+    float intensity = 1.0f;  // multiplies every light and the sky; the exposure is compensated
+    // Snap positions to where they land `snapTo` metres away (a float there has coarser steps), but render at the
+    // origin: the reference for a far-away render, so that only the renderer's precision is compared, not the
+    // scene's own placement precision at that distance.
+    vec3 snapTo{0.0f};
+};
+
+struct Frame {
+    content::ImageRgba8 color;
+    content::ImageRgbaF hdr;
+};
+
+Frame renderVariant(const Variant& v, render::RenderPath path = render::RenderPath::Forward) {
+    runtime::Engine engine;
+    EXPECT_TRUE(engine.loadScene(kScene));
+    auto& r = engine.registry();
+    // Scale and move the whole scene about the world origin; keep illuminance (inverse square) and exposure.
+    r.each<ecs::Transform>([&](ecs::Entity e, ecs::Transform& t) {
+        if (!ecs::parentOf(r, e).isNull()) return;
+        t.translation = t.translation * v.scale + v.offset;
+        t.translation = (t.translation + v.snapTo) - v.snapTo;
+        if (!r.has<ecs::Camera>(e)) t.scale *= v.scale;
+        r.markChanged<ecs::Transform>(e);
+    });
+    r.each<ecs::Camera>([&](ecs::Entity, ecs::Camera& c) { c.nearPlane *= v.scale; });
+    r.each<ecs::Light>([&](ecs::Entity, ecs::Light& l) {
+        l.range *= v.scale;
+        l.intensity *= v.scale * v.scale * v.intensity;
+    });
+    r.each<ecs::Environment>([&](ecs::Entity, ecs::Environment& env) { env.intensity *= v.intensity; });
+    render::RendererSettings settings;
+    settings.width = 160;
+    settings.height = 90;
+    settings.path = path;
+    auto renderer = render::Renderer::create(settings);
+    EXPECT_TRUE(renderer);
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    // The scene camera's EV100 (f/2, 1/100 s, ISO 400) = log2(4 / 0.01 * 100 / 400), shifted by the intensity.
+    options.ev100Override = float(std::log2(100.0) + std::log2(double(v.intensity)));
+    auto result = runtime::renderFrames(engine, **renderer, options);
+    EXPECT_TRUE(result) << result.error().toString();
+    return {std::move(result->color), std::move(result->hdr)};
+}
+
+void expectFinite(const content::ImageRgbaF& hdr) {
+    std::size_t bad = 0;
+    for (float v : hdr.pixels) bad += !std::isfinite(v);
+    EXPECT_EQ(bad, 0u) << "non-finite HDR values";
+}
+
+void expectSameImage(const Frame& actual, const Frame& reference) {
+    expectFinite(actual.hdr);
+    const auto cmp = test::compareImages(actual.color, reference.color, {});
+    EXPECT_TRUE(cmp.match) << cmp.message;
+}
+}  // namespace
+
+TEST_F(StabilityTest, FarFromTheOriginRendersLikeAtTheOrigin) {
+    // 1e5 m: a float has 8 mm steps there, so the scene's own positions move by up to 4 mm; the reference is the
+    // scene with the same snapped positions at the origin. Camera-relative rendering keeps the rest exact.
+    const vec3 far(1e5f, 0.0f, -1e5f);
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+        const Frame reference = renderVariant({.snapTo = far}, path);
+        expectFinite(reference.hdr);
+        expectSameImage(renderVariant({.offset = far}, path), reference);
+    }
+}
+
+TEST_F(StabilityTest, TinyAndHugeScalesRenderLikeUnitScale) {
+    const Frame reference = renderVariant({});
+    expectSameImage(renderVariant({.scale = 1e-4f}), reference);
+    expectSameImage(renderVariant({.scale = 1e4f}), reference);
+}
+
+TEST_F(StabilityTest, TinyAndHugeIntensitiesExposeLikeUnitIntensity) {
+    const Frame reference = renderVariant({});
+    expectSameImage(renderVariant({.intensity = 1e-6f}), reference);
+    expectSameImage(renderVariant({.intensity = 1e6f}), reference);
+}
+
+TEST_F(StabilityTest, ZeroLengthNormalMapTexelsKeepTheGeometricNormal) {
+    // A float normal map holding exactly 0.5 decodes to the zero vector, which normalize() would turn to NaN.
+    test::TempDir dir;
+    content::ImageRgbaF hole{2, 2, std::vector<float>(16, 0.5f)};
+    ASSERT_TRUE(content::writeImage(dir / "hole.exr", hole, true));
+    auto shade = [&](bool withMap, render::RenderPath path) {
+        runtime::Engine engine;
+        EXPECT_TRUE(engine.loadScene(kScene));
+        auto& r = engine.registry();
+        const TextureHandle map = *engine.assets().loadTexture("hole.exr", dir.path(), content::ColorSpace::Linear);
+        r.each<ecs::Material>([&](ecs::Entity, ecs::Material& m) { m.normalTexture = withMap ? map : TextureHandle{}; });
+        render::RendererSettings settings;
+        settings.width = 160;
+        settings.height = 90;
+        settings.path = path;
+        auto renderer = render::Renderer::create(settings);
+        runtime::SceneRenderOptions options;
+        options.readHdr = true;
+        auto result = runtime::renderFrames(engine, **renderer, options);
+        EXPECT_TRUE(result);
+        return Frame{std::move(result->color), std::move(result->hdr)};
+    };
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred})
+        expectSameImage(shade(true, path), shade(false, path));
+}
