@@ -6,7 +6,11 @@
 #include "clusters.glsl"
 
 layout(local_size_x = 64) in;
-layout(std430, binding = 5) buffer CullStats { uint stats[4]; };  // dropped entries, overflowing clusters, listed
+// dropped entries, overflowing clusters (capacity or pool), listed entries, pool head
+layout(std430, binding = 5) buffer CullStats { uint stats[4]; };
+#ifndef CLUSTER_CAPACITY
+#define CLUSTER_CAPACITY 256
+#endif
 layout(location = 0) uniform vec2 uTargetSize;  // pixels
 
 vec3 viewPoint(float ndcX, float ndcY, float d) {
@@ -32,8 +36,7 @@ bool mayTouch(GpuLight l, vec3 boxMin, vec3 boxMax) {
 
 void main() {
     uint cluster = gl_GlobalInvocationID.x;
-    uint total = uClusterGrid.x * uClusterGrid.y * uClusterGrid.z;
-    if (cluster >= total) return;
+    if (cluster >= uClusterGrid.x * uClusterGrid.y * uClusterGrid.z) return;
     uint x = cluster % uClusterGrid.x;
     uint y = (cluster / uClusterGrid.x) % uClusterGrid.y;
     uint z = cluster / (uClusterGrid.x * uClusterGrid.y);
@@ -51,18 +54,21 @@ void main() {
         boxMin = min(boxMin, p);
         boxMax = max(boxMax, p);
     }
-    uint capacity = uClusterGrid.w;
-    uint count = 0u;
+    uint found[CLUSTER_CAPACITY];
+    uint count = 0u, total = 0u;
     for (uint i = 0u; i < uClusterLights.y; ++i) {
         uint light = rangedLights[i];
         if (!mayTouch(lights[light], boxMin, boxMax)) continue;
-        if (count < capacity) clusterIndices[cluster * capacity + count] = light;
-        ++count;
+        if (count < CLUSTER_CAPACITY) found[count++] = light;
+        ++total;
     }
-    clusterCounts[cluster] = min(count, capacity);
-    if (count > capacity) {
-        atomicAdd(stats[0], count - capacity);
+    uint offset = count > 0u ? atomicAdd(stats[3], count) : 0u;
+    uint stored = offset >= uClusterLights.z ? 0u : min(count, uClusterLights.z - offset);
+    for (uint k = 0u; k < stored; ++k) clusterIndices[offset + k] = found[k];
+    clusterRanges[cluster] = uvec2(offset, stored);
+    if (stored < total) {
+        atomicAdd(stats[0], total - stored);
         atomicAdd(stats[1], 1u);
     }
-    atomicAdd(stats[2], min(count, capacity));
+    atomicAdd(stats[2], stored);
 }

@@ -228,8 +228,10 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     ++s.frame;
     if (clustered) {
         stats.clusters = s.clusters.grid().count();
-        if (s.settings.gpuTimings == RendererSettings::GpuTimings::Blocking) {
-            const clusters::CullCounters c = s.clusters.readCounters();
+        {
+            // Blocking: this frame's counters. Otherwise the last ones read (a frame late), without a stall.
+            const clusters::CullCounters c = s.settings.gpuTimings == RendererSettings::GpuTimings::Blocking
+                                                 ? s.clusters.readCounters() : s.clusters.lastCounters();
             stats.clusterEntries = c.listedEntries;
             stats.clusterDroppedEntries = c.droppedEntries;
             stats.clustersOverflowing = c.overflowingClusters;
@@ -253,6 +255,45 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     stats.memory.environment = std::size_t(s.dfg.width()) * std::size_t(s.dfg.height()) * 8 +
                                (s.environment ? s.environment->bytes : 0);
     return stats;
+}
+
+LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world) const {
+    const Impl& s = *impl_;
+    const RenderTargets& t = s.targets;
+    const clusters::LightSets sets = clusters::splitLights(world.lights);
+    const clusters::Grid grid = clusters::makeGrid(t.width, t.height, s.settings.clusters, world.camera, world.lights, sets);
+    // The CPU lists are a superset of every light reaching a cluster's points (the cluster test checks the GPU
+    // lists match them), so the exact count only needs to look at them.
+    const auto lists = clusters::cullOnCpu(grid, world.camera, world.lights, sets);
+    const std::vector<float> depth = t.depth.readDepth();
+    const bool clustered = s.settings.path != RenderPath::Forward;
+    LightEvaluationStats out;
+    double evaluated = 0.0, exact = 0.0;
+    const float ratio = grid.farPlane / grid.nearPlane;
+    for (int y = 0; y < t.height; ++y)
+        for (int x = 0; x < t.width; ++x) {
+            const float d = depth[std::size_t(y) * std::size_t(t.width) + std::size_t(x)];
+            if (d <= 0.0f) continue;  // sky
+            const float distance = world.camera.projection[3][2] / d;
+            const float ndcX = (float(x) + 0.5f) / float(t.width) * 2.0f - 1.0f, ndcY = (float(y) + 0.5f) / float(t.height) * 2.0f - 1.0f;
+            const vec3 p(ndcX * distance / world.camera.projection[0][0], ndcY * distance / world.camera.projection[1][1], -distance);
+            const auto tileX = std::min(std::uint32_t(x / grid.tileSize), grid.tilesX - 1);
+            const auto tileY = std::min(std::uint32_t(y / grid.tileSize), grid.tilesY - 1);
+            const float sl = std::log(std::max(distance, grid.nearPlane) / grid.nearPlane) / std::log(ratio) * float(grid.slices);
+            const auto slice = std::min(std::uint32_t(std::max(sl, 0.0f)), grid.slices - 1);
+            const auto& list = lists[grid.index(tileX, tileY, slice)];
+            std::size_t reaching = sets.global.size();
+            for (std::uint32_t i : list) reaching += clusters::lightReaches(world.lights[i], world.camera.view, p);
+            exact += double(reaching);
+            evaluated += clustered ? double(std::min<std::size_t>(list.size(), grid.maxPerCluster) + sets.global.size())
+                                   : double(world.lights.size());
+            ++out.pixels;
+        }
+    if (out.pixels) {
+        out.evaluatedPerPixel = evaluated / double(out.pixels);
+        out.exactPerPixel = exact / double(out.pixels);
+    }
+    return out;
 }
 
 content::ImageRgba8 Renderer::readColor() const {

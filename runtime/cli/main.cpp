@@ -18,6 +18,7 @@
 #include <facet/runtime/Engine.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
+#include "BenchLights.hpp"
 #include "Options.hpp"
 
 namespace {
@@ -33,6 +34,7 @@ constexpr const char* kUsage =
     "  scenes                  list the built-in scenes\n"
     "  convert SCENE -o OUT    write a scene as glTF (.glb/.gltf) or the native JSON format (.json)\n"
     "  bench import FILE       time a glTF import phase by phase against tinygltf's bare load\n"
+    "  bench lights            many-light GPU times and light evaluations per pixel on every render path\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -69,6 +71,7 @@ constexpr const char* kConvertUsage =
 
 constexpr const char* kBenchUsage =
     "usage: facet bench import FILE [--runs N]\n"
+    "       facet bench lights [--size WxH] [--lights N,N] [--frames N] [--paths P,P] (see facet bench lights --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
@@ -339,8 +342,9 @@ int runBench(const std::vector<std::string>& args) {
         std::fputs(kBenchUsage, args.empty() ? stderr : stdout);
         return args.empty() ? 2 : 0;
     }
+    if (args[0] == "lights") return cli::runBenchLights(args);
     if (args[0] != "import" || args.size() < 2) {
-        std::fprintf(stderr, "facet: error: expected 'facet bench import FILE' (see facet bench --help)\n");
+        std::fprintf(stderr, "facet: error: expected 'facet bench import FILE' or 'facet bench lights' (see facet bench --help)\n");
         return 2;
     }
     const std::string file = args[1];

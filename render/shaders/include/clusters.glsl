@@ -2,14 +2,16 @@
 layout(std140, binding = 2) uniform ClusterData {
     uvec4 uClusterGrid;    // tiles x, tiles y, slices, list capacity per cluster
     vec4 uClusterParams;   // near, far, slices / log(far / near), tile size in pixels
-    uvec4 uClusterLights;  // x: global light count, y: ranged light count
+    uvec4 uClusterLights;  // x: global light count, y: ranged light count, z: index pool capacity
 };
 
+// Each cluster's lights are a range (offset, count) of one shared index pool, so memory follows the lights
+// actually listed rather than clusters x capacity.
 #ifdef CLUSTER_CULL
-layout(std430, binding = 1) writeonly buffer ClusterCounts { uint clusterCounts[]; };
+layout(std430, binding = 1) writeonly buffer ClusterRanges { uvec2 clusterRanges[]; };
 layout(std430, binding = 2) writeonly buffer ClusterIndices { uint clusterIndices[]; };
 #else
-layout(std430, binding = 1) readonly buffer ClusterCounts { uint clusterCounts[]; };
+layout(std430, binding = 1) readonly buffer ClusterRanges { uvec2 clusterRanges[]; };
 layout(std430, binding = 2) readonly buffer ClusterIndices { uint clusterIndices[]; };
 #endif
 layout(std430, binding = 3) readonly buffer GlobalLights { uint globalLights[]; };

@@ -20,14 +20,15 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
 #ifdef CLUSTERED
     // The lights listed for this point's cluster, then the unlimited ones.
     uint cluster = clusterOf(fragCoord, -(uView * vec4(P, 1.0)).z);
-    uint clusterCount = clusterCounts[cluster];
+    uvec2 clusterRange = clusterRanges[cluster];
+    uint clusterCount = clusterRange.y;
     uint lightCount = clusterCount + uClusterLights.x;
 #else
     uint lightCount = uCounts.x;
 #endif
     for (uint k = 0u; k < lightCount; ++k) {
 #ifdef CLUSTERED
-        uint i = k < clusterCount ? clusterIndices[cluster * uClusterGrid.w + k] : globalLights[k - clusterCount];
+        uint i = k < clusterCount ? clusterIndices[clusterRange.x + k] : globalLights[k - clusterCount];
 #else
         uint i = k;
 #endif

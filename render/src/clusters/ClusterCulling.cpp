@@ -22,6 +22,7 @@ void ensure(gl::Buffer& buffer, std::size_t bytes) {
 }  // namespace
 
 void ClusterCulling::prepare(const RenderWorld& world, int width, int height, const ClusterSettings& settings) {
+    if (countersPending_) readCounters();  // last frame's, when nobody read them: grows the pool if it overflowed
     width_ = width;
     height_ = height;
     sets_ = splitLights(world.lights);
@@ -30,10 +31,14 @@ void ClusterCulling::prepare(const RenderWorld& world, int width, int height, co
                             {grid_.nearPlane, grid_.farPlane, float(grid_.slices) / std::log(grid_.farPlane / grid_.nearPlane),
                              float(grid_.tileSize)},
                             {std::uint32_t(sets_.global.size()), std::uint32_t(sets_.ranged.size()), 0u, 0u}};
-    ensure(uniforms_, sizeof u);
-    uniforms_.update(0, sizeof u, &u);
-    ensure(counts_, std::size_t(grid_.count()) * 4);
-    ensure(indices_, std::size_t(grid_.count()) * grid_.maxPerCluster * 4);
+    // The pool holds what the frame lists; it grows (to twice the need) when a frame overflowed it.
+    poolCapacity_ = std::max(poolCapacity_, std::max<std::uint32_t>(grid_.count() * 4u, 1u << 16));
+    ClusterUniforms withPool = u;
+    withPool.lights.z = poolCapacity_;
+    ensure(uniforms_, sizeof withPool);
+    uniforms_.update(0, sizeof withPool, &withPool);
+    ensure(counts_, std::size_t(grid_.count()) * 8);
+    ensure(indices_, std::size_t(poolCapacity_) * 4);
     ensure(global_, sets_.global.size() * 4);
     global_.update(0, sets_.global.size() * 4, sets_.global.data());
     ensure(ranged_, sets_.ranged.size() * 4);
@@ -45,7 +50,8 @@ void ClusterCulling::prepare(const RenderWorld& world, int width, int height, co
 
 core::Expected<void> ClusterCulling::cull(ShaderLibrary& shaders) {
     static constexpr std::string_view kFiles[] = {"cluster_cull.comp"};
-    auto program = shaders.program(kFiles);
+    const std::vector<std::string> capacity{"CLUSTER_CAPACITY " + std::to_string(grid_.maxPerCluster)};
+    auto program = shaders.program(kFiles, capacity);
     if (!program) return std::unexpected(program.error());
     gl::bindUniformBuffer(kClusterUniformBinding, uniforms_);
     gl::bindStorageBuffer(kCountsBinding, counts_);
@@ -57,6 +63,7 @@ core::Expected<void> ClusterCulling::cull(ShaderLibrary& shaders) {
     (*program)->set(0, vec2(float(width_), float(height_)));
     gl::dispatchCompute((grid_.count() + 63) / 64, 1, 1);
     gl::storageBarrier();
+    countersPending_ = true;
     return {};
 }
 
@@ -67,20 +74,23 @@ void ClusterCulling::bind() const {
     gl::bindStorageBuffer(kGlobalBinding, global_);
 }
 
-CullCounters ClusterCulling::readCounters() const {
+CullCounters ClusterCulling::readCounters() {
     std::uint32_t s[4] = {0, 0, 0, 0};
     stats_.read(0, sizeof s, s);
-    return {s[0], s[1], s[2]};
+    if (s[3] > poolCapacity_) poolCapacity_ = std::uint32_t(std::min<std::uint64_t>(std::uint64_t(s[3]) * 2, 1u << 28));
+    countersPending_ = false;
+    last_ = {s[0], s[1], s[2]};
+    return last_;
 }
 
 std::vector<std::vector<std::uint32_t>> ClusterCulling::readLists() const {
-    std::vector<std::uint32_t> counts(grid_.count()), indices(std::size_t(grid_.count()) * grid_.maxPerCluster);
-    counts_.read(0, counts.size() * 4, counts.data());
+    std::vector<glm::uvec2> ranges(grid_.count());
+    std::vector<std::uint32_t> indices(poolCapacity_);
+    counts_.read(0, ranges.size() * 8, ranges.data());
     indices_.read(0, indices.size() * 4, indices.data());
     std::vector<std::vector<std::uint32_t>> lists(grid_.count());
     for (std::uint32_t c = 0; c < grid_.count(); ++c)
-        lists[c].assign(indices.begin() + std::ptrdiff_t(c) * grid_.maxPerCluster,
-                        indices.begin() + std::ptrdiff_t(c) * grid_.maxPerCluster + counts[c]);
+        lists[c].assign(indices.begin() + std::ptrdiff_t(ranges[c].x), indices.begin() + std::ptrdiff_t(ranges[c].x + ranges[c].y));
     return lists;
 }
 

@@ -13,7 +13,7 @@
 namespace facet::render::clusters {
 
 struct CullCounters {
-    std::uint32_t droppedEntries = 0;      // light entries past a cluster's capacity
+    std::uint32_t droppedEntries = 0;      // light entries past a cluster's capacity or the pool's
     std::uint32_t overflowingClusters = 0;
     std::uint32_t listedEntries = 0;       // entries stored, all clusters
 };
@@ -27,7 +27,10 @@ public:
     void bind() const;
     const Grid& grid() const { return grid_; }
     const LightSets& sets() const { return sets_; }
-    CullCounters readCounters() const;  // waits for the GPU
+    // Waits for the GPU; grows the index pool if this frame overflowed it. Unread counters are read when the next
+    // frame is prepared (by then the GPU is normally done), so the pool grows without a stall every frame.
+    CullCounters readCounters();
+    const CullCounters& lastCounters() const { return last_; }
     // Per cluster, the light indices the GPU listed (tests).
     std::vector<std::vector<std::uint32_t>> readLists() const;
     std::size_t bytes() const;
@@ -36,6 +39,9 @@ private:
     Grid grid_;
     LightSets sets_;
     int width_ = 1, height_ = 1;
+    std::uint32_t poolCapacity_ = 0;  // entries in the shared index pool
+    bool countersPending_ = false;
+    CullCounters last_;
     gl::Buffer uniforms_, counts_, indices_, global_, ranged_, stats_;
 };
 

@@ -141,6 +141,14 @@ void TextureCube::generateMipmaps() {
     if (name_) glGenerateTextureMipmap(name_.get());
 }
 
+std::vector<float> Texture2D::readDepth() const {
+    std::vector<float> out(std::size_t(width_) * std::size_t(height_));
+    if (!name_) return out;
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(name_.get(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(out.size() * sizeof(float)), out.data());
+    return out;
+}
+
 void Texture2D::generateMipmaps() {
     if (name_) glGenerateTextureMipmap(name_.get());
 }

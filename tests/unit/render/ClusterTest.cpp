@@ -7,6 +7,7 @@
 
 #include <facet/ecs/Components.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/BenchScenes.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "FrameUniforms.hpp"
@@ -20,30 +21,7 @@ namespace cl = render::clusters;
 namespace {
 class ClusterTest : public test::GlTest {};
 
-// A field of boxes on a ground plane under `count` small-range point and spot lights, seen from above and ahead.
-void buildLightField(runtime::Engine& engine, int count, std::uint32_t seed) {
-    auto& r = engine.registry();
-    r.create(ecs::Transform{vec3(0, 6, 14), glm::angleAxis(-0.45f, vec3(1, 0, 0))}, ecs::Camera{0.9f, 0.1f, 2.0f, 1.0f / 60.0f, 100.0f});
-    ecs::Material ground;
-    ground.metallic = 0.0f;
-    ground.roughness = 0.6f;
-    r.create(ecs::Transform{vec3(0), quat(1, 0, 0, 0), vec3(40, 1, 40)}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {})}, ground);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    ecs::Material box = ground;
-    box.roughness = 0.3f;
-    for (int i = 0; i < 40; ++i)
-        r.create(ecs::Transform{vec3(u(rng) * 12, 0.5f, u(rng) * 12 - 2)}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:cube", {})}, box);
-    for (int i = 0; i < count; ++i) {
-        ecs::Light l;
-        l.type = i % 3 == 0 ? ecs::LightType::Spot : ecs::LightType::Point;
-        l.color = vec3(0.5f + 0.5f * u(rng), 0.5f + 0.5f * u(rng), 0.5f + 0.5f * u(rng));
-        l.intensity = 2.0f + 2.0f * u(rng);
-        l.range = 1.5f + u(rng);
-        l.outerConeAngle = 0.6f;
-        r.create(ecs::Transform{vec3(u(rng) * 14, 0.6f + 0.5f * u(rng), u(rng) * 14 - 2), glm::angleAxis(-1.3f, vec3(1, 0, 0))}, l);
-    }
-}
+using runtime::buildLightField;
 
 render::RenderWorld extractField(runtime::Engine& engine, float aspect) {
     engine.update(0.0);

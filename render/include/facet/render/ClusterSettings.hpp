@@ -11,8 +11,10 @@ enum class RenderPath {
 };
 
 struct ClusterSettings {
-    int tileSize = 64;                      // pixels per cluster tile side
-    int slices = 24;                        // exponentially spaced depth slices
+    // Chosen with `facet bench lights` (1280x720, llvmpipe; table in docs/architecture.md): 32 px x 128 slices
+    // keeps evaluations within 2x of exact at 1,024 lights with a quarter of the clusters of 16 px tiles.
+    int tileSize = 32;                      // pixels per cluster tile side
+    int slices = 128;                       // exponentially spaced depth slices
     std::uint32_t maxLightsPerCluster = 256;  // list capacity; overflowing lights are counted in FrameStats
 };
 

@@ -66,11 +66,20 @@ struct FrameStats {
     std::size_t lightCount = 0;
     std::size_t shaderVariants = 0;  // compiled so far
     double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting
-    // Forward+ light culling (zero on the forward path). Counters are read only with blocking GPU timings.
+    // Clustered light culling (zero on the forward path). With blocking GPU timings these are this frame's;
+    // otherwise the previous frame's.
     std::uint32_t clusters = 0;
     std::uint32_t clusterEntries = 0;          // light entries listed over all clusters
     std::uint32_t clusterDroppedEntries = 0;   // entries past a cluster's capacity (lights missing there)
     std::uint32_t clustersOverflowing = 0;
+};
+
+// Light evaluations per covered pixel of the last frame (facet bench lights): how many lights the path's shader
+// looped over, against the exact count (lights whose range, and cone, contain the pixel's surface point).
+struct LightEvaluationStats {
+    double evaluatedPerPixel = 0.0;
+    double exactPerPixel = 0.0;
+    std::size_t pixels = 0;  // pixels with geometry
 };
 
 class Renderer {
@@ -94,6 +103,10 @@ public:
     // (the pre-exposure undone), as float.
     content::ImageRgba8 readColor() const;
     content::ImageRgbaF readHdr() const;
+
+    // Reads the last frame's depth back and counts, on the CPU, the light evaluations per pixel of the current
+    // path for `world` (the world that frame rendered). A diagnostic: it stalls and costs a CPU culling pass.
+    LightEvaluationStats measureLightEvaluations(const RenderWorld& world) const;
 
     // Copies the last frame's display image to the default framebuffer (window presentation).
     void presentToDefaultFramebuffer() const;

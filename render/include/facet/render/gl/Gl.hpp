@@ -58,6 +58,7 @@ public:
     void uploadRgbaF(const float* pixels);           // converted to the texture's format by GL
     // Reads one mip level back as float RGBA (tests, offline bakes).
     std::vector<float> readRgbaF(int level = 0) const;
+    std::vector<float> readDepth() const;  // depth textures: level 0, bottom row first
     void generateMipmaps();
     int width() const { return width_; }
     int height() const { return height_; }

@@ -1,0 +1,181 @@
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/BenchScenes.hpp>
+#include <facet/runtime/GlContext.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "BenchLights.hpp"
+#include "Options.hpp"
+
+namespace facet::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: facet bench lights [--size WxH] [--lights N,N,...] [--frames N] [--paths P,P,...] [--tiles T,T,...]\n"
+    "                          [--slices S,S,...]\n"
+    "Renders runtime::buildLightField (40 boxes on a 40 m ground, N point and spot lights whose range shrinks as\n"
+    "sqrt(1024 / N)) on each path (forward, forward_plus, deferred) and prints the GPU time per frame (mean of\n"
+    "frames 2..N, GL timer queries), the light-culling share, and light evaluations per covered pixel against the\n"
+    "exact count (lights whose range and cone contain the pixel's surface point).\n"
+    "--tiles and --slices sweep the cluster grid (tile size in pixels, depth slices) for the clustered paths.\n"
+    "Defaults: --size 1280x720 --lights 1024,16384 --frames 3 --paths forward,forward_plus,deferred, and the\n"
+    "renderer's default grid.\n";
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+    return out;
+}
+
+}  // namespace
+
+int runBenchLights(const std::vector<std::string>& args) {
+    int width = 1280, height = 720, frames = 3;
+    std::vector<int> counts{1024, 16384};
+    const render::ClusterSettings defaults;
+    std::vector<int> tiles{defaults.tileSize}, slices{defaults.slices};
+    std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred};
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const bool hasValue = i + 1 < args.size();
+        if (a == "-h" || a == "--help") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        } else if (a == "--size" && hasValue) {
+            auto size = parseSize(args[++i]);
+            if (!size) {
+                std::fprintf(stderr, "facet: error: --size: %s\n", size.error().message.c_str());
+                return 2;
+            }
+            std::tie(width, height) = *size;
+        } else if (a == "--lights" && hasValue) {
+            counts.clear();
+            for (const std::string& c : splitList(args[++i])) {
+                const int n = std::atoi(c.c_str());
+                if (n < 1 || n > 1 << 20) {
+                    std::fprintf(stderr, "facet: error: --lights: expected counts from 1 to 1048576, got '%s'\n", c.c_str());
+                    return 2;
+                }
+                counts.push_back(n);
+            }
+        } else if (a == "--frames" && hasValue) {
+            frames = std::atoi(args[++i].c_str());
+            if (frames < 2 || frames > 1000) {
+                std::fprintf(stderr, "facet: error: --frames: expected 2 to 1000\n");
+                return 2;
+            }
+        } else if ((a == "--tiles" || a == "--slices") && hasValue) {
+            std::vector<int>& out = a == "--tiles" ? tiles : slices;
+            out.clear();
+            for (const std::string& c : splitList(args[++i])) {
+                const int n = std::atoi(c.c_str());
+                if (n < 1 || n > 512) {
+                    std::fprintf(stderr, "facet: error: %s: expected values from 1 to 512, got '%s'\n", a.c_str(), c.c_str());
+                    return 2;
+                }
+                out.push_back(n);
+            }
+        } else if (a == "--paths" && hasValue) {
+            paths.clear();
+            for (const std::string& p : splitList(args[++i])) {
+                if (p == "forward") paths.push_back(render::RenderPath::Forward);
+                else if (p == "forward_plus") paths.push_back(render::RenderPath::ForwardPlus);
+                else if (p == "deferred") paths.push_back(render::RenderPath::Deferred);
+                else {
+                    std::fprintf(stderr, "facet: error: --paths: unknown path '%s'\n", p.c_str());
+                    return 2;
+                }
+            }
+        } else {
+            std::fprintf(stderr, "facet: error: %s: unknown option or missing value (see facet bench lights --help)\n", a.c_str());
+            return 2;
+        }
+    }
+    runtime::ContextOptions ctx;
+    ctx.kind = runtime::ContextKind::Headless;
+    auto context = runtime::createGlContext(ctx);
+    if (!context) {
+        std::fprintf(stderr, "facet: error: %s\n", context.error().toString().c_str());
+        return 1;
+    }
+    const auto info = render::gl::queryContextInfo();
+    std::printf("facet bench lights: %dx%d, %d frames, GL renderer %s\n", width, height, frames, info.renderer.c_str());
+    std::printf("%8s  %-13s %5s %6s %12s %12s %14s %14s %10s\n", "lights", "path", "tile", "slices", "gpu ms/frame",
+                "culling ms", "evals/pixel", "exact/pixel", "evals/exact");
+    struct Config {
+        render::RenderPath path;
+        int tile, slices;
+    };
+    std::vector<Config> configs;
+    for (render::RenderPath path : paths) {
+        if (path == render::RenderPath::Forward) {
+            configs.push_back({path, 0, 0});
+            continue;
+        }
+        for (int t : tiles)
+            for (int s : slices) configs.push_back({path, t, s});
+    }
+    for (int count : counts) {
+        double forwardMs = 0.0;
+        for (const Config& config : configs) {
+            const render::RenderPath path = config.path;
+            runtime::Engine engine;
+            runtime::buildLightField(engine, count, 1);
+            render::RendererSettings settings;
+            settings.width = width;
+            settings.height = height;
+            settings.path = path;
+            if (config.tile) {
+                settings.clusters.tileSize = config.tile;
+                settings.clusters.slices = config.slices;
+            }
+            auto renderer = render::Renderer::create(settings);
+            if (!renderer) {
+                std::fprintf(stderr, "facet: error: %s\n", renderer.error().toString().c_str());
+                return 1;
+            }
+            runtime::SceneRenderOptions ro;
+            ro.frames = frames;
+            auto result = runtime::renderFrames(engine, **renderer, ro);
+            if (!result) {
+                std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
+                return 1;
+            }
+            double gpu = 0.0, culling = 0.0;
+            int measured = 0;
+            for (std::size_t f = 1; f < result->frames.size(); ++f) {
+                double frame = 0.0;
+                bool complete = true;
+                for (const render::PassTiming& p : result->frames[f].passes) {
+                    if (p.gpuMs < 0.0) complete = false;
+                    frame += p.gpuMs;
+                    if (p.name == "light culling") culling += p.gpuMs;
+                }
+                if (!complete) continue;
+                gpu += frame;
+                ++measured;
+            }
+            gpu /= std::max(measured, 1);
+            culling /= std::max(measured, 1);
+            render::ExtractSettings es;
+            es.aspect = float(width) / float(height);
+            const render::LightEvaluationStats ev = (*renderer)->measureLightEvaluations(render::extractRenderWorld(engine.registry(), es));
+            const char* name = path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
+            if (path == render::RenderPath::Forward) forwardMs = gpu;
+            std::printf("%8d  %-13s %5d %6d %12.2f %12.2f %14.1f %14.2f %10.2f", count, name, config.tile, config.slices, gpu,
+                        culling, ev.evaluatedPerPixel, ev.exactPerPixel, ev.evaluatedPerPixel / std::max(ev.exactPerPixel, 1e-9));
+            if (path != render::RenderPath::Forward && forwardMs > 0.0) std::printf("   %.1fx faster than forward", forwardMs / gpu);
+            const render::FrameStats& last = result->frames.back();
+            if (last.clusterDroppedEntries) std::printf("   (%u cluster entries over capacity)", last.clusterDroppedEntries);
+            std::printf("\n");
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
+
+}  // namespace facet::cli

@@ -1,0 +1,14 @@
+#pragma once
+// Generated scenes for benchmarks and tests.
+#include <cstdint>
+
+#include <facet/runtime/Engine.hpp>
+
+namespace facet::runtime {
+
+// A 28 m field of 40 boxes on a ground plane under `lights` small point and spot lights (every third a spot),
+// seen from above and ahead. Ranges shrink as sqrt(1024 / lights) so that any point is reached by about the
+// same number of lights at every count (the "many small lights" case clustered shading is for).
+void buildLightField(Engine& engine, int lights, std::uint32_t seed);
+
+}  // namespace facet::runtime
