@@ -8,6 +8,7 @@
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "BenchLights.hpp"
+#include "Headless.hpp"
 #include "Options.hpp"
 
 namespace facet::cli {
@@ -95,13 +96,8 @@ int runBenchLights(const std::vector<std::string>& args) {
             return 2;
         }
     }
-    runtime::ContextOptions ctx;
-    ctx.kind = runtime::ContextKind::Headless;
-    auto context = runtime::createGlContext(ctx);
-    if (!context) {
-        std::fprintf(stderr, "facet: error: %s\n", context.error().toString().c_str());
-        return 1;
-    }
+    const auto context = headlessContextOrReport();
+    if (!context) return 1;
     const auto info = render::gl::queryContextInfo();
     std::printf("facet bench lights: %dx%d, %d frames, GL renderer %s\n", width, height, frames, info.renderer.c_str());
     std::printf("%8s  %-13s %5s %6s %12s %12s %14s %14s %10s\n", "lights", "path", "tile", "slices", "gpu ms/frame",

@@ -18,6 +18,7 @@
 #include <facet/runtime/Engine.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
+#include "BenchIbl.hpp"
 #include "BenchLights.hpp"
 #include "Options.hpp"
 
@@ -35,6 +36,7 @@ constexpr const char* kUsage =
     "  convert SCENE -o OUT    write a scene as glTF (.glb/.gltf) or the native JSON format (.json)\n"
     "  bench import FILE       time a glTF import phase by phase against tinygltf's bare load\n"
     "  bench lights            many-light GPU times and light evaluations per pixel on every render path\n"
+    "  bench ibl               specular prefilter GPU time against error per sample count\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -72,6 +74,7 @@ constexpr const char* kConvertUsage =
 constexpr const char* kBenchUsage =
     "usage: facet bench import FILE [--runs N]\n"
     "       facet bench lights [--size WxH] [--lights N,N] [--frames N] [--paths P,P] (see facet bench lights --help)\n"
+    "       facet bench ibl [--hdr FILE] (prefilter speed against error; see facet bench ibl --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
@@ -343,6 +346,7 @@ int runBench(const std::vector<std::string>& args) {
         return args.empty() ? 2 : 0;
     }
     if (args[0] == "lights") return cli::runBenchLights(args);
+    if (args[0] == "ibl") return cli::runBenchIbl(args);
     if (args[0] != "import" || args.size() < 2) {
         std::fprintf(stderr, "facet: error: expected 'facet bench import FILE' or 'facet bench lights' (see facet bench --help)\n");
         return 2;

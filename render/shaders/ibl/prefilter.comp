@@ -2,7 +2,9 @@
 // with n = v = r (Karis 2013, "Real Shading in Unreal Engine 4", split sum), weighted by n.l. Filtered
 // importance sampling (Krivanek and Colbert 2008, "Real-time Shading with Filtered Importance Sampling", eq. 13)
 // reads each sample from the source mip whose texel solid angle matches the sample's, removing the noise of
-// low sample counts at the cost of a little extra blur.
+// low sample counts at the cost of a little extra blur. Their +1 lod bias is dropped: `facet bench ibl` measured
+// it 1.5-3x worse against the exact lobe on potsdamer_platz and no better on studio_small_03 at 64 samples
+// (it only helps a tiny sun on an otherwise flat sky).
 #include "cubemap.glsl"
 #include "sampling.glsl"
 
@@ -40,7 +42,7 @@ void main() {
             float denom = NoH * NoH * (a2 - 1.0) + 1.0;
             float pdf = a2 / (PI * denom * denom) * 0.25;
             float sampleSolidAngle = 1.0 / (float(uSamples) * pdf + 1e-6);
-            lod = max(0.5 * log2(sampleSolidAngle / texelSolidAngle) + 1.0, 0.0);
+            lod = max(0.5 * log2(sampleSolidAngle / texelSolidAngle), 0.0);
         }
         sum += textureLod(uSource, l, lod).rgb * NoL;
         weight += NoL;

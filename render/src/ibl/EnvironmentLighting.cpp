@@ -150,6 +150,81 @@ float windowShIrradiance(std::array<vec4, 9>& c) {
     return hi;
 }
 
+core::Expected<gl::TextureCube> prefilterSpecular(ShaderLibrary& shaders, const gl::TextureCube& source,
+                                                  const IblSettings& settings, double* gpuMs) {
+    gl::TextureCube specular = gl::TextureCube::create(settings.specularSize, gl::Format::Rgba16F, settings.specularLevels);
+    static constexpr std::string_view kPrefilter[] = {"ibl/prefilter.comp"};
+    auto program = shaders.program(kPrefilter);
+    if (!program) return std::unexpected(program.error());
+    const gl::Program& p = **program;
+    // Timed by wall clock between two glFinish calls: GL_TIME_ELAPSED reads zero around compute dispatches on
+    // llvmpipe, and this bake is one-off work where the wait is the cost.
+    std::chrono::steady_clock::time_point start;
+    if (gpuMs) {
+        gl::finish();
+        start = std::chrono::steady_clock::now();
+    }
+    p.use();
+    gl::bindTexture(0, source);
+    for (int level = 0; level < settings.specularLevels; ++level) {
+        const int size = std::max(1, settings.specularSize >> level);
+        p.set(0, size);
+        p.set(1, settings.specularLevels > 1 ? float(level) / float(settings.specularLevels - 1) : 0.0f);
+        p.set(2, settings.specularSamples);
+        p.set(3, source.size());
+        p.set(4, settings.filteredImportanceSampling ? 1 : 0);
+        gl::bindImage(0, specular, level, gl::ImageAccess::Write);
+        gl::dispatchCompute(groups(size), groups(size), 6);
+    }
+    gl::imageBarrier();
+    if (gpuMs) {
+        gl::finish();
+        *gpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    return specular;
+}
+
+vec3 cubeTexelDirection(int face, int x, int y, int size) {
+    const float a = (float(x) + 0.5f) / float(size) * 2.0f - 1.0f, b = (float(y) + 0.5f) / float(size) * 2.0f - 1.0f;
+    vec3 d;
+    switch (face) {
+        case 0: d = vec3(1.0f, -b, -a); break;
+        case 1: d = vec3(-1.0f, -b, a); break;
+        case 2: d = vec3(a, 1.0f, b); break;
+        case 3: d = vec3(a, -1.0f, -b); break;
+        case 4: d = vec3(a, -b, 1.0f); break;
+        default: d = vec3(-a, -b, -1.0f); break;
+    }
+    return glm::normalize(d);
+}
+
+vec3 referencePrefiltered(const std::vector<float>& faces, int size, const vec3& n, float roughness) {
+    // The prefilter's target with v = n: E[L(l)] over l ~ D(h) / 4 restricted to n.l > 0, weighted by n.l
+    // (what the importance-sampled sum estimates), by quadrature over every source texel with its exact solid
+    // angle (cubeTexelSolidAngle in cubemap.glsl).
+    const double r = std::max(double(roughness), 0.045), alpha = r * r, a2 = alpha * alpha;
+    auto area = [](double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0)); };
+    glm::dvec3 sum(0.0);
+    double weight = 0.0;
+    for (int face = 0; face < 6; ++face)
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const vec3 l = cubeTexelDirection(face, x, y, size);
+                const double NoL = glm::dot(n, l);
+                if (NoL <= 0.0) continue;
+                const double x0 = 2.0 * x / size - 1.0, x1 = 2.0 * (x + 1) / size - 1.0;
+                const double y0 = 2.0 * y / size - 1.0, y1 = 2.0 * (y + 1) / size - 1.0;
+                const double solidAngle = area(x0, y0) - area(x0, y1) - area(x1, y0) + area(x1, y1);
+                const double NoH = glm::dot(glm::dvec3(n), glm::normalize(glm::dvec3(n) + glm::dvec3(l)));
+                const double f = NoH * NoH * (a2 - 1.0) + 1.0;
+                const double w = a2 / (3.14159265358979323846 * f * f) * 0.25 * NoL * solidAngle;
+                const float* px = &faces[((std::size_t(face) * size + std::size_t(y)) * size + std::size_t(x)) * 4];
+                sum += glm::dvec3(px[0], px[1], px[2]) * w;
+                weight += w;
+            }
+    return weight > 0.0 ? vec3(sum / weight) : vec3(0.0f);
+}
+
 core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& env, const content::AssetCache& assets,
                                                  ShaderLibrary& shaders, const IblSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
@@ -164,24 +239,9 @@ core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& env, c
     out.sh = *sh;
     out.shWindow = windowShIrradiance(out.sh);
 
-    out.specular = gl::TextureCube::create(settings.specularSize, gl::Format::Rgba16F, settings.specularLevels);
-    static constexpr std::string_view kPrefilter[] = {"ibl/prefilter.comp"};
-    auto program = shaders.program(kPrefilter);
-    if (!program) return std::unexpected(program.error());
-    const gl::Program& p = **program;
-    p.use();
-    gl::bindTexture(0, out.source);
-    for (int level = 0; level < settings.specularLevels; ++level) {
-        const int size = std::max(1, settings.specularSize >> level);
-        p.set(0, size);
-        p.set(1, settings.specularLevels > 1 ? float(level) / float(settings.specularLevels - 1) : 0.0f);
-        p.set(2, settings.specularSamples);
-        p.set(3, settings.sourceSize);
-        p.set(4, settings.filteredImportanceSampling ? 1 : 0);
-        gl::bindImage(0, out.specular, level, gl::ImageAccess::Write);
-        gl::dispatchCompute(groups(size), groups(size), 6);
-    }
-    gl::imageBarrier();
+    auto specular = prefilterSpecular(shaders, out.source, settings);
+    if (!specular) return std::unexpected(specular.error());
+    out.specular = std::move(*specular);
     gl::finish();  // a one-time bake: its honest cost includes the GPU work
     auto cubeBytes = [](int size, int levels) {
         std::size_t b = 0;

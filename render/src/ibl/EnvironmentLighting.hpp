@@ -32,6 +32,16 @@ struct BakedEnvironment {
 core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& environment, const content::AssetCache& assets,
                                                  ShaderLibrary& shaders, const IblSettings& settings = {});
 
+// The GGX-prefiltered cube of `source` (which needs its mip chain for filtered importance sampling). With
+// `gpuMs`, the wall time from submission to completion (glFinish on both sides).
+core::Expected<gl::TextureCube> prefilterSpecular(ShaderLibrary& shaders, const gl::TextureCube& source,
+                                                  const IblSettings& settings, double* gpuMs = nullptr);
+// Direction through the centre of texel (x, y) of cube face `face` (GL order), as cubemap.glsl's cubeDirection.
+vec3 cubeTexelDirection(int face, int x, int y, int size);
+// Brute-force reference of one prefiltered texel: quadrature over every texel of a source level (`faces`: six
+// faces, RGBA float, GL order) of the GGX lobe with n = v. Independent of the shader's sampling.
+vec3 referencePrefiltered(const std::vector<float>& faces, int size, const vec3& n, float roughness);
+
 // RG = (A, B) of the split sum at (n.v, perceptual roughness) texel centres; `size` x `size`, RGBA16F.
 core::Expected<gl::Texture2D> bakeDfgLut(ShaderLibrary& shaders, int size = 64, std::uint32_t samples = 1024);
 

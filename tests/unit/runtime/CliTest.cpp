@@ -179,3 +179,14 @@ TEST(CliTest, BenchImportReportsEveryPhase) {
     EXPECT_EQ(runFacet("bench import /nonexistent.glb").exitCode, 1);
     EXPECT_EQ(runFacet("bench frobnicate").exitCode, 2);
 }
+
+TEST(CliTest, BenchLightsTabulatesEveryPath) {
+    const CliRun r = runFacet("bench lights --size 64x36 --lights 32 --frames 2");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* column : {"forward ", "forward_plus", "deferred", "evals/pixel", "exact/pixel", "faster than forward"})
+        EXPECT_TRUE(contains(r.output, column)) << column << ": " << r.output;
+    EXPECT_EQ(runFacet("bench lights --lights 0").exitCode, 2);
+    EXPECT_EQ(runFacet("bench lights --paths sideways").exitCode, 2);
+    EXPECT_EQ(runFacet("bench ibl --hdr").exitCode, 2) << "missing value";
+    EXPECT_EQ(runFacet("bench ibl --hdr /nonexistent.hdr").exitCode, 1);
+}

@@ -1,0 +1,77 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <facet/render/IblAnalysis.hpp>
+#include <facet/render/gl/Gl.hpp>
+#include <facet/runtime/GlContext.hpp>
+
+#include "BenchIbl.hpp"
+#include "Headless.hpp"
+
+namespace facet::cli {
+namespace {
+constexpr const char* kUsage =
+    "usage: facet bench ibl [--hdr FILE]\n"
+    "Prefilters the environment (an equirectangular .hdr/.exr, default: the procedural sky with a sun) with 8 to\n"
+    "1024 GGX samples, with and without filtered importance sampling, and prints the prefilter time (submit to finish) and, per roughness\n"
+    "level, the RMSE (relative to the mean, luminance) against a brute-force quadrature of the lobe over the\n"
+    "source's 128^2 texels (96 texels per level).\n";
+}  // namespace
+
+int runBenchIbl(const std::vector<std::string>& args) {
+    std::string hdr;
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        if (args[i] == "-h" || args[i] == "--help") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        } else if (args[i] == "--hdr" && i + 1 < args.size()) {
+            hdr = args[++i];
+        } else {
+            std::fprintf(stderr, "facet: error: %s: unknown option or missing value (see facet bench ibl --help)\n", args[i].c_str());
+            return 2;
+        }
+    }
+    const auto context = headlessContextOrReport();
+    if (!context) return 1;
+    content::AssetCache assets;
+    render::RenderEnvironment env;
+    if (!hdr.empty()) {
+        const std::filesystem::path path = std::filesystem::absolute(hdr);
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(path, ec)) {  // loadTexture would substitute the placeholder
+            std::fprintf(stderr, "facet: error: %s: --hdr: file not found\n", hdr.c_str());
+            return 1;
+        }
+        auto map = assets.loadTexture(path.filename().string(), path.parent_path(), content::ColorSpace::Linear, "--hdr");
+        if (!map) {
+            std::fprintf(stderr, "facet: error: %s\n", map.error().toString().c_str());
+            return 1;
+        }
+        env.map = *map;
+    } else {
+        env.zenith = vec3(0.25f, 0.45f, 0.9f);
+        env.horizon = vec3(0.8f, 0.85f, 0.9f);
+        env.ground = vec3(0.3f, 0.27f, 0.24f);
+        env.sunDirection = glm::normalize(vec3(0.4f, 0.6f, -0.7f));
+        env.sunCosRadius = std::cos(0.03f);
+        env.sunRadiance = 2000.0f;
+    }
+    const std::vector<std::uint32_t> counts{8, 16, 32, 64, 128, 256, 512, 1024};
+    auto rows = render::measurePrefilterError(env, assets, counts);
+    if (!rows) {
+        std::fprintf(stderr, "facet: error: %s\n", rows.error().toString().c_str());
+        return 1;
+    }
+    std::printf("facet bench ibl: %s; GL renderer %s\n", hdr.empty() ? "procedural sky with sun" : hdr.c_str(),
+                render::gl::queryContextInfo().renderer.c_str());
+    std::printf("%8s %4s %10s   relative RMSE per level (roughness 0.2, 0.4, 0.6, 0.8, 1.0)\n", "samples", "FIS", "ms");
+    for (const render::PrefilterErrorRow& r : *rows) {
+        std::printf("%8u %4s %10.2f  ", r.samples, r.filtered ? "on" : "off", r.gpuMs);
+        for (double e : r.relativeRmse) std::printf(" %8.4f", e);
+        std::printf("\n");
+    }
+    return 0;
+}
+
+}  // namespace facet::cli
