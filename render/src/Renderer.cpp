@@ -14,6 +14,7 @@
 #include "RenderTargets.hpp"
 #include "clusters/ClusterCulling.hpp"
 #include "graph/FrameGraph.hpp"
+#include "ibl/BakeCache.hpp"
 #include "ibl/EnvironmentLighting.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/ForwardPass.hpp"
@@ -94,9 +95,23 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     // Bakes first: they use the compute bindings (storage buffer 0, image unit 0) that the frame binds below.
     if (world.environment) {
         if (!s.bakedFrom || !s.bakedFrom->sameBakeAs(*world.environment)) {
-            auto baked = ibl::bakeEnvironment(*world.environment, assets, s.shaders, s.settings.ibl);
-            if (!baked) return std::unexpected(baked.error());
-            s.environment = std::move(*baked);
+            const auto bakeStart = std::chrono::steady_clock::now();
+            const std::filesystem::path& cacheDir = s.settings.ibl.cacheDirectory;
+            const std::uint64_t key = cacheDir.empty() ? 0 : ibl::bakeKey(*world.environment, assets, s.settings.ibl);
+            std::optional<ibl::BakedEnvironment> cached;
+            if (!cacheDir.empty()) cached = ibl::loadBake(ibl::bakeCachePath(cacheDir, key), key, s.settings.ibl);
+            if (cached) {
+                s.environment = std::move(*cached);
+                s.environment->bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bakeStart).count();
+            } else {
+                auto baked = ibl::bakeEnvironment(*world.environment, assets, s.shaders, s.settings.ibl);
+                if (!baked) return std::unexpected(baked.error());
+                s.environment = std::move(*baked);
+                if (!cacheDir.empty())
+                    if (auto stored = ibl::storeBake(ibl::bakeCachePath(cacheDir, key), key, *s.environment); !stored)
+                        core::logWarning("IBL cache not written: " + stored.error().toString());  // the bake itself is fine
+            }
+            stats.environmentFromCache = s.environment->fromCache;
             s.bakedFrom = world.environment;
             stats.environmentBakeMs = s.environment->bakeMs;
         }

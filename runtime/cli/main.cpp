@@ -57,6 +57,8 @@ constexpr const char* kRenderUsage =
     "  --tonemap CURVE     aces (default, ACES fitted), neutral (Khronos PBR Neutral) or agx\n"
     "  --path PATH         forward (default: every light per fragment), forward_plus (clustered light culling)\n"
     "                      or deferred (G-buffer + clustered lighting pass; transparent surfaces forward+)\n"
+    "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
+    "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
@@ -80,6 +82,14 @@ constexpr const char* kBenchUsage =
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
 
 constexpr const char* kScenesUsage = "usage: facet scenes\nLists the scenes built into this binary.\n";
+
+// $FACET_CACHE_DIR, else $XDG_CACHE_HOME/facet/ibl, else ~/.cache/facet/ibl; empty when none is known.
+std::filesystem::path defaultCacheDirectory() {
+    if (const char* dir = std::getenv("FACET_CACHE_DIR"); dir && *dir) return dir;
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "facet" / "ibl";
+    if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "facet" / "ibl";
+    return {};
+}
 
 void printError(const core::Error& e) { std::fprintf(stderr, "facet: error: %s\n", e.toString().c_str()); }
 
@@ -136,6 +146,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.debugView = options->debugView;
     settings.tonemapper = options->tonemapper;
     settings.path = options->path;
+    if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
     auto renderer = render::Renderer::create(settings);
     if (!renderer) {
         printError(renderer.error());
@@ -216,8 +227,9 @@ int runRender(const std::vector<std::string>& args) {
         std::string culled;
         for (const std::string& c : last.culledPasses) culled += (culled.empty() ? "" : ", ") + c;
         std::printf("passes culled: %s\n", culled.empty() ? "none" : culled.c_str());
-        std::printf("cpu stages (mean): update %.3f ms | extract %.3f ms | render submit %.3f ms | environment bake %.1f ms "
-                    "(once)\n", update / n, extract / n, cpu / n, bake);
+        const bool fromCache = std::any_of(frames.begin(), frames.end(), [](const render::FrameStats& f) { return f.environmentFromCache; });
+        std::printf("cpu stages (mean): update %.3f ms | extract %.3f ms | render submit %.3f ms | environment %s %.1f ms "
+                    "(once)\n", update / n, extract / n, cpu / n, fromCache ? "loaded from cache" : "bake", bake);
         auto mb = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
         std::printf("gpu memory: targets %.2f MiB | transient %.2f MiB | assets %.2f MiB | environment %.2f MiB | "
                     "light lists %.2f MiB | total %.2f MiB\n", mb(last.memory.targets), mb(last.memory.transient),

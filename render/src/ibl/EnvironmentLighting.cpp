@@ -184,6 +184,12 @@ core::Expected<gl::TextureCube> prefilterSpecular(ShaderLibrary& shaders, const 
     return specular;
 }
 
+std::size_t cubeMapBytes(int size, int levels) {
+    std::size_t b = 0;
+    for (int l = 0; l < levels; ++l) b += 6 * std::size_t(std::max(1, size >> l)) * std::size_t(std::max(1, size >> l)) * 8;
+    return b;
+}
+
 vec3 cubeTexelDirection(int face, int x, int y, int size) {
     const float a = (float(x) + 0.5f) / float(size) * 2.0f - 1.0f, b = (float(y) + 0.5f) / float(size) * 2.0f - 1.0f;
     vec3 d;
@@ -243,12 +249,7 @@ core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& env, c
     if (!specular) return std::unexpected(specular.error());
     out.specular = std::move(*specular);
     gl::finish();  // a one-time bake: its honest cost includes the GPU work
-    auto cubeBytes = [](int size, int levels) {
-        std::size_t b = 0;
-        for (int l = 0; l < levels; ++l) b += 6 * std::size_t(std::max(1, size >> l)) * std::size_t(std::max(1, size >> l)) * 8;
-        return b;
-    };
-    out.bytes = cubeBytes(settings.sourceSize, sourceLevels) + cubeBytes(settings.specularSize, settings.specularLevels);
+    out.bytes = cubeMapBytes(settings.sourceSize, sourceLevels) + cubeMapBytes(settings.specularSize, settings.specularLevels);
     out.bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
 }

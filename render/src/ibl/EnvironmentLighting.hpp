@@ -27,6 +27,7 @@ struct BakedEnvironment {
     float shWindow = 0.0f;     // window strength applied (0: none); see windowShIrradiance
     double bakeMs = 0.0;       // CPU wall time of the bake, including the GPU wait
     std::size_t bytes = 0;     // GPU memory of the two cube maps
+    bool fromCache = false;    // loaded from the disk cache instead of baked
 };
 
 core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& environment, const content::AssetCache& assets,
@@ -36,6 +37,8 @@ core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& enviro
 // `gpuMs`, the wall time from submission to completion (glFinish on both sides).
 core::Expected<gl::TextureCube> prefilterSpecular(ShaderLibrary& shaders, const gl::TextureCube& source,
                                                   const IblSettings& settings, double* gpuMs = nullptr);
+// GPU bytes of an RGBA16F cube map with `levels` mips.
+std::size_t cubeMapBytes(int size, int levels);
 // Direction through the centre of texel (x, y) of cube face `face` (GL order), as cubemap.glsl's cubeDirection.
 vec3 cubeTexelDirection(int face, int x, int y, int size);
 // Brute-force reference of one prefiltered texel: quadrature over every texel of a source level (`faces`: six

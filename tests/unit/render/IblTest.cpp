@@ -13,6 +13,7 @@
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
+#include "TempDir.hpp"
 #include "ibl/EnvironmentLighting.hpp"
 
 using namespace facet;
@@ -221,4 +222,30 @@ TEST_F(IblTest, WhiteFurnaceMetalSpheresReflectAllEnergyAtEveryRoughness) {
                     roughness, sum / count, worst, count);
         EXPECT_LE(worst, 0.03);
     }
+}
+
+TEST_F(IblTest, SecondStartLoadsTheBakeFromTheDiskCache) {
+    test::TempDir dir;
+    auto renderOnce = [&](bool expectCached) {
+        runtime::Engine engine;
+        EXPECT_TRUE(engine.loadScene("showcase"));
+        render::RendererSettings settings;
+        settings.width = 64;
+        settings.height = 36;
+        settings.ibl.cacheDirectory = dir / "ibl";
+        auto renderer = render::Renderer::create(settings);
+        auto result = runtime::renderFrames(engine, **renderer, {});
+        EXPECT_TRUE(result) << result.error().toString();
+        EXPECT_EQ(result->frames.front().environmentFromCache, expectCached);
+        return result->color;
+    };
+    const auto baked = renderOnce(false);
+    ASSERT_EQ(std::distance(fs::directory_iterator(dir / "ibl"), fs::directory_iterator{}), 1);
+    const fs::path file = fs::directory_iterator(dir / "ibl")->path();
+    const auto loaded = renderOnce(true);
+    EXPECT_EQ(loaded.pixels, baked.pixels) << "a cached bake renders the same frame, bit for bit";
+    // A damaged file is a miss: baked again and rewritten, never an error.
+    fs::resize_file(file, fs::file_size(file) / 2);
+    renderOnce(false);
+    renderOnce(true);
 }

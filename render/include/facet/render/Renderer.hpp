@@ -65,7 +65,8 @@ struct FrameStats {
     std::size_t drawCount = 0;
     std::size_t lightCount = 0;
     std::size_t shaderVariants = 0;  // compiled so far
-    double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting
+    double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting (or loaded it)
+    bool environmentFromCache = false;  // that frame loaded the bake from the disk cache
     // Clustered light culling (zero on the forward path). With blocking GPU timings these are this frame's;
     // otherwise the previous frame's.
     std::uint32_t clusters = 0;
