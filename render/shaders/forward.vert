@@ -1,5 +1,8 @@
 #include "frame.glsl"
 
+// The depth prepass and the shading pass must produce bit-identical depth for the EQUAL test.
+invariant gl_Position;
+
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec4 aTangent;

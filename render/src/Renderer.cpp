@@ -196,8 +196,17 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                if (auto e = s.deferredLighting.execute(ctx, g, s.forward.lightBits()); !e) failure = e;
                            });
     } else {
-        frameGraph.addPass("opaque", [&](graph::PassBuilder& b) { b.writeColor(hdr); b.writeDepth(depth); },
-                           [&](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer()); });
+        const bool prepass = s.settings.depthPrepass;
+        if (prepass)
+            frameGraph.addPass("depth prepass", [&](graph::PassBuilder& b) { b.writeDepth(depth); },
+                               [&](const graph::PassResources& r) { s.forward.drawDepthOnly(world, ctx, *r.framebuffer()); });
+        frameGraph.addPass("opaque",
+                           [&](graph::PassBuilder& b) {
+                               if (prepass) b.read(depth);
+                               b.writeColor(hdr);
+                               b.writeDepth(depth);
+                           },
+                           [&, prepass](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer(), prepass); });
     }
     if (world.environment && s.settings.debugView == DebugView::None) {
         frameGraph.addPass("sky",

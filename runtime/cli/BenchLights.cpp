@@ -21,6 +21,7 @@ constexpr const char* kUsage =
     "sqrt(1024 / N)) on each path (forward, forward_plus, deferred) and prints the GPU time per frame (mean of\n"
     "frames 2..N, GL timer queries), the light-culling share, and light evaluations per covered pixel against the\n"
     "exact count (lights whose range and cone contain the pixel's surface point).\n"
+    "--prepass adds the depth prepass on the forward paths.\n"
     "--tiles and --slices sweep the cluster grid (tile size in pixels, depth slices) for the clustered paths.\n"
     "Defaults: --size 1280x720 --lights 1024,16384 --frames 3 --paths forward,forward_plus,deferred, and the\n"
     "renderer's default grid.\n";
@@ -38,6 +39,7 @@ int runBenchLights(const std::vector<std::string>& args) {
     int width = 1280, height = 720, frames = 3;
     std::vector<int> counts{1024, 16384};
     const render::ClusterSettings defaults;
+    bool prepass = false;
     std::vector<int> tiles{defaults.tileSize}, slices{defaults.slices};
     std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred};
     for (std::size_t i = 1; i < args.size(); ++i) {
@@ -80,6 +82,8 @@ int runBenchLights(const std::vector<std::string>& args) {
                 }
                 out.push_back(n);
             }
+        } else if (a == "--prepass") {
+            prepass = true;
         } else if (a == "--paths" && hasValue) {
             paths.clear();
             for (const std::string& p : splitList(args[++i])) {
@@ -99,7 +103,8 @@ int runBenchLights(const std::vector<std::string>& args) {
     const auto context = headlessContextOrReport();
     if (!context) return 1;
     const auto info = render::gl::queryContextInfo();
-    std::printf("facet bench lights: %dx%d, %d frames, GL renderer %s\n", width, height, frames, info.renderer.c_str());
+    std::printf("facet bench lights: %dx%d, %d frames, depth prepass %s, GL renderer %s\n", width, height, frames,
+                prepass ? "on" : "off", info.renderer.c_str());
     std::printf("%8s  %-13s %5s %6s %12s %12s %14s %14s %10s\n", "lights", "path", "tile", "slices", "gpu ms/frame",
                 "culling ms", "evals/pixel", "exact/pixel", "evals/exact");
     struct Config {
@@ -125,6 +130,7 @@ int runBenchLights(const std::vector<std::string>& args) {
             settings.width = width;
             settings.height = height;
             settings.path = path;
+            settings.depthPrepass = prepass;
             if (config.tile) {
                 settings.clusters.tileSize = config.tile;
                 settings.clusters.slices = config.slices;

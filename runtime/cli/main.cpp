@@ -57,6 +57,7 @@ constexpr const char* kRenderUsage =
     "  --tonemap CURVE     aces (default, ACES fitted), neutral (Khronos PBR Neutral) or agx\n"
     "  --path PATH         forward (default: every light per fragment), forward_plus (clustered light culling)\n"
     "                      or deferred (G-buffer + clustered lighting pass; transparent surfaces forward+)\n"
+    "  --depth-prepass     forward paths: depth first, then shade each pixel once\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
     "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
@@ -146,6 +147,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.debugView = options->debugView;
     settings.tonemapper = options->tonemapper;
     settings.path = options->path;
+    settings.depthPrepass = options->depthPrepass;
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
     auto renderer = render::Renderer::create(settings);
     if (!renderer) {

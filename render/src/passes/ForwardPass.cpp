@@ -73,10 +73,34 @@ void ForwardPass::prepare(const RenderWorld& world) {
     skipped_ = 0;
 }
 
-void ForwardPass::drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
+void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
+    gl::clearDepth(target, 0.0f);
+    static constexpr std::string_view kFiles[] = {"forward.vert", "depth_only.frag"};
+    auto program = ctx.shaders.program(kFiles);
+    if (!program) {
+        core::logError(program.error().toString());
+        return;
+    }
+    (*program)->use();
+    const DrawList& draws = world.draws;
+    for (std::size_t i : opaque_) {
+        const RenderMaterial& m = world.materials[draws.material[i]];
+        if (m.alphaMode == RenderAlphaMode::Mask) continue;  // its depth depends on the texture: the main pass writes it
+        const GpuMesh* mesh = ctx.gpu.mesh(draws.mesh[i], ctx.assets);
+        if (!mesh) continue;
+        gl::applyState({gl::DepthTest::Greater, true, m.doubleSided ? gl::Cull::None : gl::Cull::Back, gl::Blend::Off,
+                        draws.mirrored[i] != 0});
+        (*program)->set(0, draws.model[i]);
+        mesh->vertexArray.bind();
+        gl::drawIndexed(mesh->indexCount);
+    }
+}
+
+void ForwardPass::drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target, bool afterPrepass) {
     gl::clearColor(target, 0, vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    gl::clearDepth(target, 0.0f);  // reversed-Z: 0 is infinitely far
-    for (std::size_t i : opaque_) draw(world, ctx, i, false);
+    if (!afterPrepass) gl::clearDepth(target, 0.0f);  // reversed-Z: 0 is infinitely far
+    for (std::size_t i : opaque_)
+        draw(world, ctx, i, false, false, afterPrepass && world.materials[world.draws.material[i]].alphaMode != RenderAlphaMode::Mask);
 }
 
 void ForwardPass::drawGBuffer(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
@@ -91,7 +115,7 @@ void ForwardPass::drawBlended(const RenderWorld& world, PassContext& ctx) {
     for (std::size_t i : blended_) draw(world, ctx, i, true);
 }
 
-void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i, bool blend, bool gbuffer) {
+void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i, bool blend, bool gbuffer, bool depthEqual) {
     static constexpr std::string_view kForward[] = {"forward.vert", "forward.frag"};
     static constexpr std::string_view kGBuffer[] = {"forward.vert", "gbuffer.frag"};
     const DrawList& draws = world.draws;
@@ -121,7 +145,8 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
         return;
     }
     const gl::Program& p = *cached->second;
-    gl::applyState({gl::DepthTest::Greater, !blend, m.doubleSided ? gl::Cull::None : gl::Cull::Back,
+    gl::applyState({depthEqual ? gl::DepthTest::Equal : gl::DepthTest::Greater, !blend && !depthEqual,
+                    m.doubleSided ? gl::Cull::None : gl::Cull::Back,
                     blend ? gl::Blend::Alpha : gl::Blend::Off, draws.mirrored[i] != 0});
     p.use();
     p.set(0, draws.model[i]);

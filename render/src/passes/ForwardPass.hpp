@@ -22,8 +22,12 @@ public:
     // kinds exist so that only their code is compiled into the shader variants.
     void prepare(const RenderWorld& world);
     bool hasBlended() const { return !blended_.empty(); }
-    // Clears `target` (colour black, depth to the reversed-Z far value 0) and draws opaque and masked geometry.
-    void drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);
+    // Clears `target`'s depth and writes the depth of the opaque (not masked) draws with an empty fragment shader.
+    void drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);
+    // Clears `target` (colour black; depth to the reversed-Z far value 0 unless `afterPrepass`) and draws opaque
+    // and masked geometry. After a depth prepass opaque draws test EQUAL without writing depth, so each pixel is
+    // shaded once; masked draws still test GREATER and write.
+    void drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target, bool afterPrepass = false);
     // Deferred geometry pass: clears `target` (the three G-buffer targets, the HDR target, depth) and writes the
     // opaque and masked geometry's material inputs and emission (gbuffer.frag).
     void drawGBuffer(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);
@@ -34,7 +38,8 @@ public:
     std::uint32_t lightBits() const { return lightBits_; }
 
 private:
-    void draw(const RenderWorld& world, PassContext& ctx, std::size_t index, bool blend, bool gbuffer = false);
+    void draw(const RenderWorld& world, PassContext& ctx, std::size_t index, bool blend, bool gbuffer = false,
+              bool depthEqual = false);
     // Program per variant bit set (null: failed to build); programs are owned by the ShaderLibrary, which
     // outlives the pass.
     std::unordered_map<std::uint32_t, const gl::Program*> programs_;

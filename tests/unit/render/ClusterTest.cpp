@@ -122,11 +122,12 @@ TEST_F(ClusterTest, OverflowingClustersAreCountedNotSilent) {
 }
 
 namespace {
-content::ImageRgba8 renderPath(runtime::Engine& engine, render::RenderPath path, int w, int h) {
+content::ImageRgba8 renderPath(runtime::Engine& engine, render::RenderPath path, int w, int h, bool prepass = false) {
     render::RendererSettings settings;
     settings.width = w;
     settings.height = h;
     settings.path = path;
+    settings.depthPrepass = prepass;
     auto renderer = render::Renderer::create(settings);
     EXPECT_TRUE(renderer);
     auto result = runtime::renderFrames(engine, **renderer, {});
@@ -155,6 +156,11 @@ TEST_F(ClusterTest, EveryPathRendersWhatForwardRenders) {
             EXPECT_TRUE(cmp.match) << cmp.message;
             std::printf("%s, %s vs forward: %s\n", name, path == render::RenderPath::Deferred ? "deferred" : "forward+",
                         cmp.message.c_str());
+        }
+        // The depth prepass (EQUAL test afterwards, masked draws excluded from it) changes nothing visible.
+        for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus}) {
+            const auto cmp = test::compareImages(renderPath(*engine, path, 320, 180, true), reference, {});
+            EXPECT_TRUE(cmp.match) << "with depth prepass: " << cmp.message;
         }
     }
 }

@@ -35,6 +35,10 @@ struct RendererSettings {
     Tonemapper tonemapper = Tonemapper::AcesFitted;
     RenderPath path = RenderPath::Forward;
     ClusterSettings clusters;  // forward+
+    // Forward paths: lay down opaque depth first, then shade each pixel once (EQUAL test). Pays when fragments
+    // are expensive and overdraw is high (many lights); costs a second geometry pass otherwise (facet bench lights
+    // --prepass measures both).
+    bool depthPrepass = false;
     // GL timer queries per pass. Blocking: read back at the end of the frame (this frame's numbers, a stall;
     // the CLI and tests). Pipelined: read when ready, typically two frames later, without stalling (editor).
     enum class GpuTimings { Off, Pipelined, Blocking } gpuTimings = GpuTimings::Blocking;
