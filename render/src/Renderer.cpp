@@ -147,7 +147,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     const bool deferred = s.settings.path == RenderPath::Deferred;
     const bool clustered = s.settings.path == RenderPath::ForwardPlus || deferred;  // deferred lighting is clustered
     PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
-                    world.environment.has_value()};
+                    world.environment.has_value(), s.settings.specularAntiAliasing};
     s.forward.prepare(world);
     if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;

@@ -104,6 +104,8 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             else if (*v == "forward_plus") o.path = render::RenderPath::ForwardPlus;
             else if (*v == "deferred") o.path = render::RenderPath::Deferred;
             else return core::fail("", a, "expected forward, forward_plus or deferred, got '" + *v + "'");
+        } else if (a == "--specular-aa") {
+            o.specularAntiAliasing = true;
         } else if (a == "--depth-prepass") {
             o.depthPrepass = true;
         } else if (a == "--no-cache") {

@@ -22,6 +22,7 @@ struct RenderOptions {
     bool stats = false;
     bool cache = true;  // IBL bake cache (--no-cache)
     bool depthPrepass = false;
+    bool specularAntiAliasing = false;
     render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;

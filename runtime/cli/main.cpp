@@ -58,6 +58,7 @@ constexpr const char* kRenderUsage =
     "  --path PATH         forward (default: every light per fragment), forward_plus (clustered light culling)\n"
     "                      or deferred (G-buffer + clustered lighting pass; transparent surfaces forward+)\n"
     "  --depth-prepass     forward paths: depth first, then shade each pixel once\n"
+    "  --specular-aa       geometric specular anti-aliasing of normal maps and curvature (Kaplanyan-Hill)\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
     "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
@@ -148,6 +149,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.tonemapper = options->tonemapper;
     settings.path = options->path;
     settings.depthPrepass = options->depthPrepass;
+    settings.specularAntiAliasing = options->specularAntiAliasing;
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
     auto renderer = render::Renderer::create(settings);
     if (!renderer) {

@@ -1,6 +1,6 @@
 // Material evaluation shared by the forward and G-buffer passes: the glTF metallic-roughness inputs of one
 // fragment, from the per-draw uniforms and the texture maps the variant has (HAS_BASE_COLOR_MAP,
-// HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP, HAS_OCCLUSION_MAP, HAS_EMISSIVE_MAP, ALPHA_MASK).
+// HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP, HAS_OCCLUSION_MAP, HAS_EMISSIVE_MAP, ALPHA_MASK, SPECULAR_AA).
 in vec3 vWorldPosition;
 in vec3 vNormal;
 in vec4 vTangent;
@@ -64,6 +64,16 @@ Surface sampleSurface() {
 #endif
     if (!gl_FrontFacing) n = -n;  // double-sided materials shade their back faces with the flipped normal
     s.n = n;
+#ifdef SPECULAR_AA
+    // Geometric specular anti-aliasing (Kaplanyan, Hill, Patney, Lefohn 2016; in the form of Tokuyoshi and
+    // Kaplanyan 2019, "Improved Geometric Specular Antialiasing", eq. 17): the shading normal's variation across
+    // the pixel footprint widens the GGX lobe, so sub-pixel normal detail blurs instead of sparkling.
+    // sigma^2 = 0.25 (screen-space filter variance), kappa = 0.18 (clamp), alpha^2 += min(2 sigma^2 |dn|^2, kappa).
+    vec3 du = dFdx(n), dv = dFdy(n);
+    float kernel = min(2.0 * 0.25 * (dot(du, du) + dot(dv, dv)), 0.18);
+    float alpha = s.roughness * s.roughness;
+    s.roughness = sqrt(sqrt(clamp(alpha * alpha + kernel, 0.0, 1.0)));
+#endif
     s.occlusion = 1.0;
 #ifdef HAS_OCCLUSION_MAP
     s.occlusion = 1.0 + uMaterialParams.w * (texture(uOcclusionMap, slotUv(SLOT_OCCLUSION)).r - 1.0);

@@ -28,6 +28,7 @@ enum VariantBit : std::uint32_t {
     kDebugLambert = 1u << 5,
     kIbl = 1u << 6,
     kOcclusionMap = 1u << 7,
+    kSpecularAa = 1u << 12,
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
@@ -45,7 +46,8 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
         {kPointLights, "HAS_POINT_LIGHTS"},    {kSpotLights, "HAS_SPOT_LIGHTS"},
-        {kDirectionalLights, "HAS_DIRECTIONAL_LIGHTS"}, {kClustered, "CLUSTERED"}};
+        {kDirectionalLights, "HAS_DIRECTIONAL_LIGHTS"}, {kClustered, "CLUSTERED"},
+        {kSpecularAa, "SPECULAR_AA"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -131,9 +133,10 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
                          ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,
                          ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
     // The G-buffer variant has only material features; lighting features belong to the lighting pass.
-    const std::uint32_t bits = gbuffer ? (variantBits(m, tex, ctx.debugView, ctx.environment) & ~kIbl) | kGBufferVariant
+    const std::uint32_t aa = ctx.specularAntiAliasing ? kSpecularAa : 0u;
+    const std::uint32_t bits = gbuffer ? (variantBits(m, tex, ctx.debugView, ctx.environment) & ~kIbl) | kGBufferVariant | aa
                                        : variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ |
-                                             (ctx.clustered ? kClustered : 0u);
+                                             (ctx.clustered ? kClustered : 0u) | aa;
     auto cached = programs_.find(bits);
     if (cached == programs_.end()) {
         auto program = ctx.shaders.program(gbuffer ? std::span(kGBuffer) : std::span(kForward), variantDefines(bits & ~kGBufferVariant));

@@ -17,7 +17,8 @@ struct PassContext {
     DebugView debugView;
     Tonemapper tonemapper = Tonemapper::AcesFitted;
     bool clustered = false;  // forward+ light lists are bound (include/clusters.glsl)
-    bool environment = false;  // IBL inputs are bound (EnvironmentData, cube maps): shade with them
+    bool environment = false;
+    bool specularAntiAliasing = false;  // SPECULAR_AA variants  // IBL inputs are bound (EnvironmentData, cube maps): shade with them
 };
 
 }  // namespace facet::render

@@ -39,6 +39,9 @@ struct RendererSettings {
     // are expensive and overdraw is high (many lights); costs a second geometry pass otherwise (facet bench lights
     // --prepass measures both).
     bool depthPrepass = false;
+    // Geometric specular anti-aliasing (Kaplanyan-Hill 2016): roughness widened by the normal's variation over
+    // the pixel, so dense normal maps and small curved highlights do not sparkle. Off: the reference look.
+    bool specularAntiAliasing = false;
     // GL timer queries per pass. Blocking: read back at the end of the frame (this frame's numbers, a stall;
     // the CLI and tests). Pipelined: read when ready, typically two frames later, without stalling (editor).
     enum class GpuTimings { Off, Pipelined, Blocking } gpuTimings = GpuTimings::Blocking;
