@@ -5,7 +5,9 @@
 #include "frame.glsl"
 #include "clusters.glsl"
 
-layout(local_size_x = 64) in;
+// One invocation per cluster in a (tiles x, tiles y, slices) grid: the dispatch stays within GL's 65,535 work
+// groups per axis at any target size.
+layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 // dropped entries, overflowing clusters (capacity or pool), listed entries, pool head
 layout(std430, binding = 5) buffer CullStats { uint stats[4]; };
 #ifndef CLUSTER_CAPACITY
@@ -35,11 +37,10 @@ bool mayTouch(GpuLight l, vec3 boxMin, vec3 boxMax) {
 }
 
 void main() {
-    uint cluster = gl_GlobalInvocationID.x;
-    if (cluster >= uClusterGrid.x * uClusterGrid.y * uClusterGrid.z) return;
-    uint x = cluster % uClusterGrid.x;
-    uint y = (cluster / uClusterGrid.x) % uClusterGrid.y;
-    uint z = cluster / (uClusterGrid.x * uClusterGrid.y);
+    uvec3 id = gl_GlobalInvocationID;
+    if (any(greaterThanEqual(id, uClusterGrid.xyz))) return;
+    uint x = id.x, y = id.y, z = id.z;
+    uint cluster = (z * uClusterGrid.y + y) * uClusterGrid.x + x;
     float ratio = uClusterParams.y / uClusterParams.x;
     float d0 = uClusterParams.x * pow(ratio, float(z) / float(uClusterGrid.z));
     float d1 = uClusterParams.x * pow(ratio, float(z + 1u) / float(uClusterGrid.z));

@@ -32,5 +32,6 @@ void main() {
     vec3 n = octDecode(texelFetch(uGNormal, pixel, 0).rg);
     vec4 material = texelFetch(uGMaterial, pixel, 0);
     vec3 radiance = shadeSurface(P, n, baseColor, material.r, material.g, material.b, gl_FragCoord.xy);
-    outColor = vec4(preExpose(radiance), 0.0);
+    // Added onto the emission (itself clamped to 32256): each half of the fp16 ceiling, so the sum is never Inf.
+    outColor = vec4(min(radiance * uCameraPositionExposure.w, vec3(32256.0)), 0.0);
 }

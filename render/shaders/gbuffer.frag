@@ -17,6 +17,7 @@ void main() {
 #ifdef DEBUG_LAMBERT
     outEmission = vec4(0.0, 0.0, 0.0, 1.0);
 #else
-    outEmission = vec4(min(s.emissive * uCameraPositionExposure.w, vec3(64512.0)), 1.0);
+    // Half the fp16 ceiling: the lighting pass adds at most as much again, so the blended sum stays finite.
+    outEmission = vec4(min(s.emissive * uCameraPositionExposure.w, vec3(32256.0)), 1.0);
 #endif
 }

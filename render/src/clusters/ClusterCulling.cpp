@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "ClusterCulling.hpp"
@@ -32,7 +33,7 @@ void ClusterCulling::prepare(const RenderWorld& world, int width, int height, co
                              float(grid_.tileSize)},
                             {std::uint32_t(sets_.global.size()), std::uint32_t(sets_.ranged.size()), 0u, 0u}};
     // The pool holds what the frame lists; it grows (to twice the need) when a frame overflowed it.
-    poolCapacity_ = std::max(poolCapacity_, std::max<std::uint32_t>(grid_.count() * 4u, 1u << 16));
+    poolCapacity_ = std::max(poolCapacity_, std::uint32_t(std::clamp<std::uint64_t>(std::uint64_t(grid_.count()) * 4u, 1u << 16, 1u << 28)));
     ClusterUniforms withPool = u;
     withPool.lights.z = poolCapacity_;
     ensure(uniforms_, sizeof withPool);
@@ -61,7 +62,7 @@ core::Expected<void> ClusterCulling::cull(ShaderLibrary& shaders) {
     gl::bindStorageBuffer(kStatsBinding, stats_);
     (*program)->use();
     (*program)->set(0, vec2(float(width_), float(height_)));
-    gl::dispatchCompute((grid_.count() + 63) / 64, 1, 1);
+    gl::dispatchCompute((grid_.tilesX + 3) / 4, (grid_.tilesY + 3) / 4, (grid_.slices + 3) / 4);
     gl::storageBarrier();
     countersPending_ = true;
     return {};
@@ -85,12 +86,15 @@ CullCounters ClusterCulling::readCounters() {
 
 std::vector<std::vector<std::uint32_t>> ClusterCulling::readLists() const {
     std::vector<glm::uvec2> ranges(grid_.count());
-    std::vector<std::uint32_t> indices(poolCapacity_);
+    std::vector<std::uint32_t> indices(indices_.size() / 4);  // the buffer as allocated (the pool may grow later)
     counts_.read(0, ranges.size() * 8, ranges.data());
     indices_.read(0, indices.size() * 4, indices.data());
     std::vector<std::vector<std::uint32_t>> lists(grid_.count());
-    for (std::uint32_t c = 0; c < grid_.count(); ++c)
-        lists[c].assign(indices.begin() + std::ptrdiff_t(ranges[c].x), indices.begin() + std::ptrdiff_t(ranges[c].x + ranges[c].y));
+    for (std::uint32_t c = 0; c < grid_.count(); ++c) {
+        const std::size_t begin = std::min<std::size_t>(ranges[c].x, indices.size());
+        const std::size_t end = std::min<std::size_t>(begin + ranges[c].y, indices.size());
+        lists[c].assign(indices.begin() + std::ptrdiff_t(begin), indices.begin() + std::ptrdiff_t(end));
+    }
     return lists;
 }
 

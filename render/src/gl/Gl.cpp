@@ -73,7 +73,7 @@ Texture2D Texture2D::create(int width, int height, Format format, int levels, Sa
     glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, isDepth(format) || !sampler.linear ? GL_NEAREST : GL_LINEAR);
     const GLint wrap = sampler.repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
     glTextureParameteri(name, GL_TEXTURE_WRAP_S, wrap);
-    glTextureParameteri(name, GL_TEXTURE_WRAP_T, wrap);
+    glTextureParameteri(name, GL_TEXTURE_WRAP_T, sampler.clampVertical ? GL_CLAMP_TO_EDGE : wrap);
     if (sampler.anisotropy > 1.0f && epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic"))
         glTextureParameterf(name, GL_TEXTURE_MAX_ANISOTROPY, sampler.anisotropy);
     return t;
@@ -396,7 +396,10 @@ void bindImage(std::uint32_t unit, const TextureCube& texture, int level, ImageA
     glBindImageTexture(unit, texture.name(), level, GL_TRUE, 0, accessOf(access), internalFormat(texture.format()));
 }
 void setFramebufferSrgb(bool enabled) { enabled ? glEnable(GL_FRAMEBUFFER_SRGB) : glDisable(GL_FRAMEBUFFER_SRGB); }
-void imageBarrier() { glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT); }
+void imageBarrier() {
+    // TEXTURE_UPDATE: later glGetTextureImage (cache, tests) and glGenerateTextureMipmap read what the stores wrote.
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+}
 void bindUniformBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_UNIFORM_BUFFER, binding, b.name()); }
 void bindStorageBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, b.name()); }
 void drawIndexed(std::uint32_t indexCount) { glDrawElements(GL_TRIANGLES, GLsizei(indexCount), GL_UNSIGNED_INT, nullptr); }

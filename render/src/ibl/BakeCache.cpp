@@ -77,6 +77,9 @@ bool readCube(const std::string& in, std::size_t& at, gl::TextureCube& cube) {
 std::uint64_t bakeKey(const RenderEnvironment& env, const content::AssetCache& assets, const IblSettings& s) {
     Fnv1a h;
     h.value(kVersion);
+    // The bake's shaders as compiled (includes expanded): editing any of them invalidates old bakes.
+    for (std::string_view file : {"ibl/equirect_to_cube.comp", "ibl/sky.comp", "ibl/sh_project.comp", "ibl/prefilter.comp"})
+        if (auto text = ShaderLibrary::expand(file, {})) h.add(text->data(), text->size());
     h.value(s.sourceSize);
     h.value(s.specularSize);
     h.value(s.specularLevels);

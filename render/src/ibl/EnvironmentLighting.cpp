@@ -34,7 +34,7 @@ core::Expected<void> renderSourceCube(const RenderEnvironment& env, const conten
         for (float& v : texels) v = std::clamp(std::isfinite(v) ? v : 0.0f, 0.0f, 64512.0f);
         const int w = t->image.width, h = t->image.height;
         const int levels = int(std::bit_width(unsigned(std::max(w, h))));
-        gl::Texture2D equirect = gl::Texture2D::create(w, h, gl::Format::Rgba16F, levels, {true, true, true, 1.0f});
+        gl::Texture2D equirect = gl::Texture2D::create(w, h, gl::Format::Rgba16F, levels, {true, true, true, 1.0f, true});
         equirect.uploadRgbaF(texels.data());
         equirect.generateMipmaps();
         static constexpr std::string_view kFiles[] = {"ibl/equirect_to_cube.comp"};

@@ -131,3 +131,34 @@ TEST_F(StabilityTest, ZeroLengthNormalMapTexelsKeepTheGeometricNormal) {
     for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred})
         expectSameImage(shade(true, path), shade(false, path));
 }
+
+TEST_F(StabilityTest, BrightEmissionPlusLightingStaysFiniteOnEveryPath) {
+    // Emission and lighting both at the fp16 ceiling: deferred adds them by blending, forward in the shader.
+    // (llvmpipe saturates an out-of-range fp16 blend result instead of producing Inf, so there this guards the
+    // shader clamps only on drivers that follow IEEE conversion.)
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+        runtime::Engine engine;
+        auto& r = engine.registry();
+        r.create(ecs::Transform{vec3(0, 0, 3)}, ecs::Camera{});
+        ecs::Material hot;
+        hot.emissive = vec3(1.0f);
+        hot.emissiveStrength = 1e9f;
+        hot.metallic = 0.0f;
+        r.create(ecs::Transform{}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:sphere", {})}, hot);
+        ecs::Light sun;
+        sun.type = ecs::LightType::Directional;
+        sun.intensity = 1e9f;
+        r.create(ecs::Transform{}, sun);
+        render::RendererSettings settings;
+        settings.width = 32;
+        settings.height = 18;
+        settings.path = path;
+        auto renderer = render::Renderer::create(settings);
+        runtime::SceneRenderOptions options;
+        options.readHdr = true;
+        options.ev100Override = -4.0f;
+        auto result = runtime::renderFrames(engine, **renderer, options);
+        ASSERT_TRUE(result);
+        expectFinite(result->hdr);
+    }
+}

@@ -45,6 +45,7 @@ struct SamplerDesc {
     bool mipmapped = false;
     bool repeat = false;
     float anisotropy = 1.0f;
+    bool clampVertical = false;  // with `repeat`: repeat along S only (equirectangular maps wrap in longitude only)
 };
 
 class Texture2D {
