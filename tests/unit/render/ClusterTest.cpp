@@ -12,6 +12,7 @@
 
 #include "FrameUniforms.hpp"
 #include "GlTestContext.hpp"
+#include "RenderScene.hpp"
 #include "ImageCompare.hpp"
 #include "clusters/ClusterCulling.hpp"
 
@@ -123,16 +124,9 @@ TEST_F(ClusterTest, OverflowingClustersAreCountedNotSilent) {
 
 namespace {
 content::ImageRgba8 renderPath(runtime::Engine& engine, render::RenderPath path, int w, int h, bool prepass = false) {
-    render::RendererSettings settings;
-    settings.width = w;
-    settings.height = h;
-    settings.path = path;
+    render::RendererSettings settings = test::sized(w, h, path);
     settings.depthPrepass = prepass;
-    auto renderer = render::Renderer::create(settings);
-    EXPECT_TRUE(renderer);
-    auto result = runtime::renderFrames(engine, **renderer, {});
-    EXPECT_TRUE(result) << result.error().toString();
-    return result->color;
+    return test::renderScene(engine, settings).color;
 }
 }  // namespace
 

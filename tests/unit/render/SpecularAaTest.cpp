@@ -9,6 +9,7 @@
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
+#include "RenderScene.hpp"
 
 using namespace facet;
 
@@ -39,17 +40,12 @@ content::ImageRgbaF renderPlane(bool bumpy, bool antiAliased) {
     ecs::Light light;
     light.intensity = 200.0f;
     r.create(ecs::Transform{vec3(0, 2, -3)}, light);
-    render::RendererSettings settings;
-    settings.width = 160;
-    settings.height = 90;
+    render::RendererSettings settings = test::sized(160, 90);
     settings.specularAntiAliasing = antiAliased;
-    auto renderer = render::Renderer::create(settings);
     runtime::SceneRenderOptions options;
     options.readHdr = true;
     options.ev100Override = 6.0f;
-    auto result = runtime::renderFrames(engine, **renderer, options);
-    EXPECT_TRUE(result) << result.error().toString();
-    return std::move(result->hdr);
+    return test::renderScene(engine, settings, options).hdr;
 }
 
 // Mean |L(x) - L(x+1)| over the lower half of the image (the plane), relative to the mean L there.

@@ -12,6 +12,7 @@
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
+#include "RenderScene.hpp"
 #include "ImageCompare.hpp"
 #include "TempDir.hpp"
 
@@ -55,19 +56,12 @@ Frame renderVariant(const Variant& v, render::RenderPath path = render::RenderPa
         l.intensity *= v.scale * v.scale * v.intensity;
     });
     r.each<ecs::Environment>([&](ecs::Entity, ecs::Environment& env) { env.intensity *= v.intensity; });
-    render::RendererSettings settings;
-    settings.width = 160;
-    settings.height = 90;
-    settings.path = path;
-    auto renderer = render::Renderer::create(settings);
-    EXPECT_TRUE(renderer);
     runtime::SceneRenderOptions options;
     options.readHdr = true;
     // The scene camera's EV100 (f/2, 1/100 s, ISO 400) = log2(4 / 0.01 * 100 / 400), shifted by the intensity.
     options.ev100Override = float(std::log2(100.0) + std::log2(double(v.intensity)));
-    auto result = runtime::renderFrames(engine, **renderer, options);
-    EXPECT_TRUE(result) << result.error().toString();
-    return {std::move(result->color), std::move(result->hdr)};
+    auto result = test::renderScene(engine, test::sized(160, 90, path), options);
+    return {std::move(result.color), std::move(result.hdr)};
 }
 
 void expectFinite(const content::ImageRgbaF& hdr) {
@@ -117,16 +111,10 @@ TEST_F(StabilityTest, ZeroLengthNormalMapTexelsKeepTheGeometricNormal) {
         auto& r = engine.registry();
         const TextureHandle map = *engine.assets().loadTexture("hole.exr", dir.path(), content::ColorSpace::Linear);
         r.each<ecs::Material>([&](ecs::Entity, ecs::Material& m) { m.normalTexture = withMap ? map : TextureHandle{}; });
-        render::RendererSettings settings;
-        settings.width = 160;
-        settings.height = 90;
-        settings.path = path;
-        auto renderer = render::Renderer::create(settings);
         runtime::SceneRenderOptions options;
         options.readHdr = true;
-        auto result = runtime::renderFrames(engine, **renderer, options);
-        EXPECT_TRUE(result);
-        return Frame{std::move(result->color), std::move(result->hdr)};
+        auto result = test::renderScene(engine, test::sized(160, 90, path), options);
+        return Frame{std::move(result.color), std::move(result.hdr)};
     };
     for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred})
         expectSameImage(shade(true, path), shade(false, path));
@@ -149,16 +137,9 @@ TEST_F(StabilityTest, BrightEmissionPlusLightingStaysFiniteOnEveryPath) {
         sun.type = ecs::LightType::Directional;
         sun.intensity = 1e9f;
         r.create(ecs::Transform{}, sun);
-        render::RendererSettings settings;
-        settings.width = 32;
-        settings.height = 18;
-        settings.path = path;
-        auto renderer = render::Renderer::create(settings);
         runtime::SceneRenderOptions options;
         options.readHdr = true;
         options.ev100Override = -4.0f;
-        auto result = runtime::renderFrames(engine, **renderer, options);
-        ASSERT_TRUE(result);
-        expectFinite(result->hdr);
+        expectFinite(test::renderScene(engine, test::sized(32, 18, path), options).hdr);
     }
 }
