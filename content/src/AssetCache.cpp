@@ -123,7 +123,7 @@ core::Expected<TextureHandle> AssetCache::loadTexture(std::string_view uri, cons
     }
     const auto index = static_cast<std::uint32_t>(textures_.size());
     textures_.push_back(TextureAsset{*resolved, colorSpace, std::move(image->rgba8), std::move(image->rgba16),
-                                     std::move(image->rgbaF), placeholder, std::nullopt});
+                                     std::move(image->rgbaF), placeholder, std::nullopt, {}});
     textureByKey_.emplace(key, index);
     return TextureHandle{index, 0};
 }
@@ -132,6 +132,11 @@ MeshHandle AssetCache::addMesh(MeshData data) {
     const auto index = static_cast<std::uint32_t>(meshes_.size());
     meshes_.push_back(MeshAsset{"", {}, std::move(data), nullptr});
     return MeshHandle{index, 0};
+}
+
+TextureHandle AssetCache::findTexture(const std::string& key, ColorSpace colorSpace) const {
+    auto it = textureByKey_.find(key + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear"));
+    return it == textureByKey_.end() ? TextureHandle{} : TextureHandle{it->second, 0};
 }
 
 MeshHandle AssetCache::findMesh(const std::string& key) const {
@@ -153,17 +158,17 @@ core::Expected<TextureHandle> AssetCache::proceduralTexture(const ProceduralText
     auto image = generateProceduralTexture(params);
     if (!image) return core::fail("", field + "/procedural/" + image.error().field, image.error().message);
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{{}, colorSpace, std::move(*image), {}, {}, false, params});
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(*image), {}, {}, false, params, {}});
     textureByKey_.emplace(key, index);
     return TextureHandle{index, 0};
 }
 
 TextureHandle AssetCache::addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key,
-                                     std::vector<std::uint16_t> pixels16) {
+                                     std::vector<std::uint16_t> pixels16, const TextureSampler& sampler) {
     const std::string fullKey = key + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(fullKey); it != textureByKey_.end()) return TextureHandle{it->second, 0};
     const auto index = static_cast<std::uint32_t>(textures_.size());
-    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image), std::move(pixels16), {}, false, std::nullopt});
+    textures_.push_back(TextureAsset{{}, colorSpace, std::move(image), std::move(pixels16), {}, false, std::nullopt, sampler});
     textureByKey_.emplace(fullKey, index);
     return TextureHandle{index, 0};
 }

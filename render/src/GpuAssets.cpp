@@ -85,6 +85,14 @@ const gl::Texture2D* GpuAssets::texture(TextureHandle handle, const content::Ass
         t.uploadRgba8(asset->image.pixels.data());
     }
     t.generateMipmaps();
+    const content::TextureSampler& s = asset->sampler;
+    auto wrap = [](content::TextureSampler::Wrap mode) {
+        return mode == content::TextureSampler::Wrap::Repeat        ? gl::Texture2D::Wrap::Repeat
+               : mode == content::TextureSampler::Wrap::ClampToEdge ? gl::Texture2D::Wrap::ClampToEdge
+                                                                    : gl::Texture2D::Wrap::MirroredRepeat;
+    };
+    if (!(s == content::TextureSampler{}))
+        t.setSampling(wrap(s.wrapS), wrap(s.wrapT), s.magLinear, s.minLinear, s.mipmaps, s.mipLinear);
     bytes_ += texels * bytesPerTexel * 4 / 3;
     return &textures_.emplace(handle.index, std::move(t)).first->second;
 }

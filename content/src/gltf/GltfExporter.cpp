@@ -71,6 +71,23 @@ struct Writer {
         model.images.push_back(std::move(img));
         tinygltf::Texture tex;
         tex.source = int(model.images.size() - 1);
+        if (!(t->sampler == TextureSampler{})) {
+            const TextureSampler& s = t->sampler;
+            auto wrap = [](TextureSampler::Wrap w) {
+                return w == TextureSampler::Wrap::Repeat        ? TINYGLTF_TEXTURE_WRAP_REPEAT
+                       : w == TextureSampler::Wrap::ClampToEdge ? TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE
+                                                                : TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT;
+            };
+            tinygltf::Sampler g;
+            g.wrapS = wrap(s.wrapS);
+            g.wrapT = wrap(s.wrapT);
+            g.magFilter = s.magLinear ? TINYGLTF_TEXTURE_FILTER_LINEAR : TINYGLTF_TEXTURE_FILTER_NEAREST;
+            g.minFilter = !s.mipmaps ? (s.minLinear ? TINYGLTF_TEXTURE_FILTER_LINEAR : TINYGLTF_TEXTURE_FILTER_NEAREST)
+                          : s.minLinear ? (s.mipLinear ? TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR : TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST)
+                                        : (s.mipLinear ? TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR : TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST);
+            model.samplers.push_back(g);
+            tex.sampler = int(model.samplers.size() - 1);
+        }
         model.textures.push_back(tex);
         return textureOf[h.index] = int(model.textures.size() - 1);
     }

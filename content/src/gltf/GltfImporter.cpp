@@ -135,9 +135,51 @@ struct Importer {
         }
         if (img.width > kMaxImageDimension || img.height > kMaxImageDimension)
             return core::fail(fileName, field, "image " + std::to_string(source) + " is larger than 16384 on a side");
+        const TextureSampler sampler = textureSampler(model.textures[std::size_t(index)].sampler, field);
+        char samplerKey[32];
+        std::snprintf(samplerKey, sizeof samplerKey, "#s%d%d%d%d%d%d", int(sampler.wrapS), int(sampler.wrapT), sampler.magLinear,
+                      sampler.minLinear, sampler.mipmaps, sampler.mipLinear);
+        // Decoded once per image and sampler (the same image under two samplers is two textures).
+        if (TextureHandle known = assets.findTexture(canonicalFile + "#image" + std::to_string(source) + samplerKey, cs)) return known;
         DecodedImage decoded = toRgba(img);
-        return assets.addTexture(std::move(decoded.rgba8), cs, canonicalFile + "#image" + std::to_string(source),
-                                 std::move(decoded.rgba16));
+        return assets.addTexture(std::move(decoded.rgba8), cs, canonicalFile + "#image" + std::to_string(source) + samplerKey,
+                                 std::move(decoded.rgba16), sampler);
+    }
+
+    // glTF sampler `index` (-1: none, which leaves filtering to the renderer: repeat, trilinear).
+    TextureSampler textureSampler(int index, const std::string& field) {
+        TextureSampler s;
+        if (index < 0) return s;
+        if (std::size_t(index) >= model.samplers.size()) {
+            warn(field + ": sampler " + std::to_string(index) + " does not exist; using repeat and trilinear filtering");
+            return s;
+        }
+        const tinygltf::Sampler& g = model.samplers[std::size_t(index)];
+        const std::string at = "samplers/" + std::to_string(index);
+        auto wrap = [&](int mode, const char* name) {
+            switch (mode) {
+                case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureSampler::Wrap::Repeat;
+                case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureSampler::Wrap::ClampToEdge;
+                case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return TextureSampler::Wrap::MirroredRepeat;
+                default:
+                    warn(at + "/" + name + ": unknown wrap mode " + std::to_string(mode) + "; using REPEAT");
+                    return TextureSampler::Wrap::Repeat;
+            }
+        };
+        s.wrapS = wrap(g.wrapS, "wrapS");
+        s.wrapT = wrap(g.wrapT, "wrapT");
+        if (g.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) s.magLinear = false;
+        switch (g.minFilter) {
+            case -1: break;  // unspecified
+            case TINYGLTF_TEXTURE_FILTER_NEAREST: s.minLinear = false; s.mipmaps = false; break;
+            case TINYGLTF_TEXTURE_FILTER_LINEAR: s.mipmaps = false; break;
+            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: s.minLinear = false; s.mipLinear = false; break;
+            case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: s.mipLinear = false; break;
+            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: s.minLinear = false; break;
+            case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: break;
+            default: warn(at + "/minFilter: unknown filter " + std::to_string(g.minFilter) + "; using trilinear");
+        }
+        return s;
     }
 
     // texCoord and KHR_texture_transform of one textureInfo. Bad values warn and fall back to the default, so a

@@ -141,6 +141,18 @@ void TextureCube::generateMipmaps() {
     if (name_) glGenerateTextureMipmap(name_.get());
 }
 
+void Texture2D::setSampling(Wrap s, Wrap t, bool magLinear, bool minLinear, bool mipmaps, bool mipLinear) {
+    if (!name_) return;
+    auto wrap = [](Wrap w) { return w == Wrap::Repeat ? GL_REPEAT : w == Wrap::ClampToEdge ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT; };
+    glTextureParameteri(name_.get(), GL_TEXTURE_WRAP_S, wrap(s));
+    glTextureParameteri(name_.get(), GL_TEXTURE_WRAP_T, wrap(t));
+    glTextureParameteri(name_.get(), GL_TEXTURE_MAG_FILTER, magLinear ? GL_LINEAR : GL_NEAREST);
+    const GLint minFilter = !mipmaps ? (minLinear ? GL_LINEAR : GL_NEAREST)
+                            : minLinear ? (mipLinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST)
+                                        : (mipLinear ? GL_NEAREST_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_NEAREST);
+    glTextureParameteri(name_.get(), GL_TEXTURE_MIN_FILTER, minFilter);
+}
+
 std::vector<float> Texture2D::readDepth() const {
     std::vector<float> out(std::size_t(width_) * std::size_t(height_));
     if (!name_) return out;

@@ -97,6 +97,19 @@ TEST(GltfImportTest, TextureTransformsAndUvSetsAreImported) {
     EXPECT_TRUE(offset);
     EXPECT_TRUE(rotation);
     EXPECT_TRUE(all);
+    // The six transformed quads' textures use sampler 0: clamp to edge, linear, no mipmaps.
+    int clamped = 0;
+    tt->registry.each<ecs::Material>([&](ecs::Entity, const ecs::Material& m) {
+        const content::TextureAsset* t = tt->assets.texture(m.baseColorTexture);
+        ASSERT_TRUE(t);
+        if (m.baseColorTransform.isDefault()) return;
+        EXPECT_EQ(t->sampler.wrapS, content::TextureSampler::Wrap::ClampToEdge);
+        EXPECT_EQ(t->sampler.wrapT, content::TextureSampler::Wrap::ClampToEdge);
+        EXPECT_TRUE(t->sampler.magLinear && t->sampler.minLinear);
+        EXPECT_FALSE(t->sampler.mipmaps);
+        ++clamped;
+    });
+    EXPECT_EQ(clamped, 6);
 }
 
 TEST(GltfImportTest, EveryPrimitiveModeImportsOrIsSkippedWithAWarning) {

@@ -24,6 +24,7 @@ void expectSameTexture(const content::AssetCache& a, TextureHandle ha, const con
     EXPECT_EQ(ta->colorSpace, tb->colorSpace) << slot;
     EXPECT_EQ(ta->image.width, tb->image.width) << slot;
     EXPECT_EQ(ta->image.pixels, tb->image.pixels) << slot << " pixels (PNG is lossless)";
+    EXPECT_TRUE(ta->sampler == tb->sampler) << slot << " sampler";
 }
 
 void expectSameScene(const std::vector<ecs::Entity>& ea, ecs::Registry& ra, const content::AssetCache& aa,

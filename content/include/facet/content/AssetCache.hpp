@@ -32,6 +32,19 @@ struct MeshAsset {
     mutable std::shared_ptr<const MeshTopology> topology;  // computed on first request (AssetCache::topology)
 };
 
+// How a texture is sampled (glTF 2.0 sampler: wrapS/wrapT, magFilter/minFilter). The default is what Facet uses
+// for textures without one: repeat, trilinear.
+struct TextureSampler {
+    enum class Wrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+    Wrap wrapS = Wrap::Repeat;
+    Wrap wrapT = Wrap::Repeat;
+    bool magLinear = true;
+    bool minLinear = true;
+    bool mipmaps = true;     // minification reads the mip chain
+    bool mipLinear = true;   // and blends between its levels
+    friend bool operator==(const TextureSampler&, const TextureSampler&) = default;
+};
+
 struct TextureAsset {
     std::filesystem::path file;  // canonical path (kept for placeholders too, so saving keeps the reference)
     ColorSpace colorSpace = ColorSpace::Srgb;
@@ -42,6 +55,7 @@ struct TextureAsset {
     std::vector<float> pixelsFloat;
     bool placeholder = false;  // the file was missing or unreadable: `image` is the magenta/black checker
     std::optional<ProceduralTexture> procedural;  // set when generated from parameters (then `file` is empty)
+    TextureSampler sampler;
 };
 
 class AssetCache {
@@ -55,13 +69,15 @@ public:
     MeshHandle addMesh(MeshData data);
     // The mesh registered under `key` (e.g. "/abs/model.glb#mesh0/1"), if any: importers share meshes this way.
     MeshHandle findMesh(const std::string& key) const;
+    // The texture addTexture() registered under `key` and colour space, or a null handle.
+    TextureHandle findTexture(const std::string& key, ColorSpace colorSpace) const;
     MeshHandle addMesh(MeshData data, const std::string& key);
     // Generates (once per parameter set and colour space) a procedural texture; errors name `field`.
     core::Expected<TextureHandle> proceduralTexture(const ProceduralTexture& params, ColorSpace colorSpace,
                                                     const std::string& field = "texture");
     // Registers a decoded image under `key` (e.g. "model.glb#image3"); the same key returns the same handle.
     TextureHandle addTexture(ImageRgba8 image, ColorSpace colorSpace, const std::string& key,
-                             std::vector<std::uint16_t> pixels16 = {});
+                             std::vector<std::uint16_t> pixels16 = {}, const TextureSampler& sampler = {});
 
     const MeshAsset* mesh(MeshHandle h) const;
     // The mesh's welded topology, computed once and cached with the asset; null for a stale handle.

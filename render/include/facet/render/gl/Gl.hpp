@@ -61,6 +61,9 @@ public:
     std::vector<float> readRgbaF(int level = 0) const;
     std::vector<float> readDepth() const;  // depth textures: level 0, bottom row first
     void generateMipmaps();
+    // Sampling state (glTF samplers): wrap per axis and the filters, replacing what create() set.
+    enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+    void setSampling(Wrap s, Wrap t, bool magLinear, bool minLinear, bool mipmaps, bool mipLinear);
     int width() const { return width_; }
     int height() const { return height_; }
     Format format() const { return format_; }
