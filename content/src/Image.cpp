@@ -116,10 +116,10 @@ core::Expected<DecodedRgba<T>> decodeRgba(OIIO::ImageInput& in, const std::files
 }
 }  // namespace
 
-core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
-    auto opened = openImage(path);
-    if (!opened) return std::unexpected(opened.error());
-    auto decoded = decodeRgba(**opened, path, OIIO::TypeDesc::FLOAT, 1.0f);
+namespace {
+// Float RGBA from an open image; a non-finite texel is an error naming it.
+core::Expected<ImageRgbaF> decodeFloat(OIIO::ImageInput& in, const std::filesystem::path& path) {
+    auto decoded = decodeRgba(in, path, OIIO::TypeDesc::FLOAT, 1.0f);
     if (!decoded) return std::unexpected(decoded.error());
     ImageRgbaF image{decoded->width, decoded->height, std::move(decoded->pixels)};
     const std::size_t width = std::size_t(image.width);
@@ -128,6 +128,13 @@ core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
             return core::fail(path.string(), "texel " + std::to_string(i / 4 % width) + "," + std::to_string(i / 4 / width),
                               "non-finite value");
     return image;
+}
+}  // namespace
+
+core::Expected<ImageRgbaF> readImageRgbaF(const std::filesystem::path& path) {
+    auto opened = openImage(path);
+    if (!opened) return std::unexpected(opened.error());
+    return decodeFloat(**opened, path);
 }
 
 core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path) {
@@ -139,15 +146,15 @@ core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path)
     const bool isFloat = base == OIIO::TypeDesc::HALF || base == OIIO::TypeDesc::FLOAT || base == OIIO::TypeDesc::DOUBLE;
     const bool is8 = base == OIIO::TypeDesc::UINT8 || base == OIIO::TypeDesc::INT8;
     if (is8) {
-        auto img = readImageRgba8(path);
-        if (!img) return std::unexpected(img.error());
-        return TextureImage{std::move(*img), {}, {}};
+        auto decoded = decodeRgba(*in, path, OIIO::TypeDesc::UINT8, std::uint8_t(255));
+        if (!decoded) return std::unexpected(decoded.error());
+        return TextureImage{{decoded->width, decoded->height, std::move(decoded->pixels)}, {}, {}};
     }
     const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
     TextureImage out;
     out.rgba8 = {spec.width, spec.height, std::vector<std::uint8_t>(texels * 4)};
     if (isFloat) {
-        auto image = readImageRgbaF(path);
+        auto image = decodeFloat(*in, path);  // the file is open already: decode it, do not open it again
         if (!image) return std::unexpected(image.error());
         out.rgbaF = std::move(image->pixels);
         for (std::size_t i = 0; i < out.rgbaF.size(); ++i)

@@ -75,7 +75,7 @@ const gl::Texture2D* GpuAssets::texture(TextureHandle handle, const content::Ass
         std::vector<float> linear(texels * 4);
         for (std::size_t i = 0; i < linear.size(); ++i) {
             const float c = float(asset->pixels16[i]) / 65535.0f;
-            linear[i] = i % 4 == 3 ? c : (c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f));
+            linear[i] = i % 4 == 3 ? c : content::srgbToLinear(c);
         }
         t = gl::Texture2D::create(w, h, gl::Format::Rgba16F, levels, sampler);
         t.uploadRgbaF(linear.data());

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include <facet/content/AssetCache.hpp>
+#include <facet/content/Image.hpp>
 #include <facet/render/gl/Gl.hpp>
 
 namespace facet::render {

@@ -293,7 +293,6 @@ LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world)
     const bool clustered = s.settings.path != RenderPath::Forward;
     LightEvaluationStats out;
     double evaluated = 0.0, exact = 0.0;
-    const float ratio = grid.farPlane / grid.nearPlane;
     for (int y = 0; y < t.height; ++y)
         for (int x = 0; x < t.width; ++x) {
             const float d = depth[std::size_t(y) * std::size_t(t.width) + std::size_t(x)];
@@ -301,11 +300,7 @@ LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world)
             const float distance = world.camera.projection[3][2] / d;
             const float ndcX = (float(x) + 0.5f) / float(t.width) * 2.0f - 1.0f, ndcY = (float(y) + 0.5f) / float(t.height) * 2.0f - 1.0f;
             const vec3 p(ndcX * distance / world.camera.projection[0][0], ndcY * distance / world.camera.projection[1][1], -distance);
-            const auto tileX = std::min(std::uint32_t(x / grid.tileSize), grid.tilesX - 1);
-            const auto tileY = std::min(std::uint32_t(y / grid.tileSize), grid.tilesY - 1);
-            const float sl = std::log(std::max(distance, grid.nearPlane) / grid.nearPlane) / std::log(ratio) * float(grid.slices);
-            const auto slice = std::min(std::uint32_t(std::max(sl, 0.0f)), grid.slices - 1);
-            const auto& list = lists[grid.index(tileX, tileY, slice)];
+            const auto& list = lists[clusters::clusterAt(grid, float(x) + 0.5f, float(y) + 0.5f, distance)];
             std::size_t reaching = sets.global.size();
             for (std::uint32_t i : list) reaching += clusters::lightReaches(world.lights[i], world.camera.view, p);
             exact += double(reaching);

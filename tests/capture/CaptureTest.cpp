@@ -123,21 +123,13 @@ TEST(CaptureSelfTest, ComparisonDetectsASinglePixelChangeAboveThreshold) {
 
 #include <facet/content/GltfExporter.hpp>
 
+#include "RenderScene.hpp"
 #include "TempDir.hpp"
 
 // The showcase written to glTF and read back renders the same frame as the showcase itself: the exporter keeps
 // hierarchy, transforms, meshes, materials (incl. emissive strength), lights and the physical camera.
 TEST_F(CaptureSelfTestGl, ShowcaseThroughGlbRendersTheSameFrame) {
-    auto renderScene = [](runtime::Engine& engine) {
-        render::RendererSettings settings;
-        settings.width = 160;
-        settings.height = 90;
-        auto renderer = render::Renderer::create(settings);
-        EXPECT_TRUE(renderer);
-        auto result = runtime::renderFrames(engine, **renderer, {});
-        EXPECT_TRUE(result);
-        return result->color;
-    };
+    auto renderScene = [](runtime::Engine& engine) { return test::renderScene(engine, test::sized(160, 90)).color; };
     runtime::Engine original;
     ASSERT_TRUE(original.loadScene("showcase"));
     test::TempDir dir;

@@ -35,6 +35,13 @@ Grid makeGrid(int width, int height, const ClusterSettings& settings, const Rend
     return g;
 }
 
+std::uint32_t clusterAt(const Grid& g, float x, float y, float d) {
+    const auto tileX = std::min(std::uint32_t(std::max(x, 0.0f) / float(g.tileSize)), g.tilesX - 1);
+    const auto tileY = std::min(std::uint32_t(std::max(y, 0.0f) / float(g.tileSize)), g.tilesY - 1);
+    const float s = std::log(std::max(d, g.nearPlane) / g.nearPlane) / std::log(g.farPlane / g.nearPlane) * float(g.slices);
+    return g.index(tileX, tileY, std::min(std::uint32_t(std::max(s, 0.0f)), g.slices - 1));
+}
+
 Aabb clusterBounds(const Grid& g, const mat4& projection, std::uint32_t x, std::uint32_t y, std::uint32_t z) {
     // Slice k spans view distances near * (far / near)^(k / slices) .. ^((k + 1) / slices).
     const float ratio = g.farPlane / g.nearPlane;

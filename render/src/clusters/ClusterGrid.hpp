@@ -40,6 +40,10 @@ LightSets splitLights(const std::vector<GpuLight>& lights);
 Grid makeGrid(int width, int height, const ClusterSettings& settings, const RenderCamera& camera,
               const std::vector<GpuLight>& lights, const LightSets& sets);
 
+// The cluster of window position (x, y) (pixels, origin bottom-left) at view distance `d`: the CPU mirror of
+// clusterOf() in include/clusters.glsl.
+std::uint32_t clusterAt(const Grid& grid, float x, float y, float d);
+
 // View-space bounds of cluster (x, y, z).
 Aabb clusterBounds(const Grid& grid, const mat4& projection, std::uint32_t x, std::uint32_t y, std::uint32_t z);
 

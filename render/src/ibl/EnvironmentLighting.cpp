@@ -19,7 +19,7 @@ std::vector<float> linearTexels(const content::TextureAsset& t) {
     const bool srgb = t.colorSpace == content::ColorSpace::Srgb;
     for (std::size_t i = 0; i < out.size(); ++i) {
         const float c = t.pixels16.empty() ? float(t.image.pixels[i]) / 255.0f : float(t.pixels16[i]) / 65535.0f;
-        out[i] = (!srgb || i % 4 == 3) ? c : (c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f));
+        out[i] = (!srgb || i % 4 == 3) ? c : content::srgbToLinear(c);
     }
     return out;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <facet/content/AssetCache.hpp>
+#include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
 #include <facet/render/IblSettings.hpp>
 #include <facet/render/RenderWorld.hpp>

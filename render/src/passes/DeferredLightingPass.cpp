@@ -9,9 +9,7 @@ core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBuff
     auto cached = programs_.find(key);
     if (cached == programs_.end()) {
         std::vector<std::string> defines;
-        if (lightBits & kPointLights) defines.emplace_back("HAS_POINT_LIGHTS");
-        if (lightBits & kSpotLights) defines.emplace_back("HAS_SPOT_LIGHTS");
-        if (lightBits & kDirectionalLights) defines.emplace_back("HAS_DIRECTIONAL_LIGHTS");
+        appendLightKindDefines(lightBits, defines);
         if (key & kIblBit) defines.emplace_back("HAS_IBL");
         if (key & kLambertBit) defines.emplace_back("DEBUG_LAMBERT");
         defines.emplace_back("CLUSTERED");

@@ -32,6 +32,16 @@ enum VariantBit : std::uint32_t {
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
+}  // namespace
+
+void appendLightKindDefines(std::uint32_t bits, std::vector<std::string>& defines) {
+    if (bits & kPointLights) defines.emplace_back("HAS_POINT_LIGHTS");
+    if (bits & kSpotLights) defines.emplace_back("HAS_SPOT_LIGHTS");
+    if (bits & kDirectionalLights) defines.emplace_back("HAS_DIRECTIONAL_LIGHTS");
+}
+
+namespace {
+
 std::uint32_t variantBits(const RenderMaterial& m, const MaterialTextures& t, DebugView debug, bool ibl) {
     return (t.baseColor ? kBaseColorMap : 0u) | (t.metallicRoughness ? kMetallicRoughnessMap : 0u) |
            (t.normal ? kNormalMap : 0u) | (t.emissive ? kEmissiveMap : 0u) |
@@ -45,12 +55,11 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kNormalMap, "HAS_NORMAL_MAP"},        {kEmissiveMap, "HAS_EMISSIVE_MAP"},
         {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
-        {kPointLights, "HAS_POINT_LIGHTS"},    {kSpotLights, "HAS_SPOT_LIGHTS"},
-        {kDirectionalLights, "HAS_DIRECTIONAL_LIGHTS"}, {kClustered, "CLUSTERED"},
-        {kSpecularAa, "SPECULAR_AA"}};
+        {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
+    appendLightKindDefines(bits, d);
     return d;
 }
 

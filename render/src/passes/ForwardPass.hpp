@@ -3,6 +3,7 @@
 // alpha-masked geometry front-to-back by shader variant, then alpha-blended geometry back-to-front without
 // depth writes. Every fragment loops over every light (the reference path that later paths must match).
 #include <cstdint>
+#include <string>
 #include <vector>
 #include <unordered_map>
 
@@ -15,6 +16,8 @@ namespace facet::render {
 // Variant bits of the forward shader that depend on the frame (light kinds present) rather than the material.
 inline constexpr std::uint32_t kPointLights = 1u << 8, kSpotLights = 1u << 9, kDirectionalLights = 1u << 10,
                                kClustered = 1u << 11;
+// The HAS_*_LIGHTS defines (lighting.glsl) for the light-kind bits in `bits`, shared by every lit pass.
+void appendLightKindDefines(std::uint32_t bits, std::vector<std::string>& defines);
 
 class ForwardPass {
 public:

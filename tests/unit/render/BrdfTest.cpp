@@ -8,6 +8,7 @@
 #include <facet/render/ShaderLibrary.hpp>
 #include <facet/render/gl/Gl.hpp>
 
+#include "ComputeProbe.hpp"
 #include "GlTestContext.hpp"
 
 using namespace facet;
@@ -38,20 +39,8 @@ TEST_F(BrdfTest, GpuMatchesReferenceEverywhereIncludingHardCases) {
                     }
     ASSERT_GT(samples.size(), 500u);
 
-    render::ShaderLibrary shaders;
-    static constexpr std::string_view kProbe[] = {"debug/brdf_probe.comp"};
-    auto program = shaders.program(kProbe);
-    ASSERT_TRUE(program) << program.error().toString();
-    auto in = render::gl::Buffer::create(samples.size() * sizeof(ProbeSample), samples.data(), false);
-    auto out = render::gl::Buffer::create(samples.size() * 2 * sizeof(vec4), nullptr, false);
-    render::gl::bindStorageBuffer(0, in);
-    render::gl::bindStorageBuffer(1, out);
-    (*program)->use();
-    (*program)->set(0, std::uint32_t(samples.size()));
-    render::gl::dispatchCompute(std::uint32_t((samples.size() + 63) / 64), 1, 1);
-    render::gl::storageBarrier();
-    std::vector<vec4> results(samples.size() * 2);
-    out.read(0, results.size() * sizeof(vec4), results.data());
+    const std::vector<vec4> results = test::runComputeProbe("debug/brdf_probe.comp", samples, 2);
+    ASSERT_EQ(results.size(), samples.size() * 2);
 
     std::size_t checked = 0;
     double worstRelative = 0.0;

@@ -107,16 +107,11 @@ TEST_F(ClusterTest, GpuListsMatchTheCpuCullingAndAreConservative) {
 TEST_F(ClusterTest, OverflowingClustersAreCountedNotSilent) {
     runtime::Engine engine;
     buildLightField(engine, 200, 11);
-    render::RendererSettings settings;
-    settings.width = 160;
-    settings.height = 90;
-    settings.path = render::RenderPath::ForwardPlus;
+    render::RendererSettings settings = test::sized(160, 90, render::RenderPath::ForwardPlus);
     settings.clusters.maxLightsPerCluster = 2;
-    auto renderer = render::Renderer::create(settings);
-    ASSERT_TRUE(renderer);
-    auto result = runtime::renderFrames(engine, **renderer, {});
-    ASSERT_TRUE(result) << result.error().toString();
-    const render::FrameStats& s = result->frames.back();
+    const runtime::SceneRenderResult result = test::renderScene(engine, settings);
+    ASSERT_FALSE(result.frames.empty());
+    const render::FrameStats& s = result.frames.back();
     EXPECT_GT(s.clustersOverflowing, 0u);
     EXPECT_GT(s.clusterDroppedEntries, 0u);
     EXPECT_LE(s.clusterEntries, s.clusters * 2u);

@@ -13,6 +13,7 @@
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
+#include "RenderScene.hpp"
 #include "TempDir.hpp"
 #include "ibl/EnvironmentLighting.hpp"
 
@@ -183,16 +184,10 @@ content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, int siz
     ecs::Environment env;
     env.zenith = env.horizon = env.ground = vec3(1.0f);
     r.emplace<ecs::Environment>(r.create(), env);
-    render::RendererSettings settings;
-    settings.width = settings.height = size;
-    auto renderer = render::Renderer::create(settings);
-    EXPECT_TRUE(renderer) << renderer.error().toString();
     runtime::SceneRenderOptions options;
     options.readHdr = true;
     options.ev100Override = 0.0f;
-    auto result = runtime::renderFrames(engine, **renderer, options);
-    EXPECT_TRUE(result) << result.error().toString();
-    return std::move(result->hdr);
+    return test::renderScene(engine, test::sized(size, size), options).hdr;
 }
 }  // namespace
 
@@ -229,15 +224,12 @@ TEST_F(IblTest, SecondStartLoadsTheBakeFromTheDiskCache) {
     auto renderOnce = [&](bool expectCached) {
         runtime::Engine engine;
         EXPECT_TRUE(engine.loadScene("showcase"));
-        render::RendererSettings settings;
-        settings.width = 64;
-        settings.height = 36;
+        render::RendererSettings settings = test::sized(64, 36);
         settings.ibl.cacheDirectory = dir / "ibl";
-        auto renderer = render::Renderer::create(settings);
-        auto result = runtime::renderFrames(engine, **renderer, {});
-        EXPECT_TRUE(result) << result.error().toString();
-        EXPECT_EQ(result->frames.front().environmentFromCache, expectCached);
-        return result->color;
+        auto result = test::renderScene(engine, settings);
+        EXPECT_FALSE(result.frames.empty());
+        EXPECT_EQ(!result.frames.empty() && result.frames.front().environmentFromCache, expectCached);
+        return result.color;
     };
     const auto baked = renderOnce(false);
     ASSERT_EQ(std::distance(fs::directory_iterator(dir / "ibl"), fs::directory_iterator{}), 1);

@@ -122,8 +122,8 @@ TEST_F(StabilityTest, ZeroLengthNormalMapTexelsKeepTheGeometricNormal) {
 
 TEST_F(StabilityTest, BrightEmissionPlusLightingStaysFiniteOnEveryPath) {
     // Emission and lighting both at the fp16 ceiling: deferred adds them by blending, forward in the shader.
-    // (llvmpipe saturates an out-of-range fp16 blend result instead of producing Inf, so there this guards the
-    // shader clamps only on drivers that follow IEEE conversion.)
+    // llvmpipe saturates an out-of-range fp16 blend at 65504 rather than producing Inf, so the test also checks
+    // that no pre-exposed value exceeds the 64512 ceiling the shaders promise (which only the clamps guarantee).
     for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
         runtime::Engine engine;
         auto& r = engine.registry();
@@ -140,6 +140,13 @@ TEST_F(StabilityTest, BrightEmissionPlusLightingStaysFiniteOnEveryPath) {
         runtime::SceneRenderOptions options;
         options.readHdr = true;
         options.ev100Override = -4.0f;
-        expectFinite(test::renderScene(engine, test::sized(32, 18, path), options).hdr);
+        const content::ImageRgbaF hdr = test::renderScene(engine, test::sized(32, 18, path), options).hdr;
+        expectFinite(hdr);
+        const float exposure = 1.0f / (1.2f * std::exp2(-4.0f));  // readHdr() undoes the pre-exposure
+        float brightest = 0.0f;
+        for (std::size_t i = 0; i < hdr.pixels.size(); ++i)
+            if (i % 4 != 3) brightest = std::max(brightest, hdr.pixels[i] * exposure);
+        EXPECT_LE(brightest, 64512.0f * 1.001f) << (path == render::RenderPath::Deferred ? "deferred" : "forward");
+        EXPECT_GT(brightest, 30000.0f) << "the scene does reach the ceiling";
     }
 }

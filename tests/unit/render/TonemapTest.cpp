@@ -8,6 +8,7 @@
 #include <facet/render/TonemapReference.hpp>
 #include <facet/render/gl/Gl.hpp>
 
+#include "ComputeProbe.hpp"
 #include "GlTestContext.hpp"
 
 using namespace facet;
@@ -30,20 +31,8 @@ TEST_F(TonemapTest, GpuCurvesMatchTheReference) {
     inputs.emplace_back(vec3(0.0f), 0.0f);
     inputs.emplace_back(vec3(64512.0f), 0.0f);  // the pre-exposed clamp
 
-    render::ShaderLibrary shaders;
-    static constexpr std::string_view kProbe[] = {"debug/tonemap_probe.comp"};
-    auto program = shaders.program(kProbe);
-    ASSERT_TRUE(program) << program.error().toString();
-    auto in = render::gl::Buffer::create(inputs.size() * sizeof(vec4), inputs.data(), false);
-    auto out = render::gl::Buffer::create(inputs.size() * 3 * sizeof(vec4), nullptr, false);
-    render::gl::bindStorageBuffer(0, in);
-    render::gl::bindStorageBuffer(1, out);
-    (*program)->use();
-    (*program)->set(0, std::uint32_t(inputs.size()));
-    render::gl::dispatchCompute(std::uint32_t((inputs.size() + 63) / 64), 1, 1);
-    render::gl::storageBarrier();
-    std::vector<vec4> results(inputs.size() * 3);
-    out.read(0, results.size() * sizeof(vec4), results.data());
+    const std::vector<vec4> results = test::runComputeProbe("debug/tonemap_probe.comp", inputs, 3);
+    ASSERT_EQ(results.size(), inputs.size() * 3);
 
     double worst = 0.0;
     for (std::size_t i = 0; i < inputs.size(); ++i)

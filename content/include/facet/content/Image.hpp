@@ -1,5 +1,6 @@
 #pragma once
 // Images in memory and on disk through OpenImageIO. Pixels are stored top row first.
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -21,6 +22,11 @@ struct ImageRgbaF {
     int height = 0;
     std::vector<float> pixels;  // width * height * 4
 };
+
+// IEC 61966-2-1 sRGB decoding of one stored value in [0, 1] to linear.
+inline float srgbToLinear(float encoded) {
+    return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+}
 
 // Largest width or height accepted from a file or a request (keeps absurd sizes from allocating gigabytes).
 inline constexpr int kMaxImageDimension = 16384;

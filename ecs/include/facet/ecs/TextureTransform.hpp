@@ -23,11 +23,6 @@ struct TextureTransform {
         row0 = vec3(c * scale.x, s * scale.y, offset.x);
         row1 = vec3(-s * scale.x, c * scale.y, offset.y);
     }
-    vec2 apply(vec2 uv) const {
-        vec3 r0, r1;
-        rows(r0, r1);
-        return {r0.x * uv.x + r0.y * uv.y + r0.z, r1.x * uv.x + r1.y * uv.y + r1.z};
-    }
     bool isDefault() const { return *this == TextureTransform{}; }
     friend bool operator==(const TextureTransform&, const TextureTransform&) = default;
 };
