@@ -40,15 +40,26 @@ core::Expected<void> validateMesh(const MeshData& mesh, const std::string& name)
     return {};
 }
 
+namespace {
+float cornerAngle(const vec3& toB, const vec3& toC) {
+    const float lb = glm::length(toB), lc = glm::length(toC);
+    if (!(lb > 0.0f && lc > 0.0f)) return 0.0f;
+    return std::acos(std::clamp(glm::dot(toB, toC) / (lb * lc), -1.0f, 1.0f));
+}
+
+}  // namespace
+
 void computeNormals(MeshData& mesh) {
     mesh.normals.assign(mesh.positions.size(), vec3(0.0f));
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-        // The cross product's length is twice the triangle area: summing it weights by area.
+        // The cross product's length is twice the triangle area (area weighting); each corner also weighs it by
+        // the triangle's angle there (Thurmer and Wuthrich 1998), so a face split into more triangles at a
+        // vertex does not pull that vertex's normal towards itself.
         const vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
-        mesh.normals[a] += n;
-        mesh.normals[b] += n;
-        mesh.normals[c] += n;
+        mesh.normals[a] += n * cornerAngle(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        mesh.normals[b] += n * cornerAngle(mesh.positions[c] - mesh.positions[b], mesh.positions[a] - mesh.positions[b]);
+        mesh.normals[c] += n * cornerAngle(mesh.positions[a] - mesh.positions[c], mesh.positions[b] - mesh.positions[c]);
     }
     for (vec3& n : mesh.normals) {
         const float len = glm::length(n);
@@ -60,12 +71,6 @@ namespace {
 vec3 anyOrthogonal(const vec3& n) {
     const vec3 axis = std::abs(n.x) < 0.9f ? vec3(1.0f, 0.0f, 0.0f) : vec3(0.0f, 1.0f, 0.0f);
     return glm::normalize(glm::cross(axis, n));
-}
-
-float cornerAngle(const vec3& toB, const vec3& toC) {
-    const float lb = glm::length(toB), lc = glm::length(toC);
-    if (!(lb > 0.0f && lc > 0.0f)) return 0.0f;
-    return std::acos(std::clamp(glm::dot(toB, toC) / (lb * lc), -1.0f, 1.0f));
 }
 
 // Appends a copy of vertex `i` (every attribute) and returns its index.

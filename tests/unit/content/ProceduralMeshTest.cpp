@@ -154,3 +154,17 @@ TEST(MeshDataTest, ValidateNamesTheBrokenArray) {
     m.indices.pop_back();
     EXPECT_EQ(content::validateMesh(m, "x").error().field, "indices");
 }
+
+TEST(MeshDataTest, GeneratedNormalsWeighFacesByAreaAndAngle) {
+    // A cube corner at the origin with its three unit faces: the x = 0 face as one triangle at the corner, the
+    // y = 0 and z = 0 faces as two triangles each meeting there. Area weighting alone would favour the split
+    // faces 2:1; weighting by the corner angle as well (90 degrees, or 45 + 45) makes the normal the diagonal.
+    MeshData m;
+    m.positions = {vec3(0), vec3(0, 1, 0), vec3(0, 0, 1),                  // x = 0 face: one triangle
+                   vec3(1, 0, 0), vec3(1, 0, 1),                             // y = 0 face: fan of two
+                   vec3(1, 1, 0)};                                           // z = 0 face: fan of two
+    m.indices = {0, 2, 1,  0, 3, 4, 0, 4, 2,  0, 1, 5, 0, 5, 3};
+    content::computeNormals(m);
+    const vec3 expected = -glm::normalize(vec3(1.0f));  // outward from the cube, which lies in +x +y +z
+    EXPECT_GT(glm::dot(m.normals[0], expected), 0.99999f) << m.normals[0].x << " " << m.normals[0].y << " " << m.normals[0].z;
+}

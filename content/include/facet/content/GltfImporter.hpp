@@ -5,7 +5,8 @@
 // is rejected). Each mesh primitive becomes an entity with MeshRenderer and Material under its node; triangle
 // strips and fans are converted to triangles, points and lines are skipped with a warning. Accessors are read
 // with bounds checks (strides, normalised integers, sparse accessors); indices past the vertex count and
-// non-finite positions are errors. Missing normals are generated (area-weighted), tangents from the UVs.
+// non-finite positions are errors. Missing normals are generated (area- and angle-weighted), tangents from the
+// UVs (MikkTSpace-style, see MeshData.hpp) unless the file has usable ones.
 // Cameras (perspective) become Camera, KHR_lights_punctual lights become Light in the same units. Materials:
 // metallic-roughness factors and textures, normal scale, occlusion strength, emissive (+ KHR_materials_emissive
 // _strength), alpha mode and cutoff, double-sided. An unsupported extension in extensionsRequired fails with its

@@ -32,7 +32,8 @@ struct MeshData {
 // Checks attribute array sizes, index range and finiteness. The error's field names the offending array.
 core::Expected<void> validateMesh(const MeshData& mesh, const std::string& name);
 
-// Area-weighted smooth normals from the triangles (replaces mesh.normals).
+// Smooth normals from the triangles, each face weighted by its area and by its angle at the vertex (replaces
+// mesh.normals).
 void computeNormals(MeshData& mesh);
 
 // Per-vertex tangents from the TEXCOORD_0 parameterisation with the defining properties of MikkTSpace
