@@ -70,10 +70,12 @@ constexpr const char* kInfoUsage =
     "Creates an OpenGL 4.5 core context and prints what it is and which platform created it.\n";
 
 constexpr const char* kConvertUsage =
-    "usage: facet convert SCENE -o OUT\n"
+    "usage: facet convert SCENE -o OUT [--separate-bin] [--reference-textures]\n"
     "SCENE is a built-in scene name, a .json scene or a .gltf/.glb model. OUT's extension picks the format:\n"
-    ".glb/.gltf (glTF 2.0 with embedded buffers and images) or .json (the native scene format). The write is\n"
-    "atomic: on failure any previous OUT is untouched.\n";
+    ".glb/.gltf (glTF 2.0 with embedded buffers and images) or .json (the native scene format). For .gltf,\n"
+    "--separate-bin writes the buffer to OUT's name with .bin, and --reference-textures references textures that\n"
+    "come from image files by relative URI instead of embedding them. Writes are atomic: on failure any previous\n"
+    "OUT is untouched.\n";
 
 constexpr const char* kBenchUsage =
     "usage: facet bench import FILE [--runs N]\n"
@@ -283,6 +285,7 @@ int runInfo(const std::vector<std::string>& args) {
 
 int runConvert(const std::vector<std::string>& args) {
     std::string scene, output;
+    content::GltfExportOptions gltfOptions;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i] == "-h" || args[i] == "--help") {
             std::fputs(kConvertUsage, stdout);
@@ -290,6 +293,10 @@ int runConvert(const std::vector<std::string>& args) {
         }
         if ((args[i] == "-o" || args[i] == "--output") && i + 1 < args.size()) {
             output = args[++i];
+        } else if (args[i] == "--separate-bin") {
+            gltfOptions.separateBinary = true;
+        } else if (args[i] == "--reference-textures") {
+            gltfOptions.referenceTextures = true;
         } else if (!args[i].empty() && args[i][0] == '-') {
             std::fprintf(stderr, "facet: error: %s: unknown option (see facet convert --help)\n", args[i].c_str());
             return 2;
@@ -342,7 +349,7 @@ int runConvert(const std::vector<std::string>& args) {
         return 1;
     }
     auto written = ext == ".json" ? content::saveScene(output, engine.registry(), engine.assets())
-                                  : content::exportGltf(output, engine.registry(), engine.assets());
+                                  : content::exportGltf(output, engine.registry(), engine.assets(), gltfOptions);
     if (!written) {
         printError(written.error());
         return 1;

@@ -2,6 +2,8 @@
 // float3 positions and normals, float4 tangents, float2 UVs (both sets) and uint32 indices, each in its own buffer view.
 #include <tiny_gltf.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cstring>
 #include <map>
@@ -18,6 +20,8 @@ namespace {
 struct Writer {
     const ecs::Registry& r;
     const AssetCache& assets;
+    bool referenceTextures = false;
+    std::filesystem::path outputDir;
     tinygltf::Model model;
     std::map<std::uint32_t, int> textureOf;  // texture asset index -> glTF texture
 
@@ -61,13 +65,18 @@ struct Writer {
         if (!t) return -1;
         if (auto it = textureOf.find(h.index); it != textureOf.end()) return it->second;
         tinygltf::Image img;
-        img.width = t->image.width;
-        img.height = t->image.height;
-        img.component = 4;
-        img.bits = 8;
-        img.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-        img.image = t->image.pixels;
-        img.mimeType = "image/png";
+        auto uri = referenceTextures && !t->procedural ? assets.uriFor(h, outputDir) : core::Expected<std::string>{};
+        if (referenceTextures && !t->procedural && uri) {
+            img.uri = *uri;  // keepUriImages() below leaves it as is instead of embedding pixels
+        } else {
+            img.width = t->image.width;
+            img.height = t->image.height;
+            img.component = 4;
+            img.bits = 8;
+            img.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+            img.image = t->image.pixels;
+            img.mimeType = "image/png";
+        }
         model.images.push_back(std::move(img));
         tinygltf::Texture tex;
         tex.source = int(model.images.size() - 1);
@@ -237,12 +246,23 @@ struct Writer {
     }
 };
 
+// tinygltf's image writer, except that an image with a URI is referenced, not written (it has no pixels).
+bool keepUriImages(const std::string* basepath, const std::string* filename, const tinygltf::Image* image, bool embed,
+                   std::string* outUri, void* user) {
+    if (!image->uri.empty()) return false;  // tinygltf then keeps image->uri
+    return tinygltf::WriteImageData(basepath, filename, image, embed, outUri, user);
+}
+
 }  // namespace
 
-core::Expected<void> exportGltf(const std::filesystem::path& file, const ecs::Registry& registry, const AssetCache& assets) {
+core::Expected<void> exportGltf(const std::filesystem::path& file, const ecs::Registry& registry, const AssetCache& assets,
+                                const GltfExportOptions& options) {
     const std::string ext = file.extension().string();
     if (ext != ".gltf" && ext != ".glb") return core::fail(file.string(), "", "expected a .gltf or .glb file name");
-    Writer w{registry, assets, {}, {}};
+    if (ext == ".glb" && (options.separateBinary || options.referenceTextures))
+        return core::fail(file.string(), "", "a .glb is self-contained: separate binaries and referenced textures need .gltf");
+    std::error_code ec;
+    Writer w{registry, assets, options.referenceTextures, std::filesystem::absolute(file, ec).parent_path(), {}, {}};
     w.model.asset.version = "2.0";
     w.model.asset.generator = "Facet";
     w.model.buffers.emplace_back();
@@ -271,10 +291,20 @@ core::Expected<void> exportGltf(const std::filesystem::path& file, const ecs::Re
     w.model.defaultScene = 0;
     if (w.model.buffers[0].data.empty()) w.model.buffers.clear();
     tinygltf::TinyGLTF writer;
+    writer.SetImageWriter(&keepUriImages, nullptr);
     std::ostringstream out;
     if (!writer.WriteGltfSceneToStream(&w.model, out, true, ext == ".glb"))
         return core::fail(file.string(), "", "tinygltf could not serialise the scene");
-    return core::writeFileAtomic(file, out.str());
+    if (!options.separateBinary || w.model.buffers.empty()) return core::writeFileAtomic(file, out.str());
+    // tinygltf's stream writer always embeds buffers: point buffer 0 at the .bin instead, written first so the
+    // .gltf never references a file that does not exist yet.
+    const std::filesystem::path bin = std::filesystem::path(file).replace_extension(".bin");
+    const std::vector<unsigned char>& data = w.model.buffers[0].data;
+    if (auto written = core::writeFileAtomic(bin, std::string_view(reinterpret_cast<const char*>(data.data()), data.size())); !written)
+        return written;
+    nlohmann::json doc = nlohmann::json::parse(out.str());
+    doc["buffers"][0] = {{"byteLength", data.size()}, {"uri", bin.filename().string()}};
+    return core::writeFileAtomic(file, doc.dump(2));
 }
 
 }  // namespace facet::content

@@ -4,8 +4,14 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include <facet/content/GltfExporter.hpp>
 #include <facet/content/GltfImporter.hpp>
+#include <facet/content/Image.hpp>
+#include <facet/content/SceneFormat.hpp>
+#include <facet/core/File.hpp>
+#include <facet/ecs/Hierarchy.hpp>
 #include <facet/ecs/Components.hpp>
 
 #include "TempDir.hpp"
@@ -100,10 +106,11 @@ TEST(GltfRoundTripTest, EverySampleModelSurvivesExportAndReimport) {
         content::AssetCache aa;
         auto first = content::importGltf(entry.path(), ra, aa);
         ASSERT_TRUE(first) << first.error().toString();
-        for (const char* container : {".glb", ".gltf"}) {
+        for (const std::string container : {".glb", ".gltf", ".gltf+bin"}) {
             SCOPED_TRACE(container);
-            const fs::path out = dir / ("model" + std::to_string(models) + container);
-            auto written = content::exportGltf(out, ra, aa);
+            const bool separate = container == ".gltf+bin";
+            const fs::path out = dir / ("model" + std::to_string(models) + (separate ? ".gltf" : container));
+            auto written = content::exportGltf(out, ra, aa, {.separateBinary = separate});
             ASSERT_TRUE(written) << written.error().toString();
             ecs::Registry rb;
             content::AssetCache ab;
@@ -123,4 +130,46 @@ TEST(GltfRoundTripTest, ExportRefusesOtherExtensionsAndNeverLeavesPartialFiles) 
     EXPECT_FALSE(content::exportGltf(dir / "scene.obj", r, assets));
     EXPECT_FALSE(content::exportGltf(dir / "missing-dir" / "scene.glb", r, assets));
     EXPECT_FALSE(fs::exists(dir / "missing-dir"));
+    EXPECT_FALSE(content::exportGltf(dir / "scene.glb", r, assets, {.separateBinary = true})) << "a .glb is one file";
+}
+
+TEST(GltfRoundTripTest, GltfWithSeparateBinaryAndReferencedTextures) {
+    // The materials test scene and its image files, copied so that the export sits beside its textures/.
+    test::TempDir dir;
+    const fs::path source = fs::path(FACET_SOURCE_DIR) / "tests/scenes";
+    fs::copy(source / "materials.json", dir / "materials.json");
+    fs::copy(source / "textures", dir / "textures", fs::copy_options::recursive);
+    ecs::Registry r;
+    content::AssetCache assets;
+    auto loaded = content::loadScene(dir / "materials.json", r, assets);
+    ASSERT_TRUE(loaded) << loaded.error().toString();
+    ecs::updateWorldTransforms(r);
+    ASSERT_TRUE(content::exportGltf(dir / "scene.gltf", r, assets, {.separateBinary = true, .referenceTextures = true}));
+    ASSERT_TRUE(fs::exists(dir / "scene.bin"));
+    const auto doc = nlohmann::json::parse(*core::readFile(dir / "scene.gltf"));
+    EXPECT_EQ(doc["buffers"][0]["uri"], "scene.bin");
+    EXPECT_EQ(doc["buffers"][0]["byteLength"].get<std::size_t>(), fs::file_size(dir / "scene.bin"));
+    std::size_t referenced = 0;
+    for (const auto& image : doc["images"]) {
+        const std::string uri = image.value("uri", "");
+        if (uri.starts_with("data:")) continue;  // procedural textures have no file and stay embedded
+        EXPECT_TRUE(uri.starts_with("textures/")) << uri;
+        EXPECT_TRUE(fs::exists(dir / uri)) << uri;
+        ++referenced;
+    }
+    EXPECT_GE(referenced, 4u) << "base colour, normal, metallic-roughness and mask images are files";
+    // Read back: every referenced texture has the pixels of the file it names.
+    ecs::Registry back;
+    content::AssetCache backAssets;
+    auto reimported = content::importGltf(dir / "scene.gltf", back, backAssets);
+    ASSERT_TRUE(reimported) << reimported.error().toString();
+    std::size_t checked = 0;
+    for (std::uint32_t i = 0; i < backAssets.textureCount(); ++i) {
+        const content::TextureAsset* t = backAssets.texture(TextureHandle{i, 0});
+        bool matched = false;
+        for (const auto& entry : fs::directory_iterator(dir / "textures"))
+            if (auto img = content::readImageRgba8(entry.path()); img && img->pixels == t->image.pixels) matched = true;
+        checked += matched;
+    }
+    EXPECT_GE(checked, referenced);
 }
