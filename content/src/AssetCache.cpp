@@ -56,17 +56,18 @@ core::Expected<MeshData> makeBuiltinMesh(std::string_view name) {
 }
 
 core::Expected<std::filesystem::path> AssetCache::resolve(std::string_view uri, const std::filesystem::path& contentRoot,
-                                                          const std::string& field) {
+                                                          const std::string& field, bool allowOutsideRoot) {
     const std::filesystem::path rel(uri);
     if (uri.empty()) return core::fail("", field, "empty asset path");
+    std::error_code ec;
+    if (allowOutsideRoot && rel.is_absolute()) return std::filesystem::weakly_canonical(rel, ec);
     if (rel.is_absolute()) return core::fail("", field, "asset path '" + std::string(uri) + "' must be relative");
     if (contentRoot.empty())
         return core::fail("", field, "asset '" + std::string(uri) + "' cannot be resolved: this scene has no directory");
-    std::error_code ec;
     const std::filesystem::path root = std::filesystem::weakly_canonical(contentRoot, ec);
     const std::filesystem::path full = std::filesystem::weakly_canonical(root / rel, ec);
     const auto [rootEnd, fullIt] = std::mismatch(root.begin(), root.end(), full.begin(), full.end());
-    if (rootEnd != root.end())
+    if (rootEnd != root.end() && !allowOutsideRoot)
         return core::fail("", field, "asset path '" + std::string(uri) + "' escapes the content root " + root.string());
     return full;
 }
@@ -79,7 +80,7 @@ core::Expected<MeshHandle> AssetCache::loadMesh(std::string_view uri, const std:
     if (builtin) {
         key = std::string(uri);
     } else {
-        auto resolved = resolve(uri, contentRoot, field);
+        auto resolved = resolve(uri, contentRoot, field, allowOutsideRoot_);
         if (!resolved) return std::unexpected(resolved.error());
         file = *resolved;
         key = file.string();
@@ -109,7 +110,7 @@ core::Expected<MeshHandle> AssetCache::loadMesh(std::string_view uri, const std:
 
 core::Expected<TextureHandle> AssetCache::loadTexture(std::string_view uri, const std::filesystem::path& contentRoot,
                                                            ColorSpace colorSpace, const std::string& field) {
-    auto resolved = resolve(uri, contentRoot, field);
+    auto resolved = resolve(uri, contentRoot, field, allowOutsideRoot_);
     if (!resolved) return std::unexpected(resolved.error());
     const std::string key = resolved->string() + (colorSpace == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textureByKey_.find(key); it != textureByKey_.end()) return TextureHandle{it->second, 0};

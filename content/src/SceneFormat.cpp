@@ -567,7 +567,7 @@ core::Expected<std::vector<ecs::Entity>> loadSceneFromText(std::string_view text
             e.field = field;
             return std::unexpected(std::move(e));
         };
-        auto path = AssetCache::resolve(instance->source, contentRoot, field);
+        auto path = AssetCache::resolve(instance->source, contentRoot, field, assets.allowsOutsideContentRoot());
         if (!path) return fail(path.error());
         auto imported = importGltf(*path, registry, assets);
         if (!imported) return fail(imported.error());

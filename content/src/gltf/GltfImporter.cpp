@@ -571,7 +571,8 @@ struct Importer {
 
 }  // namespace
 
-core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets) {
+core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets,
+                                      const GltfImportOptions& options) {
     Importer im{file, file.string(), std::filesystem::weakly_canonical(std::filesystem::absolute(file)).string(), {}, assets, {}, {}, {}};
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) return core::fail(file.string(), "", "file not found");
@@ -586,14 +587,18 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
     auto bytes = core::readFile(file, std::size_t(1) << 31);
     if (!bytes) return std::unexpected(bytes.error());
     const bool binary = bytes->size() >= 4 && std::memcmp(bytes->data(), "glTF", 4) == 0;
+    const std::string_view json(binary ? gltf::glbJsonChunk(std::string_view(bytes->data(), bytes->size()))
+                                       : std::string_view(bytes->data(), bytes->size()));
+    if (const std::string field = gltf::oversizedDataUri(json, options.maxDataUriBytes); !field.empty())
+        return core::fail(file.string(), field, "data URI larger than " + std::to_string(options.maxDataUriBytes) +
+                                                    " bytes; refused (store it in a .bin or image file)");
     const auto* data = reinterpret_cast<const unsigned char*>(bytes->data());
     const bool ok = binary ? loader.LoadBinaryFromMemory(&im.model, &err, &warn, data, unsigned(bytes->size()), root.string())
                            : loader.LoadASCIIFromString(&im.model, &err, &warn, bytes->data(), unsigned(bytes->size()), root.string());
     im.result.timings.decodeMs = decodeMs;
     im.result.timings.parseMs = msSince(parseStart) - decodeMs;
     if (!warn.empty()) im.warn(warn);
-    const std::string_view text(bytes->data(), bytes->size());
-    for (const std::string& problem : gltf::checkJsonTypes(binary ? gltf::glbJsonChunk(text) : text)) im.warn(problem);
+    for (const std::string& problem : gltf::checkJsonTypes(json)) im.warn(problem);
     if (!ok) {
         std::string message = err.empty() ? "not a valid glTF file" : err;
         while (!message.empty() && message.back() == '\n') message.pop_back();

@@ -154,6 +154,26 @@ std::vector<std::string> checkJsonTypes(std::string_view text) {
     return out;
 }
 
+std::string oversizedDataUri(std::string_view text, std::size_t maxBytes) {
+    // Cheap first: a document no longer than the limit cannot hold a longer URI (the common case skips parsing).
+    if (text.size() <= maxBytes) return {};
+    const json doc = json::parse(text.begin(), text.end(), nullptr, false);
+    if (doc.is_discarded() || !doc.is_object()) return {};
+    for (const char* array : {"buffers", "images"}) {
+        auto it = doc.find(array);
+        if (it == doc.end() || !it->is_array()) continue;
+        for (std::size_t i = 0; i < it->size(); ++i) {
+            const json& entry = (*it)[i];
+            if (!entry.is_object()) continue;
+            auto uri = entry.find("uri");
+            if (uri != entry.end() && uri->is_string() && uri->get_ref<const std::string&>().starts_with("data:") &&
+                uri->get_ref<const std::string&>().size() > maxBytes)
+                return std::string(array) + "/" + std::to_string(i) + "/uri";
+        }
+    }
+    return {};
+}
+
 std::string_view glbJsonChunk(std::string_view glb) {
     // GLB layout (glTF 2.0 section 4.4): 12-byte header, then chunk 0 = uint32 length, uint32 type "JSON", data.
     auto u32 = [&](std::size_t at) {

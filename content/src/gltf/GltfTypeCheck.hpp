@@ -14,6 +14,9 @@ namespace facet::content::gltf {
 // Unparseable JSON returns nothing: tinygltf reports that as an error itself.
 std::vector<std::string> checkJsonTypes(std::string_view text);
 
+// The JSON path ("buffers/0/uri") of the first buffer or image whose data URI is longer than `maxBytes`, or empty.
+std::string oversizedDataUri(std::string_view text, std::size_t maxBytes);
+
 // The JSON chunk of a binary glTF (empty when the header or chunk is malformed; tinygltf reports that).
 std::string_view glbJsonChunk(std::string_view glb);
 

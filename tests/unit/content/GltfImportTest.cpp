@@ -196,6 +196,15 @@ TEST(GltfImportTest, HostileSyntheticInputs) {
         EXPECT_EQ(im->result->meshes, 1u);
     }
     {
+        // Data URIs are bounded: the same file with a 32-byte limit is refused, naming the buffer.
+        ecs::Registry registry;
+        content::AssetCache assets;
+        auto bounded = content::importGltf(write("bounded.gltf", triangleGltf()), registry, assets, {.maxDataUriBytes = 32});
+        ASSERT_FALSE(bounded);
+        EXPECT_EQ(bounded.error().field, "buffers/0/uri");
+        EXPECT_EQ(registry.aliveCount(), 0u) << "nothing is created";
+    }
+    {
         auto im = import(write("toomany.gltf", triangleGltf("", 2147483647)));
         ASSERT_FALSE(im->result);
         EXPECT_NE(im->result.error().message.find("absurd"), std::string::npos) << im->result.error().toString();

@@ -285,3 +285,27 @@ TEST(SceneFormatTextureTest, AbsurdImageSizeIsAnErrorNotAPlaceholder) {
     EXPECT_NE(loaded.error().message.find("out of range"), std::string::npos) << loaded.error().toString();
     EXPECT_NE(loaded.error().message.find("huge.png"), std::string::npos) << loaded.error().toString();
 }
+
+TEST(SceneFormatTextureTest, PathsOutsideTheContentRootNeedTheExplicitAllowFlag) {
+    test::TempDir dir;
+    std::filesystem::create_directories(dir / "scene");
+    writeTinyPng(dir / "outside.png", 77);
+    test::writeText(dir / "scene" / "scene.json", R"({"version": 1, "entities": [{"components": {"Material": {
+        "baseColorTexture": "../outside.png"}}}]})");
+    ecs::Registry refused;
+    content::AssetCache strict;
+    auto denied = content::loadScene(dir / "scene" / "scene.json", refused, strict);
+    ASSERT_FALSE(denied);
+    EXPECT_EQ(denied.error().field, "/entities/0/components/Material/baseColorTexture");
+    EXPECT_NE(denied.error().message.find("escapes the content root"), std::string::npos) << denied.error().message;
+
+    ecs::Registry allowed;
+    content::AssetCache permissive;
+    permissive.setAllowOutsideContentRoot(true);
+    auto loaded = content::loadScene(dir / "scene" / "scene.json", allowed, permissive);
+    ASSERT_TRUE(loaded) << loaded.error().toString();
+    const content::TextureAsset* t = permissive.texture(allowed.get<ecs::Material>(loaded->front()).baseColorTexture);
+    ASSERT_TRUE(t);
+    EXPECT_FALSE(t->placeholder);
+    EXPECT_EQ(t->image.pixels[0], 77);
+}

@@ -91,11 +91,18 @@ public:
     core::Expected<std::string> uriFor(MeshHandle h, const std::filesystem::path& sceneDir) const;
     core::Expected<std::string> uriFor(TextureHandle h, const std::filesystem::path& sceneDir) const;
 
-    // Resolves a relative URI under `contentRoot`, refusing absolute paths and escapes.
+    // Resolves a relative URI under `contentRoot`, refusing absolute paths and escapes (`..` out of the root)
+    // unless `allowOutsideRoot`.
     static core::Expected<std::filesystem::path> resolve(std::string_view uri, const std::filesystem::path& contentRoot,
-                                                         const std::string& field);
+                                                         const std::string& field, bool allowOutsideRoot = false);
+
+    // Lets scene assets (meshes, textures, SceneInstance models) name files outside their content root, by
+    // absolute path or `..`. Off by default: a scene from elsewhere should not read arbitrary files.
+    void setAllowOutsideContentRoot(bool allow) { allowOutsideRoot_ = allow; }
+    bool allowsOutsideContentRoot() const { return allowOutsideRoot_; }
 
 private:
+    bool allowOutsideRoot_ = false;
     std::vector<MeshAsset> meshes_;
     std::vector<TextureAsset> textures_;
     std::unordered_map<std::string, std::uint32_t> meshByKey_;

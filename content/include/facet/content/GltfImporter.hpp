@@ -38,7 +38,14 @@ struct GltfImport {
     GltfImportTimings timings;
 };
 
-core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets);
+struct GltfImportOptions {
+    // Largest data URI (buffer or image, in characters of base64) accepted: a file may be large, but one inline
+    // blob decoding to hundreds of MiB is refused before it is decoded.
+    std::size_t maxDataUriBytes = std::size_t(256) << 20;
+};
+
+core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets,
+                                      const GltfImportOptions& options = {});
 
 // Milliseconds tinygltf alone takes to load `file` with its default settings (parse + buffers + image decode),
 // the baseline `facet bench import` compares a full import against. Negative when tinygltf fails.
