@@ -59,7 +59,8 @@ void registerEngineComponents() {
         .field("sunAngularRadius", &Environment::sunAngularRadius, {.min = 0.0f, .max = 0.5f, .angle = true})
         .field("sunRadiance", &Environment::sunRadiance, {.min = 0.0f, .max = 1e6f});
     reflect<MeshRenderer>("MeshRenderer", "Draws a mesh asset with the entity's Material")
-        .field("mesh", &MeshRenderer::mesh);
+        .field("mesh", &MeshRenderer::mesh)
+        .field("castsShadows", &MeshRenderer::castsShadows);
     reflect<SceneInstance>("SceneInstance", "A glTF model imported under this entity when the scene loads")
         .field("source", &SceneInstance::source);
     reflect<Name>("Name", "Entity name (the scene format stores it as the entity's name)")

@@ -9,6 +9,9 @@
 #endif
 #include "clusters.glsl"
 #include "octahedral.glsl"
+#ifdef HAS_SHADOW_MASK
+#include "shadows.glsl"
+#endif
 #include "shading.glsl"
 
 layout(binding = 8) uniform sampler2D uGBaseColor;

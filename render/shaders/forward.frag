@@ -12,6 +12,9 @@
 #include "clusters.glsl"
 #endif
 #include "material.glsl"
+#ifdef HAS_SHADOW_MASK
+#include "shadows.glsl"
+#endif
 #include "shading.glsl"
 
 layout(location = 0) out vec4 outColor;

@@ -1,6 +1,7 @@
 #pragma once
-// The frame's render targets: HDR colour (RGBA16F) + depth (32-bit float, reversed-Z), and the display image
-// (RGBA8, sRGB-encoded by the tonemap pass).
+// The frame's render targets: HDR colour (RGBA16F) + depth (32-bit float, reversed-Z; with 8 bits of stencil
+// only while a scene has stencil-shadowed lights), and the display image (RGBA8, sRGB-encoded by the tonemap
+// pass).
 #include <facet/core/Error.hpp>
 #include <facet/render/gl/Gl.hpp>
 
@@ -15,8 +16,10 @@ struct RenderTargets {
     gl::Framebuffer hdrFramebuffer;
     gl::Framebuffer displayFramebuffer;
 
-    static core::Expected<RenderTargets> create(int width, int height);
-    std::size_t bytes() const { return std::size_t(width) * std::size_t(height) * (8 + 4 + 4); }
+    static core::Expected<RenderTargets> create(int width, int height, bool stencil = false);
+    bool hasStencil() const { return depth.format() == gl::Format::Depth32FStencil8; }
+    // Depth32FStencil8 is stored in 8 bytes per pixel (GL exposes no packed 5-byte form).
+    std::size_t bytes() const { return std::size_t(width) * std::size_t(height) * (8 + (hasStencil() ? 8 : 4) + 4); }
 };
 
 }  // namespace facet::render

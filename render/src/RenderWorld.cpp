@@ -12,6 +12,7 @@ void DrawList::clear() {
     mirrored.clear();
     mesh.clear();
     material.clear();
+    castsShadows.clear();
 }
 
 mat3 normalMatrixOf(const mat4& model) {
@@ -24,7 +25,8 @@ mat3 normalMatrixOf(const mat4& model) {
     return glm::dot(c0, glm::cross(c1, c2)) < 0.0f ? -cofactor : cofactor;
 }
 
-void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex) {
+void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bool casts) {
+    castsShadows.push_back(casts ? 1 : 0);
     model.push_back(m);
     normalMatrix.push_back(normalMatrixOf(m));
     mirrored.push_back(glm::determinant(mat3(m)) < 0.0f);

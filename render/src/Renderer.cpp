@@ -18,6 +18,7 @@
 #include "ibl/EnvironmentLighting.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/ForwardPass.hpp"
+#include "passes/ShadowPass.hpp"
 #include "passes/SkyPass.hpp"
 #include "passes/TonemapPass.hpp"
 
@@ -45,6 +46,9 @@ struct Renderer::Impl {
     bool reportedSkips = false;
     bool reportedOverflow = false;
     clusters::ClusterCulling clusters;
+    ShadowPass shadows;
+    std::vector<std::uint32_t> shadowSlots;  // per light of the last frame: 1 + mask slot, 0 unshadowed
+    std::vector<GpuLight> shadedLights;      // the frame's lights with their shadow slots (when any is shadowed)
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -74,10 +78,11 @@ core::Expected<void> Renderer::resize(int width, int height) {
     width = clampDimension(width);
     height = clampDimension(height);
     if (width == impl_->targets.width && height == impl_->targets.height) return {};
-    auto targets = RenderTargets::create(width, height);
+    auto targets = RenderTargets::create(width, height, impl_->targets.hasStencil());
     if (!targets) return std::unexpected(targets.error());
     impl_->targets = std::move(*targets);
     impl_->pool.invalidateFramebuffers();  // the old targets' GL names may be reused by the new ones
+    impl_->shadows.invalidateFramebuffers();
     impl_->settings.width = width;
     impl_->settings.height = height;
     return {};
@@ -129,6 +134,31 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     }
     gl::bindTexture(kDfgUnit, s.dfg);
 
+    // Shadowed lights first: their mask slots go into the light buffer, and they decide whether depth needs
+    // stencil (kept while the scene has shadow-casting lights and casters, so a light leaving the view for a
+    // frame does not reallocate the target).
+    if (s.settings.shadows) {
+        s.shadows.prepare(world, assets, s.targets.width, s.targets.height, s.settings.shadowScissor,
+                          s.settings.truncateShadowVolumes, s.settings.jobs, s.shadowSlots);
+    } else {
+        s.shadowSlots.assign(world.lights.size(), 0);
+    }
+    const bool shadowed = s.settings.shadows && s.shadows.active();
+    const bool wantStencil = s.settings.shadows && s.shadows.wanted();
+    if (wantStencil != s.targets.hasStencil()) {
+        auto targets = RenderTargets::create(s.targets.width, s.targets.height, wantStencil);
+        if (!targets) return std::unexpected(targets.error());
+        s.targets = std::move(*targets);
+        s.pool.invalidateFramebuffers();
+        s.shadows.invalidateFramebuffers();
+    }
+    const std::vector<GpuLight>* lights = &world.lights;
+    if (shadowed) {
+        s.shadedLights = world.lights;
+        for (std::size_t i = 0; i < s.shadedLights.size(); ++i) s.shadedLights[i].colorIntensity.w = float(s.shadowSlots[i]);
+        lights = &s.shadedLights;
+    }
+
     FrameUniforms frame{};
     frame.view = world.camera.view;
     frame.projection = world.camera.projection;
@@ -138,7 +168,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     s.frameUniforms.update(0, sizeof frame, &frame);
     const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
     if (s.lights.size() < lightBytes) s.lights = gl::Buffer::create(lightBytes * 2, nullptr, true);
-    s.lights.update(0, world.lights.size() * sizeof(GpuLight), world.lights.data());
+    s.lights.update(0, lights->size() * sizeof(GpuLight), lights->data());
     gl::bindUniformBuffer(kFrameUniformBinding, s.frameUniforms);
     gl::bindStorageBuffer(kLightStorageBinding, s.lights);
     s.lastExposure = world.camera.exposure;
@@ -147,7 +177,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     const bool deferred = s.settings.path == RenderPath::Deferred;
     const bool clustered = s.settings.path == RenderPath::ForwardPlus || deferred;  // deferred lighting is clustered
     PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
-                    world.environment.has_value(), s.settings.specularAntiAliasing};
+                    world.environment.has_value(), s.settings.specularAntiAliasing, shadowed};
     s.forward.prepare(world);
     if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
@@ -159,6 +189,15 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     const graph::ResourceId depth = frameGraph.importTexture("depth", s.targets.depth);
     const graph::ResourceId display = frameGraph.importTexture("display", s.targets.display);
     core::Expected<void> failure;
+    // Stencil shadow volumes, once scene depth exists: they write the mask that opaque lighting reads.
+    graph::ResourceId shadowMask = 0;
+    if (shadowed) shadowMask = frameGraph.importTexture("shadow mask", s.shadows.mask());
+    auto addShadowPass = [&] {
+        frameGraph.addPass("shadow volumes", [&](graph::PassBuilder& b) { b.read(depth); b.write(shadowMask); },
+                           [&](const graph::PassResources&) {
+                               if (auto r = s.shadows.execute(ctx, s.targets.depth, s.settings.measureShadowFill); !r) failure = r;
+                           });
+    };
     if (clustered) {
         // Writes the cluster light lists (buffers, which the graph does not track): never culled.
         frameGraph.addPass("light culling", [](graph::PassBuilder& b) { b.sideEffect(); }, [&](const graph::PassResources&) {
@@ -182,6 +221,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                b.writeDepth(depth);
                            },
                            [&](const graph::PassResources& r) { s.forward.drawGBuffer(world, ctx, *r.framebuffer()); });
+        if (shadowed) addShadowPass();
         frameGraph.addPass("deferred lighting",
                            [&](graph::PassBuilder& b) {
                                b.read(g0);
@@ -189,6 +229,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                b.read(g2);
                                b.read(depth);
                                b.read(hdr);
+                               if (shadowed) b.read(shadowMask);
                                b.writeColor(hdr);
                            },
                            [&, g0, g1, g2](const graph::PassResources& r) {
@@ -196,13 +237,16 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                if (auto e = s.deferredLighting.execute(ctx, g, s.forward.lightBits()); !e) failure = e;
                            });
     } else {
-        const bool prepass = s.settings.depthPrepass;
+        // Shadow volumes need depth before shading: shadowed frames always lay it down first.
+        const bool prepass = s.settings.depthPrepass || shadowed;
         if (prepass)
             frameGraph.addPass("depth prepass", [&](graph::PassBuilder& b) { b.writeDepth(depth); },
                                [&](const graph::PassResources& r) { s.forward.drawDepthOnly(world, ctx, *r.framebuffer()); });
+        if (shadowed) addShadowPass();
         frameGraph.addPass("opaque",
                            [&](graph::PassBuilder& b) {
                                if (prepass) b.read(depth);
+                               if (shadowed) b.read(shadowMask);
                                b.writeColor(hdr);
                                b.writeDepth(depth);
                            },
@@ -275,6 +319,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     stats.memory.targets = s.targets.bytes();
     stats.memory.transient = s.pool.bytes();
     stats.memory.lightLists = clustered ? s.clusters.bytes() : 0;
+    stats.memory.shadows = s.settings.shadows ? s.shadows.bytes() : 0;
+    stats.shadows = s.settings.shadows ? s.shadows.stats() : ShadowStats{};
     stats.memory.assets = s.gpu.bytesAllocated();
     stats.memory.environment = std::size_t(s.dfg.width()) * std::size_t(s.dfg.height()) * 8 +
                                (s.environment ? s.environment->bytes : 0);
@@ -314,6 +360,28 @@ LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world)
     }
     return out;
 }
+
+std::vector<std::uint32_t> Renderer::readShadowMask(int layer) const {
+    const Impl& s = *impl_;
+    if (!s.settings.shadows || !s.shadows.active() || layer < 0 || layer >= s.shadows.mask().layers()) return {};
+    const std::vector<std::uint32_t> bottomUp = s.shadows.mask().readUint(layer);
+    const int w = s.shadows.mask().width(), h = s.shadows.mask().height();
+    std::vector<std::uint32_t> out(bottomUp.size());
+    for (int y = 0; y < h; ++y)
+        std::copy_n(&bottomUp[std::size_t(h - 1 - y) * std::size_t(w)], w, &out[std::size_t(y) * std::size_t(w)]);
+    return out;
+}
+
+std::vector<float> Renderer::readDepth() const {
+    const RenderTargets& t = impl_->targets;
+    const std::vector<float> bottomUp = t.depth.readDepth();
+    std::vector<float> out(bottomUp.size());
+    for (int y = 0; y < t.height; ++y)
+        std::copy_n(&bottomUp[std::size_t(t.height - 1 - y) * std::size_t(t.width)], t.width, &out[std::size_t(y) * std::size_t(t.width)]);
+    return out;
+}
+
+const std::vector<std::uint32_t>& Renderer::shadowSlots() const { return impl_->shadowSlots; }
 
 content::ImageRgba8 Renderer::readColor() const {
     const RenderTargets& t = impl_->targets;

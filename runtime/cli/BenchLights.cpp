@@ -49,12 +49,7 @@ int runBenchLights(const std::vector<std::string>& args) {
             std::fputs(kUsage, stdout);
             return 0;
         } else if (a == "--size" && hasValue) {
-            auto size = parseSize(args[++i]);
-            if (!size) {
-                std::fprintf(stderr, "facet: error: --size: %s\n", size.error().message.c_str());
-                return 2;
-            }
-            std::tie(width, height) = *size;
+            if (!parseSizeOption(args[++i], width, height)) return 2;
         } else if (a == "--lights" && hasValue) {
             counts.clear();
             for (const std::string& c : splitList(args[++i])) {

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -148,6 +149,16 @@ core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& arg
         else return core::fail("", a, "unknown option (see facet info --help)");
     }
     return o;
+}
+
+bool parseSizeOption(const std::string& text, int& width, int& height) {
+    auto size = parseSize(text);
+    if (!size) {
+        std::fprintf(stderr, "facet: error: --size: %s\n", size.error().message.c_str());
+        return false;
+    }
+    std::tie(width, height) = *size;
+    return true;
 }
 
 }  // namespace facet::cli

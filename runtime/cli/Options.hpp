@@ -40,5 +40,7 @@ core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& arg
 
 // "WxH" with each side in [1, 16384].
 core::Expected<std::pair<int, int>> parseSize(const std::string& text);
+// parseSize for a `--size` value of a bench command: prints the error and returns false when it is invalid.
+bool parseSizeOption(const std::string& text, int& width, int& height);
 
 }  // namespace facet::cli

@@ -20,6 +20,7 @@
 
 #include "BenchIbl.hpp"
 #include "BenchLights.hpp"
+#include "BenchShadows.hpp"
 #include "Options.hpp"
 
 namespace {
@@ -37,6 +38,7 @@ constexpr const char* kUsage =
     "  bench import FILE       time a glTF import phase by phase against tinygltf's bare load\n"
     "  bench lights            many-light GPU times and light evaluations per pixel on every render path\n"
     "  bench ibl               specular prefilter GPU time against error per sample count\n"
+    "  bench shadows           stencil shadow volumes: extraction per million triangles, GPU ms and fill per light\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -81,6 +83,7 @@ constexpr const char* kBenchUsage =
     "usage: facet bench import FILE [--runs N]\n"
     "       facet bench lights [--size WxH] [--lights N,N] [--frames N] [--paths P,P] (see facet bench lights --help)\n"
     "       facet bench ibl [--hdr FILE] (prefilter speed against error; see facet bench ibl --help)\n"
+    "       facet bench shadows [--size WxH] [--lights N] [--grid N] [--segments N] (see facet bench shadows --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
@@ -152,6 +155,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.path = options->path;
     settings.depthPrepass = options->depthPrepass;
     settings.specularAntiAliasing = options->specularAntiAliasing;
+    settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
     auto renderer = render::Renderer::create(settings);
     if (!renderer) {
@@ -238,8 +242,15 @@ int runRender(const std::vector<std::string>& args) {
                     "(once)\n", update / n, extract / n, cpu / n, fromCache ? "loaded from cache" : "bake", bake);
         auto mb = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
         std::printf("gpu memory: targets %.2f MiB | transient %.2f MiB | assets %.2f MiB | environment %.2f MiB | "
-                    "light lists %.2f MiB | total %.2f MiB\n", mb(last.memory.targets), mb(last.memory.transient),
-                    mb(last.memory.assets), mb(last.memory.environment), mb(last.memory.lightLists), mb(last.memory.total()));
+                    "light lists %.2f MiB | shadows %.2f MiB | total %.2f MiB\n", mb(last.memory.targets), mb(last.memory.transient),
+                    mb(last.memory.assets), mb(last.memory.environment), mb(last.memory.lightLists), mb(last.memory.shadows),
+                    mb(last.memory.total()));
+        const render::ShadowStats& sh = last.shadows;
+        if (sh.shadowedLights || sh.skippedLights)
+            std::printf("shadows: %u lights shadowed (%u needed no pass) | %u volumes, %u z-fail, %u culled | %zu triangles "
+                        "(%zu caps) | extraction %.3f ms | scissor %.0f%% of the target per light\n", sh.shadowedLights,
+                        sh.skippedLights, sh.volumes, sh.zFailVolumes, sh.culledVolumes, sh.volumeTriangles, sh.capTriangles,
+                        sh.extractionMs, 100.0 * sh.scissorFraction);
         if (last.clusters)
             std::printf("clusters: %u | light entries %u | overflowing clusters %u | entries dropped %u\n", last.clusters,
                         last.clusterEntries, last.clustersOverflowing, last.clusterDroppedEntries);
@@ -370,6 +381,7 @@ int runBench(const std::vector<std::string>& args) {
     }
     if (args[0] == "lights") return cli::runBenchLights(args);
     if (args[0] == "ibl") return cli::runBenchIbl(args);
+    if (args[0] == "shadows") return cli::runBenchShadows(args);
     if (args[0] != "import" || args.size() < 2) {
         std::fprintf(stderr, "facet: error: expected 'facet bench import FILE' or 'facet bench lights' (see facet bench --help)\n");
         return 2;

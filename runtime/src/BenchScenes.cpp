@@ -1,6 +1,7 @@
 #include <cmath>
 #include <random>
 
+#include <facet/content/ProceduralMesh.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/runtime/BenchScenes.hpp>
 
@@ -29,8 +30,43 @@ void buildLightField(Engine& engine, int lights, std::uint32_t seed) {
         l.range = (1.5f + u(rng)) * rangeScale;
         l.intensity = (2.0f + 2.0f * u(rng)) * rangeScale * rangeScale;  // same illuminance at the same fraction of range
         l.outerConeAngle = 0.6f;
+        l.castsShadows = false;  // the field measures light culling; `facet bench shadows` measures shadows
         r.create(ecs::Transform{vec3(u(rng) * 14, 0.6f + 0.5f * u(rng), u(rng) * 14 - 2), glm::angleAxis(-1.3f, vec3(1, 0, 0))}, l);
     }
+}
+
+std::size_t buildShadowField(Engine& engine, int lights, int grid, int segments) {
+    auto& r = engine.registry();
+    const float extent = 1.5f * float(grid);
+    r.create(ecs::Name{"Camera"}, ecs::Transform{vec3(0, 0.45f * extent, 0.75f * extent), glm::angleAxis(-0.55f, vec3(1, 0, 0))},
+             ecs::Camera{0.9f, 0.1f, 2.0f, 1.0f / 60.0f, 400.0f});
+    ecs::Material ground;
+    ground.metallic = 0.0f;
+    ground.roughness = 0.7f;
+    r.create(ecs::Name{"Ground"}, ecs::Transform{vec3(0), quat(1, 0, 0, 0), vec3(2.0f * extent, 1, 2.0f * extent)},
+             ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {}), false}, ground);
+    content::MeshData sphere = content::makeUvSphere(0.5f, segments, std::max(segments / 2, 2));
+    const std::size_t trianglesPerSphere = sphere.triangleCount();
+    const MeshHandle mesh = engine.assets().addMesh(std::move(sphere), "bench:shadow-sphere");
+    ecs::Material ball = ground;
+    ball.roughness = 0.4f;
+    for (int z = 0; z < grid; ++z)
+        for (int x = 0; x < grid; ++x)
+            r.create(ecs::Transform{vec3((float(x) - 0.5f * float(grid - 1)) * 1.5f, 0.6f, (float(z) - 0.5f * float(grid - 1)) * 1.5f)},
+                     ecs::MeshRenderer{mesh}, ball);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int i = 0; i < lights; ++i) {
+        ecs::Light l;
+        l.type = i % 4 == 3 ? ecs::LightType::Spot : ecs::LightType::Point;
+        l.color = vec3(0.6f + 0.4f * u(rng), 0.6f + 0.4f * u(rng), 0.6f + 0.4f * u(rng));
+        l.range = 8.0f;
+        l.intensity = 60.0f;
+        l.outerConeAngle = 0.8f;
+        r.create(ecs::Transform{vec3(u(rng) * 0.4f * extent, 4.0f + 2.0f * u(rng), u(rng) * 0.4f * extent),
+                                glm::angleAxis(-1.4f, vec3(1, 0, 0))}, l);
+    }
+    return trianglesPerSphere * std::size_t(grid) * std::size_t(grid);
 }
 
 }  // namespace facet::runtime

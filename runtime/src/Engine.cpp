@@ -31,8 +31,7 @@ void Engine::update(double frameSeconds) {
     int steps = 0;
     while (accumulator_ >= settings_.fixedTimestep && steps < settings_.maxFixedStepsPerFrame) {
         if (scheduler_.size()) {
-            if (!jobs_) jobs_ = std::make_unique<core::JobSystem>(settings_.threads);
-            scheduler_.run(registry_, *jobs_);
+            scheduler_.run(registry_, jobs());
         }
         registry_.advanceTick();
         accumulator_ -= settings_.fixedTimestep;
@@ -125,6 +124,11 @@ core::Expected<void> Engine::loadScene(std::string_view sceneOrFile) {
     if (!loaded) return std::unexpected(loaded.error());
     ecs::updateWorldTransforms(registry_);
     return {};
+}
+
+core::JobSystem& Engine::jobs() {
+    if (!jobs_) jobs_ = std::make_unique<core::JobSystem>(settings_.threads);
+    return *jobs_;
 }
 
 }  // namespace facet::runtime

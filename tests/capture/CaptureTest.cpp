@@ -1,5 +1,5 @@
 // Golden frame captures. Each tests/golden/<name>.json describes one capture (scene, size, frames, exposure,
-// tolerance); <name>.png beside it is the expected image. The scene is rendered headless through the same path
+// tonemap, the render paths that must all match it, tolerance); <name>.png beside it is the expected image. The scene is rendered headless through the same path
 // as `facet render` and compared with OpenImageIO. On failure the actual image and an amplified diff are written
 // to <build>/test-output/. Goldens are rewritten only when FACET_UPDATE_GOLDENS=1 (the update-goldens target).
 #include <gtest/gtest.h>
@@ -57,46 +57,57 @@ TEST_P(CaptureTest, MatchesGolden) {
     tolerance.channelThreshold = spec.at("tolerance").at("channel").get<double>() / 255.0;
     tolerance.maxFailingPercent = spec.at("tolerance").at("maxFailingPercent").get<double>();
 
-    runtime::Engine engine;
-    ASSERT_TRUE(engine.loadScene(scene));
-    render::RendererSettings settings;
-    settings.width = width;
-    settings.height = height;
-    if (spec.contains("tonemap")) {
-        const std::string curve = spec["tonemap"].get<std::string>();
-        settings.tonemapper = curve == "neutral" ? render::Tonemapper::PbrNeutral
-                              : curve == "agx"   ? render::Tonemapper::AgX
-                                                 : render::Tonemapper::AcesFitted;
-    }
-    auto renderer = render::Renderer::create(settings);
-    ASSERT_TRUE(renderer) << renderer.error().toString();
-    runtime::SceneRenderOptions options;
-    options.frames = spec.value("frames", 1);
-    if (spec.contains("exposure")) options.ev100Override = spec["exposure"].get<float>();
-    options.readHdr = true;
-    auto result = runtime::renderFrames(engine, **renderer, options);
-    ASSERT_TRUE(result) << result.error().toString();
+    // "paths" renders the scene on each listed path against the one golden (default: forward only); the
+    // golden is written from the first.
+    std::vector<std::string> paths{"forward"};
+    if (spec.contains("paths")) paths = spec["paths"].get<std::vector<std::string>>();
+    for (const std::string& pathName : paths) {
+        SCOPED_TRACE("path " + pathName);
+        runtime::Engine engine;
+        ASSERT_TRUE(engine.loadScene(scene));
+        render::RendererSettings settings;
+        settings.width = width;
+        settings.height = height;
+        settings.path = pathName == "deferred"       ? render::RenderPath::Deferred
+                        : pathName == "forward_plus" ? render::RenderPath::ForwardPlus
+                                                     : render::RenderPath::Forward;
+        if (spec.contains("tonemap")) {
+            const std::string curve = spec["tonemap"].get<std::string>();
+            settings.tonemapper = curve == "neutral" ? render::Tonemapper::PbrNeutral
+                                  : curve == "agx"   ? render::Tonemapper::AgX
+                                                     : render::Tonemapper::AcesFitted;
+        }
+        auto renderer = render::Renderer::create(settings);
+        ASSERT_TRUE(renderer) << renderer.error().toString();
+        runtime::SceneRenderOptions options;
+        options.frames = spec.value("frames", 1);
+        if (spec.contains("exposure")) options.ev100Override = spec["exposure"].get<float>();
+        options.readHdr = true;
+        auto result = runtime::renderFrames(engine, **renderer, options);
+        ASSERT_TRUE(result) << result.error().toString();
 
-    // The HDR buffer must be free of NaN and Inf everywhere.
-    std::size_t bad = 0;
-    for (float v : result->hdr.pixels) bad += !std::isfinite(v);
-    EXPECT_EQ(bad, 0u) << "non-finite values in the HDR buffer";
+        // The HDR buffer must be free of NaN and Inf everywhere.
+        std::size_t bad = 0;
+        for (float v : result->hdr.pixels) bad += !std::isfinite(v);
+        EXPECT_EQ(bad, 0u) << "non-finite values in the HDR buffer";
 
-    const auto goldenPath = kSourceDir / "tests/golden" / (name + ".png");
-    if (updating()) {
-        ASSERT_TRUE(content::writeImage(goldenPath, result->color));
-        std::printf("updated %s\n", goldenPath.c_str());
-        return;
+        const auto goldenPath = kSourceDir / "tests/golden" / (name + ".png");
+        if (updating()) {
+            if (pathName != paths.front()) continue;
+            ASSERT_TRUE(content::writeImage(goldenPath, result->color));
+            std::printf("updated %s\n", goldenPath.c_str());
+            continue;
+        }
+        auto golden = content::readImageRgba8(goldenPath);
+        ASSERT_TRUE(golden) << golden.error().toString() << " (create it with the update-goldens target)";
+        const auto cmp = test::compareImages(result->color, *golden, tolerance);
+        if (!cmp.match) {
+            std::filesystem::create_directories(kOutputDir);
+            (void)content::writeImage(kOutputDir / (name + "." + pathName + ".actual.png"), result->color);
+            test::writeDiffImage(result->color, *golden, kOutputDir / (name + "." + pathName + ".diff.png"));
+        }
+        EXPECT_TRUE(cmp.match) << name << " (" << pathName << "): " << cmp.message << "; actual and diff written to " << kOutputDir;
     }
-    auto golden = content::readImageRgba8(goldenPath);
-    ASSERT_TRUE(golden) << golden.error().toString() << " (create it with the update-goldens target)";
-    const auto cmp = test::compareImages(result->color, *golden, tolerance);
-    if (!cmp.match) {
-        std::filesystem::create_directories(kOutputDir);
-        (void)content::writeImage(kOutputDir / (name + ".actual.png"), result->color);
-        test::writeDiffImage(result->color, *golden, kOutputDir / (name + ".diff.png"));
-    }
-    EXPECT_TRUE(cmp.match) << name << ": " << cmp.message << "; actual and diff written to " << kOutputDir;
 }
 
 INSTANTIATE_TEST_SUITE_P(Goldens, CaptureTest, ::testing::ValuesIn(goldenNames()),

@@ -153,6 +153,8 @@ struct Writer {
     tinygltf::Primitive primitive(ecs::Entity e) {
         tinygltf::Primitive p;
         const MeshAsset* m = assets.mesh(r.get<ecs::MeshRenderer>(e).mesh);
+        if (!r.get<ecs::MeshRenderer>(e).castsShadows)
+            p.extras = tinygltf::Value(tinygltf::Value::Object{{"facetCastsShadows", tinygltf::Value(false)}});
         const MeshData& d = m->data;
         p.attributes["POSITION"] = addAccessor(d.positions, 3, TINYGLTF_TYPE_VEC3, true);
         p.attributes["NORMAL"] = addAccessor(d.normals, 3, TINYGLTF_TYPE_VEC3, false);
@@ -216,6 +218,7 @@ struct Writer {
             g.range = l->range;
             g.spot.innerConeAngle = l->innerConeAngle;
             g.spot.outerConeAngle = l->outerConeAngle;
+            if (!l->castsShadows) g.extras = tinygltf::Value(tinygltf::Value::Object{{"facetCastsShadows", tinygltf::Value(false)}});
             model.lights.push_back(g);
             n.extensions["KHR_lights_punctual"] = tinygltf::Value(tinygltf::Value::Object{{"light", tinygltf::Value(int(model.lights.size() - 1))}});
             use("KHR_lights_punctual");

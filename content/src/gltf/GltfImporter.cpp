@@ -21,6 +21,13 @@
 namespace facet::content {
 namespace {
 
+// Facet's shadow opt-out, kept in extras by its exporter (glTF has no shadow flags): true unless false there.
+bool castsShadowsExtra(const tinygltf::Value& extras) {
+    return !(extras.IsObject() && extras.Has("facetCastsShadows") && extras.Get("facetCastsShadows").IsBool() &&
+             !extras.Get("facetCastsShadows").Get<bool>());
+}
+
+
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
                                                     "KHR_texture_transform"};
 
@@ -113,7 +120,12 @@ struct Importer {
     tinygltf::Model model;
     AssetCache& assets;
     GltfImport result;
-    std::vector<std::vector<std::pair<MeshHandle, int>>> meshPrimitives;  // per glTF mesh: (mesh, material)
+    struct PrimitiveRef {
+        MeshHandle mesh;
+        int material = -1;
+        bool castsShadows = true;  // extras.facetCastsShadows (Facet's exporter writes it when false)
+    };
+    std::vector<std::vector<PrimitiveRef>> meshPrimitives;  // per glTF mesh
     std::vector<ecs::Material> materials;
 
     void warn(const std::string& message) {
@@ -395,7 +407,7 @@ struct Importer {
                     if (!mesh) return std::unexpected(mesh.error());
                     handle = assets.addMesh(std::move(*mesh), key);
                 }
-                meshPrimitives[mi].emplace_back(handle, p.material);
+                meshPrimitives[mi].push_back({handle, p.material, castsShadowsExtra(p.extras)});
                 ++result.meshes;
             }
         }
@@ -551,6 +563,7 @@ struct Importer {
                 l.range = float(std::max(g.range, 0.0));
                 l.innerConeAngle = float(g.spot.innerConeAngle);
                 l.outerConeAngle = float(g.spot.outerConeAngle);
+                l.castsShadows = castsShadowsExtra(g.extras);
                 reg.emplace<ecs::Light>(e, l);
                 ++result.lights;
             } else {
@@ -558,9 +571,9 @@ struct Importer {
             }
         }
         if (n.mesh >= 0 && std::size_t(n.mesh) < meshPrimitives.size()) {
-            for (const auto& [mesh, material] : meshPrimitives[std::size_t(n.mesh)]) {
-                const ecs::Entity prim = reg.create(ecs::Transform{}, ecs::MeshRenderer{mesh},
-                                                    material >= 0 ? materials[std::size_t(material)] : ecs::Material{});
+            for (const PrimitiveRef& ref : meshPrimitives[std::size_t(n.mesh)]) {
+                const ecs::Entity prim = reg.create(ecs::Transform{}, ecs::MeshRenderer{ref.mesh, ref.castsShadows},
+                                                    ref.material >= 0 ? materials[std::size_t(ref.material)] : ecs::Material{});
                 ecs::setParent(reg, prim, e);
                 result.entities.push_back(prim);
             }

@@ -16,7 +16,7 @@ const uint FALLOFF_CLQ = 1u;
 struct GpuLight {
     vec4 positionRange;   // xyz: world position; w: range in metres (0: unlimited)
     vec4 directionType;   // xyz: unit direction the light travels (world); w: type
-    vec4 colorIntensity;  // rgb: linear colour * intensity (candela, or lux for directional); w: unused
+    vec4 colorIntensity;  // rgb: linear colour * intensity (candela, or lux for directional); w: 1 + shadow mask slot (0: unshadowed)
     vec4 spotFalloff;     // x: cone scale; y: cone offset; z: falloff mode; w: unused
     vec4 attenuation;     // xyz: constant, linear, quadratic coefficients for FALLOFF_CLQ
 };

@@ -4,7 +4,7 @@
 // DFG table (Fdez-Aguera 2019, "A Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting";
 // Kulla and Conty 2017), for punctual and image-based light alike. DEBUG_LAMBERT returns only the Lambert term
 // E * albedo / pi of the punctual lights (falloff tests). Needs frame.glsl, brdf.glsl, lighting.glsl, and
-// environment.glsl / clusters.glsl for their variants.
+// environment.glsl / clusters.glsl / shadows.glsl (HAS_SHADOW_MASK: stencil-shadowed lights) for their variants.
 layout(binding = 7) uniform sampler2D uDfg;  // (A, B) of the split sum at (n.v, perceptual roughness)
 
 vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughness, float occlusion, vec2 fragCoord) {
@@ -31,6 +31,9 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
         uint i = k < clusterCount ? clusterIndices[clusterRange.x + k] : globalLights[k - clusterCount];
 #else
         uint i = k;
+#endif
+#ifdef HAS_SHADOW_MASK
+        if (inStencilShadow(lights[i], fragCoord)) continue;
 #endif
         vec3 l;
         vec3 E = incidentIlluminance(lights[i], P, l);

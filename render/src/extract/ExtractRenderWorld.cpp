@@ -61,7 +61,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
             }
             const ecs::Material* m = registry.tryGet<ecs::Material>(e);
             world.materials.push_back(m ? toRenderMaterial(*m) : toRenderMaterial(ecs::Material{}));
-            world.draws.push(wt.matrix, mr.mesh, static_cast<std::uint32_t>(world.materials.size() - 1));
+            world.draws.push(wt.matrix, mr.mesh, static_cast<std::uint32_t>(world.materials.size() - 1), mr.castsShadows);
         });
 
     registry.each<ecs::Light, ecs::WorldTransform>([&](ecs::Entity, const ecs::Light& l, const ecs::WorldTransform& wt) {
@@ -79,6 +79,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
         world.lights.push_back(packLight(static_cast<LightKind>(static_cast<int>(l.type)), position, forward, l.color,
                                          l.intensity, l.range, l.innerConeAngle, l.outerConeAngle,
                                          l.falloff == ecs::LightFalloff::ConstantLinearQuadratic, l.attenuation));
+        world.lightCastsShadows.push_back(l.castsShadows ? 1 : 0);
     });
 
     // Environment: the one with the lowest entity index, like the camera.

@@ -29,6 +29,7 @@ GLenum internalFormat(Format f) {
         case Format::Rgba32F: return GL_RGBA32F;
         case Format::Depth32F: return GL_DEPTH_COMPONENT32F;
         case Format::Depth32FStencil8: return GL_DEPTH32F_STENCIL8;
+        case Format::R32UI: return GL_R32UI;
     }
     return GL_RGBA8;
 }
@@ -76,6 +77,23 @@ Texture2D Texture2D::create(int width, int height, Format format, int levels, Sa
     glTextureParameteri(name, GL_TEXTURE_WRAP_T, sampler.clampVertical ? GL_CLAMP_TO_EDGE : wrap);
     if (sampler.anisotropy > 1.0f && epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic"))
         glTextureParameterf(name, GL_TEXTURE_MAX_ANISOTROPY, sampler.anisotropy);
+    return t;
+}
+
+Texture2D Texture2D::createArray(int width, int height, int layers, Format format) {
+    Texture2D t;
+    GLuint name = 0;
+    glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &name);
+    t.name_ = GlName<detail::deleteTexture>(name);
+    t.width_ = width;
+    t.height_ = height;
+    t.layers_ = std::max(layers, 1);
+    t.format_ = format;
+    glTextureStorage3D(name, 1, internalFormat(format), width, height, t.layers_);
+    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(name, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(name, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     return t;
 }
 
@@ -161,6 +179,15 @@ std::vector<float> Texture2D::readDepth() const {
     return out;
 }
 
+std::vector<std::uint32_t> Texture2D::readUint(int layer) const {
+    std::vector<std::uint32_t> out(std::size_t(width_) * std::size_t(height_));
+    if (!name_) return out;
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureSubImage(name_.get(), 0, 0, 0, layers_ ? layer : 0, width_, height_, 1, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                         GLsizei(out.size() * sizeof(std::uint32_t)), out.data());
+    return out;
+}
+
 void Texture2D::generateMipmaps() {
     if (name_) glGenerateTextureMipmap(name_.get());
 }
@@ -190,6 +217,22 @@ core::Expected<Framebuffer> Framebuffer::create(std::span<const Texture2D* const
             std::snprintf(buf, sizeof buf, "%x", status);
             return std::string(buf);
         }() + ")");
+    return fb;
+}
+
+core::Expected<Framebuffer> Framebuffer::createLayer(const Texture2D& colorArray, int layer, const Texture2D* depth) {
+    Framebuffer fb;
+    GLuint name = 0;
+    glCreateFramebuffers(1, &name);
+    fb.name_ = GlName<detail::deleteFramebuffer>(name);
+    glNamedFramebufferTextureLayer(name, GL_COLOR_ATTACHMENT0, colorArray.name(), 0, layer);
+    glNamedFramebufferDrawBuffer(name, GL_COLOR_ATTACHMENT0);
+    if (depth)
+        glNamedFramebufferTexture(name, depth->format() == Format::Depth32FStencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                                  depth->name(), 0);
+    const GLenum status = glCheckNamedFramebufferStatus(name, GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        return core::fail("", "framebuffer", "incomplete layered framebuffer (status " + std::to_string(status) + ")");
     return fb;
 }
 
@@ -309,13 +352,32 @@ void Program::set(int l, std::span<const vec4> v) const {
 void Program::set(int l, const mat3& v) const { glProgramUniformMatrix3fv(name_.get(), l, 1, GL_FALSE, glm::value_ptr(v)); }
 void Program::set(int l, const mat4& v) const { glProgramUniformMatrix4fv(name_.get(), l, 1, GL_FALSE, glm::value_ptr(v)); }
 
-// ------------------------------------------------------------------------------------------------- TimerQuery
+// ------------------------------------------------------------------------------------------------- Queries
+
+namespace {
+GLuint createQuery(GLenum target) {
+    GLuint name = 0;
+    glCreateQueries(target, 1, &name);
+    return name;
+}
+}  // namespace
+
+SampleQuery SampleQuery::create() {
+    SampleQuery q;
+    q.name_ = GlName<detail::deleteQuery>(createQuery(GL_SAMPLES_PASSED));
+    return q;
+}
+void SampleQuery::begin() { glBeginQuery(GL_SAMPLES_PASSED, name_.get()); }
+void SampleQuery::end() { glEndQuery(GL_SAMPLES_PASSED); }
+std::uint64_t SampleQuery::samples() const {
+    GLuint64 v = 0;
+    glGetQueryObjectui64v(name_.get(), GL_QUERY_RESULT, &v);
+    return v;
+}
 
 TimerQuery TimerQuery::create() {
     TimerQuery q;
-    GLuint name = 0;
-    glCreateQueries(GL_TIME_ELAPSED, 1, &name);
-    q.name_ = GlName<detail::deleteQuery>(name);
+    q.name_ = GlName<detail::deleteQuery>(createQuery(GL_TIME_ELAPSED));
     return q;
 }
 void TimerQuery::begin() { glBeginQuery(GL_TIME_ELAPSED, name_.get()); }
@@ -393,6 +455,67 @@ void clearDepth(const Framebuffer& fb, float depth) {
     glClearNamedFramebufferfv(fb.name(), GL_DEPTH, 0, &depth);
 }
 void bindTexture(std::uint32_t unit, const Texture2D& texture) { glBindTextureUnit(unit, texture.name()); }
+void clearColorUint(const Framebuffer& fb, int attachment, std::uint32_t value) {
+    const GLuint v[4] = {value, 0, 0, 0};
+    glClearNamedFramebufferuiv(fb.name(), GL_COLOR, attachment, v);
+}
+void clearStencil(const Framebuffer& fb, int value) {
+    glStencilMask(0xff);
+    glClearNamedFramebufferiv(fb.name(), GL_STENCIL, 0, &value);
+}
+void drawTriangles(std::uint32_t firstVertex, std::uint32_t vertexCount) {
+    glDrawArrays(GL_TRIANGLES, GLint(firstVertex), GLsizei(vertexCount));
+}
+void setScissor(const ScissorRect* r) {
+    if (!r) {
+        glDisable(GL_SCISSOR_TEST);
+        return;
+    }
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(r->x, r->y, r->width, r->height);
+}
+void setColorWrites(bool enabled) {
+    const GLboolean e = enabled ? GL_TRUE : GL_FALSE;
+    glColorMask(e, e, e, e);
+}
+void setStencilVolumeCounting(bool zFail) {
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0xff);
+    glStencilFunc(GL_ALWAYS, 0, 0xff);
+    if (zFail) {
+        glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
+        glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
+    } else {
+        glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, GL_INCR_WRAP);
+        glStencilOpSeparate(GL_BACK, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
+    }
+}
+void setStencilTestNotZero() {
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0x00);
+    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+}
+void disableStencil() {
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xff);
+}
+void setPolygonOffset(float factor, float units) {
+    if (factor == 0.0f && units == 0.0f) {
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        return;
+    }
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(factor, units);
+}
+void setLogicOpOr(bool enabled) {
+    if (!enabled) {
+        glDisable(GL_COLOR_LOGIC_OP);
+        return;
+    }
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_OR);
+}
 void bindTexture(std::uint32_t unit, const TextureCube& texture) { glBindTextureUnit(unit, texture.name()); }
 
 namespace {

@@ -16,6 +16,7 @@ ResourceId PassBuilder::createTexture(const std::string& name, const TextureDesc
 void PassBuilder::read(ResourceId r) { graph_.passes_[pass_].reads.push_back(r); }
 void PassBuilder::writeColor(ResourceId r) { graph_.passes_[pass_].colorWrites.push_back(r); }
 void PassBuilder::writeDepth(ResourceId r) { graph_.passes_[pass_].depthWrite = r; }
+void PassBuilder::write(ResourceId r) { graph_.passes_[pass_].otherWrites.push_back(r); }
 void PassBuilder::sideEffect() { graph_.passes_[pass_].sideEffect = true; }
 
 const gl::Texture2D& PassResources::texture(ResourceId r) const {
@@ -30,7 +31,7 @@ ResourceId FrameGraph::importTexture(const std::string& name, const gl::Texture2
 
 void FrameGraph::addPass(const std::string& name, const std::function<void(PassBuilder&)>& setup,
                          std::function<void(const PassResources&)> execute) {
-    passes_.push_back({name, std::move(execute), {}, {}, {}, UINT32_MAX, false, false, nullptr});
+    passes_.push_back({name, std::move(execute), {}, {}, {}, {}, UINT32_MAX, false, false, nullptr});
     PassBuilder builder(*this, passes_.size() - 1);
     setup(builder);
 }
@@ -47,6 +48,7 @@ core::Expected<void> FrameGraph::compile() {
         Pass& p = passes_[i];
         bool live = p.sideEffect;
         for (ResourceId w : p.colorWrites) live |= needed.count(w) > 0;
+        for (ResourceId w : p.otherWrites) live |= needed.count(w) > 0;
         if (p.depthWrite != UINT32_MAX) live |= needed.count(p.depthWrite) > 0;
         p.live = live;
         if (live) needed.insert(p.reads.begin(), p.reads.end());
@@ -62,6 +64,7 @@ core::Expected<void> FrameGraph::compile() {
         };
         for (ResourceId r : passes_[i].reads) touch(r);
         for (ResourceId r : passes_[i].colorWrites) touch(r);
+        for (ResourceId r : passes_[i].otherWrites) touch(r);
         if (passes_[i].depthWrite != UINT32_MAX) touch(passes_[i].depthWrite);
     }
     for (std::size_t i = 0; i < passes_.size(); ++i) {

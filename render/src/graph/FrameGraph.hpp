@@ -30,6 +30,8 @@ public:
     // Render-target writes, in attachment order; the pass's framebuffer is made from them.
     void writeColor(ResourceId resource);
     void writeDepth(ResourceId resource);
+    // A write the pass makes itself, outside the graph's framebuffer (layers of an array texture).
+    void write(ResourceId resource);
     // Writes that leave the graph (readback, presentation): the pass is never culled.
     void sideEffect();
 
@@ -89,7 +91,7 @@ private:
     struct Pass {
         std::string name;
         std::function<void(const PassResources&)> execute;
-        std::vector<ResourceId> reads, colorWrites, creates;
+        std::vector<ResourceId> reads, colorWrites, otherWrites, creates;
         ResourceId depthWrite = UINT32_MAX;
         bool sideEffect = false;
         bool live = false;

@@ -10,7 +10,8 @@ std::size_t bytesOf(const TextureDesc& d) {
         case gl::Format::Rgba8:
         case gl::Format::Srgb8Alpha8:
         case gl::Format::Rg16:
-        case gl::Format::Depth32F: texel = 4; break;
+        case gl::Format::Depth32F:
+        case gl::Format::R32UI: texel = 4; break;
         case gl::Format::Rgba16:
         case gl::Format::Rgba16F:
         case gl::Format::Depth32FStencil8: texel = 8; break;

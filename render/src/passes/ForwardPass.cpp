@@ -29,6 +29,7 @@ enum VariantBit : std::uint32_t {
     kIbl = 1u << 6,
     kOcclusionMap = 1u << 7,
     kSpecularAa = 1u << 12,
+    kShadowMask = 1u << 13,
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
@@ -55,7 +56,8 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kNormalMap, "HAS_NORMAL_MAP"},        {kEmissiveMap, "HAS_EMISSIVE_MAP"},
         {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
-        {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"}};
+        {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"},
+        {kShadowMask, "HAS_SHADOW_MASK"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -87,21 +89,34 @@ void ForwardPass::prepare(const RenderWorld& world) {
 void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
     gl::clearDepth(target, 0.0f);
     static constexpr std::string_view kFiles[] = {"forward.vert", "depth_only.frag"};
-    auto program = ctx.shaders.program(kFiles);
-    if (!program) {
-        core::logError(program.error().toString());
-        return;
-    }
-    (*program)->use();
     const DrawList& draws = world.draws;
     for (std::size_t i : opaque_) {
         const RenderMaterial& m = world.materials[draws.material[i]];
-        if (m.alphaMode == RenderAlphaMode::Mask) continue;  // its depth depends on the texture: the main pass writes it
         const GpuMesh* mesh = ctx.gpu.mesh(draws.mesh[i], ctx.assets);
         if (!mesh) continue;
+        // Masked materials discard by their base colour's alpha, so their variant samples it; others write
+        // depth with an empty fragment shader.
+        const bool masked = m.alphaMode == RenderAlphaMode::Mask;
+        const gl::Texture2D* baseColor = masked ? ctx.gpu.texture(m.baseColorTexture, ctx.assets) : nullptr;
+        const std::uint32_t key = masked ? (kAlphaMask | (baseColor ? kBaseColorMap : 0u)) : 0u;
+        auto cached = depthPrograms_.find(key);
+        if (cached == depthPrograms_.end()) {
+            auto program = ctx.shaders.program(kFiles, variantDefines(key));
+            if (!program) core::logError(program.error().toString());
+            cached = depthPrograms_.emplace(key, program ? *program : nullptr).first;
+        }
+        if (!cached->second) continue;
+        const gl::Program& p = *cached->second;
         gl::applyState({gl::DepthTest::Greater, true, m.doubleSided ? gl::Cull::None : gl::Cull::Back, gl::Blend::Off,
                         draws.mirrored[i] != 0});
-        (*program)->set(0, draws.model[i]);
+        p.use();
+        p.set(0, draws.model[i]);
+        if (masked) {
+            p.set(2, m.baseColor);
+            p.set(5, m.alphaCutoff);
+            p.set(7, std::span<const vec4>(m.uvTransforms));
+            if (baseColor) gl::bindTexture(0, *baseColor);
+        }
         mesh->vertexArray.bind();
         gl::drawIndexed(mesh->indexCount);
     }
@@ -110,8 +125,7 @@ void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, cons
 void ForwardPass::drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target, bool afterPrepass) {
     gl::clearColor(target, 0, vec4(0.0f, 0.0f, 0.0f, 1.0f));
     if (!afterPrepass) gl::clearDepth(target, 0.0f);  // reversed-Z: 0 is infinitely far
-    for (std::size_t i : opaque_)
-        draw(world, ctx, i, false, false, afterPrepass && world.materials[world.draws.material[i]].alphaMode != RenderAlphaMode::Mask);
+    for (std::size_t i : opaque_) draw(world, ctx, i, false, false, afterPrepass);
 }
 
 void ForwardPass::drawGBuffer(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
@@ -145,7 +159,8 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
     const std::uint32_t aa = ctx.specularAntiAliasing ? kSpecularAa : 0u;
     const std::uint32_t bits = gbuffer ? (variantBits(m, tex, ctx.debugView, ctx.environment) & ~kIbl) | kGBufferVariant | aa
                                        : variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ |
-                                             (ctx.clustered ? kClustered : 0u) | aa;
+                                             (ctx.clustered ? kClustered : 0u) | aa |
+                                             (ctx.shadowMask && !blend ? kShadowMask : 0u);
     auto cached = programs_.find(bits);
     if (cached == programs_.end()) {
         auto program = ctx.shaders.program(gbuffer ? std::span(kGBuffer) : std::span(kForward), variantDefines(bits & ~kGBufferVariant));

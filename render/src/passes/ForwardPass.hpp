@@ -25,11 +25,12 @@ public:
     // kinds exist so that only their code is compiled into the shader variants.
     void prepare(const RenderWorld& world);
     bool hasBlended() const { return !blended_.empty(); }
-    // Clears `target`'s depth and writes the depth of the opaque (not masked) draws with an empty fragment shader.
+    // Clears `target`'s depth and writes the depth of the opaque and alpha-masked draws (masked ones discard by
+    // their alpha, as in the main pass).
     void drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);
     // Clears `target` (colour black; depth to the reversed-Z far value 0 unless `afterPrepass`) and draws opaque
-    // and masked geometry. After a depth prepass opaque draws test EQUAL without writing depth, so each pixel is
-    // shaded once; masked draws still test GREATER and write.
+    // and masked geometry. After a depth prepass every draw tests EQUAL without writing depth, so each pixel is
+    // shaded once.
     void drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target, bool afterPrepass = false);
     // Deferred geometry pass: clears `target` (the three G-buffer targets, the HDR target, depth) and writes the
     // opaque and masked geometry's material inputs and emission (gbuffer.frag).
@@ -46,6 +47,7 @@ private:
     // Program per variant bit set (null: failed to build); programs are owned by the ShaderLibrary, which
     // outlives the pass.
     std::unordered_map<std::uint32_t, const gl::Program*> programs_;
+    std::unordered_map<std::uint32_t, const gl::Program*> depthPrograms_;  // depth prepass, by alpha-mask variant
     std::vector<std::size_t> opaque_, blended_;
     std::uint32_t lightBits_ = 0;
     std::size_t skipped_ = 0;

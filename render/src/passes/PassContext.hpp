@@ -17,8 +17,9 @@ struct PassContext {
     DebugView debugView;
     Tonemapper tonemapper = Tonemapper::AcesFitted;
     bool clustered = false;  // forward+ light lists are bound (include/clusters.glsl)
-    bool environment = false;
-    bool specularAntiAliasing = false;  // SPECULAR_AA variants  // IBL inputs are bound (EnvironmentData, cube maps): shade with them
+    bool environment = false;           // IBL inputs are bound (EnvironmentData, cube maps): shade with them
+    bool specularAntiAliasing = false;  // SPECULAR_AA variants
+    bool shadowMask = false;            // the stencil shadow mask is bound: opaque shading reads it (HAS_SHADOW_MASK)
 };
 
 }  // namespace facet::render

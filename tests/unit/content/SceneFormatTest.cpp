@@ -20,7 +20,7 @@ static_assert(sizeof(ecs::Transform) == 40);
 static_assert(sizeof(ecs::Camera) == 20);
 static_assert(sizeof(ecs::Light) == 52);
 static_assert(sizeof(ecs::Material) == 220);
-static_assert(sizeof(ecs::MeshRenderer) == 8);
+static_assert(sizeof(ecs::MeshRenderer) == 12);
 
 void writeTinyPng(const std::filesystem::path& path, std::uint8_t value) {
     content::ImageRgba8 img{2, 2, std::vector<std::uint8_t>(16, value)};
@@ -78,6 +78,7 @@ TEST_F(SceneFormatTest, EveryFieldRoundTripsExactly) {
     m.alphaCutoff = 0.33f;
     m.doubleSided = true;
     all.meshRenderer.mesh = *assets.loadMesh("tri.obj", dir.path());
+    all.meshRenderer.castsShadows = false;
 
     const Entity root = registry.create();
     registry.emplace<ecs::Name>(root, ecs::Name{"Root \"quoted\" ünïcode"});
@@ -119,6 +120,8 @@ TEST_F(SceneFormatTest, EveryFieldRoundTripsExactly) {
         EXPECT_EQ(assets.texture(h1)->colorSpace, loadedAssets.texture(h2)->colorSpace);
     }
     EXPECT_EQ(loadedAssets.mesh(loaded.get<ecs::MeshRenderer>(c).mesh)->file, assets.mesh(all.meshRenderer.mesh)->file);
+    EXPECT_FALSE(loaded.get<ecs::MeshRenderer>(c).castsShadows);
+    EXPECT_TRUE(loaded.get<ecs::MeshRenderer>(b).castsShadows);
     EXPECT_EQ(loadedAssets.mesh(loaded.get<ecs::MeshRenderer>(b).mesh)->builtinName, "torus");
 
     // Saving what was loaded reproduces the file byte for byte.

@@ -92,6 +92,7 @@ SceneRun renderScene(bool rich) {
     ecs::Material opaque;
     r.create(ecs::Transform{}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:sphere", {})}, opaque);
     ecs::Light point;
+    point.castsShadows = rich;  // the plain scene has no shadow-casting light: no prepass, no stencil pass
     r.create(ecs::Transform{vec3(2, 2, 2)}, point);
     if (rich) {
         ecs::Material glass;
@@ -126,8 +127,11 @@ std::vector<std::string> passNames(const render::FrameStats& s) {
 TEST_F(FrameGraphTest, ASceneRunsAndCompilesOnlyWhatItUses) {
     const SceneRun plain = renderScene(false);
     EXPECT_EQ(passNames(plain.stats), (std::vector<std::string>{"opaque", "tonemap"}));
-    for (const char* define : {"HAS_IBL", "HAS_SPOT_LIGHTS", "HAS_DIRECTIONAL_LIGHTS", "HAS_OCCLUSION_MAP"})
+    for (const char* define : {"HAS_IBL", "HAS_SPOT_LIGHTS", "HAS_DIRECTIONAL_LIGHTS", "HAS_OCCLUSION_MAP", "HAS_SHADOW_MASK"})
         EXPECT_FALSE(anyVariantWith(plain.variants, define)) << define;
+    for (const std::string& k : plain.variants) EXPECT_FALSE(k.starts_with("shadow_")) << k;
+    EXPECT_EQ(plain.stats.memory.shadows, 0u);
+    EXPECT_EQ(plain.stats.memory.targets, 64u * 36u * (8u + 4u + 4u)) << "depth without stencil";
     EXPECT_TRUE(anyVariantWith(plain.variants, "HAS_POINT_LIGHTS"));
     for (const std::string& k : plain.variants)  // the DFG table serves every material; no environment bake ran
         if (k.starts_with("ibl/")) {
@@ -136,7 +140,13 @@ TEST_F(FrameGraphTest, ASceneRunsAndCompilesOnlyWhatItUses) {
     EXPECT_EQ(plain.stats.memory.environment, 64u * 64u * 8u) << "only the DFG table";
 
     const SceneRun rich = renderScene(true);
-    EXPECT_EQ(passNames(rich.stats), (std::vector<std::string>{"opaque", "sky", "transparent", "tonemap"}));
+    // Shadow-casting lights: depth first, then the stencil volumes, then shading that reads their mask.
+    EXPECT_EQ(passNames(rich.stats),
+              (std::vector<std::string>{"depth prepass", "shadow volumes", "opaque", "sky", "transparent", "tonemap"}));
+    EXPECT_TRUE(anyVariantWith(rich.variants, "HAS_SHADOW_MASK"));
+    EXPECT_EQ(rich.stats.shadows.shadowedLights, 2u);
+    EXPECT_GT(rich.stats.memory.shadows, 0u);
+    EXPECT_EQ(rich.stats.memory.targets, 64u * 36u * (8u + 8u + 4u)) << "depth with stencil";
     EXPECT_TRUE(anyVariantWith(rich.variants, "HAS_IBL"));
     EXPECT_TRUE(anyVariantWith(rich.variants, "HAS_SPOT_LIGHTS"));
     EXPECT_GT(rich.stats.memory.environment, plain.stats.memory.environment);

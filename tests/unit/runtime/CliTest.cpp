@@ -163,7 +163,7 @@ TEST(CliTest, ConvertsTheShowcaseToGlbAndRendersIt) {
     EXPECT_TRUE(contains(json.output, "references showcase.glb")) << json.output;
     const CliRun again = runFacet("render " + (dir / "back.json").string() + " -o " + (dir / "y.png").string() + " --size 32x18 --headless");
     EXPECT_EQ(again.exitCode, 0) << again.output;
-    EXPECT_TRUE(contains(again.output, "draws 29")) << again.output;
+    EXPECT_TRUE(contains(again.output, "draws 30")) << again.output;
     std::filesystem::create_directory(dir / "sub");
     const CliRun outside = runFacet("convert " + glb.string() + " -o " + (dir / "sub" / "x.json").string());
     EXPECT_EQ(outside.exitCode, 1) << outside.output;

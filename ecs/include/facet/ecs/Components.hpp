@@ -133,6 +133,7 @@ struct Instanced {
 
 struct MeshRenderer {
     MeshHandle mesh;
+    bool castsShadows = true;  // casts stencil shadow volumes from shadow-casting lights
     friend bool operator==(const MeshRenderer&, const MeshRenderer&) = default;
 };
 

@@ -25,7 +25,7 @@ struct RenderCamera {
 struct GpuLight {
     vec4 positionRange{0.0f};   // xyz world position, w range (0: unlimited)
     vec4 directionType{0.0f};   // xyz unit direction of travel, w type (0 point, 1 spot, 2 directional)
-    vec4 colorIntensity{0.0f};  // rgb colour * intensity (cd or lux)
+    vec4 colorIntensity{0.0f};  // rgb colour * intensity (cd or lux); w: 1 + shadow mask slot, 0 unshadowed (renderer)
     vec4 spotFalloff{0.0f};     // x cone scale, y cone offset, z falloff mode (0 inverse square, 1 CLQ)
     vec4 attenuation{0.0f};     // constant, linear, quadratic
 };
@@ -55,9 +55,10 @@ struct DrawList {
     std::vector<std::uint8_t> mirrored;  // 1 B: det < 0, so triangles wind clockwise on screen
     std::vector<MeshHandle> mesh;     //  8 B
     std::vector<std::uint32_t> material;  // 4 B: index into RenderWorld::materials
+    std::vector<std::uint8_t> castsShadows;  // 1 B: draws stencil shadow volumes (ecs::MeshRenderer::castsShadows)
     std::size_t size() const { return mesh.size(); }
     void clear();
-    void push(const mat4& m, MeshHandle h, std::uint32_t materialIndex);
+    void push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bool castsShadows = true);
 };
 
 // The scene's distant light (ecs::Environment), with the sky parameters that the bake depends on. Intensity and
@@ -86,6 +87,9 @@ struct RenderWorld {
     RenderCamera camera;
     std::optional<RenderEnvironment> environment;
     std::vector<GpuLight> lights;
+    // Per light (same order): whether it casts stencil shadows. The renderer writes each shadowed light's slot
+    // in the frame's shadow mask into its GPU copy (GpuLight::colorIntensity.w), never into this world.
+    std::vector<std::uint8_t> lightCastsShadows;
     std::vector<RenderMaterial> materials;
     DrawList draws;
 };

@@ -9,6 +9,7 @@
 #include <facet/content/AssetCache.hpp>
 #include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
+#include <facet/core/JobSystem.hpp>
 #include <facet/render/ClusterSettings.hpp>
 #include <facet/render/IblSettings.hpp>
 #include <facet/render/RenderWorld.hpp>
@@ -46,6 +47,19 @@ struct RendererSettings {
     // the CLI and tests). Pipelined: read when ready, typically two frames later, without stalling (editor).
     enum class GpuTimings { Off, Pipelined, Blocking } gpuTimings = GpuTimings::Blocking;
     IblSettings ibl;             // image-based lighting bake quality (scenes with an Environment)
+    // Stencil shadow volumes for lights with castsShadows (on: the scene decides; off: no shadow pass at all).
+    bool shadows = true;
+    // Stencil work of each shadowed light is confined to the screen rectangle its range can reach (off: whole
+    // target; for measuring what the scissor saves).
+    bool shadowScissor = true;
+    // Point and spot volumes of lights with a range end just beyond it instead of at infinity (off: extruded to
+    // infinity; for measuring the fill that truncation saves).
+    bool truncateShadowVolumes = true;
+    // Diagnostics (facet bench shadows): count the fragments each light's volumes rasterise (an occlusion query
+    // over a second, untested draw of them). Costs that draw; off in normal rendering.
+    bool measureShadowFill = false;
+    // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
+    core::JobSystem* jobs = nullptr;
 };
 
 struct PassTiming {
@@ -61,7 +75,23 @@ struct GpuMemory {
     std::size_t assets = 0;       // meshes and textures
     std::size_t environment = 0;  // IBL cube maps and the DFG table
     std::size_t lightLists = 0;   // forward+ cluster lists
-    std::size_t total() const { return targets + transient + assets + environment + lightLists; }
+    std::size_t shadows = 0;      // shadow mask and the frame's shadow volume vertices
+    std::size_t total() const { return targets + transient + assets + environment + lightLists + shadows; }
+};
+
+// Stencil shadow volumes of one frame (zero when no light casts shadows).
+struct ShadowStats {
+    std::uint32_t shadowedLights = 0;  // lights that ran a stencil pass
+    std::uint32_t skippedLights = 0;   // shadow-casting lights that needed none (range out of view, no caster)
+    std::uint32_t volumes = 0;         // caster volumes drawn, over all lights
+    std::uint32_t zFailVolumes = 0;    // of which counted z-fail (the near plane may be in them), with caps
+    std::uint32_t culledVolumes = 0;   // casters of a light culled by its range or by the view
+    std::size_t casterTriangles = 0;   // caster triangles extraction went through, summed over the volumes
+    std::size_t volumeTriangles = 0;   // triangles drawn into stencil, caps included
+    std::size_t capTriangles = 0;
+    double extractionMs = 0.0;         // CPU: culling and silhouette extraction of every light
+    double scissorFraction = 0.0;      // mean share of the target inside a shadowed light's scissor rectangle
+    std::uint64_t volumeFragments = 0;  // with RendererSettings::measureShadowFill: fragments the volumes rasterised
 };
 
 struct FrameStats {
@@ -80,6 +110,7 @@ struct FrameStats {
     std::uint32_t clusterEntries = 0;          // light entries listed over all clusters
     std::uint32_t clusterDroppedEntries = 0;   // entries past a cluster's capacity (lights missing there)
     std::uint32_t clustersOverflowing = 0;
+    ShadowStats shadows;
 };
 
 // Light evaluations per covered pixel of the last frame (facet bench lights): how many lights the path's shader
@@ -111,10 +142,19 @@ public:
     // (the pre-exposure undone), as float.
     content::ImageRgba8 readColor() const;
     content::ImageRgbaF readHdr() const;
+    // The last frame's depth buffer, top row first: reversed-Z (near / view distance; 0 where nothing was drawn).
+    std::vector<float> readDepth() const;
 
     // Reads the last frame's depth back and counts, on the CPU, the light evaluations per pixel of the current
     // path for `world` (the world that frame rendered). A diagnostic: it stalls and costs a CPU culling pass.
     LightEvaluationStats measureLightEvaluations(const RenderWorld& world) const;
+
+    // The last frame's shadow mask layer `layer` (lights 32 * layer ... 32 * layer + 31 by slot, bit per light),
+    // top row first; empty when the frame had no shadowed light. Slots follow the order of the world's lights
+    // among those shadowed (stats().shadows.shadowedLights).
+    std::vector<std::uint32_t> readShadowMask(int layer = 0) const;
+    // The mask slot of each world light in the last frame (0: unshadowed, else 1 + slot).
+    const std::vector<std::uint32_t>& shadowSlots() const;
 
     // Copies the last frame's display image to the default framebuffer (window presentation).
     void presentToDefaultFramebuffer() const;

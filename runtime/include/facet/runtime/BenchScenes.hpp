@@ -11,4 +11,9 @@ namespace facet::runtime {
 // same number of lights at every count (the "many small lights" case clustered shading is for).
 void buildLightField(Engine& engine, int lights, std::uint32_t seed);
 
+// Stencil shadow load: a `grid` x `grid` field of UV spheres (`segments` x segments/2 each, one shared mesh) on a
+// ground that casts nothing, under `lights` shadow-casting lights (points with an 8 m range, every fourth a
+// spot) above it, seen from above and ahead. Returns the caster triangle count.
+std::size_t buildShadowField(Engine& engine, int lights, int grid, int segments);
+
 }  // namespace facet::runtime

@@ -48,6 +48,9 @@ public:
     const ecs::Registry& registry() const { return registry_; }
     content::AssetCache& assets() { return assets_; }
     const content::AssetCache& assets() const { return assets_; }
+    // The engine's worker pool (EngineSettings::threads), created on first use; the renderer can share it
+    // (RendererSettings::jobs) for CPU work that splits, such as shadow volume extraction.
+    core::JobSystem& jobs();
     std::uint64_t fixedStepCount() const { return fixedSteps_; }
     double simulatedSeconds() const { return double(fixedSteps_) * settings_.fixedTimestep; }
     double interpolationAlpha() const { return accumulator_ / settings_.fixedTimestep; }
@@ -61,7 +64,7 @@ private:
     ecs::Registry registry_;
     content::AssetCache assets_;
     ecs::Scheduler scheduler_;
-    std::unique_ptr<core::JobSystem> jobs_;  // created on the first fixed step
+    std::unique_ptr<core::JobSystem> jobs_;  // created on the first fixed step or jobs() call
     std::vector<NamedSystem> frameSystems_;
     double accumulator_ = 0.0;
     std::uint64_t fixedSteps_ = 0;

@@ -23,7 +23,7 @@ void deleteProgram(std::uint32_t);
 void deleteQuery(std::uint32_t);
 }  // namespace detail
 
-enum class Format { Rgba8, Srgb8Alpha8, Rg16, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8 };
+enum class Format { Rgba8, Srgb8Alpha8, Rg16, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8, R32UI };
 
 class Buffer {
 public:
@@ -52,6 +52,8 @@ class Texture2D {
 public:
     Texture2D() = default;
     static Texture2D create(int width, int height, Format format, int levels = 1, SamplerDesc sampler = {});
+    // A 2D array texture of `layers` layers, one level, point sampled (per-pixel data such as the shadow mask).
+    static Texture2D createArray(int width, int height, int layers, Format format);
     // Uploads RGBA8 pixels, top row first, to level 0. GL puts the first uploaded row at v = 0, which is exactly
     // glTF's top-left UV origin, so images are uploaded unflipped.
     void uploadRgba8(const std::uint8_t* pixels);
@@ -60,19 +62,21 @@ public:
     // Reads one mip level back as float RGBA (tests, offline bakes).
     std::vector<float> readRgbaF(int level = 0) const;
     std::vector<float> readDepth() const;  // depth textures: level 0, bottom row first
+    std::vector<std::uint32_t> readUint(int layer = 0) const;  // R32UI textures: one layer, bottom row first
     void generateMipmaps();
     // Sampling state (glTF samplers): wrap per axis and the filters, replacing what create() set.
     enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
     void setSampling(Wrap s, Wrap t, bool magLinear, bool minLinear, bool mipmaps, bool mipLinear);
     int width() const { return width_; }
     int height() const { return height_; }
+    int layers() const { return layers_; }  // 0: not an array texture
     Format format() const { return format_; }
     std::uint32_t name() const { return name_.get(); }
     explicit operator bool() const { return bool(name_); }
 
 private:
     GlName<detail::deleteTexture> name_;
-    int width_ = 0, height_ = 0;
+    int width_ = 0, height_ = 0, layers_ = 0;
     Format format_ = Format::Rgba8;
 };
 
@@ -103,6 +107,8 @@ public:
     Framebuffer() = default;
     // Colour attachments in order; depth (may be null). Fails with the GL completeness status.
     static core::Expected<Framebuffer> create(std::span<const Texture2D* const> colors, const Texture2D* depth);
+    // One layer of an array texture as the only colour attachment, with `depth` (may be null).
+    static core::Expected<Framebuffer> createLayer(const Texture2D& colorArray, int layer, const Texture2D* depth);
     void bind() const;
     std::uint32_t name() const { return name_.get(); }
     // Reads attachment `index` as RGBA (bottom row first, as GL stores it).
@@ -165,6 +171,19 @@ private:
     GlName<detail::deleteProgram> name_;
 };
 
+// GL_SAMPLES_PASSED query (fragments that pass every test); samples() waits for the GPU.
+class SampleQuery {
+public:
+    static SampleQuery create();
+    void begin();
+    void end();
+    std::uint64_t samples() const;
+    explicit operator bool() const { return bool(name_); }
+
+private:
+    GlName<detail::deleteQuery> name_;
+};
+
 // GL_TIME_ELAPSED query; result() waits for the GPU.
 class TimerQuery {
 public:
@@ -202,6 +221,9 @@ void bindDefaultFramebuffer();
 void clearColor(const Framebuffer& fb, int attachment, const vec4& color);
 void clearDepth(const Framebuffer& fb, float depth);
 void bindTexture(std::uint32_t unit, const Texture2D& texture);
+// Unsigned-integer colour clear (R32UI attachments).
+void clearColorUint(const Framebuffer& fb, int attachment, std::uint32_t value);
+void clearStencil(const Framebuffer& fb, int value);
 void bindTexture(std::uint32_t unit, const TextureCube& texture);
 // Binds one mip level for image load/store from compute shaders (cube maps layered, as imageCube).
 enum class ImageAccess { Read, Write, ReadWrite };
@@ -215,6 +237,26 @@ void imageBarrier();
 void bindUniformBuffer(std::uint32_t binding, const Buffer& buffer);
 void bindStorageBuffer(std::uint32_t binding, const Buffer& buffer);
 void drawIndexed(std::uint32_t indexCount);
+void drawTriangles(std::uint32_t firstVertex, std::uint32_t vertexCount);  // non-indexed triangle list
+
+// State the stencil shadow passes use on top of PipelineState; each setter has an "off" that restores the
+// default every other pass assumes (no scissor, colour writes on, no stencil, no offset, no logic op).
+struct ScissorRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+void setScissor(const ScissorRect* rect);  // null: scissor test off
+void setColorWrites(bool enabled);
+// Shadow volume counting with two-sided stencil (increment/decrement wrap in one draw). zFail (Carmack's
+// reverse): back faces increment and front faces decrement where the depth test fails; otherwise (z-pass)
+// front faces increment and back faces decrement where it passes.
+void setStencilVolumeCounting(bool zFail);
+// Passes only where the stencil value is not 0 (inside at least one volume); writes nothing to stencil.
+void setStencilTestNotZero();
+void disableStencil();
+// glPolygonOffset; (0, 0) turns it off.
+void setPolygonOffset(float factor, float units);
+// Bitwise OR of the fragment's colour into integer attachments (GL_COLOR_LOGIC_OP).
+void setLogicOpOr(bool enabled);
 void drawFullscreenTriangle();
 void dispatchCompute(std::uint32_t x, std::uint32_t y, std::uint32_t z);
 void storageBarrier();

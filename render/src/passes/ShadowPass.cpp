@@ -1,0 +1,267 @@
+#include <algorithm>
+#include <chrono>
+#include <functional>
+
+#include <facet/core/Log.hpp>
+
+#include "ShadowPass.hpp"
+
+namespace facet::render {
+namespace {
+
+constexpr std::uint32_t kShadowMaskUnit = 12;  // include/shadows.glsl
+// Caps are pushed a little away from the camera (reversed-Z: towards 0) so that a light cap, which lies
+// exactly on its caster's lit triangle, fails the depth test there in every case: the lit surface counts the
+// cap (-1) and the dark cap (+1) behind it and stays lit, instead of depending on how two rasterisations of
+// one triangle round. Side quads are not offset: seen edge-on, a slope-scaled offset would push them behind
+// the receivers they pass in front of (measured: a lit band below every terminator).
+constexpr float kVolumeOffsetFactor = -1.0f, kVolumeOffsetUnits = -2.0f;
+
+std::uint64_t keyOf(MeshHandle h) { return (std::uint64_t(h.index) << 32) | h.generation; }
+
+std::string meshName(const content::AssetCache& assets, MeshHandle h) {
+    const content::MeshAsset* a = assets.mesh(h);
+    if (a && !a->builtinName.empty()) return "builtin:" + a->builtinName;
+    if (a && !a->file.empty()) return a->file.string();
+    return "mesh #" + std::to_string(h.index);
+}
+
+}  // namespace
+
+const shadows::CasterMesh* ShadowPass::casterFor(MeshHandle mesh, const content::AssetCache& assets) {
+    auto [it, inserted] = casters_.try_emplace(keyOf(mesh));
+    if (inserted) {
+        const content::MeshAsset* asset = assets.mesh(mesh);
+        const content::MeshTopology* topology = asset ? assets.topology(mesh) : nullptr;
+        if (asset && topology && asset->data.triangleCount() > 0) {
+            it->second = std::make_unique<shadows::CasterMesh>(shadows::buildCasterMesh(asset->data, *topology));
+            const shadows::CasterMesh& c = *it->second;
+            if (!c.closed)
+                core::logInfo(meshName(assets, mesh) + " is not closed (" + std::to_string(c.boundaryEdges) +
+                              " boundary edges, " + std::to_string(c.nonManifoldEdges) +
+                              " non-manifold): its shadow volumes are built from both sides of every triangle");
+        }
+    }
+    return it->second.get();
+}
+
+void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& assets, int width, int height, bool scissor,
+                         bool truncate, core::JobSystem* jobs, std::vector<std::uint32_t>& slots) {
+    const auto start = std::chrono::steady_clock::now();
+    lights_.clear();
+    stats_ = {};
+    slots.assign(world.lights.size(), 0);
+    // Casters: opaque draws that cast. A volume is built from triangles, not texels, so an alpha-masked or
+    // blended surface would cast the shadow of its whole triangles (a leaf card as a black square): they cast
+    // none.
+    std::vector<std::size_t> casterDraws;
+    const DrawList& draws = world.draws;
+    for (std::size_t i = 0; i < draws.size(); ++i)
+        if ((i >= draws.castsShadows.size() || draws.castsShadows[i]) &&
+            world.materials[draws.material[i]].alphaMode == RenderAlphaMode::Opaque)
+            casterDraws.push_back(i);
+    bool anyLight = false;
+    for (std::size_t l = 0; l < world.lights.size(); ++l) anyLight |= l < world.lightCastsShadows.size() && world.lightCastsShadows[l];
+    wanted_ = anyLight && !casterDraws.empty();
+    if (!wanted_) return;
+
+    // Bounds of each caster in render space (cheap), so that culling runs before any vertex is transformed.
+    placed_.resize(casterDraws.size());
+    std::vector<shadows::Sphere> bounds(casterDraws.size());
+    std::vector<const shadows::CasterMesh*> meshes(casterDraws.size());
+    for (std::size_t c = 0; c < casterDraws.size(); ++c) {
+        const std::size_t i = casterDraws[c];
+        meshes[c] = casterFor(draws.mesh[i], assets);
+        if (!meshes[c]) continue;
+        const mat4& m = draws.model[i];
+        const float scale = std::max({glm::length(vec3(m[0])), glm::length(vec3(m[1])), glm::length(vec3(m[2]))});
+        bounds[c] = {vec3(m * vec4(meshes[c]->center, 1.0f)), meshes[c]->radius * scale};
+        placed_[c].mesh = nullptr;  // placed below when some light needs it
+    }
+
+    const shadows::Frustum frustum = shadows::viewFrustum(world.camera);
+    std::vector<std::vector<std::pair<std::uint32_t, bool>>> casterLists;  // per shadowed light: (caster, z-fail)
+    std::vector<char> used(casterDraws.size(), 0);
+    double scissorArea = 0.0;
+    for (std::uint32_t l = 0; l < world.lights.size(); ++l) {
+        if (l >= world.lightCastsShadows.size() || !world.lightCastsShadows[l]) continue;
+        const GpuLight& light = world.lights[l];
+        if (!shadows::lightReachesView(frustum, light)) {
+            ++stats_.skippedLights;
+            continue;
+        }
+        const vec4 h = shadows::homogeneousLight(light);
+        std::vector<std::pair<std::uint32_t, bool>> list;
+        for (std::uint32_t c = 0; c < casterDraws.size(); ++c) {
+            if (!meshes[c]) continue;
+            if (!shadows::casterInLightRange(bounds[c], light) ||
+                !shadows::volumeMayBeVisible(frustum, bounds[c], h, light.positionRange.w)) {
+                ++stats_.culledVolumes;
+                continue;
+            }
+            // Z-pass leaves out the caps on the premise that the caster's own surface hides its light cap: not so
+            // for open meshes (a single-sided plane seen from behind), which count z-fail.
+            list.emplace_back(c, !meshes[c]->closed || shadows::nearPlaneMayBeShadowed(world.camera, bounds[c], h));
+            used[c] = 1;
+        }
+        const gl::ScissorRect rect = scissor ? shadows::lightScissor(world.camera, light, width, height)
+                                             : gl::ScissorRect{0, 0, width, height};
+        if (list.empty() || rect.width <= 0 || rect.height <= 0) {
+            ++stats_.skippedLights;  // nothing in view can be shadowed from it: it shades unshadowed
+            continue;
+        }
+        ShadowedLight s;
+        s.light = l;
+        s.slot = std::uint32_t(lights_.size());
+        s.scissor = rect;
+        scissorArea += double(rect.width) * double(rect.height) / (double(width) * double(height));
+        slots[l] = s.slot + 1;
+        lights_.push_back(std::move(s));
+        casterLists.push_back(std::move(list));
+    }
+    if (lights_.empty()) return;
+
+    // Place the casters some light needs (their render-space vertices), then extract per light; both in
+    // parallel on the job system when there is one.
+    auto placeRange = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c < end; ++c)
+            if (used[c]) {
+                const std::size_t i = casterDraws[c];
+                shadows::placeCaster(*meshes[c], draws.model[i], draws.mirrored[i] != 0, placed_[c]);
+            }
+    };
+    std::vector<shadows::VolumeCounts> counts(lights_.size());
+    auto extractRange = [&](std::size_t begin, std::size_t end) {
+        std::vector<std::int8_t> scratch;
+        for (std::size_t k = begin; k < end; ++k) {
+            ShadowedLight& s = lights_[k];
+            const vec4 h = shadows::homogeneousLight(world.lights[s.light]);
+            for (const auto& [c, zFail] : casterLists[k]) {
+                const float extrusion =
+                    truncate ? shadows::extrusionDistance(world.lights[s.light], placed_[c].center, placed_[c].radius) : 0.0f;
+                const shadows::VolumeCounts n = shadows::appendShadowVolume(
+                    placed_[c], h, zFail ? s.zFail : s.zPass, zFail ? &s.zFailCaps : nullptr, scratch, extrusion);
+                counts[k].sideTriangles += n.sideTriangles;
+                counts[k].capTriangles += n.capTriangles;
+            }
+        }
+    };
+    if (jobs && jobs->threadCount() > 1) {
+        jobs->parallelFor(casterDraws.size(), 16, placeRange);
+        jobs->parallelFor(lights_.size(), 1, extractRange);
+    } else {
+        placeRange(0, casterDraws.size());
+        extractRange(0, lights_.size());
+    }
+    stats_.shadowedLights = std::uint32_t(lights_.size());
+    for (std::size_t k = 0; k < lights_.size(); ++k) {
+        stats_.volumes += std::uint32_t(casterLists[k].size());
+        for (const auto& entry : casterLists[k]) {
+            stats_.zFailVolumes += entry.second ? 1u : 0u;
+            stats_.casterTriangles += meshes[entry.first]->triangles.size();
+        }
+        stats_.volumeTriangles += counts[k].sideTriangles + counts[k].capTriangles;
+        stats_.capTriangles += counts[k].capTriangles;
+    }
+    stats_.scissorFraction = scissorArea / double(lights_.size());
+    stats_.extractionMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+core::Expected<void> ShadowPass::execute(PassContext& ctx, const gl::Texture2D& depth, bool measureFill) {
+    if (lights_.empty()) return {};
+    const int w = depth.width(), h = depth.height();
+    const int layers = int((lights_.size() + 31) / 32);
+    if (!mask_ || mask_.width() != w || mask_.height() != h || mask_.layers() != layers || framebufferDepth_ != depth.name()) {
+        mask_ = gl::Texture2D::createArray(w, h, layers, gl::Format::R32UI);
+        layerFramebuffers_.clear();
+        for (int layer = 0; layer < layers; ++layer) {
+            auto fb = gl::Framebuffer::createLayer(mask_, layer, &depth);
+            if (!fb) return std::unexpected(fb.error());
+            layerFramebuffers_.push_back(std::move(*fb));
+        }
+        framebufferDepth_ = depth.name();
+    }
+    // One vertex buffer for the frame: per light its z-pass then its z-fail triangles.
+    std::vector<vec4> all;
+    for (ShadowedLight& s : lights_) {
+        s.zPassFirst = std::uint32_t(all.size());
+        all.insert(all.end(), s.zPass.begin(), s.zPass.end());
+        s.zFailFirst = std::uint32_t(all.size());
+        all.insert(all.end(), s.zFail.begin(), s.zFail.end());
+        s.zFailCapsFirst = std::uint32_t(all.size());
+        all.insert(all.end(), s.zFailCaps.begin(), s.zFailCaps.end());
+    }
+    const std::size_t bytes = std::max<std::size_t>(all.size(), 3) * sizeof(vec4);
+    if (vertices_.size() < bytes) {
+        vertices_ = gl::Buffer::create(bytes + bytes / 2, nullptr, true);
+        const gl::VertexAttribute position{0, 4, 0};
+        vertexArray_ = gl::VertexArray::create(vertices_, sizeof(vec4), std::span(&position, 1), nullptr);
+    }
+    vertices_.update(0, all.size() * sizeof(vec4), all.data());
+    if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
+
+    static constexpr std::string_view kVolumeFiles[] = {"shadow_volume.vert", "depth_only.frag"};
+    static constexpr std::string_view kMaskFiles[] = {"fullscreen.vert", "shadow_mask.frag"};
+    auto volume = ctx.shaders.program(kVolumeFiles);
+    if (!volume) return std::unexpected(volume.error());
+    auto resolve = ctx.shaders.program(kMaskFiles);
+    if (!resolve) return std::unexpected(resolve.error());
+
+    gl::setScissor(nullptr);
+    for (const gl::Framebuffer& fb : layerFramebuffers_) gl::clearColorUint(fb, 0, 0u);
+    gl::setViewport(0, 0, w, h);
+    for (const ShadowedLight& s : lights_) {
+        const gl::Framebuffer& fb = layerFramebuffers_[s.slot / 32];
+        fb.bind();
+        gl::setScissor(&s.scissor);
+        gl::clearStencil(fb, 0);
+        // Count: depth tested, not written; no colour; both faces in one draw.
+        gl::applyState({gl::DepthTest::Greater, false, gl::Cull::None, gl::Blend::Off, false});
+        gl::setColorWrites(false);
+        (*volume)->use();
+        vertexArray_.bind();
+        if (!s.zPass.empty()) {
+            gl::setStencilVolumeCounting(false);
+            gl::drawTriangles(s.zPassFirst, std::uint32_t(s.zPass.size()));
+        }
+        if (!s.zFail.empty() || !s.zFailCaps.empty()) {
+            gl::setStencilVolumeCounting(true);
+            gl::drawTriangles(s.zFailFirst, std::uint32_t(s.zFail.size()));
+            gl::setPolygonOffset(kVolumeOffsetFactor, kVolumeOffsetUnits);
+            gl::drawTriangles(s.zFailCapsFirst, std::uint32_t(s.zFailCaps.size()));
+        }
+        if (measureFill) {
+            // Every fragment the volumes rasterise inside the scissor, whatever the depth test would say.
+            if (!fillQuery_) fillQuery_ = gl::SampleQuery::create();
+            gl::disableStencil();
+            gl::setPolygonOffset(0.0f, 0.0f);
+            gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Off, false});
+            fillQuery_.begin();
+            gl::drawTriangles(s.zPassFirst, std::uint32_t(s.zPass.size() + s.zFail.size() + s.zFailCaps.size()));
+            fillQuery_.end();
+            stats_.volumeFragments += fillQuery_.samples();
+        }
+        // Resolve: this light's bit where the count is not zero.
+        gl::setPolygonOffset(0.0f, 0.0f);
+        gl::setColorWrites(true);
+        gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Off, false});
+        gl::setStencilTestNotZero();
+        gl::setLogicOpOr(true);
+        (*resolve)->use();
+        (*resolve)->set(0, std::uint32_t(1u << (s.slot % 32)));
+        empty_.bind();
+        gl::drawFullscreenTriangle();
+        gl::setLogicOpOr(false);
+    }
+    gl::disableStencil();
+    gl::setScissor(nullptr);
+    gl::bindTexture(kShadowMaskUnit, mask_);
+    return {};
+}
+
+std::size_t ShadowPass::bytes() const {
+    return (mask_ ? std::size_t(mask_.width()) * std::size_t(mask_.height()) * 4 * std::size_t(mask_.layers()) : 0) +
+           vertices_.size();
+}
+
+}  // namespace facet::render

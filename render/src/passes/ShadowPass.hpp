@@ -1,0 +1,67 @@
+#pragma once
+// Stencil shadow volumes for every shadow-casting light (Crow 1977; z-fail after Carmack / Bilodeau-Songy
+// 2000; DOOM 3 BFG's per-light scissor and inside test). prepare() picks the frame's shadowed lights (a light
+// whose range misses the view, or that no caster can shadow in view, gets no pass), extracts the volumes on
+// the CPU (render/src/shadows/) and gives each shadowed light a slot. execute(), after depth is laid down, runs
+// per light: clear stencil inside the light's scissor rectangle, draw its volumes with two-sided increment/
+// decrement-wrap stencil (z-pass volumes first, then z-fail ones with caps), then OR the light's bit into the
+// shadow mask where the count is not zero. The mask (R32UI array, 32 lights per layer) is what the lighting
+// shaders read (include/shadows.glsl), so one lighting pass serves shadowed and unshadowed lights on every
+// path, and clustered lists are unchanged.
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include <facet/core/JobSystem.hpp>
+#include <facet/render/Renderer.hpp>
+
+#include "../shadows/ShadowCulling.hpp"
+#include "../shadows/ShadowVolumes.hpp"
+#include "PassContext.hpp"
+
+namespace facet::render {
+
+class ShadowPass {
+public:
+    // Chooses shadowed lights and builds their volumes; `slots` gets one entry per light: 1 + its mask slot,
+    // or 0 for unshadowed lights. Casters' CPU data is built on first use of a mesh and kept.
+    // `scissor` and `truncate` as RendererSettings::shadowScissor / truncateShadowVolumes.
+    void prepare(const RenderWorld& world, const content::AssetCache& assets, int width, int height, bool scissor,
+                 bool truncate, core::JobSystem* jobs, std::vector<std::uint32_t>& slots);
+    // Any shadowed light this frame (then the depth target needs stencil and the lighting reads the mask).
+    bool active() const { return !lights_.empty(); }
+    // Whether the world has shadow-casting lights and casters at all (keeps the stencil allocated while true).
+    bool wanted() const { return wanted_; }
+    // Stencil passes into the mask; `depth` is the frame's depth-stencil target, already holding scene depth.
+    // `measureFill` also counts the volumes' fragments (ShadowStats::volumeFragments).
+    core::Expected<void> execute(PassContext& ctx, const gl::Texture2D& depth, bool measureFill);
+    const gl::Texture2D& mask() const { return mask_; }
+    // The depth target was recreated: its GL name may be reused, so the layer framebuffers are rebuilt.
+    void invalidateFramebuffers() { framebufferDepth_ = 0; }
+    ShadowStats stats() const { return stats_; }
+    std::size_t bytes() const;
+
+private:
+    struct ShadowedLight {
+        std::uint32_t light = 0;
+        std::uint32_t slot = 0;
+        gl::ScissorRect scissor;
+        std::vector<vec4> zPass, zFail, zFailCaps;  // volume triangles
+        std::uint32_t zPassFirst = 0, zFailFirst = 0, zFailCapsFirst = 0;  // in the frame's vertex buffer
+    };
+    const shadows::CasterMesh* casterFor(MeshHandle mesh, const content::AssetCache& assets);
+    std::unordered_map<std::uint64_t, std::unique_ptr<shadows::CasterMesh>> casters_;  // null: not usable
+    std::vector<shadows::PlacedCaster> placed_;
+    std::vector<ShadowedLight> lights_;
+    bool wanted_ = false;
+    ShadowStats stats_;
+    gl::Buffer vertices_;
+    gl::VertexArray vertexArray_, empty_;
+    gl::SampleQuery fillQuery_;
+    gl::Texture2D mask_;
+    std::vector<gl::Framebuffer> layerFramebuffers_;
+    std::uint32_t framebufferDepth_ = 0;  // the depth texture the layer framebuffers were made with
+};
+
+}  // namespace facet::render

@@ -1,0 +1,195 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "ShadowVolumes.hpp"
+
+namespace facet::render::shadows {
+
+CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTopology& topology) {
+    CasterMesh c;
+    c.positions.assign(topology.weldedVertexCount, vec3(0.0f));
+    std::vector<bool> seen(topology.weldedVertexCount, false);
+    for (std::size_t v = 0; v < mesh.positions.size() && v < topology.weldedVertex.size(); ++v) {
+        const std::uint32_t w = topology.weldedVertex[v];
+        if (w < seen.size() && !seen[w]) {
+            seen[w] = true;
+            c.positions[w] = mesh.positions[v];
+        }
+    }
+    const std::size_t triangles = mesh.triangleCount();
+    c.triangles.resize(triangles);
+    c.planes.resize(triangles, vec4(0.0f));
+    c.neighbours.assign(triangles, {content::MeshTopology::kNone, content::MeshTopology::kNone, content::MeshTopology::kNone});
+    for (std::size_t t = 0; t < triangles; ++t) {
+        for (int k = 0; k < 3; ++k) c.triangles[t][k] = topology.weldedVertex[mesh.indices[3 * t + k]];
+        const auto& tri = c.triangles[t];
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;  // degenerate: bounds no volume
+        const vec3 a = c.positions[tri[0]], b = c.positions[tri[1]], cc = c.positions[tri[2]];
+        const vec3 cross = glm::cross(b - a, cc - a);
+        const float length = glm::length(cross);
+        if (!(length > 0.0f) || !std::isfinite(length)) continue;
+        const vec3 n = cross / length;
+        c.planes[t] = vec4(n, -glm::dot(n, a));
+        if (t < topology.neighbours.size()) c.neighbours[t] = topology.neighbours[t];
+    }
+    // Keep only adjacency that is symmetric and joins the edge in opposite directions (consistent winding):
+    // extraction cancels a shared edge's quads on that assumption. Anything else is treated as a boundary,
+    // which is always correct (one quad per triangle), only more fill.
+    auto matches = [&](std::uint32_t t, int k, std::uint32_t u) {
+        if (u >= triangles || !(c.planes[u] != vec4(0.0f))) return false;
+        const std::uint32_t a = c.triangles[t][k], b = c.triangles[t][(k + 1) % 3];
+        for (int j = 0; j < 3; ++j)
+            if (c.neighbours[u][j] == t && c.triangles[u][j] == b && c.triangles[u][(j + 1) % 3] == a) return true;
+        return false;
+    };
+    std::size_t boundary = 0;
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        if (c.planes[t] == vec4(0.0f)) continue;
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t& u = c.neighbours[t][k];
+            if (u != content::MeshTopology::kNone && !matches(t, k, u)) u = content::MeshTopology::kNone;
+            if (u == content::MeshTopology::kNone) ++boundary;
+        }
+    }
+    c.boundaryEdges = boundary;
+    c.nonManifoldEdges = topology.nonManifoldEdges;
+    c.closed = boundary == 0 && topology.degenerateTriangles == 0 && topology.refusedTriangles == 0 && triangles > 0;
+    if (!c.positions.empty()) {
+        vec3 lo = c.positions[0], hi = c.positions[0];
+        for (const vec3& p : c.positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        c.center = (lo + hi) * 0.5f;
+        float r2 = 0.0f;
+        for (const vec3& p : c.positions) r2 = std::max(r2, glm::dot(p - c.center, p - c.center));
+        c.radius = std::sqrt(r2);
+    }
+    return c;
+}
+
+vec4 homogeneousLight(const GpuLight& light) {
+    if (static_cast<LightKind>(static_cast<int>(light.directionType.w)) == LightKind::Directional)
+        return vec4(-vec3(light.directionType), 0.0f);
+    return vec4(vec3(light.positionRange), 1.0f);
+}
+
+void placeCaster(const CasterMesh& mesh, const mat4& model, bool mirrored, PlacedCaster& out) {
+    out.mesh = &mesh;
+    out.model = model;
+    out.inverseModel = glm::inverse(model);
+    out.mirrored = mirrored;
+    out.renderPositions.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) out.renderPositions[i] = vec3(model * vec4(mesh.positions[i], 1.0f));
+    out.center = vec3(model * vec4(mesh.center, 1.0f));
+    const float scale = std::max({glm::length(vec3(model[0])), glm::length(vec3(model[1])), glm::length(vec3(model[2]))});
+    out.radius = mesh.radius * scale;
+}
+
+float extrusionDistance(const GpuLight& light, const vec3& center, float radius) {
+    const float range = light.positionRange.w;
+    if (static_cast<LightKind>(static_cast<int>(light.directionType.w)) == LightKind::Directional || range <= 0.0f) return 0.0f;
+    const float d = glm::distance(center, vec3(light.positionRange));
+    if (d <= radius * 1.001f) return 0.0f;
+    const float D = std::max(range * d / std::sqrt(d * d - radius * radius), d + radius) * 1.01f;
+    return std::isfinite(D) ? D : 0.0f;
+}
+
+VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, std::vector<vec4>& sides,
+                                std::vector<vec4>* caps, std::vector<std::int8_t>& orientation, float extrusion) {
+    const CasterMesh& m = *caster.mesh;
+    const std::size_t triangles = m.triangles.size();
+    const vec4 objectLight = caster.inverseModel * light;
+    const std::vector<vec3>& P = caster.renderPositions;
+    const bool point = light.w != 0.0f;
+    const vec3 L(light);
+    // A closed mesh bounds its volume with its light-facing triangles only when the light is provably outside
+    // the solid (outside its bounding sphere); a light inside would see only back faces and shadow nothing,
+    // so then both sides count, as for open meshes (the count is then 1 or 2 wherever the mesh is in the way).
+    const vec3 d = L - caster.center;
+    const bool lightInBounds = point && glm::dot(d, d) <= caster.radius * caster.radius * 1.0001f + 1e-12f;
+    const bool frontOnly = m.closed && !lightInBounds;
+    orientation.resize(triangles);
+    // A triangle whose plane passes within a millionth of the caster's extent of the light (a light lying on a
+    // surface) is edge-on: its volume is flat, and rasterising a nearly flat volume coplanar with the surface
+    // would z-fight. It counts as neither side (o = 0), which keeps the volume closed.
+    const float edgeOn = objectLight.w != 0.0f
+                             ? 1e-6f * (m.radius + glm::length(vec3(objectLight) / objectLight.w - m.center)) * std::abs(objectLight.w)
+                             : 1e-6f * glm::length(vec3(objectLight));
+    // Facing, in object space (a plane's side is invariant under the placement): a tight loop over the planes.
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const vec4& p = m.planes[t];
+        const float s = p.x * objectLight.x + p.y * objectLight.y + p.z * objectLight.z + p.w * objectLight.w;
+        orientation[t] = s > edgeOn ? 1 : (s < -edgeOn && !frontOnly ? -1 : 0);
+    }
+    if (lightInBounds) {
+        // A vertex exactly at the light has no direction to extrude along: its triangles bound no volume
+        // (they contain the light, so they shadow nothing), and dropping whole triangles keeps the volume closed.
+        for (std::size_t t = 0; t < triangles; ++t)
+            for (int k = 0; k < 3 && orientation[t]; ++k) {
+                const vec3 e = P[m.triangles[t][k]] - L;
+                if (!(glm::dot(e, e) > 1e-12f)) orientation[t] = 0;
+            }
+    }
+    const bool finite = point && extrusion > 0.0f;
+    auto extruded = [&](std::uint32_t i) {
+        if (finite) return vec4(L + glm::normalize(P[i] - L) * extrusion, 1.0f);
+        return point ? vec4(P[i] - L, 0.0f) : vec4(-L, 0.0f);
+    };
+    auto emitTo = [&](std::vector<vec4>& out, const vec4& a, const vec4& b, const vec4& c) {
+        out.push_back(a);
+        if (caster.mirrored) {
+            out.push_back(c);
+            out.push_back(b);
+        } else {
+            out.push_back(b);
+            out.push_back(c);
+        }
+    };
+    auto emit = [&](const vec4& a, const vec4& b, const vec4& c) { emitTo(sides, a, b, c); };
+    VolumeCounts counts;
+    // Side quads: per edge, |o_t - o_u| quads along the direction of the light-facing orientation.
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        const std::int8_t ot = orientation[t];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t u = m.neighbours[t][k];
+            int net = ot;
+            if (u != content::MeshTopology::kNone) {
+                if (u < t) continue;  // the pair is handled once, by its lower triangle
+                net = ot - orientation[u];
+            }
+            if (net == 0) continue;
+            std::uint32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
+            if (net < 0) std::swap(a, b);
+            const vec4 A(P[a], 1.0f), B(P[b], 1.0f);
+            for (int rep = std::abs(net); rep > 0; --rep) {
+                if (point) {
+                    const vec4 EA = extruded(a), EB = extruded(b);
+                    emit(A, EA, EB);
+                    emit(A, EB, B);
+                    counts.sideTriangles += 2;
+                } else {
+                    emit(A, extruded(a), B);  // every vertex extrudes to the same point at infinity
+                    counts.sideTriangles += 1;
+                }
+            }
+        }
+    }
+    if (caps) {
+        for (std::uint32_t t = 0; t < triangles; ++t) {
+            if (!orientation[t]) continue;
+            std::uint32_t a = m.triangles[t][0], b = m.triangles[t][1], c = m.triangles[t][2];
+            if (orientation[t] < 0) std::swap(b, c);
+            emitTo(*caps, vec4(P[a], 1.0f), vec4(P[b], 1.0f), vec4(P[c], 1.0f));  // light cap: the triangle, facing the light
+            ++counts.capTriangles;
+            if (point) {
+                emitTo(*caps, extruded(c), extruded(b), extruded(a));  // dark cap: at infinity, facing away from it
+                ++counts.capTriangles;
+            }
+        }
+    }
+    return counts;
+}
+
+}  // namespace facet::render::shadows

@@ -1,0 +1,463 @@
+// Stencil shadow volumes: the CPU volumes are closed and consistently wound for closed, open and mirrored
+// meshes; on the GPU the shadow mask of every shadowed light matches a CPU ray-cast reference (a segment from
+// each pixel's surface point to the light against every caster triangle) on scenes built to break the
+// technique: camera outside and inside volumes, the near plane cutting one, overlapping casters, a caster
+// between two lights, open meshes and a normal-mapped low-poly caster.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <tuple>
+
+#include <facet/content/Image.hpp>
+#include <facet/content/MeshTopology.hpp>
+#include <facet/content/ProceduralMesh.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/render/Renderer.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/Engine.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "RenderScene.hpp"
+#include "shadows/ShadowCulling.hpp"
+#include "shadows/ShadowVolumes.hpp"
+
+using namespace facet;
+
+namespace {
+
+// ----------------------------------------------------------------------------------------------- CPU volumes
+
+content::MeshData boxMissingTop() {
+    content::MeshData cube = content::makeCube();
+    content::MeshData open;
+    open.positions = cube.positions;
+    open.normals = cube.normals;
+    open.uvs = cube.uvs;
+    for (std::size_t t = 0; t < cube.triangleCount(); ++t) {
+        const vec3 n = cube.normals[cube.indices[3 * t]];
+        if (n.y > 0.5f) continue;  // the +Y face
+        for (int k = 0; k < 3; ++k) open.indices.push_back(cube.indices[3 * t + k]);
+    }
+    return open;
+}
+
+using EdgeKey = std::tuple<float, float, float, float, float, float, float, float>;
+EdgeKey edgeKey(const vec4& a, const vec4& b) { return {a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w}; }
+
+// Every directed edge of a closed, consistently wound triangle soup is matched by the reverse edge.
+std::size_t unmatchedEdges(const std::vector<vec4>& triangles) {
+    std::map<EdgeKey, int> count;
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            const vec4& a = triangles[t + k];
+            const vec4& b = triangles[t + (k + 1) % 3];
+            if (a == b) continue;  // a degenerate edge (two vertices at the same point at infinity)
+            ++count[edgeKey(a, b)];
+            --count[edgeKey(b, a)];
+        }
+    std::size_t unmatched = 0;
+    for (const auto& [key, n] : count) unmatched += std::size_t(std::abs(n));
+    return unmatched / 2;
+}
+
+struct VolumeCase {
+    const char* name;
+    content::MeshData mesh;
+};
+
+}  // namespace
+
+TEST(ShadowVolumes, AreClosedForClosedOpenAndMirroredMeshesAndEveryLightKind) {
+    std::vector<VolumeCase> cases;
+    cases.push_back({"sphere", content::makeUvSphere(1.0f, 16, 8)});
+    cases.push_back({"torus", content::makeTorus(0.5f, 0.2f, 16, 8)});
+    cases.push_back({"plane", content::makePlane()});
+    cases.push_back({"box missing a face", boxMissingTop()});
+    const vec4 lights[] = {vec4(0.3f, 2.0f, 0.7f, 1.0f), vec4(-0.6f, 1.0f, 0.2f, 0.0f), vec4(0.1f, 0.05f, 0.0f, 1.0f)};
+    const mat4 placements[] = {glm::translate(mat4(1.0f), vec3(0.2f, -0.1f, 0.3f)),
+                               glm::scale(mat4(1.0f), vec3(-1.0f, 2.0f, 0.5f))};  // mirrored, non-uniform
+    for (VolumeCase& c : cases) {
+        const content::MeshTopology topology = content::computeTopology(c.mesh);
+        const render::shadows::CasterMesh caster = render::shadows::buildCasterMesh(c.mesh, topology);
+        EXPECT_EQ(caster.closed, topology.watertight) << c.name;
+        for (const mat4& model : placements) {
+            render::shadows::PlacedCaster placed;
+            render::shadows::placeCaster(caster, model, glm::determinant(mat3(model)) < 0.0f, placed);
+            for (const vec4& light : lights) {
+                std::vector<vec4> volume, caps;
+                std::vector<std::int8_t> scratch;
+                const auto counts = render::shadows::appendShadowVolume(placed, light, volume, &caps, scratch);
+                volume.insert(volume.end(), caps.begin(), caps.end());
+                EXPECT_GT(counts.sideTriangles + counts.capTriangles, 0u) << c.name;
+                EXPECT_EQ(unmatchedEdges(volume), 0u) << c.name << " light " << light.x << "," << light.y << "," << light.w;
+            }
+        }
+    }
+}
+
+TEST(ShadowVolumes, ClosedMeshesExtrudeOnlyTheirSilhouette) {
+    // A cube lit along +Y from far above has exactly the 4 edges of its top face as silhouette: 8 side
+    // triangles for a point light, 4 for a directional one; and caps of the 2 top triangles (and 2 dark ones).
+    const content::MeshData cube = content::makeCube();
+    const render::shadows::CasterMesh caster = render::shadows::buildCasterMesh(cube, content::computeTopology(cube));
+    ASSERT_TRUE(caster.closed);
+    render::shadows::PlacedCaster placed;
+    render::shadows::placeCaster(caster, mat4(1.0f), false, placed);
+    std::vector<vec4> volume, caps;
+    std::vector<std::int8_t> scratch;
+    auto point = render::shadows::appendShadowVolume(placed, vec4(0, 10, 0, 1), volume, &caps, scratch);
+    EXPECT_EQ(point.sideTriangles, 8u);
+    EXPECT_EQ(point.capTriangles, 4u);
+    auto directional = render::shadows::appendShadowVolume(placed, vec4(0, 1, 0, 0), volume, nullptr, scratch);
+    EXPECT_EQ(directional.sideTriangles, 4u);
+    EXPECT_EQ(directional.capTriangles, 0u);
+}
+
+TEST(ShadowVolumes, ZFailIsChosenWhenTheNearPlaneMayBeInShadow) {
+    render::RenderCamera camera;
+    camera.projection = render::reversedZInfinitePerspective(1.0f, 16.0f / 9.0f, 0.1f);
+    camera.nearPlane = 0.1f;
+    using render::shadows::nearPlaneMayBeShadowed;
+    const render::shadows::Sphere above{vec3(0, 2, 0), 0.5f};
+    // The camera (at the origin) under a caster lit from above is in its shadow; beside it, or between the
+    // caster and the light, it is not.
+    EXPECT_TRUE(nearPlaneMayBeShadowed(camera, above, vec4(0, 10, 0, 1)));
+    EXPECT_FALSE(nearPlaneMayBeShadowed(camera, {vec3(3, 2, 0), 0.5f}, vec4(3, 10, 0, 1)));
+    EXPECT_FALSE(nearPlaneMayBeShadowed(camera, {vec3(0, -3, 0), 0.5f}, vec4(0, 10, 0, 1)));
+    EXPECT_FALSE(nearPlaneMayBeShadowed(camera, {vec3(0, 2, 0), 0.5f}, vec4(0, 1.0f, 0, 1))) << "light below the caster";
+    // Directional: from above (the light comes from +Y) the camera under the caster is shadowed; from below not.
+    EXPECT_TRUE(nearPlaneMayBeShadowed(camera, above, vec4(0, 1, 0, 0)));
+    EXPECT_FALSE(nearPlaneMayBeShadowed(camera, above, vec4(0, -1, 0, 0)));
+    EXPECT_FALSE(nearPlaneMayBeShadowed(camera, {vec3(2, 2, 0), 0.5f}, vec4(0, 1, 0, 0)));
+    EXPECT_TRUE(nearPlaneMayBeShadowed(camera, {vec3(0.3f, 0.0f, 0.0f), 0.5f}, vec4(0, 10, 0, 1)))
+        << "the camera inside the caster's bounds";
+}
+
+// ----------------------------------------------------------------------------------------- GPU vs ray casts
+
+namespace {
+
+class ShadowReferenceTest : public test::GlTest {};
+
+struct Triangle {
+    vec3 a, b, c;
+};
+
+// Moller-Trumbore; the segment's parameter of the hit, or a negative value.
+float intersect(const vec3& origin, const vec3& dir, const Triangle& t) {
+    const vec3 e1 = t.b - t.a, e2 = t.c - t.a;
+    const vec3 p = glm::cross(dir, e2);
+    const float det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-12f) return -1.0f;
+    const float inv = 1.0f / det;
+    const vec3 s = origin - t.a;
+    const float u = glm::dot(s, p) * inv;
+    if (u < 0.0f || u > 1.0f) return -1.0f;
+    const vec3 q = glm::cross(s, e1);
+    const float v = glm::dot(dir, q) * inv;
+    if (v < 0.0f || u + v > 1.0f) return -1.0f;
+    return glm::dot(e2, q) * inv;
+}
+
+struct ShadowScene {
+    runtime::Engine engine;
+    vec3 eye{0, 3, 8}, target{0, 0, 0};
+    ecs::Entity add(const std::string& mesh, const vec3& at, const vec3& scale = vec3(1.0f), const quat& rotation = quat(1, 0, 0, 0),
+                    ecs::Material material = {}) {
+        auto& r = engine.registry();
+        material.baseColorFactor = vec4(0.8f, 0.8f, 0.8f, 1.0f);
+        material.metallic = 0.0f;
+        material.roughness = 0.6f;
+        return r.create(ecs::Transform{at, rotation, scale}, ecs::MeshRenderer{*engine.assets().loadMesh(mesh, {})}, material);
+    }
+    ecs::Entity addMesh(content::MeshData data, const vec3& at, const vec3& scale = vec3(1.0f)) {
+        auto& r = engine.registry();
+        ecs::Material m;
+        m.doubleSided = true;
+        return r.create(ecs::Transform{at, quat(1, 0, 0, 0), scale}, ecs::MeshRenderer{engine.assets().addMesh(std::move(data))}, m);
+    }
+    void point(const vec3& at, float intensity = 60.0f, float range = 0.0f) {
+        ecs::Light l;
+        l.intensity = intensity;
+        l.range = range;
+        engine.registry().create(ecs::Transform{at}, l);
+    }
+    void spot(const vec3& at, const vec3& direction, float outer) {
+        ecs::Light l;
+        l.type = ecs::LightType::Spot;
+        l.intensity = 200.0f;
+        l.outerConeAngle = outer;
+        l.innerConeAngle = outer * 0.8f;
+        engine.registry().create(ecs::Transform{at, glm::quatLookAt(glm::normalize(direction), std::abs(glm::normalize(direction).y) > 0.99f ? vec3(1, 0, 0) : vec3(0, 1, 0))}, l);
+    }
+    void directional(const vec3& direction) {
+        ecs::Light l;
+        l.type = ecs::LightType::Directional;
+        l.intensity = 3.0f;
+        engine.registry().create(ecs::Transform{vec3(0), glm::quatLookAt(glm::normalize(direction), std::abs(glm::normalize(direction).y) > 0.99f ? vec3(1, 0, 0) : vec3(0, 1, 0))}, l);
+    }
+    void ground() { add("builtin:plane", vec3(0), vec3(12, 1, 12)); }
+};
+
+struct MaskComparison {
+    std::size_t compared = 0, mismatched = 0, shadowedReference = 0;
+    std::uint32_t zFailVolumes = 0, volumes = 0, shadowedLights = 0;
+};
+
+constexpr int kWidth = 200, kHeight = 120;
+
+MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path, const std::string& what) {
+    auto& r = scene.engine.registry();
+    ecs::Camera cam;
+    cam.nearPlane = 0.05f;
+    r.create(ecs::Transform{scene.eye, glm::quatLookAt(glm::normalize(scene.target - scene.eye), vec3(0, 1, 0))}, cam);
+    render::RendererSettings settings;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    settings.path = path;
+    auto renderer = render::Renderer::create(settings);
+    EXPECT_TRUE(renderer);
+    if (!renderer) return {};
+    auto result = runtime::renderFrames(scene.engine, **renderer, {});
+    EXPECT_TRUE(result) << result.error().toString();
+    if (!result) return {};
+    render::ExtractSettings extract;
+    extract.aspect = float(kWidth) / float(kHeight);
+    const render::RenderWorld world = render::extractRenderWorld(r, extract);
+
+    std::vector<Triangle> triangles;
+    std::vector<std::pair<vec3, float>> bounds;  // per draw, to skip rays that miss it
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    for (std::size_t i = 0; i < world.draws.size(); ++i) {
+        if (!world.draws.castsShadows[i]) continue;
+        const content::MeshData& m = scene.engine.assets().mesh(world.draws.mesh[i])->data;
+        const std::size_t first = triangles.size();
+        vec3 lo(1e30f), hi(-1e30f);
+        for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+            Triangle tri;
+            vec3* corners[] = {&tri.a, &tri.b, &tri.c};
+            for (int k = 0; k < 3; ++k) {
+                *corners[k] = vec3(world.draws.model[i] * vec4(m.positions[m.indices[3 * t + k]], 1.0f));
+                lo = glm::min(lo, *corners[k]);
+                hi = glm::max(hi, *corners[k]);
+            }
+            triangles.push_back(tri);
+        }
+        bounds.emplace_back((lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f + 1e-3f);
+        ranges.emplace_back(first, triangles.size());
+    }
+
+    const std::vector<float> depth = (*renderer)->readDepth();
+    const std::vector<std::uint32_t>& slots = (*renderer)->shadowSlots();
+    const render::FrameStats& stats = result->frames.back();
+    MaskComparison out;
+    out.zFailVolumes = stats.shadows.zFailVolumes;
+    out.volumes = stats.shadows.volumes;
+    out.shadowedLights = stats.shadows.shadowedLights;
+    const mat4 toRender = glm::inverse(world.camera.view);
+    for (std::size_t l = 0; l < world.lights.size(); ++l) {
+        if (!slots[l]) continue;
+        const std::uint32_t slot = slots[l] - 1;
+        const std::vector<std::uint32_t> mask = (*renderer)->readShadowMask(int(slot / 32));
+        EXPECT_EQ(mask.size(), std::size_t(kWidth) * kHeight);
+        if (mask.size() != std::size_t(kWidth) * kHeight) return out;
+        const render::GpuLight& light = world.lights[l];
+        const bool directional = light.directionType.w == 2.0f;
+        std::vector<int> reference(mask.size(), -1);  // -1 no geometry, 0 lit, 1 shadowed
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x) {
+                const float d = depth[std::size_t(y) * kWidth + std::size_t(x)];
+                if (d <= 0.0f) continue;
+                const float distance = world.camera.projection[3][2] / d;
+                const float ndcX = (float(x) + 0.5f) / kWidth * 2.0f - 1.0f, ndcY = 1.0f - (float(y) + 0.5f) / kHeight * 2.0f;
+                const vec3 view(ndcX * distance / world.camera.projection[0][0], ndcY * distance / world.camera.projection[1][1], -distance);
+                const vec3 P = vec3(toRender * vec4(view, 1.0f));
+                const vec3 toLight = directional ? -vec3(light.directionType) * 1e4f : vec3(light.positionRange) - P;
+                const float length = glm::length(toLight);
+                // Beyond its range a light adds nothing, and volumes are truncated there: not compared.
+                if (!directional && light.positionRange.w > 0.0f && length >= light.positionRange.w) continue;
+                const vec3 dir = toLight / length;
+                const float eps = 2e-3f * std::max(1.0f, distance * 0.1f);
+                bool hit = false;
+                for (std::size_t k = 0; k < ranges.size() && !hit; ++k) {
+                    // Ray vs the draw's bounding sphere first.
+                    const vec3 oc = P - bounds[k].first;
+                    const float b = glm::dot(oc, dir), c = glm::dot(oc, oc) - bounds[k].second * bounds[k].second;
+                    if (c > 0.0f && (b > 0.0f || b * b - c < 0.0f)) continue;
+                    for (std::size_t t = ranges[k].first; t < ranges[k].second && !hit; ++t) {
+                        const float s = intersect(P, dir, triangles[t]);
+                        hit = s > eps && s < length - eps;
+                    }
+                }
+                reference[std::size_t(y) * kWidth + std::size_t(x)] = hit ? 1 : 0;
+            }
+        // Compare away from a 1-pixel band along the reference's shadow edges. The comparison image (test output
+        // directory) shows agreement in grey, GPU-only shadow red, reference-only shadow green, the band blue.
+        content::ImageRgba8 picture{kWidth, kHeight, std::vector<std::uint8_t>(std::size_t(kWidth) * kHeight * 4, 0)};
+        auto paint = [&](std::size_t i, std::uint8_t red, std::uint8_t green, std::uint8_t blue) {
+            picture.pixels[4 * i] = red;
+            picture.pixels[4 * i + 1] = green;
+            picture.pixels[4 * i + 2] = blue;
+            picture.pixels[4 * i + 3] = 255;
+        };
+        for (int y = 1; y + 1 < kHeight; ++y)
+            for (int x = 1; x + 1 < kWidth; ++x) {
+                const std::size_t i = std::size_t(y) * kWidth + std::size_t(x);
+                if (reference[i] < 0) continue;
+                bool edge = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int n = reference[std::size_t(y + dy) * kWidth + std::size_t(x + dx)];
+                        edge |= n >= 0 && n != reference[i];
+                    }
+                const bool gpu = (mask[i] >> (slot % 32)) & 1u;
+                if (edge) {
+                    paint(i, 40, 40, gpu ? 120 : 200);
+                    continue;
+                }
+                if (gpu == (reference[i] == 1)) paint(i, gpu ? 70 : 190, gpu ? 70 : 190, gpu ? 70 : 190);
+                else paint(i, gpu ? 255 : 0, gpu ? 0 : 255, 0);
+                ++out.compared;
+                out.shadowedReference += reference[i];
+                out.mismatched += gpu != (reference[i] == 1);
+            }
+        std::string file = what + "_" + (path == render::RenderPath::Deferred ? "deferred" : "forward") + "_light" + std::to_string(l) + ".png";
+        std::replace_if(file.begin(), file.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '_'; }, '_');
+        std::filesystem::create_directories(std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "shadows");
+        (void)content::writeImage(std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "shadows" / file, picture);
+    }
+    const double rate = out.compared ? double(out.mismatched) / double(out.compared) : 1.0;
+    std::printf("%-44s %-13s %zu of %zu pixels differ from the ray-cast reference (%.3f%%), %zu shadowed; "
+                "%u lights, %u volumes, %u z-fail\n",
+                what.c_str(), path == render::RenderPath::Deferred ? "deferred" : "forward", out.mismatched, out.compared,
+                100.0 * rate, out.shadowedReference, out.shadowedLights, out.volumes, out.zFailVolumes);
+    EXPECT_LE(rate, 0.005) << what;
+    EXPECT_GT(out.shadowedReference, out.compared / 50) << what << ": the scene should show some shadow";
+    EXPECT_LT(out.shadowedReference, out.compared) << what << ": and some light";
+    return out;
+}
+
+using SceneBuilder = void (*)(ShadowScene&);
+
+void cameraOutside(ShadowScene& s) {
+    s.ground();
+    s.add("builtin:sphere", vec3(-1.5f, 1.0f, 0.0f));
+    s.add("builtin:cube", vec3(1.2f, 0.6f, -0.5f), vec3(1.2f), glm::angleAxis(0.6f, vec3(0, 1, 0)));
+    s.add("builtin:torus", vec3(0.5f, 1.8f, 1.5f), vec3(1.0f), glm::angleAxis(1.0f, vec3(1, 0, 0)));
+    s.point(vec3(0.5f, 5.0f, 1.0f), 60.0f, 9.0f);  // ranged: its volumes are truncated beyond the range
+    s.spot(vec3(-3.0f, 4.0f, 3.0f), vec3(0.6f, -1.0f, -0.6f), 0.7f);
+    s.directional(vec3(0.4f, -1.0f, -0.3f));
+}
+// A slab over the camera lit from straight above: slabX = 0 puts the camera well inside its shadow, 1.5 on the
+// shadow's boundary, so that the near plane is half in, half out.
+void slabOverCamera(ShadowScene& s, float slabX) {
+    s.ground();
+    s.add("builtin:cube", vec3(slabX, 3.0f, 4.0f), vec3(3.0f, 0.2f, 3.0f));
+    s.add("builtin:sphere", vec3(slabX == 0.0f ? 0.0f : -0.5f, 0.8f, -1.0f));
+    s.point(vec3(slabX == 0.0f ? 0.3f : slabX, 7.0f, 4.2f), 120.0f);
+    s.eye = vec3(0.0f, 1.2f, 4.5f);
+    s.target = vec3(0.0f, 0.3f, -2.0f);
+}
+void cameraInside(ShadowScene& s) { slabOverCamera(s, 0.0f); }
+void nearPlaneCut(ShadowScene& s) { slabOverCamera(s, 1.5f); }
+void overlapping(ShadowScene& s) {
+    // Stacked casters (counts of 2 and 3 under them) and a mirrored, non-uniformly scaled one.
+    s.ground();
+    s.add("builtin:cube", vec3(0.0f, 1.0f, 0.0f), vec3(1.5f, 0.2f, 1.5f));
+    s.add("builtin:cube", vec3(0.3f, 2.0f, 0.2f), vec3(1.2f, 0.2f, 1.2f));
+    s.add("builtin:sphere", vec3(-0.2f, 3.0f, 0.0f), vec3(0.8f));
+    s.add("builtin:cube", vec3(-2.5f, 1.5f, 0.5f), vec3(-0.6f, 0.8f, 0.5f), glm::angleAxis(0.5f, vec3(0, 0, 1)));
+    s.point(vec3(0.2f, 6.0f, 0.3f), 100.0f, 10.0f);
+}
+void betweenTwoLights(ShadowScene& s) {
+    s.ground();
+    s.add("builtin:cylinder", vec3(0.0f, 1.0f, 0.0f), vec3(0.5f, 2.0f, 0.5f));
+    s.point(vec3(-3.0f, 2.5f, 0.5f), 60.0f, 12.0f);
+    s.point(vec3(3.0f, 2.5f, -0.5f), 60.0f, 12.0f);
+}
+void openMeshes(ShadowScene& s) {
+    // A single-sided plane facing away from the light, and boxes missing their top face (one facing the
+    // light, one upside down), whose insides the camera sees.
+    s.ground();
+    s.add("builtin:plane", vec3(-2.0f, 1.5f, 0.0f), vec3(1.5f, 1.0f, 1.5f), glm::angleAxis(float(std::numbers::pi), vec3(1, 0, 0)));
+    s.addMesh(boxMissingTop(), vec3(1.0f, 0.6f, 0.5f), vec3(1.2f));
+    s.addMesh(boxMissingTop(), vec3(1.5f, 2.2f, -1.5f), vec3(1.0f, -1.0f, 1.0f));
+    s.point(vec3(0.5f, 6.0f, 2.0f), 100.0f);
+    s.eye = vec3(0.0f, 5.0f, 6.0f);
+}
+
+void normalMappedLowPoly(ShadowScene& s, bool normalMap) {
+    // An 8 x 4 sphere whose normal map tilts normals by up to ~60 degrees: shading changes, shadows must not.
+    s.ground();
+    content::MeshData mesh = content::makeUvSphere(0.7f, 8, 4);
+    content::computeTangents(mesh);
+    ecs::Material m;
+    m.roughness = 0.5f;
+    if (normalMap) {
+        content::ImageRgba8 bumps{16, 16, std::vector<std::uint8_t>(16 * 16 * 4)};
+        for (int i = 0; i < 16 * 16; ++i) {
+            const float a = float(i) * 2.39996f;  // golden angle: tilts in every direction
+            bumps.pixels[4 * i] = std::uint8_t(127.5f + 110.0f * std::cos(a));
+            bumps.pixels[4 * i + 1] = std::uint8_t(127.5f + 110.0f * std::sin(a));
+            bumps.pixels[4 * i + 2] = 190;
+            bumps.pixels[4 * i + 3] = 255;
+        }
+        m.normalTexture = s.engine.assets().addTexture(std::move(bumps), content::ColorSpace::Linear, "test:bumps");
+    }
+    s.engine.registry().create(ecs::Transform{vec3(0.0f, 1.2f, 0.0f)}, ecs::MeshRenderer{s.engine.assets().addMesh(std::move(mesh))}, m);
+    s.point(vec3(1.5f, 4.0f, 1.0f), 80.0f);
+    s.eye = vec3(1.0f, 2.5f, 4.0f);
+    s.target = vec3(0.0f, 0.8f, 0.0f);
+}
+
+}  // namespace
+
+TEST_F(ShadowReferenceTest, NormalMapsDoNotMoveTheShadowTerminator) {
+    // The mask is the geometric shadow: with and without a strong normal map it is the same, bit for bit, and
+    // matches the ray casts (no terminator artefacts that depend on the shading normal).
+    std::vector<std::uint32_t> masks[2];
+    for (int withMap = 0; withMap < 2; ++withMap) {
+        ShadowScene scene;
+        normalMappedLowPoly(scene, withMap == 1);
+        compareWithReference(scene, render::RenderPath::Forward, withMap ? "low-poly caster, normal mapped" : "low-poly caster");
+        render::RendererSettings settings = test::sized(kWidth, kHeight);
+        auto renderer = render::Renderer::create(settings);
+        ASSERT_TRUE(renderer);
+        ASSERT_TRUE(runtime::renderFrames(scene.engine, **renderer, {}));
+        masks[withMap] = (*renderer)->readShadowMask(0);
+    }
+    ASSERT_FALSE(masks[0].empty());
+    EXPECT_EQ(masks[0], masks[1]);
+}
+
+TEST_F(ShadowReferenceTest, MasksMatchARayCastReference) {
+    struct Case {
+        const char* name;
+        SceneBuilder build;
+        bool expectZFail;
+    };
+    const Case cases[] = {{"camera outside every volume", cameraOutside, false},
+                          {"camera inside a volume", cameraInside, true},
+                          {"near plane cutting a volume", nearPlaneCut, true},
+                          {"overlapping and mirrored casters", overlapping, false},
+                          {"a caster between two lights", betweenTwoLights, false},
+                          // Open meshes always count z-fail: their caps may be seen (a single-sided plane from behind).
+                          {"open meshes (plane, boxes missing a face)", openMeshes, true}};
+    for (const Case& c : cases)
+        for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+            ShadowScene scene;
+            c.build(scene);
+            const MaskComparison m = compareWithReference(scene, path, c.name);
+            if (c.expectZFail) {
+                EXPECT_GT(m.zFailVolumes, 0u) << c.name;
+            } else {
+                EXPECT_LT(m.zFailVolumes, m.volumes) << c.name << ": z-pass should be provably safe for some volume";
+            }
+        }
+}
