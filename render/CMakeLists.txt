@@ -6,3 +6,6 @@ file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sh
      "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp")
 facet_embed(facet_render FUNCTION facet::render::embeddedShaders BASE "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
             FILES ${shader_files})
+# Silhouette extraction runs over every caster triangle per light and frame: -O3 vectorises its facing loop
+# (GCC's -O2 cost model leaves it scalar); measured by `facet bench shadows`.
+set_source_files_properties(src/shadows/ShadowVolumes.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -53,6 +53,25 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
         }
     }
     c.boundaryEdges = boundary;
+    c.planeX.resize(triangles);
+    c.planeY.resize(triangles);
+    c.planeZ.resize(triangles);
+    c.planeD.resize(triangles);
+    for (std::size_t t = 0; t < triangles; ++t) {
+        c.planeX[t] = c.planes[t].x;
+        c.planeY[t] = c.planes[t].y;
+        c.planeZ[t] = c.planes[t].z;
+        c.planeD[t] = c.planes[t].w;
+    }
+    const auto none = std::uint32_t(triangles);
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        if (c.planes[t] == vec4(0.0f)) continue;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t u = c.neighbours[t][k];
+            if (u != content::MeshTopology::kNone && u < t) continue;  // listed by the lower triangle
+            c.edges.push_back({c.triangles[t][k], c.triangles[t][(k + 1) % 3], t, u == content::MeshTopology::kNone ? none : u});
+        }
+    }
     c.nonManifoldEdges = topology.nonManifoldEdges;
     c.closed = boundary == 0 && topology.degenerateTriangles == 0 && topology.refusedTriangles == 0 && triangles > 0;
     if (!c.positions.empty()) {
@@ -110,18 +129,28 @@ VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, s
     const vec3 d = L - caster.center;
     const bool lightInBounds = point && glm::dot(d, d) <= caster.radius * caster.radius * 1.0001f + 1e-12f;
     const bool frontOnly = m.closed && !lightInBounds;
-    orientation.resize(triangles);
+    orientation.resize(triangles + 1);
+    orientation[triangles] = 0;  // the "triangle" across every boundary edge
     // A triangle whose plane passes within a millionth of the caster's extent of the light (a light lying on a
     // surface) is edge-on: its volume is flat, and rasterising a nearly flat volume coplanar with the surface
     // would z-fight. It counts as neither side (o = 0), which keeps the volume closed.
     const float edgeOn = objectLight.w != 0.0f
                              ? 1e-6f * (m.radius + glm::length(vec3(objectLight) / objectLight.w - m.center)) * std::abs(objectLight.w)
                              : 1e-6f * glm::length(vec3(objectLight));
-    // Facing, in object space (a plane's side is invariant under the placement): a tight loop over the planes.
-    for (std::size_t t = 0; t < triangles; ++t) {
-        const vec4& p = m.planes[t];
-        const float s = p.x * objectLight.x + p.y * objectLight.y + p.z * objectLight.z + p.w * objectLight.w;
-        orientation[t] = s > edgeOn ? 1 : (s < -edgeOn && !frontOnly ? -1 : 0);
+    // Facing, in object space (a plane's side is invariant under the placement): a branch-free loop over the
+    // planes' arrays, which the compiler vectorises.
+    {
+        const float lx = objectLight.x, ly = objectLight.y, lz = objectLight.z, lw = objectLight.w;
+        const float* px = m.planeX.data();
+        const float* py = m.planeY.data();
+        const float* pz = m.planeZ.data();
+        const float* pd = m.planeD.data();
+        std::int8_t* o = orientation.data();
+        const std::int8_t back = frontOnly ? 0 : 1;
+        for (std::size_t t = 0; t < triangles; ++t) {
+            const float sd = px[t] * lx + py[t] * ly + pz[t] * lz + pd[t] * lw;
+            o[t] = std::int8_t(std::int8_t(sd > edgeOn) - std::int8_t(sd < -edgeOn) * back);
+        }
     }
     if (lightInBounds) {
         // A vertex exactly at the light has no direction to extrude along: its triangles bound no volume
@@ -150,29 +179,22 @@ VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, s
     auto emit = [&](const vec4& a, const vec4& b, const vec4& c) { emitTo(sides, a, b, c); };
     VolumeCounts counts;
     // Side quads: per edge, |o_t - o_u| quads along the direction of the light-facing orientation.
-    for (std::uint32_t t = 0; t < triangles; ++t) {
-        const std::int8_t ot = orientation[t];
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t u = m.neighbours[t][k];
-            int net = ot;
-            if (u != content::MeshTopology::kNone) {
-                if (u < t) continue;  // the pair is handled once, by its lower triangle
-                net = ot - orientation[u];
-            }
-            if (net == 0) continue;
-            std::uint32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
-            if (net < 0) std::swap(a, b);
-            const vec4 A(P[a], 1.0f), B(P[b], 1.0f);
-            for (int rep = std::abs(net); rep > 0; --rep) {
-                if (point) {
-                    const vec4 EA = extruded(a), EB = extruded(b);
-                    emit(A, EA, EB);
-                    emit(A, EB, B);
-                    counts.sideTriangles += 2;
-                } else {
-                    emit(A, extruded(a), B);  // every vertex extrudes to the same point at infinity
-                    counts.sideTriangles += 1;
-                }
+    const std::int8_t* o = orientation.data();
+    for (const CasterMesh::Edge& e : m.edges) {
+        const int net = o[e.front] - o[e.back];
+        if (net == 0) continue;
+        std::uint32_t a = e.a, b = e.b;
+        if (net < 0) std::swap(a, b);
+        const vec4 A(P[a], 1.0f), B(P[b], 1.0f);
+        for (int rep = std::abs(net); rep > 0; --rep) {
+            if (point) {
+                const vec4 EA = extruded(a), EB = extruded(b);
+                emit(A, EA, EB);
+                emit(A, EB, B);
+                counts.sideTriangles += 2;
+            } else {
+                emit(A, extruded(a), B);  // every vertex extrudes to the same point at infinity
+                counts.sideTriangles += 1;
             }
         }
     }

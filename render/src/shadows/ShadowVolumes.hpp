@@ -30,7 +30,15 @@ struct CasterMesh {
     std::vector<vec3> positions;                          // welded vertices, object space
     std::vector<std::array<std::uint32_t, 3>> triangles;  // welded indices, counter-clockwise front faces
     std::vector<vec4> planes;  // per triangle (n, d), n the unit normal of (b - a) x (c - a), d = -n.a; 0 if degenerate
-    std::vector<std::array<std::uint32_t, 3>> neighbours;  // MeshTopology::neighbours
+    std::vector<std::array<std::uint32_t, 3>> neighbours;  // MeshTopology::neighbours, validated
+    // The same planes as structure of arrays, for the vectorised facing loop.
+    std::vector<float> planeX, planeY, planeZ, planeD;
+    // Each edge once, in the winding of `front`; `back` is the triangle across it, or triangles.size() (a slot
+    // whose orientation is always 0) for boundary edges. Extraction walks this list, not the triangles.
+    struct Edge {
+        std::uint32_t a, b, front, back;
+    };
+    std::vector<Edge> edges;
     bool closed = false;       // watertight: only light-facing triangles bound the volume
     vec3 center{0.0f};         // object-space bounding sphere
     float radius = 0.0f;
