@@ -140,7 +140,9 @@ struct FieldReader {
         if (!j) return;
         if (!j->is_number_integer()) return failAt(name, "expected an integer, found " + typeName(*j));
         const auto i = j->get<std::int64_t>();
-        if (double(i) < double(range.min) || double(i) > double(range.max)) return failAt(name, "value out of range");
+        if (double(i) < double(range.min) || double(i) > double(range.max))
+            return failAt(name, "value " + std::to_string(i) + " is outside [" + std::to_string(std::int64_t(range.min)) + ", " +
+                                    std::to_string(std::int64_t(range.max)) + "]");
         v = int(i);
     }
     void readMesh(std::string_view name, MeshHandle& out) {

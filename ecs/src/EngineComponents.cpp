@@ -61,6 +61,23 @@ void registerEngineComponents() {
     reflect<MeshRenderer>("MeshRenderer", "Draws a mesh asset with the entity's Material")
         .field("mesh", &MeshRenderer::mesh)
         .field("castsShadows", &MeshRenderer::castsShadows);
+    reflect<SdfShape>("SdfShape", "Signed distance field primitive, sphere traced; placed by Transform, shaded by Material")
+        .field("primitive", &SdfShape::primitive, {"sphere", "box", "roundedBox", "torus", "capsule", "cylinder", "cone", "plane"})
+        .field("size", &SdfShape::size, {.min = 1e-5f, .max = 1e5f, .unit = "m"})
+        .field("rounding", &SdfShape::rounding, {.min = 0.0f, .max = 1e5f, .unit = "m"})
+        .field("repeatX", &SdfShape::repeatX, {.min = 1, .max = 1024})
+        .field("repeatY", &SdfShape::repeatY, {.min = 1, .max = 1024})
+        .field("repeatZ", &SdfShape::repeatZ, {.min = 1, .max = 1024})
+        .field("repeatSpacing", &SdfShape::repeatSpacing, {.min = 1e-5f, .max = 1e5f, .unit = "m"})
+        .field("castsShadows", &SdfShape::castsShadows);
+    reflect<SdfOp>("SdfOp", "Combines the entity's SDF children: union, subtraction, intersection, smooth variants")
+        .field("operation", &SdfOp::operation, {"union", "subtract", "intersect", "smoothUnion", "smoothSubtract", "smoothIntersect"})
+        .field("smoothness", &SdfOp::smoothness, {.min = 0.0f, .max = 1e5f, .unit = "m"})
+        .field("repeatX", &SdfOp::repeatX, {.min = 1, .max = 1024})
+        .field("repeatY", &SdfOp::repeatY, {.min = 1, .max = 1024})
+        .field("repeatZ", &SdfOp::repeatZ, {.min = 1, .max = 1024})
+        .field("repeatSpacing", &SdfOp::repeatSpacing, {.min = 1e-5f, .max = 1e5f, .unit = "m"})
+        .field("castsShadows", &SdfOp::castsShadows);
     reflect<SceneInstance>("SceneInstance", "A glTF model imported under this entity when the scene loads")
         .field("source", &SceneInstance::source);
     reflect<Name>("Name", "Entity name (the scene format stores it as the entity's name)")

@@ -18,6 +18,7 @@
 #include "ibl/EnvironmentLighting.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/ForwardPass.hpp"
+#include "passes/SdfPass.hpp"
 #include "passes/ShadowPass.hpp"
 #include "passes/SkyPass.hpp"
 #include "passes/TonemapPass.hpp"
@@ -47,6 +48,7 @@ struct Renderer::Impl {
     bool reportedOverflow = false;
     clusters::ClusterCulling clusters;
     ShadowPass shadows;
+    SdfPass sdf;
     std::vector<std::uint32_t> shadowSlots;  // per light of the last frame: 1 + mask slot, 0 unshadowed
     std::vector<GpuLight> shadedLights;      // the frame's lights with their shadow slots (when any is shadowed)
 };
@@ -138,8 +140,9 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     // stencil (kept while the scene has shadow-casting lights and casters, so a light leaving the view for a
     // frame does not reallocate the target).
     if (s.settings.shadows) {
+        s.sdf.prepare(world);
         s.shadows.prepare(world, assets, s.targets.width, s.targets.height, s.settings.shadowScissor,
-                          s.settings.truncateShadowVolumes, s.settings.jobs, s.shadowSlots);
+                          s.settings.truncateShadowVolumes, s.sdf.castsShadows(), s.settings.jobs, s.shadowSlots);
     } else {
         s.shadowSlots.assign(world.lights.size(), 0);
     }
@@ -179,6 +182,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
                     world.environment.has_value(), s.settings.specularAntiAliasing, shadowed};
     s.forward.prepare(world);
+    if (!s.settings.shadows) s.sdf.prepare(world);  // else prepared with the shadows above
+    const bool sdf = s.sdf.active();
     if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
     s.timers.setEnabled(timed);
@@ -195,7 +200,15 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     auto addShadowPass = [&] {
         frameGraph.addPass("shadow volumes", [&](graph::PassBuilder& b) { b.read(depth); b.write(shadowMask); },
                            [&](const graph::PassResources&) {
-                               if (auto r = s.shadows.execute(ctx, s.targets.depth, s.settings.measureShadowFill); !r) failure = r;
+                               std::optional<ShadowPass::SdfShadows> sdfShadows;
+                               if (s.sdf.active() && s.sdf.castsShadows())
+                                   sdfShadows = ShadowPass::SdfShadows{s.sdf.defines(false),
+                                                                       s.sdf.marchUniform(world, s.settings.sdf, s.targets.height),
+                                                                       s.settings.sdf.maxDistance};
+                               if (auto r = s.shadows.execute(ctx, world, s.targets.depth, s.settings.measureShadowFill,
+                                                              sdfShadows ? &*sdfShadows : nullptr);
+                                   !r)
+                                   failure = r;
                            });
     };
     if (clustered) {
@@ -221,6 +234,21 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                b.writeDepth(depth);
                            },
                            [&](const graph::PassResources& r) { s.forward.drawGBuffer(world, ctx, *r.framebuffer()); });
+        if (sdf) {
+            // SDF surfaces into the same G-buffer and depth, before shadows so that they receive them.
+            frameGraph.addPass("sdf march",
+                               [&](graph::PassBuilder& b) {
+                                   for (graph::ResourceId g : {g0, g1, g2, hdr}) {
+                                       b.read(g);
+                                       b.writeColor(g);
+                                   }
+                                   b.read(depth);
+                                   b.writeDepth(depth);
+                               },
+                               [&](const graph::PassResources& r) {
+                                   if (auto e = s.sdf.march(ctx, world, s.settings.sdf, true, *r.framebuffer()); !e) failure = e;
+                               });
+        }
         if (shadowed) addShadowPass();
         frameGraph.addPass("deferred lighting",
                            [&](graph::PassBuilder& b) {
@@ -242,6 +270,23 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
         if (prepass)
             frameGraph.addPass("depth prepass", [&](graph::PassBuilder& b) { b.writeDepth(depth); },
                                [&](const graph::PassResources& r) { s.forward.drawDepthOnly(world, ctx, *r.framebuffer()); });
+        // SDFs: traced once depth holds the meshes (after the prepass, else after the opaque pass), writing their
+        // depth and root ids; shaded after the opaque pass, with the shadow mask when there is one.
+        graph::ResourceId sdfIds = 0;
+        auto addSdfMarch = [&] {
+            const int w = s.targets.width, h = s.targets.height;
+            frameGraph.addPass("sdf march",
+                               [&](graph::PassBuilder& b) {
+                                   sdfIds = b.createTexture("sdf ids", {w, h, gl::Format::R32UI});
+                                   b.writeColor(sdfIds);
+                                   b.read(depth);
+                                   b.writeDepth(depth);
+                               },
+                               [&](const graph::PassResources& r) {
+                                   if (auto e = s.sdf.march(ctx, world, s.settings.sdf, false, *r.framebuffer()); !e) failure = e;
+                               });
+        };
+        if (sdf && prepass) addSdfMarch();
         if (shadowed) addShadowPass();
         frameGraph.addPass("opaque",
                            [&](graph::PassBuilder& b) {
@@ -251,6 +296,23 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                b.writeDepth(depth);
                            },
                            [&, prepass](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer(), prepass); });
+        if (sdf && !prepass) addSdfMarch();
+        if (sdf) {
+            frameGraph.addPass("sdf shading",
+                               [&](graph::PassBuilder& b) {
+                                   b.read(sdfIds);
+                                   b.read(depth);
+                                   b.read(hdr);
+                                   if (shadowed) b.read(shadowMask);
+                                   b.writeColor(hdr);
+                               },
+                               [&, sdfIds](const graph::PassResources& r) {
+                                   if (auto e = s.sdf.shade(ctx, world, s.settings.sdf, s.targets.depth, r.texture(sdfIds),
+                                                            s.forward.lightBits());
+                                       !e)
+                                       failure = e;
+                               });
+        }
     }
     if (world.environment && s.settings.debugView == DebugView::None) {
         frameGraph.addPass("sky",
@@ -320,6 +382,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     stats.memory.transient = s.pool.bytes();
     stats.memory.lightLists = clustered ? s.clusters.bytes() : 0;
     stats.memory.shadows = s.settings.shadows ? s.shadows.bytes() : 0;
+    stats.memory.sdf = sdf ? s.sdf.bytes() : 0;
     stats.shadows = s.settings.shadows ? s.shadows.stats() : ShadowStats{};
     stats.memory.assets = s.gpu.bytesAllocated();
     stats.memory.environment = std::size_t(s.dfg.width()) * std::size_t(s.dfg.height()) * 8 +

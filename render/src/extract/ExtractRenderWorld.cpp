@@ -7,6 +7,8 @@
 #include <facet/ecs/Components.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 
+#include "ExtractSdf.hpp"
+
 namespace facet::render {
 namespace {
 
@@ -137,6 +139,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     world.origin = vec3(cameraWorld[3]);
     for (mat4& m : world.draws.model) m[3] = vec4(vec3(m[3]) - world.origin, 1.0f);
     for (GpuLight& l : world.lights) l.positionRange = vec4(vec3(l.positionRange) - world.origin, l.positionRange.w);
+    extractSdf(registry, world.origin, world.sdf);
     cameraWorld[3] = vec4(0.0f, 0.0f, 0.0f, 1.0f);
     world.camera.view = rigidInverse(cameraWorld);
     world.camera.position = vec3(0.0f);

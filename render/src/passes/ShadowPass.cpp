@@ -46,7 +46,7 @@ const shadows::CasterMesh* ShadowPass::casterFor(MeshHandle mesh, const content:
 }
 
 void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& assets, int width, int height, bool scissor,
-                         bool truncate, core::JobSystem* jobs, std::vector<std::uint32_t>& slots) {
+                         bool truncate, bool sdfCasters, core::JobSystem* jobs, std::vector<std::uint32_t>& slots) {
     const auto start = std::chrono::steady_clock::now();
     lights_.clear();
     stats_ = {};
@@ -63,7 +63,8 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
     bool anyLight = false;
     for (std::size_t l = 0; l < world.lights.size(); ++l) anyLight |= l < world.lightCastsShadows.size() && world.lightCastsShadows[l];
     wanted_ = anyLight && !casterDraws.empty();
-    if (!wanted_) return;
+    sdfCasters_ = sdfCasters;
+    if (!wanted_ && !(anyLight && sdfCasters)) return;
 
     // Bounds of each caster in render space (cheap), so that culling runs before any vertex is transformed.
     placed_.resize(casterDraws.size());
@@ -106,7 +107,7 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
         }
         const gl::ScissorRect rect = scissor ? shadows::lightScissor(world.camera, light, width, height)
                                              : gl::ScissorRect{0, 0, width, height};
-        if (list.empty() || rect.width <= 0 || rect.height <= 0) {
+        if ((list.empty() && !sdfCasters) || rect.width <= 0 || rect.height <= 0) {
             ++stats_.skippedLights;  // nothing in view can be shadowed from it: it shades unshadowed
             continue;
         }
@@ -167,17 +168,23 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
     stats_.extractionMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-core::Expected<void> ShadowPass::execute(PassContext& ctx, const gl::Texture2D& depth, bool measureFill) {
+core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& world, const gl::Texture2D& depth,
+                                         bool measureFill, const SdfShadows* sdf) {
     if (lights_.empty()) return {};
     const int w = depth.width(), h = depth.height();
     const int layers = int((lights_.size() + 31) / 32);
     if (!mask_ || mask_.width() != w || mask_.height() != h || mask_.layers() != layers || framebufferDepth_ != depth.name()) {
         mask_ = gl::Texture2D::createArray(w, h, layers, gl::Format::R32UI);
         layerFramebuffers_.clear();
+        maskOnlyFramebuffers_.clear();
         for (int layer = 0; layer < layers; ++layer) {
-            auto fb = gl::Framebuffer::createLayer(mask_, layer, &depth);
+            // Depth-stencil only where stencil is used: a depth texture must not be attached while sampled.
+            auto fb = gl::Framebuffer::createLayer(mask_, layer, depth.format() == gl::Format::Depth32FStencil8 ? &depth : nullptr);
             if (!fb) return std::unexpected(fb.error());
             layerFramebuffers_.push_back(std::move(*fb));
+            auto maskOnly = gl::Framebuffer::createLayer(mask_, layer, nullptr);
+            if (!maskOnly) return std::unexpected(maskOnly.error());
+            maskOnlyFramebuffers_.push_back(std::move(*maskOnly));
         }
         framebufferDepth_ = depth.name();
     }
@@ -206,11 +213,35 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const gl::Texture2D& 
     if (!volume) return std::unexpected(volume.error());
     auto resolve = ctx.shaders.program(kMaskFiles);
     if (!resolve) return std::unexpected(resolve.error());
+    const gl::Program* sdfShadow = nullptr;
+    if (sdf) {
+        static constexpr std::string_view kSdfFiles[] = {"fullscreen.vert", "sdf_shadow.frag"};
+        auto p = ctx.shaders.program(kSdfFiles, sdf->defines);
+        if (!p) return std::unexpected(p.error());
+        sdfShadow = *p;
+    }
 
     gl::setScissor(nullptr);
     for (const gl::Framebuffer& fb : layerFramebuffers_) gl::clearColorUint(fb, 0, 0u);
     gl::setViewport(0, 0, w, h);
     for (const ShadowedLight& s : lights_) {
+        if (sdfShadow) {
+            // SDF casters: shadow rays from every pixel in the light's rectangle, ORed into its bit.
+            maskOnlyFramebuffers_[s.slot / 32].bind();
+            gl::setScissor(&s.scissor);
+            gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Off, false});
+            gl::setLogicOpOr(true);
+            sdfShadow->use();
+            sdfShadow->set(0, std::uint32_t(1u << (s.slot % 32)));
+            sdfShadow->set(1, shadows::homogeneousLight(world.lights[s.light]));
+            sdfShadow->set(2, sdf->march);
+            sdfShadow->set(3, sdf->maxDistance);
+            gl::bindTexture(11, depth);
+            empty_.bind();
+            gl::drawFullscreenTriangle();
+            gl::setLogicOpOr(false);
+        }
+        if (s.zPass.empty() && s.zFail.empty() && s.zFailCaps.empty()) continue;  // SDF casters only
         const gl::Framebuffer& fb = layerFramebuffers_[s.slot / 32];
         fb.bind();
         gl::setScissor(&s.scissor);

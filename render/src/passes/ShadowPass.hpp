@@ -26,16 +26,25 @@ class ShadowPass {
 public:
     // Chooses shadowed lights and builds their volumes; `slots` gets one entry per light: 1 + its mask slot,
     // or 0 for unshadowed lights. Casters' CPU data is built on first use of a mesh and kept.
-    // `scissor` and `truncate` as RendererSettings::shadowScissor / truncateShadowVolumes.
+    // `scissor` and `truncate` as RendererSettings::shadowScissor / truncateShadowVolumes; `sdfCasters`: some SDF
+    // root casts shadows (a light then needs a pass even without mesh casters).
     void prepare(const RenderWorld& world, const content::AssetCache& assets, int width, int height, bool scissor,
-                 bool truncate, core::JobSystem* jobs, std::vector<std::uint32_t>& slots);
-    // Any shadowed light this frame (then the depth target needs stencil and the lighting reads the mask).
+                 bool truncate, bool sdfCasters, core::JobSystem* jobs, std::vector<std::uint32_t>& slots);
+    // Any shadowed light this frame (then the lighting reads the mask).
     bool active() const { return !lights_.empty(); }
-    // Whether the world has shadow-casting lights and casters at all (keeps the stencil allocated while true).
+    // Whether the world has shadow-casting lights and mesh casters (keeps the stencil allocated while true).
     bool wanted() const { return wanted_; }
+    // SDF shadow rays, traced after each light's stencil volumes: the SDF shaders' defines and march uniform.
+    struct SdfShadows {
+        std::vector<std::string> defines;
+        vec4 march{0.0f};
+        float maxDistance = 0.0f;
+    };
     // Stencil passes into the mask; `depth` is the frame's depth-stencil target, already holding scene depth.
-    // `measureFill` also counts the volumes' fragments (ShadowStats::volumeFragments).
-    core::Expected<void> execute(PassContext& ctx, const gl::Texture2D& depth, bool measureFill);
+    // `measureFill` also counts the volumes' fragments (ShadowStats::volumeFragments); `sdf` (may be null) adds
+    // the SDF casters' shadows.
+    core::Expected<void> execute(PassContext& ctx, const RenderWorld& world, const gl::Texture2D& depth, bool measureFill,
+                                 const SdfShadows* sdf);
     const gl::Texture2D& mask() const { return mask_; }
     // The depth target was recreated: its GL name may be reused, so the layer framebuffers are rebuilt.
     void invalidateFramebuffers() { framebufferDepth_ = 0; }
@@ -55,12 +64,14 @@ private:
     std::vector<shadows::PlacedCaster> placed_;
     std::vector<ShadowedLight> lights_;
     bool wanted_ = false;
+    bool sdfCasters_ = false;
     ShadowStats stats_;
     gl::Buffer vertices_;
     gl::VertexArray vertexArray_, empty_;
     gl::SampleQuery fillQuery_;
     gl::Texture2D mask_;
     std::vector<gl::Framebuffer> layerFramebuffers_;
+    std::vector<gl::Framebuffer> maskOnlyFramebuffers_;  // the layers without depth, for passes that sample depth
     std::uint32_t framebufferDepth_ = 0;  // the depth texture the layer framebuffers were made with
 };
 

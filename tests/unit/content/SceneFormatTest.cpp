@@ -224,7 +224,40 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"parent cycle", scene(R"({"id": 0, "parent": 1}, {"id": 1, "parent": 0})"), "/entities/0/parent", "cycle"},
         BadScene{"duplicate id", scene(R"({"id": 3}, {"id": 3})"), "/entities/1/id", "duplicate id 3"},
         BadScene{"entity not object", scene("42"), "/entities/0", "expected an entity object"},
-        BadScene{"unknown entity field", scene(R"({"tags": []})"), "/entities/0/tags", "unknown entity field"}));
+        BadScene{"unknown entity field", scene(R"({"tags": []})"), "/entities/0/tags", "unknown entity field"},
+        // Degenerate SDF sizes are refused at load, before any entity exists.
+        BadScene{"zero SDF size", scene(R"({"components": {"SdfShape": {"size": [0, 1, 1]}}})"),
+                 "/entities/0/components/SdfShape/size/0", "value 0.000000 is outside [0.000010"},
+        BadScene{"negative SDF size", scene(R"({"components": {"SdfShape": {"primitive": "box", "size": [1, -2, 1]}}})"),
+                 "/entities/0/components/SdfShape/size/1", "is outside [0.000010"},
+        BadScene{"non-finite SDF size", scene(R"({"components": {"SdfShape": {"size": [1e39, 1, 1]}}})"),
+                 "/entities/0/components/SdfShape/size/0", "not finite"},
+        BadScene{"zero SDF repeat", scene(R"({"components": {"SdfOp": {"repeatX": 0}}})"),
+                 "/entities/0/components/SdfOp/repeatX", "value 0 is outside [1, 1024]"},
+        BadScene{"unknown SDF primitive", scene(R"({"components": {"SdfShape": {"primitive": "teapot"}}})"),
+                 "/entities/0/components/SdfShape/primitive", "unknown value \"teapot\""}));
+
+TEST_F(SceneFormatTest, SdfShapesAndOperationsRoundTripEveryField) {
+    const Entity op = registry.create();
+    registry.emplace<ecs::SdfOp>(op, ecs::SdfOp{ecs::SdfOperation::SmoothSubtract, 0.125f, 3, 1, 2, vec3(1.5f, 2.0f, 0.25f), false});
+    const Entity shape = registry.create();
+    registry.emplace<ecs::SdfShape>(shape, ecs::SdfShape{ecs::SdfPrimitive::Cone, vec3(0.3f, 1.0f / 3.0f, 7.0f), 0.01f, 2, 5, 1,
+                                                         vec3(0.7f, 0.9f, 1.1f), false});
+    ecs::setParent(registry, shape, op);
+    auto text = content::sceneToText(registry, assets, dir.path());
+    ASSERT_TRUE(text) << text.error().toString();
+    ecs::Registry loaded;
+    content::AssetCache loadedAssets;
+    auto entities = content::loadSceneFromText(*text, "sdf.json", dir.path(), loaded, loadedAssets);
+    ASSERT_TRUE(entities) << entities.error().toString();
+    ASSERT_EQ(entities->size(), 2u);
+    EXPECT_EQ(loaded.get<ecs::SdfOp>((*entities)[0]), registry.get<ecs::SdfOp>(op));
+    EXPECT_EQ(loaded.get<ecs::SdfShape>((*entities)[1]), registry.get<ecs::SdfShape>(shape));
+    EXPECT_EQ(ecs::parentOf(loaded, (*entities)[1]), (*entities)[0]);
+    auto again = content::sceneToText(loaded, loadedAssets, dir.path());
+    ASSERT_TRUE(again);
+    EXPECT_EQ(*again, *text);
+}
 
 TEST(SceneFormatSaveTest, SaveFailureKeepsTheOldFile) {
     test::TempDir dir;

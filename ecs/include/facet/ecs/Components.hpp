@@ -118,6 +118,39 @@ struct Material {
     friend bool operator==(const Material&, const Material&) = default;
 };
 
+// Signed distance field shapes (sphere traced by the renderer, docs/architecture.md "SDF shapes"). A shape is
+// placed by its entity's Transform (non-uniform scale allowed: the renderer bounds the step by the smallest
+// scale) and shaded with its entity's Material. Sizes in metres, per primitive:
+//   sphere: size.x radius | box: size half extents | roundedBox: size half extents, `rounding` edge radius |
+//   torus: size.x ring radius, size.y tube radius | capsule: size.x radius, size.y half the segment length (along
+//   local Y) | cylinder: size.x radius, size.y half height (Y) | cone: size.x base radius, size.y height (apex up
+//   +Y from the base at y = 0) | plane: the local XZ plane, facing +Y (size unused).
+// `repeat` copies the shape `repeatCount` times per axis, `repeatSpacing` apart, centred on the entity (finite
+// domain repetition); each copy must fit its cell for the distance to stay a bound.
+enum class SdfPrimitive { Sphere, Box, RoundedBox, Torus, Capsule, Cylinder, Cone, Plane };
+struct SdfShape {
+    SdfPrimitive primitive = SdfPrimitive::Sphere;
+    vec3 size{0.5f};
+    float rounding = 0.05f;
+    int repeatX = 1, repeatY = 1, repeatZ = 1;
+    vec3 repeatSpacing{1.0f};
+    bool castsShadows = true;
+    friend bool operator==(const SdfShape&, const SdfShape&) = default;
+};
+
+// Combines the SDF children of its entity (SdfShape or SdfOp children, in child order): the first child, then
+// each later one by `operation`; smooth variants blend within `smoothness` metres (polynomial smooth min,
+// Quilez), and their materials blend with the same weight. Repetition as for SdfShape, of the whole subtree.
+enum class SdfOperation { Union, Subtract, Intersect, SmoothUnion, SmoothSubtract, SmoothIntersect };
+struct SdfOp {
+    SdfOperation operation = SdfOperation::Union;
+    float smoothness = 0.1f;
+    int repeatX = 1, repeatY = 1, repeatZ = 1;
+    vec3 repeatSpacing{1.0f};
+    bool castsShadows = true;
+    friend bool operator==(const SdfOp&, const SdfOp&) = default;
+};
+
 // A glTF model placed as a sub-scene: loading the scene imports `source` (relative to the scene file) under this
 // entity; saving writes only this reference, never the imported entities (which carry Instanced).
 struct SceneInstance {

@@ -78,6 +78,44 @@ struct RenderEnvironment {
     }
 };
 
+// Signed distance fields (ecs::SdfShape, ecs::SdfOp), compiled at extraction into one postfix program per root
+// (an SDF entity without an SDF parent) over a node array, as the GPU reads them (std430, render/shaders/include/
+// sdf.glsl). A root's instructions, run with a point, leave its distance on a stack: kSdfLeaf pushes a shape's
+// distance, kSdfCombine pops two and pushes the op's result, kSdfPushPoint / kSdfPopPoint bracket an op whose
+// subtree is repeated (the point is folded into its cell for the children).
+inline constexpr std::uint32_t kSdfLeaf = 0, kSdfCombine = 1, kSdfPushPoint = 2, kSdfPopPoint = 3;
+// GpuSdfNode::info.x: primitives 0..7 (ecs::SdfPrimitive order), operations 16..21 (ecs::SdfOperation order).
+inline constexpr std::uint32_t kSdfOperationBase = 16;
+struct GpuSdfNode {
+    mat4 toLocal{1.0f};   // render space -> the node's space
+    mat4 toRender{1.0f};  // the node's space -> render space
+    vec4 params{0.0f};    // shapes: size.xyz, rounding; operations: smoothness k
+    vec4 repeat{1.0f};    // spacing.xyz; w: distance scale, the smallest singular value of toRender's linear part
+    glm::uvec4 info{0u};  // x kind, y material index, z repeat counts (count - 1, 10 bits per axis), w unused
+};
+static_assert(sizeof(GpuSdfNode) == 176);
+struct GpuSdfRoot {
+    vec4 boundsMin{0.0f};  // render-space AABB (xyz); w: 1 when unbounded (a plane): the ray is not clipped
+    vec4 boundsMax{0.0f};
+    glm::uvec4 program{0u};  // x first instruction, y instruction count, z casts shadows, w node count
+};
+static_assert(sizeof(GpuSdfRoot) == 48);
+struct GpuSdfMaterial {
+    vec4 baseColor{1.0f};
+    vec4 emissive{0.0f};     // rgb nits
+    vec4 params{1.0f, 1.0f, 0.0f, 0.0f};  // metallic, roughness
+};
+struct SdfScene {
+    std::vector<GpuSdfNode> nodes;
+    std::vector<glm::uvec2> program;  // (opcode, node)
+    std::vector<GpuSdfRoot> roots;
+    std::vector<GpuSdfMaterial> materials;
+    std::uint32_t primitiveBits = 0;  // bit i: primitive i occurs
+    std::uint32_t operationBits = 0;  // bit i: operation i occurs
+    std::size_t maxStackDepth = 0;    // distances on the stack at once, over all roots
+    bool empty() const { return roots.empty(); }
+};
+
 // Camera-relative rendering: every position in a RenderWorld (draw matrices, lights, the camera) is relative to
 // `origin`, the camera's world position, subtracted on the CPU where both are exact floats. The GPU then works
 // with small numbers near the viewer, so a scene 1e5 m from the world origin renders as stably as one at it
@@ -92,6 +130,7 @@ struct RenderWorld {
     std::vector<std::uint8_t> lightCastsShadows;
     std::vector<RenderMaterial> materials;
     DrawList draws;
+    SdfScene sdf;
 };
 
 // Normal transform for `model`: finite for singular matrices and outward-facing under mirroring.

@@ -13,6 +13,7 @@
 #include <facet/render/ClusterSettings.hpp>
 #include <facet/render/IblSettings.hpp>
 #include <facet/render/RenderWorld.hpp>
+#include <facet/render/SdfSettings.hpp>
 #include <facet/render/ShaderLibrary.hpp>
 
 namespace facet::render {
@@ -47,6 +48,7 @@ struct RendererSettings {
     // the CLI and tests). Pipelined: read when ready, typically two frames later, without stalling (editor).
     enum class GpuTimings { Off, Pipelined, Blocking } gpuTimings = GpuTimings::Blocking;
     IblSettings ibl;             // image-based lighting bake quality (scenes with an Environment)
+    SdfSettings sdf;             // sphere tracing of SDF shapes (scenes with SdfShape entities)
     // Stencil shadow volumes for lights with castsShadows (on: the scene decides; off: no shadow pass at all).
     bool shadows = true;
     // Stencil work of each shadowed light is confined to the screen rectangle its range can reach (off: whole
@@ -76,7 +78,8 @@ struct GpuMemory {
     std::size_t environment = 0;  // IBL cube maps and the DFG table
     std::size_t lightLists = 0;   // forward+ cluster lists
     std::size_t shadows = 0;      // shadow mask and the frame's shadow volume vertices
-    std::size_t total() const { return targets + transient + assets + environment + lightLists + shadows; }
+    std::size_t sdf = 0;          // SDF node, program, root and material buffers
+    std::size_t total() const { return targets + transient + assets + environment + lightLists + shadows + sdf; }
 };
 
 // Stencil shadow volumes of one frame (zero when no light casts shadows).

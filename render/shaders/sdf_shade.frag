@@ -1,0 +1,45 @@
+// Forward-path SDF shading: for pixels whose nearest surface is an SDF (sdf_march.frag wrote its root id), the
+// position comes back from depth, the normal, material and occlusion from the field, and the radiance from
+// include/shading.glsl with the same lights (clustered or all), image-based light and shadow mask as meshes.
+// Written over whatever the opaque pass left there; other pixels are discarded.
+#include "frame.glsl"
+#include "brdf.glsl"
+#include "lighting.glsl"
+#ifdef HAS_IBL
+#include "environment.glsl"
+#endif
+#ifdef CLUSTERED
+#include "clusters.glsl"
+#endif
+#ifdef HAS_SHADOW_MASK
+#include "shadows.glsl"
+#endif
+#include "shading.glsl"
+#define SDF_MATERIAL
+#include "sdf.glsl"
+
+layout(location = 0) uniform vec4 uMarch;  // as sdf_march.frag: y is the pixel half-angle
+layout(binding = 11) uniform sampler2D uDepth;
+layout(binding = 13) uniform usampler2D uSdfIds;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    uint id = texelFetch(uSdfIds, pixel, 0).r;
+    if (id == 0u) discard;
+    uint r = id - 1u;
+    float depth = texelFetch(uDepth, pixel, 0).r;
+    float distance = uProjection[3][2] / depth;
+    vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
+    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
+    vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
+    vec3 n = sdfNormal(r, P, max(length(viewPosition) * uMarch.y, 1e-5));
+    SdfMaterial m = sdfSurfaceMaterial(r, P);
+    float occlusion = sdfOcclusion(r, P, n);
+    vec3 radiance = shadeSurface(P, n, m.baseColor.rgb, clamp(m.params.x, 0.0, 1.0), clamp(m.params.y, 0.0, 1.0), occlusion, gl_FragCoord.xy);
+#ifndef DEBUG_LAMBERT
+    radiance += m.emissive.rgb;
+#endif
+    outColor = vec4(preExpose(radiance), 1.0);
+}

@@ -1,0 +1,49 @@
+// Hard shadows cast by SDF shapes, into the stencil shadow mask: for each pixel's surface (mesh or SDF, rebuilt
+// from depth) a ray is sphere traced towards the light through every shadow-casting SDF root whose bounds it
+// meets; a hit ORs the light's bit into the mask (GL_COLOR_LOGIC_OP), exactly as a stencil volume does, so SDF
+// and mesh shadows combine and every lighting path reads them the same way.
+#include "frame.glsl"
+#include "sdf.glsl"
+
+layout(location = 0) uniform uint uBit;
+layout(location = 1) uniform vec4 uLight;  // homogeneous render-space light: (position, 1) or (towards it, 0)
+layout(location = 2) uniform vec4 uMarch;  // max steps, pixel half-angle, -, root count
+layout(location = 3) uniform float uMaxDistance;
+layout(binding = 11) uniform sampler2D uDepth;
+
+layout(location = 0) out uint outMask;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float depth = texelFetch(uDepth, pixel, 0).r;
+    if (depth <= 0.0) discard;
+    float distance = uProjection[3][2] / depth;
+    vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
+    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
+    vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
+    // The receiver's pixel footprint: the hit threshold, and (a few of them) the start offset that keeps an SDF
+    // surface from shadowing itself where it faces the light.
+    float eps = max(uMarch.y * length(viewPosition), 1e-6);
+    vec3 toLight = uLight.w > 0.0 ? uLight.xyz - P : uLight.xyz;
+    float lightDistance = uLight.w > 0.0 ? length(toLight) : uMaxDistance;
+    vec3 dir = normalize(toLight);
+    uint roots = uint(uMarch.w);
+    for (uint r = 0u; r < roots; ++r) {
+        if (sdfRoots[r].program.z == 0u) continue;
+        vec2 span = sdfRootInterval(r, P, dir);
+        span.x = max(span.x, 4.0 * eps);
+        span.y = min(span.y, lightDistance - eps);
+        if (span.x > span.y) continue;
+        float t = span.x;
+        for (int i = 0; i < int(uMarch.x); ++i) {
+            float h = sdfDistance(r, P + dir * t);
+            if (h < eps) {
+                outMask = uBit;
+                return;
+            }
+            t += h;
+            if (t > span.y) break;
+        }
+    }
+    discard;
+}

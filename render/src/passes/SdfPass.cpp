@@ -1,0 +1,102 @@
+#include <algorithm>
+
+#include "ForwardPass.hpp"
+#include "SdfPass.hpp"
+
+namespace facet::render {
+namespace {
+
+constexpr std::uint32_t kSdfNodeBinding = 6, kSdfProgramBinding = 7, kSdfRootBinding = 8, kSdfMaterialBinding = 9;
+constexpr std::uint32_t kDepthUnit = 11, kSdfIdUnit = 13;
+
+template <class T>
+void upload(gl::Buffer& buffer, const std::vector<T>& data) {
+    const std::size_t bytes = std::max<std::size_t>(data.size(), 1) * sizeof(T);
+    if (buffer.size() < bytes) buffer = gl::Buffer::create(bytes + bytes / 2, nullptr, true);
+    buffer.update(0, data.size() * sizeof(T), data.data());
+}
+
+}  // namespace
+
+void SdfPass::prepare(const RenderWorld& world) {
+    const SdfScene& s = world.sdf;
+    roots_ = std::uint32_t(s.roots.size());
+    castsShadows_ = std::any_of(s.roots.begin(), s.roots.end(), [](const GpuSdfRoot& r) { return r.program.z != 0u; });
+    if (!roots_) return;
+    upload(nodes_, s.nodes);
+    upload(program_, s.program);
+    upload(roots_buffer_, s.roots);
+    upload(materials_, s.materials);
+    stackDepth_ = std::max<std::size_t>(s.maxStackDepth, 1);
+    std::size_t depth = 1;
+    pointDepth_ = 1;
+    for (const glm::uvec2& ins : s.program) {
+        if (ins.x == kSdfPushPoint) pointDepth_ = std::max(pointDepth_, ++depth);
+        if (ins.x == kSdfPopPoint) --depth;
+    }
+    gl::bindStorageBuffer(kSdfNodeBinding, nodes_);
+    gl::bindStorageBuffer(kSdfProgramBinding, program_);
+    gl::bindStorageBuffer(kSdfRootBinding, roots_buffer_);
+    gl::bindStorageBuffer(kSdfMaterialBinding, materials_);
+}
+
+std::vector<std::string> SdfPass::defines(bool gbuffer) const {
+    // Stack sizes rounded up to powers of two, so that scenes of similar depth share one variant.
+    auto pow2 = [](std::size_t n) {
+        std::size_t p = 1;
+        while (p < n) p *= 2;
+        return p;
+    };
+    std::vector<std::string> d{"SDF_STACK " + std::to_string(pow2(stackDepth_)), "SDF_POINTS " + std::to_string(pow2(pointDepth_))};
+    if (gbuffer) d.emplace_back("SDF_GBUFFER");
+    return d;
+}
+
+vec4 SdfPass::marchUniform(const RenderWorld& world, const SdfSettings& settings, int height) const {
+    // Half the angle a pixel subtends at the centre of the image, times the epsilon in pixels.
+    const float pixelAngle = settings.pixelEpsilon / (world.camera.projection[1][1] * float(height));
+    return vec4(float(std::clamp(settings.maxSteps, 1, 4096)), pixelAngle, std::max(settings.relaxation, 1.0f), float(roots_));
+}
+
+core::Expected<void> SdfPass::march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer,
+                                    const gl::Framebuffer& target) {
+    static constexpr std::string_view kFiles[] = {"fullscreen.vert", "sdf_march.frag"};
+    auto program = ctx.shaders.program(kFiles, defines(gbuffer));
+    if (!program) return std::unexpected(program.error());
+    if (!gbuffer) gl::clearColorUint(target, 0, 0u);
+    if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
+    gl::applyState({gl::DepthTest::Greater, true, gl::Cull::None, gl::Blend::Off, false});
+    if (gbuffer) gl::setFramebufferSrgb(true);
+    const gl::Program& p = **program;
+    p.use();
+    p.set(0, marchUniform(world, settings, ctx.targets.height));
+    p.set(1, vec4(float(ctx.targets.width), float(ctx.targets.height), settings.maxDistance, 0.0f));
+    empty_.bind();
+    gl::drawFullscreenTriangle();
+    if (gbuffer) gl::setFramebufferSrgb(false);
+    return {};
+}
+
+core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings,
+                                    const gl::Texture2D& depth, const gl::Texture2D& ids, std::uint32_t lightBits) {
+    std::vector<std::string> d = defines(false);
+    appendLightKindDefines(lightBits, d);
+    if (ctx.environment) d.emplace_back("HAS_IBL");
+    if (ctx.clustered) d.emplace_back("CLUSTERED");
+    if (ctx.shadowMask) d.emplace_back("HAS_SHADOW_MASK");
+    if (ctx.debugView == DebugView::Lambert) d.emplace_back("DEBUG_LAMBERT");
+    static constexpr std::string_view kFiles[] = {"fullscreen.vert", "sdf_shade.frag"};
+    auto program = ctx.shaders.program(kFiles, d);
+    if (!program) return std::unexpected(program.error());
+    gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Off, false});
+    const gl::Program& p = **program;
+    p.use();
+    p.set(0, marchUniform(world, settings, ctx.targets.height));
+    gl::bindTexture(kDepthUnit, depth);
+    gl::bindTexture(kSdfIdUnit, ids);
+    empty_.bind();
+    gl::drawFullscreenTriangle();
+    return {};
+}
+
+}  // namespace facet::render

@@ -1,0 +1,41 @@
+#pragma once
+// SDF shapes: prepare() uploads the frame's SDF programs (RenderWorld::sdf) to storage buffers 6-9; march()
+// sphere traces every pixel in one full-screen pass (sdf_march.frag), writing depth and either the G-buffer
+// (deferred) or the id of the SDF root hit (forward paths); shade() then lights the forward paths' SDF pixels
+// with the mesh lighting code (sdf_shade.frag). Scenes without SDF entities declare none of these passes.
+#include <cstdint>
+#include <unordered_map>
+
+#include <facet/render/SdfSettings.hpp>
+
+#include "PassContext.hpp"
+
+namespace facet::render {
+
+class SdfPass {
+public:
+    void prepare(const RenderWorld& world);
+    bool active() const { return roots_ > 0; }
+    // Into `target` (bound by the frame graph): the G-buffer attachments + HDR + depth when `gbuffer`, else the
+    // id target (cleared here) + depth.
+    core::Expected<void> march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer,
+                               const gl::Framebuffer& target);
+    core::Expected<void> shade(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings,
+                               const gl::Texture2D& depth, const gl::Texture2D& ids, std::uint32_t lightBits);
+    std::size_t bytes() const { return nodes_.size() + program_.size() + roots_buffer_.size() + materials_.size(); }
+    // Whether any root casts shadows (then ShadowPass traces SDF shadow rays for every shadowed light).
+    bool castsShadows() const { return castsShadows_; }
+    // The stack-size defines every SDF shader of this frame needs, and its march uniform (steps, pixel
+    // half-angle, relaxation, root count).
+    std::vector<std::string> defines(bool gbuffer) const;
+    vec4 marchUniform(const RenderWorld& world, const SdfSettings& settings, int height) const;
+
+private:
+    gl::Buffer nodes_, program_, roots_buffer_, materials_;
+    std::uint32_t roots_ = 0;
+    bool castsShadows_ = false;
+    std::size_t stackDepth_ = 1, pointDepth_ = 1;
+    gl::VertexArray empty_;
+};
+
+}  // namespace facet::render

@@ -1,0 +1,425 @@
+// SDF shapes: the CPU maths (exact primitive distances, singular values, repetition, the over-relaxed marcher)
+// against analytic geometry; on the GPU, traced hit distances against analytic ray intersections at every
+// covered pixel, SDF shadows against a CPU ray march, the render paths against each other, and the hard cases
+// (grazing rays, thin features, smooth unions, far away, camera inside) free of NaN/Inf.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include <facet/content/Image.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Hierarchy.hpp>
+#include <facet/render/Renderer.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/Engine.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "ImageCompare.hpp"
+#include "RenderScene.hpp"
+#include "sdf/SdfMath.hpp"
+
+using namespace facet;
+
+namespace {
+
+float maxOf(const vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
+float minOf(const vec3& v) { return std::min(v.x, std::min(v.y, v.z)); }
+
+// A one-shape scene compiled the way extraction does, placed at `model` (render space = world, origin 0).
+render::SdfScene singleShape(ecs::SdfPrimitive primitive, const vec3& size, const mat4& model = mat4(1.0f), float rounding = 0.0f) {
+    ecs::Registry r;
+    const ecs::Entity e = r.create(ecs::Transform{}, ecs::SdfShape{primitive, size, rounding});
+    r.emplace<ecs::WorldTransform>(e, ecs::WorldTransform{model});
+    render::ExtractSettings s;
+    const render::RenderWorld world = render::extractRenderWorld(r, s);
+    render::SdfScene scene = world.sdf;
+    // extractRenderWorld re-bases on its default camera; undo that so the scene sits where `model` says.
+    for (render::GpuSdfNode& n : scene.nodes) {
+        n.toRender = model;
+        n.toLocal = glm::inverse(model);
+        n.repeat.w = render::sdf::smallestSingularValue(model);
+    }
+    return scene;
+}
+
+}  // namespace
+
+TEST(SdfMath, PrimitiveDistancesAreExact) {
+    using render::sdf::primitiveDistance;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+    for (int i = 0; i < 500; ++i) {
+        const vec3 p(u(rng), u(rng), u(rng));
+        EXPECT_NEAR(primitiveDistance(0, p, vec3(0.8f), 0.0f), glm::length(p) - 0.8f, 1e-5f);
+        EXPECT_NEAR(primitiveDistance(7, p, vec3(1.0f), 0.0f), p.y, 1e-6f);
+        // Box: outside, the distance to the clamped point; inside, minus the distance to the nearest face.
+        const vec3 b(0.5f, 1.0f, 1.5f);
+        const vec3 clamped = glm::clamp(p, -b, b);
+        const bool inside = glm::all(glm::lessThanEqual(glm::abs(p), b));
+        const float face = std::min({b.x - std::abs(p.x), b.y - std::abs(p.y), b.z - std::abs(p.z)});
+        EXPECT_NEAR(primitiveDistance(1, p, b, 0.0f), inside ? -face : glm::length(p - clamped), 1e-5f);
+        // Capsule and cylinder from their definitions.
+        const float capsule = glm::length(p - vec3(0.0f, std::clamp(p.y, -1.0f, 1.0f), 0.0f)) - 0.4f;
+        EXPECT_NEAR(primitiveDistance(4, p, vec3(0.4f, 1.0f, 0.0f), 0.0f), capsule, 1e-5f);
+        // Cone (base radius 1 at y = 0, apex at y = 2): zero on its surface, 1-Lipschitz, negative inside.
+        const float cone = primitiveDistance(6, p, vec3(1.0f, 2.0f, 0.0f), 0.0f);
+        const vec3 q = p + vec3(0.01f, -0.02f, 0.015f);
+        EXPECT_LE(std::abs(primitiveDistance(6, q, vec3(1.0f, 2.0f, 0.0f), 0.0f) - cone), glm::length(q - p) + 1e-5f);
+    }
+    EXPECT_NEAR(render::sdf::primitiveDistance(6, vec3(0.5f, 1.0f, 0.0f), vec3(1.0f, 2.0f, 0.0f), 0.0f), 0.0f, 1e-6f) << "on the slant";
+    EXPECT_LT(render::sdf::primitiveDistance(6, vec3(0.0f, 1.0f, 0.0f), vec3(1.0f, 2.0f, 0.0f), 0.0f), 0.0f) << "inside";
+    EXPECT_NEAR(render::sdf::primitiveDistance(6, vec3(0.0f, 3.0f, 0.0f), vec3(1.0f, 2.0f, 0.0f), 0.0f), 1.0f, 1e-6f) << "above the apex";
+}
+
+TEST(SdfMath, SmallestSingularValueBoundsTheStepUnderAnyScale) {
+    const mat4 rotation = glm::mat4_cast(glm::angleAxis(0.7f, glm::normalize(vec3(1, 2, 3))));
+    EXPECT_NEAR(render::sdf::smallestSingularValue(rotation * glm::scale(mat4(1.0f), vec3(2.0f, 3.0f, 0.5f))), 0.5f, 1e-4f);
+    EXPECT_NEAR(render::sdf::smallestSingularValue(glm::scale(mat4(1.0f), vec3(-4.0f, 4.0f, 4.0f))), 4.0f, 1e-3f);
+    // Shear from a non-uniformly scaled parent with a rotated child: the true sigma_min, not a column length.
+    const mat4 sheared = glm::scale(mat4(1.0f), vec3(3.0f, 1.0f, 1.0f)) * glm::mat4_cast(glm::angleAxis(0.8f, vec3(0, 0, 1)));
+    const mat3 a = glm::transpose(mat3(sheared)) * mat3(sheared);
+    float least = 1e30f;  // brute force over directions: min |M v| for unit v
+    for (int i = 0; i < 20000; ++i) {
+        const float t = float(i) * 0.001f, ph = float(i) * 0.0137f;
+        const vec3 v(std::cos(t) * std::sin(ph), std::sin(t) * std::sin(ph), std::cos(ph));
+        least = std::min(least, std::sqrt(glm::dot(v, a * v)));
+    }
+    EXPECT_NEAR(render::sdf::smallestSingularValue(sheared), least, 2e-3f);
+    EXPECT_LE(render::sdf::smallestSingularValue(sheared), least + 1e-5f) << "a lower bound";
+}
+
+TEST(SdfMath, RepetitionFoldsIntoTheNearestOfTheCells) {
+    const vec3 spacing(2.0f, 1.0f, 1.0f);
+    const glm::uvec3 counts(4, 1, 1);  // cells centred at x = -3, -1, 1, 3
+    EXPECT_NEAR(render::sdf::repeatPoint(vec3(3.2f, 5.0f, 0.0f), spacing, counts).x, 0.2f, 1e-6f);
+    EXPECT_NEAR(render::sdf::repeatPoint(vec3(-0.9f, 0.0f, 0.0f), spacing, counts).x, 0.1f, 1e-6f);
+    EXPECT_NEAR(render::sdf::repeatPoint(vec3(10.0f, 0.0f, 0.0f), spacing, counts).x, 7.0f, 1e-6f) << "beyond the last cell";
+    EXPECT_EQ(render::sdf::unpackRepeatCounts(render::sdf::packRepeatCounts(1024, 1, 37)), glm::uvec3(1024, 1, 37));
+}
+
+TEST(SdfMath, MarchedHitsMatchAnalyticIntersections) {
+    // Hundreds of random rays at a sphere, a box and a plane (the box rotated and non-uniformly scaled, so the
+    // distance bound comes from the singular value): relative hit error below the pixel angle, with and
+    // without over-relaxation.
+    const mat4 boxModel = glm::translate(mat4(1.0f), vec3(0.3f, -0.2f, 0.1f)) * glm::mat4_cast(glm::angleAxis(0.5f, vec3(0, 1, 0))) *
+                          glm::scale(mat4(1.0f), vec3(1.0f, 0.5f, 2.0f));
+    const render::SdfScene sphere = singleShape(ecs::SdfPrimitive::Sphere, vec3(1.0f));
+    const render::SdfScene box = singleShape(ecs::SdfPrimitive::Box, vec3(0.5f), boxModel);
+    const render::SdfScene plane = singleShape(ecs::SdfPrimitive::Plane, vec3(1.0f));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (float relaxation : {1.0f, 1.6f}) {
+        render::sdf::MarchSettings s;
+        s.relaxation = relaxation;
+        s.maxSteps = 1024;  // rays grazing the plane converge slowly (each step shrinks the gap by sin of the angle)
+        s.pixelAngle = 1e-4f;
+        std::vector<double> errors;
+        for (int i = 0; i < 300; ++i) {
+            const vec3 origin = glm::normalize(vec3(u(rng), u(rng), u(rng))) * 6.0f + vec3(0.0f, 0.01f, 0.0f);
+            // Aim near the origin, so that most rays hit.
+            const vec3 dir = glm::normalize(vec3(u(rng), u(rng), u(rng)) * 0.6f - origin);
+            // Sphere.
+            const float b = glm::dot(origin, dir), c = glm::dot(origin, origin) - 1.0f, disc = b * b - c;
+            const float analytic = disc >= 0.0f ? -b - std::sqrt(disc) : -1.0f;
+            const float t = render::sdf::march(sphere, 0, origin, dir, 0.0f, 100.0f, s);
+            if (analytic > 0.0f) {
+                ASSERT_GT(t, 0.0f) << "sphere ray " << i;
+                errors.push_back(std::abs(t - analytic) / analytic);
+            }
+            // Box (slabs in the box's space; the parameter is the same along the transformed ray).
+            const mat4 inv = glm::inverse(boxModel);
+            const vec3 o = vec3(inv * vec4(origin, 1.0f)), d = vec3(inv * vec4(dir, 0.0f));
+            const vec3 t0 = (vec3(-0.5f) - o) / d, t1 = (vec3(0.5f) - o) / d;
+            const float enter = maxOf(glm::min(t0, t1)), leave = minOf(glm::max(t0, t1));
+            const float tb = render::sdf::march(box, 0, origin, dir, 0.0f, 100.0f, s);
+            if (enter < leave && enter > 0.0f) {
+                ASSERT_GT(tb, 0.0f) << "box ray " << i;
+                errors.push_back(std::abs(tb - enter) / enter);
+            }
+            // Plane y = 0.
+            if (dir.y * origin.y < 0.0f) {
+                const float tp = -origin.y / dir.y;
+                const float marched = render::sdf::march(plane, 0, origin, dir, 0.0f, 1e4f, s);
+                if (tp < 1e3f) {
+                    ASSERT_GT(marched, 0.0f) << "plane ray " << i;
+                    errors.push_back(std::abs(marched - tp) / tp);
+                }
+            }
+        }
+        std::sort(errors.begin(), errors.end());
+        const double p99 = errors[errors.size() * 99 / 100], worst = errors.back();
+        std::printf("CPU march, relaxation %.1f: %zu hits, relative hit error median %.2e, 99th percentile %.2e, worst %.2e "
+                    "(pixel angle %.0e)\n", relaxation, errors.size(), errors[errors.size() / 2], p99, worst, double(s.pixelAngle));
+        EXPECT_GT(errors.size(), 300u);
+        // A ray that passes within a pixel footprint of an edge may stop there (the footprint is the tolerance):
+        // the bound holds for 99% of rays. Unrelaxed, the rest stay within 20 footprints; over-relaxed steps may
+        // also carry a ray grazing a silhouette past it onto the surface behind (seen: one ray in 800, 2% off).
+        EXPECT_LT(p99, 2.0 * s.pixelAngle);
+        if (relaxation == 1.0f) {
+            EXPECT_LT(worst, 20.0 * s.pixelAngle);
+        }
+    }
+}
+
+// ----------------------------------------------------------------------------------------------------- GPU
+
+namespace {
+
+class SdfGpuTest : public test::GlTest {};
+
+struct Traced {
+    std::vector<float> depth;
+    content::ImageRgba8 color;
+    content::ImageRgbaF hdr;
+    render::RenderWorld world;
+    render::FrameStats stats;
+};
+
+Traced trace(runtime::Engine& engine, int w, int h, render::RenderPath path = render::RenderPath::Forward,
+              const render::SdfSettings& sdf = {}) {
+    render::RendererSettings settings = test::sized(w, h, path);
+    settings.sdf = sdf;
+    auto renderer = render::Renderer::create(settings);
+    EXPECT_TRUE(renderer);
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    auto result = runtime::renderFrames(engine, **renderer, options);
+    EXPECT_TRUE(result) << result.error().toString();
+    Traced t;
+    t.depth = (*renderer)->readDepth();
+    t.color = result->color;
+    t.hdr = result->hdr;
+    t.stats = result->frames.back();
+    render::ExtractSettings extract;
+    extract.aspect = float(w) / float(h);
+    t.world = render::extractRenderWorld(engine.registry(), extract);
+    return t;
+}
+
+void addCamera(runtime::Engine& engine, const vec3& eye, const vec3& target) {
+    ecs::Camera cam;
+    cam.nearPlane = 0.05f;
+    engine.registry().create(ecs::Transform{eye, glm::quatLookAt(glm::normalize(target - eye), vec3(0, 1, 0))}, cam);
+}
+
+ecs::Entity addShape(runtime::Engine& engine, ecs::SdfShape shape, const vec3& at, const vec3& scale = vec3(1.0f)) {
+    ecs::Material m;
+    m.metallic = 0.0f;
+    m.roughness = 0.5f;
+    return engine.registry().create(ecs::Transform{at, quat(1, 0, 0, 0), scale}, shape, m);
+}
+
+// The render-space ray through pixel (x, y) (top row first).
+void pixelRay(const render::RenderWorld& world, int w, int h, int x, int y, vec3& dir, float& viewZPerT) {
+    const float ndcX = (float(x) + 0.5f) / float(w) * 2.0f - 1.0f, ndcY = 1.0f - (float(y) + 0.5f) / float(h) * 2.0f;
+    const vec3 view = glm::normalize(vec3(ndcX / world.camera.projection[0][0], ndcY / world.camera.projection[1][1], -1.0f));
+    dir = vec3(glm::inverse(world.camera.view) * vec4(view, 0.0f));
+    viewZPerT = -view.z;
+}
+
+std::size_t nonFinite(const content::ImageRgbaF& hdr) {
+    std::size_t bad = 0;
+    for (float v : hdr.pixels) bad += !std::isfinite(v);
+    return bad;
+}
+
+}  // namespace
+
+TEST_F(SdfGpuTest, TracedDepthMatchesAnalyticSpheresBoxesAndPlanes) {
+    runtime::Engine engine;
+    addShape(engine, {ecs::SdfPrimitive::Sphere, vec3(0.8f)}, vec3(-1.2f, 0.8f, 0.0f));
+    addShape(engine, {ecs::SdfPrimitive::Box, vec3(0.5f, 0.4f, 0.6f)}, vec3(1.2f, 0.4f, 0.2f), vec3(1.5f, 1.0f, 0.7f));
+    addShape(engine, {ecs::SdfPrimitive::Plane, vec3(1.0f)}, vec3(0.0f));
+    addCamera(engine, vec3(0.3f, 2.0f, 5.0f), vec3(0.0f, 0.4f, 0.0f));
+    engine.registry().create(ecs::Transform{vec3(0, 5, 3)}, ecs::Light{});
+    const int w = 160, h = 90;
+    const Traced t = trace(engine, w, h);
+    EXPECT_EQ(nonFinite(t.hdr), 0u);
+    const vec3 eye = vec3(0.0f);  // render space: the camera is the origin
+    const vec3 sphereCenter = vec3(-1.2f, 0.8f, 0.0f) - t.world.origin;
+    const vec3 boxCenter = vec3(1.2f, 0.4f, 0.2f) - t.world.origin, boxHalf = vec3(0.5f, 0.4f, 0.6f) * vec3(1.5f, 1.0f, 0.7f);
+    const float planeY = -t.world.origin.y;
+    const float pixelAngle = 1.0f / (t.world.camera.projection[1][1] * float(h));
+    std::vector<double> errors;
+    // Red: off by more than 5%; green: the error in pixel angles; blue: traced short of the analytic hit.
+    content::ImageRgba8 errorImage{w, h, std::vector<std::uint8_t>(std::size_t(w) * h * 4, 0)};
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            vec3 dir;
+            float viewZPerT;
+            pixelRay(t.world, w, h, x, y, dir, viewZPerT);
+            float analytic = 1e30f;
+            const vec3 oc = eye - sphereCenter;
+            const float b = glm::dot(oc, dir), disc = b * b - (glm::dot(oc, oc) - 0.64f);
+            if (disc >= 0.0f && -b - std::sqrt(disc) > 0.0f) analytic = -b - std::sqrt(disc);
+            const vec3 t0 = (boxCenter - boxHalf - eye) / dir, t1 = (boxCenter + boxHalf - eye) / dir;
+            const float enter = maxOf(glm::min(t0, t1)), leave = minOf(glm::max(t0, t1));
+            if (enter < leave && enter > 0.0f) analytic = std::min(analytic, enter);
+            if (dir.y < 0.0f) analytic = std::min(analytic, (planeY - eye.y) / dir.y);
+            const float d = t.depth[std::size_t(y) * w + std::size_t(x)];
+            if (analytic > 1e3f) continue;
+            ASSERT_GT(d, 0.0f) << "pixel " << x << "," << y << " missed";
+            const float traced = t.world.camera.projection[3][2] / d / viewZPerT;
+            errors.push_back(std::abs(traced - analytic) / analytic);
+            const double e = errors.back();
+            const std::size_t i = (std::size_t(y) * w + std::size_t(x)) * 4;
+            errorImage.pixels[i] = std::uint8_t(e > 0.05 ? 255 : 0);
+            errorImage.pixels[i + 1] = std::uint8_t(std::min(255.0, e / pixelAngle * 60.0));
+            errorImage.pixels[i + 2] = traced < analytic ? 200 : 0;
+            errorImage.pixels[i + 3] = 255;
+        }
+    std::filesystem::create_directories(FACET_TEST_OUTPUT_DIR);
+    (void)content::writeImage(std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "sdf_hit_error.png", errorImage);
+    std::sort(errors.begin(), errors.end());
+    const double p98 = errors[errors.size() * 98 / 100];
+    const auto silhouettes = std::size_t(errors.end() - std::upper_bound(errors.begin(), errors.end(), 0.05));
+    std::printf("GPU trace: %zu pixels, relative hit error median %.2e, 98th percentile %.2e (pixel angle %.2e); %zu pixels "
+                "off by more than 5%% (a silhouette pixel whose centre ray passes within its footprint of an edge)\n",
+                errors.size(), errors[errors.size() / 2], p98, pixelAngle, silhouettes);
+    EXPECT_GT(errors.size(), std::size_t(w * h / 2));
+    EXPECT_LT(p98, 2.0 * pixelAngle);
+    EXPECT_LT(silhouettes, std::size_t(w * h / 50));
+}
+
+TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
+    runtime::Engine engine;
+    auto& r = engine.registry();
+    ecs::Material ground;
+    ground.metallic = 0.0f;
+    r.create(ecs::Transform{vec3(0), quat(1, 0, 0, 0), vec3(10, 1, 10)}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {}), false},
+             ground);
+    addShape(engine, {ecs::SdfPrimitive::Torus, vec3(0.6f, 0.15f, 0.0f)}, vec3(0.0f, 1.4f, 0.0f));
+    addShape(engine, {ecs::SdfPrimitive::Box, vec3(0.4f)}, vec3(1.5f, 0.4f, 0.5f));
+    ecs::Light lamp;
+    lamp.intensity = 80.0f;
+    r.create(ecs::Transform{vec3(0.3f, 4.0f, 0.4f)}, lamp);
+    addCamera(engine, vec3(0.0f, 3.0f, 4.5f), vec3(0.3f, 0.3f, 0.0f));
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+        render::RendererSettings settings = test::sized(160, 90, path);
+        auto renderer = render::Renderer::create(settings);
+        ASSERT_TRUE(renderer);
+        ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
+        const std::vector<std::uint32_t> mask = (*renderer)->readShadowMask(0);
+        ASSERT_EQ(mask.size(), 160u * 90u);
+        const std::vector<float> depth = (*renderer)->readDepth();
+        render::ExtractSettings extract;
+        extract.aspect = 160.0f / 90.0f;
+        const render::RenderWorld world = render::extractRenderWorld(r, extract);
+        const vec3 L(world.lights[0].positionRange);
+        std::vector<int> reference(mask.size(), -1);
+        const mat4 toRender = glm::inverse(world.camera.view);
+        for (int y = 0; y < 90; ++y)
+            for (int x = 0; x < 160; ++x) {
+                const float d = depth[std::size_t(y) * 160 + std::size_t(x)];
+                if (d <= 0.0f) continue;
+                vec3 dir;
+                float viewZPerT;
+                pixelRay(world, 160, 90, x, y, dir, viewZPerT);
+                const float distance = world.camera.projection[3][2] / d / viewZPerT;
+                const vec3 P = vec3(toRender * vec4(0, 0, 0, 1)) + dir * distance;
+                const vec3 toLight = glm::normalize(L - P);
+                bool hit = false;
+                render::sdf::MarchSettings s;
+                s.relaxation = 1.0f;
+                s.maxSteps = 512;
+                s.pixelAngle = 1e-4f;
+                for (std::size_t root = 0; root < world.sdf.roots.size() && !hit; ++root)
+                    hit = render::sdf::march(world.sdf, root, P, toLight, 0.02f, glm::distance(L, P) - 0.02f, s) > 0.0f;
+                reference[std::size_t(y) * 160 + std::size_t(x)] = hit ? 1 : 0;
+            }
+        std::size_t compared = 0, mismatched = 0, shadowed = 0;
+        for (int y = 1; y < 89; ++y)
+            for (int x = 1; x < 159; ++x) {
+                const std::size_t i = std::size_t(y) * 160 + std::size_t(x);
+                if (reference[i] < 0) continue;
+                bool edge = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int n = reference[std::size_t(y + dy) * 160 + std::size_t(x + dx)];
+                        edge |= n >= 0 && n != reference[i];
+                    }
+                if (edge) continue;
+                ++compared;
+                shadowed += reference[i];
+                mismatched += ((mask[i] & 1u) != 0) != (reference[i] == 1);
+            }
+        std::printf("SDF shadows (%s): %zu of %zu pixels differ from a CPU ray march (%.3f%%), %zu shadowed\n",
+                    path == render::RenderPath::Deferred ? "deferred" : "forward", mismatched, compared,
+                    100.0 * double(mismatched) / double(compared), shadowed);
+        EXPECT_GT(shadowed, compared / 50);
+        EXPECT_LE(double(mismatched), 0.005 * double(compared));
+    }
+}
+
+TEST_F(SdfGpuTest, HardCasesStayFinite) {
+    struct Case {
+        const char* name;
+        void (*build)(runtime::Engine&);
+    };
+    const Case cases[] = {
+        {"grazing rays along a plane",
+         [](runtime::Engine& e) {
+             addShape(e, {ecs::SdfPrimitive::Plane, vec3(1.0f)}, vec3(0.0f));
+             addCamera(e, vec3(0.0f, 0.02f, 0.0f), vec3(0.0f, 0.0f, -100.0f));
+         }},
+        {"features thinner than a pixel",
+         [](runtime::Engine& e) {
+             addShape(e, {ecs::SdfPrimitive::Torus, vec3(1.0f, 0.0005f, 0.0f)}, vec3(0.0f));
+             addShape(e, {ecs::SdfPrimitive::Capsule, vec3(0.0002f, 1.0f, 0.0f), 0.0f, 30, 1, 1, vec3(0.05f, 1.0f, 1.0f)}, vec3(0.0f));
+             addCamera(e, vec3(0.0f, 0.5f, 4.0f), vec3(0.0f));
+         }},
+        {"smooth unions",
+         [](runtime::Engine& e) {
+             const ecs::Entity op = e.registry().create(ecs::Transform{}, ecs::SdfOp{ecs::SdfOperation::SmoothUnion, 0.8f});
+             for (int i = 0; i < 3; ++i)
+                 ecs::setParent(e.registry(), addShape(e, {ecs::SdfPrimitive::Sphere, vec3(0.5f)}, vec3(float(i) - 1.0f, 0.0f, 0.0f)), op);
+             const ecs::Entity cut = e.registry().create(ecs::Transform{vec3(0, 1.2f, 0)}, ecs::SdfOp{ecs::SdfOperation::SmoothSubtract, 0.3f});
+             ecs::setParent(e.registry(), addShape(e, {ecs::SdfPrimitive::Box, vec3(1.0f, 0.3f, 0.5f)}, vec3(0.0f)), cut);
+             ecs::setParent(e.registry(), addShape(e, {ecs::SdfPrimitive::Cylinder, vec3(0.3f, 1.0f, 0.0f)}, vec3(0.0f)), cut);
+             addCamera(e, vec3(0.0f, 1.0f, 4.0f), vec3(0.0f, 0.5f, 0.0f));
+         }},
+        {"shapes 1e4 m away",
+         [](runtime::Engine& e) {
+             addShape(e, {ecs::SdfPrimitive::Sphere, vec3(300.0f)}, vec3(0.0f, 0.0f, -1e4f));
+             addCamera(e, vec3(0.0f), vec3(0.0f, 0.0f, -1.0f));
+         }},
+        {"camera inside a shape",
+         [](runtime::Engine& e) {
+             addShape(e, {ecs::SdfPrimitive::RoundedBox, vec3(2.0f), 0.3f}, vec3(0.0f));
+             addCamera(e, vec3(0.2f, 0.1f, 0.3f), vec3(0.0f, 0.0f, -1.0f));
+         }},
+    };
+    for (const Case& c : cases) {
+        runtime::Engine engine;
+        c.build(engine);
+        engine.registry().create(ecs::Transform{vec3(1, 3, 2)}, ecs::Light{});
+        engine.registry().create(ecs::Environment{});
+        for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+            const Traced t = trace(engine, 96, 54, path);
+            EXPECT_EQ(nonFinite(t.hdr), 0u) << c.name;
+            std::size_t covered = 0;
+            for (float d : t.depth) covered += d > 0.0f;
+            EXPECT_GT(covered, 0u) << c.name << ": the shape should be visible";
+        }
+    }
+}
+
+TEST_F(SdfGpuTest, EveryPathRendersTheCagesAlike) {
+    content::ImageRgba8 reference;
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+        runtime::Engine engine;
+        ASSERT_TRUE(engine.loadScene("cages"));
+        const Traced t = trace(engine, 160, 90, path);
+        EXPECT_EQ(nonFinite(t.hdr), 0u);
+        if (path == render::RenderPath::Forward) {
+            reference = t.color;
+            continue;
+        }
+        const auto cmp = test::compareImages(t.color, reference, {5.0 / 255.0, 0.1});
+        EXPECT_TRUE(cmp.match) << cmp.message;
+    }
+}
