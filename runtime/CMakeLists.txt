@@ -4,6 +4,6 @@ if(FACET_GL_DEBUG)
   target_compile_definitions(facet_runtime PUBLIC FACET_GL_DEBUG=1)
 endif()
 
-add_executable(facet cli/main.cpp cli/Options.cpp cli/BenchLights.cpp cli/BenchIbl.cpp cli/BenchShadows.cpp)
+add_executable(facet cli/main.cpp cli/Options.cpp cli/BenchLights.cpp cli/BenchIbl.cpp cli/BenchShadows.cpp cli/BenchSdf.cpp)
 target_link_libraries(facet PRIVATE facet::runtime)
 facet_warnings(facet)

@@ -1,22 +1,23 @@
-// Hard shadows cast by SDF shapes, into the stencil shadow mask: for each pixel's surface (mesh or SDF, rebuilt
-// from depth) a ray is sphere traced towards the light through every shadow-casting SDF root whose bounds it
-// meets; a hit ORs the light's bit into the mask (GL_COLOR_LOGIC_OP), exactly as a stencil volume does, so SDF
-// and mesh shadows combine and every lighting path reads them the same way.
+// Shadows cast by SDF shapes: for each pixel's surface (mesh or SDF, rebuilt from depth) a ray is sphere traced
+// towards the light through every shadow-casting SDF root whose bounds it meets. Its visibility is the
+// narrowest free cone met along the way against the light's assumed angular radius (Quilez 2010, "penumbra"
+// estimate h / t; smoothstepped), 0 on a hit; written into the light's layer of the SDF visibility array, which
+// the lighting multiplies in (include/shadows.glsl) after the stencil mask.
 #include "frame.glsl"
 #include "sdf.glsl"
 
-layout(location = 0) uniform uint uBit;
+layout(location = 0) uniform float uSoftness;  // tan of the light's angular radius; 0: hard shadows
 layout(location = 1) uniform vec4 uLight;  // homogeneous render-space light: (position, 1) or (towards it, 0)
 layout(location = 2) uniform vec4 uMarch;  // max steps, pixel half-angle, -, root count
 layout(location = 3) uniform float uMaxDistance;
 layout(binding = 11) uniform sampler2D uDepth;
 
-layout(location = 0) out uint outMask;
+layout(location = 0) out vec4 outVisibility;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(uDepth, pixel, 0).r;
-    if (depth <= 0.0) discard;
+    if (depth <= 0.0) discard;  // the layer was cleared to fully visible
     float distance = uProjection[3][2] / depth;
     vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
     vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
@@ -28,7 +29,8 @@ void main() {
     float lightDistance = uLight.w > 0.0 ? length(toLight) : uMaxDistance;
     vec3 dir = normalize(toLight);
     uint roots = uint(uMarch.w);
-    for (uint r = 0u; r < roots; ++r) {
+    float visibility = 1.0;
+    for (uint r = 0u; r < roots && visibility > 0.0; ++r) {
         if (sdfRoots[r].program.z == 0u) continue;
         vec2 span = sdfRootInterval(r, P, dir);
         span.x = max(span.x, 4.0 * eps);
@@ -38,12 +40,16 @@ void main() {
         for (int i = 0; i < int(uMarch.x); ++i) {
             float h = sdfDistance(r, P + dir * t);
             if (h < eps) {
-                outMask = uBit;
-                return;
+                visibility = 0.0;
+                break;
             }
+            // The free cone's half-angle from P is about h / t; against a source of angular radius `softness`.
+            if (uSoftness > 0.0) visibility = min(visibility, h / (uSoftness * t));
             t += h;
             if (t > span.y) break;
         }
     }
-    discard;
+    visibility = clamp(visibility, 0.0, 1.0);
+    if (visibility >= 1.0) discard;
+    outVisibility = vec4(visibility * visibility * (3.0 - 2.0 * visibility));
 }

@@ -140,7 +140,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     // stencil (kept while the scene has shadow-casting lights and casters, so a light leaving the view for a
     // frame does not reallocate the target).
     if (s.settings.shadows) {
-        s.sdf.prepare(world);
+        s.sdf.prepare(world, s.settings.sdf);
         s.shadows.prepare(world, assets, s.targets.width, s.targets.height, s.settings.shadowScissor,
                           s.settings.truncateShadowVolumes, s.sdf.castsShadows(), s.settings.jobs, s.shadowSlots);
     } else {
@@ -180,9 +180,10 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     const bool deferred = s.settings.path == RenderPath::Deferred;
     const bool clustered = s.settings.path == RenderPath::ForwardPlus || deferred;  // deferred lighting is clustered
     PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
-                    world.environment.has_value(), s.settings.specularAntiAliasing, shadowed};
+                    world.environment.has_value(), s.settings.specularAntiAliasing, shadowed,
+                    shadowed && s.sdf.active() && s.sdf.castsShadows()};
     s.forward.prepare(world);
-    if (!s.settings.shadows) s.sdf.prepare(world);  // else prepared with the shadows above
+    if (!s.settings.shadows) s.sdf.prepare(world, s.settings.sdf);  // else prepared with the shadows above
     const bool sdf = s.sdf.active();
     if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
@@ -204,7 +205,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                if (s.sdf.active() && s.sdf.castsShadows())
                                    sdfShadows = ShadowPass::SdfShadows{s.sdf.defines(false),
                                                                        s.sdf.marchUniform(world, s.settings.sdf, s.targets.height),
-                                                                       s.settings.sdf.maxDistance};
+                                                                       s.settings.sdf.maxDistance, s.settings.sdf.shadowSoftness};
                                if (auto r = s.shadows.execute(ctx, world, s.targets.depth, s.settings.measureShadowFill,
                                                               sdfShadows ? &*sdfShadows : nullptr);
                                    !r)
@@ -441,6 +442,17 @@ std::vector<float> Renderer::readDepth() const {
     std::vector<float> out(bottomUp.size());
     for (int y = 0; y < t.height; ++y)
         std::copy_n(&bottomUp[std::size_t(t.height - 1 - y) * std::size_t(t.width)], t.width, &out[std::size_t(y) * std::size_t(t.width)]);
+    return out;
+}
+
+std::vector<float> Renderer::readSdfShadowVisibility(int slot) const {
+    const Impl& s = *impl_;
+    const gl::Texture2D& v = s.shadows.sdfVisibility();
+    if (!v || slot < 0 || slot >= v.layers()) return {};
+    const std::vector<float> bottomUp = v.readRed(slot);
+    std::vector<float> out(bottomUp.size());
+    for (int y = 0; y < v.height(); ++y)
+        std::copy_n(&bottomUp[std::size_t(v.height() - 1 - y) * std::size_t(v.width())], v.width(), &out[std::size_t(y) * std::size_t(v.width())]);
     return out;
 }
 

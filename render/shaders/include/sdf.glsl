@@ -118,7 +118,10 @@ vec3 sdfFoldPoint(SdfNode n, vec3 p) {
     return (n.toRender * vec4(local, 1.0)).xyz;
 }
 
-#ifndef SDF_GENERATED
+#ifdef SDF_GENERATED
+// Distance from render-space p to root r, generated for this scene's tree (render/src/sdf/SdfCodegen.cpp).
+SDF_GENERATED_CODE
+#else
 // Distance from render-space p to root r: the node-buffer interpreter.
 float sdfDistance(uint r, vec3 p) {
     float stack[SDF_STACK];

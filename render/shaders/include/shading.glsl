@@ -32,11 +32,13 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
 #else
         uint i = k;
 #endif
+        float visibility = 1.0;
 #ifdef HAS_SHADOW_MASK
-        if (inStencilShadow(lights[i], fragCoord)) continue;
+        visibility = shadowVisibility(lights[i], fragCoord);
+        if (visibility <= 0.0) continue;
 #endif
         vec3 l;
-        vec3 E = incidentIlluminance(lights[i], P, l);
+        vec3 E = incidentIlluminance(lights[i], P, l) * visibility;
         float NoL = clamp(dot(n, l), 0.0, 1.0);
         if (NoL <= 0.0) continue;
 #ifdef DEBUG_LAMBERT

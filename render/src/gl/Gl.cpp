@@ -30,6 +30,7 @@ GLenum internalFormat(Format f) {
         case Format::Depth32F: return GL_DEPTH_COMPONENT32F;
         case Format::Depth32FStencil8: return GL_DEPTH32F_STENCIL8;
         case Format::R32UI: return GL_R32UI;
+        case Format::R8: return GL_R8;
     }
     return GL_RGBA8;
 }
@@ -185,6 +186,15 @@ std::vector<std::uint32_t> Texture2D::readUint(int layer) const {
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glGetTextureSubImage(name_.get(), 0, 0, 0, layers_ ? layer : 0, width_, height_, 1, GL_RED_INTEGER, GL_UNSIGNED_INT,
                          GLsizei(out.size() * sizeof(std::uint32_t)), out.data());
+    return out;
+}
+
+std::vector<float> Texture2D::readRed(int layer) const {
+    std::vector<float> out(std::size_t(width_) * std::size_t(height_));
+    if (!name_) return out;
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureSubImage(name_.get(), 0, 0, 0, layers_ ? layer : 0, width_, height_, 1, GL_RED, GL_FLOAT,
+                         GLsizei(out.size() * sizeof(float)), out.data());
     return out;
 }
 

@@ -7,6 +7,7 @@ namespace facet::render::graph {
 std::size_t bytesOf(const TextureDesc& d) {
     std::size_t texel = 4;
     switch (d.format) {
+        case gl::Format::R8: texel = 1; break;
         case gl::Format::Rgba8:
         case gl::Format::Srgb8Alpha8:
         case gl::Format::Rg16:

@@ -30,6 +30,7 @@ enum VariantBit : std::uint32_t {
     kOcclusionMap = 1u << 7,
     kSpecularAa = 1u << 12,
     kShadowMask = 1u << 13,
+    kSdfShadows = 1u << 14,
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
@@ -57,7 +58,7 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
         {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"},
-        {kShadowMask, "HAS_SHADOW_MASK"}};
+        {kShadowMask, "HAS_SHADOW_MASK"}, {kSdfShadows, "HAS_SDF_SHADOWS"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -160,7 +161,8 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
     const std::uint32_t bits = gbuffer ? (variantBits(m, tex, ctx.debugView, ctx.environment) & ~kIbl) | kGBufferVariant | aa
                                        : variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ |
                                              (ctx.clustered ? kClustered : 0u) | aa |
-                                             (ctx.shadowMask && !blend ? kShadowMask : 0u);
+                                             (ctx.shadowMask && !blend ? kShadowMask : 0u) |
+                                             (ctx.sdfShadows && !blend ? kSdfShadows : 0u);
     auto cached = programs_.find(bits);
     if (cached == programs_.end()) {
         auto program = ctx.shaders.program(gbuffer ? std::span(kGBuffer) : std::span(kForward), variantDefines(bits & ~kGBufferVariant));

@@ -20,6 +20,7 @@ struct PassContext {
     bool environment = false;           // IBL inputs are bound (EnvironmentData, cube maps): shade with them
     bool specularAntiAliasing = false;  // SPECULAR_AA variants
     bool shadowMask = false;            // the stencil shadow mask is bound: opaque shading reads it (HAS_SHADOW_MASK)
+    bool sdfShadows = false;            // and the SDF shadow visibility (HAS_SDF_SHADOWS)
 };
 
 }  // namespace facet::render

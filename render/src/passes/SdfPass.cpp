@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "../sdf/SdfCodegen.hpp"
 #include "ForwardPass.hpp"
 #include "SdfPass.hpp"
 
@@ -18,7 +19,7 @@ void upload(gl::Buffer& buffer, const std::vector<T>& data) {
 
 }  // namespace
 
-void SdfPass::prepare(const RenderWorld& world) {
+void SdfPass::prepare(const RenderWorld& world, const SdfSettings& settings) {
     const SdfScene& s = world.sdf;
     roots_ = std::uint32_t(s.roots.size());
     castsShadows_ = std::any_of(s.roots.begin(), s.roots.end(), [](const GpuSdfRoot& r) { return r.program.z != 0u; });
@@ -34,6 +35,7 @@ void SdfPass::prepare(const RenderWorld& world) {
         if (ins.x == kSdfPushPoint) pointDepth_ = std::max(pointDepth_, ++depth);
         if (ins.x == kSdfPopPoint) --depth;
     }
+    generated_ = settings.generatedShader ? sdf::generateDistanceFunction(s) : std::string();
     gl::bindStorageBuffer(kSdfNodeBinding, nodes_);
     gl::bindStorageBuffer(kSdfProgramBinding, program_);
     gl::bindStorageBuffer(kSdfRootBinding, roots_buffer_);
@@ -49,6 +51,10 @@ std::vector<std::string> SdfPass::defines(bool gbuffer) const {
     };
     std::vector<std::string> d{"SDF_STACK " + std::to_string(pow2(stackDepth_)), "SDF_POINTS " + std::to_string(pow2(pointDepth_))};
     if (gbuffer) d.emplace_back("SDF_GBUFFER");
+    if (!generated_.empty()) {
+        d.emplace_back("SDF_GENERATED");
+        d.emplace_back("SDF_GENERATED_CODE " + generated_);
+    }
     return d;
 }
 
@@ -84,6 +90,7 @@ core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, 
     if (ctx.environment) d.emplace_back("HAS_IBL");
     if (ctx.clustered) d.emplace_back("CLUSTERED");
     if (ctx.shadowMask) d.emplace_back("HAS_SHADOW_MASK");
+    if (ctx.sdfShadows) d.emplace_back("HAS_SDF_SHADOWS");
     if (ctx.debugView == DebugView::Lambert) d.emplace_back("DEBUG_LAMBERT");
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "sdf_shade.frag"};
     auto program = ctx.shaders.program(kFiles, d);

@@ -14,7 +14,7 @@ namespace facet::render {
 
 class SdfPass {
 public:
-    void prepare(const RenderWorld& world);
+    void prepare(const RenderWorld& world, const SdfSettings& settings);
     bool active() const { return roots_ > 0; }
     // Into `target` (bound by the frame graph): the G-buffer attachments + HDR + depth when `gbuffer`, else the
     // id target (cleared here) + depth.
@@ -35,6 +35,7 @@ private:
     std::uint32_t roots_ = 0;
     bool castsShadows_ = false;
     std::size_t stackDepth_ = 1, pointDepth_ = 1;
+    std::string generated_;  // SdfSettings::generatedShader: the scene's distance function
     gl::VertexArray empty_;
 };
 

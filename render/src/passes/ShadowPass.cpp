@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <functional>
 
@@ -9,7 +10,7 @@
 namespace facet::render {
 namespace {
 
-constexpr std::uint32_t kShadowMaskUnit = 12;  // include/shadows.glsl
+constexpr std::uint32_t kShadowMaskUnit = 12, kSdfVisibilityUnit = 14;  // include/shadows.glsl
 // Caps are pushed a little away from the camera (reversed-Z: towards 0) so that a light cap, which lies
 // exactly on its caster's lit triangle, fails the depth test there in every case: the lit surface counts the
 // cap (-1) and the dark cap (+1) behind it and stays lit, instead of depending on how two rasterisations of
@@ -176,15 +177,10 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
     if (!mask_ || mask_.width() != w || mask_.height() != h || mask_.layers() != layers || framebufferDepth_ != depth.name()) {
         mask_ = gl::Texture2D::createArray(w, h, layers, gl::Format::R32UI);
         layerFramebuffers_.clear();
-        maskOnlyFramebuffers_.clear();
         for (int layer = 0; layer < layers; ++layer) {
-            // Depth-stencil only where stencil is used: a depth texture must not be attached while sampled.
             auto fb = gl::Framebuffer::createLayer(mask_, layer, depth.format() == gl::Format::Depth32FStencil8 ? &depth : nullptr);
             if (!fb) return std::unexpected(fb.error());
             layerFramebuffers_.push_back(std::move(*fb));
-            auto maskOnly = gl::Framebuffer::createLayer(mask_, layer, nullptr);
-            if (!maskOnly) return std::unexpected(maskOnly.error());
-            maskOnlyFramebuffers_.push_back(std::move(*maskOnly));
         }
         framebufferDepth_ = depth.name();
     }
@@ -221,25 +217,42 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
         sdfShadow = *p;
     }
 
+    if (sdf) {
+        // One R8 layer per shadowed light, cleared to fully visible; its own framebuffers, without depth (the
+        // pass samples depth).
+        const int count = int(lights_.size());
+        if (!sdfVisibility_ || sdfVisibility_.width() != w || sdfVisibility_.height() != h || sdfVisibility_.layers() != count) {
+            sdfVisibility_ = gl::Texture2D::createArray(w, h, count, gl::Format::R8);
+            sdfVisibilityFramebuffers_.clear();
+            for (int layer = 0; layer < count; ++layer) {
+                auto fb = gl::Framebuffer::createLayer(sdfVisibility_, layer, nullptr);
+                if (!fb) return std::unexpected(fb.error());
+                sdfVisibilityFramebuffers_.push_back(std::move(*fb));
+            }
+        }
+    } else if (sdfVisibility_) {
+        sdfVisibility_ = {};  // no SDF shadows this frame: no memory for them
+        sdfVisibilityFramebuffers_.clear();
+    }
     gl::setScissor(nullptr);
     for (const gl::Framebuffer& fb : layerFramebuffers_) gl::clearColorUint(fb, 0, 0u);
+    for (const gl::Framebuffer& fb : sdfVisibilityFramebuffers_) gl::clearColor(fb, 0, vec4(1.0f));
     gl::setViewport(0, 0, w, h);
     for (const ShadowedLight& s : lights_) {
         if (sdfShadow) {
-            // SDF casters: shadow rays from every pixel in the light's rectangle, ORed into its bit.
-            maskOnlyFramebuffers_[s.slot / 32].bind();
+            // SDF casters: a shadow ray from every pixel in the light's rectangle, its visibility into the
+            // light's layer.
+            sdfVisibilityFramebuffers_[s.slot].bind();
             gl::setScissor(&s.scissor);
             gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Off, false});
-            gl::setLogicOpOr(true);
             sdfShadow->use();
-            sdfShadow->set(0, std::uint32_t(1u << (s.slot % 32)));
+            sdfShadow->set(0, std::tan(std::clamp(sdf->softness, 0.0f, 1.5f)));
             sdfShadow->set(1, shadows::homogeneousLight(world.lights[s.light]));
             sdfShadow->set(2, sdf->march);
             sdfShadow->set(3, sdf->maxDistance);
             gl::bindTexture(11, depth);
             empty_.bind();
             gl::drawFullscreenTriangle();
-            gl::setLogicOpOr(false);
         }
         if (s.zPass.empty() && s.zFail.empty() && s.zFailCaps.empty()) continue;  // SDF casters only
         const gl::Framebuffer& fb = layerFramebuffers_[s.slot / 32];
@@ -287,11 +300,13 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
     gl::disableStencil();
     gl::setScissor(nullptr);
     gl::bindTexture(kShadowMaskUnit, mask_);
+    if (sdfVisibility_) gl::bindTexture(kSdfVisibilityUnit, sdfVisibility_);
     return {};
 }
 
 std::size_t ShadowPass::bytes() const {
     return (mask_ ? std::size_t(mask_.width()) * std::size_t(mask_.height()) * 4 * std::size_t(mask_.layers()) : 0) +
+           (sdfVisibility_ ? std::size_t(sdfVisibility_.width()) * std::size_t(sdfVisibility_.height()) * std::size_t(sdfVisibility_.layers()) : 0) +
            vertices_.size();
 }
 

@@ -39,6 +39,7 @@ public:
         std::vector<std::string> defines;
         vec4 march{0.0f};
         float maxDistance = 0.0f;
+        float softness = 0.0f;  // SdfSettings::shadowSoftness
     };
     // Stencil passes into the mask; `depth` is the frame's depth-stencil target, already holding scene depth.
     // `measureFill` also counts the volumes' fragments (ShadowStats::volumeFragments); `sdf` (may be null) adds
@@ -46,6 +47,9 @@ public:
     core::Expected<void> execute(PassContext& ctx, const RenderWorld& world, const gl::Texture2D& depth, bool measureFill,
                                  const SdfShadows* sdf);
     const gl::Texture2D& mask() const { return mask_; }
+    // Per shadowed light (layer = slot), the visibility past SDF casters (R8; written when execute() had SDF
+    // shadows this frame, and bound to texture unit 14).
+    const gl::Texture2D& sdfVisibility() const { return sdfVisibility_; }
     // The depth target was recreated: its GL name may be reused, so the layer framebuffers are rebuilt.
     void invalidateFramebuffers() { framebufferDepth_ = 0; }
     ShadowStats stats() const { return stats_; }
@@ -71,7 +75,8 @@ private:
     gl::SampleQuery fillQuery_;
     gl::Texture2D mask_;
     std::vector<gl::Framebuffer> layerFramebuffers_;
-    std::vector<gl::Framebuffer> maskOnlyFramebuffers_;  // the layers without depth, for passes that sample depth
+    gl::Texture2D sdfVisibility_;
+    std::vector<gl::Framebuffer> sdfVisibilityFramebuffers_;
     std::uint32_t framebufferDepth_ = 0;  // the depth texture the layer framebuffers were made with
 };
 

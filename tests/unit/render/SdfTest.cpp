@@ -261,8 +261,10 @@ TEST_F(SdfGpuTest, TracedDepthMatchesAnalyticSpheresBoxesAndPlanes) {
             if (enter < leave && enter > 0.0f) analytic = std::min(analytic, enter);
             if (dir.y < 0.0f) analytic = std::min(analytic, (planeY - eye.y) / dir.y);
             const float d = t.depth[std::size_t(y) * w + std::size_t(x)];
-            if (analytic > 1e3f) continue;
-            ASSERT_GT(d, 0.0f) << "pixel " << x << "," << y << " missed";
+            // A ray at angle a above a plane closes its gap by sin(a) per step, so about 1 / sin(a) steps: beyond ~100
+            // eye heights (here 200 m) the step budget runs out and the plane stops short of the horizon.
+            if (analytic > 200.0f) continue;
+            ASSERT_GT(d, 0.0f) << "pixel " << x << "," << y << " missed; analytic distance " << analytic;
             const float traced = t.world.camera.projection[3][2] / d / viewZPerT;
             errors.push_back(std::abs(traced - analytic) / analytic);
             const double e = errors.back();
@@ -300,17 +302,18 @@ TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
     addCamera(engine, vec3(0.0f, 3.0f, 4.5f), vec3(0.3f, 0.3f, 0.0f));
     for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
         render::RendererSettings settings = test::sized(160, 90, path);
+        settings.sdf.shadowSoftness = 0.0f;  // hard: comparable with a ray march that hits or misses
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer);
         ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
-        const std::vector<std::uint32_t> mask = (*renderer)->readShadowMask(0);
-        ASSERT_EQ(mask.size(), 160u * 90u);
+        const std::vector<float> visibility = (*renderer)->readSdfShadowVisibility(0);
+        ASSERT_EQ(visibility.size(), 160u * 90u);
         const std::vector<float> depth = (*renderer)->readDepth();
         render::ExtractSettings extract;
         extract.aspect = 160.0f / 90.0f;
         const render::RenderWorld world = render::extractRenderWorld(r, extract);
         const vec3 L(world.lights[0].positionRange);
-        std::vector<int> reference(mask.size(), -1);
+        std::vector<int> reference(visibility.size(), -1);
         const mat4 toRender = glm::inverse(world.camera.view);
         for (int y = 0; y < 90; ++y)
             for (int x = 0; x < 160; ++x) {
@@ -345,7 +348,7 @@ TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
                 if (edge) continue;
                 ++compared;
                 shadowed += reference[i];
-                mismatched += ((mask[i] & 1u) != 0) != (reference[i] == 1);
+                mismatched += (visibility[i] < 0.5f) != (reference[i] == 1);
             }
         std::printf("SDF shadows (%s): %zu of %zu pixels differ from a CPU ray march (%.3f%%), %zu shadowed\n",
                     path == render::RenderPath::Deferred ? "deferred" : "forward", mismatched, compared,
@@ -353,6 +356,26 @@ TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
         EXPECT_GT(shadowed, compared / 50);
         EXPECT_LE(double(mismatched), 0.005 * double(compared));
     }
+    // Soft: penumbrae between the umbra (0) and light (1), wider for a larger source, never beyond [0, 1].
+    std::size_t penumbra[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        render::RendererSettings settings = test::sized(160, 90);
+        settings.sdf.shadowSoftness = k == 0 ? 0.03f : 0.12f;
+        auto renderer = render::Renderer::create(settings);
+        ASSERT_TRUE(renderer);
+        ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
+        std::size_t umbra = 0;
+        for (float v : (*renderer)->readSdfShadowVisibility(0)) {
+            ASSERT_GE(v, 0.0f);
+            ASSERT_LE(v, 1.0f);
+            penumbra[k] += v > 0.02f && v < 0.98f;
+            umbra += v <= 0.02f;
+        }
+        EXPECT_GT(umbra, 0u);
+        EXPECT_GT(penumbra[k], 0u);
+    }
+    std::printf("SDF penumbra pixels: %zu at 0.03 rad, %zu at 0.12 rad\n", penumbra[0], penumbra[1]);
+    EXPECT_GT(penumbra[1], penumbra[0] * 3 / 2);
 }
 
 TEST_F(SdfGpuTest, HardCasesStayFinite) {
@@ -420,6 +443,36 @@ TEST_F(SdfGpuTest, EveryPathRendersTheCagesAlike) {
             continue;
         }
         const auto cmp = test::compareImages(t.color, reference, {5.0 / 255.0, 0.1});
+        EXPECT_TRUE(cmp.match) << cmp.message;
+    }
+}
+
+TEST_F(SdfGpuTest, GeneratedGlslTracesWhatTheInterpreterTraces) {
+    // A small tree with every instruction (leaves, smooth and hard combinations, a repeated operation).
+    content::ImageRgba8 interpreted;
+    for (bool generated : {false, true}) {
+        runtime::Engine engine;
+        auto& r = engine.registry();
+        const ecs::Entity rows = r.create(ecs::Transform{vec3(0, 0.5f, 0)}, ecs::SdfOp{ecs::SdfOperation::Union, 0.0f, 3, 1, 2, vec3(1.2f, 1, 1.2f)});
+        const ecs::Entity blend = r.create(ecs::Transform{}, ecs::SdfOp{ecs::SdfOperation::SmoothUnion, 0.2f});
+        ecs::setParent(r, blend, rows);
+        ecs::setParent(r, addShape(engine, {ecs::SdfPrimitive::Sphere, vec3(0.35f)}, vec3(0, 0.2f, 0)), blend);
+        ecs::setParent(r, addShape(engine, {ecs::SdfPrimitive::Cylinder, vec3(0.15f, 0.4f, 0)}, vec3(0)), blend);
+        const ecs::Entity cut = r.create(ecs::Transform{vec3(0, 0, 2.0f)}, ecs::SdfOp{ecs::SdfOperation::Subtract});
+        ecs::setParent(r, addShape(engine, {ecs::SdfPrimitive::RoundedBox, vec3(0.5f), 0.1f}, vec3(0)), cut);
+        ecs::setParent(r, addShape(engine, {ecs::SdfPrimitive::Torus, vec3(0.5f, 0.15f, 0)}, vec3(0, 0.5f, 0)), cut);
+        addShape(engine, {ecs::SdfPrimitive::Plane, vec3(1.0f)}, vec3(0));
+        addCamera(engine, vec3(0.5f, 2.5f, 5.0f), vec3(0, 0.3f, 0.5f));
+        r.create(ecs::Transform{vec3(1, 4, 3)}, ecs::Light{});
+        render::SdfSettings sdf;
+        sdf.generatedShader = generated;
+        const Traced t = trace(engine, 160, 90, render::RenderPath::Deferred, sdf);
+        EXPECT_EQ(nonFinite(t.hdr), 0u);
+        if (!generated) {
+            interpreted = t.color;
+            continue;
+        }
+        const auto cmp = test::compareImages(t.color, interpreted, {2.0 / 255.0, 0.05});
         EXPECT_TRUE(cmp.match) << cmp.message;
     }
 }

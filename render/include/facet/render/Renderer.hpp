@@ -156,6 +156,9 @@ public:
     // top row first; empty when the frame had no shadowed light. Slots follow the order of the world's lights
     // among those shadowed (stats().shadows.shadowedLights).
     std::vector<std::uint32_t> readShadowMask(int layer = 0) const;
+    // The last frame's visibility past SDF shadow casters for mask slot `slot` (1 lit, 0 shadowed, penumbrae
+    // between), top row first; empty when the frame had no SDF shadows.
+    std::vector<float> readSdfShadowVisibility(int slot) const;
     // The mask slot of each world light in the last frame (0: unshadowed, else 1 + slot).
     const std::vector<std::uint32_t>& shadowSlots() const;
 

@@ -23,7 +23,7 @@ void deleteProgram(std::uint32_t);
 void deleteQuery(std::uint32_t);
 }  // namespace detail
 
-enum class Format { Rgba8, Srgb8Alpha8, Rg16, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8, R32UI };
+enum class Format { Rgba8, Srgb8Alpha8, Rg16, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8, R32UI, R8 };
 
 class Buffer {
 public:
@@ -63,6 +63,7 @@ public:
     std::vector<float> readRgbaF(int level = 0) const;
     std::vector<float> readDepth() const;  // depth textures: level 0, bottom row first
     std::vector<std::uint32_t> readUint(int layer = 0) const;  // R32UI textures: one layer, bottom row first
+    std::vector<float> readRed(int layer = 0) const;           // the red channel of one layer as float, bottom row first
     void generateMipmaps();
     // Sampling state (glTF samplers): wrap per axis and the filters, replacing what create() set.
     enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
