@@ -34,7 +34,7 @@ void main() {
     uint bestRoot = 0u;
     uint roots = uint(uMarch.w);
     for (uint r = 0u; r < roots; ++r) {
-        vec2 span = sdfRootInterval(r, origin, dir);
+        vec2 span = sdfRootInterval(r, origin, dir, 0.0);
         span.x = max(span.x, tNear);
         span.y = min(min(span.y, uTarget.z), best);
         if (span.x > span.y) continue;

@@ -30,15 +30,29 @@ void main() {
     vec3 dir = normalize(toLight);
     uint roots = uint(uMarch.w);
     float visibility = 1.0;
+    // A penumbra reaches uSoftness * t beyond a caster: its bounds grow by that much for the interval test.
+    float reach = uSoftness * min(lightDistance, uMaxDistance);
     for (uint r = 0u; r < roots && visibility > 0.0; ++r) {
         if (sdfRoots[r].program.z == 0u) continue;
-        vec2 span = sdfRootInterval(r, P, dir);
+        vec3 origin = P;
+        // A surface of this root (or touching it) starts its ray off the surface along the field's normal: from
+        // the surface itself, a ray towards a light at grazing incidence would read the surface as a hit. A
+        // surface facing away from the light is its own shadow.
+        if (abs(sdfDistance(r, P)) < 4.0 * eps) {
+            vec3 n = sdfNormal(r, P, eps);
+            if (dot(n, dir) <= 0.0) {
+                visibility = 0.0;
+                break;
+            }
+            origin = P + n * (2.0 * eps);
+        }
+        vec2 span = sdfRootInterval(r, origin, dir, reach);
         span.x = max(span.x, 4.0 * eps);
         span.y = min(span.y, lightDistance - eps);
         if (span.x > span.y) continue;
         float t = span.x;
         for (int i = 0; i < int(uMarch.x); ++i) {
-            float h = sdfDistance(r, P + dir * t);
+            float h = sdfDistance(r, origin + dir * t);
             if (h < eps) {
                 visibility = 0.0;
                 break;

@@ -183,12 +183,12 @@ SdfMaterial sdfSurfaceMaterial(uint r, vec3 p) {
 }
 #endif
 
-// Ray against a root's bounds: the entry and exit distances (entry > exit: missed).
-vec2 sdfRootInterval(uint r, vec3 origin, vec3 dir) {
+// Ray against a root's bounds grown by `grow` metres: the entry and exit distances (entry > exit: missed).
+vec2 sdfRootInterval(uint r, vec3 origin, vec3 dir, float grow) {
     SdfRoot root = sdfRoots[r];
     if (root.boundsMin.w > 0.5) return vec2(0.0, 3.0e38);
     vec3 inv = 1.0 / mix(dir, vec3(1e-30), lessThan(abs(dir), vec3(1e-30)));
-    vec3 t0 = (root.boundsMin.xyz - origin) * inv, t1 = (root.boundsMax.xyz - origin) * inv;
+    vec3 t0 = (root.boundsMin.xyz - grow - origin) * inv, t1 = (root.boundsMax.xyz + grow - origin) * inv;
     vec3 lo = min(t0, t1), hi = max(t0, t1);
     return vec2(max(lo.x, max(lo.y, lo.z)), min(hi.x, min(hi.y, hi.z)));
 }

@@ -145,6 +145,7 @@ private:
             core::logWarning("SdfOp entity " + std::to_string(e.index) + " has no SdfShape or SdfOp children; nothing to draw");
             return std::nullopt;
         }
+        const std::size_t programStart = out_.program.size(), nodeStart = out_.nodes.size(), depthStart = depth_;
         const std::uint32_t kind = kSdfOperationBase + std::uint32_t(op.operation);
         const std::uint32_t n = addNode(*m, kind);
         out_.nodes[n].params = vec4(op.smoothness, 0.0f, 0.0f, 0.0f);
@@ -155,15 +156,24 @@ private:
         if (repeated) push(kSdfPushPoint, n);
         Bounds total;
         std::size_t emitted = 0;
-        for (ecs::Entity c : children) {
-            std::optional<Bounds> b = emit(c, *m);
+        const std::uint32_t base = std::uint32_t(op.operation) % 3;
+        for (std::size_t k = 0; k < children.size(); ++k) {
+            std::optional<Bounds> b = emit(children[k], *m);
+            // A subtraction without its first operand, or an intersection missing any, would draw something
+            // else entirely (B alone, the rest unbounded by it): the whole operation is dropped instead.
+            if (!b && ((base == 1 && k == 0) || base == 2)) {
+                out_.program.resize(programStart);
+                out_.nodes.resize(nodeStart);
+                depth_ = depthStart;
+                return std::nullopt;
+            }
             if (!b) continue;
             if (emitted == 0) {
                 total = *b;
             } else {
                 push(kSdfCombine, n);
                 --depth_;
-                const std::uint32_t o = std::uint32_t(op.operation) % 3;
+                const std::uint32_t o = base;
                 if (o == 0) {
                     total.add(*b);  // union: both
                 } else if (o == 2 && !b->unbounded) {

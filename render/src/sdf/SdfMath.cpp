@@ -102,22 +102,27 @@ float combine(std::uint32_t op, float a, float b, float k, float& weight) {
 
 float smallestSingularValue(const mat4& m) {
     // Eigenvalues of the symmetric A = M^T M by the trigonometric method (Smith 1961); sigma_min^2 is the least.
-    const mat3 l(m);
-    const mat3 a = glm::transpose(l) * l;
-    const float p1 = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-    const float q = (a[0][0] + a[1][1] + a[2][2]) / 3.0f;
-    float least;
-    if (p1 <= 1e-12f * q * q) {
+    // In double: the least root comes out of q + 2 p cos(...) by cancellation, which in float overstated
+    // sigma_min 2x for diag(10, 1, 0.01) R (and returned 0 for a fifth of rotations).
+    const glm::dmat3 l = glm::dmat3(mat3(m));
+    const glm::dmat3 a = glm::transpose(l) * l;
+    const double p1 = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+    const double q = (a[0][0] + a[1][1] + a[2][2]) / 3.0;
+    double least;
+    if (p1 <= 1e-30 * q * q) {
         least = std::min(a[0][0], std::min(a[1][1], a[2][2]));
     } else {
-        const float p2 = (a[0][0] - q) * (a[0][0] - q) + (a[1][1] - q) * (a[1][1] - q) + (a[2][2] - q) * (a[2][2] - q) + 2.0f * p1;
-        const float p = std::sqrt(p2 / 6.0f);
-        const mat3 b = (a - mat3(q)) * (1.0f / p);
-        const float r = std::clamp(glm::determinant(b) * 0.5f, -1.0f, 1.0f);
-        const float phi = std::acos(r) / 3.0f;
-        least = q + 2.0f * p * std::cos(phi + 2.0943951f);  // the smallest of the three roots
+        const double p2 = (a[0][0] - q) * (a[0][0] - q) + (a[1][1] - q) * (a[1][1] - q) + (a[2][2] - q) * (a[2][2] - q) + 2.0 * p1;
+        const double p = std::sqrt(p2 / 6.0);
+        const glm::dmat3 b = (a - glm::dmat3(q)) * (1.0 / p);
+        const double r = std::clamp(glm::determinant(b) * 0.5, -1.0, 1.0);
+        const double phi = std::acos(r) / 3.0;
+        least = q + 2.0 * p * std::cos(phi + 2.0943951023931953);  // the smallest of the three roots
     }
-    return std::sqrt(std::max(least, 0.0f)) * 0.9999f;  // a hair under, so rounding never overstates it
+    // Never above the smallest column length (an upper bound on sigma_min), and a hair under, so rounding never
+    // overstates it.
+    const double columns = std::min({glm::length(glm::dvec3(l[0])), glm::length(glm::dvec3(l[1])), glm::length(glm::dvec3(l[2]))});
+    return float(std::min(std::sqrt(std::max(least, 0.0)), columns) * 0.9999);
 }
 
 namespace {

@@ -198,15 +198,21 @@ VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, s
             }
         }
     }
-    if (caps) {
+    // Caps. Z-fail needs both. Z-pass needs none while the volume is closed at infinity; a truncated volume ends
+    // at a finite dark cap, which a view ray can enter through, so z-pass draws that one (never the light cap,
+    // which lies on the caster's own lit surface) with the sides.
+    if (caps || finite) {
         for (std::uint32_t t = 0; t < triangles; ++t) {
             if (!orientation[t]) continue;
             std::uint32_t a = m.triangles[t][0], b = m.triangles[t][1], c = m.triangles[t][2];
             if (orientation[t] < 0) std::swap(b, c);
-            emitTo(*caps, vec4(P[a], 1.0f), vec4(P[b], 1.0f), vec4(P[c], 1.0f));  // light cap: the triangle, facing the light
-            ++counts.capTriangles;
+            if (caps) {
+                emitTo(*caps, vec4(P[a], 1.0f), vec4(P[b], 1.0f), vec4(P[c], 1.0f));  // light cap: the triangle, facing the light
+                ++counts.capTriangles;
+            }
             if (point) {
-                emitTo(*caps, extruded(c), extruded(b), extruded(a));  // dark cap: at infinity, facing away from it
+                // Dark cap: at infinity or the truncation distance, facing away from the light.
+                emitTo(caps ? *caps : sides, extruded(c), extruded(b), extruded(a));
                 ++counts.capTriangles;
             }
         }

@@ -70,8 +70,9 @@ struct VolumeCounts {
 };
 
 // Appends the caster's shadow volume for `light` (homogeneous, render space): side quads to `sides`, and when
-// `caps` is not null the light and dark caps to it (3 vertices per triangle). Caps go apart because only they
-// are depth-offset when drawn (a light cap lies exactly on its triangle). `extrusion` > 0 extrudes point-light
+// `caps` is not null (z-fail) the light and dark caps to it (3 vertices per triangle). Caps go apart because
+// only they are depth-offset when drawn (a light cap lies exactly on its triangle). Without `caps` (z-pass) a
+// truncated volume's finite dark cap still goes to `sides`, closing it. `extrusion` > 0 extrudes point-light
 // vertices to that distance from the light instead of to infinity (see extrusionDistance); `orientation` is
 // scratch space.
 VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, std::vector<vec4>& sides,

@@ -90,6 +90,19 @@ TEST(SdfMath, SmallestSingularValueBoundsTheStepUnderAnyScale) {
     }
     EXPECT_NEAR(render::sdf::smallestSingularValue(sheared), least, 2e-3f);
     EXPECT_LE(render::sdf::smallestSingularValue(sheared), least + 1e-5f) << "a lower bound";
+    // S R has the singular values of S whatever the rotation: strongly non-uniform scales after rotations, where
+    // the eigenvalue formula cancels badly in float.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (const vec3& scale : {vec3(10.0f, 1.0f, 0.01f), vec3(1.0f, 1.0f, 1e-4f), vec3(1.0f, 1.0f, 1e-3f)}) {
+        const float exact = std::min({scale.x, scale.y, scale.z});
+        for (int i = 0; i < 500; ++i) {
+            const quat q = glm::normalize(quat(u(rng), u(rng), u(rng), u(rng)));
+            const float s = render::sdf::smallestSingularValue(glm::scale(mat4(1.0f), scale) * glm::mat4_cast(q));
+            ASSERT_LE(s, exact * 1.0001f) << "never overstated";
+            ASSERT_GE(s, exact * 0.99f) << "and tight";
+        }
+    }
 }
 
 TEST(SdfMath, RepetitionFoldsIntoTheNearestOfTheCells) {
@@ -335,6 +348,8 @@ TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
                 reference[std::size_t(y) * 160 + std::size_t(x)] = hit ? 1 : 0;
             }
         std::size_t compared = 0, mismatched = 0, shadowed = 0;
+        // Comparison image in the test output: grey agree, red GPU-only shadow, green reference-only shadow.
+        content::ImageRgba8 picture{160, 90, std::vector<std::uint8_t>(160 * 90 * 4, 0)};
         for (int y = 1; y < 89; ++y)
             for (int x = 1; x < 159; ++x) {
                 const std::size_t i = std::size_t(y) * 160 + std::size_t(x);
@@ -348,8 +363,18 @@ TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
                 if (edge) continue;
                 ++compared;
                 shadowed += reference[i];
-                mismatched += (visibility[i] < 0.5f) != (reference[i] == 1);
+                const bool gpu = visibility[i] < 0.5f;
+                mismatched += gpu != (reference[i] == 1);
+                const std::uint8_t grey = gpu ? 70 : 190;
+                picture.pixels[4 * i] = gpu == (reference[i] == 1) ? grey : (gpu ? 255 : 0);
+                picture.pixels[4 * i + 1] = gpu == (reference[i] == 1) ? grey : (gpu ? 0 : 255);
+                picture.pixels[4 * i + 2] = gpu == (reference[i] == 1) ? grey : 0;
+                picture.pixels[4 * i + 3] = 255;
             }
+        std::filesystem::create_directories(FACET_TEST_OUTPUT_DIR);
+        (void)content::writeImage(std::filesystem::path(FACET_TEST_OUTPUT_DIR) /
+                                      (std::string("sdf_shadows_") + (path == render::RenderPath::Deferred ? "deferred" : "forward") + ".png"),
+                                  picture);
         std::printf("SDF shadows (%s): %zu of %zu pixels differ from a CPU ray march (%.3f%%), %zu shadowed\n",
                     path == render::RenderPath::Deferred ? "deferred" : "forward", mismatched, compared,
                     100.0 * double(mismatched) / double(compared), shadowed);

@@ -392,6 +392,18 @@ void openMeshes(ShadowScene& s) {
     s.eye = vec3(0.0f, 5.0f, 6.0f);
 }
 
+void beyondTruncatedVolume(ShadowScene& s) {
+    // A ranged light's volume stops just past its range; the camera looks back through that far end onto a wall
+    // in the umbra, so z-pass must count the (finite) dark cap.
+    s.add("builtin:sphere", vec3(0.0f, 0.0f, -5.0f));  // radius 1
+    const vec3 n = glm::normalize(vec3(1.0f, 0.0f, 0.3f));
+    const quat toWall = glm::angleAxis(std::acos(glm::dot(vec3(0, 1, 0), n)), glm::normalize(glm::cross(vec3(0, 1, 0), n)));
+    s.add("builtin:plane", vec3(0.285f, 0.0f, -6.91f), vec3(6.0f, 1.0f, 6.0f), toWall);
+    s.point(vec3(0.0f), 80.0f, 10.0f);
+    s.eye = vec3(8.0f, 0.0f, -25.0f);
+    s.target = vec3(0.285f, 0.0f, -6.91f);
+}
+
 void normalMappedLowPoly(ShadowScene& s, bool normalMap) {
     // An 8 x 4 sphere whose normal map tilts normals by up to ~60 degrees: shading changes, shadows must not.
     s.ground();
@@ -447,6 +459,7 @@ TEST_F(ShadowReferenceTest, MasksMatchARayCastReference) {
                           {"near plane cutting a volume", nearPlaneCut, true},
                           {"overlapping and mirrored casters", overlapping, false},
                           {"a caster between two lights", betweenTwoLights, false},
+                          {"camera beyond a truncated volume", beyondTruncatedVolume, false},
                           // Open meshes always count z-fail: their caps may be seen (a single-sided plane from behind).
                           {"open meshes (plane, boxes missing a face)", openMeshes, true}};
     for (const Case& c : cases)
