@@ -53,7 +53,8 @@ void main() {
     SdfMaterial m = sdfSurfaceMaterial(bestRoot, P);
     outBaseColor = vec4(m.baseColor.rgb, 1.0);
     outNormal = octEncode(n);
-    outMaterial = vec4(clamp(m.params.x, 0.0, 1.0), clamp(m.params.y, 0.0, 1.0), sdfOcclusion(bestRoot, P, n), 0.0);
+    // Alpha marks SDF pixels (meshes write 0) for the SDF shadow rays, which start off SDF surfaces.
+    outMaterial = vec4(clamp(m.params.x, 0.0, 1.0), clamp(m.params.y, 0.0, 1.0), sdfOcclusion(bestRoot, P, n), 1.0);
     outEmission = vec4(min(m.emissive.rgb * uCameraPositionExposure.w, vec3(32256.0)), 1.0);
 #else
     outRoot = bestRoot + 1u;

@@ -14,40 +14,65 @@ layout(binding = 11) uniform sampler2D uDepth;
 
 layout(location = 0) out vec4 outVisibility;
 
+// Which SDF root, if any, drew this pixel: the forward paths' id target (root + 1), or the deferred G-buffer's
+// material alpha (1 on SDF pixels), where the root is the one whose surface the point lies on.
+#ifdef SDF_IDS_IN_GBUFFER
+layout(binding = 10) uniform sampler2D uSurfaceIds;
+#else
+layout(binding = 13) uniform usampler2D uSurfaceIds;
+#endif
+
+int surfaceRootAt(ivec2 pixel, vec3 P) {
+#ifdef SDF_IDS_IN_GBUFFER
+    if (texelFetch(uSurfaceIds, pixel, 0).a < 0.5) return -1;
+    int best = -1;
+    float nearest = 3.0e38;
+    for (uint r = 0u; r < uint(uMarch.w); ++r) {
+        float d = abs(sdfDistance(r, P));
+        if (d < nearest) {
+            nearest = d;
+            best = int(r);
+        }
+    }
+    return best;
+#else
+    return int(texelFetch(uSurfaceIds, pixel, 0).r) - 1;
+#endif
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(uDepth, pixel, 0).r;
-    if (depth <= 0.0) discard;  // the layer was cleared to fully visible
-    float distance = uProjection[3][2] / depth;
+    if (depth <= 0.0) discard;  // nothing drawn: the layer was cleared to fully visible
     vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
-    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
+    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * (uProjection[3][2] / depth);
     vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
-    // The receiver's pixel footprint: the hit threshold, and (a few of them) the start offset that keeps an SDF
-    // surface from shadowing itself where it faces the light.
+    // The receiver's pixel footprint: the hit threshold, and (two of them) the offset off its surface.
     float eps = max(uMarch.y * length(viewPosition), 1e-6);
     vec3 toLight = uLight.w > 0.0 ? uLight.xyz - P : uLight.xyz;
     float lightDistance = uLight.w > 0.0 ? length(toLight) : uMaxDistance;
     vec3 dir = normalize(toLight);
+    // An SDF receiver starts its ray off its surface along the field's normal: from the surface itself, a ray
+    // towards a light at grazing incidence would read the surface as its own occluder; facing away from the
+    // light, it is its own shadow. Mesh receivers are not in the field and start where they are.
+    vec3 origin = P;
+    int surface = surfaceRootAt(pixel, P);
+    if (surface >= 0) {
+        vec3 n = sdfNormal(uint(surface), P, eps);
+        if (dot(n, dir) <= 0.0) {
+            outVisibility = vec4(0.0);
+            return;
+        }
+        origin = P + n * (2.0 * eps);
+    }
     uint roots = uint(uMarch.w);
     float visibility = 1.0;
     // A penumbra reaches uSoftness * t beyond a caster: its bounds grow by that much for the interval test.
     float reach = uSoftness * min(lightDistance, uMaxDistance);
     for (uint r = 0u; r < roots && visibility > 0.0; ++r) {
         if (sdfRoots[r].program.z == 0u) continue;
-        vec3 origin = P;
-        // A surface of this root (or touching it) starts its ray off the surface along the field's normal: from
-        // the surface itself, a ray towards a light at grazing incidence would read the surface as a hit. A
-        // surface facing away from the light is its own shadow.
-        if (abs(sdfDistance(r, P)) < 4.0 * eps) {
-            vec3 n = sdfNormal(r, P, eps);
-            if (dot(n, dir) <= 0.0) {
-                visibility = 0.0;
-                break;
-            }
-            origin = P + n * (2.0 * eps);
-        }
         vec2 span = sdfRootInterval(r, origin, dir, reach);
-        span.x = max(span.x, 4.0 * eps);
+        span.x = max(span.x, eps);
         span.y = min(span.y, lightDistance - eps);
         if (span.x > span.y) continue;
         float t = span.x;

@@ -143,6 +143,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
         s.sdf.prepare(world, s.settings.sdf);
         s.shadows.prepare(world, assets, s.targets.width, s.targets.height, s.settings.shadowScissor,
                           s.settings.truncateShadowVolumes, s.sdf.castsShadows(), s.settings.jobs, s.shadowSlots);
+        s.shadows.releaseUnused();
     } else {
         s.shadowSlots.assign(world.lights.size(), 0);
     }
@@ -198,18 +199,28 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     // Stencil shadow volumes, once scene depth exists: they write the mask that opaque lighting reads.
     graph::ResourceId shadowMask = 0;
     if (shadowed) shadowMask = frameGraph.importTexture("shadow mask", s.shadows.mask());
-    auto addShadowPass = [&] {
-        frameGraph.addPass("shadow volumes", [&](graph::PassBuilder& b) { b.read(depth); b.write(shadowMask); },
-                           [&](const graph::PassResources&) {
+    // `sdfSurfaces`: the texture telling SDF pixels apart (kNoResource without SDFs), in the G-buffer when
+    // `inGBuffer`.
+    constexpr graph::ResourceId kNoResource = UINT32_MAX;
+    auto addShadowPass = [&](graph::ResourceId sdfSurfaces, bool inGBuffer) {
+        frameGraph.addPass("shadow volumes",
+                           [&, sdfSurfaces](graph::PassBuilder& b) {
+                               b.read(depth);
+                               if (sdfSurfaces != kNoResource) b.read(sdfSurfaces);
+                               b.write(shadowMask);
+                           },
+                           [&, sdfSurfaces, inGBuffer](const graph::PassResources& r) {
                                std::optional<ShadowPass::SdfShadows> sdfShadows;
                                if (s.sdf.active() && s.sdf.castsShadows())
                                    sdfShadows = ShadowPass::SdfShadows{s.sdf.defines(false),
                                                                        s.sdf.marchUniform(world, s.settings.sdf, s.targets.height),
-                                                                       s.settings.sdf.maxDistance, s.settings.sdf.shadowSoftness};
-                               if (auto r = s.shadows.execute(ctx, world, s.targets.depth, s.settings.measureShadowFill,
+                                                                       s.settings.sdf.maxDistance, s.settings.sdf.shadowSoftness,
+                                                                       sdfSurfaces != kNoResource ? &r.texture(sdfSurfaces) : nullptr,
+                                                                       inGBuffer};
+                               if (auto e = s.shadows.execute(ctx, world, s.targets.depth, s.settings.measureShadowFill,
                                                               sdfShadows ? &*sdfShadows : nullptr);
-                                   !r)
-                                   failure = r;
+                                   !e)
+                                   failure = e;
                            });
     };
     if (clustered) {
@@ -250,7 +261,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                    if (auto e = s.sdf.march(ctx, world, s.settings.sdf, true, *r.framebuffer()); !e) failure = e;
                                });
         }
-        if (shadowed) addShadowPass();
+        if (shadowed) addShadowPass(sdf ? g2 : kNoResource, true);
         frameGraph.addPass("deferred lighting",
                            [&](graph::PassBuilder& b) {
                                b.read(g0);
@@ -288,7 +299,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                });
         };
         if (sdf && prepass) addSdfMarch();
-        if (shadowed) addShadowPass();
+        if (shadowed) addShadowPass(sdf ? sdfIds : kNoResource, false);
         frameGraph.addPass("opaque",
                            [&](graph::PassBuilder& b) {
                                if (prepass) b.read(depth);
@@ -382,8 +393,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     stats.memory.targets = s.targets.bytes();
     stats.memory.transient = s.pool.bytes();
     stats.memory.lightLists = clustered ? s.clusters.bytes() : 0;
-    stats.memory.shadows = s.settings.shadows ? s.shadows.bytes() : 0;
-    stats.memory.sdf = sdf ? s.sdf.bytes() : 0;
+    stats.memory.shadows = s.shadows.bytes();
+    stats.memory.sdf = s.sdf.bytes();
     stats.shadows = s.settings.shadows ? s.shadows.stats() : ShadowStats{};
     stats.memory.assets = s.gpu.bytesAllocated();
     stats.memory.environment = std::size_t(s.dfg.width()) * std::size_t(s.dfg.height()) * 8 +

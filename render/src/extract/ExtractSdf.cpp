@@ -57,15 +57,16 @@ public:
     bool isSdf(ecs::Entity e) const { return r_.has<ecs::SdfShape>(e) || r_.has<ecs::SdfOp>(e); }
 
     void compileRoot(ecs::Entity e) {
-        const std::size_t firstInstruction = out_.program.size(), firstNode = out_.nodes.size();
+        const std::size_t depthBefore = out_.maxStackDepth;
         depth_ = 0;
         maxDepth_ = 0;
+        const Mark start = mark();
         mat4 parent(1.0f);
         parent[3] = vec4(-origin_, 1.0f);  // the world origin in render space
         std::optional<Bounds> bounds = emit(e, parent);
         if (!bounds || bounds->empty()) {
-            out_.program.resize(firstInstruction);
-            out_.nodes.resize(firstNode);
+            rollback(start);
+            out_.maxStackDepth = depthBefore;
             return;
         }
         GpuSdfRoot root;
@@ -73,13 +74,31 @@ public:
         root.boundsMin = bounds->unbounded ? vec4(-big, -big, -big, 1.0f) : vec4(bounds->min, 0.0f);
         root.boundsMax = bounds->unbounded ? vec4(big, big, big, 1.0f) : vec4(bounds->max, 0.0f);
         const bool casts = r_.has<ecs::SdfShape>(e) ? r_.get<ecs::SdfShape>(e).castsShadows : r_.get<ecs::SdfOp>(e).castsShadows;
-        root.program = glm::uvec4(std::uint32_t(firstInstruction), std::uint32_t(out_.program.size() - firstInstruction),
-                                  casts ? 1u : 0u, std::uint32_t(out_.nodes.size() - firstNode));
+        root.program = glm::uvec4(std::uint32_t(start.program), std::uint32_t(out_.program.size() - start.program),
+                                  casts ? 1u : 0u, std::uint32_t(out_.nodes.size() - start.nodes));
         out_.roots.push_back(root);
         out_.maxStackDepth = std::max(out_.maxStackDepth, maxDepth_);
     }
 
 private:
+    // Everything emit() appends, so that a subtree that cannot be drawn leaves no trace.
+    struct Mark {
+        std::size_t program, nodes, materials, depth, maxDepth;
+        std::uint32_t primitiveBits, operationBits;
+    };
+    Mark mark() const {
+        return {out_.program.size(), out_.nodes.size(), out_.materials.size(), depth_, maxDepth_, out_.primitiveBits, out_.operationBits};
+    }
+    void rollback(const Mark& m) {
+        out_.program.resize(m.program);
+        out_.nodes.resize(m.nodes);
+        out_.materials.resize(m.materials);
+        depth_ = m.depth;
+        maxDepth_ = m.maxDepth;
+        out_.primitiveBits = m.primitiveBits;
+        out_.operationBits = m.operationBits;
+    }
+
     // Render-space placement of e (an entity without a Transform sits at its parent's), or nothing (with a
     // warning) when it cannot be traced.
     std::optional<mat4> placement(ecs::Entity e, const mat4& parent) const {
@@ -145,7 +164,7 @@ private:
             core::logWarning("SdfOp entity " + std::to_string(e.index) + " has no SdfShape or SdfOp children; nothing to draw");
             return std::nullopt;
         }
-        const std::size_t programStart = out_.program.size(), nodeStart = out_.nodes.size(), depthStart = depth_;
+        const Mark start = mark();
         const std::uint32_t kind = kSdfOperationBase + std::uint32_t(op.operation);
         const std::uint32_t n = addNode(*m, kind);
         out_.nodes[n].params = vec4(op.smoothness, 0.0f, 0.0f, 0.0f);
@@ -162,9 +181,7 @@ private:
             // A subtraction without its first operand, or an intersection missing any, would draw something
             // else entirely (B alone, the rest unbounded by it): the whole operation is dropped instead.
             if (!b && ((base == 1 && k == 0) || base == 2)) {
-                out_.program.resize(programStart);
-                out_.nodes.resize(nodeStart);
-                depth_ = depthStart;
+                rollback(start);
                 return std::nullopt;
             }
             if (!b) continue;
@@ -188,7 +205,10 @@ private:
             ++emitted;
         }
         if (repeated) push(kSdfPopPoint, n);
-        if (emitted == 0) return std::nullopt;
+        if (emitted == 0) {
+            rollback(start);
+            return std::nullopt;
+        }
         if (!total.unbounded && !total.empty()) {
             // Smooth blends reach up to k beyond their inputs; repetition copies the subtree across the cells.
             const float grow = op.operation >= ecs::SdfOperation::SmoothUnion ? op.smoothness : 0.0f;

@@ -23,7 +23,14 @@ void SdfPass::prepare(const RenderWorld& world, const SdfSettings& settings) {
     const SdfScene& s = world.sdf;
     roots_ = std::uint32_t(s.roots.size());
     castsShadows_ = std::any_of(s.roots.begin(), s.roots.end(), [](const GpuSdfRoot& r) { return r.program.z != 0u; });
-    if (!roots_) return;
+    if (!roots_) {
+        // No SDF shapes: no SDF memory.
+        nodes_ = {};
+        program_ = {};
+        roots_buffer_ = {};
+        materials_ = {};
+        return;
+    }
     upload(nodes_, s.nodes);
     upload(program_, s.program);
     upload(roots_buffer_, s.roots);

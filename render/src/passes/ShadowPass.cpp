@@ -65,7 +65,19 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
     for (std::size_t l = 0; l < world.lights.size(); ++l) anyLight |= l < world.lightCastsShadows.size() && world.lightCastsShadows[l];
     wanted_ = anyLight && !casterDraws.empty();
     sdfCasters_ = sdfCasters;
-    if (!wanted_ && !(anyLight && sdfCasters)) return;
+    keep_ = wanted_ || (anyLight && sdfCasters);
+    if (!wanted_) casters_.clear();  // no mesh casters: nothing to keep their CPU data for
+    if (!keep_) return;
+    // SDF casters' bounds, culled per light like mesh casters (unbounded roots, planes, always count).
+    std::vector<shadows::Sphere> sdfBounds;
+    std::vector<char> sdfUnbounded;
+    if (sdfCasters)
+        for (const GpuSdfRoot& r : world.sdf.roots) {
+            if (!r.program.z) continue;
+            sdfUnbounded.push_back(r.boundsMin.w > 0.5f);
+            const vec3 lo(r.boundsMin), hi(r.boundsMax);
+            sdfBounds.push_back(sdfUnbounded.back() ? shadows::Sphere{} : shadows::Sphere{(lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f});
+        }
 
     // Bounds of each caster in render space (cheap), so that culling runs before any vertex is transformed.
     placed_.resize(casterDraws.size());
@@ -108,7 +120,11 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
         }
         const gl::ScissorRect rect = scissor ? shadows::lightScissor(world.camera, light, width, height)
                                              : gl::ScissorRect{0, 0, width, height};
-        if ((list.empty() && !sdfCasters) || rect.width <= 0 || rect.height <= 0) {
+        bool sdfInReach = false;
+        for (std::size_t k = 0; k < sdfBounds.size() && !sdfInReach; ++k)
+            sdfInReach = sdfUnbounded[k] || (shadows::casterInLightRange(sdfBounds[k], light) &&
+                                             shadows::volumeMayBeVisible(frustum, sdfBounds[k], h, light.positionRange.w));
+        if ((list.empty() && !sdfInReach) || rect.width <= 0 || rect.height <= 0) {
             ++stats_.skippedLights;  // nothing in view can be shadowed from it: it shades unshadowed
             continue;
         }
@@ -169,6 +185,18 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
     stats_.extractionMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+void ShadowPass::releaseUnused() {
+    if (keep_) return;
+    // The scene has no shadow-casting light with casters any more: give the GPU memory back.
+    mask_ = {};
+    layerFramebuffers_.clear();
+    sdfVisibility_ = {};
+    sdfVisibilityFramebuffers_.clear();
+    vertices_ = {};
+    vertexArray_ = {};
+    framebufferDepth_ = 0;
+}
+
 core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& world, const gl::Texture2D& depth,
                                          bool measureFill, const SdfShadows* sdf) {
     if (lights_.empty()) return {};
@@ -212,7 +240,9 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
     const gl::Program* sdfShadow = nullptr;
     if (sdf) {
         static constexpr std::string_view kSdfFiles[] = {"fullscreen.vert", "sdf_shadow.frag"};
-        auto p = ctx.shaders.program(kSdfFiles, sdf->defines);
+        std::vector<std::string> defines = sdf->defines;
+        if (sdf->idsInGBuffer) defines.emplace_back("SDF_IDS_IN_GBUFFER");
+        auto p = ctx.shaders.program(kSdfFiles, defines);
         if (!p) return std::unexpected(p.error());
         sdfShadow = *p;
     }
@@ -251,6 +281,7 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
             sdfShadow->set(2, sdf->march);
             sdfShadow->set(3, sdf->maxDistance);
             gl::bindTexture(11, depth);
+            if (sdf->surfaceIds) gl::bindTexture(sdf->idsInGBuffer ? 10 : 13, *sdf->surfaceIds);
             empty_.bind();
             gl::drawFullscreenTriangle();
         }

@@ -32,6 +32,9 @@ public:
                  bool truncate, bool sdfCasters, core::JobSystem* jobs, std::vector<std::uint32_t>& slots);
     // Any shadowed light this frame (then the lighting reads the mask).
     bool active() const { return !lights_.empty(); }
+    // Frees the GPU memory once the scene has no shadow-casting lights with casters (kept while it has, so that
+    // a light leaving the view for a frame does not reallocate). Call after prepare().
+    void releaseUnused();
     // Whether the world has shadow-casting lights and mesh casters (keeps the stencil allocated while true).
     bool wanted() const { return wanted_; }
     // SDF shadow rays, traced after each light's stencil volumes: the SDF shaders' defines and march uniform.
@@ -40,6 +43,10 @@ public:
         vec4 march{0.0f};
         float maxDistance = 0.0f;
         float softness = 0.0f;  // SdfSettings::shadowSoftness
+        // Which pixels SDFs drew: the forward paths' root ids (R32UI), or the G-buffer material (alpha 1 on SDF
+        // pixels) when `idsInGBuffer`.
+        const gl::Texture2D* surfaceIds = nullptr;
+        bool idsInGBuffer = false;
     };
     // Stencil passes into the mask; `depth` is the frame's depth-stencil target, already holding scene depth.
     // `measureFill` also counts the volumes' fragments (ShadowStats::volumeFragments); `sdf` (may be null) adds
@@ -69,6 +76,7 @@ private:
     std::vector<ShadowedLight> lights_;
     bool wanted_ = false;
     bool sdfCasters_ = false;
+    bool keep_ = false;  // shadow-casting lights and casters exist: keep the GPU resources
     ShadowStats stats_;
     gl::Buffer vertices_;
     gl::VertexArray vertexArray_, empty_;

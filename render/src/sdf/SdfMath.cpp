@@ -101,28 +101,29 @@ float combine(std::uint32_t op, float a, float b, float k, float& weight) {
 }
 
 float smallestSingularValue(const mat4& m) {
-    // Eigenvalues of the symmetric A = M^T M by the trigonometric method (Smith 1961); sigma_min^2 is the least.
-    // In double: the least root comes out of q + 2 p cos(...) by cancellation, which in float overstated
-    // sigma_min 2x for diag(10, 1, 0.01) R (and returned 0 for a fifth of rotations).
+    // sigma_min(M) = 1 / sigma_max(M^-1), and the largest eigenvalue of B = M^-T M^-1 comes out of the
+    // trigonometric method (Smith 1961) without cancellation, unlike the smallest of M^T M (which in float
+    // overstated sigma_min 2x for diag(10, 1, 0.01) R, and in double still cancels below ~1e-8). In double.
     const glm::dmat3 l = glm::dmat3(mat3(m));
-    const glm::dmat3 a = glm::transpose(l) * l;
-    const double p1 = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-    const double q = (a[0][0] + a[1][1] + a[2][2]) / 3.0;
-    double least;
+    const double det = glm::determinant(l);
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return 0.0f;
+    const glm::dmat3 inv = glm::inverse(l);
+    const glm::dmat3 b = glm::transpose(inv) * inv;
+    const double p1 = b[0][1] * b[0][1] + b[0][2] * b[0][2] + b[1][2] * b[1][2];
+    const double q = (b[0][0] + b[1][1] + b[2][2]) / 3.0;
+    double largest;
     if (p1 <= 1e-30 * q * q) {
-        least = std::min(a[0][0], std::min(a[1][1], a[2][2]));
+        largest = std::max(b[0][0], std::max(b[1][1], b[2][2]));
     } else {
-        const double p2 = (a[0][0] - q) * (a[0][0] - q) + (a[1][1] - q) * (a[1][1] - q) + (a[2][2] - q) * (a[2][2] - q) + 2.0 * p1;
+        const double p2 = (b[0][0] - q) * (b[0][0] - q) + (b[1][1] - q) * (b[1][1] - q) + (b[2][2] - q) * (b[2][2] - q) + 2.0 * p1;
         const double p = std::sqrt(p2 / 6.0);
-        const glm::dmat3 b = (a - glm::dmat3(q)) * (1.0 / p);
-        const double r = std::clamp(glm::determinant(b) * 0.5, -1.0, 1.0);
-        const double phi = std::acos(r) / 3.0;
-        least = q + 2.0 * p * std::cos(phi + 2.0943951023931953);  // the smallest of the three roots
+        const double r = std::clamp(glm::determinant((b - glm::dmat3(q)) * (1.0 / p)) * 0.5, -1.0, 1.0);
+        largest = q + 2.0 * p * std::cos(std::acos(r) / 3.0);  // the largest of the three roots
     }
     // Never above the smallest column length (an upper bound on sigma_min), and a hair under, so rounding never
     // overstates it.
-    const double columns = std::min({glm::length(glm::dvec3(l[0])), glm::length(glm::dvec3(l[1])), glm::length(glm::dvec3(l[2]))});
-    return float(std::min(std::sqrt(std::max(least, 0.0)), columns) * 0.9999);
+    const double columns = std::min({glm::length(l[0]), glm::length(l[1]), glm::length(l[2])});
+    return float(std::min(1.0 / std::sqrt(largest), columns) * 0.9999);
 }
 
 namespace {

@@ -30,9 +30,11 @@ float maxOf(const vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 float minOf(const vec3& v) { return std::min(v.x, std::min(v.y, v.z)); }
 
 // A one-shape scene compiled the way extraction does, placed at `model` (render space = world, origin 0).
-render::SdfScene singleShape(ecs::SdfPrimitive primitive, const vec3& size, const mat4& model = mat4(1.0f), float rounding = 0.0f) {
+// `scale` is the model's smallest singular value, given rather than computed so that the marcher is not tested
+// with the function it relies on.
+render::SdfScene singleShape(ecs::SdfPrimitive primitive, const vec3& size, const mat4& model = mat4(1.0f), float scale = 1.0f) {
     ecs::Registry r;
-    const ecs::Entity e = r.create(ecs::Transform{}, ecs::SdfShape{primitive, size, rounding});
+    const ecs::Entity e = r.create(ecs::Transform{}, ecs::SdfShape{primitive, size, 0.0f});
     r.emplace<ecs::WorldTransform>(e, ecs::WorldTransform{model});
     render::ExtractSettings s;
     const render::RenderWorld world = render::extractRenderWorld(r, s);
@@ -41,7 +43,7 @@ render::SdfScene singleShape(ecs::SdfPrimitive primitive, const vec3& size, cons
     for (render::GpuSdfNode& n : scene.nodes) {
         n.toRender = model;
         n.toLocal = glm::inverse(model);
-        n.repeat.w = render::sdf::smallestSingularValue(model);
+        n.repeat.w = scale;
     }
     return scene;
 }
@@ -99,7 +101,7 @@ TEST(SdfMath, SmallestSingularValueBoundsTheStepUnderAnyScale) {
         for (int i = 0; i < 500; ++i) {
             const quat q = glm::normalize(quat(u(rng), u(rng), u(rng), u(rng)));
             const float s = render::sdf::smallestSingularValue(glm::scale(mat4(1.0f), scale) * glm::mat4_cast(q));
-            ASSERT_LE(s, exact * 1.0001f) << "never overstated";
+            ASSERT_LE(s, exact * (1.0f + 1e-6f)) << "never overstated";
             ASSERT_GE(s, exact * 0.99f) << "and tight";
         }
     }
@@ -121,7 +123,7 @@ TEST(SdfMath, MarchedHitsMatchAnalyticIntersections) {
     const mat4 boxModel = glm::translate(mat4(1.0f), vec3(0.3f, -0.2f, 0.1f)) * glm::mat4_cast(glm::angleAxis(0.5f, vec3(0, 1, 0))) *
                           glm::scale(mat4(1.0f), vec3(1.0f, 0.5f, 2.0f));
     const render::SdfScene sphere = singleShape(ecs::SdfPrimitive::Sphere, vec3(1.0f));
-    const render::SdfScene box = singleShape(ecs::SdfPrimitive::Box, vec3(0.5f), boxModel);
+    const render::SdfScene box = singleShape(ecs::SdfPrimitive::Box, vec3(0.5f), boxModel, 0.5f);  // T R S: sigma_min = 0.5
     const render::SdfScene plane = singleShape(ecs::SdfPrimitive::Plane, vec3(1.0f));
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -379,7 +381,7 @@ TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
                     path == render::RenderPath::Deferred ? "deferred" : "forward", mismatched, compared,
                     100.0 * double(mismatched) / double(compared), shadowed);
         EXPECT_GT(shadowed, compared / 50);
-        EXPECT_LE(double(mismatched), 0.005 * double(compared));
+        EXPECT_LE(double(mismatched), 0.002 * double(compared)) << "measured 0.08%";
     }
     // Soft: penumbrae between the umbra (0) and light (1), wider for a larger source, never beyond [0, 1].
     std::size_t penumbra[2] = {0, 0};

@@ -101,6 +101,52 @@ TEST(ShadowVolumes, AreClosedForClosedOpenAndMirroredMeshesAndEveryLightKind) {
     }
 }
 
+// Signed volume of a closed soup of finite triangles (divergence theorem): positive when wound outward.
+double signedVolume(const std::vector<vec4>& triangles) {
+    double v = 0.0;
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+        v += glm::dot(glm::dvec3(vec3(triangles[t])), glm::cross(glm::dvec3(vec3(triangles[t + 1])), glm::dvec3(vec3(triangles[t + 2])))) / 6.0;
+    return v;
+}
+
+TEST(ShadowVolumes, TruncatedVolumesAreClosedAndWoundOutwardInEachBatch) {
+    // A ranged light's volume stops at a finite distance: the z-pass batch must end in its dark cap (it is open
+    // only where the caster's own surface, the light cap, closes it), the z-fail batch is closed by both caps;
+    // with every vertex finite, the signed volume shows the winding points outward.
+    std::vector<VolumeCase> cases;
+    cases.push_back({"sphere", content::makeUvSphere(1.0f, 16, 8)});
+    cases.push_back({"box missing a face", boxMissingTop()});
+    const mat4 models[] = {glm::translate(mat4(1.0f), vec3(0.0f, 0.0f, -5.0f)),
+                           glm::translate(mat4(1.0f), vec3(0.5f, 0.0f, -4.0f)) * glm::scale(mat4(1.0f), vec3(-1.0f, 0.7f, 1.3f))};
+    render::GpuLight light = render::packLight(render::LightKind::Point, vec3(0.0f), vec3(0, 0, -1), vec3(1.0f), 10.0f, 10.0f,
+                                               0.0f, 0.5f, false, vec3(1.0f));
+    for (VolumeCase& c : cases) {
+        const content::MeshTopology topology = content::computeTopology(c.mesh);
+        const render::shadows::CasterMesh caster = render::shadows::buildCasterMesh(c.mesh, topology);
+        for (const mat4& model : models) {
+            render::shadows::PlacedCaster placed;
+            render::shadows::placeCaster(caster, model, glm::determinant(mat3(model)) < 0.0f, placed);
+            const float extrusion = render::shadows::extrusionDistance(light, placed.center, placed.radius);
+            ASSERT_GT(extrusion, 10.0f) << "beyond the range";
+            std::vector<vec4> zPass, zFail, caps;
+            std::vector<std::int8_t> scratch;
+            render::shadows::appendShadowVolume(placed, vec4(0, 0, 0, 1), zPass, nullptr, scratch, extrusion);
+            render::shadows::appendShadowVolume(placed, vec4(0, 0, 0, 1), zFail, &caps, scratch, extrusion);
+            for (const vec4& v : zPass) ASSERT_EQ(v.w, 1.0f) << "truncated: every vertex finite";
+            // The light caps are the caps not at the extrusion distance from the light (at the origin).
+            std::vector<vec4> closed = zPass;
+            for (std::size_t t = 0; t + 2 < caps.size(); t += 3)
+                if (glm::length(vec3(caps[t])) < extrusion * 0.99f) closed.insert(closed.end(), caps.begin() + long(t), caps.begin() + long(t) + 3);
+            EXPECT_GT(unmatchedEdges(zPass), 0u) << c.name << ": open at the light cap, as z-pass volumes are";
+            EXPECT_EQ(unmatchedEdges(closed), 0u) << c.name << ": and closed by the light cap and the dark cap";
+            EXPECT_GT(signedVolume(closed), 0.0) << c.name << ": wound outward";
+            zFail.insert(zFail.end(), caps.begin(), caps.end());
+            EXPECT_EQ(unmatchedEdges(zFail), 0u) << c.name;
+            EXPECT_GT(signedVolume(zFail), 0.0) << c.name;
+        }
+    }
+}
+
 TEST(ShadowVolumes, ClosedMeshesExtrudeOnlyTheirSilhouette) {
     // A cube lit along +Y from far above has exactly the 4 edges of its top face as silhouette: 8 side
     // triangles for a point light, 4 for a directional one; and caps of the 2 top triangles (and 2 dark ones).
@@ -337,7 +383,8 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
                 "%u lights, %u volumes, %u z-fail\n",
                 what.c_str(), path == render::RenderPath::Deferred ? "deferred" : "forward", out.mismatched, out.compared,
                 100.0 * rate, out.shadowedReference, out.shadowedLights, out.volumes, out.zFailVolumes);
-    EXPECT_LE(rate, 0.005) << what;
+    EXPECT_LE(rate, 0.005) << what;  // the bound
+    EXPECT_LE(rate, 0.001) << what << ": measured at most 0.04%; a regression";
     EXPECT_GT(out.shadowedReference, out.compared / 50) << what << ": the scene should show some shadow";
     EXPECT_LT(out.shadowedReference, out.compared) << what << ": and some light";
     return out;
