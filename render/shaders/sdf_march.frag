@@ -1,13 +1,13 @@
 // SDF sphere tracing, one full-screen pass: per pixel, each root whose bounds the ray meets is traced within
 // them (nearest first wins), the hit's depth is written (reversed-Z) so that SDFs and meshes intersect by the
 // depth test, and then either the hit's material goes into the G-buffer (SDF_GBUFFER, the deferred path), or
-// the root's index + 1 into an id target (the forward paths, whose sdf_shade.frag shades after the shadow
-// passes). Pixels without a hit are discarded.
+// the root's index + 1 and the normal into an id and a normal target (the forward paths, whose
+// sdf_shade.frag shades after the shadow passes). Pixels without a hit are discarded.
 #include "frame.glsl"
 #ifdef SDF_GBUFFER
 #define SDF_MATERIAL
-#include "octahedral.glsl"
 #endif
+#include "octahedral.glsl"
 #include "sdf.glsl"
 
 layout(location = 0) uniform vec4 uMarch;  // max steps, pixel half-angle, relaxation, root count
@@ -20,6 +20,7 @@ layout(location = 2) out vec4 outMaterial;
 layout(location = 3) out vec4 outEmission;
 #else
 layout(location = 0) out uint outRoot;
+layout(location = 1) out vec2 outNormal;  // RG16 octahedral: shading and SDF shadow rays reuse it
 #endif
 
 void main() {
@@ -58,5 +59,6 @@ void main() {
     outEmission = vec4(min(m.emissive.rgb * uCameraPositionExposure.w, vec3(32256.0)), 1.0);
 #else
     outRoot = bestRoot + 1u;
+    outNormal = octEncode(sdfNormal(bestRoot, origin + dir * best, max(best * uMarch.y, 1e-5)));
 #endif
 }

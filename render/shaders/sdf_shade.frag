@@ -1,5 +1,5 @@
 // Forward-path SDF shading: for pixels whose nearest surface is an SDF (sdf_march.frag wrote its root id), the
-// position comes back from depth, the normal, material and occlusion from the field, and the radiance from
+// position comes back from depth, the normal from the march, material and occlusion from the field, and the radiance from
 // include/shading.glsl with the same lights (clustered or all), image-based light and shadow mask as meshes.
 // Written over whatever the opaque pass left there; other pixels are discarded.
 #include "frame.glsl"
@@ -16,11 +16,13 @@
 #endif
 #include "shading.glsl"
 #define SDF_MATERIAL
+#include "octahedral.glsl"
 #include "sdf.glsl"
 
 layout(location = 0) uniform vec4 uMarch;  // as sdf_march.frag: y is the pixel half-angle
 layout(binding = 11) uniform sampler2D uDepth;
 layout(binding = 13) uniform usampler2D uSdfIds;
+layout(binding = 9) uniform sampler2D uSdfNormals;  // octahedral, from sdf_march.frag
 
 layout(location = 0) out vec4 outColor;
 
@@ -34,7 +36,7 @@ void main() {
     vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
     vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
     vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
-    vec3 n = sdfNormal(r, P, max(length(viewPosition) * uMarch.y, 1e-5));
+    vec3 n = octDecode(texelFetch(uSdfNormals, pixel, 0).rg);
     SdfMaterial m = sdfSurfaceMaterial(r, P);
     float occlusion = sdfOcclusion(r, P, n);
     vec3 radiance = shadeSurface(P, n, m.baseColor.rgb, clamp(m.params.x, 0.0, 1.0), clamp(m.params.y, 0.0, 1.0), occlusion, gl_FragCoord.xy);

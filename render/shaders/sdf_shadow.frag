@@ -4,41 +4,28 @@
 // estimate h / t; smoothstepped), 0 on a hit; written into the light's layer of the SDF visibility array, which
 // the lighting multiplies in (include/shadows.glsl) after the stencil mask.
 #include "frame.glsl"
+#include "octahedral.glsl"
 #include "sdf.glsl"
 
 layout(location = 0) uniform float uSoftness;  // tan of the light's angular radius; 0: hard shadows
 layout(location = 1) uniform vec4 uLight;  // homogeneous render-space light: (position, 1) or (towards it, 0)
 layout(location = 2) uniform vec4 uMarch;  // max steps, pixel half-angle, -, root count
 layout(location = 3) uniform float uMaxDistance;
+layout(location = 4) uniform float uRange;  // the light's range (0: unlimited): beyond it the light adds nothing
 layout(binding = 11) uniform sampler2D uDepth;
 
 layout(location = 0) out vec4 outVisibility;
 
-// Which SDF root, if any, drew this pixel: the forward paths' id target (root + 1), or the deferred G-buffer's
-// material alpha (1 on SDF pixels), where the root is the one whose surface the point lies on.
+// Whether an SDF drew this pixel (the forward paths' id target holds root + 1; the deferred G-buffer's material
+// alpha is 1 on SDF pixels), and its normal (octahedral: the forward SDF normal target or the G-buffer's).
 #ifdef SDF_IDS_IN_GBUFFER
 layout(binding = 10) uniform sampler2D uSurfaceIds;
+bool sdfPixel(ivec2 pixel) { return texelFetch(uSurfaceIds, pixel, 0).a > 0.5; }
 #else
 layout(binding = 13) uniform usampler2D uSurfaceIds;
+bool sdfPixel(ivec2 pixel) { return texelFetch(uSurfaceIds, pixel, 0).r != 0u; }
 #endif
-
-int surfaceRootAt(ivec2 pixel, vec3 P) {
-#ifdef SDF_IDS_IN_GBUFFER
-    if (texelFetch(uSurfaceIds, pixel, 0).a < 0.5) return -1;
-    int best = -1;
-    float nearest = 3.0e38;
-    for (uint r = 0u; r < uint(uMarch.w); ++r) {
-        float d = abs(sdfDistance(r, P));
-        if (d < nearest) {
-            nearest = d;
-            best = int(r);
-        }
-    }
-    return best;
-#else
-    return int(texelFetch(uSurfaceIds, pixel, 0).r) - 1;
-#endif
-}
+layout(binding = 9) uniform sampler2D uSurfaceNormals;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -51,14 +38,14 @@ void main() {
     float eps = max(uMarch.y * length(viewPosition), 1e-6);
     vec3 toLight = uLight.w > 0.0 ? uLight.xyz - P : uLight.xyz;
     float lightDistance = uLight.w > 0.0 ? length(toLight) : uMaxDistance;
+    if (uLight.w > 0.0 && uRange > 0.0 && lightDistance >= uRange) discard;  // unlit anyway: no ray
     vec3 dir = normalize(toLight);
-    // An SDF receiver starts its ray off its surface along the field's normal: from the surface itself, a ray
+    // An SDF receiver starts its ray off its surface along its normal: from the surface itself, a ray
     // towards a light at grazing incidence would read the surface as its own occluder; facing away from the
     // light, it is its own shadow. Mesh receivers are not in the field and start where they are.
     vec3 origin = P;
-    int surface = surfaceRootAt(pixel, P);
-    if (surface >= 0) {
-        vec3 n = sdfNormal(uint(surface), P, eps);
+    if (sdfPixel(pixel)) {
+        vec3 n = octDecode(texelFetch(uSurfaceNormals, pixel, 0).rg);
         if (dot(n, dir) <= 0.0) {
             outVisibility = vec4(0.0);
             return;
@@ -67,10 +54,15 @@ void main() {
     }
     uint roots = uint(uMarch.w);
     float visibility = 1.0;
-    // A penumbra reaches uSoftness * t beyond a caster: its bounds grow by that much for the interval test.
-    float reach = uSoftness * min(lightDistance, uMaxDistance);
     for (uint r = 0u; r < roots && visibility > 0.0; ++r) {
         if (sdfRoots[r].program.z == 0u) continue;
+        // A penumbra reaches uSoftness * t beyond a caster t along the ray, and t is at most the distance to the
+        // far side of the root's bounds: they grow by that much for the interval test.
+        SdfRoot root = sdfRoots[r];
+        float farSide = root.boundsMin.w > 0.5 ? lightDistance
+                                               : distance(P, 0.5 * (root.boundsMin.xyz + root.boundsMax.xyz)) +
+                                                     0.5 * length(root.boundsMax.xyz - root.boundsMin.xyz);
+        float reach = uSoftness * min(farSide, lightDistance);
         vec2 span = sdfRootInterval(r, origin, dir, reach);
         span.x = max(span.x, eps);
         span.y = min(span.y, lightDistance - eps);

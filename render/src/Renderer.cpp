@@ -202,20 +202,22 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     // `sdfSurfaces`: the texture telling SDF pixels apart (kNoResource without SDFs), in the G-buffer when
     // `inGBuffer`.
     constexpr graph::ResourceId kNoResource = UINT32_MAX;
-    auto addShadowPass = [&](graph::ResourceId sdfSurfaces, bool inGBuffer) {
+    auto addShadowPass = [&](graph::ResourceId sdfSurfaces, graph::ResourceId sdfNormals, bool inGBuffer) {
         frameGraph.addPass("shadow volumes",
-                           [&, sdfSurfaces](graph::PassBuilder& b) {
+                           [&, sdfSurfaces, sdfNormals](graph::PassBuilder& b) {
                                b.read(depth);
                                if (sdfSurfaces != kNoResource) b.read(sdfSurfaces);
+                               if (sdfNormals != kNoResource) b.read(sdfNormals);
                                b.write(shadowMask);
                            },
-                           [&, sdfSurfaces, inGBuffer](const graph::PassResources& r) {
+                           [&, sdfSurfaces, sdfNormals, inGBuffer](const graph::PassResources& r) {
                                std::optional<ShadowPass::SdfShadows> sdfShadows;
                                if (s.sdf.active() && s.sdf.castsShadows())
                                    sdfShadows = ShadowPass::SdfShadows{s.sdf.defines(false),
                                                                        s.sdf.marchUniform(world, s.settings.sdf, s.targets.height),
                                                                        s.settings.sdf.maxDistance, s.settings.sdf.shadowSoftness,
                                                                        sdfSurfaces != kNoResource ? &r.texture(sdfSurfaces) : nullptr,
+                                                                       sdfNormals != kNoResource ? &r.texture(sdfNormals) : nullptr,
                                                                        inGBuffer};
                                if (auto e = s.shadows.execute(ctx, world, s.targets.depth, s.settings.measureShadowFill,
                                                               sdfShadows ? &*sdfShadows : nullptr);
@@ -261,7 +263,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                    if (auto e = s.sdf.march(ctx, world, s.settings.sdf, true, *r.framebuffer()); !e) failure = e;
                                });
         }
-        if (shadowed) addShadowPass(sdf ? g2 : kNoResource, true);
+        if (shadowed) addShadowPass(sdf ? g2 : kNoResource, sdf ? g1 : kNoResource, true);
         frameGraph.addPass("deferred lighting",
                            [&](graph::PassBuilder& b) {
                                b.read(g0);
@@ -284,13 +286,15 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                [&](const graph::PassResources& r) { s.forward.drawDepthOnly(world, ctx, *r.framebuffer()); });
         // SDFs: traced once depth holds the meshes (after the prepass, else after the opaque pass), writing their
         // depth and root ids; shaded after the opaque pass, with the shadow mask when there is one.
-        graph::ResourceId sdfIds = 0;
+        graph::ResourceId sdfIds = 0, sdfNormals = 0;
         auto addSdfMarch = [&] {
             const int w = s.targets.width, h = s.targets.height;
             frameGraph.addPass("sdf march",
                                [&](graph::PassBuilder& b) {
                                    sdfIds = b.createTexture("sdf ids", {w, h, gl::Format::R32UI});
+                                   sdfNormals = b.createTexture("sdf normals", {w, h, gl::Format::Rg16});
                                    b.writeColor(sdfIds);
+                                   b.writeColor(sdfNormals);
                                    b.read(depth);
                                    b.writeDepth(depth);
                                },
@@ -299,7 +303,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                });
         };
         if (sdf && prepass) addSdfMarch();
-        if (shadowed) addShadowPass(sdf ? sdfIds : kNoResource, false);
+        if (shadowed) addShadowPass(sdf ? sdfIds : kNoResource, sdf ? sdfNormals : kNoResource, false);
         frameGraph.addPass("opaque",
                            [&](graph::PassBuilder& b) {
                                if (prepass) b.read(depth);
@@ -313,13 +317,15 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
             frameGraph.addPass("sdf shading",
                                [&](graph::PassBuilder& b) {
                                    b.read(sdfIds);
+                                   b.read(sdfNormals);
                                    b.read(depth);
                                    b.read(hdr);
                                    if (shadowed) b.read(shadowMask);
                                    b.writeColor(hdr);
                                },
-                               [&, sdfIds](const graph::PassResources& r) {
+                               [&, sdfIds, sdfNormals](const graph::PassResources& r) {
                                    if (auto e = s.sdf.shade(ctx, world, s.settings.sdf, s.targets.depth, r.texture(sdfIds),
+                                                            r.texture(sdfNormals),
                                                             s.forward.lightBits());
                                        !e)
                                        failure = e;

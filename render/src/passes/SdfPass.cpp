@@ -8,7 +8,7 @@ namespace facet::render {
 namespace {
 
 constexpr std::uint32_t kSdfNodeBinding = 6, kSdfProgramBinding = 7, kSdfRootBinding = 8, kSdfMaterialBinding = 9;
-constexpr std::uint32_t kDepthUnit = 11, kSdfIdUnit = 13;
+constexpr std::uint32_t kDepthUnit = 11, kSdfIdUnit = 13, kSdfNormalUnit = 9;
 
 template <class T>
 void upload(gl::Buffer& buffer, const std::vector<T>& data) {
@@ -91,7 +91,8 @@ core::Expected<void> SdfPass::march(PassContext& ctx, const RenderWorld& world, 
 }
 
 core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings,
-                                    const gl::Texture2D& depth, const gl::Texture2D& ids, std::uint32_t lightBits) {
+                                    const gl::Texture2D& depth, const gl::Texture2D& ids, const gl::Texture2D& normals,
+                                    std::uint32_t lightBits) {
     std::vector<std::string> d = defines(false);
     appendLightKindDefines(lightBits, d);
     if (ctx.environment) d.emplace_back("HAS_IBL");
@@ -108,6 +109,7 @@ core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, 
     p.set(0, marchUniform(world, settings, ctx.targets.height));
     gl::bindTexture(kDepthUnit, depth);
     gl::bindTexture(kSdfIdUnit, ids);
+    gl::bindTexture(kSdfNormalUnit, normals);
     empty_.bind();
     gl::drawFullscreenTriangle();
     return {};

@@ -17,11 +17,12 @@ public:
     void prepare(const RenderWorld& world, const SdfSettings& settings);
     bool active() const { return roots_ > 0; }
     // Into `target` (bound by the frame graph): the G-buffer attachments + HDR + depth when `gbuffer`, else the
-    // id target (cleared here) + depth.
+    // id target (cleared here) + the normal target + depth.
     core::Expected<void> march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer,
                                const gl::Framebuffer& target);
     core::Expected<void> shade(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings,
-                               const gl::Texture2D& depth, const gl::Texture2D& ids, std::uint32_t lightBits);
+                               const gl::Texture2D& depth, const gl::Texture2D& ids, const gl::Texture2D& normals,
+                               std::uint32_t lightBits);
     std::size_t bytes() const { return nodes_.size() + program_.size() + roots_buffer_.size() + materials_.size(); }
     // Whether any root casts shadows (then ShadowPass traces SDF shadow rays for every shadowed light).
     bool castsShadows() const { return castsShadows_; }

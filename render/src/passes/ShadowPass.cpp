@@ -280,8 +280,10 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
             sdfShadow->set(1, shadows::homogeneousLight(world.lights[s.light]));
             sdfShadow->set(2, sdf->march);
             sdfShadow->set(3, sdf->maxDistance);
+            sdfShadow->set(4, world.lights[s.light].positionRange.w);
             gl::bindTexture(11, depth);
             if (sdf->surfaceIds) gl::bindTexture(sdf->idsInGBuffer ? 10 : 13, *sdf->surfaceIds);
+            if (sdf->surfaceNormals) gl::bindTexture(9, *sdf->surfaceNormals);
             empty_.bind();
             gl::drawFullscreenTriangle();
         }

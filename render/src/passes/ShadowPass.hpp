@@ -46,6 +46,7 @@ public:
         // Which pixels SDFs drew: the forward paths' root ids (R32UI), or the G-buffer material (alpha 1 on SDF
         // pixels) when `idsInGBuffer`.
         const gl::Texture2D* surfaceIds = nullptr;
+        const gl::Texture2D* surfaceNormals = nullptr;  // octahedral RG16 (the forward SDF normals or the G-buffer's)
         bool idsInGBuffer = false;
     };
     // Stencil passes into the mask; `depth` is the frame's depth-stencil target, already holding scene depth.

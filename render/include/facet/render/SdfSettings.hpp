@@ -11,7 +11,7 @@ struct SdfSettings {
     float relaxation = 1.6f;       // over-relaxation factor omega (Keinert et al. 2014); 1 turns it off
     float maxDistance = 1.0e5f;    // metres: unbounded roots (planes) are traced this far
     // Trace with GLSL generated for the scene's tree instead of the node interpreter: measured slower to trace and
-    // 8x slower to compile on the cages scene, faster only for shadow rays (docs/architecture.md).
+    // 16x slower to compile on the cages scene, faster only for shadow rays (docs/architecture.md).
     bool generatedShader = false;
     // Angular radius (radians) that SDF shadows give every light, for their penumbrae: visibility is the
     // narrowest free cone along the shadow ray against a source of that size (Quilez 2010). 0: hard shadows.
