@@ -139,10 +139,10 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     // Shadowed lights first: their mask slots go into the light buffer, and they decide whether depth needs
     // stencil (kept while the scene has shadow-casting lights and casters, so a light leaving the view for a
     // frame does not reallocate the target).
+    s.sdf.prepare(world, s.settings.sdf);
     if (s.settings.shadows) {
-        s.sdf.prepare(world, s.settings.sdf);
         s.shadows.prepare(world, assets, s.targets.width, s.targets.height, s.settings.shadowScissor,
-                          s.settings.truncateShadowVolumes, s.sdf.castsShadows(), s.settings.jobs, s.shadowSlots);
+                          s.settings.truncateShadowVolumes, s.settings.jobs, s.shadowSlots);
         s.shadows.releaseUnused();
     } else {
         s.shadowSlots.assign(world.lights.size(), 0);
@@ -184,7 +184,6 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                     world.environment.has_value(), s.settings.specularAntiAliasing, shadowed,
                     shadowed && s.sdf.active() && s.sdf.castsShadows()};
     s.forward.prepare(world);
-    if (!s.settings.shadows) s.sdf.prepare(world, s.settings.sdf);  // else prepared with the shadows above
     const bool sdf = s.sdf.active();
     if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;

@@ -61,11 +61,7 @@ int runBenchLights(const std::vector<std::string>& args) {
                 counts.push_back(n);
             }
         } else if (a == "--frames" && hasValue) {
-            frames = std::atoi(args[++i].c_str());
-            if (frames < 2 || frames > 1000) {
-                std::fprintf(stderr, "facet: error: --frames: expected 2 to 1000\n");
-                return 2;
-            }
+            if (!parseIntOption(a, args[++i], 2, 1000, frames)) return 2;
         } else if ((a == "--tiles" || a == "--slices") && hasValue) {
             std::vector<int>& out = a == "--tiles" ? tiles : slices;
             out.clear();
@@ -91,8 +87,7 @@ int runBenchLights(const std::vector<std::string>& args) {
                 }
             }
         } else {
-            std::fprintf(stderr, "facet: error: %s: unknown option or missing value (see facet bench lights --help)\n", a.c_str());
-            return 2;
+            return unknownBenchOption(a, "lights");
         }
     }
     const auto context = headlessContextOrReport();

@@ -113,16 +113,11 @@ int runBenchSdf(const std::vector<std::string>& args) {
         } else if (a == "--size" && hasValue) {
             if (!parseSizeOption(args[++i], width, height)) return 2;
         } else if (a == "--frames" && hasValue) {
-            frames = std::atoi(args[++i].c_str());
-            if (frames < 2 || frames > 1000) {
-                std::fprintf(stderr, "facet: error: --frames: expected 2 to 1000\n");
-                return 2;
-            }
+            if (!parseIntOption(a, args[++i], 2, 1000, frames)) return 2;
         } else if (a == "--scene" && hasValue) {
             scene = args[++i];
         } else {
-            std::fprintf(stderr, "facet: error: %s: unknown option or missing value (see facet bench sdf --help)\n", a.c_str());
-            return 2;
+            return unknownBenchOption(a, "sdf");
         }
     }
     const auto context = headlessContextOrReport();

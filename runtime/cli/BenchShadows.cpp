@@ -89,14 +89,7 @@ int runBenchShadows(const std::vector<std::string>& args) {
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
         const bool hasValue = i + 1 < args.size();
-        auto intArg = [&](int& out, int lo, int hi) {
-            out = std::atoi(args[++i].c_str());
-            if (out < lo || out > hi) {
-                std::fprintf(stderr, "facet: error: %s: expected %d to %d\n", a.c_str(), lo, hi);
-                return false;
-            }
-            return true;
-        };
+        auto intArg = [&](int& out, int lo, int hi) { return parseIntOption(a, args[++i], lo, hi, out); };
         if (a == "-h" || a == "--help") {
             std::fputs(kUsage, stdout);
             return 0;
@@ -111,8 +104,7 @@ int runBenchShadows(const std::vector<std::string>& args) {
         } else if (a == "--frames" && hasValue) {
             if (!intArg(frames, 2, 1000)) return 2;
         } else {
-            std::fprintf(stderr, "facet: error: %s: unknown option or missing value (see facet bench shadows --help)\n", a.c_str());
-            return 2;
+            return unknownBenchOption(a, "shadows");
         }
     }
     const auto context = headlessContextOrReport();

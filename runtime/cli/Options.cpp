@@ -161,4 +161,20 @@ bool parseSizeOption(const std::string& text, int& width, int& height) {
     return true;
 }
 
+bool parseIntOption(const std::string& option, const std::string& text, int lo, int hi, int& out) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < lo || v > hi) {
+        std::fprintf(stderr, "facet: error: %s: expected an integer from %d to %d, got '%s'\n", option.c_str(), lo, hi, text.c_str());
+        return false;
+    }
+    out = int(v);
+    return true;
+}
+
+int unknownBenchOption(const std::string& option, const char* command) {
+    std::fprintf(stderr, "facet: error: %s: unknown option or missing value (see facet bench %s --help)\n", option.c_str(), command);
+    return 2;
+}
+
 }  // namespace facet::cli

@@ -40,7 +40,11 @@ core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& arg
 
 // "WxH" with each side in [1, 16384].
 core::Expected<std::pair<int, int>> parseSize(const std::string& text);
-// parseSize for a `--size` value of a bench command: prints the error and returns false when it is invalid.
+// Value parsers of the bench commands' options: each prints the error naming `option` and returns false when
+// the value is invalid.
 bool parseSizeOption(const std::string& text, int& width, int& height);
+bool parseIntOption(const std::string& option, const std::string& text, int lo, int hi, int& out);
+// Prints that `option` of `facet bench <command>` is unknown or lacks its value; returns the exit status 2.
+int unknownBenchOption(const std::string& option, const char* command);
 
 }  // namespace facet::cli

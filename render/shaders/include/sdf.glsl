@@ -21,7 +21,7 @@ struct SdfNode {
 struct SdfRoot {
     vec4 boundsMin;  // w = 1: unbounded
     vec4 boundsMax;
-    uvec4 program;   // first instruction, count, casts shadows, node count
+    uvec4 program;   // first instruction, count, casts shadows, -
 };
 struct SdfMaterial {
     vec4 baseColor;

@@ -75,7 +75,7 @@ public:
         root.boundsMax = bounds->unbounded ? vec4(big, big, big, 1.0f) : vec4(bounds->max, 0.0f);
         const bool casts = r_.has<ecs::SdfShape>(e) ? r_.get<ecs::SdfShape>(e).castsShadows : r_.get<ecs::SdfOp>(e).castsShadows;
         root.program = glm::uvec4(std::uint32_t(start.program), std::uint32_t(out_.program.size() - start.program),
-                                  casts ? 1u : 0u, std::uint32_t(out_.nodes.size() - start.nodes));
+                                  casts ? 1u : 0u, 0u);
         out_.roots.push_back(root);
         out_.maxStackDepth = std::max(out_.maxStackDepth, maxDepth_);
     }
@@ -84,10 +84,9 @@ private:
     // Everything emit() appends, so that a subtree that cannot be drawn leaves no trace.
     struct Mark {
         std::size_t program, nodes, materials, depth, maxDepth;
-        std::uint32_t primitiveBits, operationBits;
     };
     Mark mark() const {
-        return {out_.program.size(), out_.nodes.size(), out_.materials.size(), depth_, maxDepth_, out_.primitiveBits, out_.operationBits};
+        return {out_.program.size(), out_.nodes.size(), out_.materials.size(), depth_, maxDepth_};
     }
     void rollback(const Mark& m) {
         out_.program.resize(m.program);
@@ -95,8 +94,6 @@ private:
         out_.materials.resize(m.materials);
         depth_ = m.depth;
         maxDepth_ = m.maxDepth;
-        out_.primitiveBits = m.primitiveBits;
-        out_.operationBits = m.operationBits;
     }
 
     // Render-space placement of e (an entity without a Transform sits at its parent's), or nothing (with a
@@ -143,7 +140,6 @@ private:
             node.info.z = sdf::packRepeatCounts(s->repeatX, s->repeatY, s->repeatZ);
             node.info.y = std::uint32_t(out_.materials.size());
             out_.materials.push_back(materialOf(r_.tryGet<ecs::Material>(e)));
-            out_.primitiveBits |= 1u << kind;
             push(kSdfLeaf, n);
             maxDepth_ = std::max(maxDepth_, ++depth_);
             Bounds b;
@@ -170,7 +166,6 @@ private:
         out_.nodes[n].params = vec4(op.smoothness, 0.0f, 0.0f, 0.0f);
         out_.nodes[n].repeat = vec4(op.repeatSpacing, out_.nodes[n].repeat.w);
         out_.nodes[n].info.z = sdf::packRepeatCounts(op.repeatX, op.repeatY, op.repeatZ);
-        out_.operationBits |= 1u << std::uint32_t(op.operation);
         const bool repeated = op.repeatX > 1 || op.repeatY > 1 || op.repeatZ > 1;
         if (repeated) push(kSdfPushPoint, n);
         Bounds total;

@@ -47,7 +47,7 @@ const shadows::CasterMesh* ShadowPass::casterFor(MeshHandle mesh, const content:
 }
 
 void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& assets, int width, int height, bool scissor,
-                         bool truncate, bool sdfCasters, core::JobSystem* jobs, std::vector<std::uint32_t>& slots) {
+                         bool truncate, core::JobSystem* jobs, std::vector<std::uint32_t>& slots) {
     const auto start = std::chrono::steady_clock::now();
     lights_.clear();
     stats_ = {};
@@ -64,7 +64,7 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
     bool anyLight = false;
     for (std::size_t l = 0; l < world.lights.size(); ++l) anyLight |= l < world.lightCastsShadows.size() && world.lightCastsShadows[l];
     wanted_ = anyLight && !casterDraws.empty();
-    sdfCasters_ = sdfCasters;
+    const bool sdfCasters = std::any_of(world.sdf.roots.begin(), world.sdf.roots.end(), [](const GpuSdfRoot& r) { return r.program.z != 0u; });
     keep_ = wanted_ || (anyLight && sdfCasters);
     if (!wanted_) casters_.clear();  // no mesh casters: nothing to keep their CPU data for
     if (!keep_) return;

@@ -26,10 +26,10 @@ class ShadowPass {
 public:
     // Chooses shadowed lights and builds their volumes; `slots` gets one entry per light: 1 + its mask slot,
     // or 0 for unshadowed lights. Casters' CPU data is built on first use of a mesh and kept.
-    // `scissor` and `truncate` as RendererSettings::shadowScissor / truncateShadowVolumes; `sdfCasters`: some SDF
-    // root casts shadows (a light then needs a pass even without mesh casters).
+    // `scissor` and `truncate` as RendererSettings::shadowScissor / truncateShadowVolumes. Shadow-casting SDF roots
+    // (RenderWorld::sdf) count as casters like meshes: a light they may shadow in view gets a slot.
     void prepare(const RenderWorld& world, const content::AssetCache& assets, int width, int height, bool scissor,
-                 bool truncate, bool sdfCasters, core::JobSystem* jobs, std::vector<std::uint32_t>& slots);
+                 bool truncate, core::JobSystem* jobs, std::vector<std::uint32_t>& slots);
     // Any shadowed light this frame (then the lighting reads the mask).
     bool active() const { return !lights_.empty(); }
     // Frees the GPU memory once the scene has no shadow-casting lights with casters (kept while it has, so that
@@ -76,7 +76,6 @@ private:
     std::vector<shadows::PlacedCaster> placed_;
     std::vector<ShadowedLight> lights_;
     bool wanted_ = false;
-    bool sdfCasters_ = false;
     bool keep_ = false;  // shadow-casting lights and casters exist: keep the GPU resources
     ShadowStats stats_;
     gl::Buffer vertices_;

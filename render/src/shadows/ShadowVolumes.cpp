@@ -19,8 +19,10 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
     }
     const std::size_t triangles = mesh.triangleCount();
     c.triangles.resize(triangles);
-    c.planes.resize(triangles, vec4(0.0f));
-    c.neighbours.assign(triangles, {content::MeshTopology::kNone, content::MeshTopology::kNone, content::MeshTopology::kNone});
+    // Planes and validated adjacency are needed only to build the edge list.
+    std::vector<vec4> planes(triangles, vec4(0.0f));
+    std::vector<std::array<std::uint32_t, 3>> neighbours(
+        triangles, {content::MeshTopology::kNone, content::MeshTopology::kNone, content::MeshTopology::kNone});
     for (std::size_t t = 0; t < triangles; ++t) {
         for (int k = 0; k < 3; ++k) c.triangles[t][k] = topology.weldedVertex[mesh.indices[3 * t + k]];
         const auto& tri = c.triangles[t];
@@ -30,44 +32,40 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
         const float length = glm::length(cross);
         if (!(length > 0.0f) || !std::isfinite(length)) continue;
         const vec3 n = cross / length;
-        c.planes[t] = vec4(n, -glm::dot(n, a));
-        if (t < topology.neighbours.size()) c.neighbours[t] = topology.neighbours[t];
+        planes[t] = vec4(n, -glm::dot(n, a));
+        if (t < topology.neighbours.size()) neighbours[t] = topology.neighbours[t];
     }
     // Keep only adjacency that is symmetric and joins the edge in opposite directions (consistent winding):
     // extraction cancels a shared edge's quads on that assumption. Anything else is treated as a boundary,
     // which is always correct (one quad per triangle), only more fill.
     auto matches = [&](std::uint32_t t, int k, std::uint32_t u) {
-        if (u >= triangles || !(c.planes[u] != vec4(0.0f))) return false;
+        if (u >= triangles || !(planes[u] != vec4(0.0f))) return false;
         const std::uint32_t a = c.triangles[t][k], b = c.triangles[t][(k + 1) % 3];
         for (int j = 0; j < 3; ++j)
-            if (c.neighbours[u][j] == t && c.triangles[u][j] == b && c.triangles[u][(j + 1) % 3] == a) return true;
+            if (neighbours[u][j] == t && c.triangles[u][j] == b && c.triangles[u][(j + 1) % 3] == a) return true;
         return false;
     };
     std::size_t boundary = 0;
     for (std::uint32_t t = 0; t < triangles; ++t) {
-        if (c.planes[t] == vec4(0.0f)) continue;
+        if (planes[t] == vec4(0.0f)) continue;
         for (int k = 0; k < 3; ++k) {
-            std::uint32_t& u = c.neighbours[t][k];
+            std::uint32_t& u = neighbours[t][k];
             if (u != content::MeshTopology::kNone && !matches(t, k, u)) u = content::MeshTopology::kNone;
             if (u == content::MeshTopology::kNone) ++boundary;
         }
     }
     c.boundaryEdges = boundary;
-    c.planeX.resize(triangles);
-    c.planeY.resize(triangles);
-    c.planeZ.resize(triangles);
-    c.planeD.resize(triangles);
-    for (std::size_t t = 0; t < triangles; ++t) {
-        c.planeX[t] = c.planes[t].x;
-        c.planeY[t] = c.planes[t].y;
-        c.planeZ[t] = c.planes[t].z;
-        c.planeD[t] = c.planes[t].w;
+    for (const vec4& plane : planes) {
+        c.planeX.push_back(plane.x);
+        c.planeY.push_back(plane.y);
+        c.planeZ.push_back(plane.z);
+        c.planeD.push_back(plane.w);
     }
     const auto none = std::uint32_t(triangles);
     for (std::uint32_t t = 0; t < triangles; ++t) {
-        if (c.planes[t] == vec4(0.0f)) continue;
+        if (planes[t] == vec4(0.0f)) continue;
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t u = c.neighbours[t][k];
+            const std::uint32_t u = neighbours[t][k];
             if (u != content::MeshTopology::kNone && u < t) continue;  // listed by the lower triangle
             c.edges.push_back({c.triangles[t][k], c.triangles[t][(k + 1) % 3], t, u == content::MeshTopology::kNone ? none : u});
         }
@@ -96,7 +94,6 @@ vec4 homogeneousLight(const GpuLight& light) {
 
 void placeCaster(const CasterMesh& mesh, const mat4& model, bool mirrored, PlacedCaster& out) {
     out.mesh = &mesh;
-    out.model = model;
     out.inverseModel = glm::inverse(model);
     out.mirrored = mirrored;
     out.renderPositions.resize(mesh.positions.size());

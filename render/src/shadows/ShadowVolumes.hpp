@@ -29,9 +29,8 @@ namespace facet::render::shadows {
 struct CasterMesh {
     std::vector<vec3> positions;                          // welded vertices, object space
     std::vector<std::array<std::uint32_t, 3>> triangles;  // welded indices, counter-clockwise front faces
-    std::vector<vec4> planes;  // per triangle (n, d), n the unit normal of (b - a) x (c - a), d = -n.a; 0 if degenerate
-    std::vector<std::array<std::uint32_t, 3>> neighbours;  // MeshTopology::neighbours, validated
-    // The same planes as structure of arrays, for the vectorised facing loop.
+    // Per triangle its plane (n, d), n the unit normal of (b - a) x (c - a), d = -n.a, 0 if degenerate, as
+    // structure of arrays for the vectorised facing loop.
     std::vector<float> planeX, planeY, planeZ, planeD;
     // Each edge once, in the winding of `front`; `back` is the triangle across it, or triangles.size() (a slot
     // whose orientation is always 0) for boundary edges. Extraction walks this list, not the triangles.
@@ -55,7 +54,6 @@ vec4 homogeneousLight(const GpuLight& light);
 // Per caster and frame: its vertices in render space, shared by every light that it shadows.
 struct PlacedCaster {
     const CasterMesh* mesh = nullptr;
-    mat4 model{1.0f};
     mat4 inverseModel{1.0f};
     bool mirrored = false;           // det < 0: emitted triangles are re-wound
     std::vector<vec3> renderPositions;

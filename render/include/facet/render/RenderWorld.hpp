@@ -97,7 +97,7 @@ static_assert(sizeof(GpuSdfNode) == 176);
 struct GpuSdfRoot {
     vec4 boundsMin{0.0f};  // render-space AABB (xyz); w: 1 when unbounded (a plane): the ray is not clipped
     vec4 boundsMax{0.0f};
-    glm::uvec4 program{0u};  // x first instruction, y instruction count, z casts shadows, w node count
+    glm::uvec4 program{0u};  // x first instruction, y instruction count, z casts shadows, w unused
 };
 static_assert(sizeof(GpuSdfRoot) == 48);
 struct GpuSdfMaterial {
@@ -110,8 +110,6 @@ struct SdfScene {
     std::vector<glm::uvec2> program;  // (opcode, node)
     std::vector<GpuSdfRoot> roots;
     std::vector<GpuSdfMaterial> materials;
-    std::uint32_t primitiveBits = 0;  // bit i: primitive i occurs
-    std::uint32_t operationBits = 0;  // bit i: operation i occurs
     std::size_t maxStackDepth = 0;    // distances on the stack at once, over all roots
     bool empty() const { return roots.empty(); }
 };
