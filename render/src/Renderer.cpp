@@ -122,6 +122,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
             s.bakedFrom = world.environment;
             stats.environmentBakeMs = s.environment->bakeMs;
         }
+        stats.environmentIrradianceCube = bool(s.environment->irradiance);
+        stats.environmentShError = s.environment->shError;
         EnvironmentUniforms env{};
         std::copy(s.environment->sh.begin(), s.environment->sh.end(), env.sh);
         env.params = vec4(world.environment->intensity, std::cos(world.environment->rotation),
@@ -130,6 +132,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
         gl::bindUniformBuffer(kEnvironmentUniformBinding, s.environmentUniforms);
         gl::bindTexture(kSpecularEnvironmentUnit, s.environment->specular);
         gl::bindTexture(kSourceEnvironmentUnit, s.environment->source);
+        if (s.environment->irradiance) gl::bindTexture(kIrradianceEnvironmentUnit, s.environment->irradiance);
     } else if (s.environment) {
         s.environment.reset();  // a scene without an environment keeps no IBL memory
         s.bakedFrom.reset();
@@ -182,7 +185,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     const bool clustered = s.settings.path == RenderPath::ForwardPlus || deferred;  // deferred lighting is clustered
     PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
                     world.environment.has_value(), s.settings.specularAntiAliasing, shadowed,
-                    shadowed && s.sdf.active() && s.sdf.castsShadows()};
+                    shadowed && s.sdf.active() && s.sdf.castsShadows(),
+                    world.environment && s.environment && bool(s.environment->irradiance)};
     s.forward.prepare(world);
     const bool sdf = s.sdf.active();
     if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);

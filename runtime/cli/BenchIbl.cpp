@@ -16,7 +16,10 @@ constexpr const char* kUsage =
     "Prefilters the environment (an equirectangular .hdr/.exr, default: the procedural sky with a sun) with 8 to\n"
     "1024 GGX samples, with and without filtered importance sampling, and prints the prefilter time (submit to finish) and, per roughness\n"
     "level, the RMSE (relative to the mean, luminance) against a brute-force quadrature of the lobe over the\n"
-    "source's 128^2 texels (96 texels per level).\n";
+    "source's 128^2 texels (96 texels per level). Then diffuse irradiance: the 9 SH coefficients and irradiance\n"
+    "cubes of 8 to 64 texels per face integrated from the 32^2 and 64^2 source mips, evaluated by the shading's\n"
+    "own function at 512 directions: quadrature time and mean / worst relative error against a quadrature over\n"
+    "the source's 128^2 texels.\n";
 }  // namespace
 
 int runBenchIbl(const std::vector<std::string>& args) {
@@ -70,6 +73,18 @@ int runBenchIbl(const std::vector<std::string>& args) {
         std::printf("%8u %4s %10.2f  ", r.samples, r.filtered ? "on" : "off", r.gpuMs);
         for (double e : r.relativeRmse) std::printf(" %8.4f", e);
         std::printf("\n");
+    }
+    auto irradiance = render::measureIrradianceError(env, assets, {8, 16, 32, 64}, {3, 2});
+    if (!irradiance) {
+        std::fprintf(stderr, "facet: error: %s\n", irradiance.error().toString().c_str());
+        return 1;
+    }
+    std::printf("\ndiffuse irradiance\n%-16s %8s %10s %14s %14s\n", "representation", "source", "ms", "mean rel err", "worst rel err");
+    for (const render::IrradianceErrorRow& r : *irradiance) {
+        char name[32];
+        if (r.cubeSize) std::snprintf(name, sizeof name, "cube %d^2", r.cubeSize);
+        else std::snprintf(name, sizeof name, "SH (9)");
+        std::printf("%-16s %6d^2 %10.2f %13.3f%% %13.3f%%\n", name, r.sourceSize, r.gpuMs, r.meanRelative * 100.0, r.worstRelative * 100.0);
     }
     return 0;
 }

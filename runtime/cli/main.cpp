@@ -243,6 +243,9 @@ int runRender(const std::vector<std::string>& args) {
         const bool fromCache = std::any_of(frames.begin(), frames.end(), [](const render::FrameStats& f) { return f.environmentFromCache; });
         std::printf("cpu stages (mean): update %.3f ms | extract %.3f ms | render submit %.3f ms | environment %s %.1f ms "
                     "(once)\n", update / n, extract / n, cpu / n, fromCache ? "loaded from cache" : "bake", bake);
+        if (last.environmentShError > 0.0f || last.environmentIrradianceCube)
+            std::printf("environment diffuse: %s (SH mean relative error %.2f%% against the quadrature cube)\n",
+                        last.environmentIrradianceCube ? "irradiance cube" : "9 SH coefficients", double(last.environmentShError) * 100.0);
         auto mb = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
         std::printf("gpu memory: targets %.2f MiB | transient %.2f MiB | assets %.2f MiB | environment %.2f MiB | "
                     "light lists %.2f MiB | shadows %.2f MiB | sdf %.2f MiB | total %.2f MiB\n", mb(last.memory.targets),

@@ -50,7 +50,7 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     }
 #if defined(HAS_IBL) && !defined(DEBUG_LAMBERT)
     vec3 specularAlbedo = f0 * dfg.x + dfg.y;  // single-scattering directional albedo E(f0)
-    vec3 irradiance = shIrradiance(toEnvironment(n), uSh);
+    vec3 irradiance = diffuseIrradiance(toEnvironment(n));
     vec3 r = reflect(-v, n);
     vec3 prefiltered = textureLod(uSpecularEnvironment, toEnvironment(r), clampedRoughness * uEnvironmentParams.w).rgb;
     // Diffuse gets the energy the specular lobe did not reflect (Filament's IBL split).

@@ -11,17 +11,17 @@ namespace facet::render::ibl {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'A', 'C', 'E', 'T', 'I', 'B', 'L'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: irradiance cube and SH error
 
 struct Header {
     char magic[8];
     std::uint32_t version;
     std::uint32_t sourceSize, sourceLevels, specularSize, specularLevels;
-    std::uint32_t reserved;
+    std::uint32_t irradianceSize;  // 0: no irradiance cube (the SH are used)
     std::uint64_t key;
     float sh[36];
     float shWindow;
-    float pad;
+    float shError;
 };
 static_assert(sizeof(Header) == 8 + 4 * 6 + 8 + 36 * 4 + 8);
 
@@ -78,7 +78,8 @@ std::uint64_t bakeKey(const RenderEnvironment& env, const content::AssetCache& a
     Fnv1a h;
     h.value(kVersion);
     // The bake's shaders as compiled (includes expanded): editing any of them invalidates old bakes.
-    for (std::string_view file : {"ibl/equirect_to_cube.comp", "ibl/sky.comp", "ibl/sh_project.comp", "ibl/prefilter.comp"})
+    for (std::string_view file : {"ibl/equirect_to_cube.comp", "ibl/sky.comp", "ibl/sh_project.comp", "ibl/prefilter.comp",
+                                  "ibl/irradiance.comp"})
         if (auto text = ShaderLibrary::expand(file, {})) h.add(text->data(), text->size());
     h.value(s.sourceSize);
     h.value(s.specularSize);
@@ -86,6 +87,9 @@ std::uint64_t bakeKey(const RenderEnvironment& env, const content::AssetCache& a
     h.value(s.specularSamples);
     h.value(s.filteredImportanceSampling);
     h.value(s.shSourceLevel);
+    h.value(s.diffuse);
+    h.value(s.shMaxError);
+    h.value(s.irradianceSize);
     if (const content::TextureAsset* t = env.map ? assets.texture(env.map) : nullptr) {
         h.value(t->image.width);
         h.value(t->image.height);
@@ -123,12 +127,18 @@ std::optional<BakedEnvironment> loadBake(const std::filesystem::path& file, std:
     BakedEnvironment out;
     for (int k = 0; k < 9; ++k) out.sh[std::size_t(k)] = vec4(h.sh[4 * k], h.sh[4 * k + 1], h.sh[4 * k + 2], h.sh[4 * k + 3]);
     out.shWindow = h.shWindow;
+    out.shError = h.shError;
+    if (h.irradianceSize != 0 && h.irradianceSize != std::uint32_t(s.irradianceSize)) return std::nullopt;
+    if (h.irradianceSize != 0) out.irradiance = gl::TextureCube::create(s.irradianceSize, gl::Format::Rgba16F, 1);
     out.source = gl::TextureCube::create(s.sourceSize, gl::Format::Rgba16F, sourceLevels);
     out.specular = gl::TextureCube::create(s.specularSize, gl::Format::Rgba16F, s.specularLevels);
     std::size_t at = sizeof h;
-    if (!readCube(*bytes, at, out.source) || !readCube(*bytes, at, out.specular) || at != bytes->size()) return std::nullopt;
+    if (!readCube(*bytes, at, out.source) || !readCube(*bytes, at, out.specular) ||
+        (out.irradiance && !readCube(*bytes, at, out.irradiance)) || at != bytes->size())
+        return std::nullopt;
     out.fromCache = true;
-    out.bytes = cubeMapBytes(s.sourceSize, sourceLevels) + cubeMapBytes(s.specularSize, s.specularLevels);
+    out.bytes = cubeMapBytes(s.sourceSize, sourceLevels) + cubeMapBytes(s.specularSize, s.specularLevels) +
+                (out.irradiance ? cubeMapBytes(s.irradianceSize, 1) : 0);
     return out;
 }
 
@@ -144,9 +154,12 @@ core::Expected<void> storeBake(const std::filesystem::path& file, std::uint64_t 
     for (int k = 0; k < 9; ++k)
         for (int c = 0; c < 4; ++c) h.sh[4 * k + c] = baked.sh[std::size_t(k)][c];
     h.shWindow = baked.shWindow;
+    h.shError = baked.shError;
+    h.irradianceSize = baked.irradiance ? std::uint32_t(baked.irradiance.size()) : 0u;
     std::string out(reinterpret_cast<const char*>(&h), sizeof h);
     appendCube(out, baked.source);
     appendCube(out, baked.specular);
+    if (baked.irradiance) appendCube(out, baked.irradiance);
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
     if (ec) return core::fail(file.parent_path().string(), "", "cannot create the IBL cache directory: " + ec.message());

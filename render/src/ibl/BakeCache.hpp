@@ -2,7 +2,7 @@
 // Disk cache of IBL bakes (seed 000's "cache entire hemispheres of incoming light on startup": the second start
 // loads instead of baking). A bake is keyed by a 64-bit FNV-1a hash of the environment's texels (or the sky's
 // parameters) together with every bake setting, and stored as one file: a header, the nine SH coefficients, and
-// both cube maps' mip chains as half floats. Loading checks the magic, version, sizes and key; anything off is
+// both cube maps' mip chains (and the irradiance cube where the bake kept one) as half floats. Loading checks the magic, version, sizes and key; anything off is
 // a miss (and is re-baked and rewritten), never an error. Writes are atomic.
 #include <cstdint>
 #include <filesystem>

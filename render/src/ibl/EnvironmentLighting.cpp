@@ -204,12 +204,65 @@ vec3 cubeTexelDirection(int face, int x, int y, int size) {
     return glm::normalize(d);
 }
 
+double cubeTexelSolidAngle(int x, int y, int size) {
+    // Girard: the face-plane rectangle from the origin to (a, b) subtends atan(a b / sqrt(a^2 + b^2 + 1)).
+    auto area = [](double a, double b) { return std::atan2(a * b, std::sqrt(a * a + b * b + 1.0)); };
+    const double x0 = 2.0 * x / size - 1.0, x1 = 2.0 * (x + 1) / size - 1.0;
+    const double y0 = 2.0 * y / size - 1.0, y1 = 2.0 * (y + 1) / size - 1.0;
+    return area(x0, y0) - area(x0, y1) - area(x1, y0) + area(x1, y1);
+}
+
+core::Expected<gl::TextureCube> bakeIrradianceCube(ShaderLibrary& shaders, const gl::TextureCube& source, int level,
+                                                   int size, double* gpuMs) {
+    const int sourceSize = std::max(1, source.size() >> level);
+    if (size < 8 || size % 8 != 0 || sourceSize % 8 != 0)
+        return core::fail("", "IblSettings/irradianceSize", "the irradiance cube and its source mip need face sizes that are multiples of 8");
+    static constexpr std::string_view kFiles[] = {"ibl/irradiance.comp"};
+    auto program = shaders.program(kFiles);
+    if (!program) return std::unexpected(program.error());
+    gl::TextureCube cube = gl::TextureCube::create(size, gl::Format::Rgba16F, 1);
+    std::chrono::steady_clock::time_point start;
+    if (gpuMs) {
+        gl::finish();
+        start = std::chrono::steady_clock::now();
+    }
+    (*program)->use();
+    (*program)->set(0, size);
+    (*program)->set(1, level);
+    (*program)->set(2, sourceSize);
+    gl::bindTexture(0, source);
+    gl::bindImage(0, cube, 0, gl::ImageAccess::Write);
+    gl::dispatchCompute(groups(size), groups(size), 6);
+    gl::imageBarrier();
+    if (gpuMs) {
+        gl::finish();
+        *gpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    return cube;
+}
+
+float shError(const std::array<vec4, 9>& coefficients, const std::vector<float>& faces, int size) {
+    auto luminance = [](const vec3& c) { return 0.2126 * double(c.r) + 0.7152 * double(c.g) + 0.0722 * double(c.b); };
+    double sum = 0.0, weight = 0.0;
+    for (int face = 0; face < 6; ++face)
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const float* px = &faces[((std::size_t(face) * size + std::size_t(y)) * size + std::size_t(x)) * 4];
+                const double want = luminance(vec3(px[0], px[1], px[2]));
+                if (!(want > 0.0)) continue;  // no light from that hemisphere: nothing to be relatively wrong about
+                const vec3 sh = glm::max(evaluateShIrradiance(coefficients, cubeTexelDirection(face, x, y, size)), vec3(0.0f));
+                const double w = cubeTexelSolidAngle(x, y, size);
+                sum += std::abs(luminance(sh) - want) / want * w;
+                weight += w;
+            }
+    return weight > 0.0 ? float(sum / weight) : 0.0f;
+}
+
 vec3 referencePrefiltered(const std::vector<float>& faces, int size, const vec3& n, float roughness) {
     // The prefilter's target with v = n: E[L(l)] over l ~ D(h) / 4 restricted to n.l > 0, weighted by n.l
     // (what the importance-sampled sum estimates), by quadrature over every source texel with its exact solid
     // angle (cubeTexelSolidAngle in cubemap.glsl).
     const double r = std::max(double(roughness), 0.045), alpha = r * r, a2 = alpha * alpha;
-    auto area = [](double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0)); };
     glm::dvec3 sum(0.0);
     double weight = 0.0;
     for (int face = 0; face < 6; ++face)
@@ -218,9 +271,7 @@ vec3 referencePrefiltered(const std::vector<float>& faces, int size, const vec3&
                 const vec3 l = cubeTexelDirection(face, x, y, size);
                 const double NoL = glm::dot(n, l);
                 if (NoL <= 0.0) continue;
-                const double x0 = 2.0 * x / size - 1.0, x1 = 2.0 * (x + 1) / size - 1.0;
-                const double y0 = 2.0 * y / size - 1.0, y1 = 2.0 * (y + 1) / size - 1.0;
-                const double solidAngle = area(x0, y0) - area(x0, y1) - area(x1, y0) + area(x1, y1);
+                const double solidAngle = cubeTexelSolidAngle(x, y, size);
                 const double NoH = glm::dot(glm::dvec3(n), glm::normalize(glm::dvec3(n) + glm::dvec3(l)));
                 const double f = NoH * NoH * (a2 - 1.0) + 1.0;
                 const double w = a2 / (3.14159265358979323846 * f * f) * 0.25 * NoL * solidAngle;
@@ -245,11 +296,28 @@ core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& env, c
     out.sh = *sh;
     out.shWindow = windowShIrradiance(out.sh);
 
+    // The SH are judged against exact quadrature at the texel centres of a coarse cube (8^2 per face: 384
+    // directions, 11 ms on llvmpipe, estimates within a few percent of a 32^2 judge); the full-size cube is
+    // integrated only where they fall short.
+    if (settings.diffuse != DiffuseIrradiance::SphericalHarmonics) {
+        const int level = std::min(settings.shSourceLevel, sourceLevels - 1);
+        constexpr int kJudgeSize = 8;
+        auto judge = bakeIrradianceCube(shaders, out.source, level, kJudgeSize);
+        if (!judge) return std::unexpected(judge.error());
+        out.shError = shError(out.sh, judge->readRgbaF(0), kJudgeSize);
+        if (settings.diffuse == DiffuseIrradiance::Cube || out.shError > settings.shMaxError) {
+            auto irradiance = bakeIrradianceCube(shaders, out.source, level, settings.irradianceSize);
+            if (!irradiance) return std::unexpected(irradiance.error());
+            out.irradiance = std::move(*irradiance);
+        }
+    }
+
     auto specular = prefilterSpecular(shaders, out.source, settings);
     if (!specular) return std::unexpected(specular.error());
     out.specular = std::move(*specular);
     gl::finish();  // a one-time bake: its honest cost includes the GPU work
-    out.bytes = cubeMapBytes(settings.sourceSize, sourceLevels) + cubeMapBytes(settings.specularSize, settings.specularLevels);
+    out.bytes = cubeMapBytes(settings.sourceSize, sourceLevels) + cubeMapBytes(settings.specularSize, settings.specularLevels) +
+                (out.irradiance ? cubeMapBytes(out.irradiance.size(), 1) : 0);
     out.bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
 }

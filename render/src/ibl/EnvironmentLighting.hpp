@@ -5,6 +5,8 @@
 //   specular  GGX-prefiltered radiance, one roughness per mip (perceptual roughness = level / (levels - 1))
 //   sh        9 SH coefficients of irradiance (radiance projected, convolved with the clamped cosine), windowed
 //             just enough that irradiance is nowhere negative
+//   irradiance a cube of irradiance by direct quadrature, kept only where the SH's band limit misrepresents the
+//             environment (IblSettings::diffuse); shading then reads it instead of the SH
 // and the split-sum DFG table shared by every material (also drives multiscatter energy compensation).
 #include <array>
 #include <cstdint>
@@ -26,8 +28,10 @@ struct BakedEnvironment {
     gl::TextureCube specular;
     std::array<vec4, 9> sh{};  // irradiance coefficients (rgb), environment units before `intensity`
     float shWindow = 0.0f;     // window strength applied (0: none); see windowShIrradiance
+    float shError = 0.0f;      // mean relative irradiance error of the SH against the quadrature cube (shError())
+    gl::TextureCube irradiance;  // empty unless the SH was not accurate enough (or the settings ask for the cube)
     double bakeMs = 0.0;       // CPU wall time of the bake, including the GPU wait
-    std::size_t bytes = 0;     // GPU memory of the two cube maps
+    std::size_t bytes = 0;     // GPU memory of the cube maps
     bool fromCache = false;    // loaded from the disk cache instead of baked
 };
 
@@ -42,9 +46,19 @@ core::Expected<gl::TextureCube> prefilterSpecular(ShaderLibrary& shaders, const 
 std::size_t cubeMapBytes(int size, int levels);
 // Direction through the centre of texel (x, y) of cube face `face` (GL order), as cubemap.glsl's cubeDirection.
 vec3 cubeTexelDirection(int face, int x, int y, int size);
+// Exact solid angle of texel (x, y) of a face (as cubeTexelSolidAngle in cubemap.glsl).
+double cubeTexelSolidAngle(int x, int y, int size);
 // Brute-force reference of one prefiltered texel: quadrature over every texel of a source level (`faces`: six
 // faces, RGBA float, GL order) of the GGX lobe with n = v. Independent of the shader's sampling.
 vec3 referencePrefiltered(const std::vector<float>& faces, int size, const vec3& n, float roughness);
+
+// Irradiance E(n) = sum of L max(0, n.w) dOmega over every texel of `source` mip `level`, as a `size`^2 RGBA16F
+// cube (size a multiple of 8). With `gpuMs`, the wall time from submission to completion.
+core::Expected<gl::TextureCube> bakeIrradianceCube(ShaderLibrary& shaders, const gl::TextureCube& source, int level,
+                                                   int size, double* gpuMs = nullptr);
+// Mean relative error of the luminance of SH irradiance against `faces` (an irradiance cube's six faces, RGBA
+// float, GL order), each texel weighted by its solid angle, i.e. the mean over the sphere of directions.
+float shError(const std::array<vec4, 9>& coefficients, const std::vector<float>& faces, int size);
 
 // RG = (A, B) of the split sum at (n.v, perceptual roughness) texel centres; `size` x `size`, RGBA16F.
 core::Expected<gl::Texture2D> bakeDfgLut(ShaderLibrary& shaders, int size = 64, std::uint32_t samples = 1024);

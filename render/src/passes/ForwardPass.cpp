@@ -31,6 +31,7 @@ enum VariantBit : std::uint32_t {
     kSpecularAa = 1u << 12,
     kShadowMask = 1u << 13,
     kSdfShadows = 1u << 14,
+    kIrradianceCube = 1u << 15,
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
@@ -58,7 +59,8 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kAlphaMask, "ALPHA_MASK"},            {kDebugLambert, "DEBUG_LAMBERT"},
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
         {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"},
-        {kShadowMask, "HAS_SHADOW_MASK"}, {kSdfShadows, "HAS_SDF_SHADOWS"}};
+        {kShadowMask, "HAS_SHADOW_MASK"}, {kSdfShadows, "HAS_SDF_SHADOWS"},
+        {kIrradianceCube, "HAS_IRRADIANCE_CUBE"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -160,6 +162,7 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
     const std::uint32_t aa = ctx.specularAntiAliasing ? kSpecularAa : 0u;
     const std::uint32_t bits = gbuffer ? (variantBits(m, tex, ctx.debugView, ctx.environment) & ~kIbl) | kGBufferVariant | aa
                                        : variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ |
+                                             (ctx.environment && ctx.irradianceCube ? kIrradianceCube : 0u) |
                                              (ctx.clustered ? kClustered : 0u) | aa |
                                              (ctx.shadowMask && !blend ? kShadowMask : 0u) |
                                              (ctx.sdfShadows && !blend ? kSdfShadows : 0u);

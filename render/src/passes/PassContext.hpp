@@ -21,6 +21,7 @@ struct PassContext {
     bool specularAntiAliasing = false;  // SPECULAR_AA variants
     bool shadowMask = false;            // the stencil shadow mask is bound: opaque shading reads it (HAS_SHADOW_MASK)
     bool sdfShadows = false;            // and the SDF shadow visibility (HAS_SDF_SHADOWS)
+    bool irradianceCube = false;        // with environment: diffuse IBL from the irradiance cube (HAS_IRRADIANCE_CUBE)
 };
 
 }  // namespace facet::render

@@ -96,6 +96,7 @@ core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, 
     std::vector<std::string> d = defines(false);
     appendLightKindDefines(lightBits, d);
     if (ctx.environment) d.emplace_back("HAS_IBL");
+    if (ctx.environment && ctx.irradianceCube) d.emplace_back("HAS_IRRADIANCE_CUBE");
     if (ctx.clustered) d.emplace_back("CLUSTERED");
     if (ctx.shadowMask) d.emplace_back("HAS_SHADOW_MASK");
     if (ctx.sdfShadows) d.emplace_back("HAS_SDF_SHADOWS");

@@ -12,9 +12,12 @@
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
+#include "ComputeProbe.hpp"
+#include "FrameUniforms.hpp"
 #include "GlTestContext.hpp"
 #include "RenderScene.hpp"
 #include "TempDir.hpp"
+#include "ibl/BakeCache.hpp"
 #include "ibl/EnvironmentLighting.hpp"
 
 using namespace facet;
@@ -53,10 +56,31 @@ TEST_F(IblTest, DfgTableMatchesAnIndependentReference) {
     }
 }
 
-TEST_F(IblTest, ShIrradianceMatchesBruteForceOnEveryHdrAndIsNeverNegative) {
+namespace {
+// The diffuse irradiance shading reads (environment.glsl's diffuseIrradiance) at `directions`, evaluated on the
+// GPU from `baked`'s SH, or from its irradiance cube where the bake kept one.
+std::vector<vec3> shadedIrradiance(const render::ibl::BakedEnvironment& baked, const std::vector<vec3>& directions) {
+    render::EnvironmentUniforms uniforms{};
+    std::copy(baked.sh.begin(), baked.sh.end(), uniforms.sh);
+    auto block = render::gl::Buffer::create(sizeof uniforms, &uniforms, false);
+    render::gl::bindUniformBuffer(render::kEnvironmentUniformBinding, block);
+    std::vector<std::string> defines;
+    if (baked.irradiance) {
+        render::gl::bindTexture(render::kIrradianceEnvironmentUnit, baked.irradiance);
+        defines.emplace_back("HAS_IRRADIANCE_CUBE");
+    }
+    std::vector<vec4> in;
+    for (const vec3& d : directions) in.emplace_back(d, 0.0f);
+    std::vector<vec3> out;
+    for (const vec4& e : test::runComputeProbe("debug/irradiance_probe.comp", in, 1, defines)) out.emplace_back(e);
+    return out;
+}
+}  // namespace
+
+TEST_F(IblTest, DiffuseIrradianceMatchesBruteForceOnEveryHdrAndIsNeverNegative) {
     const fs::path dir = fs::path(FACET_SHARED_ASSETS_DIR) / "hdri";
     const std::vector<vec3> normals = fibonacciSphere(256);
-    std::size_t environments = 0;
+    std::size_t environments = 0, keptCube = 0;
     for (const auto& entry : fs::directory_iterator(dir)) {
         if (entry.path().extension() != ".hdr") continue;
         SCOPED_TRACE(entry.path().filename().string());
@@ -85,8 +109,8 @@ TEST_F(IblTest, ShIrradianceMatchesBruteForceOnEveryHdrAndIsNeverNegative) {
                 dirs[std::size_t(y) * w + x] = vec3(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
             }
         }
-        // The exact band-2 projection of the same image in double precision: separates what 9 coefficients cannot
-        // represent (the band limit) from the error the GPU bake adds.
+        // The exact band-2 projection of the same image in double precision: what 9 coefficients can represent
+        // at best (their band limit), apart from the error the GPU bake adds.
         std::array<glm::dvec3, 9> exact{};
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
@@ -99,9 +123,12 @@ TEST_F(IblTest, ShIrradianceMatchesBruteForceOnEveryHdrAndIsNeverNegative) {
         std::array<vec4, 9> exactIrradiance{};
         for (int k = 0; k < 9; ++k) exactIrradiance[std::size_t(k)] = vec4(vec3(exact[std::size_t(k)]), 0.0f);
         render::ibl::windowShIrradiance(exactIrradiance);
-        double sumRel = 0.0, worstRel = 0.0, sumAbs = 0.0, sumWant = 0.0, sumExactRel = 0.0, sumBakeVsExact = 0.0;
+        const std::vector<vec3> shaded = shadedIrradiance(*baked, normals);
+        ASSERT_EQ(shaded.size(), normals.size());
+        double sumShaded = 0.0, worstShaded = 0.0, sumSh = 0.0, sumBand = 0.0, sumBakeVsExact = 0.0, sumWant = 0.0;
         float lowest = std::numeric_limits<float>::max();
-        for (const vec3& n : normals) {
+        for (std::size_t j = 0; j < normals.size(); ++j) {
+            const vec3& n = normals[j];
             glm::dvec3 e(0.0);
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x) {
@@ -111,38 +138,82 @@ TEST_F(IblTest, ShIrradianceMatchesBruteForceOnEveryHdrAndIsNeverNegative) {
                     const float* px = &t->pixelsFloat[i * 4];
                     e += glm::dvec3(px[0], px[1], px[2]) * double(c * solidAngle[std::size_t(y)]);
                 }
-            const vec3 sh = render::ibl::evaluateShIrradiance(baked->sh, n);
-            lowest = std::min({lowest, sh.r, sh.g, sh.b});
-            const double want = luminance(vec3(e)), got = luminance(sh);
-            const double rel = std::abs(got - want) / want;
-            sumRel += rel;
-            const double exactGot = luminance(render::ibl::evaluateShIrradiance(exactIrradiance, n));
-            sumExactRel += std::abs(exactGot - want) / want;
-            sumBakeVsExact += std::abs(got - exactGot);
-            sumAbs += std::abs(got - want);
+            const double want = luminance(vec3(e));
+            lowest = std::min({lowest, shaded[j].r, shaded[j].g, shaded[j].b});
+            const double rel = std::abs(luminance(shaded[j]) - want) / want;
+            sumShaded += rel;
+            worstShaded = std::max(worstShaded, rel);
+            const double sh = luminance(glm::max(render::ibl::evaluateShIrradiance(baked->sh, n), vec3(0.0f)));
+            const double band = luminance(glm::max(render::ibl::evaluateShIrradiance(exactIrradiance, n), vec3(0.0f)));
+            sumSh += std::abs(sh - want) / want;
+            sumBand += std::abs(band - want) / want;
+            sumBakeVsExact += std::abs(sh - band);
             sumWant += want;
-            worstRel = std::max(worstRel, rel);
         }
-        const double meanRel = sumRel / double(normals.size());
-        const double normalised = sumAbs / sumWant;
-        const double bandLimit = sumExactRel / double(normals.size());
-        const double bakeError = sumBakeVsExact / sumWant;
-        std::printf("%s: SH irradiance vs brute force over %zu normals: mean relative error %.2f%% (exact band-2 "
-                    "projection: %.2f%%), worst %.2f%%, mean error / mean irradiance %.2f%%; GPU bake vs exact "
-                    "projection %.2f%% of mean irradiance; window %.4f; bake %.1f ms\n",
-                    entry.path().filename().c_str(), normals.size(), meanRel * 100.0, bandLimit * 100.0,
-                    worstRel * 100.0, normalised * 100.0, bakeError * 100.0, baked->shWindow, baked->bakeMs);
-        // The bake must add (almost) nothing to what 9 coefficients can represent ...
-        EXPECT_LE(bakeError, 0.005);
-        EXPECT_LE(meanRel, bandLimit + 0.0025);
-        // ... and where the band limit allows it, the issue's bound holds (see the issue note for the others).
-        if (bandLimit <= 0.0175) {
-            EXPECT_LE(meanRel, 0.02);
-        }
-        EXPECT_GE(lowest, 0.0f) << "windowing keeps irradiance non-negative";
+        const double count = double(normals.size());
+        const double meanShaded = sumShaded / count, meanSh = sumSh / count, bandLimit = sumBand / count;
+        std::printf("%s: diffuse irradiance as shaded (%s) vs brute force over %zu normals: mean relative error %.2f%%, "
+                    "worst %.2f%%. SH: %.2f%% (exact band-2 projection %.2f%%; GPU projection vs exact %.2f%% of mean "
+                    "irradiance; the bake's estimate against its cube %.2f%%); window %.4f; bake %.1f ms\n",
+                    entry.path().filename().c_str(), baked->irradiance ? "irradiance cube" : "SH", normals.size(),
+                    meanShaded * 100.0, worstShaded * 100.0, meanSh * 100.0, bandLimit * 100.0,
+                    sumBakeVsExact / sumWant * 100.0, baked->shError * 100.0, baked->shWindow, baked->bakeMs);
+        EXPECT_LE(meanShaded, 0.02) << "the issue's bound, for what shading reads";
+        EXPECT_GE(lowest, 0.0f) << "irradiance is never negative";
+        // The SH bake adds (almost) nothing to what 9 coefficients can represent ...
+        EXPECT_LE(sumBakeVsExact / sumWant, 0.005);
+        EXPECT_LE(meanSh, bandLimit + 0.0025);
+        // ... and the bake's own estimate of the SH error (against its cube) is what decides: close to the truth.
+        EXPECT_NEAR(baked->shError, meanSh, 0.25 * meanSh + 0.002);
+        EXPECT_EQ(bool(baked->irradiance), baked->shError > render::IblSettings{}.shMaxError);
+        if (baked->irradiance) ++keptCube;
         ++environments;
     }
     EXPECT_EQ(environments, 4u);
+    EXPECT_GE(keptCube, 1u) << "studio_small_03's softboxes are beyond 9 coefficients";
+}
+
+TEST_F(IblTest, SmoothEnvironmentsKeepOnlyTheShAndTheCubeIsOptional) {
+    // A sky without a sun: its irradiance is smooth, 9 coefficients represent it and no cube memory is kept.
+    content::AssetCache assets;
+    render::ShaderLibrary shaders;
+    render::RenderEnvironment sky;
+    sky.zenith = vec3(0.2f, 0.4f, 1.0f);
+    sky.horizon = vec3(0.8f, 0.9f, 1.0f);
+    sky.ground = vec3(0.3f, 0.25f, 0.2f);
+    sky.sunRadiance = 0.0f;
+    auto smooth = render::ibl::bakeEnvironment(sky, assets, shaders);
+    ASSERT_TRUE(smooth) << smooth.error().toString();
+    std::printf("sunless sky: SH error against the quadrature cube %.3f%%\n", smooth->shError * 100.0);
+    EXPECT_LT(smooth->shError, 0.015f);
+    EXPECT_FALSE(smooth->irradiance);
+    // Forcing either representation: SH never bakes the cube; Cube keeps it and shading reads it, which then
+    // agrees with the SH to their (small) difference on this sky.
+    render::IblSettings shOnly, cubeOnly;
+    shOnly.diffuse = render::DiffuseIrradiance::SphericalHarmonics;
+    cubeOnly.diffuse = render::DiffuseIrradiance::Cube;
+    auto sh = render::ibl::bakeEnvironment(sky, assets, shaders, shOnly);
+    auto cube = render::ibl::bakeEnvironment(sky, assets, shaders, cubeOnly);
+    ASSERT_TRUE(sh && cube);
+    EXPECT_FALSE(sh->irradiance);
+    ASSERT_TRUE(cube->irradiance);
+    EXPECT_EQ(cube->bytes, smooth->bytes + render::ibl::cubeMapBytes(cubeOnly.irradianceSize, 1));
+    const std::vector<vec3> normals = fibonacciSphere(64);
+    const std::vector<vec3> fromSh = shadedIrradiance(*sh, normals), fromCube = shadedIrradiance(*cube, normals);
+    ASSERT_EQ(fromSh.size(), fromCube.size());
+    double sumRel = 0.0;
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+        const double rel = std::abs(luminance(fromCube[i]) - luminance(fromSh[i])) / luminance(fromCube[i]);
+        EXPECT_LE(rel, 0.05) << "direction " << i;
+        sumRel += rel;
+    }
+    EXPECT_NEAR(sumRel / double(normals.size()), smooth->shError, 0.002) << "what the bake estimated";
+    // A size that is not a multiple of 8 is refused with the setting's name, not rendered wrong.
+    render::IblSettings bad = cubeOnly;
+    bad.irradianceSize = 12;
+    auto refused = render::ibl::bakeEnvironment(sky, assets, shaders, bad);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().toString().find("irradianceSize"), std::string::npos);
 }
 
 TEST_F(IblTest, WindowingRemovesNegativeIrradianceFromASun) {
@@ -219,6 +290,81 @@ TEST_F(IblTest, WhiteFurnaceMetalSpheresReflectAllEnergyAtEveryRoughness) {
     }
 }
 
+namespace {
+// A rough white mesh sphere (left) and SDF sphere (right) under `env` (optionally a map loaded by `setup`), HDR.
+content::ImageRgbaF renderDiffuseSpheres(const ecs::Environment& env, render::RendererSettings settings,
+                                         const std::filesystem::path& map = {}) {
+    runtime::Engine engine;
+    auto& r = engine.registry();
+    const ecs::Entity camera = r.create();
+    r.emplace<ecs::Transform>(camera, ecs::Transform{vec3(0, 0, 4)});
+    r.emplace<ecs::Camera>(camera, ecs::Camera{0.8f, 0.1f});
+    ecs::Material m;
+    m.baseColorFactor = vec4(1.0f);
+    m.metallic = 0.0f;
+    m.roughness = 1.0f;
+    const ecs::Entity mesh = r.create();
+    r.emplace<ecs::Transform>(mesh, ecs::Transform{vec3(-1.1f, 0, 0)});
+    r.emplace<ecs::MeshRenderer>(mesh, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:sphere", {})});
+    r.emplace<ecs::Material>(mesh, m);
+    const ecs::Entity sdf = r.create();
+    r.emplace<ecs::Transform>(sdf, ecs::Transform{vec3(1.1f, 0, 0)});
+    ecs::SdfShape sphere;
+    sphere.size = vec3(1.0f);
+    r.emplace<ecs::SdfShape>(sdf, sphere);
+    r.emplace<ecs::Material>(sdf, m);
+    ecs::Environment e = env;
+    if (!map.empty()) {
+        auto handle = engine.assets().loadTexture(map.filename().string(), map.parent_path(), content::ColorSpace::Linear);
+        EXPECT_TRUE(handle);
+        if (handle) e.map = *handle;
+    }
+    r.emplace<ecs::Environment>(r.create(), e);
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    options.ev100Override = 0.0f;
+    return test::renderScene(engine, settings, options).hdr;
+}
+
+// Mean relative difference of the green channel over pixels where `a` is lit (the spheres; the background is
+// the environment itself in both).
+double meanRelativeDifference(const content::ImageRgbaF& a, const content::ImageRgbaF& b) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 1; i < a.pixels.size() && i < b.pixels.size(); i += 4) {
+        if (!(a.pixels[i] > 1e-4f)) continue;
+        sum += std::abs(double(a.pixels[i]) - double(b.pixels[i])) / double(a.pixels[i]);
+        ++n;
+    }
+    return n ? sum / double(n) : 1.0;
+}
+}  // namespace
+
+TEST_F(IblTest, EveryPathShadesWithTheIrradianceCubeTheBakeKept) {
+    // On a smooth (sunless) sky the cube and the SH agree, so a cube that shading did not read (unbound unit,
+    // missing variant) would show; on studio_small_03 they must not agree, and Automatic must be the cube.
+    ecs::Environment smooth;
+    smooth.sunRadiance = 0.0f;
+    const fs::path studio = fs::path(FACET_SHARED_ASSETS_DIR) / "hdri" / "studio_small_03_1k.hdr";
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        render::RendererSettings sh = test::sized(96, 48, path), cube = sh, automatic = sh;
+        sh.ibl.diffuse = render::DiffuseIrradiance::SphericalHarmonics;
+        cube.ibl.diffuse = render::DiffuseIrradiance::Cube;
+        const double smoothDiff = meanRelativeDifference(renderDiffuseSpheres(smooth, cube), renderDiffuseSpheres(smooth, sh));
+        const content::ImageRgbaF studioCube = renderDiffuseSpheres({}, cube, studio);
+        std::printf("path %d: cube vs SH on a sunless sky, mean relative difference over lit pixels %.2f%%\n", int(path),
+                    smoothDiff * 100.0);
+        EXPECT_LT(smoothDiff, 0.01);
+        EXPECT_EQ(renderDiffuseSpheres({}, automatic, studio).pixels, studioCube.pixels) << "Automatic keeps the cube for the studio";
+        if (path == render::RenderPath::Forward) {
+            const double studioDiff = meanRelativeDifference(studioCube, renderDiffuseSpheres({}, sh, studio));
+            std::printf("studio_small_03: cube vs SH %.1f%%\n", studioDiff * 100.0);
+            EXPECT_GT(studioDiff, 0.05);
+        }
+    }
+}
+
 TEST_F(IblTest, SecondStartLoadsTheBakeFromTheDiskCache) {
     test::TempDir dir;
     auto renderOnce = [&](bool expectCached) {
@@ -240,4 +386,31 @@ TEST_F(IblTest, SecondStartLoadsTheBakeFromTheDiskCache) {
     fs::resize_file(file, fs::file_size(file) / 2);
     renderOnce(false);
     renderOnce(true);
+}
+
+TEST_F(IblTest, TheDiskCacheKeepsTheIrradianceCube) {
+    test::TempDir dir;
+    content::AssetCache assets;
+    const fs::path hdri = fs::path(FACET_SHARED_ASSETS_DIR) / "hdri";
+    auto map = assets.loadTexture("studio_small_03_1k.hdr", hdri, content::ColorSpace::Linear);
+    ASSERT_TRUE(map);
+    render::RenderEnvironment env;
+    env.map = *map;
+    render::ShaderLibrary shaders;
+    const render::IblSettings settings;
+    auto baked = render::ibl::bakeEnvironment(env, assets, shaders, settings);
+    ASSERT_TRUE(baked && baked->irradiance);
+    const std::uint64_t key = render::ibl::bakeKey(env, assets, settings);
+    const fs::path file = render::ibl::bakeCachePath(dir.path(), key);
+    ASSERT_TRUE(render::ibl::storeBake(file, key, *baked));
+    auto loaded = render::ibl::loadBake(file, key, settings);
+    ASSERT_TRUE(loaded && loaded->irradiance);
+    EXPECT_EQ(loaded->shError, baked->shError);
+    EXPECT_EQ(loaded->bytes, baked->bytes);
+    EXPECT_EQ(loaded->irradiance.readRgbaF(0), baked->irradiance.readRgbaF(0)) << "half floats round-trip exactly";
+    // Another cube size is another key, and a file of the old size is not taken for it.
+    render::IblSettings other = settings;
+    other.irradianceSize = 16;
+    EXPECT_NE(render::ibl::bakeKey(env, assets, other), key);
+    EXPECT_FALSE(render::ibl::loadBake(file, key, other));
 }

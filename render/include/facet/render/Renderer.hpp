@@ -107,6 +107,10 @@ struct FrameStats {
     std::size_t shaderVariants = 0;  // compiled so far
     double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting (or loaded it)
     bool environmentFromCache = false;  // that frame loaded the bake from the disk cache
+    // The environment's diffuse light: true when shading reads the irradiance cube (the SH were off by more
+    // than IblSettings::shMaxError), and that SH error (mean relative, against the cube); 0 without environment.
+    bool environmentIrradianceCube = false;
+    float environmentShError = 0.0f;
     // Clustered light culling (zero on the forward path). With blocking GPU timings these are this frame's;
     // otherwise the previous frame's.
     std::uint32_t clusters = 0;
