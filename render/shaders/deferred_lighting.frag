@@ -26,10 +26,7 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(uGDepth, pixel, 0).r;
     if (depth <= 0.0) discard;  // reversed-Z: 0 is the cleared far value
-    // Reversed-Z infinite perspective: depth = near / distance along -Z, near = projection[3][2].
-    float distance = uProjection[3][2] / depth;
-    vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uGDepth, 0)) * 2.0 - 1.0;
-    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
+    vec3 viewPosition = surfacePoint(pixel, vec2(textureSize(uGDepth, 0)), depth);
     vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
     vec3 baseColor = texelFetch(uGBaseColor, pixel, 0).rgb;
     vec3 n = octDecode(texelFetch(uGNormal, pixel, 0).rg);

@@ -61,6 +61,9 @@ int clampDimension(int v) { return std::clamp(v, 1, content::kMaxImageDimension)
 }  // namespace
 
 core::Expected<std::unique_ptr<Renderer>> Renderer::create(const RendererSettings& settings) {
+    const ClusterSettings& c = settings.clusters;
+    if (c.surfaceTileSize != 0 && c.surfaceTileSize != 8 && c.surfaceTileSize != 16)
+        return core::fail("", "RendererSettings/clusters/surfaceTileSize", "expected 0, 8 or 16, got " + std::to_string(c.surfaceTileSize));
     auto impl = std::make_unique<Impl>();
     impl->settings = settings;
     impl->settings.width = clampDimension(settings.width);
@@ -190,6 +193,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     s.forward.prepare(world);
     const bool sdf = s.sdf.active();
     if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
+    const bool surfaceLists = clustered && s.clusters.surfaceLists();
+    ctx.surfaceLists = surfaceLists;
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
     s.timers.setEnabled(timed);
     s.timers.beginFrame(s.frame);
@@ -235,6 +240,18 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
             s.clusters.bind();
         });
     }
+    // Surface light lists, once the opaque depth they are built from exists (buffers: a side effect).
+    auto addSurfaceCulling = [&] {
+        frameGraph.addPass("surface light culling",
+                           [&](graph::PassBuilder& b) {
+                               b.read(depth);
+                               b.sideEffect();
+                           },
+                           [&](const graph::PassResources&) {
+                               if (auto r = s.clusters.cullSurfaces(s.shaders, s.targets.depth); !r) failure = r;
+                               s.clusters.bind();
+                           });
+    };
     if (deferred) {
         // G-buffer, 12 bytes per pixel of colour (docs/architecture.md): transient, pooled across frames.
         const int w = s.targets.width, h = s.targets.height;
@@ -266,6 +283,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                    if (auto e = s.sdf.march(ctx, world, s.settings.sdf, true, *r.framebuffer()); !e) failure = e;
                                });
         }
+        if (surfaceLists) addSurfaceCulling();  // after the SDFs: the lighting pass shades their pixels too
         if (shadowed) addShadowPass(sdf ? g2 : kNoResource, sdf ? g1 : kNoResource, true);
         frameGraph.addPass("deferred lighting",
                            [&](graph::PassBuilder& b) {
@@ -282,11 +300,14 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
                                if (auto e = s.deferredLighting.execute(ctx, g, s.forward.lightBits()); !e) failure = e;
                            });
     } else {
-        // Shadow volumes need depth before shading: shadowed frames always lay it down first.
-        const bool prepass = s.settings.depthPrepass || shadowed;
+        // Shadow volumes and surface light lists need depth before shading: such frames always lay it down first.
+        const bool prepass = s.settings.depthPrepass || shadowed || surfaceLists;
         if (prepass)
             frameGraph.addPass("depth prepass", [&](graph::PassBuilder& b) { b.writeDepth(depth); },
                                [&](const graph::PassResources& r) { s.forward.drawDepthOnly(world, ctx, *r.framebuffer()); });
+        // Before the SDF march writes its depth: the lists then hold the meshes' points only (SDF shading and
+        // transparent surfaces use the froxel lists).
+        if (surfaceLists) addSurfaceCulling();
         // SDFs: traced once depth holds the meshes (after the prepass, else after the opaque pass), writing their
         // depth and root ids; shaded after the opaque pass, with the shadow mask when there is one.
         graph::ResourceId sdfIds = 0, sdfNormals = 0;
@@ -386,10 +407,14 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
             stats.clusterEntries = c.listedEntries;
             stats.clusterDroppedEntries = c.droppedEntries;
             stats.clustersOverflowing = c.overflowingClusters;
+            stats.surfaceTiles = s.clusters.surfaceLists() ? s.clusters.grid().surfaceTileCount() : 0;
+            stats.surfaceEntries = c.listedSurfaceEntries;
+            stats.surfaceFallbackTiles = c.surfaceTilesPastCapacity + c.surfaceTilesPastPool;
             if (c.droppedEntries && !s.reportedOverflow) {
                 core::logWarning(std::to_string(c.overflowingClusters) + " clusters hold more than " +
-                                 std::to_string(s.settings.clusters.maxLightsPerCluster) + " lights; " +
-                                 std::to_string(c.droppedEntries) + " light entries were not shaded (raise the capacity)");
+                                 std::to_string(s.settings.clusters.maxLightsPerCluster) + " lights or found the index pool full; " +
+                                 std::to_string(c.droppedEntries) +
+                                 " light entries were not shaded (the pool grows for the next frame; raise the capacity if it persists)");
                 s.reportedOverflow = true;
             }
         }
@@ -421,6 +446,11 @@ LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world)
     const auto lists = clusters::cullOnCpu(grid, world.camera, world.lights, sets);
     const std::vector<float> depth = t.depth.readDepth();
     const bool clustered = s.settings.path != RenderPath::Forward;
+    // Opaque pixels on clustered paths loop over their tile's surface list when the frame had them.
+    const int surfaceTile = clustered ? grid.surfaceTile : 0;
+    const auto surfaceLists = surfaceTile > 0 ? clusters::cullSurfacesOnCpu(grid, surfaceTile, world.camera, world.lights, lists, depth)
+                                              : std::vector<std::vector<std::uint32_t>>{};
+    const std::size_t surfaceTilesX = grid.surfaceTilesX;
     LightEvaluationStats out;
     double evaluated = 0.0, exact = 0.0;
     for (int y = 0; y < t.height; ++y)
@@ -434,8 +464,13 @@ LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world)
             std::size_t reaching = sets.global.size();
             for (std::uint32_t i : list) reaching += clusters::lightReaches(world.lights[i], world.camera.view, p);
             exact += double(reaching);
-            evaluated += clustered ? double(std::min<std::size_t>(list.size(), grid.maxPerCluster) + sets.global.size())
-                                   : double(world.lights.size());
+            const std::size_t froxel = std::min<std::size_t>(list.size(), grid.maxPerCluster);
+            std::size_t listed = froxel;  // also for tiles that fell back to their froxel lists
+            if (surfaceTile > 0) {
+                const auto& tileList = surfaceLists[std::size_t(y / surfaceTile) * surfaceTilesX + std::size_t(x / surfaceTile)];
+                if (tileList.size() != 1 || tileList.front() != clusters::kSurfaceFallback) listed = tileList.size();
+            }
+            evaluated += clustered ? double(listed + sets.global.size()) : double(world.lights.size());
             ++out.pixels;
         }
     if (out.pixels) {
@@ -454,6 +489,12 @@ std::vector<std::uint32_t> Renderer::readShadowMask(int layer) const {
     for (int y = 0; y < h; ++y)
         std::copy_n(&bottomUp[std::size_t(h - 1 - y) * std::size_t(w)], w, &out[std::size_t(y) * std::size_t(w)]);
     return out;
+}
+
+std::vector<std::vector<std::uint32_t>> Renderer::readSurfaceLightLists() const {
+    const Impl& s = *impl_;
+    if (s.settings.path == RenderPath::Forward || !s.clusters.surfaceLists()) return {};
+    return s.clusters.readSurfaceLists();
 }
 
 std::vector<float> Renderer::readDepth() const {

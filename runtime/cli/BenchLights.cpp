@@ -16,13 +16,14 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: facet bench lights [--size WxH] [--lights N,N,...] [--frames N] [--paths P,P,...] [--tiles T,T,...]\n"
-    "                          [--slices S,S,...]\n"
+    "                          [--slices S,S,...] [--surface-tiles T,T,...]\n"
     "Renders runtime::buildLightField (40 boxes on a 40 m ground, N point and spot lights whose range shrinks as\n"
     "sqrt(1024 / N)) on each path (forward, forward_plus, deferred) and prints the GPU time per frame (mean of\n"
     "frames 2..N, GL timer queries), the light-culling share, and light evaluations per covered pixel against the\n"
     "exact count (lights whose range and cone contain the pixel's surface point).\n"
     "--prepass adds the depth prepass on the forward paths.\n"
-    "--tiles and --slices sweep the cluster grid (tile size in pixels, depth slices) for the clustered paths.\n"
+    "--tiles and --slices sweep the cluster grid (tile size in pixels, depth slices) for the clustered paths,\n"
+    "--surface-tiles the surface light lists' tile size (8, 16; 0: off, opaque shading reads the froxel lists).\n"
     "Defaults: --size 1280x720 --lights 1024,16384 --frames 3 --paths forward,forward_plus,deferred, and the\n"
     "renderer's default grid.\n";
 
@@ -40,7 +41,7 @@ int runBenchLights(const std::vector<std::string>& args) {
     std::vector<int> counts{1024, 16384};
     const render::ClusterSettings defaults;
     bool prepass = false;
-    std::vector<int> tiles{defaults.tileSize}, slices{defaults.slices};
+    std::vector<int> tiles{defaults.tileSize}, slices{defaults.slices}, surfaceTiles{defaults.surfaceTileSize};
     std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred};
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -62,13 +63,14 @@ int runBenchLights(const std::vector<std::string>& args) {
             }
         } else if (a == "--frames" && hasValue) {
             if (!parseIntOption(a, args[++i], 2, 1000, frames)) return 2;
-        } else if ((a == "--tiles" || a == "--slices") && hasValue) {
-            std::vector<int>& out = a == "--tiles" ? tiles : slices;
+        } else if ((a == "--tiles" || a == "--slices" || a == "--surface-tiles") && hasValue) {
+            std::vector<int>& out = a == "--tiles" ? tiles : a == "--slices" ? slices : surfaceTiles;
             out.clear();
+            const int lowest = a == "--surface-tiles" ? 0 : 1;
             for (const std::string& c : splitList(args[++i])) {
                 const int n = std::atoi(c.c_str());
-                if (n < 1 || n > 512) {
-                    std::fprintf(stderr, "facet: error: %s: expected values from 1 to 512, got '%s'\n", a.c_str(), c.c_str());
+                if (n < lowest || n > 512) {
+                    std::fprintf(stderr, "facet: error: %s: expected values from %d to 512, got '%s'\n", a.c_str(), lowest, c.c_str());
                     return 2;
                 }
                 out.push_back(n);
@@ -95,20 +97,21 @@ int runBenchLights(const std::vector<std::string>& args) {
     const auto info = render::gl::queryContextInfo();
     std::printf("facet bench lights: %dx%d, %d frames, depth prepass %s, GL renderer %s\n", width, height, frames,
                 prepass ? "on" : "off", info.renderer.c_str());
-    std::printf("%8s  %-13s %5s %6s %12s %12s %14s %14s %10s\n", "lights", "path", "tile", "slices", "gpu ms/frame",
-                "culling ms", "evals/pixel", "exact/pixel", "evals/exact");
+    std::printf("%8s  %-13s %5s %6s %7s %12s %12s %12s %14s %14s %10s\n", "lights", "path", "tile", "slices", "surface",
+                "gpu ms/frame", "culling ms", "surface ms", "evals/pixel", "exact/pixel", "evals/exact");
     struct Config {
         render::RenderPath path;
-        int tile, slices;
+        int tile, slices, surfaceTile;
     };
     std::vector<Config> configs;
     for (render::RenderPath path : paths) {
         if (path == render::RenderPath::Forward) {
-            configs.push_back({path, 0, 0});
+            configs.push_back({path, 0, 0, 0});
             continue;
         }
         for (int t : tiles)
-            for (int s : slices) configs.push_back({path, t, s});
+            for (int s : slices)
+                for (int st : surfaceTiles) configs.push_back({path, t, s, st});
     }
     for (int count : counts) {
         double forwardMs = 0.0;
@@ -124,6 +127,7 @@ int runBenchLights(const std::vector<std::string>& args) {
             if (config.tile) {
                 settings.clusters.tileSize = config.tile;
                 settings.clusters.slices = config.slices;
+                settings.clusters.surfaceTileSize = config.surfaceTile;
             }
             auto renderer = render::Renderer::create(settings);
             if (!renderer) {
@@ -137,7 +141,7 @@ int runBenchLights(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
                 return 1;
             }
-            double gpu = 0.0, culling = 0.0;
+            double gpu = 0.0, culling = 0.0, surface = 0.0;
             int measured = 0;
             for (std::size_t f = 1; f < result->frames.size(); ++f) {
                 double frame = 0.0;
@@ -146,6 +150,7 @@ int runBenchLights(const std::vector<std::string>& args) {
                     if (p.gpuMs < 0.0) complete = false;
                     frame += p.gpuMs;
                     if (p.name == "light culling") culling += p.gpuMs;
+                    if (p.name == "surface light culling") surface += p.gpuMs;
                 }
                 if (!complete) continue;
                 gpu += frame;
@@ -153,13 +158,14 @@ int runBenchLights(const std::vector<std::string>& args) {
             }
             gpu /= std::max(measured, 1);
             culling /= std::max(measured, 1);
+            surface /= std::max(measured, 1);
             render::ExtractSettings es;
             es.aspect = float(width) / float(height);
             const render::LightEvaluationStats ev = (*renderer)->measureLightEvaluations(render::extractRenderWorld(engine.registry(), es));
             const char* name = path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
             if (path == render::RenderPath::Forward) forwardMs = gpu;
-            std::printf("%8d  %-13s %5d %6d %12.2f %12.2f %14.1f %14.2f %10.2f", count, name, config.tile, config.slices, gpu,
-                        culling, ev.evaluatedPerPixel, ev.exactPerPixel, ev.evaluatedPerPixel / std::max(ev.exactPerPixel, 1e-9));
+            std::printf("%8d  %-13s %5d %6d %7d %12.2f %12.2f %12.2f %14.1f %14.2f %10.2f", count, name, config.tile, config.slices,
+                        config.surfaceTile, gpu, culling, surface, ev.evaluatedPerPixel, ev.exactPerPixel, ev.evaluatedPerPixel / std::max(ev.exactPerPixel, 1e-9));
             if (path != render::RenderPath::Forward && forwardMs > 0.0) std::printf("   %.1fx faster than forward", forwardMs / gpu);
             const render::FrameStats& last = result->frames.back();
             if (last.clusterDroppedEntries) std::printf("   (%u cluster entries over capacity)", last.clusterDroppedEntries);

@@ -260,6 +260,9 @@ int runRender(const std::vector<std::string>& args) {
         if (last.clusters)
             std::printf("clusters: %u | light entries %u | overflowing clusters %u | entries dropped %u\n", last.clusters,
                         last.clusterEntries, last.clustersOverflowing, last.clusterDroppedEntries);
+        if (last.surfaceTiles)
+            std::printf("surface light lists: %u tiles | light entries %u | tiles shaded from froxel lists instead %u\n",
+                        last.surfaceTiles, last.surfaceEntries, last.surfaceFallbackTiles);
         std::printf("shader variants compiled: %zu\n", last.shaderVariants);
     }
     std::printf("wrote %s\n", options->output.c_str());

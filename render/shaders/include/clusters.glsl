@@ -3,6 +3,7 @@ layout(std140, binding = 2) uniform ClusterData {
     uvec4 uClusterGrid;    // tiles x, tiles y, slices, list capacity per cluster
     vec4 uClusterParams;   // near, far, slices / log(far / near), tile size in pixels
     uvec4 uClusterLights;  // x: global light count, y: ranged light count, z: index pool capacity
+    uvec4 uSurfaceTiles;   // surface light lists (surface_cull.comp): x: tiles per row, y: tile size (0: none)
 };
 
 // Each cluster's lights are a range (offset, count) of one shared index pool, so memory follows the lights
@@ -23,4 +24,26 @@ uint clusterOf(vec2 fragCoord, float viewDistance) {
     float s = log(max(viewDistance, uClusterParams.x) / uClusterParams.x) * uClusterParams.z;
     uint slice = min(uint(max(s, 0.0)), uClusterGrid.z - 1u);
     return (slice * uClusterGrid.y + tile.y) * uClusterGrid.x + tile.x;
+}
+
+// Surface light lists (surface_cull.comp): per screen tile, the lights reaching one of its opaque surface points.
+// A tile whose range count is SURFACE_FALLBACK had more candidates than the culling holds (or the pool was
+// full): its pixels use their froxel lists.
+const uint SURFACE_FALLBACK = 0xffffffffu;
+#ifdef SURFACE_LISTS
+layout(std430, binding = 10) readonly buffer SurfaceRanges { uvec2 surfaceRanges[]; };
+layout(std430, binding = 11) readonly buffer SurfaceIndices { uint surfaceIndices[]; };
+
+uint surfaceTileOf(vec2 fragCoord) {
+    uvec2 tile = uvec2(fragCoord) / uSurfaceTiles.y;
+    return tile.y * uSurfaceTiles.x + tile.x;
+}
+#endif
+
+// View-space surface point of a pixel of a `size` target from reversed-Z infinite depth (> 0): depth = near /
+// distance along -Z, near = projection[3][2] (as render/src/clusters/ClusterGrid.hpp's surfacePoint).
+vec3 surfacePoint(ivec2 pixel, vec2 size, float depth) {
+    float distance = uProjection[3][2] / depth;
+    vec2 ndc = (vec2(pixel) + 0.5) / size * 2.0 - 1.0;
+    return vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
 }

@@ -17,7 +17,15 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     vec3 energyCompensation = 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
 
     vec3 radiance = vec3(0.0);
-#ifdef CLUSTERED
+#if defined(CLUSTERED) && defined(SURFACE_LISTS)
+    // The lights reaching some surface point of this pixel's tile (opaque surfaces), then the unlimited ones;
+    // the froxel's lights where the tile fell back to them.
+    uvec2 clusterRange = surfaceRanges[surfaceTileOf(fragCoord)];
+    bool froxels = clusterRange.y == SURFACE_FALLBACK;
+    if (froxels) clusterRange = clusterRanges[clusterOf(fragCoord, -(uView * vec4(P, 1.0)).z)];
+    uint clusterCount = clusterRange.y;
+    uint lightCount = clusterCount + uClusterLights.x;
+#elif defined(CLUSTERED)
     // The lights listed for this point's cluster, then the unlimited ones.
     uint cluster = clusterOf(fragCoord, -(uView * vec4(P, 1.0)).z);
     uvec2 clusterRange = clusterRanges[cluster];
@@ -27,7 +35,10 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     uint lightCount = uCounts.x;
 #endif
     for (uint k = 0u; k < lightCount; ++k) {
-#ifdef CLUSTERED
+#if defined(CLUSTERED) && defined(SURFACE_LISTS)
+        uint i = k < clusterCount ? (froxels ? clusterIndices[clusterRange.x + k] : surfaceIndices[clusterRange.x + k])
+                                  : globalLights[k - clusterCount];
+#elif defined(CLUSTERED)
         uint i = k < clusterCount ? clusterIndices[clusterRange.x + k] : globalLights[k - clusterCount];
 #else
         uint i = k;

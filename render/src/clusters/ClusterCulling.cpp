@@ -8,12 +8,15 @@ namespace {
 struct ClusterUniforms {
     glm::uvec4 grid;    // tiles x, tiles y, slices, capacity
     vec4 params;        // near, far, slices / log(far / near), tile size
-    glm::uvec4 lights;  // global count, ranged count
+    glm::uvec4 lights;  // global count, ranged count, pool capacity
+    glm::uvec4 surface; // surface tiles per row, surface tile size (0: no surface lists)
 };
-static_assert(sizeof(ClusterUniforms) == 48);
+static_assert(sizeof(ClusterUniforms) == 64);
 
 constexpr std::uint32_t kClusterUniformBinding = 2;
 constexpr std::uint32_t kCountsBinding = 1, kIndicesBinding = 2, kGlobalBinding = 3, kRangedBinding = 4, kStatsBinding = 5;
+constexpr std::uint32_t kSurfaceRangesBinding = 10, kSurfaceIndicesBinding = 11, kSurfaceStatsBinding = 12;
+constexpr std::uint32_t kDepthUnit = 11;
 
 // Grows `buffer` to hold `bytes` (never shrinks within a run, so steady frames allocate nothing).
 void ensure(gl::Buffer& buffer, std::size_t bytes) {
@@ -31,7 +34,8 @@ void ClusterCulling::prepare(const RenderWorld& world, int width, int height, co
     const ClusterUniforms u{{grid_.tilesX, grid_.tilesY, grid_.slices, grid_.maxPerCluster},
                             {grid_.nearPlane, grid_.farPlane, float(grid_.slices) / std::log(grid_.farPlane / grid_.nearPlane),
                              float(grid_.tileSize)},
-                            {std::uint32_t(sets_.global.size()), std::uint32_t(sets_.ranged.size()), 0u, 0u}};
+                            {std::uint32_t(sets_.global.size()), std::uint32_t(sets_.ranged.size()), 0u, 0u},
+                            {grid_.surfaceTilesX, std::uint32_t(grid_.surfaceTile), 0u, 0u}};
     // The pool holds what the frame lists; it grows (to twice the need) when a frame overflowed it.
     poolCapacity_ = std::max(poolCapacity_, std::uint32_t(std::clamp<std::uint64_t>(std::uint64_t(grid_.count()) * 4u, 1u << 16, 1u << 28)));
     ClusterUniforms withPool = u;
@@ -47,6 +51,35 @@ void ClusterCulling::prepare(const RenderWorld& world, int width, int height, co
     ensure(stats_, 16);
     const std::uint32_t zero[4] = {0, 0, 0, 0};
     stats_.update(0, sizeof zero, zero);
+    if (surfaceLists()) {
+        surfacePoolCapacity_ = std::max(surfacePoolCapacity_,
+                                        std::uint32_t(std::clamp<std::uint64_t>(std::uint64_t(grid_.surfaceTileCount()) * 8u, 1u << 16, 1u << 28)));
+        ensure(surfaceRanges_, std::size_t(grid_.surfaceTileCount()) * 8);
+        ensure(surfaceIndices_, std::size_t(surfacePoolCapacity_) * 4);
+        ensure(surfaceStats_, 16);
+        surfaceStats_.update(0, sizeof zero, zero);
+    }
+}
+
+core::Expected<void> ClusterCulling::cullSurfaces(ShaderLibrary& shaders, const gl::Texture2D& depth) {
+    if (!surfaceLists()) return {};
+    static constexpr std::string_view kFiles[] = {"surface_cull.comp"};
+    const std::vector<std::string> defines{"SURFACE_TILE " + std::to_string(grid_.surfaceTile)};
+    auto program = shaders.program(kFiles, defines);
+    if (!program) return std::unexpected(program.error());
+    gl::bindUniformBuffer(kClusterUniformBinding, uniforms_);
+    gl::bindStorageBuffer(kCountsBinding, counts_);
+    gl::bindStorageBuffer(kIndicesBinding, indices_);
+    gl::bindStorageBuffer(kSurfaceRangesBinding, surfaceRanges_);
+    gl::bindStorageBuffer(kSurfaceIndicesBinding, surfaceIndices_);
+    gl::bindStorageBuffer(kSurfaceStatsBinding, surfaceStats_);
+    gl::bindTexture(kDepthUnit, depth);
+    (*program)->use();
+    (*program)->set(0, surfacePoolCapacity_);
+    gl::dispatchCompute(grid_.surfaceTilesX, grid_.surfaceTilesY, 1);
+    gl::storageBarrier();
+    surfaceCountersPending_ = true;
+    return {};
 }
 
 core::Expected<void> ClusterCulling::cull(ShaderLibrary& shaders) {
@@ -73,6 +106,10 @@ void ClusterCulling::bind() const {
     gl::bindStorageBuffer(kCountsBinding, counts_);
     gl::bindStorageBuffer(kIndicesBinding, indices_);
     gl::bindStorageBuffer(kGlobalBinding, global_);
+    if (surfaceLists()) {
+        gl::bindStorageBuffer(kSurfaceRangesBinding, surfaceRanges_);
+        gl::bindStorageBuffer(kSurfaceIndicesBinding, surfaceIndices_);
+    }
 }
 
 CullCounters ClusterCulling::readCounters() {
@@ -80,7 +117,16 @@ CullCounters ClusterCulling::readCounters() {
     stats_.read(0, sizeof s, s);
     if (s[3] > poolCapacity_) poolCapacity_ = std::uint32_t(std::min<std::uint64_t>(std::uint64_t(s[3]) * 2, 1u << 28));
     countersPending_ = false;
-    last_ = {s[0], s[1], s[2]};
+    last_ = {s[0], s[1], s[2], 0, 0, 0};
+    if (surfaceCountersPending_) {
+        std::uint32_t t[4] = {0, 0, 0, 0};
+        surfaceStats_.read(0, sizeof t, t);
+        if (t[3] > surfacePoolCapacity_) surfacePoolCapacity_ = std::uint32_t(std::min<std::uint64_t>(std::uint64_t(t[3]) * 2, 1u << 28));
+        surfaceCountersPending_ = false;
+        last_.surfaceTilesPastCapacity = t[0];
+        last_.surfaceTilesPastPool = t[1];
+        last_.listedSurfaceEntries = t[2];
+    }
     return last_;
 }
 
@@ -98,8 +144,29 @@ std::vector<std::vector<std::uint32_t>> ClusterCulling::readLists() const {
     return lists;
 }
 
+std::vector<std::vector<std::uint32_t>> ClusterCulling::readSurfaceLists() const {
+    if (!surfaceLists()) return {};
+    std::vector<glm::uvec2> ranges(grid_.surfaceTileCount());
+    std::vector<std::uint32_t> indices(surfaceIndices_.size() / 4);
+    surfaceRanges_.read(0, ranges.size() * 8, ranges.data());
+    surfaceIndices_.read(0, indices.size() * 4, indices.data());
+    std::vector<std::vector<std::uint32_t>> lists(ranges.size());
+    for (std::size_t c = 0; c < ranges.size(); ++c) {
+        const std::size_t begin = std::min<std::size_t>(ranges[c].x, indices.size());
+        const std::size_t end = std::min<std::size_t>(begin + ranges[c].y, indices.size());
+        if (ranges[c].y == kSurfaceFallback) {
+            lists[c] = {kSurfaceFallback};
+            continue;
+        }
+        lists[c].assign(indices.begin() + std::ptrdiff_t(begin), indices.begin() + std::ptrdiff_t(end));
+        std::sort(lists[c].begin(), lists[c].end());  // the shader appends in whatever order invocations find them
+    }
+    return lists;
+}
+
 std::size_t ClusterCulling::bytes() const {
-    return uniforms_.size() + counts_.size() + indices_.size() + global_.size() + ranged_.size() + stats_.size();
+    return uniforms_.size() + counts_.size() + indices_.size() + global_.size() + ranged_.size() + stats_.size() +
+           surfaceRanges_.size() + surfaceIndices_.size() + surfaceStats_.size();
 }
 
 }  // namespace facet::render::clusters

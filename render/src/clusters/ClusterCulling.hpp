@@ -16,6 +16,11 @@ struct CullCounters {
     std::uint32_t droppedEntries = 0;      // light entries past a cluster's capacity or the pool's
     std::uint32_t overflowingClusters = 0;
     std::uint32_t listedEntries = 0;       // entries stored, all clusters
+    // Surface light lists never drop a light: a tile with more candidates than they hold, or past the pool,
+    // shades from its froxel lists instead (counted here).
+    std::uint32_t surfaceTilesPastCapacity = 0;
+    std::uint32_t surfaceTilesPastPool = 0;
+    std::uint32_t listedSurfaceEntries = 0;
 };
 
 class ClusterCulling {
@@ -23,6 +28,11 @@ public:
     // Grid and lists for this frame (the light buffer itself is the renderer's, bound at its usual binding).
     void prepare(const RenderWorld& world, int width, int height, const ClusterSettings& settings);
     core::Expected<void> cull(ShaderLibrary& shaders);
+    // Whether this frame has surface light lists (grid().surfaceTile > 0): then cullSurfaces runs once the frame's
+    // opaque depth exists, and opaque shading reads them (SURFACE_LISTS).
+    bool surfaceLists() const { return grid_.surfaceTile > 0; }
+    // Builds them from `depth` (reversed-Z, the target's size) and the froxel lists `cull` wrote.
+    core::Expected<void> cullSurfaces(ShaderLibrary& shaders, const gl::Texture2D& depth);
     // Binds the lists and the ClusterData block for shading.
     void bind() const;
     const Grid& grid() const { return grid_; }
@@ -33,6 +43,9 @@ public:
     const CullCounters& lastCounters() const { return last_; }
     // Per cluster, the light indices the GPU listed (tests).
     std::vector<std::vector<std::uint32_t>> readLists() const;
+    // Per surface tile (rows of grid().surfaceTilesX, bottom row first), the light indices listed, ascending, or
+    // {kSurfaceFallback} for a tile that fell back to its froxel lists (tests).
+    std::vector<std::vector<std::uint32_t>> readSurfaceLists() const;
     std::size_t bytes() const;
 
 private:
@@ -40,9 +53,11 @@ private:
     LightSets sets_;
     int width_ = 1, height_ = 1;
     std::uint32_t poolCapacity_ = 0;  // entries in the shared index pool
-    bool countersPending_ = false;
+    std::uint32_t surfacePoolCapacity_ = 0;
+    bool countersPending_ = false, surfaceCountersPending_ = false;
     CullCounters last_;
     gl::Buffer uniforms_, counts_, indices_, global_, ranged_, stats_;
+    gl::Buffer surfaceRanges_, surfaceIndices_, surfaceStats_;  // empty while no frame had surface lists
 };
 
 }  // namespace facet::render::clusters

@@ -25,6 +25,13 @@ Grid makeGrid(int width, int height, const ClusterSettings& settings, const Rend
     g.tilesY = std::uint32_t((g.height + g.tileSize - 1) / g.tileSize);
     g.slices = std::uint32_t(std::clamp(settings.slices, 1, 128));
     g.maxPerCluster = std::max<std::uint32_t>(settings.maxLightsPerCluster, 1);
+    // Surface tiles must lie inside one froxel column (surface_cull.comp reads one column's slices).
+    const int surfaceTile = settings.surfaceTileSize;
+    if ((surfaceTile == 8 || surfaceTile == 16) && g.tileSize % surfaceTile == 0 && !sets.ranged.empty()) {
+        g.surfaceTile = surfaceTile;
+        g.surfaceTilesX = std::uint32_t((g.width + surfaceTile - 1) / surfaceTile);
+        g.surfaceTilesY = std::uint32_t((g.height + surfaceTile - 1) / surfaceTile);
+    }
     g.nearPlane = camera.nearPlane;
     float farthest = 2.0f * g.nearPlane;
     for (std::uint32_t i : sets.ranged) {
@@ -103,6 +110,59 @@ std::vector<std::vector<std::uint32_t>> cullOnCpu(const Grid& g, const RenderCam
                 for (std::uint32_t i : sets.ranged)
                     if (lightMayTouch(lights[i], camera.view, box)) list.push_back(i);
             }
+    return out;
+}
+
+vec3 surfacePoint(const mat4& projection, int width, int height, int x, int y, float depth) {
+    const float distance = projection[3][2] / depth;  // reversed-Z infinite: depth = near / distance
+    const float ndcX = (float(x) + 0.5f) / float(width) * 2.0f - 1.0f, ndcY = (float(y) + 0.5f) / float(height) * 2.0f - 1.0f;
+    return vec3(ndcX * distance / projection[0][0], ndcY * distance / projection[1][1], -distance);
+}
+
+std::vector<std::vector<std::uint32_t>> cullSurfacesOnCpu(const Grid& g, int tileSize, const RenderCamera& camera,
+                                                          const std::vector<GpuLight>& lights,
+                                                          const std::vector<std::vector<std::uint32_t>>& lists,
+                                                          const std::vector<float>& depth) {
+    const int tilesX = (g.width + tileSize - 1) / tileSize, tilesY = (g.height + tileSize - 1) / tileSize;
+    std::vector<std::vector<std::uint32_t>> out(std::size_t(tilesX) * std::size_t(tilesY));
+    std::vector<vec3> points;
+    std::vector<std::uint32_t> candidates;
+    for (int ty = 0; ty < tilesY; ++ty)
+        for (int tx = 0; tx < tilesX; ++tx) {
+            points.clear();
+            candidates.clear();
+            for (int y = ty * tileSize; y < std::min((ty + 1) * tileSize, g.height); ++y)
+                for (int x = tx * tileSize; x < std::min((tx + 1) * tileSize, g.width); ++x) {
+                    const float d = depth[std::size_t(y) * std::size_t(g.width) + std::size_t(x)];
+                    if (d <= 0.0f) continue;
+                    const vec3 p = surfacePoint(camera.projection, g.width, g.height, x, y, d);
+                    points.push_back(p);
+                    const auto& list = lists[clusterAt(g, float(x) + 0.5f, float(y) + 0.5f, -p.z)];
+                    candidates.insert(candidates.end(), list.begin(), list.begin() + std::ptrdiff_t(std::min<std::size_t>(list.size(), g.maxPerCluster)));
+                }
+            std::sort(candidates.begin(), candidates.end());
+            candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+            auto& list = out[std::size_t(ty) * std::size_t(tilesX) + std::size_t(tx)];
+            if (points.empty()) continue;
+            // As the shader: candidates whose (1e-4 wider) sphere meets the points' bounds, within its capacity.
+            vec3 lo = points.front(), hi = points.front();
+            for (const vec3& p : points) {
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+            std::erase_if(candidates, [&](std::uint32_t i) {
+                const vec3 c = vec3(camera.view * vec4(vec3(lights[i].positionRange), 1.0f));
+                const vec3 toBox = glm::clamp(c, lo, hi) - c;
+                return glm::dot(toBox, toBox) >= lights[i].positionRange.w * lights[i].positionRange.w * (1.0f + 1e-4f);
+            });
+            if (candidates.size() > kSurfaceCandidates) {
+                list = {kSurfaceFallback};
+                continue;
+            }
+            for (std::uint32_t i : candidates)
+                if (std::any_of(points.begin(), points.end(), [&](const vec3& p) { return lightReaches(lights[i], camera.view, p); }))
+                    list.push_back(i);
+        }
     return out;
 }
 

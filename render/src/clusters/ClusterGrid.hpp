@@ -19,6 +19,9 @@ struct Grid {
     std::uint32_t tilesX = 1, tilesY = 1, slices = 1;
     std::uint32_t maxPerCluster = 256;
     int tileSize = 64;
+    int surfaceTile = 0;  // surface light list tile size (ClusterSettings::surfaceTileSize when valid, else 0)
+    std::uint32_t surfaceTilesX = 0, surfaceTilesY = 0;
+    std::uint32_t surfaceTileCount() const { return surfaceTilesX * surfaceTilesY; }
     int width = 1, height = 1;
     float nearPlane = 0.1f, farPlane = 100.0f;
     std::uint32_t count() const { return tilesX * tilesY * slices; }
@@ -56,5 +59,22 @@ bool lightReaches(const GpuLight& l, const mat4& view, const vec3& p);
 // CPU culling: per cluster, the ranged light indices in ascending order (uncapped).
 std::vector<std::vector<std::uint32_t>> cullOnCpu(const Grid& grid, const RenderCamera& camera,
                                                   const std::vector<GpuLight>& lights, const LightSets& sets);
+
+// View-space surface point of pixel (x, y) (origin bottom-left) from reversed-Z infinite depth `depth` (> 0), as
+// include/clusters.glsl's surfacePoint().
+vec3 surfacePoint(const mat4& projection, int width, int height, int x, int y, float depth);
+
+// Surface light lists: per `tileSize` x `tileSize` screen tile, the ranged lights that reach at least one of the
+// tile's surface points in `depth` (bottom row first, reversed-Z; 0: no surface), drawn from the froxel `lists`
+// of the clusters those points fall in (so at most what the froxels hold). Ascending indices; the CPU mirror
+// of surface_cull.comp. Tiles in rows of ceil(width / tileSize), bottom row first. A tile with more than
+// kSurfaceCandidates candidates (froxel lights whose sphere meets the points' bounds) is {kSurfaceFallback}:
+// its pixels shade from their froxel lists.
+inline constexpr std::uint32_t kSurfaceFallback = 0xffffffffu;  // SURFACE_FALLBACK in include/clusters.glsl
+inline constexpr std::size_t kSurfaceCandidates = 256;          // SURFACE_CAPACITY in surface_cull.comp
+std::vector<std::vector<std::uint32_t>> cullSurfacesOnCpu(const Grid& grid, int tileSize, const RenderCamera& camera,
+                                                          const std::vector<GpuLight>& lights,
+                                                          const std::vector<std::vector<std::uint32_t>>& lists,
+                                                          const std::vector<float>& depth);
 
 }  // namespace facet::render::clusters

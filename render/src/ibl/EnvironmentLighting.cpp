@@ -299,8 +299,10 @@ core::Expected<BakedEnvironment> bakeEnvironment(const RenderEnvironment& env, c
     // The SH are judged against exact quadrature at the texel centres of a coarse cube (8^2 per face: 384
     // directions, 11 ms on llvmpipe, estimates within a few percent of a 32^2 judge); the full-size cube is
     // integrated only where they fall short.
-    if (settings.diffuse != DiffuseIrradiance::SphericalHarmonics) {
-        const int level = std::min(settings.shSourceLevel, sourceLevels - 1);
+    // (A source mip too small to integrate in 8-texel batches leaves Automatic with the SH alone.)
+    const int level = std::min(settings.shSourceLevel, sourceLevels - 1);
+    const bool integrable = (std::max(1, settings.sourceSize >> level) % 8) == 0;
+    if (settings.diffuse == DiffuseIrradiance::Cube || (settings.diffuse == DiffuseIrradiance::Automatic && integrable)) {
         constexpr int kJudgeSize = 8;
         auto judge = bakeIrradianceCube(shaders, out.source, level, kJudgeSize);
         if (!judge) return std::unexpected(judge.error());

@@ -5,10 +5,11 @@ namespace facet::render {
 
 core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBufferTextures& g, std::uint32_t lightBits) {
     constexpr std::uint32_t kIblBit = 1u << 0, kLambertBit = 1u << 1, kShadowBit = 1u << 2, kSdfShadowBit = 1u << 3,
-                            kIrradianceCubeBit = 1u << 4;
+                            kIrradianceCubeBit = 1u << 4, kSurfaceListsBit = 1u << 5;
     const std::uint32_t key = lightBits | (ctx.environment ? kIblBit : 0u) | (ctx.debugView == DebugView::Lambert ? kLambertBit : 0u) |
                               (ctx.shadowMask ? kShadowBit : 0u) | (ctx.sdfShadows ? kSdfShadowBit : 0u) |
-                              (ctx.environment && ctx.irradianceCube ? kIrradianceCubeBit : 0u);
+                              (ctx.environment && ctx.irradianceCube ? kIrradianceCubeBit : 0u) |
+                              (ctx.surfaceLists ? kSurfaceListsBit : 0u);
     auto cached = programs_.find(key);
     if (cached == programs_.end()) {
         std::vector<std::string> defines;
@@ -18,6 +19,7 @@ core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBuff
         if (key & kShadowBit) defines.emplace_back("HAS_SHADOW_MASK");
         if (key & kSdfShadowBit) defines.emplace_back("HAS_SDF_SHADOWS");
         if (key & kIrradianceCubeBit) defines.emplace_back("HAS_IRRADIANCE_CUBE");
+        if (key & kSurfaceListsBit) defines.emplace_back("SURFACE_LISTS");
         defines.emplace_back("CLUSTERED");
         static constexpr std::string_view kFiles[] = {"fullscreen.vert", "deferred_lighting.frag"};
         auto program = ctx.shaders.program(kFiles, defines);

@@ -32,6 +32,7 @@ enum VariantBit : std::uint32_t {
     kShadowMask = 1u << 13,
     kSdfShadows = 1u << 14,
     kIrradianceCube = 1u << 15,
+    kSurfaceLists = 1u << 16,
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
@@ -60,7 +61,7 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
         {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"},
         {kShadowMask, "HAS_SHADOW_MASK"}, {kSdfShadows, "HAS_SDF_SHADOWS"},
-        {kIrradianceCube, "HAS_IRRADIANCE_CUBE"}};
+        {kIrradianceCube, "HAS_IRRADIANCE_CUBE"}, {kSurfaceLists, "SURFACE_LISTS"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -165,6 +166,7 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
                                              (ctx.environment && ctx.irradianceCube ? kIrradianceCube : 0u) |
                                              (ctx.clustered ? kClustered : 0u) | aa |
                                              (ctx.shadowMask && !blend ? kShadowMask : 0u) |
+                                             (ctx.clustered && ctx.surfaceLists && !blend ? kSurfaceLists : 0u) |
                                              (ctx.sdfShadows && !blend ? kSdfShadows : 0u);
     auto cached = programs_.find(bits);
     if (cached == programs_.end()) {

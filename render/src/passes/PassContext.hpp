@@ -22,6 +22,7 @@ struct PassContext {
     bool shadowMask = false;            // the stencil shadow mask is bound: opaque shading reads it (HAS_SHADOW_MASK)
     bool sdfShadows = false;            // and the SDF shadow visibility (HAS_SDF_SHADOWS)
     bool irradianceCube = false;        // with environment: diffuse IBL from the irradiance cube (HAS_IRRADIANCE_CUBE)
+    bool surfaceLists = false;          // with clustered: opaque shading reads the surface light lists (SURFACE_LISTS)
 };
 
 }  // namespace facet::render

@@ -104,6 +104,119 @@ TEST_F(ClusterTest, GpuListsMatchTheCpuCullingAndAreConservative) {
     EXPECT_EQ(culling.readCounters().droppedEntries, 0u);
 }
 
+TEST_F(ClusterTest, SurfaceListsHoldEveryLightReachingTheirPixels) {
+    runtime::Engine engine;
+    buildLightField(engine, 600, 11);
+    const int width = 317, height = 181;  // partial tiles on the right and top edges
+    for (render::RenderPath path : {render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        render::RendererSettings settings = test::sized(width, height, path);
+        auto renderer = render::Renderer::create(settings);
+        ASSERT_TRUE(renderer);
+        ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
+        const render::RenderWorld world = extractField(engine, float(width) / float(height));
+        const auto gpu = (*renderer)->readSurfaceLightLists();
+        const std::vector<float> topDown = (*renderer)->readDepth();
+        const int tile = settings.clusters.surfaceTileSize, tilesX = (width + tile - 1) / tile;
+        ASSERT_EQ(gpu.size(), std::size_t(tilesX) * std::size_t((height + tile - 1) / tile));
+        // Conservative against the exact test over every ranged light (not only the froxels'): each pixel's
+        // surface point, and every light reaching it must be in its tile's list.
+        const cl::LightSets sets = cl::splitLights(world.lights);
+        std::size_t pixels = 0, missing = 0, exact = 0, evaluated = 0, fallbacks = 0;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const float d = topDown[std::size_t(y) * width + std::size_t(x)];
+                if (d <= 0.0f) continue;
+                const int glY = height - 1 - y;
+                const vec3 p = cl::surfacePoint(world.camera.projection, width, height, x, glY, d);
+                const auto& list = gpu[std::size_t(glY / tile) * std::size_t(tilesX) + std::size_t(x / tile)];
+                if (list.size() == 1 && list.front() == cl::kSurfaceFallback) {
+                    ++fallbacks;
+                    continue;
+                }
+                for (std::uint32_t i : sets.ranged) {
+                    if (!cl::lightReaches(world.lights[i], world.camera.view, p)) continue;
+                    ++exact;
+                    missing += !std::binary_search(list.begin(), list.end(), i);
+                }
+                evaluated += list.size();
+                ++pixels;
+            }
+        ASSERT_GT(pixels, 20000u);
+        ASSERT_GT(exact, 10000u);
+        EXPECT_EQ(missing, 0u) << "a light reaching a pixel's surface point is missing from its tile's list";
+        EXPECT_EQ(fallbacks, 0u) << "no tile of this field has more than 256 candidates";
+        // Against the CPU mirror of the same culling (bottom row first there).
+        std::vector<float> bottomUp(topDown.size());
+        for (int y = 0; y < height; ++y)
+            std::copy_n(&topDown[std::size_t(height - 1 - y) * width], width, &bottomUp[std::size_t(y) * width]);
+        const cl::Grid grid = cl::makeGrid(width, height, settings.clusters, world.camera, world.lights, sets);
+        const auto cpuBottomUp = cl::cullSurfacesOnCpu(grid, tile, world.camera, world.lights,
+                                                       cl::cullOnCpu(grid, world.camera, world.lights, sets), bottomUp);
+        ASSERT_EQ(cpuBottomUp.size(), gpu.size());
+        std::size_t listed = 0, mismatched = 0;
+        for (std::size_t ty = 0; ty < gpu.size() / std::size_t(tilesX); ++ty)
+            for (std::size_t tx = 0; tx < std::size_t(tilesX); ++tx) {
+                const auto& g = gpu[ty * std::size_t(tilesX) + tx];
+                const auto& c = cpuBottomUp[ty * std::size_t(tilesX) + tx];
+                std::vector<std::uint32_t> diff;
+                std::set_symmetric_difference(g.begin(), g.end(), c.begin(), c.end(), std::back_inserter(diff));
+                listed += g.size();
+                mismatched += diff.size();
+            }
+        // fp32 on both sides; a light whose range ends exactly at a surface point may land either way.
+        EXPECT_LE(double(mismatched), 0.002 * double(listed)) << mismatched << " of " << listed;
+        std::printf("surface lists (%s, 600 lights, %dx%d, %d px tiles): %.2f evaluations per pixel for %.2f exact (%.2fx); "
+                    "GPU vs CPU mirror %zu of %zu entries differ\n", path == render::RenderPath::Deferred ? "deferred" : "forward+",
+                    width, height, tile, double(evaluated) / double(pixels), double(exact) / double(pixels),
+                    double(evaluated) / double(exact), mismatched, listed);
+    }
+    render::RendererSettings bad = test::sized(width, height, render::RenderPath::ForwardPlus);
+    bad.clusters.surfaceTileSize = 4;
+    auto refused = render::Renderer::create(bad);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().toString().find("surfaceTileSize"), std::string::npos) << refused.error().toString();
+}
+
+TEST_F(ClusterTest, TilesWithTooManyCandidatesShadeFromTheirFroxelLists) {
+    // 400 lights crowded over one spot: the tiles there have more candidates than the surface culling holds (256) and
+    // fall back to their froxel lists (counted, nothing lost), so forward+ and deferred still render what
+    // forward renders.
+    runtime::Engine engine;
+    auto& r = engine.registry();
+    r.create(ecs::Transform{vec3(0, 2, 4), glm::angleAxis(-0.5f, vec3(1, 0, 0))}, ecs::Camera{0.9f, 0.1f});
+    r.create(ecs::Transform{vec3(0), quat(1, 0, 0, 0), vec3(10, 1, 10)},
+             ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {}), false}, ecs::Material{});
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int i = 0; i < 400; ++i) {
+        ecs::Light l;
+        l.range = 1.5f;
+        l.intensity = 0.05f;
+        l.castsShadows = false;
+        r.create(ecs::Transform{vec3(0.2f * u(rng), 0.3f + 0.1f * u(rng), 0.2f * u(rng))}, l);
+    }
+    const auto reference = test::renderScene(engine, test::sized(160, 90, render::RenderPath::Forward)).color;
+    for (render::RenderPath path : {render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        render::RendererSettings settings = test::sized(160, 90, path);
+        settings.gpuTimings = render::RendererSettings::GpuTimings::Blocking;  // this frame's counters
+        settings.clusters.maxLightsPerCluster = 512;  // the froxels hold all 400; the surface culling holds 256
+        auto renderer = render::Renderer::create(settings);
+        ASSERT_TRUE(renderer);
+        runtime::SceneRenderOptions options;
+        options.frames = 2;  // the first frame overflows the froxels' initial index pool, which then grows
+        auto result = runtime::renderFrames(engine, **renderer, options);
+        ASSERT_TRUE(result);
+        EXPECT_EQ(result->frames.back().clusterDroppedEntries, 0u);
+        EXPECT_GT(result->frames.back().surfaceFallbackTiles, 0u);
+        const auto lists = (*renderer)->readSurfaceLightLists();
+        EXPECT_TRUE(std::any_of(lists.begin(), lists.end(), [](const auto& l) { return l.size() == 1 && l.front() == cl::kSurfaceFallback; }));
+        const auto cmp = test::compareImages((*renderer)->readColor(), reference, {});
+        EXPECT_TRUE(cmp.match) << cmp.message;
+    }
+}
+
 TEST_F(ClusterTest, OverflowingClustersAreCountedNotSilent) {
     runtime::Engine engine;
     buildLightField(engine, 200, 11);

@@ -16,6 +16,11 @@ struct ClusterSettings {
     int tileSize = 32;                      // pixels per cluster tile side
     int slices = 128;                       // exponentially spaced depth slices
     std::uint32_t maxLightsPerCluster = 256;  // list capacity; overflowing lights are counted in FrameStats
+    // Surface light lists for opaque shading: per tile of this many pixels (8 or 16; 0: off; also off while it
+    // does not divide tileSize, since a surface tile must lie in one froxel column),
+    // the froxel lights that reach one of the tile's surface points in depth (the forward+ path then lays depth
+    // down first). 8 px: 16,384 lights 11.1 -> 1.85 evaluations per exact one at 1280x720 (facet bench lights).
+    int surfaceTileSize = 8;
 };
 
 }  // namespace facet::render

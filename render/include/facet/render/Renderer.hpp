@@ -117,6 +117,11 @@ struct FrameStats {
     std::uint32_t clusterEntries = 0;          // light entries listed over all clusters
     std::uint32_t clusterDroppedEntries = 0;   // entries past a cluster's capacity (lights missing there)
     std::uint32_t clustersOverflowing = 0;
+    // Surface light lists (ClusterSettings::surfaceTileSize; zero when the frame had none), same timing.
+    std::uint32_t surfaceTiles = 0;
+    std::uint32_t surfaceEntries = 0;
+    std::uint32_t surfaceFallbackTiles = 0;  // tiles with more candidate lights than the culling holds (or past the
+                                             // pool, which then grows): shaded from their froxel lists, nothing lost
     ShadowStats shadows;
 };
 
@@ -160,6 +165,10 @@ public:
     // top row first; empty when the frame had no shadowed light. Slots follow the order of the world's lights
     // among those shadowed (stats().shadows.shadowedLights).
     std::vector<std::uint32_t> readShadowMask(int layer = 0) const;
+    // The last frame's surface light lists (ClusterSettings::surfaceTileSize), per tile in rows of
+    // ceil(width / tile size), bottom row first (tile rows start at the bottom edge, as GL's window coordinates:
+    // a partial row is the top one), ascending light indices; empty when the frame had none.
+    std::vector<std::vector<std::uint32_t>> readSurfaceLightLists() const;
     // The last frame's visibility past SDF shadow casters for mask slot `slot` (1 lit, 0 shadowed, penumbrae
     // between), top row first; empty when the frame had no SDF shadows.
     std::vector<float> readSdfShadowVisibility(int slot) const;
