@@ -60,6 +60,7 @@ void main() {
         candidateCount = 0u;
         for (int i = 0; i < 4; ++i) occupiedSlices[i] = 0u;
     }
+    memoryBarrierShared();  // shared writes visible to the whole group (explicit for GLSL 4.50)
     barrier();
     if (all(lessThan(pixel, size))) {
         float depth = texelFetch(uDepth, pixel, 0).r;
@@ -70,6 +71,7 @@ void main() {
             atomicOr(occupiedSlices[slice >> 5u], 1u << (slice & 31u));
         }
     }
+    memoryBarrierShared();  // shared writes visible to the whole group (explicit for GLSL 4.50)
     barrier();
     uvec2 froxel = min(uvec2(gl_WorkGroupID.xy * uint(SURFACE_TILE)) / uint(uClusterParams.w), uClusterGrid.xy - 1u);
     uint tile = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
@@ -89,6 +91,7 @@ void main() {
                 ranges[m++] = clusterRanges[clusterOfSlice(froxel, w * 32u + uint(findLSB(bits)))];
         rangeCount = m;
     }
+    memoryBarrierShared();  // shared writes visible to the whole group (explicit for GLSL 4.50)
     barrier();
     // Candidates: the occupied slices' froxel lights, each once, staged with their view-space sphere and cone.
     uint m = rangeCount;
@@ -105,7 +108,7 @@ void main() {
             vec3 toBox = clamp(center, pointsMin, pointsMax) - center;
             if (dot(toBox, toBox) >= range2) continue;
             uint at = atomicAdd(candidateCount, 1u);
-            if (at >= uint(SURFACE_CAPACITY)) continue;  // counted below as dropped
+            if (at >= uint(SURFACE_CAPACITY)) continue;  // the tile falls back to its froxel lists below
             // A hair wider than the shading's window (exactly zero from the range on): float noise between this
             // reconstruction and the shaded position must not drop a light that contributes.
             bool spot = uint(l.directionType.w) == LIGHT_SPOT;
@@ -116,6 +119,7 @@ void main() {
             candidateReached[at] = 0u;
         }
     }
+    memoryBarrierShared();  // shared writes visible to the whole group (explicit for GLSL 4.50)
     barrier();
     // Every point against every candidate: the same trip count in every invocation.
     uint candidates = min(candidateCount, uint(SURFACE_CAPACITY));
@@ -129,10 +133,12 @@ void main() {
                 candidateReached[c] = 1u;  // every writer stores the same value
         }
     }
+    memoryBarrierShared();  // shared writes visible to the whole group (explicit for GLSL 4.50)
     barrier();
     // found[] has a slot per candidate, so it cannot overflow.
     for (uint c = t; c < candidates; c += THREADS)
         if (candidateReached[c] != 0u) found[atomicAdd(foundCount, 1u)] = candidateLight[c];
+    memoryBarrierShared();  // shared writes visible to the whole group (explicit for GLSL 4.50)
     barrier();
     if (t == 0u) {
         // More candidates than fit, or a full pool (it grows for the next frame): the tile's pixels shade from
@@ -147,6 +153,7 @@ void main() {
         else if (fallback) atomicAdd(surfaceStats[1], 1u);
         else atomicAdd(surfaceStats[2], count);
     }
+    memoryBarrierShared();  // shared writes visible to the whole group (explicit for GLSL 4.50)
     barrier();
     for (uint k = t; k < foundTotal; k += THREADS) surfaceIndicesOut[poolOffset + k] = found[k];
 }

@@ -211,7 +211,19 @@ TEST_F(ClusterTest, TilesWithTooManyCandidatesShadeFromTheirFroxelLists) {
         EXPECT_EQ(result->frames.back().clusterDroppedEntries, 0u);
         EXPECT_GT(result->frames.back().surfaceFallbackTiles, 0u);
         const auto lists = (*renderer)->readSurfaceLightLists();
-        EXPECT_TRUE(std::any_of(lists.begin(), lists.end(), [](const auto& l) { return l.size() == 1 && l.front() == cl::kSurfaceFallback; }));
+        auto isFallback = [](const std::vector<std::uint32_t>& l) { return l.size() == 1 && l.front() == cl::kSurfaceFallback; };
+        EXPECT_TRUE(std::any_of(lists.begin(), lists.end(), isFallback));
+        // The CPU mirror marks the same tiles (its candidate filter and cap are the shader's).
+        const render::RenderWorld world = extractField(engine, 160.0f / 90.0f);
+        const cl::LightSets sets = cl::splitLights(world.lights);
+        const cl::Grid grid = cl::makeGrid(160, 90, settings.clusters, world.camera, world.lights, sets);
+        const std::vector<float> topDown = (*renderer)->readDepth();
+        std::vector<float> bottomUp(topDown.size());
+        for (int y = 0; y < 90; ++y) std::copy_n(&topDown[std::size_t(89 - y) * 160], 160, &bottomUp[std::size_t(y) * 160]);
+        const auto cpu = cl::cullSurfacesOnCpu(grid, grid.surfaceTile, world.camera, world.lights,
+                                               cl::cullOnCpu(grid, world.camera, world.lights, sets), bottomUp);
+        ASSERT_EQ(cpu.size(), lists.size());
+        for (std::size_t i = 0; i < cpu.size(); ++i) EXPECT_EQ(isFallback(cpu[i]), isFallback(lists[i])) << "tile " << i;
         const auto cmp = test::compareImages((*renderer)->readColor(), reference, {});
         EXPECT_TRUE(cmp.match) << cmp.message;
     }

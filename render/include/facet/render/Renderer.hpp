@@ -159,6 +159,8 @@ public:
 
     // Reads the last frame's depth back and counts, on the CPU, the light evaluations per pixel of the current
     // path for `world` (the world that frame rendered). A diagnostic: it stalls and costs a CPU culling pass.
+    // It counts every covered pixel as opaque mesh surface (surface lists where the frame had them); forward+ SDF
+    // pixels, which shade from froxel lists, are not told apart (the benchmark scenes have none).
     LightEvaluationStats measureLightEvaluations(const RenderWorld& world) const;
 
     // The last frame's shadow mask layer `layer` (lights 32 * layer ... 32 * layer + 31 by slot, bit per light),
