@@ -26,8 +26,7 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(uGDepth, pixel, 0).r;
     if (depth <= 0.0) discard;  // reversed-Z: 0 is the cleared far value
-    vec3 viewPosition = surfacePoint(pixel, vec2(textureSize(uGDepth, 0)), depth);
-    vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
+    vec3 P = viewToWorld(surfacePoint(pixel, vec2(textureSize(uGDepth, 0)), depth));
     vec3 baseColor = texelFetch(uGBaseColor, pixel, 0).rgb;
     vec3 n = octDecode(texelFetch(uGNormal, pixel, 0).rg);
     vec4 material = texelFetch(uGMaterial, pixel, 0);

@@ -32,10 +32,7 @@ void main() {
     if (id == 0u) discard;
     uint r = id - 1u;
     float depth = texelFetch(uDepth, pixel, 0).r;
-    float distance = uProjection[3][2] / depth;
-    vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
-    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
-    vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
+    vec3 P = viewToWorld(surfacePoint(pixel, vec2(textureSize(uDepth, 0)), depth));
     vec3 n = octDecode(texelFetch(uSdfNormals, pixel, 0).rg);
     SdfMaterial m = sdfSurfaceMaterial(r, P);
     float occlusion = sdfOcclusion(r, P, n);

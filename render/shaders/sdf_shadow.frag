@@ -31,9 +31,8 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(uDepth, pixel, 0).r;
     if (depth <= 0.0) discard;  // nothing drawn: the layer was cleared to fully visible
-    vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
-    vec3 viewPosition = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * (uProjection[3][2] / depth);
-    vec3 P = transpose(mat3(uView)) * (viewPosition - uView[3].xyz);
+    vec3 viewPosition = surfacePoint(pixel, vec2(textureSize(uDepth, 0)), depth);
+    vec3 P = viewToWorld(viewPosition);
     // The receiver's pixel footprint: the hit threshold, and (two of them) the offset off its surface.
     float eps = max(uMarch.y * length(viewPosition), 1e-6);
     vec3 toLight = uLight.w > 0.0 ? uLight.xyz - P : uLight.xyz;

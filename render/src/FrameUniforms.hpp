@@ -30,6 +30,7 @@ inline constexpr std::uint32_t kSpecularEnvironmentUnit = 5;
 inline constexpr std::uint32_t kSourceEnvironmentUnit = 6;
 inline constexpr std::uint32_t kDfgUnit = 7;
 inline constexpr std::uint32_t kIrradianceEnvironmentUnit = 15;  // only bound when the bake kept the cube
+inline constexpr std::uint32_t kSceneDepthUnit = 11;  // scene depth, for passes that rebuild positions from it
 inline constexpr std::uint32_t kLightStorageBinding = 0;
 
 }  // namespace facet::render

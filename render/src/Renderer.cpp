@@ -457,10 +457,8 @@ LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world)
         for (int x = 0; x < t.width; ++x) {
             const float d = depth[std::size_t(y) * std::size_t(t.width) + std::size_t(x)];
             if (d <= 0.0f) continue;  // sky
-            const float distance = world.camera.projection[3][2] / d;
-            const float ndcX = (float(x) + 0.5f) / float(t.width) * 2.0f - 1.0f, ndcY = (float(y) + 0.5f) / float(t.height) * 2.0f - 1.0f;
-            const vec3 p(ndcX * distance / world.camera.projection[0][0], ndcY * distance / world.camera.projection[1][1], -distance);
-            const auto& list = lists[clusters::clusterAt(grid, float(x) + 0.5f, float(y) + 0.5f, distance)];
+            const vec3 p = clusters::surfacePoint(world.camera.projection, t.width, t.height, x, y, d);
+            const auto& list = lists[clusters::clusterAt(grid, float(x) + 0.5f, float(y) + 0.5f, -p.z)];
             std::size_t reaching = sets.global.size();
             for (std::uint32_t i : list) reaching += clusters::lightReaches(world.lights[i], world.camera.view, p);
             exact += double(reaching);

@@ -2,10 +2,8 @@
 // Runs a debug compute shader over a list of inputs (render/shaders/debug/*_probe.comp convention: inputs in
 // storage buffer 0, `outputsPerInput` vec4 results per input in storage buffer 1, the count at uniform location
 // 0, 64 invocations per group) and reads the results back. Fails the calling test if the shader does not build.
-// Whatever else the shader reads (textures, uniform blocks) the caller binds first.
 #include <gtest/gtest.h>
 
-#include <string>
 #include <string_view>
 #include <vector>
 
@@ -15,11 +13,10 @@
 namespace facet::test {
 
 template <class Input>
-std::vector<vec4> runComputeProbe(std::string_view file, const std::vector<Input>& inputs, std::size_t outputsPerInput,
-                                  const std::vector<std::string>& defines = {}) {
+std::vector<vec4> runComputeProbe(std::string_view file, const std::vector<Input>& inputs, std::size_t outputsPerInput) {
     render::ShaderLibrary shaders;
     const std::string_view files[] = {file};
-    auto program = shaders.program(files, defines);
+    auto program = shaders.program(files);
     EXPECT_TRUE(program) << program.error().toString();
     if (!program) return {};
     auto in = render::gl::Buffer::create(inputs.size() * sizeof(Input), inputs.data(), false);

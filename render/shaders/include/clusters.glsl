@@ -39,11 +39,3 @@ uint surfaceTileOf(vec2 fragCoord) {
     return tile.y * uSurfaceTiles.x + tile.x;
 }
 #endif
-
-// View-space surface point of a pixel of a `size` target from reversed-Z infinite depth (> 0): depth = near /
-// distance along -Z, near = projection[3][2] (as render/src/clusters/ClusterGrid.hpp's surfacePoint).
-vec3 surfacePoint(ivec2 pixel, vec2 size, float depth) {
-    float distance = uProjection[3][2] / depth;
-    vec2 ndc = (vec2(pixel) + 0.5) / size * 2.0 - 1.0;
-    return vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * distance;
-}

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../FrameUniforms.hpp"
 #include "ClusterCulling.hpp"
 
 namespace facet::render::clusters {
@@ -16,7 +17,6 @@ static_assert(sizeof(ClusterUniforms) == 64);
 constexpr std::uint32_t kClusterUniformBinding = 2;
 constexpr std::uint32_t kCountsBinding = 1, kIndicesBinding = 2, kGlobalBinding = 3, kRangedBinding = 4, kStatsBinding = 5;
 constexpr std::uint32_t kSurfaceRangesBinding = 10, kSurfaceIndicesBinding = 11, kSurfaceStatsBinding = 12;
-constexpr std::uint32_t kDepthUnit = 11;
 
 // Grows `buffer` to hold `bytes` (never shrinks within a run, so steady frames allocate nothing).
 void ensure(gl::Buffer& buffer, std::size_t bytes) {
@@ -73,7 +73,7 @@ core::Expected<void> ClusterCulling::cullSurfaces(ShaderLibrary& shaders, const 
     gl::bindStorageBuffer(kSurfaceRangesBinding, surfaceRanges_);
     gl::bindStorageBuffer(kSurfaceIndicesBinding, surfaceIndices_);
     gl::bindStorageBuffer(kSurfaceStatsBinding, surfaceStats_);
-    gl::bindTexture(kDepthUnit, depth);
+    gl::bindTexture(kSceneDepthUnit, depth);
     (*program)->use();
     (*program)->set(0, surfacePoolCapacity_);
     gl::dispatchCompute(grid_.surfaceTilesX, grid_.surfaceTilesY, 1);
@@ -130,37 +130,34 @@ CullCounters ClusterCulling::readCounters() {
     return last_;
 }
 
-std::vector<std::vector<std::uint32_t>> ClusterCulling::readLists() const {
-    std::vector<glm::uvec2> ranges(grid_.count());
-    std::vector<std::uint32_t> indices(indices_.size() / 4);  // the buffer as allocated (the pool may grow later)
-    counts_.read(0, ranges.size() * 8, ranges.data());
-    indices_.read(0, indices.size() * 4, indices.data());
-    std::vector<std::vector<std::uint32_t>> lists(grid_.count());
-    for (std::uint32_t c = 0; c < grid_.count(); ++c) {
+namespace {
+// Per range (offset, count) of an index pool, its entries: the layout froxel and surface lists share. A range
+// whose count is kSurfaceFallback reads as {kSurfaceFallback}.
+std::vector<std::vector<std::uint32_t>> readPooledLists(const gl::Buffer& rangeBuffer, std::size_t count, const gl::Buffer& pool) {
+    std::vector<glm::uvec2> ranges(count);
+    std::vector<std::uint32_t> indices(pool.size() / 4);  // the buffer as allocated (the pool may grow later)
+    rangeBuffer.read(0, ranges.size() * 8, ranges.data());
+    pool.read(0, indices.size() * 4, indices.data());
+    std::vector<std::vector<std::uint32_t>> lists(count);
+    for (std::size_t c = 0; c < count; ++c) {
+        if (ranges[c].y == kSurfaceFallback) {
+            lists[c] = {kSurfaceFallback};
+            continue;
+        }
         const std::size_t begin = std::min<std::size_t>(ranges[c].x, indices.size());
         const std::size_t end = std::min<std::size_t>(begin + ranges[c].y, indices.size());
         lists[c].assign(indices.begin() + std::ptrdiff_t(begin), indices.begin() + std::ptrdiff_t(end));
     }
     return lists;
 }
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> ClusterCulling::readLists() const { return readPooledLists(counts_, grid_.count(), indices_); }
 
 std::vector<std::vector<std::uint32_t>> ClusterCulling::readSurfaceLists() const {
     if (!surfaceLists()) return {};
-    std::vector<glm::uvec2> ranges(grid_.surfaceTileCount());
-    std::vector<std::uint32_t> indices(surfaceIndices_.size() / 4);
-    surfaceRanges_.read(0, ranges.size() * 8, ranges.data());
-    surfaceIndices_.read(0, indices.size() * 4, indices.data());
-    std::vector<std::vector<std::uint32_t>> lists(ranges.size());
-    for (std::size_t c = 0; c < ranges.size(); ++c) {
-        const std::size_t begin = std::min<std::size_t>(ranges[c].x, indices.size());
-        const std::size_t end = std::min<std::size_t>(begin + ranges[c].y, indices.size());
-        if (ranges[c].y == kSurfaceFallback) {
-            lists[c] = {kSurfaceFallback};
-            continue;
-        }
-        lists[c].assign(indices.begin() + std::ptrdiff_t(begin), indices.begin() + std::ptrdiff_t(end));
-        std::sort(lists[c].begin(), lists[c].end());  // the shader appends in whatever order invocations find them
-    }
+    std::vector<std::vector<std::uint32_t>> lists = readPooledLists(surfaceRanges_, grid_.surfaceTileCount(), surfaceIndices_);
+    for (auto& list : lists) std::sort(list.begin(), list.end());  // the shader appends in whatever order invocations find them
     return lists;
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "../FrameUniforms.hpp"
 #include "EnvironmentLighting.hpp"
 
 namespace facet::render::ibl {
@@ -241,8 +242,38 @@ core::Expected<gl::TextureCube> bakeIrradianceCube(ShaderLibrary& shaders, const
     return cube;
 }
 
+double luminance(const vec3& c) { return 0.2126 * double(c.r) + 0.7152 * double(c.g) + 0.0722 * double(c.b); }
+
+core::Expected<std::vector<vec3>> evaluateDiffuseIrradiance(ShaderLibrary& shaders, const std::array<vec4, 9>& sh,
+                                                            const gl::TextureCube* cube, const std::vector<vec3>& directions) {
+    static constexpr std::string_view kFiles[] = {"debug/irradiance_probe.comp"};
+    std::vector<std::string> defines;
+    if (cube) defines.emplace_back("HAS_IRRADIANCE_CUBE");
+    auto program = shaders.program(kFiles, defines);
+    if (!program) return std::unexpected(program.error());
+    EnvironmentUniforms uniforms{};
+    std::copy(sh.begin(), sh.end(), uniforms.sh);
+    gl::Buffer block = gl::Buffer::create(sizeof uniforms, &uniforms, false);
+    std::vector<vec4> in;
+    for (const vec3& d : directions) in.emplace_back(d, 0.0f);
+    gl::Buffer input = gl::Buffer::create(in.size() * sizeof(vec4), in.data(), false);
+    gl::Buffer output = gl::Buffer::create(in.size() * sizeof(vec4), nullptr, false);
+    gl::bindUniformBuffer(kEnvironmentUniformBinding, block);
+    if (cube) gl::bindTexture(kIrradianceEnvironmentUnit, *cube);
+    gl::bindStorageBuffer(0, input);
+    gl::bindStorageBuffer(1, output);
+    (*program)->use();
+    (*program)->set(0, std::uint32_t(in.size()));
+    gl::dispatchCompute(std::uint32_t((in.size() + 63) / 64), 1, 1);
+    gl::storageBarrier();
+    std::vector<vec4> results(in.size());
+    output.read(0, results.size() * sizeof(vec4), results.data());
+    std::vector<vec3> out;
+    for (const vec4& r : results) out.emplace_back(r);
+    return out;
+}
+
 float shError(const std::array<vec4, 9>& coefficients, const std::vector<float>& faces, int size) {
-    auto luminance = [](const vec3& c) { return 0.2126 * double(c.r) + 0.7152 * double(c.g) + 0.0722 * double(c.b); };
     double sum = 0.0, weight = 0.0;
     for (int face = 0; face < 6; ++face)
         for (int y = 0; y < size; ++y)

@@ -56,6 +56,12 @@ vec3 referencePrefiltered(const std::vector<float>& faces, int size, const vec3&
 // cube (size a multiple of 8). With `gpuMs`, the wall time from submission to completion.
 core::Expected<gl::TextureCube> bakeIrradianceCube(ShaderLibrary& shaders, const gl::TextureCube& source, int level,
                                                    int size, double* gpuMs = nullptr);
+// Diffuse irradiance as shading reads it (environment.glsl's diffuseIrradiance: the SH, or `cube` when given) at
+// environment directions, evaluated on the GPU by debug/irradiance_probe.comp (tests, facet bench ibl).
+core::Expected<std::vector<vec3>> evaluateDiffuseIrradiance(ShaderLibrary& shaders, const std::array<vec4, 9>& coefficients,
+                                                            const gl::TextureCube* cube, const std::vector<vec3>& directions);
+// Rec. 709 luminance of linear RGB, in double: the scalar every IBL error measure compares.
+double luminance(const vec3& c);
 // Mean relative error of the luminance of SH irradiance against `faces` (an irradiance cube's six faces, RGBA
 // float, GL order), each texel weighted by its solid angle, i.e. the mean over the sphere of directions.
 float shError(const std::array<vec4, 9>& coefficients, const std::vector<float>& faces, int size);

@@ -1,49 +1,14 @@
 // measureIrradianceError (IblAnalysis.hpp): the reference by quadrature over the source's 128^2 level on the CPU,
-// each representation evaluated on the GPU by debug/irradiance_probe.comp (environment.glsl's diffuseIrradiance,
+// each representation evaluated on the GPU by ibl::evaluateDiffuseIrradiance (environment.glsl's diffuseIrradiance,
 // so cube filtering and seams are measured as shading sees them).
 #include <algorithm>
 #include <cmath>
 
 #include <facet/render/IblAnalysis.hpp>
 
-#include "../FrameUniforms.hpp"
 #include "EnvironmentLighting.hpp"
 
 namespace facet::render {
-namespace {
-
-double luminance(const vec3& c) { return 0.2126 * double(c.r) + 0.7152 * double(c.g) + 0.0722 * double(c.b); }
-
-core::Expected<std::vector<vec3>> evaluate(ShaderLibrary& shaders, const std::array<vec4, 9>& sh, const gl::TextureCube* cube,
-                                           const std::vector<vec3>& directions) {
-    static constexpr std::string_view kFiles[] = {"debug/irradiance_probe.comp"};
-    std::vector<std::string> defines;
-    if (cube) defines.emplace_back("HAS_IRRADIANCE_CUBE");
-    auto program = shaders.program(kFiles, defines);
-    if (!program) return std::unexpected(program.error());
-    EnvironmentUniforms uniforms{};
-    std::copy(sh.begin(), sh.end(), uniforms.sh);
-    gl::Buffer block = gl::Buffer::create(sizeof uniforms, &uniforms, false);
-    std::vector<vec4> in;
-    for (const vec3& d : directions) in.emplace_back(d, 0.0f);
-    gl::Buffer input = gl::Buffer::create(in.size() * sizeof(vec4), in.data(), false);
-    gl::Buffer output = gl::Buffer::create(in.size() * sizeof(vec4), nullptr, false);
-    gl::bindUniformBuffer(kEnvironmentUniformBinding, block);
-    if (cube) gl::bindTexture(kIrradianceEnvironmentUnit, *cube);
-    gl::bindStorageBuffer(0, input);
-    gl::bindStorageBuffer(1, output);
-    (*program)->use();
-    (*program)->set(0, std::uint32_t(in.size()));
-    gl::dispatchCompute(std::uint32_t((in.size() + 63) / 64), 1, 1);
-    gl::storageBarrier();
-    std::vector<vec4> results(in.size());
-    output.read(0, results.size() * sizeof(vec4), results.data());
-    std::vector<vec3> out;
-    for (const vec4& r : results) out.emplace_back(r);
-    return out;
-}
-
-}  // namespace
 
 core::Expected<std::vector<IrradianceErrorRow>> measureIrradianceError(const RenderEnvironment& environment,
                                                                        const content::AssetCache& assets,
@@ -66,7 +31,7 @@ core::Expected<std::vector<IrradianceErrorRow>> measureIrradianceError(const Ren
                 const vec3 w = ibl::cubeTexelDirection(face, x, y, referenceSize);
                 const double omega = ibl::cubeTexelSolidAngle(x, y, referenceSize);
                 const float* px = &source[((std::size_t(face) * referenceSize + std::size_t(y)) * referenceSize + std::size_t(x)) * 4];
-                const double radiance = luminance(vec3(px[0], px[1], px[2]));
+                const double radiance = ibl::luminance(vec3(px[0], px[1], px[2]));
                 for (std::size_t i = 0; i < dirs.size(); ++i) reference[i] += radiance * std::max(0.0, double(glm::dot(dirs[i], w))) * omega;
             }
     auto score = [&](const std::vector<vec3>& got, IrradianceErrorRow& row) {
@@ -74,7 +39,7 @@ core::Expected<std::vector<IrradianceErrorRow>> measureIrradianceError(const Ren
         std::size_t n = 0;
         for (std::size_t i = 0; i < dirs.size(); ++i) {
             if (!(reference[i] > 0.0)) continue;
-            const double rel = std::abs(luminance(got[i]) - reference[i]) / reference[i];
+            const double rel = std::abs(ibl::luminance(got[i]) - reference[i]) / reference[i];
             sum += rel;
             row.worstRelative = std::max(row.worstRelative, rel);
             ++n;
@@ -83,7 +48,7 @@ core::Expected<std::vector<IrradianceErrorRow>> measureIrradianceError(const Ren
     };
     std::vector<IrradianceErrorRow> rows;
     IrradianceErrorRow shRow{0, std::max(1, settings.sourceSize >> settings.shSourceLevel), 0.0, 0.0, 0.0};
-    auto fromSh = evaluate(shaders, baked->sh, nullptr, dirs);
+    auto fromSh = ibl::evaluateDiffuseIrradiance(shaders, baked->sh, nullptr, dirs);
     if (!fromSh) return std::unexpected(fromSh.error());
     score(*fromSh, shRow);
     rows.push_back(shRow);
@@ -92,7 +57,7 @@ core::Expected<std::vector<IrradianceErrorRow>> measureIrradianceError(const Ren
             IrradianceErrorRow row{size, std::max(1, settings.sourceSize >> level), 0.0, 0.0, 0.0};
             auto cube = ibl::bakeIrradianceCube(shaders, baked->source, level, size, &row.gpuMs);
             if (!cube) return std::unexpected(cube.error());
-            auto got = evaluate(shaders, baked->sh, &*cube, dirs);
+            auto got = ibl::evaluateDiffuseIrradiance(shaders, baked->sh, &*cube, dirs);
             if (!got) return std::unexpected(got.error());
             score(*got, row);
             rows.push_back(row);

@@ -7,10 +7,6 @@
 #include "EnvironmentLighting.hpp"
 
 namespace facet::render {
-namespace {
-float luminance(const vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-}  // namespace
-
 core::Expected<std::vector<PrefilterErrorRow>> measurePrefilterError(const RenderEnvironment& environment,
                                                                      const content::AssetCache& assets,
                                                                      const std::vector<std::uint32_t>& sampleCounts,
@@ -56,9 +52,9 @@ core::Expected<std::vector<PrefilterErrorRow>> measurePrefilterError(const Rende
                 for (const Probe& p : probes) {
                     if (p.level != level) continue;
                     const float* t = &texels[((std::size_t(p.face) * size + std::size_t(p.y)) * size + std::size_t(p.x)) * 4];
-                    const double diff = luminance(vec3(t[0], t[1], t[2])) - luminance(p.reference);
+                    const double diff = ibl::luminance(vec3(t[0], t[1], t[2])) - ibl::luminance(p.reference);
                     squared += diff * diff;
-                    mean += double(luminance(p.reference));
+                    mean += ibl::luminance(p.reference);
                     ++n;
                 }
                 row.relativeRmse.push_back(n && mean > 0.0 ? std::sqrt(squared / n) / (mean / n) : 0.0);

@@ -1,4 +1,6 @@
 #include "DeferredLightingPass.hpp"
+
+#include "../FrameUniforms.hpp"
 #include "ForwardPass.hpp"
 
 namespace facet::render {
@@ -32,7 +34,7 @@ core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBuff
     gl::bindTexture(8, *g.baseColor);
     gl::bindTexture(9, *g.normal);
     gl::bindTexture(10, *g.material);
-    gl::bindTexture(11, *g.depth);
+    gl::bindTexture(kSceneDepthUnit, *g.depth);
     empty_.bind();
     gl::drawFullscreenTriangle();
     return {};

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "../FrameUniforms.hpp"
 #include "../sdf/SdfCodegen.hpp"
 #include "ForwardPass.hpp"
 #include "SdfPass.hpp"
@@ -8,7 +9,7 @@ namespace facet::render {
 namespace {
 
 constexpr std::uint32_t kSdfNodeBinding = 6, kSdfProgramBinding = 7, kSdfRootBinding = 8, kSdfMaterialBinding = 9;
-constexpr std::uint32_t kDepthUnit = 11, kSdfIdUnit = 13, kSdfNormalUnit = 9;
+constexpr std::uint32_t kSdfIdUnit = 13, kSdfNormalUnit = 9;
 
 template <class T>
 void upload(gl::Buffer& buffer, const std::vector<T>& data) {
@@ -108,7 +109,7 @@ core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, 
     const gl::Program& p = **program;
     p.use();
     p.set(0, marchUniform(world, settings, ctx.targets.height));
-    gl::bindTexture(kDepthUnit, depth);
+    gl::bindTexture(kSceneDepthUnit, depth);
     gl::bindTexture(kSdfIdUnit, ids);
     gl::bindTexture(kSdfNormalUnit, normals);
     empty_.bind();

@@ -5,6 +5,7 @@
 
 #include <facet/core/Log.hpp>
 
+#include "../FrameUniforms.hpp"
 #include "ShadowPass.hpp"
 
 namespace facet::render {
@@ -281,7 +282,7 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
             sdfShadow->set(2, sdf->march);
             sdfShadow->set(3, sdf->maxDistance);
             sdfShadow->set(4, world.lights[s.light].positionRange.w);
-            gl::bindTexture(11, depth);
+            gl::bindTexture(kSceneDepthUnit, depth);
             if (sdf->surfaceIds) gl::bindTexture(sdf->idsInGBuffer ? 10 : 13, *sdf->surfaceIds);
             if (sdf->surfaceNormals) gl::bindTexture(9, *sdf->surfaceNormals);
             empty_.bind();

@@ -12,8 +12,6 @@
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
-#include "ComputeProbe.hpp"
-#include "FrameUniforms.hpp"
 #include "GlTestContext.hpp"
 #include "RenderScene.hpp"
 #include "TempDir.hpp"
@@ -28,7 +26,7 @@ class IblTest : public test::GlTest {};
 
 using render::ibl::fibonacciSphere;
 
-float luminance(const vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+using render::ibl::luminance;
 }  // namespace
 
 TEST_F(IblTest, DfgTableMatchesAnIndependentReference) {
@@ -60,20 +58,10 @@ namespace {
 // The diffuse irradiance shading reads (environment.glsl's diffuseIrradiance) at `directions`, evaluated on the
 // GPU from `baked`'s SH, or from its irradiance cube where the bake kept one.
 std::vector<vec3> shadedIrradiance(const render::ibl::BakedEnvironment& baked, const std::vector<vec3>& directions) {
-    render::EnvironmentUniforms uniforms{};
-    std::copy(baked.sh.begin(), baked.sh.end(), uniforms.sh);
-    auto block = render::gl::Buffer::create(sizeof uniforms, &uniforms, false);
-    render::gl::bindUniformBuffer(render::kEnvironmentUniformBinding, block);
-    std::vector<std::string> defines;
-    if (baked.irradiance) {
-        render::gl::bindTexture(render::kIrradianceEnvironmentUnit, baked.irradiance);
-        defines.emplace_back("HAS_IRRADIANCE_CUBE");
-    }
-    std::vector<vec4> in;
-    for (const vec3& d : directions) in.emplace_back(d, 0.0f);
-    std::vector<vec3> out;
-    for (const vec4& e : test::runComputeProbe("debug/irradiance_probe.comp", in, 1, defines)) out.emplace_back(e);
-    return out;
+    render::ShaderLibrary shaders;
+    auto e = render::ibl::evaluateDiffuseIrradiance(shaders, baked.sh, baked.irradiance ? &baked.irradiance : nullptr, directions);
+    EXPECT_TRUE(e) << e.error().toString();
+    return e ? *e : std::vector<vec3>{};
 }
 }  // namespace
 
