@@ -26,7 +26,13 @@ facet_require(glm "GLM" "libglm-dev")
 facet_require(nlohmann_json "nlohmann-json" "nlohmann-json3-dev" 3)
 facet_require(TinyGLTF "tinygltf" "libtinygltf-dev")
 facet_require(OpenMesh "OpenMesh" "libopenmesh-dev")
-facet_require(OpenImageIO "OpenImageIO" "libopenimageio-dev")
+# Debian 12's OpenImageIO config exports the command-line tools (iconvert, oiiotool, ...) as imported targets and
+# stops configuration with an opaque error when they are absent; they ship in openimageio-tools (tools/deps.txt).
+find_program(FACET_OIIO_ICONVERT iconvert)
+if(NOT FACET_OIIO_ICONVERT AND EXISTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenImageIO/OpenImageIOTargets.cmake")
+  facet_missing("OpenImageIO's command-line tools, which Debian's OpenImageIO CMake config requires" "openimageio-tools")
+endif()
+facet_require(OpenImageIO "OpenImageIO" "libopenimageio-dev openimageio-tools")
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 (from an optional plugin) among its include
 # directories; CMake rejects the target when that directory is absent, so keep only directories that exist.
 foreach(oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)

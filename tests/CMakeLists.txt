@@ -2,9 +2,15 @@
 # need no display. GL-debug builds (the ci preset) fail any test that triggers a GL error.
 include(GoogleTest)
 
-# Real test content made by others lives beside the project (../shared/assets: Khronos glTF samples, malformed
-# glTF, HDR environments). CI has the same copy beside its clone; elsewhere point this at a copy.
-set(FACET_SHARED_ASSETS "${PROJECT_SOURCE_DIR}/../shared/assets" CACHE PATH "Shared test assets (glTF samples, HDRIs)")
+# Real test content made by others (Khronos glTF samples, malformed glTF, HDR environments) is vendored in
+# tests/assets/ with its licences, so a clone alone passes its tests.
+set(FACET_TEST_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+# ... and nothing in the build, the tests, the tools or CI may reach outside the repository for it again. (The
+# pattern is spelt so that this file does not match itself.)
+add_test(NAME repo.self_contained
+  COMMAND sh -c "! grep -rInE '[.][.]/shar[e]d' CMakeLists.txt CMakePresets.json cmake tests tools .ci ecs content render runtime editor"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(repo.self_contained PROPERTIES LABELS "unit")
 
 add_library(facet_test_support STATIC support/GlTestContext.cpp support/ImageCompare.cpp support/TempDir.cpp)
 target_include_directories(facet_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
@@ -20,7 +26,7 @@ function(facet_test name)
     FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FACET_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
     FACET_CLI_PATH="$<TARGET_FILE:facet>"
-    FACET_SHARED_ASSETS_DIR="${FACET_SHARED_ASSETS}")
+    FACET_TEST_ASSETS_DIR="${FACET_TEST_ASSETS}")
   facet_warnings(${name})
   target_compile_options(${name} PRIVATE -Wno-double-promotion)  # tests mix float and double freely
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS)
@@ -81,7 +87,7 @@ set_tests_properties(bench.ecs.smoke PROPERTIES LABELS "bench" TIMEOUT 300)
 
 add_executable(facet_content_bench bench/ContentBench.cpp)
 target_link_libraries(facet_content_bench PRIVATE facet::content benchmark::benchmark)
-target_compile_definitions(facet_content_bench PRIVATE FACET_SHARED_ASSETS_DIR="${FACET_SHARED_ASSETS}")
+target_compile_definitions(facet_content_bench PRIVATE FACET_TEST_ASSETS_DIR="${FACET_TEST_ASSETS}")
 facet_warnings(facet_content_bench)
 add_test(NAME bench.content.smoke COMMAND facet_content_bench --benchmark_min_time=0.001 --benchmark_filter=256|Import)
 set_tests_properties(bench.content.smoke PROPERTIES LABELS "bench" TIMEOUT 300)

@@ -21,7 +21,7 @@ void BM_Topology_DenseSphere(benchmark::State& state) {
 
 void BM_Import_BoxTextured(benchmark::State& state) {
     const std::filesystem::path file =
-        std::filesystem::path(FACET_SHARED_ASSETS_DIR) / "gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
+        std::filesystem::path(FACET_TEST_ASSETS_DIR) / "gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
     for (auto _ : state) {
         ecs::Registry r;
         content::AssetCache assets;

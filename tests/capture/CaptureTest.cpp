@@ -48,9 +48,7 @@ TEST_P(CaptureTest, MatchesGolden) {
     ASSERT_TRUE(specText) << specText.error().toString();
     const auto spec = nlohmann::json::parse(*specText);
     std::string scene = spec.at("scene").get<std::string>();
-    if (scene.starts_with("assets:"))  // the shared test assets beside the project
-        scene = (std::filesystem::path(FACET_SHARED_ASSETS_DIR) / scene.substr(7)).string();
-    else if (scene.find('/') != std::string::npos)  // a path in the source tree, not a built-in name
+    if (scene.find('/') != std::string::npos)  // a path in the source tree, not a built-in name
         scene = (kSourceDir / scene).string();
     const int width = spec.at("size").at(0).get<int>(), height = spec.at("size").at(1).get<int>();
     test::CompareTolerance tolerance;

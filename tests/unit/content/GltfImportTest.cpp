@@ -1,4 +1,4 @@
-// glTF import over the Khronos sample models and the malformed files in ../shared/assets, plus synthetic
+// glTF import over the Khronos sample models and the malformed files vendored in tests/assets, plus synthetic
 // hostile inputs. Every file either imports (possibly with warnings) or fails with an error naming the file and
 // what is wrong; a failed import creates no entities.
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kAssets = FACET_SHARED_ASSETS_DIR;
+const fs::path kAssets = FACET_TEST_ASSETS_DIR;
 
 struct Imported {
     ecs::Registry registry;
@@ -44,10 +44,6 @@ bool mentions(const std::vector<std::string>& warnings, const std::string& what)
 }
 
 }  // namespace
-
-TEST(GltfImportTest, SharedAssetsArePresent) {
-    ASSERT_TRUE(fs::is_directory(kAssets / "gltf")) << kAssets << " is missing: the glTF tests need the shared assets (configure with -DFACET_SHARED_ASSETS=DIR)";
-}
 
 TEST(GltfImportTest, BoxTexturedInEveryContainer) {
     for (const char* variant : {"glTF/BoxTextured.gltf", "glTF-Binary/BoxTextured.glb", "glTF-Embedded/BoxTextured.gltf"}) {

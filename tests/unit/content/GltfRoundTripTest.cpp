@@ -1,5 +1,5 @@
 // import -> export -> import reproduces the same entities, transforms (to 1e-6), materials and mesh data
-// (bit-exact positions and indices), for every Khronos sample in the shared assets, through .glb and .gltf.
+// (bit-exact positions and indices), for every Khronos sample in tests/assets, through .glb and .gltf.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -95,7 +95,7 @@ void expectSameScene(const std::vector<ecs::Entity>& ea, ecs::Registry& ra, cons
 }  // namespace
 
 TEST(GltfRoundTripTest, EverySampleModelSurvivesExportAndReimport) {
-    const fs::path samples = fs::path(FACET_SHARED_ASSETS_DIR) / "gltf";
+    const fs::path samples = fs::path(FACET_TEST_ASSETS_DIR) / "gltf";
     test::TempDir dir;
     std::size_t models = 0;
     for (const auto& entry : fs::recursive_directory_iterator(samples)) {

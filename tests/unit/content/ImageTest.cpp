@@ -11,7 +11,7 @@ using namespace facet;
 namespace fs = std::filesystem;
 
 TEST(ImageTest, HdrEnvironmentsLoadAsFiniteLinearFloat) {
-    const fs::path dir = fs::path(FACET_SHARED_ASSETS_DIR) / "hdri";
+    const fs::path dir = fs::path(FACET_TEST_ASSETS_DIR) / "hdri";
     std::size_t loaded = 0;
     for (const auto& e : fs::directory_iterator(dir)) {
         if (e.path().extension() != ".hdr") continue;

@@ -40,7 +40,7 @@ void randomise(const ecs::ComponentInfo& info, void* c, std::mt19937& rng, conte
             case ecs::FieldKind::Enum: ecs::fieldRef<int>(c, f) = int(f.enumNames.size() - 1); break;
             case ecs::FieldKind::String:
                 if (info.id == ecs::componentId<ecs::SceneInstance>()) {  // must name a real model: it is imported on load
-                    std::filesystem::copy_file(std::filesystem::path(FACET_SHARED_ASSETS_DIR) / "gltf/Box/glTF-Embedded/Box.gltf",
+                    std::filesystem::copy_file(std::filesystem::path(FACET_TEST_ASSETS_DIR) / "gltf/Box/glTF-Embedded/Box.gltf",
                                                dir / "box.gltf", std::filesystem::copy_options::overwrite_existing);
                     ecs::fieldRef<std::string>(c, f) = "box.gltf";
                 } else {

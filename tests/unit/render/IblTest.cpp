@@ -66,7 +66,7 @@ std::vector<vec3> shadedIrradiance(const render::ibl::BakedEnvironment& baked, c
 }  // namespace
 
 TEST_F(IblTest, DiffuseIrradianceMatchesBruteForceOnEveryHdrAndIsNeverNegative) {
-    const fs::path dir = fs::path(FACET_SHARED_ASSETS_DIR) / "hdri";
+    const fs::path dir = fs::path(FACET_TEST_ASSETS_DIR) / "hdri";
     const std::vector<vec3> normals = fibonacciSphere(256);
     std::size_t environments = 0, keptCube = 0;
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -333,7 +333,7 @@ TEST_F(IblTest, EveryPathShadesWithTheIrradianceCubeTheBakeKept) {
     // missing variant) would show; on studio_small_03 they must not agree, and Automatic must be the cube.
     ecs::Environment smooth;
     smooth.sunRadiance = 0.0f;
-    const fs::path studio = fs::path(FACET_SHARED_ASSETS_DIR) / "hdri" / "studio_small_03_1k.hdr";
+    const fs::path studio = fs::path(FACET_TEST_ASSETS_DIR) / "hdri" / "studio_small_03_512.hdr";
     for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
         SCOPED_TRACE(int(path));
         render::RendererSettings sh = test::sized(96, 48, path), cube = sh, automatic = sh;
@@ -379,8 +379,8 @@ TEST_F(IblTest, SecondStartLoadsTheBakeFromTheDiskCache) {
 TEST_F(IblTest, TheDiskCacheKeepsTheIrradianceCube) {
     test::TempDir dir;
     content::AssetCache assets;
-    const fs::path hdri = fs::path(FACET_SHARED_ASSETS_DIR) / "hdri";
-    auto map = assets.loadTexture("studio_small_03_1k.hdr", hdri, content::ColorSpace::Linear);
+    const fs::path hdri = fs::path(FACET_TEST_ASSETS_DIR) / "hdri";
+    auto map = assets.loadTexture("studio_small_03_512.hdr", hdri, content::ColorSpace::Linear);
     ASSERT_TRUE(map);
     render::RenderEnvironment env;
     env.map = *map;

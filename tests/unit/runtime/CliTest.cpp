@@ -136,12 +136,12 @@ TEST(CliTest, BadOptionsAreUsageErrorsNamingTheOption) {
 TEST(CliTest, RendersAGltfModelWithADefaultCameraAndLights) {
     facet::test::TempDir dir;
     const auto out = dir / "box.png";
-    const std::string model = std::string(FACET_SHARED_ASSETS_DIR) + "/gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
+    const std::string model = std::string(FACET_TEST_ASSETS_DIR) + "/gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
     const CliRun r = runFacet("render " + model + " -o " + out.string() + " --size 64x36 --headless");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "lights 3")) << "the default rig: " << r.output;
     EXPECT_TRUE(std::filesystem::exists(out));
-    const CliRun bad = runFacet("render " + std::string(FACET_SHARED_ASSETS_DIR) +
+    const CliRun bad = runFacet("render " + std::string(FACET_TEST_ASSETS_DIR) +
                                 "/malformed/assimp/RecursiveNodes/RecursiveNodes.gltf -o " + out.string() + "x.png --headless");
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_TRUE(contains(bad.output, "RecursiveNodes.gltf: nodes/0: node graph is cyclic")) << bad.output;
@@ -171,7 +171,7 @@ TEST(CliTest, ConvertsTheShowcaseToGlbAndRendersIt) {
 }
 
 TEST(CliTest, BenchImportReportsEveryPhase) {
-    const std::string model = std::string(FACET_SHARED_ASSETS_DIR) + "/gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
+    const std::string model = std::string(FACET_TEST_ASSETS_DIR) + "/gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
     const CliRun r = runFacet("bench import " + model + " --runs 2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     for (const char* phase : {"parse", "image decode", "meshes", "topology", "full import", "tinygltf alone", "ratio", "GPU first frame"})
