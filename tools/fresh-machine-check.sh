@@ -6,8 +6,8 @@
 # run the whole suite green. On failure it prints the failing command's last lines and exits non-zero; the mounts
 # are undone and the scratch folder removed on every exit (--keep leaves the folder for a look inside).
 #
-# It takes a while (two full builds on the machine's cores), so it is not part of .ci/run; run it before saying
-# that a change to the dependencies or the build is done.
+# It takes about ten minutes on two cores (debootstrap, the packages, two builds, the suite), so it is not part
+# of .ci/run; run it before saying that a change to the dependencies or the build is done.
 #
 # Usage: tools/fresh-machine-check.sh [--keep] [--dir DIR] [--mirror URL] [--ref REF]
 #   --dir DIR     scratch folder (default: a new folder under /var/tmp); must not exist or be empty
@@ -131,5 +131,6 @@ step "README command 2: ${commands[1]}" "$logs/command2.log" "cd /root/facet && 
 printf '\n--- command 1 (%s), last lines ---\n' "${commands[0]}"
 tail -n 8 "$logs/command1.log"
 printf '\n--- command 2 (%s), last lines ---\n' "${commands[1]}"
+grep -E 'tests passed|tests failed' "$logs/command2.log" || true
 tail -n 8 "$logs/command2.log"
 say "PASSED: a clone of $commit alone, on a fresh Debian 12 (minbase), ran both README commands"
