@@ -12,16 +12,21 @@ add_test(NAME repo.self_contained
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(repo.self_contained PROPERTIES LABELS "unit")
 
-add_library(facet_test_support STATIC support/GlTestContext.cpp support/ImageCompare.cpp support/TempDir.cpp)
+add_library(facet_test_support STATIC support/GlTestContext.cpp support/GoldenSpec.cpp support/ImageCompare.cpp
+            support/TempDir.cpp)
 target_include_directories(facet_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_compile_definitions(facet_test_support PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(facet_test_support PUBLIC facet::runtime GTest::gtest OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 facet_warnings(facet_test_support)
 
-# facet_test(<name> SOURCES ... [LABELS ...])
+# facet_test(<name> SOURCES ... [LABELS ...] [OWN_MAIN]): OWN_MAIN when a source defines main() itself.
 function(facet_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LABELS" ${ARGN})
+  cmake_parse_arguments(T "OWN_MAIN" "" "SOURCES;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE facet_test_support GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE facet_test_support)
+  if(NOT T_OWN_MAIN)
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  endif()
   target_compile_definitions(${name} PRIVATE
     FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FACET_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
@@ -29,7 +34,8 @@ function(facet_test name)
     FACET_TEST_ASSETS_DIR="${FACET_TEST_ASSETS}")
   facet_warnings(${name})
   target_compile_options(${name} PRIVATE -Wno-double-promotion)  # tests mix float and double freely
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS)
+  # Every parameterised suite has a name generator, so the names say which case; the values are not repeated.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS NO_PRETTY_VALUES)
   # gtest_discover_tests (CMake 3.25) flattens list-valued properties, so labels are set by a second include
   # file that ctest reads after the discovered tests.
   set(label_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
@@ -53,22 +59,27 @@ target_link_libraries(facet_render_tests PRIVATE OpenImageIO::OpenImageIO)
 target_include_directories(facet_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 facet_test(facet_runtime_tests SOURCES ${runtime_tests} LABELS "unit;cli")
 add_dependencies(facet_runtime_tests facet)
-facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu")
+facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu" OWN_MAIN)
 # One test per tests/golden/*.json: relink (and so re-discover the tests) whenever that set changes.
 file(GLOB golden_specs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/golden/*.json")
 set_property(TARGET facet_capture_tests APPEND PROPERTY LINK_DEPENDS ${golden_specs})
 
-# Goldens are only ever rewritten on request: `cmake --build --preset ci --target update-goldens`.
+# Goldens are only ever rewritten on request: `cmake --build --preset ci --target update-goldens`. Only this
+# target passes --update-goldens; under ctest the capture tests can only compare.
 add_custom_target(update-goldens
-  COMMAND ${CMAKE_COMMAND} -E env FACET_UPDATE_GOLDENS=1 $<TARGET_FILE:facet_capture_tests>
+  COMMAND $<TARGET_FILE:facet_capture_tests> --update-goldens
   DEPENDS facet_capture_tests
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
   COMMENT "Re-rendering every golden image in tests/golden/ (review the diff before committing)")
 
 # The editor end to end in a real (virtual) X window: opens the showcase, draws three frames with its UI and
 # writes a screenshot, failing on any GL error.
-find_program(FACET_XVFB_RUN xvfb-run)
-if(FACET_BUILD_EDITOR AND FACET_XVFB_RUN)
+# A missing xvfb-run is a configure error, not a test that silently disappears.
+if(FACET_BUILD_EDITOR)
+  find_program(FACET_XVFB_RUN xvfb-run)
+  if(NOT FACET_XVFB_RUN)
+    facet_missing("xvfb-run for the editor's end-to-end test (or configure with -DFACET_BUILD_EDITOR=OFF)" "xvfb xauth")
+  endif()
   add_test(NAME editor.smoke
     COMMAND sh -c "rm -f editor-smoke.png && ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:facet-editor> showcase --select 'Spot light' --frames 3 --screenshot editor-smoke.png && test -s editor-smoke.png"
     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
@@ -76,7 +87,7 @@ if(FACET_BUILD_EDITOR AND FACET_XVFB_RUN)
 endif()
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never timed in ctest.
-add_executable(facet_ecs_bench bench/EcsBench.cpp)
+add_executable(facet_ecs_bench bench/EcsBench.cpp bench/BenchMain.cpp)
 target_link_libraries(facet_ecs_bench PRIVATE facet::ecs benchmark::benchmark)
 facet_warnings(facet_ecs_bench)
 target_compile_options(facet_ecs_bench PRIVATE -Wno-double-promotion)
@@ -85,7 +96,7 @@ target_compile_options(facet_ecs_bench PRIVATE -Wno-double-promotion)
 add_test(NAME bench.ecs.smoke COMMAND facet_ecs_bench --benchmark_min_time=0.001 --benchmark_filter=10000|Propagate)
 set_tests_properties(bench.ecs.smoke PROPERTIES LABELS "bench" TIMEOUT 300)
 
-add_executable(facet_content_bench bench/ContentBench.cpp)
+add_executable(facet_content_bench bench/ContentBench.cpp bench/BenchMain.cpp)
 target_link_libraries(facet_content_bench PRIVATE facet::content benchmark::benchmark)
 target_compile_definitions(facet_content_bench PRIVATE FACET_TEST_ASSETS_DIR="${FACET_TEST_ASSETS}")
 facet_warnings(facet_content_bench)

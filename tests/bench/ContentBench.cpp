@@ -35,4 +35,3 @@ void BM_Import_BoxTextured(benchmark::State& state) {
 
 BENCHMARK(BM_Topology_DenseSphere)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Import_BoxTextured)->Unit(benchmark::kMicrosecond);
-BENCHMARK_MAIN();

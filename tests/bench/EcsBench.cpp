@@ -216,4 +216,3 @@ BENCHMARK(BM_D_Sparse_AddRemoveMass)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_Propagate_Full);
 BENCHMARK(BM_Propagate_OnePercentMoved);
 BENCHMARK(BM_Propagate_OnePercentLeavesMoved);
-BENCHMARK_MAIN();

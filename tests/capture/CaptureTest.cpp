@@ -1,39 +1,50 @@
-// Golden frame captures. Each tests/golden/<name>.json describes one capture (scene, size, frames, exposure,
-// tonemap, the render paths that must all match it, tolerance); <name>.png beside it is the expected image. The scene is rendered headless through the same path
-// as `facet render` and compared with OpenImageIO. On failure the actual image and an amplified diff are written
-// to <build>/test-output/. Goldens are rewritten only when FACET_UPDATE_GOLDENS=1 (the update-goldens target).
+// Golden frame captures. Each tests/golden/<name>.json describes one capture (support/GoldenSpec.hpp: scene,
+// size, frames, exposure, tone curve, the render paths that must all match it, the driver it was made on,
+// tolerance); <name>.png beside it is the expected image. The scene is rendered headless through the same path
+// as `facet render` and compared with OpenImageIO. On failure the actual image and an amplified diff are
+// written to <build>/test-output/.
+//
+// Goldens are written only by `--update-goldens`, which only the update-goldens build target passes: under
+// ctest these tests can only compare. An update prints, per golden, how far the new frame is from the old one
+// (and appends it to <build>/test-output/golden-updates.txt for the commit message), then still checks every
+// other path against the new frame.
 #include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
-#include <facet/core/File.hpp>
+#include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
+#include "GoldenSpec.hpp"
 #include "ImageCompare.hpp"
+#include "TestNames.hpp"
 
 using namespace facet;
 
 namespace {
 
-const std::filesystem::path kSourceDir = FACET_SOURCE_DIR;
 const std::filesystem::path kOutputDir = FACET_TEST_OUTPUT_DIR;
+bool gUpdating = false;  // --update-goldens
 
-std::vector<std::string> goldenNames() {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(kSourceDir / "tests/golden"))
-        if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
-    std::sort(names.begin(), names.end());
-    return names;
+render::RenderPath parsePath(const std::string& name) {
+    return name == "deferred" ? render::RenderPath::Deferred
+           : name == "forward_plus" ? render::RenderPath::ForwardPlus
+                                    : render::RenderPath::Forward;
 }
 
-bool updating() {
-    const char* v = std::getenv("FACET_UPDATE_GOLDENS");
-    return v && std::string(v) == "1";
+render::Tonemapper parseTonemap(const std::string& name) {
+    return name == "neutral" ? render::Tonemapper::PbrNeutral : name == "agx" ? render::Tonemapper::AgX : render::Tonemapper::AcesFitted;
+}
+
+// Records what an update changed, for the commit message that must give the reason.
+void reportUpdate(const test::GoldenSpec& spec, const std::string& summary) {
+    std::printf("updated %s: %s\n", spec.image.c_str(), summary.c_str());
+    std::filesystem::create_directories(kOutputDir);
+    std::ofstream(kOutputDir / "golden-updates.txt", std::ios::app) << spec.name << ": " << summary << "\n";
 }
 
 }  // namespace
@@ -42,44 +53,31 @@ class CaptureTest : public test::GlTest, public ::testing::WithParamInterface<st
 class CaptureSelfTestGl : public test::GlTest {};
 
 TEST_P(CaptureTest, MatchesGolden) {
-    const std::string name = GetParam();
-    const auto specPath = kSourceDir / "tests/golden" / (name + ".json");
-    auto specText = core::readFile(specPath);
-    ASSERT_TRUE(specText) << specText.error().toString();
-    const auto spec = nlohmann::json::parse(*specText);
-    std::string scene = spec.at("scene").get<std::string>();
-    if (scene.find('/') != std::string::npos)  // a path in the source tree, not a built-in name
-        scene = (kSourceDir / scene).string();
-    const int width = spec.at("size").at(0).get<int>(), height = spec.at("size").at(1).get<int>();
-    test::CompareTolerance tolerance;
-    tolerance.channelThreshold = spec.at("tolerance").at("channel").get<double>() / 255.0;
-    tolerance.maxFailingPercent = spec.at("tolerance").at("maxFailingPercent").get<double>();
+    ASSERT_EQ(std::getenv("FACET_UPDATE_GOLDENS"), nullptr)
+        << "FACET_UPDATE_GOLDENS is not read: goldens are written only by the update-goldens target";
+    auto loaded = test::loadGoldenSpec(GetParam());
+    ASSERT_TRUE(loaded) << loaded.error().toString();
+    const test::GoldenSpec& spec = *loaded;
+    const std::string driver = render::gl::queryContextInfo().renderer;
+    ASSERT_NE(driver.find(spec.driver), std::string::npos)
+        << spec.name << " was made on " << spec.driver << " and cannot be checked on " << driver
+        << " (the tests pin the EGL surfaceless platform unless FACET_TEST_EGL_PLATFORM says otherwise)";
 
-    // "paths" renders the scene on each listed path against the one golden (default: forward only); the
-    // golden is written from the first.
-    std::vector<std::string> paths{"forward"};
-    if (spec.contains("paths")) paths = spec["paths"].get<std::vector<std::string>>();
-    for (const std::string& pathName : paths) {
+    std::optional<content::ImageRgba8> golden;
+    for (const std::string& pathName : spec.paths) {
         SCOPED_TRACE("path " + pathName);
         runtime::Engine engine;
-        ASSERT_TRUE(engine.loadScene(scene));
+        ASSERT_TRUE(engine.loadScene(spec.scene));
         render::RendererSettings settings;
-        settings.width = width;
-        settings.height = height;
-        settings.path = pathName == "deferred"       ? render::RenderPath::Deferred
-                        : pathName == "forward_plus" ? render::RenderPath::ForwardPlus
-                                                     : render::RenderPath::Forward;
-        if (spec.contains("tonemap")) {
-            const std::string curve = spec["tonemap"].get<std::string>();
-            settings.tonemapper = curve == "neutral" ? render::Tonemapper::PbrNeutral
-                                  : curve == "agx"   ? render::Tonemapper::AgX
-                                                     : render::Tonemapper::AcesFitted;
-        }
+        settings.width = spec.width;
+        settings.height = spec.height;
+        settings.path = parsePath(pathName);
+        settings.tonemapper = parseTonemap(spec.tonemap);
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer) << renderer.error().toString();
         runtime::SceneRenderOptions options;
-        options.frames = spec.value("frames", 1);
-        if (spec.contains("exposure")) options.ev100Override = spec["exposure"].get<float>();
+        options.frames = spec.frames;
+        options.ev100Override = spec.exposure;
         options.readHdr = true;
         auto result = runtime::renderFrames(engine, **renderer, options);
         ASSERT_TRUE(result) << result.error().toString();
@@ -89,32 +87,31 @@ TEST_P(CaptureTest, MatchesGolden) {
         for (float v : result->hdr.pixels) bad += !std::isfinite(v);
         EXPECT_EQ(bad, 0u) << "non-finite values in the HDR buffer";
 
-        const auto goldenPath = kSourceDir / "tests/golden" / (name + ".png");
-        if (updating()) {
-            if (pathName != paths.front()) continue;
-            ASSERT_TRUE(content::writeImage(goldenPath, result->color));
-            std::printf("updated %s\n", goldenPath.c_str());
-            continue;
+        if (gUpdating && pathName == spec.paths.front()) {
+            auto old = content::readImageRgba8(spec.image);
+            const std::string summary = old ? "against the old golden: " + test::compareImages(result->color, *old, spec.tolerance).message
+                                            : "new golden";
+            ASSERT_TRUE(content::writeImage(spec.image, result->color));
+            reportUpdate(spec, summary);
         }
-        auto golden = content::readImageRgba8(goldenPath);
-        ASSERT_TRUE(golden) << golden.error().toString() << " (create it with the update-goldens target)";
-        const auto cmp = test::compareImages(result->color, *golden, tolerance);
+        if (!golden) {
+            auto read = content::readImageRgba8(spec.image);
+            ASSERT_TRUE(read) << read.error().toString() << " (create it with the update-goldens target)";
+            golden = std::move(*read);
+        }
+        const auto cmp = test::compareImages(result->color, *golden, spec.tolerance);
         if (!cmp.match) {
             std::filesystem::create_directories(kOutputDir);
-            (void)content::writeImage(kOutputDir / (name + "." + pathName + ".actual.png"), result->color);
-            test::writeDiffImage(result->color, *golden, kOutputDir / (name + "." + pathName + ".diff.png"));
+            (void)content::writeImage(kOutputDir / (spec.name + "." + pathName + ".actual.png"), result->color);
+            test::writeDiffImage(result->color, *golden, kOutputDir / (spec.name + "." + pathName + ".diff.png"));
         }
-        EXPECT_TRUE(cmp.match) << name << " (" << pathName << "): " << cmp.message << "; actual and diff written to " << kOutputDir;
+        std::printf("%s (%s): %s\n", spec.name.c_str(), pathName.c_str(), cmp.message.c_str());
+        EXPECT_TRUE(cmp.match) << spec.name << " (" << pathName << "): " << cmp.message << "; actual and diff written to " << kOutputDir;
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Goldens, CaptureTest, ::testing::ValuesIn(goldenNames()),
-                         [](const auto& param) {
-                             std::string n = param.param;
-                             for (char& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Goldens, CaptureTest, ::testing::ValuesIn(test::goldenNames()),
+                         [](const auto& param) { return test::caseName(param.param); });
 
 TEST(CaptureSelfTest, ComparisonDetectsASinglePixelChangeAboveThreshold) {
     content::ImageRgba8 a{100, 10, std::vector<std::uint8_t>(4000, 100)};
@@ -128,6 +125,26 @@ TEST(CaptureSelfTest, ComparisonDetectsASinglePixelChangeAboveThreshold) {
     EXPECT_TRUE(test::compareImages(a, b, {5.0 / 255.0, 0.1}).match) << test::compareImages(a, b, {5.0 / 255.0, 0.1}).message;
     b.pixels[80] = 0;
     EXPECT_FALSE(test::compareImages(a, b, {5.0 / 255.0, 0.1}).match) << "two pixels = 0.2% > 0.1%";
+    // The few pixels allowed to fail may not be arbitrarily wrong.
+    content::ImageRgba8 c = a;
+    c.pixels[40] = 100 + 32;
+    EXPECT_TRUE(test::compareImages(c, a, {5.0 / 255.0, 0.1, 32.0 / 255.0}).match);
+    c.pixels[40] = 100 + 33;
+    EXPECT_FALSE(test::compareImages(c, a, {5.0 / 255.0, 0.1, 32.0 / 255.0}).match) << "one pixel 33/255 off: over the cap";
+    EXPECT_TRUE(test::compareImages(c, a, {5.0 / 255.0, 0.1, 1.0}).match) << "the same pixel without a cap";
+    // An edge moved by one pixel is explained by the golden's neighbourhood, whatever its contrast.
+    content::ImageRgba8 edge{100, 10, std::vector<std::uint8_t>(4000, 0)};
+    for (int y = 0; y < 10; ++y)
+        for (int x = 50; x < 100; ++x)
+            for (int ch = 0; ch < 4; ++ch) edge.pixels[(std::size_t(y) * 100 + std::size_t(x)) * 4 + std::size_t(ch)] = 200;
+    content::ImageRgba8 moved = edge;
+    for (int ch = 0; ch < 4; ++ch) moved.pixels[(3 * 100 + 49) * 4 + ch] = 200;
+    const test::CompareResult explained = test::compareImages(moved, edge, {5.0 / 255.0, 0.1, 16.0 / 255.0});
+    EXPECT_TRUE(explained.match) << explained.message;
+    EXPECT_EQ(explained.failingPixels, 1u);
+    EXPECT_EQ(explained.unexplainedPixels, 0u);
+    for (int ch = 0; ch < 4; ++ch) moved.pixels[(3 * 100 + 20) * 4 + ch] = 200;  // far from the edge: wrong
+    EXPECT_FALSE(test::compareImages(moved, edge, {5.0 / 255.0, 0.1, 16.0 / 255.0}).match);
 }
 
 #include <facet/content/GltfExporter.hpp>
@@ -148,4 +165,17 @@ TEST_F(CaptureSelfTestGl, ShowcaseThroughGlbRendersTheSameFrame) {
     const auto a = renderScene(original), b = renderScene(reimported);
     const auto cmp = test::compareImages(b, a, {});
     EXPECT_TRUE(cmp.match) << cmp.message;
+}
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--update-goldens") == 0) {
+            gUpdating = true;
+        } else {
+            std::fprintf(stderr, "facet_capture_tests: unknown argument '%s' (gtest flags, or --update-goldens)\n", argv[i]);
+            return 2;
+        }
+    }
+    return RUN_ALL_TESTS();
 }

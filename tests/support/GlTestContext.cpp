@@ -7,8 +7,14 @@
 
 namespace facet::test {
 
+void pinTestPlatform() {
+    const char* chosen = std::getenv("FACET_TEST_EGL_PLATFORM");
+    ::setenv("FACET_EGL_PLATFORM", chosen && *chosen ? chosen : "surfaceless", 1);
+}
+
 runtime::GlContext& glContext() {
     static std::unique_ptr<runtime::GlContext> context = [] {
+        pinTestPlatform();
         runtime::ContextOptions o;
         o.kind = runtime::ContextKind::Headless;
         o.debug = true;

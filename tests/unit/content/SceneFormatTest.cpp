@@ -9,6 +9,7 @@
 #include <facet/ecs/Hierarchy.hpp>
 
 #include "TempDir.hpp"
+#include "TestNames.hpp"
 
 using namespace facet;
 using ecs::Entity;
@@ -235,7 +236,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"zero SDF repeat", scene(R"({"components": {"SdfOp": {"repeatX": 0}}})"),
                  "/entities/0/components/SdfOp/repeatX", "value 0 is outside [1, 1024]"},
         BadScene{"unknown SDF primitive", scene(R"({"components": {"SdfShape": {"primitive": "teapot"}}})"),
-                 "/entities/0/components/SdfShape/primitive", "unknown value \"teapot\""}));
+                 "/entities/0/components/SdfShape/primitive", "unknown value \"teapot\""}),
+    [](const auto& param) { return test::caseName(param.param.what); });
 
 TEST_F(SceneFormatTest, SdfShapesAndOperationsRoundTripEveryField) {
     const Entity op = registry.create();

@@ -7,6 +7,7 @@
 #include <facet/content/Image.hpp>
 #include <OpenImageIO/imageio.h>
 
+#include "GlTestContext.hpp"
 #include "TempDir.hpp"
 
 namespace {
@@ -17,6 +18,7 @@ struct CliRun {
 };
 
 CliRun runFacet(const std::string& args) {
+    facet::test::pinTestPlatform();
     const std::string command = std::string(FACET_CLI_PATH) + " " + args + " 2>&1";
     FILE* pipe = ::popen(command.c_str(), "r");
     std::string out;
