@@ -39,38 +39,43 @@ Lobes evaluateBrdf(const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l
     return lobes;
 }
 
-glm::dvec2 splitSumDfg(double NoV, double perceptualRoughness, int samplesPerAxis) {
+glm::dvec2 splitSumDfg(double NoV, double perceptualRoughness, int uSteps, int phiSteps) {
+    constexpr double kPi = 3.14159265358979323846;
     NoV = std::max(NoV, kMinNdotV);
     const double r = std::clamp(perceptualRoughness, kMinPerceptualRoughness, 1.0);
     const double alpha = r * r, a2 = alpha * alpha;
     const glm::dvec3 v(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
-    // Visible-normal sampling frame: the view stretched to the unit-roughness configuration.
-    const glm::dvec3 vh = glm::normalize(glm::dvec3(alpha * v.x, alpha * v.y, v.z));
-    const double lensq = vh.x * vh.x + vh.y * vh.y;
-    const glm::dvec3 t1 = lensq > 0.0 ? glm::dvec3(-vh.y, vh.x, 0.0) / std::sqrt(lensq) : glm::dvec3(1.0, 0.0, 0.0);
-    const glm::dvec3 t2 = glm::cross(vh, t1);
-    const double g1v = 2.0 * NoV / (NoV + std::sqrt(a2 + (1.0 - a2) * NoV * NoV));
     double a = 0.0, b = 0.0;
-    const int n = samplesPerAxis;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const double u1 = (i + 0.5) / n, u2 = (j + 0.5) / n;
-            const double radius = std::sqrt(u1), phi = 2.0 * 3.14159265358979323846 * u2;
-            double p1 = radius * std::cos(phi), p2 = radius * std::sin(phi);
-            const double s = 0.5 * (1.0 + vh.z);
-            p2 = (1.0 - s) * std::sqrt(1.0 - p1 * p1) + s * p2;
-            const glm::dvec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
-            const glm::dvec3 h = glm::normalize(glm::dvec3(alpha * nh.x, alpha * nh.y, std::max(0.0, nh.z)));
+    for (int i = 0; i < uSteps; ++i) {
+        // tan^2(theta_h) = alpha^2 u / (1 - u): the polar angle at which a fraction u of the projected
+        // microfacet area lies closer to the normal. Cells are crowded towards u = 1 by u = 1 - (1 - s)^3:
+        // there the half vectors of grazing views tilt far and n.l / n.h changes fastest (uniform cells in u
+        // were 2e-3 off at n.v = 0.02; these converge to 1e-6 at 1024 steps).
+        const double s = (i + 0.5) / uSteps;
+        const double u = 1.0 - (1.0 - s) * (1.0 - s) * (1.0 - s), du = 3.0 * (1.0 - s) * (1.0 - s);
+        const double cos2 = (1.0 - u) / (1.0 + (a2 - 1.0) * u);
+        const double NoH = std::sqrt(cos2), sinH = std::sqrt(std::max(0.0, 1.0 - cos2));
+        for (int j = 0; j < phiSteps; ++j) {
+            const double phi = kPi * (j + 0.5) / phiSteps;
+            const glm::dvec3 h(sinH * std::cos(phi), sinH * std::sin(phi), NoH);
             const double VoH = glm::dot(v, h);
-            const glm::dvec3 l = 2.0 * VoH * h - v;
-            if (l.z <= 0.0 || VoH <= 0.0) continue;
-            const double g2 = 4.0 * visibilitySmithGgxCorrelated(NoV, l.z, alpha) * l.z * NoV;
-            const double weight = g2 / g1v;
+            if (VoH <= 0.0) continue;
+            const double NoL = 2.0 * VoH * NoH - NoV;  // l = 2 (v.h) h - v
+            if (NoL <= 0.0) continue;
+            const double w = visibilitySmithGgxCorrelated(NoV, NoL, alpha) * NoL * 4.0 * VoH / NoH * du;
             const double fc = std::pow(1.0 - VoH, 5.0);
-            a += (1.0 - fc) * weight;
-            b += fc * weight;
+            a += (1.0 - fc) * w;
+            b += fc * w;
         }
-    return glm::dvec2(a, b) / double(n * n);
+    }
+    // du dphi / (2 pi) over phi in [0, 2pi) = 2 x the half range: cell area (1/uSteps)(pi/phiSteps) x 2 / 2pi
+    // (du / ds is in w).
+    const double cell = 1.0 / (double(uSteps) * double(phiSteps));
+    return glm::dvec2(a, b) * cell;
+}
+
+glm::dvec3 energyCompensation(const glm::dvec3& f0, const glm::dvec2& dfg) {
+    return glm::dvec3(1.0) + f0 * (1.0 / std::max(dfg.x + dfg.y, 1e-4) - 1.0);
 }
 
 }  // namespace facet::render::reference

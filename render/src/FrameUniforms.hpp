@@ -11,9 +11,11 @@ struct FrameUniforms {
     mat4 projection;
     mat4 viewProjection;
     vec4 cameraPositionExposure;  // xyz position, w exposure
-    glm::uvec4 counts;            // x light count
+    glm::uvec4 counts;            // x light count, y shading flags (kShading*)
 };
 static_assert(sizeof(FrameUniforms) == 3 * 64 + 16 + 16);
+
+inline constexpr std::uint32_t kShadingNoMultiscatter = 1u;  // frame.glsl's SHADING_NO_MULTISCATTER
 
 // CPU mirror of the std140 EnvironmentData block in render/shaders/include/environment.glsl.
 struct EnvironmentUniforms {

@@ -174,7 +174,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     frame.projection = world.camera.projection;
     frame.viewProjection = world.camera.projection * world.camera.view;
     frame.cameraPositionExposure = vec4(world.camera.position, world.camera.exposure);
-    frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), 0, 0, 0);
+    frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()),
+                              s.settings.multiscatterCompensation ? 0u : kShadingNoMultiscatter, 0, 0);
     s.frameUniforms.update(0, sizeof frame, &frame);
     const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
     if (s.lights.size() < lightBytes) s.lights = gl::Buffer::create(lightBytes * 2, nullptr, true);

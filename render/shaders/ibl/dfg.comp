@@ -1,4 +1,6 @@
-// Split-sum DFG table (Karis 2013): for n.v along x and perceptual roughness along y (texel centres),
+// Split-sum DFG table (Karis 2013): for n.v along x and perceptual roughness along y, texel i at i / (size - 1)
+// so that both ends of each axis are stored (a lookup at roughness 1 read roughness 0.992 when texel centres
+// sat at (i + 0.5) / size: 3% too bright for a rough metal; shading.glsl's sampleDfg maps to these centres),
 //   A = integral of (1 - Fc) * f_spec/F * n.l,  B = integral of Fc * f_spec/F * n.l,  Fc = (1 - v.h)^5,
 // so the single-scattering directional albedo is E(f0) = f0 * A + B, with the same GGX and height-correlated
 // Smith visibility as brdf.glsl. Visible-normal sampling: f cos / pdf = G2 / G1(v) = 4 V n.l n.v / G1(v).
@@ -14,8 +16,8 @@ layout(location = 1) uniform uint uSamples;
 void main() {
     ivec2 id = ivec2(gl_GlobalInvocationID.xy);
     if (id.x >= uSize || id.y >= uSize) return;
-    float NoV = max((float(id.x) + 0.5) / float(uSize), MIN_N_DOT_V);
-    float r = clampRoughness((float(id.y) + 0.5) / float(uSize));
+    float NoV = max(float(id.x) / float(uSize - 1), MIN_N_DOT_V);
+    float r = clampRoughness(float(id.y) / float(uSize - 1));
     float alpha = r * r;
     vec3 v = vec3(sqrt(1.0 - NoV * NoV), 0.0, NoV);
     float a2 = alpha * alpha;

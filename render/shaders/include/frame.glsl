@@ -4,8 +4,10 @@ layout(std140, binding = 0) uniform FrameData {
     mat4 uProjection;
     mat4 uViewProjection;
     vec4 uCameraPositionExposure;  // xyz: camera position (world, metres); w: exposure (1 / (1.2 * 2^EV100))
-    uvec4 uCounts;                 // x: light count
+    uvec4 uCounts;                 // x: light count; y: shading flags (SHADING_*)
 };
+
+const uint SHADING_NO_MULTISCATTER = 1u;  // RendererSettings::multiscatterCompensation off
 
 const uint LIGHT_POINT = 0u;
 const uint LIGHT_SPOT = 1u;

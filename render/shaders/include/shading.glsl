@@ -7,14 +7,21 @@
 // environment.glsl / clusters.glsl / shadows.glsl (HAS_SHADOW_MASK: stencil-shadowed lights) for their variants.
 layout(binding = 7) uniform sampler2D uDfg;  // (A, B) of the split sum at (n.v, perceptual roughness)
 
+// The DFG table's texel i holds n.v or roughness i / (size - 1), both ends included (dfg.comp).
+vec2 sampleDfg(float NoV, float roughness) {
+    float size = float(textureSize(uDfg, 0).x);
+    return textureLod(uDfg, (vec2(NoV, roughness) * (size - 1.0) + 0.5) / size, 0.0).rg;
+}
+
 vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughness, float occlusion, vec2 fragCoord) {
     vec3 v = normalize(uCameraPositionExposure.xyz - P);
     vec3 diffuseColor = baseColor * (1.0 - metallic);
     vec3 f0 = mix(vec3(0.04), baseColor, metallic);
     float NoV = max(dot(n, v), MIN_N_DOT_V);
     float clampedRoughness = clampRoughness(roughness);
-    vec2 dfg = textureLod(uDfg, vec2(NoV, clampedRoughness), 0.0).rg;
-    vec3 energyCompensation = 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
+    vec2 dfg = sampleDfg(NoV, clampedRoughness);
+    vec3 energyCompensation = (uCounts.y & SHADING_NO_MULTISCATTER) != 0u ? vec3(1.0)
+                                                                          : 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
 
     vec3 radiance = vec3(0.0);
 #if defined(CLUSTERED) && defined(SURFACE_LISTS)
@@ -60,12 +67,16 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
 #endif
     }
 #if defined(HAS_IBL) && !defined(DEBUG_LAMBERT)
-    vec3 specularAlbedo = f0 * dfg.x + dfg.y;  // single-scattering directional albedo E(f0)
+    // Directional albedo of the specular lobe: single scattering E(f0) = f0 A + B, times the compensation.
+    vec3 specularAlbedo = (f0 * dfg.x + dfg.y) * energyCompensation;
     vec3 irradiance = diffuseIrradiance(toEnvironment(n));
     vec3 r = reflect(-v, n);
     vec3 prefiltered = textureLod(uSpecularEnvironment, toEnvironment(r), clampedRoughness * uEnvironmentParams.w).rgb;
-    // Diffuse gets the energy the specular lobe did not reflect (Filament's IBL split).
-    vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (1.0 - specularAlbedo) + prefiltered * specularAlbedo * energyCompensation;
+    // Diffuse gets the energy the specular lobe, multiple scattering included, did not reflect: a white
+    // dielectric in a white furnace then reflects exactly all of it (Fdez-Aguera 2019, eq. 13). With the
+    // single-scattering albedo here, as Filament has it, compensation created energy (0.11% for a white
+    // dielectric at roughness 1 seen head-on; IblTest's furnaces now measure 1 within 0.04%).
+    vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (1.0 - specularAlbedo) + prefiltered * specularAlbedo;
     radiance += ibl * occlusion * uEnvironmentParams.x;
 #endif
     return radiance;

@@ -1,5 +1,8 @@
 // The shader BRDF (brdf.glsl, evaluated by a compute shader on the GPU) against the double-precision C++
-// reference, over a grid that includes roughness 0 and 1, n.v -> 0, n.l -> 0 and both lobes.
+// reference, over a grid that includes roughness 0 and 1, n.v -> 0, n.l -> 0 and both lobes; and the reference's
+// formulas against their definitions (the GGX distribution's normalisation, the height-correlated Smith
+// visibility in Heitz's Lambda form, Schlick's Fresnel at its ends), so that a formula wrong in both the GLSL and
+// its C++ port does not pass.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,6 +23,9 @@ struct ProbeSample {
 }  // namespace
 
 class BrdfTest : public test::GlTest {};
+
+// Measured worst relative error of the GPU BRDF against the double-precision reference: 8.1e-4 (fp32 GLSL).
+constexpr double kGpuBound = 1e-3;
 
 TEST_F(BrdfTest, GpuMatchesReferenceEverywhereIncludingHardCases) {
     const float cosines[] = {0.0f, 1e-5f, 1e-3f, 0.01f, 0.1f, 0.3f, 0.5f, 0.8f, 0.95f, 1.0f};
@@ -57,7 +63,7 @@ TEST_F(BrdfTest, GpuMatchesReferenceEverywhereIncludingHardCases) {
                 ASSERT_TRUE(std::isfinite(expected[c]));
                 ASSERT_GE(got[c], 0.0f);
                 const double err = std::abs(double(got[c]) - expected[c]);
-                const double tol = 2e-3 * std::abs(expected[c]) + 1e-6;
+                const double tol = kGpuBound * std::abs(expected[c]) + 1e-6;
                 worstRelative = std::max(worstRelative, err / (std::abs(expected[c]) + 1e-6));
                 ASSERT_LE(err, tol) << "sample " << i << " lobe " << (lobe ? "specular" : "diffuse") << " channel " << c
                                     << ": n.v=" << s.v.z << " n.l=" << s.l.z << " roughness=" << s.f0Rough.a
@@ -107,4 +113,39 @@ TEST(BrdfReferenceTest, WhiteFurnaceSpecularNeverCreatesEnergy) {
             }
         }
     }
+}
+
+TEST(BrdfReferenceTest, FormulasMatchTheirDefinitions) {
+    using namespace render::reference;
+    // GGX: the projected microfacet area integrates to 1 over the hemisphere, integral of D(h) cos dw_h = 1
+    // (Walter et al. 2007, eq. 4). Midpoint rule in theta with cells crowded towards the peak by theta = s^3 pi/2.
+    for (double alpha : {0.002, 0.05, 0.3, 1.0}) {
+        const int n = 200000;
+        double sum = 0.0;
+        for (int i = 0; i < n; ++i) {
+            const double s = (i + 0.5) / n, theta = s * s * s * M_PI / 2, dTheta = 3 * s * s * M_PI / 2 / n;
+            sum += distributionGgx(std::cos(theta), alpha) * std::cos(theta) * std::sin(theta) * 2 * M_PI * dTheta;
+        }
+        EXPECT_NEAR(sum, 1.0, 1e-4) << "alpha " << alpha;
+    }
+    // Height-correlated Smith: V = G2 / (4 n.l n.v), G2 = 1 / (1 + Lambda(v) + Lambda(l)),
+    // Lambda(mu) = (sqrt(1 + alpha^2 tan^2) - 1) / 2 (Heitz 2014, eq. 72 and 99).
+    auto lambda = [](double mu, double alpha) { return 0.5 * (std::sqrt(1.0 + alpha * alpha * (1.0 - mu * mu) / (mu * mu)) - 1.0); };
+    double worstV = 0.0;
+    for (double alpha : {0.002, 0.1, 0.5, 1.0})
+        for (double NoV : {0.01, 0.2, 0.7, 1.0})
+            for (double NoL : {0.01, 0.3, 0.9, 1.0}) {
+                const double g2 = 1.0 / (1.0 + lambda(NoV, alpha) + lambda(NoL, alpha));
+                const double want = g2 / (4.0 * NoL * NoV);
+                const double rel = std::abs(visibilitySmithGgxCorrelated(NoV, NoL, alpha) - want) / want;
+                worstV = std::max(worstV, rel);
+                EXPECT_LT(rel, 1e-12) << "alpha " << alpha << " n.v " << NoV << " n.l " << NoL;
+            }
+    // Schlick: F(1) = f0 at normal incidence, F(0) = 1 at grazing, for any f0.
+    EXPECT_EQ(fresnelSchlick(glm::dvec3(0.04, 0.5, 1.0), 1.0), glm::dvec3(0.04, 0.5, 1.0));
+    EXPECT_EQ(fresnelSchlick(glm::dvec3(0.04, 0.5, 1.0), 0.0), glm::dvec3(1.0));
+    // Lambert: the diffuse lobe at normal incidence (F = f0) is (1 - f0) albedo / pi.
+    const auto lobes = evaluateBrdf({0, 0, 1}, {0, 0, 1}, {0, 0, 1}, 0.5, glm::dvec3(0.04), glm::dvec3(0.8));
+    EXPECT_NEAR(lobes.diffuse.x, 0.96 * 0.8 / M_PI, 1e-15);
+    std::printf("Smith visibility against Heitz's Lambda form: worst relative difference %.1e\n", worstV);
 }

@@ -1,10 +1,14 @@
-// Image-based lighting against independent references: the split-sum DFG table against a visible-normal-sampled
-// C++ estimate, SH irradiance against brute-force integration of each HDR environment, and a white furnace.
+// Image-based lighting against independent references: the split-sum DFG table (visible-normal Monte Carlo on
+// the GPU) against a deterministic quadrature over the half-vector distribution, itself checked against closed
+// forms; SH irradiance against brute-force integration of each HDR environment; white furnaces of metals and
+// dielectrics against the quadrature's directional albedo.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <facet/content/AssetCache.hpp>
 #include <facet/ecs/Components.hpp>
@@ -24,34 +28,85 @@ namespace fs = std::filesystem;
 namespace {
 class IblTest : public test::GlTest {};
 
+// Measured worst error of the GPU DFG table against the quadrature: 0.00098 (fp16 storage, 1024 VNDF samples).
+constexpr double kDfgTableBound = 0.0012;
+// Measured worst relative error of a white-furnace pixel against the quadrature's albedo: 0.0065 (copper without
+// compensation at roughness 1, where the table's 0.001 is 0.65% of an albedo of 0.15 in blue).
+constexpr double kFurnaceBound = 0.008;
+
 using render::ibl::fibonacciSphere;
 
 using render::ibl::luminance;
 }  // namespace
 
-TEST_F(IblTest, DfgTableMatchesAnIndependentReference) {
+namespace {
+// Closed form of the single-scattering albedo at alpha = 1, where D = 1/pi and the height-correlated V =
+// 1 / (2 (n.l + n.v)): E(1) = integral over the hemisphere of n.l / (2 pi (n.l + n.v)) = 1 - n.v ln(1 + 1/n.v).
+double albedoAtRoughnessOne(double NoV) { return 1.0 - NoV * std::log(1.0 + 1.0 / NoV); }
+
+// B at alpha = 1 and n.v = 1 as a one-dimensional integral: v = n, so v.h = cos(theta_h) = sqrt((1 + mu) / 2)
+// for n.l = mu, and B = integral_0^1 mu / (1 + mu) (1 - sqrt((1 + mu) / 2))^5 dmu (Simpson, 20000 intervals).
+double fresnelTermAtRoughnessOneNormalIncidence() {
+    const int n = 20000;
+    auto f = [](double mu) { return mu / (1.0 + mu) * std::pow(1.0 - std::sqrt((1.0 + mu) / 2.0), 5.0); };
+    double sum = f(0.0) + f(1.0);
+    for (int i = 1; i < n; ++i) sum += f(double(i) / n) * (i % 2 ? 4.0 : 2.0);
+    return sum / (3.0 * n);
+}
+}  // namespace
+
+TEST(DfgReferenceTest, QuadratureMeetsTheClosedFormsAtRoughnessOneAndTheMirrorLimit) {
+    // Roughness 1: A + B against the closed form at every n.v, B against the 1-D integral at normal incidence.
+    double worstOne = 0.0;
+    for (double NoV : {0.02, 0.1, 0.25, 0.5, 0.75, 1.0}) {
+        const glm::dvec2 q = render::reference::splitSumDfg(NoV, 1.0);
+        worstOne = std::max(worstOne, std::abs(q.x + q.y - albedoAtRoughnessOne(NoV)));
+        EXPECT_NEAR(q.x + q.y, albedoAtRoughnessOne(NoV), 1e-5) << "n.v " << NoV;  // measured 5.1e-6 at n.v 0.02
+    }
+    const glm::dvec2 normal = render::reference::splitSumDfg(1.0, 1.0);
+    EXPECT_NEAR(normal.x + normal.y, 1.0 - std::log(2.0), 2e-6) << "1 - ln 2 at n.v = 1";
+    EXPECT_NEAR(normal.y, fresnelTermAtRoughnessOneNormalIncidence(), 2e-6);
+    // Mirror limit (roughness 0 clamps to 0.045, alpha = 0.002): G2 -> 1 and v.h -> n.v, so A + B -> 1 and
+    // B -> (1 - n.v)^5, Schlick's Fresnel of the mirror direction. What separates them is GGX's heavy tail: a
+    // fraction alpha^2 / (alpha^2 + tan^2 t) of the projected microfacet area tilts by more than t, and only
+    // half vectors tilted by half the view's elevation b can send light below the horizon or change v.h by
+    // much, so both differences stay below 2 alpha^2 / (alpha^2 + tan^2(b / 2)).
+    double worstMirror = 0.0;
+    for (double NoV : {0.1, 0.3, 0.6, 1.0}) {
+        const glm::dvec2 q = render::reference::splitSumDfg(NoV, 0.0);
+        const double alpha2 = std::pow(render::reference::kMinPerceptualRoughness, 4.0);
+        const double halfElevation = 0.5 * std::asin(NoV), tail = 2.0 * alpha2 / (alpha2 + std::pow(std::tan(halfElevation), 2.0));
+        worstMirror = std::max({worstMirror, std::abs(q.x + q.y - 1.0), std::abs(q.y - std::pow(1.0 - NoV, 5.0))});
+        EXPECT_NEAR(q.x + q.y, 1.0, tail) << "n.v " << NoV;
+        EXPECT_NEAR(q.y, std::pow(1.0 - NoV, 5.0), tail) << "n.v " << NoV;
+    }
+    // The white metal's albedo at normal incidence that docs/architecture.md quotes (three digits).
+    const double quoted[] = {0.996, 0.916, 0.627, 0.307};
+    for (int k = 0; k < 4; ++k) {
+        const glm::dvec2 q = render::reference::splitSumDfg(1.0, 0.25 * (k + 1));
+        std::printf("E(1) at n.v = 1, roughness %.2f: %.5f\n", 0.25 * (k + 1), q.x + q.y);
+        EXPECT_NEAR(q.x + q.y, quoted[k], 5e-4) << "roughness " << 0.25 * (k + 1);
+    }
+    std::printf("DFG quadrature: worst |E - closed form| %.2e at roughness 1, %.2e in the mirror limit\n", worstOne, worstMirror);
+}
+
+TEST_F(IblTest, DfgTableMatchesTheQuadrature) {
     render::ShaderLibrary shaders;
     const int size = 64;
     auto lut = render::ibl::bakeDfgLut(shaders, size, 1024);
     ASSERT_TRUE(lut) << lut.error().toString();
     const std::vector<float> texels = lut->readRgbaF(0);
     double worst = 0.0;
-    for (int j = 1; j < size; j += 4)
-        for (int i = 1; i < size; i += 4) {
-            const double NoV = (i + 0.5) / size, roughness = (j + 0.5) / size;
-            const glm::dvec2 ref = render::reference::splitSumDfg(NoV, roughness, 128);
+    for (int j = 0; j < size; j += 3)
+        for (int i = 0; i < size; i += 3) {
+            const double NoV = double(i) / (size - 1), roughness = double(j) / (size - 1);
+            const glm::dvec2 ref = render::reference::splitSumDfg(NoV, roughness, 512, 128);
             const float* t = &texels[(std::size_t(j) * size + std::size_t(i)) * 4];
             worst = std::max({worst, std::abs(t[0] - ref.x), std::abs(t[1] - ref.y)});
-            ASSERT_NEAR(t[0], ref.x, 0.005) << "A at n.v " << NoV << " roughness " << roughness;
-            ASSERT_NEAR(t[1], ref.y, 0.005) << "B at n.v " << NoV << " roughness " << roughness;
+            ASSERT_NEAR(t[0], ref.x, kDfgTableBound) << "A at n.v " << NoV << " roughness " << roughness;
+            ASSERT_NEAR(t[1], ref.y, kDfgTableBound) << "B at n.v " << NoV << " roughness " << roughness;
         }
-    std::printf("DFG table vs VNDF reference: worst absolute error %.5f over 256 texels\n", worst);
-    // Single-scattering energy loss of a white metal (E(1) = A + B), the loss multiscatter compensation restores.
-    for (double roughness : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const glm::dvec2 ref = render::reference::splitSumDfg(1.0, roughness, 128);
-        std::printf("  roughness %.2f: E(1) at n.v = 1 is %.4f (energy loss without compensation %.1f%%)\n", roughness,
-                    ref.x + ref.y, (1.0 - ref.x - ref.y) * 100.0);
-    }
+    std::printf("DFG table (VNDF Monte Carlo, 1024 samples, fp16) vs quadrature: worst absolute error %.5f over 484 texels\n", worst);
 }
 
 namespace {
@@ -146,13 +201,21 @@ TEST_F(IblTest, DiffuseIrradianceMatchesBruteForceOnEveryHdrAndIsNeverNegative) 
                     entry.path().filename().c_str(), baked->irradiance ? "irradiance cube" : "SH", normals.size(),
                     meanShaded * 100.0, worstShaded * 100.0, meanSh * 100.0, bandLimit * 100.0,
                     sumBakeVsExact / sumWant * 100.0, baked->shError * 100.0, baked->shWindow, baked->bakeMs);
-        EXPECT_LE(meanShaded, 0.02) << "the issue's bound, for what shading reads";
+        // Measured: 0.09% (potsdamer_platz) to 0.54% (studio_small_03, from its irradiance cube).
+        EXPECT_LE(meanShaded, 0.007) << "what shading reads, against brute force";
         EXPECT_GE(lowest, 0.0f) << "irradiance is never negative";
-        // The SH bake adds (almost) nothing to what 9 coefficients can represent ...
-        EXPECT_LE(sumBakeVsExact / sumWant, 0.005);
+        // What 9 coefficients can represent at best, per environment (docs/architecture.md quotes these).
+        const std::map<std::string, double> bandLimits = {{"st_fagans_interior_512.hdr", 0.0154}, {"potsdamer_platz_512.hdr", 0.0177},
+                                                          {"empty_warehouse_01_512.hdr", 0.0248}, {"studio_small_03_512.hdr", 0.2818}};
+        ASSERT_TRUE(bandLimits.contains(entry.path().filename().string()));
+        EXPECT_NEAR(bandLimit, bandLimits.at(entry.path().filename().string()), 0.0005);
+        // The SH bake adds (almost) nothing to what 9 coefficients can represent (measured at most 0.16% of
+        // the mean irradiance) ...
+        EXPECT_LE(sumBakeVsExact / sumWant, 0.0025);
         EXPECT_LE(meanSh, bandLimit + 0.0025);
-        // ... and the bake's own estimate of the SH error (against its cube) is what decides: close to the truth.
-        EXPECT_NEAR(baked->shError, meanSh, 0.25 * meanSh + 0.002);
+        // ... and the bake's own estimate of the SH error (against its cube) is what decides: close to the truth
+        // (measured within 1.3% of it relative, 0.06 points on the studio's 28.2%).
+        EXPECT_NEAR(baked->shError, meanSh, 0.02 * meanSh + 0.0003);
         EXPECT_EQ(bool(baked->irradiance), baked->shError > render::IblSettings{}.shMaxError);
         if (baked->irradiance) ++keptCube;
         ++environments;
@@ -225,8 +288,9 @@ TEST_F(IblTest, WindowingRemovesNegativeIrradianceFromASun) {
 }
 
 namespace {
-// One sphere of radius 1 at the origin seen from +Z at 3 m under a uniform white environment of radiance 1.
-content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, int size) {
+// One sphere of radius 1 at the origin seen from +Z at 3 m (vertical field of view 0.8 rad) under a uniform
+// white environment of radiance 1, HDR radiance read back.
+content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, const vec3& baseColor, bool compensation, int size) {
     runtime::Engine engine;
     auto& r = engine.registry();
     const ecs::Entity camera = r.create();
@@ -236,7 +300,7 @@ content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, int siz
     r.emplace<ecs::Transform>(sphere, ecs::Transform{});
     r.emplace<ecs::MeshRenderer>(sphere, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:sphere", {})});
     ecs::Material m;
-    m.baseColorFactor = vec4(1.0f);
+    m.baseColorFactor = vec4(baseColor, 1.0f);
     m.metallic = metallic;
     m.roughness = roughness;
     r.emplace<ecs::Material>(sphere, m);
@@ -246,36 +310,94 @@ content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, int siz
     runtime::SceneRenderOptions options;
     options.readHdr = true;
     options.ev100Override = 0.0f;
-    return test::renderScene(engine, test::sized(size, size), options).hdr;
+    render::RendererSettings settings = test::sized(size, size);
+    settings.multiscatterCompensation = compensation;
+    return test::renderScene(engine, settings, options).hdr;
 }
+
+// n.v where the centre of pixel (x, y) of the furnace view meets the unit sphere (exact ray-sphere intersection,
+// not the mesh), or a negative value where it misses.
+double sphereNoV(int x, int y, int size) {
+    const double tanHalf = std::tan(0.4);
+    const glm::dvec3 eye(0, 0, 3);
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(((x + 0.5) / size * 2 - 1) * tanHalf, (1 - (y + 0.5) / size * 2) * tanHalf, -1));
+    const double b = glm::dot(eye, dir), c = glm::dot(eye, eye) - 1.0, disc = b * b - c;
+    if (disc <= 0.0) return -1.0;
+    const glm::dvec3 n = eye + dir * (-b - std::sqrt(disc));
+    return glm::dot(n, -dir);
+}
+
+// (A, B) of the quadrature at n.v, linearly interpolated from 129 nodes per roughness (smooth in n.v away from
+// grazing, which the furnace's pixels stay clear of).
+class DfgOfNoV {
+public:
+    explicit DfgOfNoV(double roughness) {
+        for (int i = 0; i <= kNodes; ++i) nodes_[std::size_t(i)] = render::reference::splitSumDfg(double(i) / kNodes, roughness, 512, 128);
+    }
+    glm::dvec2 operator()(double NoV) const {
+        const double t = std::clamp(NoV, 0.0, 1.0) * kNodes;
+        const int i = std::min(int(t), kNodes - 1);
+        return glm::mix(nodes_[std::size_t(i)], nodes_[std::size_t(i + 1)], t - i);
+    }
+
+private:
+    static constexpr int kNodes = 128;
+    std::array<glm::dvec2, kNodes + 1> nodes_{};
+};
 }  // namespace
 
-TEST_F(IblTest, WhiteFurnaceMetalSpheresReflectAllEnergyAtEveryRoughness) {
+TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
+    // Under uniform radiance 1 the reflected radiance is the material's directional albedo. The references are
+    // built from the quadrature's (A, B), not from the GPU table the shading reads:
+    //   metal:      E_ss(f0) = f0 A + B, times the compensation 1 + f0 (1 / (A + B) - 1) when on;
+    //   dielectric: E_spec = E_ss(0.04) (x compensation), plus baseColor (1 - E_spec) diffuse, so a white
+    //               dielectric reflects exactly 1: nothing absorbs (Fdez-Aguera 2019).
+    struct Case {
+        const char* name;
+        float metallic;
+        vec3 baseColor;
+        bool compensation;
+    };
+    const vec3 copper(0.95f, 0.64f, 0.54f);
+    const Case cases[] = {{"white metal", 1.0f, vec3(1.0f), true},         {"copper", 1.0f, copper, true},
+                          {"copper, compensation off", 1.0f, copper, false}, {"white dielectric", 0.0f, vec3(1.0f), true},
+                          {"white dielectric, compensation off", 0.0f, vec3(1.0f), false},
+                          {"grey dielectric", 0.0f, vec3(0.5f), true}};
     const int size = 64;
-    // The sphere's silhouette: radius 1 at distance 3 subtends asin(1/3); keep pixels well inside it, where the
-    // mesh's facets and the silhouette's n.v -> 0 do not matter.
-    const float focal = 1.0f / std::tan(0.4f);
-    const float silhouette = std::tan(std::asin(1.0f / 3.0f)) * focal;  // in NDC
+    double worstOverall = 0.0;
     for (float roughness : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
-        SCOPED_TRACE(roughness);
-        const content::ImageRgbaF hdr = renderFurnaceSphere(roughness, 1.0f, size);
-        double sum = 0.0, worst = 0.0;
-        int count = 0;
-        for (int y = 0; y < size; ++y)
-            for (int x = 0; x < size; ++x) {
-                const float nx = (x + 0.5f) / size * 2 - 1, ny = (y + 0.5f) / size * 2 - 1;
-                if (std::sqrt(nx * nx + ny * ny) > 0.8f * silhouette) continue;
-                const float v = hdr.pixels[(std::size_t(y) * size + std::size_t(x)) * 4 + 1];
-                ASSERT_TRUE(std::isfinite(v));
-                sum += v;
-                worst = std::max(worst, double(std::abs(v - 1.0f)));
-                ++count;
-            }
-        ASSERT_GT(count, 100);
-        std::printf("white furnace, metal F0 = 1, roughness %.2f: mean radiance %.4f, worst |L - 1| %.4f over %d pixels\n",
-                    roughness, sum / count, worst, count);
-        EXPECT_LE(worst, 0.03);
+        const DfgOfNoV dfg(roughness);
+        for (const Case& c : cases) {
+            SCOPED_TRACE(std::string(c.name) + ", roughness " + std::to_string(roughness));
+            const content::ImageRgbaF hdr = renderFurnaceSphere(roughness, c.metallic, c.baseColor, c.compensation, size);
+            const glm::dvec3 f0 = c.metallic > 0.5f ? glm::dvec3(c.baseColor) : glm::dvec3(0.04);
+            double worst = 0.0, sumWant = 0.0;
+            int count = 0;
+            for (int y = 0; y < size; ++y)
+                for (int x = 0; x < size; ++x) {
+                    const double NoV = sphereNoV(x, y, size);
+                    // Pixels well inside the silhouette, where the mesh's facets and n.v -> 0 do not matter.
+                    if (NoV < 0.35) continue;
+                    const glm::dvec2 ab = dfg(NoV);
+                    const glm::dvec3 compensation = c.compensation ? render::reference::energyCompensation(f0, ab) : glm::dvec3(1.0);
+                    const glm::dvec3 spec = (f0 * ab.x + ab.y) * compensation;
+                    const glm::dvec3 want = spec + (c.metallic > 0.5f ? glm::dvec3(0.0) : glm::dvec3(c.baseColor) * (1.0 - spec));
+                    const float* px = &hdr.pixels[(std::size_t(y) * size + std::size_t(x)) * 4];
+                    for (int ch = 0; ch < 3; ++ch) {
+                        ASSERT_TRUE(std::isfinite(px[ch]));
+                        worst = std::max(worst, std::abs(px[ch] - want[ch]) / want[ch]);
+                    }
+                    sumWant += want.g;
+                    ++count;
+                }
+            ASSERT_GT(count, 300);
+            std::printf("white furnace, %-36s roughness %.2f: albedo %.4f, worst relative error %.4f over %d pixels\n", c.name,
+                        roughness, sumWant / count, worst, count);
+            EXPECT_LE(worst, kFurnaceBound);
+            worstOverall = std::max(worstOverall, worst);
+        }
     }
+    std::printf("white furnaces: worst relative error %.4f\n", worstOverall);
 }
 
 namespace {

@@ -19,9 +19,18 @@ glm::dvec3 fresnelSchlick(const glm::dvec3& f0, double VoH);
 Lobes evaluateBrdf(const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l, double perceptualRoughness,
                    const glm::dvec3& f0, const glm::dvec3& diffuseColor);
 
-// Split-sum DFG terms (A, B) with E(f0) = f0 A + B (Karis 2013), estimated independently of the GPU table:
-// visible-normal sampling (Heitz 2018, "Sampling the GGX Distribution of Visible Normals") on a stratified
-// `samplesPerAxis`^2 grid, where f cos / pdf = F * G2 / G1(v). Roughness is clamped as in the shader.
-glm::dvec2 splitSumDfg(double NoV, double perceptualRoughness, int samplesPerAxis = 256);
+// Split-sum DFG terms (A, B) with E(f0) = f0 A + B (Karis 2013), the single-scattering directional albedo of
+// the specular lobe, computed by a different algorithm than the GPU table's visible-normal Monte Carlo
+// (dfg.comp): a deterministic midpoint quadrature of the integral over half vectors, in the coordinates where
+// the GGX distribution of projected microfacet area is uniform (u = tan^2 / (alpha^2 + tan^2) of the half
+// vector's polar angle, and its azimuth), which resolves the lobe at every roughness:
+//   E = integral of D V F n.l 4 (v.h) dw_h  =  (1 / 2pi) integral du dphi of V F n.l 4 (v.h) / (n.h).
+// `uSteps` x `phiSteps` cells (phi over [0, pi], the integrand being even in phi), crowded towards grazing
+// half vectors. Roughness and n.v are
+// clamped as in the shader. Checked against closed forms at alpha = 1 and in the mirror limit (IblTest).
+glm::dvec2 splitSumDfg(double NoV, double perceptualRoughness, int uSteps = 1024, int phiSteps = 256);
+
+// Multiscatter energy compensation of the shading (shading.glsl): 1 + f0 (1 / E(1) - 1), E(1) = A + B.
+glm::dvec3 energyCompensation(const glm::dvec3& f0, const glm::dvec2& dfg);
 
 }  // namespace facet::render::reference

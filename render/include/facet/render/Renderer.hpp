@@ -44,6 +44,10 @@ struct RendererSettings {
     // Geometric specular anti-aliasing (Kaplanyan-Hill 2016): roughness widened by the normal's variation over
     // the pixel, so dense normal maps and small curved highlights do not sparkle. Off: the reference look.
     bool specularAntiAliasing = false;
+    // Multiscatter energy compensation of the specular lobe (Fdez-Aguera 2019, Kulla-Conty 2017): rough metals
+    // keep the energy single-scattering GGX loses (up to 69% for a white metal at roughness 1). Off: the
+    // single-scattering BRDF alone, for measurements against it; costs nothing either way (a uniform).
+    bool multiscatterCompensation = true;
     // GL timer queries per pass. Blocking: read back at the end of the frame (this frame's numbers, a stall;
     // the CLI and tests). Pipelined: read when ready, typically two frames later, without stalling (editor).
     enum class GpuTimings { Off, Pipelined, Blocking } gpuTimings = GpuTimings::Blocking;
