@@ -164,7 +164,9 @@ TEST_F(CaptureSelfTestGl, ShowcaseThroughGlbRendersTheSameFrame) {
     ASSERT_TRUE(reimported.loadScene((dir / "showcase.glb").string()));
     const auto a = renderScene(original), b = renderScene(reimported);
     const auto cmp = test::compareImages(b, a, {});
+    std::printf("showcase through .glb: %s\n", cmp.message.c_str());
     EXPECT_TRUE(cmp.match) << cmp.message;
+    EXPECT_EQ(cmp.maxError, 0.0) << "measured: the same frame, bit for bit; " << cmp.message;
 }
 
 int main(int argc, char** argv) {

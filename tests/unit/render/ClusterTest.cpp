@@ -68,7 +68,8 @@ TEST_F(ClusterTest, GpuListsMatchTheCpuCullingAndAreConservative) {
     }
     ASSERT_GT(listed, 500u);
     // fp32 on both sides; a light exactly on a cluster boundary may land either way.
-    EXPECT_LE(double(mismatched), 0.002 * double(listed)) << mismatched << " of " << listed;
+    std::printf("froxel lists, GPU vs CPU mirror: %zu of %zu entries differ\n", mismatched, listed);
+    EXPECT_LE(double(mismatched), 0.001 * double(listed)) << mismatched << " of " << listed << " (measured 0 of 5061)";
 
     // Conservative: sample points inside each cluster's frustum slice; every light that reaches one of them
     // must be listed there. Count listed lights that reach none of the samples (false positives, an upper
@@ -165,7 +166,9 @@ TEST_F(ClusterTest, SurfaceListsHoldEveryLightReachingTheirPixels) {
                 mismatched += diff.size();
             }
         // fp32 on both sides; a light whose range ends exactly at a surface point may land either way.
-        EXPECT_LE(double(mismatched), 0.002 * double(listed)) << mismatched << " of " << listed;
+        EXPECT_LE(double(mismatched), 0.001 * double(listed)) << mismatched << " of " << listed << " (measured 2 of 6936)";
+        // The surface lists' point: evaluations per pixel close to the exact count (measured 1.66x here).
+        EXPECT_LE(double(evaluated) / double(exact), 1.8);
         std::printf("surface lists (%s, 600 lights, %dx%d, %d px tiles): %.2f evaluations per pixel for %.2f exact (%.2fx); "
                     "GPU vs CPU mirror %zu of %zu entries differ\n", path == render::RenderPath::Deferred ? "deferred" : "forward+",
                     width, height, tile, double(evaluated) / double(pixels), double(exact) / double(pixels),
@@ -268,6 +271,9 @@ TEST_F(ClusterTest, EveryPathRendersWhatForwardRenders) {
             const auto other = renderPath(*engine, path, 320, 180);
             const auto cmp = test::compareImages(other, reference, {});
             EXPECT_TRUE(cmp.match) << cmp.message;
+            // Forward+ evaluates the same lights in the same order: identical. Deferred rebuilds positions and
+            // normals from the G-buffer (8-bit albedo, RG16 normals): measured at most 2/255 on every scene.
+            EXPECT_LE(cmp.maxError * 255.0, path == render::RenderPath::Deferred ? 3.0 : 0.0) << cmp.message;
             std::printf("%s, %s vs forward: %s\n", name, path == render::RenderPath::Deferred ? "deferred" : "forward+",
                         cmp.message.c_str());
         }

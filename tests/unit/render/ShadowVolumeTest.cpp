@@ -253,8 +253,12 @@ struct ShadowScene {
 
 struct MaskComparison {
     std::size_t compared = 0, mismatched = 0, shadowedReference = 0;
-    std::uint32_t zFailVolumes = 0, volumes = 0, shadowedLights = 0;
+    std::uint32_t zFailVolumes = 0, volumes = 0, shadowedLights = 0, slotted = 0;
 };
+
+const char* pathName(render::RenderPath path) {
+    return path == render::RenderPath::Deferred ? "deferred" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "forward";
+}
 
 constexpr int kWidth = 200, kHeight = 120;
 
@@ -309,6 +313,7 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
     const mat4 toRender = glm::inverse(world.camera.view);
     for (std::size_t l = 0; l < world.lights.size(); ++l) {
         if (!slots[l]) continue;
+        ++out.slotted;
         const std::uint32_t slot = slots[l] - 1;
         const std::vector<std::uint32_t> mask = (*renderer)->readShadowMask(int(slot / 32));
         EXPECT_EQ(mask.size(), std::size_t(kWidth) * kHeight);
@@ -373,7 +378,7 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
                 out.shadowedReference += reference[i];
                 out.mismatched += gpu != (reference[i] == 1);
             }
-        std::string file = what + "_" + (path == render::RenderPath::Deferred ? "deferred" : "forward") + "_light" + std::to_string(l) + ".png";
+        std::string file = what + "_" + pathName(path) + "_light" + std::to_string(l) + ".png";
         std::replace_if(file.begin(), file.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '_'; }, '_');
         std::filesystem::create_directories(std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "shadows");
         (void)content::writeImage(std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "shadows" / file, picture);
@@ -381,10 +386,14 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
     const double rate = out.compared ? double(out.mismatched) / double(out.compared) : 1.0;
     std::printf("%-44s %-13s %zu of %zu pixels differ from the ray-cast reference (%.3f%%), %zu shadowed; "
                 "%u lights, %u volumes, %u z-fail\n",
-                what.c_str(), path == render::RenderPath::Deferred ? "deferred" : "forward", out.mismatched, out.compared,
+                what.c_str(), pathName(path), out.mismatched, out.compared,
                 100.0 * rate, out.shadowedReference, out.shadowedLights, out.volumes, out.zFailVolumes);
-    EXPECT_LE(rate, 0.005) << what;  // the bound
-    EXPECT_LE(rate, 0.001) << what << ": measured at most 0.04%; a regression";
+    EXPECT_LE(rate, 0.0005) << what << ": measured 0, and 7 of 17,935 (0.039%) for the open meshes";
+    // Every light that casts shadows got a mask slot (none skipped, so none compared by luck) and was shadowed.
+    std::uint32_t casting = 0;
+    r.each<ecs::Light>([&](ecs::Entity, const ecs::Light& light) { casting += light.castsShadows; });
+    EXPECT_EQ(out.slotted, casting) << what;
+    EXPECT_EQ(out.shadowedLights, casting) << what;
     EXPECT_GT(out.shadowedReference, out.compared / 50) << what << ": the scene should show some shadow";
     EXPECT_LT(out.shadowedReference, out.compared) << what << ": and some light";
     return out;
@@ -510,7 +519,7 @@ TEST_F(ShadowReferenceTest, MasksMatchARayCastReference) {
                           // Open meshes always count z-fail: their caps may be seen (a single-sided plane from behind).
                           {"open meshes (plane, boxes missing a face)", openMeshes, true}};
     for (const Case& c : cases)
-        for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+        for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
             ShadowScene scene;
             c.build(scene);
             const MaskComparison m = compareWithReference(scene, path, c.name);

@@ -77,5 +77,5 @@ TEST_F(SpecularAaTest, FlatSurfacesAreUnchanged) {
 TEST_F(SpecularAaTest, DenseNormalMapsSparkleLess) {
     const double off = sparkle(renderPlane(true, false)), on = sparkle(renderPlane(true, true));
     std::printf("neighbour difference / mean over the bumpy plane: %.3f without, %.3f with specular AA\n", off, on);
-    EXPECT_LT(on, 0.7 * off);
+    EXPECT_LT(on, 0.65 * off);  // measured 0.578 (1.648 -> 0.953)
 }

@@ -70,10 +70,14 @@ void expectFinite(const content::ImageRgbaF& hdr) {
     EXPECT_EQ(bad, 0u) << "non-finite HDR values";
 }
 
-void expectSameImage(const Frame& actual, const Frame& reference) {
+// The frames match within the golden tolerance and no pixel differs by more than `maxError` /255 (the measured
+// worst, which docs/testing.md quotes).
+void expectSameImage(const Frame& actual, const Frame& reference, int maxError) {
     expectFinite(actual.hdr);
     const auto cmp = test::compareImages(actual.color, reference.color, {});
+    std::printf("%s\n", cmp.message.c_str());
     EXPECT_TRUE(cmp.match) << cmp.message;
+    EXPECT_LE(cmp.maxError * 255.0, double(maxError)) << cmp.message;
 }
 }  // namespace
 
@@ -81,23 +85,23 @@ TEST_F(StabilityTest, FarFromTheOriginRendersLikeAtTheOrigin) {
     // 1e5 m: a float has 8 mm steps there, so the scene's own positions move by up to 4 mm; the reference is the
     // scene with the same snapped positions at the origin. Camera-relative rendering keeps the rest exact.
     const vec3 far(1e5f, 0.0f, -1e5f);
-    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
         const Frame reference = renderVariant({.snapTo = far}, path);
         expectFinite(reference.hdr);
-        expectSameImage(renderVariant({.offset = far}, path), reference);
+        expectSameImage(renderVariant({.offset = far}, path), reference, 0);  // measured: identical
     }
 }
 
 TEST_F(StabilityTest, TinyAndHugeScalesRenderLikeUnitScale) {
     const Frame reference = renderVariant({});
-    expectSameImage(renderVariant({.scale = 1e-4f}), reference);
-    expectSameImage(renderVariant({.scale = 1e4f}), reference);
+    expectSameImage(renderVariant({.scale = 1e-4f}), reference, 1);  // measured 0/255
+    expectSameImage(renderVariant({.scale = 1e4f}), reference, 1);
 }
 
 TEST_F(StabilityTest, TinyAndHugeIntensitiesExposeLikeUnitIntensity) {
     const Frame reference = renderVariant({});
-    expectSameImage(renderVariant({.intensity = 1e-6f}), reference);
-    expectSameImage(renderVariant({.intensity = 1e6f}), reference);
+    expectSameImage(renderVariant({.intensity = 1e-6f}), reference, 2);  // measured 1/255
+    expectSameImage(renderVariant({.intensity = 1e6f}), reference, 2);
 }
 
 TEST_F(StabilityTest, ZeroLengthNormalMapTexelsKeepTheGeometricNormal) {
@@ -116,8 +120,8 @@ TEST_F(StabilityTest, ZeroLengthNormalMapTexelsKeepTheGeometricNormal) {
         auto result = test::renderScene(engine, test::sized(160, 90, path), options);
         return Frame{std::move(result.color), std::move(result.hdr)};
     };
-    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred})
-        expectSameImage(shade(true, path), shade(false, path));
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred})
+        expectSameImage(shade(true, path), shade(false, path), 0);  // measured: identical
 }
 
 TEST_F(StabilityTest, BrightEmissionPlusLightingStaysFiniteOnEveryPath) {

@@ -44,7 +44,8 @@ TEST_F(TonemapTest, GpuCurvesMatchTheReference) {
                 ASSERT_GE(got[c], 0.0f);
                 ASSERT_LE(got[c], 1.0f);
                 worst = std::max(worst, std::abs(double(got[c]) - want[c]));
-                ASSERT_NEAR(got[c], want[c], 2e-4) << kNames[curve] << " input " << i << " channel " << c;
+                // Measured 8.3e-6: fp32 GLSL against double.
+                ASSERT_NEAR(got[c], want[c], 1.5e-5) << kNames[curve] << " input " << i << " channel " << c;
             }
         }
     std::printf("tone curves, GPU vs reference over %zu inputs: worst absolute error %.2e\n", inputs.size(), worst);

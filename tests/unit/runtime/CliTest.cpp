@@ -1,13 +1,21 @@
 // The `facet` executable end to end: exit codes, messages that name file and field, and no output file on error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <sstream>
 #include <sys/wait.h>
 
 #include <facet/content/Image.hpp>
 #include <OpenImageIO/imageio.h>
 
 #include "GlTestContext.hpp"
+#include "GoldenSpec.hpp"
+#include "ImageCompare.hpp"
 #include "TempDir.hpp"
 
 namespace {
@@ -29,6 +37,28 @@ CliRun runFacet(const std::string& args) {
 }
 
 bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+
+// The whitespace-separated words of each line of `text` that starts (after spaces) with `prefix`.
+std::vector<std::vector<std::string>> rowsStartingWith(const std::string& text, const std::string& prefix) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        const std::size_t start = line.find_first_not_of(' ');
+        if (start == std::string::npos || line.compare(start, prefix.size(), prefix) != 0) continue;
+        std::istringstream words(line);
+        rows.emplace_back();
+        for (std::string w; words >> w;) rows.back().push_back(w);
+    }
+    return rows;
+}
+
+// A table cell as a number: finite, or the test fails (NaN, inf or text where a number belongs).
+double number(const std::string& word) {
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    EXPECT_TRUE(end && end != word.c_str() && std::isfinite(v)) << "'" << word << "' is not a finite number";
+    return v;
+}
 
 }  // namespace
 
@@ -68,6 +98,27 @@ TEST(CliTest, RendersPngOfTheRequestedSizeAndPrintsTimings) {
     EXPECT_EQ(in->spec().height, 36);
 }
 
+TEST(CliTest, RendersTheShowcaseGoldenFrame) {
+    // What a user gets from `facet render` is the frame the capture test checks: the same golden, the same
+    // tolerance, on every path.
+    auto spec = facet::test::loadGoldenSpec("showcase_320x180");
+    ASSERT_TRUE(spec) << spec.error().toString();
+    auto golden = facet::content::readImageRgba8(spec->image);
+    ASSERT_TRUE(golden) << golden.error().toString();
+    facet::test::TempDir dir;
+    for (const std::string& path : spec->paths) {
+        const auto out = dir / (path + ".png");
+        const CliRun r = runFacet("render " + spec->scene + " -o " + out.string() + " --size " + std::to_string(spec->width) + "x" +
+                                  std::to_string(spec->height) + " --frames " + std::to_string(spec->frames) + " --path " + path +
+                                  " --headless --no-cache");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        auto frame = facet::content::readImageRgba8(out);
+        ASSERT_TRUE(frame) << frame.error().toString();
+        const auto cmp = facet::test::compareImages(*frame, *golden, spec->tolerance);
+        EXPECT_TRUE(cmp.match) << path << ": " << cmp.message;
+    }
+}
+
 TEST(CliTest, RendersLinearExr) {
     facet::test::TempDir dir;
     const auto out = dir / "frame.exr";
@@ -76,6 +127,16 @@ TEST(CliTest, RendersLinearExr) {
     auto in = OIIO::ImageInput::open(out.string());
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT);
+    // Linear radiance in nits: finite, never negative, and above 1 where the showcase's sky and emission are.
+    auto hdr = facet::content::readImageRgbaF(out);
+    ASSERT_TRUE(hdr) << hdr.error().toString();
+    float brightest = 0.0f;
+    for (float v : hdr->pixels) {
+        ASSERT_TRUE(std::isfinite(v));
+        ASSERT_GE(v, 0.0f);
+        brightest = std::max(brightest, v);
+    }
+    EXPECT_GT(brightest, 1.0f) << "HDR values survive (not tonemapped, not clamped to 1)";
 }
 
 struct BadCase {
@@ -176,8 +237,21 @@ TEST(CliTest, BenchImportReportsEveryPhase) {
     const std::string model = std::string(FACET_TEST_ASSETS_DIR) + "/gltf/BoxTextured/glTF-Binary/BoxTextured.glb";
     const CliRun r = runFacet("bench import " + model + " --runs 2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    for (const char* phase : {"parse", "image decode", "meshes", "topology", "full import", "tinygltf alone", "ratio", "GPU first frame"})
-        EXPECT_TRUE(contains(r.output, phase)) << phase << ": " << r.output;
+    // Every phase a positive, finite time; the full import at least as long as any of its phases; the ratio
+    // what the two times give.
+    std::map<std::string, double> ms;
+    for (const char* phase : {"parse", "image decode", "meshes", "scene", "topology", "full import", "tinygltf alone", "GPU first frame"}) {
+        const auto rows = rowsStartingWith(r.output, phase);
+        ASSERT_EQ(rows.size(), 1u) << phase << ": " << r.output;
+        const auto words = std::size_t(std::count(phase, phase + std::strlen(phase), ' ') + 1);
+        ASSERT_GT(rows[0].size(), words) << phase;
+        ms[phase] = number(rows[0][words]);
+        EXPECT_GT(ms[phase], 0.0) << phase;
+    }
+    for (const char* phase : {"parse", "image decode", "meshes", "scene", "topology"}) EXPECT_LE(ms[phase], ms["full import"]) << phase;
+    const auto ratio = rowsStartingWith(r.output, "ratio");
+    ASSERT_EQ(ratio.size(), 1u);
+    EXPECT_NEAR(number(ratio[0][1]), ms["full import"] / ms["tinygltf alone"], 0.01 + 0.01 * ms["full import"] / ms["tinygltf alone"]);
     EXPECT_EQ(runFacet("bench import /nonexistent.glb").exitCode, 1);
     EXPECT_EQ(runFacet("bench frobnicate").exitCode, 2);
 }
@@ -185,10 +259,70 @@ TEST(CliTest, BenchImportReportsEveryPhase) {
 TEST(CliTest, BenchLightsTabulatesEveryPath) {
     const CliRun r = runFacet("bench lights --size 64x36 --lights 32 --frames 2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    for (const char* column : {"forward ", "forward_plus", "deferred", "evals/pixel", "exact/pixel", "faster than forward"})
+    for (const char* column : {"evals/pixel", "exact/pixel", "faster than forward"})
         EXPECT_TRUE(contains(r.output, column)) << column << ": " << r.output;
+    // Rows: lights, path, tile, slices, surface tile, gpu ms, culling ms, surface ms, evals/pixel, exact/pixel,
+    // evals/exact. Forward evaluates every light; the clustered paths are conservative (never below exact),
+    // cheaper than forward in evaluations, and every path sees the same exact count.
+    const auto rows = rowsStartingWith(r.output, "32 ");
+    ASSERT_EQ(rows.size(), 3u) << r.output;
+    double exact = -1.0, forwardEvals = -1.0;
+    for (const auto& row : rows) {
+        ASSERT_GE(row.size(), 11u) << r.output;
+        SCOPED_TRACE(row[1]);
+        for (std::size_t c = 2; c < 11; ++c) EXPECT_GE(number(row[c]), 0.0) << "column " << c;
+        EXPECT_GT(number(row[5]), 0.0) << "GPU ms per frame";
+        const double evals = number(row[8]), exactHere = number(row[9]);
+        if (exact < 0.0) exact = exactHere;
+        EXPECT_EQ(exactHere, exact);
+        EXPECT_GT(exactHere, 0.0);
+        EXPECT_GE(evals, exactHere);
+        EXPECT_NEAR(number(row[10]), evals / exactHere, 0.01 + 0.01 * evals / exactHere);
+        if (row[1] == "forward") {
+            forwardEvals = evals;
+            EXPECT_EQ(evals, 32.0) << "forward evaluates every light";
+        } else {
+            EXPECT_LT(evals, forwardEvals) << "clustered lists evaluate fewer lights than forward";
+            EXPECT_GT(number(row[6]), 0.0) << "culling costs something";
+        }
+    }
     EXPECT_EQ(runFacet("bench lights --lights 0").exitCode, 2);
     EXPECT_EQ(runFacet("bench lights --paths sideways").exitCode, 2);
     EXPECT_EQ(runFacet("bench ibl --hdr").exitCode, 2) << "missing value";
     EXPECT_EQ(runFacet("bench ibl --hdr /nonexistent.hdr").exitCode, 1);
+}
+
+TEST(CliTest, BenchShadowsNumbersAreConsistent) {
+    const CliRun r = runFacet("bench shadows --size 64x36 --lights 1 --grid 2 --segments 8");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    // CPU extraction: positive times per frame and per million triangles on one thread and on the jobs.
+    for (const char* row : {"1 thread", "job system"}) {
+        const auto rows = rowsStartingWith(r.output, row);
+        ASSERT_EQ(rows.size(), 1u) << row << ": " << r.output;
+        const std::size_t first = std::string(row) == "1 thread" ? 2 : 4;
+        ASSERT_GT(rows[0].size(), first + 2) << row;
+        EXPECT_GE(number(rows[0][first]), 0.0) << row;
+        EXPECT_GT(number(rows[0][first + 2]), 0.0) << row << ": ms per M triangles";
+    }
+    // GPU rows: scissor, volumes, frame ms, shadow pass ms, ms per light, fragments/pixel/light. The same volumes
+    // rasterise the same fragments with the scissor on or off (it only skips pixels out of range: here none);
+    // truncated volumes never rasterise more than infinite ones; a shadowed frame costs more than none.
+    double noShadows = -1.0;
+    std::map<std::string, double> fragments;
+    for (const char* scissor : {"-", "on", "off"})
+        for (const auto& row : rowsStartingWith(r.output, std::string(scissor) + " ")) {
+            ASSERT_GE(row.size(), 6u) << r.output;
+            if (row[1] == "no") {  // "-  no shadows  frame ms  -  -  -"
+                noShadows = number(row[3]);
+                continue;
+            }
+            EXPECT_GT(number(row[2]), 0.0) << "frame ms";
+            EXPECT_GT(number(row[3]), 0.0) << "shadow pass ms";
+            fragments[row[0] + " " + row[1]] = number(row[5]);
+            EXPECT_GT(fragments[row[0] + " " + row[1]], 0.0);
+        }
+    EXPECT_GT(noShadows, 0.0) << r.output;
+    ASSERT_EQ(fragments.size(), 4u) << r.output;
+    EXPECT_EQ(fragments["on truncated"], fragments["off truncated"]);
+    EXPECT_LE(fragments["on truncated"], fragments["on infinite"]);
 }
