@@ -33,6 +33,7 @@ constexpr double kDfgTableBound = 0.0012;
 // Measured worst relative error of a white-furnace pixel against the quadrature's albedo: 0.0065 (copper without
 // compensation at roughness 1, where the table's 0.001 is 0.65% of an albedo of 0.15 in blue).
 constexpr double kFurnaceBound = 0.008;
+constexpr double kDeferredFurnaceBound = 0.012;  // measured 0.95%: the G-buffer's 8-bit sRGB albedo
 
 using render::ibl::fibonacciSphere;
 
@@ -290,7 +291,8 @@ TEST_F(IblTest, WindowingRemovesNegativeIrradianceFromASun) {
 namespace {
 // One sphere of radius 1 at the origin seen from +Z at 3 m (vertical field of view 0.8 rad) under a uniform
 // white environment of radiance 1, HDR radiance read back.
-content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, const vec3& baseColor, bool compensation, int size) {
+content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, const vec3& baseColor, bool compensation, int size,
+                                        render::RenderPath path) {
     runtime::Engine engine;
     auto& r = engine.registry();
     const ecs::Entity camera = r.create();
@@ -310,7 +312,7 @@ content::ImageRgbaF renderFurnaceSphere(float roughness, float metallic, const v
     runtime::SceneRenderOptions options;
     options.readHdr = true;
     options.ev100Override = 0.0f;
-    render::RendererSettings settings = test::sized(size, size);
+    render::RendererSettings settings = test::sized(size, size, path);
     settings.multiscatterCompensation = compensation;
     return test::renderScene(engine, settings, options).hdr;
 }
@@ -365,11 +367,18 @@ TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
                           {"grey dielectric", 0.0f, vec3(0.5f), true}};
     const int size = 64;
     double worstOverall = 0.0;
-    for (float roughness : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
+    // Every roughness on forward; roughness 1 on forward+ and deferred (the same shading, deferred's from a
+    // G-buffer whose 8-bit sRGB albedo adds up to 0.5% of its own).
+    const std::pair<render::RenderPath, std::vector<float>> runs[] = {
+        {render::RenderPath::Forward, {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}},
+        {render::RenderPath::ForwardPlus, {1.0f}},
+        {render::RenderPath::Deferred, {1.0f}}};
+    for (const auto& [path, roughnesses] : runs)
+    for (float roughness : roughnesses) {
         const DfgOfNoV dfg(roughness);
         for (const Case& c : cases) {
-            SCOPED_TRACE(std::string(c.name) + ", roughness " + std::to_string(roughness));
-            const content::ImageRgbaF hdr = renderFurnaceSphere(roughness, c.metallic, c.baseColor, c.compensation, size);
+            SCOPED_TRACE(std::string(c.name) + ", roughness " + std::to_string(roughness) + ", path " + std::to_string(int(path)));
+            const content::ImageRgbaF hdr = renderFurnaceSphere(roughness, c.metallic, c.baseColor, c.compensation, size, path);
             const glm::dvec3 f0 = c.metallic > 0.5f ? glm::dvec3(c.baseColor) : glm::dvec3(0.04);
             double worst = 0.0, sumWant = 0.0;
             int count = 0;
@@ -391,9 +400,9 @@ TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
                     ++count;
                 }
             ASSERT_GT(count, 300);
-            std::printf("white furnace, %-36s roughness %.2f: albedo %.4f, worst relative error %.4f over %d pixels\n", c.name,
-                        roughness, sumWant / count, worst, count);
-            EXPECT_LE(worst, kFurnaceBound);
+            std::printf("white furnace (path %d), %-36s roughness %.2f: albedo %.4f, worst relative error %.4f over %d pixels\n",
+                        int(path), c.name, roughness, sumWant / count, worst, count);
+            EXPECT_LE(worst, path == render::RenderPath::Deferred ? kDeferredFurnaceBound : kFurnaceBound);
             worstOverall = std::max(worstOverall, worst);
         }
     }
