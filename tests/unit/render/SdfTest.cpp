@@ -1,13 +1,16 @@
-// SDF shapes: the CPU maths (exact primitive distances, singular values, repetition, the over-relaxed marcher)
-// against analytic geometry; on the GPU, traced hit distances against analytic ray intersections at every
-// covered pixel, SDF shadows against a CPU ray march, the render paths against each other, and the hard cases
-// (grazing rays, thin features, smooth unions, far away, camera inside) free of NaN/Inf.
+// SDF shapes: the CPU maths (singular values, repetition, the over-relaxed marcher) against analytic geometry;
+// on the GPU, traced hit distances against analytic ray intersections at every covered pixel, hard SDF shadows against analytic segment occlusion (ray-sphere, slabs) on every render path,
+// soft penumbrae, the render paths against each other, and the hard cases (grazing rays, thin features, smooth
+// unions, far away, camera inside) free of NaN/Inf. Primitive distances: SdfDistanceTest.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <facet/content/Image.hpp>
 #include <facet/ecs/Components.hpp>
@@ -50,33 +53,6 @@ render::SdfScene singleShape(ecs::SdfPrimitive primitive, const vec3& size, cons
 
 }  // namespace
 
-TEST(SdfMath, PrimitiveDistancesAreExact) {
-    using render::sdf::primitiveDistance;
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<float> u(-3.0f, 3.0f);
-    for (int i = 0; i < 500; ++i) {
-        const vec3 p(u(rng), u(rng), u(rng));
-        EXPECT_NEAR(primitiveDistance(0, p, vec3(0.8f), 0.0f), glm::length(p) - 0.8f, 1e-5f);
-        EXPECT_NEAR(primitiveDistance(7, p, vec3(1.0f), 0.0f), p.y, 1e-6f);
-        // Box: outside, the distance to the clamped point; inside, minus the distance to the nearest face.
-        const vec3 b(0.5f, 1.0f, 1.5f);
-        const vec3 clamped = glm::clamp(p, -b, b);
-        const bool inside = glm::all(glm::lessThanEqual(glm::abs(p), b));
-        const float face = std::min({b.x - std::abs(p.x), b.y - std::abs(p.y), b.z - std::abs(p.z)});
-        EXPECT_NEAR(primitiveDistance(1, p, b, 0.0f), inside ? -face : glm::length(p - clamped), 1e-5f);
-        // Capsule and cylinder from their definitions.
-        const float capsule = glm::length(p - vec3(0.0f, std::clamp(p.y, -1.0f, 1.0f), 0.0f)) - 0.4f;
-        EXPECT_NEAR(primitiveDistance(4, p, vec3(0.4f, 1.0f, 0.0f), 0.0f), capsule, 1e-5f);
-        // Cone (base radius 1 at y = 0, apex at y = 2): zero on its surface, 1-Lipschitz, negative inside.
-        const float cone = primitiveDistance(6, p, vec3(1.0f, 2.0f, 0.0f), 0.0f);
-        const vec3 q = p + vec3(0.01f, -0.02f, 0.015f);
-        EXPECT_LE(std::abs(primitiveDistance(6, q, vec3(1.0f, 2.0f, 0.0f), 0.0f) - cone), glm::length(q - p) + 1e-5f);
-    }
-    EXPECT_NEAR(render::sdf::primitiveDistance(6, vec3(0.5f, 1.0f, 0.0f), vec3(1.0f, 2.0f, 0.0f), 0.0f), 0.0f, 1e-6f) << "on the slant";
-    EXPECT_LT(render::sdf::primitiveDistance(6, vec3(0.0f, 1.0f, 0.0f), vec3(1.0f, 2.0f, 0.0f), 0.0f), 0.0f) << "inside";
-    EXPECT_NEAR(render::sdf::primitiveDistance(6, vec3(0.0f, 3.0f, 0.0f), vec3(1.0f, 2.0f, 0.0f), 0.0f), 1.0f, 1e-6f) << "above the apex";
-}
-
 TEST(SdfMath, SmallestSingularValueBoundsTheStepUnderAnyScale) {
     const mat4 rotation = glm::mat4_cast(glm::angleAxis(0.7f, glm::normalize(vec3(1, 2, 3))));
     EXPECT_NEAR(render::sdf::smallestSingularValue(rotation * glm::scale(mat4(1.0f), vec3(2.0f, 3.0f, 0.5f))), 0.5f, 1e-4f);
@@ -118,8 +94,8 @@ TEST(SdfMath, RepetitionFoldsIntoTheNearestOfTheCells) {
 
 TEST(SdfMath, MarchedHitsMatchAnalyticIntersections) {
     // Hundreds of random rays at a sphere, a box and a plane (the box rotated and non-uniformly scaled, so the
-    // distance bound comes from the singular value): relative hit error below the pixel angle, with and
-    // without over-relaxation.
+    // distance bound comes from the singular value): relative hit errors far below the pixel angle, with and
+    // without over-relaxation, but for rays grazing the plane.
     const mat4 boxModel = glm::translate(mat4(1.0f), vec3(0.3f, -0.2f, 0.1f)) * glm::mat4_cast(glm::angleAxis(0.5f, vec3(0, 1, 0))) *
                           glm::scale(mat4(1.0f), vec3(1.0f, 0.5f, 2.0f));
     const render::SdfScene sphere = singleShape(ecs::SdfPrimitive::Sphere, vec3(1.0f));
@@ -169,14 +145,13 @@ TEST(SdfMath, MarchedHitsMatchAnalyticIntersections) {
         const double p99 = errors[errors.size() * 99 / 100], worst = errors.back();
         std::printf("CPU march, relaxation %.1f: %zu hits, relative hit error median %.2e, 99th percentile %.2e, worst %.2e "
                     "(pixel angle %.0e)\n", relaxation, errors.size(), errors[errors.size() / 2], p99, worst, double(s.pixelAngle));
-        EXPECT_GT(errors.size(), 300u);
-        // A ray that passes within a pixel footprint of an edge may stop there (the footprint is the tolerance):
-        // the bound holds for 99% of rays. Unrelaxed, the rest stay within 20 footprints; over-relaxed steps may
-        // also carry a ray grazing a silhouette past it onto the surface behind (seen: one ray in 800, 2% off).
-        EXPECT_LT(p99, 2.0 * s.pixelAngle);
-        if (relaxation == 1.0f) {
-            EXPECT_LT(worst, 20.0 * s.pixelAngle);
-        }
+        EXPECT_GT(errors.size(), 700u);  // measured 807 (relaxation 1.0) and 809 (1.6)
+        // Measured: 99th percentile 1.60e-6 unrelaxed, 1.27e-6 relaxed (pixel angle 1e-4); worst 2.42e-5 unrelaxed.
+        // The relaxed worst, 2.36e-2, is one ray in 809: it leaves the plane's solid 0.11 degrees off the plane, 131 m
+        // out, where a hit within a footprint of the surface is 1 / sin(0.11 deg) = 510 footprints of depth and the
+        // secant refinement (4 steps of at most 64 footprints) closes only 256 of them, stopping 3.1 m short.
+        EXPECT_LT(p99, relaxation == 1.0f ? 2.5e-6 : 2e-6);
+        EXPECT_LT(worst, relaxation == 1.0f ? 4e-5 : 3.5e-2);
     }
 }
 
@@ -226,6 +201,14 @@ ecs::Entity addShape(runtime::Engine& engine, ecs::SdfShape shape, const vec3& a
     m.metallic = 0.0f;
     m.roughness = 0.5f;
     return engine.registry().create(ecs::Transform{at, quat(1, 0, 0, 0), scale}, shape, m);
+}
+
+// A 10 m dielectric mesh plane at y = 0 that casts no shadow: the receiver of the shadow tests.
+void addGround(runtime::Engine& engine) {
+    ecs::Material ground;
+    ground.metallic = 0.0f;
+    engine.registry().create(ecs::Transform{vec3(0), quat(1, 0, 0, 0), vec3(10, 1, 10)},
+                             ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {}), false}, ground);
 }
 
 // The render-space ray through pixel (x, y) (top row first).
@@ -297,74 +280,126 @@ TEST_F(SdfGpuTest, TracedDepthMatchesAnalyticSpheresBoxesAndPlanes) {
     std::printf("GPU trace: %zu pixels, relative hit error median %.2e, 98th percentile %.2e (pixel angle %.2e); %zu pixels "
                 "off by more than 5%% (a silhouette pixel whose centre ray passes within its footprint of an edge)\n",
                 errors.size(), errors[errors.size() / 2], p98, pixelAngle, silhouettes);
-    EXPECT_GT(errors.size(), std::size_t(w * h / 2));
-    EXPECT_LT(p98, 2.0 * pixelAngle);
-    EXPECT_LT(silhouettes, std::size_t(w * h / 50));
+    // Measured: 11992 pixels, median 4.47e-7, 98th percentile 5.02e-6 (pixel angle 5.18e-3), 18 silhouette pixels.
+    EXPECT_GT(errors.size(), 11000u);
+    EXPECT_LT(errors[errors.size() / 2], 7e-7);
+    EXPECT_LT(p98, 8e-6);
+    EXPECT_LE(silhouettes, 25u);
 }
 
-TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
+namespace {
+
+const char* pathName(render::RenderPath path) {
+    switch (path) {
+        case render::RenderPath::Forward: return "forward";
+        case render::RenderPath::ForwardPlus: return "forward_plus";
+        case render::RenderPath::Deferred: return "deferred";
+    }
+    return "?";
+}
+
+// Whether the segment from o along unit d for t in [0, length] meets the ball: the roots of |o + t d - c|^2 = r^2.
+bool segmentMeetsSphere(const glm::dvec3& o, const glm::dvec3& d, double length, const glm::dvec3& centre, double radius) {
+    const glm::dvec3 oc = o - centre;
+    const double b = glm::dot(oc, d), disc = b * b - (glm::dot(oc, oc) - radius * radius);
+    if (disc < 0.0) return false;
+    const double root = std::sqrt(disc);
+    return -b + root >= 0.0 && -b - root <= length;
+}
+
+// The same for an axis-aligned box: the slabs' entry and exit (Kay and Kajiya 1986).
+bool segmentMeetsBox(const glm::dvec3& o, const glm::dvec3& d, double length, const glm::dvec3& lo, const glm::dvec3& hi) {
+    double enter = 0.0, leave = length;
+    for (int i = 0; i < 3; ++i) {
+        if (d[i] == 0.0) {
+            if (o[i] < lo[i] || o[i] > hi[i]) return false;
+            continue;
+        }
+        const double t0 = (lo[i] - o[i]) / d[i], t1 = (hi[i] - o[i]) / d[i];
+        enter = std::max(enter, std::min(t0, t1));
+        leave = std::min(leave, std::max(t0, t1));
+    }
+    return enter <= leave;
+}
+
+}  // namespace
+
+TEST_F(SdfGpuTest, HardSdfShadowsMatchAnalyticOcclusionOnEveryPath) {
+    // Casters with closed-form intersections: an SDF sphere and an axis-aligned SDF box, non-uniformly scaled (so
+    // the marcher's distance is the scaled bound, not exact), above a mesh plane, lit by a point light. A pixel's
+    // surface point P, rebuilt from depth, is in shadow exactly when the segment from P to the light (2 cm short
+    // of either end, for the receiver's offset) meets the ball (ray-sphere roots) or the box (slabs). Receivers
+    // are the mesh plane and the casters themselves (their far sides shadowed by their own solids).
     runtime::Engine engine;
     auto& r = engine.registry();
-    ecs::Material ground;
-    ground.metallic = 0.0f;
-    r.create(ecs::Transform{vec3(0), quat(1, 0, 0, 0), vec3(10, 1, 10)}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {}), false},
-             ground);
-    addShape(engine, {ecs::SdfPrimitive::Torus, vec3(0.6f, 0.15f, 0.0f)}, vec3(0.0f, 1.4f, 0.0f));
-    addShape(engine, {ecs::SdfPrimitive::Box, vec3(0.4f)}, vec3(1.5f, 0.4f, 0.5f));
+    addGround(engine);
+    const vec3 sphereAt(-0.6f, 1.1f, 0.2f), boxAt(1.2f, 0.7f, -0.1f);
+    const float sphereRadius = 0.5f;
+    const vec3 boxHalf(0.4f, 0.3f, 0.5f), boxScale(1.5f, 1.0f, 0.8f);
+    addShape(engine, {ecs::SdfPrimitive::Sphere, vec3(sphereRadius)}, sphereAt);
+    addShape(engine, {ecs::SdfPrimitive::Box, boxHalf}, boxAt, boxScale);
     ecs::Light lamp;
     lamp.intensity = 80.0f;
     r.create(ecs::Transform{vec3(0.3f, 4.0f, 0.4f)}, lamp);
     addCamera(engine, vec3(0.0f, 3.0f, 4.5f), vec3(0.3f, 0.3f, 0.0f));
-    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
-        render::RendererSettings settings = test::sized(160, 90, path);
-        settings.sdf.shadowSoftness = 0.0f;  // hard: comparable with a ray march that hits or misses
+    const int w = 160, h = 90;
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::Deferred, render::RenderPath::ForwardPlus}) {
+        render::RendererSettings settings = test::sized(w, h, path);
+        settings.sdf.shadowSoftness = 0.0f;  // hard: a segment meets a caster or it does not
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer);
         ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
         const std::vector<float> visibility = (*renderer)->readSdfShadowVisibility(0);
-        ASSERT_EQ(visibility.size(), 160u * 90u);
+        ASSERT_EQ(visibility.size(), std::size_t(w * h));
         const std::vector<float> depth = (*renderer)->readDepth();
         render::ExtractSettings extract;
-        extract.aspect = 160.0f / 90.0f;
+        extract.aspect = float(w) / float(h);
         const render::RenderWorld world = render::extractRenderWorld(r, extract);
-        const vec3 L(world.lights[0].positionRange);
+        const glm::dvec3 L(vec3(world.lights[0].positionRange));
+        const glm::dvec3 sphereCentre(sphereAt - world.origin);
+        const glm::dvec3 boxLo(boxAt - boxHalf * boxScale - world.origin), boxHi(boxAt + boxHalf * boxScale - world.origin);
+        const float groundY = -world.origin.y;
+        // Per pixel: -1 nothing drawn, else 1 shadowed, 0 lit; and whether the receiver is the ground.
         std::vector<int> reference(visibility.size(), -1);
+        std::vector<bool> onGround(visibility.size(), false);
         const mat4 toRender = glm::inverse(world.camera.view);
-        for (int y = 0; y < 90; ++y)
-            for (int x = 0; x < 160; ++x) {
-                const float d = depth[std::size_t(y) * 160 + std::size_t(x)];
-                if (d <= 0.0f) continue;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+                if (depth[i] <= 0.0f) continue;
                 vec3 dir;
                 float viewZPerT;
-                pixelRay(world, 160, 90, x, y, dir, viewZPerT);
-                const float distance = world.camera.projection[3][2] / d / viewZPerT;
+                pixelRay(world, w, h, x, y, dir, viewZPerT);
+                const float distance = world.camera.projection[3][2] / depth[i] / viewZPerT;
                 const vec3 P = vec3(toRender * vec4(0, 0, 0, 1)) + dir * distance;
-                const vec3 toLight = glm::normalize(L - P);
-                bool hit = false;
-                render::sdf::MarchSettings s;
-                s.relaxation = 1.0f;
-                s.maxSteps = 512;
-                s.pixelAngle = 1e-4f;
-                for (std::size_t root = 0; root < world.sdf.roots.size() && !hit; ++root)
-                    hit = render::sdf::march(world.sdf, root, P, toLight, 0.02f, glm::distance(L, P) - 0.02f, s) > 0.0f;
-                reference[std::size_t(y) * 160 + std::size_t(x)] = hit ? 1 : 0;
+                onGround[i] = std::abs(P.y - groundY) < 1e-3f * distance;
+                const glm::dvec3 toLight = glm::normalize(L - glm::dvec3(P));
+                const glm::dvec3 o = glm::dvec3(P) + toLight * 0.02;
+                const double length = glm::distance(L, glm::dvec3(P)) - 0.04;
+                const bool hit = segmentMeetsSphere(o, toLight, length, sphereCentre, sphereRadius) ||
+                                 segmentMeetsBox(o, toLight, length, boxLo, boxHi);
+                reference[i] = hit ? 1 : 0;
             }
-        std::size_t compared = 0, mismatched = 0, shadowed = 0;
+        std::size_t compared = 0, mismatched = 0, shadowedGround = 0, shadowedCasters = 0, edges = 0;
         // Comparison image in the test output: grey agree, red GPU-only shadow, green reference-only shadow.
-        content::ImageRgba8 picture{160, 90, std::vector<std::uint8_t>(160 * 90 * 4, 0)};
-        for (int y = 1; y < 89; ++y)
-            for (int x = 1; x < 159; ++x) {
-                const std::size_t i = std::size_t(y) * 160 + std::size_t(x);
+        content::ImageRgba8 picture{w, h, std::vector<std::uint8_t>(std::size_t(w * h * 4), 0)};
+        for (int y = 1; y < h - 1; ++y)
+            for (int x = 1; x < w - 1; ++x) {
+                const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
                 if (reference[i] < 0) continue;
+                // A pixel beside a change of the reference is where the shadow edge crosses it: either answer is right.
                 bool edge = false;
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
-                        const int n = reference[std::size_t(y + dy) * 160 + std::size_t(x + dx)];
+                        const int n = reference[std::size_t(y + dy) * std::size_t(w) + std::size_t(x + dx)];
                         edge |= n >= 0 && n != reference[i];
                     }
-                if (edge) continue;
+                if (edge) {
+                    ++edges;
+                    continue;
+                }
                 ++compared;
-                shadowed += reference[i];
+                (onGround[i] ? shadowedGround : shadowedCasters) += std::size_t(reference[i]);
                 const bool gpu = visibility[i] < 0.5f;
                 mismatched += gpu != (reference[i] == 1);
                 const std::uint8_t grey = gpu ? 70 : 190;
@@ -374,35 +409,57 @@ TEST_F(SdfGpuTest, SdfsCastShadowsOntoMeshesAndSdfsLikeARayMarchSays) {
                 picture.pixels[4 * i + 3] = 255;
             }
         std::filesystem::create_directories(FACET_TEST_OUTPUT_DIR);
-        (void)content::writeImage(std::filesystem::path(FACET_TEST_OUTPUT_DIR) /
-                                      (std::string("sdf_shadows_") + (path == render::RenderPath::Deferred ? "deferred" : "forward") + ".png"),
+        (void)content::writeImage(std::filesystem::path(FACET_TEST_OUTPUT_DIR) / (std::string("sdf_shadows_") + pathName(path) + ".png"),
                                   picture);
-        std::printf("SDF shadows (%s): %zu of %zu pixels differ from a CPU ray march (%.3f%%), %zu shadowed\n",
-                    path == render::RenderPath::Deferred ? "deferred" : "forward", mismatched, compared,
-                    100.0 * double(mismatched) / double(compared), shadowed);
-        EXPECT_GT(shadowed, compared / 50);
-        EXPECT_LE(double(mismatched), 0.002 * double(compared)) << "measured 0.08%";
+        std::printf("SDF shadows (%s): %zu of %zu pixels differ from analytic occlusion (%.3f%%); shadowed: %zu on the ground, %zu on "
+                    "the casters; %zu edge pixels left out\n",
+                    pathName(path), mismatched, compared, 100.0 * double(mismatched) / double(compared), shadowedGround, shadowedCasters,
+                    edges);
+        // Measured on every path: 9485 compared, 351 shadowed on the ground and 57 on the sphere's underside, 4
+        // differing. Those 4 are on the box's front face within a pixel of its right silhouette, lit at grazing
+        // incidence (cos 0.03): the normal there, from taps a pixel footprint apart, leans onto the unlit side face,
+        // so the SDF receiver counts itself as facing away from the light.
+        EXPECT_GT(compared, std::size_t(w * h / 2)) << pathName(path);
+        EXPECT_GT(shadowedGround, 250u) << pathName(path);
+        EXPECT_GT(shadowedCasters, 40u) << pathName(path);
+        EXPECT_LE(mismatched, 6u) << pathName(path);
     }
-    // Soft: penumbrae between the umbra (0) and light (1), wider for a larger source, never beyond [0, 1].
-    std::size_t penumbra[2] = {0, 0};
+}
+
+TEST_F(SdfGpuTest, SoftShadowPenumbraeWidenWithTheLightsSize) {
+    // Penumbrae between the umbra (0) and light (1), wider for a larger source, never beyond [0, 1].
+    runtime::Engine engine;
+    auto& r = engine.registry();
+    addGround(engine);
+    addShape(engine, {ecs::SdfPrimitive::Torus, vec3(0.6f, 0.15f, 0.0f)}, vec3(0.0f, 1.4f, 0.0f));
+    addShape(engine, {ecs::SdfPrimitive::Box, vec3(0.4f)}, vec3(1.5f, 0.4f, 0.5f));
+    ecs::Light lamp;
+    lamp.intensity = 80.0f;
+    r.create(ecs::Transform{vec3(0.3f, 4.0f, 0.4f)}, lamp);
+    addCamera(engine, vec3(0.0f, 3.0f, 4.5f), vec3(0.3f, 0.3f, 0.0f));
+    std::size_t penumbra[2] = {0, 0}, umbra[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
         render::RendererSettings settings = test::sized(160, 90);
         settings.sdf.shadowSoftness = k == 0 ? 0.03f : 0.12f;
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer);
         ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
-        std::size_t umbra = 0;
         for (float v : (*renderer)->readSdfShadowVisibility(0)) {
             ASSERT_GE(v, 0.0f);
             ASSERT_LE(v, 1.0f);
             penumbra[k] += v > 0.02f && v < 0.98f;
-            umbra += v <= 0.02f;
+            umbra[k] += v <= 0.02f;
         }
-        EXPECT_GT(umbra, 0u);
-        EXPECT_GT(penumbra[k], 0u);
     }
-    std::printf("SDF penumbra pixels: %zu at 0.03 rad, %zu at 0.12 rad\n", penumbra[0], penumbra[1]);
-    EXPECT_GT(penumbra[1], penumbra[0] * 3 / 2);
+    std::printf("SDF penumbra pixels: %zu at 0.03 rad, %zu at 0.12 rad (umbra %zu, %zu)\n", penumbra[0], penumbra[1], umbra[0], umbra[1]);
+    EXPECT_GT(umbra[0], 700u);
+    EXPECT_GT(umbra[1], 700u);
+    // Measured: 105 and 574 penumbra pixels (5.5x for a source 4x as wide; a penumbra's width grows linearly with
+    // the source's angular radius), umbrae 933 and 941.
+    EXPECT_GT(penumbra[0], 70u);
+    EXPECT_LT(penumbra[0], 160u);
+    EXPECT_GT(penumbra[1], 4 * penumbra[0]);
+    EXPECT_LT(penumbra[1], 7 * penumbra[0]);
 }
 
 TEST_F(SdfGpuTest, HardCasesStayFinite) {
