@@ -187,6 +187,21 @@ namespace {
 std::string scene(const std::string& entities) { return R"({"version": 1, "entities": [)" + entities + "]}"; }
 }  // namespace
 
+TEST(SceneFormatRangeTest, RangeEndsThemselvesLoad) {
+    // The inside of each documented range's ends: the bad-input cases above sit just outside them.
+    test::TempDir dir;
+    const auto file = dir / "ends.json";
+    test::writeText(file, scene(R"({"components": {"Transform": {"rotation": [0, 0, 0, 1.0009]},
+        "Camera": {"verticalFov": 3.124, "nearPlane": 1e6, "aperture": 128, "shutter": 3600, "iso": 1e6}}},
+        {"components": {"Camera": {"verticalFov": 0.000175, "nearPlane": 1e-6, "aperture": 0.5, "shutter": 1e-6, "iso": 1}}},
+        {"components": {"SdfShape": {"size": [1e5, 1e-5, 1], "repeatX": 1024}}},
+        {"components": {"Environment": {"sunAngularRadius": 0.5}}})"));
+    ecs::Registry registry;
+    content::AssetCache assets;
+    auto r = content::loadScene(file, registry, assets);
+    EXPECT_TRUE(r) << r.error().toString();
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Cases, SceneFormatBadInputTest,
     ::testing::Values(
@@ -236,7 +251,36 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"zero SDF repeat", scene(R"({"components": {"SdfOp": {"repeatX": 0}}})"),
                  "/entities/0/components/SdfOp/repeatX", "value 0 is outside [1, 1024]"},
         BadScene{"unknown SDF primitive", scene(R"({"components": {"SdfShape": {"primitive": "teapot"}}})"),
-                 "/entities/0/components/SdfShape/primitive", "unknown value \"teapot\""}),
+                 "/entities/0/components/SdfShape/primitive", "unknown value \"teapot\""},
+        // Each documented range's ends (docs/scene-format.md), just outside.
+        BadScene{"non-unit quaternion", scene(R"({"components": {"Transform": {"rotation": [0, 0, 0, 1.0011]}}})"),
+                 "/entities/0/components/Transform/rotation", "not unit length"},
+        BadScene{"field of view past 179 degrees", scene(R"({"components": {"Camera": {"verticalFov": 3.1258}}})"),
+                 "/entities/0/components/Camera/verticalFov", "is outside ["},
+        BadScene{"field of view under 0.01 degrees", scene(R"({"components": {"Camera": {"verticalFov": 0.00017}}})"),
+                 "/entities/0/components/Camera/verticalFov", "is outside ["},
+        BadScene{"near plane past 1e6", scene(R"({"components": {"Camera": {"nearPlane": 1.1e6}}})"),
+                 "/entities/0/components/Camera/nearPlane", "is outside ["},
+        BadScene{"near plane under 1e-6", scene(R"({"components": {"Camera": {"nearPlane": 9e-7}}})"),
+                 "/entities/0/components/Camera/nearPlane", "is outside ["},
+        BadScene{"aperture under f 0.5", scene(R"({"components": {"Camera": {"aperture": 0.49}}})"),
+                 "/entities/0/components/Camera/aperture", "is outside ["},
+        BadScene{"aperture past f 128", scene(R"({"components": {"Camera": {"aperture": 129}}})"),
+                 "/entities/0/components/Camera/aperture", "is outside ["},
+        BadScene{"shutter past an hour", scene(R"({"components": {"Camera": {"shutter": 3601}}})"),
+                 "/entities/0/components/Camera/shutter", "is outside ["},
+        BadScene{"shutter under 1e-6 s", scene(R"({"components": {"Camera": {"shutter": 9e-7}}})"),
+                 "/entities/0/components/Camera/shutter", "is outside ["},
+        BadScene{"ISO under 1", scene(R"({"components": {"Camera": {"iso": 0.9}}})"), "/entities/0/components/Camera/iso",
+                 "is outside ["},
+        BadScene{"ISO past 1e6", scene(R"({"components": {"Camera": {"iso": 1.1e6}}})"), "/entities/0/components/Camera/iso",
+                 "is outside ["},
+        BadScene{"SDF size past 1e5", scene(R"({"components": {"SdfShape": {"size": [1, 1.1e5, 1]}}})"),
+                 "/entities/0/components/SdfShape/size/1", "is outside [0.000010, 100000"},
+        BadScene{"SDF repeat past 1024", scene(R"({"components": {"SdfShape": {"repeatZ": 1025}}})"),
+                 "/entities/0/components/SdfShape/repeatZ", "value 1025 is outside [1, 1024]"},
+        BadScene{"sun wider than 0.5 rad", scene(R"({"components": {"Environment": {"sunAngularRadius": 0.51}}})"),
+                 "/entities/0/components/Environment/sunAngularRadius", "is outside ["}),
     [](const auto& param) { return test::caseName(param.param.what); });
 
 TEST_F(SceneFormatTest, SdfShapesAndOperationsRoundTripEveryField) {

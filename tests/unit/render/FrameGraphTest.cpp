@@ -152,3 +152,20 @@ TEST_F(FrameGraphTest, ASceneRunsAndCompilesOnlyWhatItUses) {
     EXPECT_GT(rich.stats.memory.environment, plain.stats.memory.environment);
     for (const auto& p : rich.stats.passes) EXPECT_GE(p.cpuMs, 0.0) << p.name;
 }
+
+TEST_F(FrameGraphTest, PooledTexturesUnusedForThreeFramesAreFreed) {
+    // docs/architecture.md: transient textures are freed after 3 frames in which nobody acquired them.
+    render::graph::TexturePool pool;
+    const render::gl::Texture2D* t = pool.acquire(kSmall);
+    ASSERT_NE(t, nullptr);
+    pool.release(t);
+    pool.endFrame();
+    EXPECT_EQ(pool.textureCount(), 1u);
+    for (int idle = 1; idle < 3; ++idle) {
+        pool.endFrame();
+        EXPECT_EQ(pool.textureCount(), 1u) << "kept after " << idle << " idle frames";
+    }
+    pool.endFrame();
+    EXPECT_EQ(pool.textureCount(), 0u) << "freed after 3 idle frames";
+    EXPECT_EQ(pool.bytes(), 0u);
+}

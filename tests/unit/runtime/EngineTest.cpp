@@ -33,6 +33,12 @@ TEST(EngineTest, StallsDoNotSpiral) {
     EXPECT_LE(engine.fixedStepCount(), 5u);
 }
 
+TEST(EngineTest, ByDefaultAStallRunsAtMostEightFixedSteps) {
+    runtime::Engine engine;  // docs/architecture.md: at most 8 fixed steps per frame by default
+    engine.update(10.0);
+    EXPECT_EQ(engine.fixedStepCount(), 8u);
+}
+
 TEST(EngineTest, UpdatePropagatesTransformsForSystemsChanges) {
     runtime::Engine engine;
     const auto e = engine.registry().create();
