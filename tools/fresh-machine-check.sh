@@ -133,4 +133,5 @@ tail -n 8 "$logs/command1.log"
 printf '\n--- command 2 (%s), last lines ---\n' "${commands[1]}"
 grep -E 'tests passed|tests failed' "$logs/command2.log" || true
 tail -n 8 "$logs/command2.log"
+say "scratch space used: $(du -sh --one-file-system "$scratch" 2>/dev/null | cut -f1)"
 say "PASSED: a clone of $commit alone, on a fresh Debian 12 (minbase), ran both README commands"
