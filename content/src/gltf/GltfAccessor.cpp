@@ -74,21 +74,21 @@ core::Expected<const unsigned char*> viewData(const tinygltf::Model& m, int view
                                               std::size_t elementBytes, std::size_t& stride, const std::string& file,
                                               const std::string& field) {
     if (viewIndex < 0 || std::size_t(viewIndex) >= m.bufferViews.size())
-        return core::fail(file, field, "bufferView " + std::to_string(viewIndex) + " does not exist");
+        return core::fail(file, field, "bufferView " + std::to_string(viewIndex) + " does not exist [reference-range]");
     const tinygltf::BufferView& view = m.bufferViews[std::size_t(viewIndex)];
     if (view.buffer < 0 || std::size_t(view.buffer) >= m.buffers.size())
-        return core::fail(file, field, "buffer " + std::to_string(view.buffer) + " does not exist");
+        return core::fail(file, field, "buffer " + std::to_string(view.buffer) + " does not exist [reference-range]");
     const tinygltf::Buffer& buffer = m.buffers[std::size_t(view.buffer)];
     if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
         return core::fail(file, field, "bufferView " + std::to_string(viewIndex) + " runs past the end of its buffer (" +
-                                           std::to_string(buffer.data.size()) + " bytes)");
+                                           std::to_string(buffer.data.size()) + " bytes) [buffer-view-bounds]");
     stride = view.byteStride ? view.byteStride : elementBytes;
-    if (stride < elementBytes) return core::fail(file, field, "byteStride is smaller than an element");
+    if (stride < elementBytes) return core::fail(file, field, "byteStride is smaller than an element [accessor-bounds]");
     if (count == 0) return buffer.data.data() + view.byteOffset;
     const std::size_t needed = byteOffset + stride * (count - 1) + elementBytes;
     if (byteOffset > view.byteLength || needed > view.byteLength)
         return core::fail(file, field, "accessor needs " + std::to_string(needed) + " bytes but bufferView " +
-                                           std::to_string(viewIndex) + " has " + std::to_string(view.byteLength));
+                                           std::to_string(viewIndex) + " has " + std::to_string(view.byteLength) + " [accessor-bounds]");
     return buffer.data.data() + view.byteOffset + byteOffset;
 }
 
@@ -98,14 +98,14 @@ core::Expected<std::vector<float>> readFloats(const tinygltf::Model& m, int inde
                                               const std::string& field) {
     const std::string at = field + " (accessor " + std::to_string(index) + ")";
     if (index < 0 || std::size_t(index) >= m.accessors.size())
-        return core::fail(file, field, "accessor " + std::to_string(index) + " does not exist");
+        return core::fail(file, field, "accessor " + std::to_string(index) + " does not exist [reference-range]");
     const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
     const int cbytes = componentBytes(a.componentType);
-    if (cbytes == 0) return core::fail(file, at, "unknown componentType " + std::to_string(a.componentType));
+    if (cbytes == 0) return core::fail(file, at, "unknown componentType " + std::to_string(a.componentType) + " [schema-enum]");
     if (typeComponents(a.type) != components)
         return core::fail(file, at, "expected " + std::to_string(components) + " components per element, the accessor has " +
-                                        std::to_string(typeComponents(a.type)));
-    if (a.count > kMaxAccessorCount) return core::fail(file, at, "count " + std::to_string(a.count) + " is absurd");
+                                        std::to_string(typeComponents(a.type)) + " [mesh-attribute-type]");
+    if (a.count > kMaxAccessorCount) return core::fail(file, at, "count " + std::to_string(a.count) + " is absurd [accessor-count]");
     const std::size_t elementBytes = std::size_t(cbytes) * std::size_t(components);
     std::vector<float> out(a.count * std::size_t(components), 0.0f);
     if (a.bufferView >= 0) {
@@ -119,10 +119,10 @@ core::Expected<std::vector<float>> readFloats(const tinygltf::Model& m, int inde
     }
     if (a.sparse.isSparse) {
         const auto count = std::size_t(std::max(a.sparse.count, 0));
-        if (count > a.count) return core::fail(file, at, "sparse count exceeds the accessor count");
+        if (count > a.count) return core::fail(file, at, "sparse count exceeds the accessor count [accessor-sparse]");
         const int icbytes = componentBytes(a.sparse.indices.componentType);
         if (icbytes == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
-            return core::fail(file, at, "sparse indices have an invalid componentType");
+            return core::fail(file, at, "sparse indices have an invalid componentType [accessor-sparse]");
         std::size_t istride = 0, vstride = 0;
         auto idx = viewData(m, a.sparse.indices.bufferView, std::size_t(std::max(a.sparse.indices.byteOffset, 0)), count,
                             std::size_t(icbytes), istride, file, at + " sparse indices");
@@ -134,7 +134,7 @@ core::Expected<std::vector<float>> readFloats(const tinygltf::Model& m, int inde
         vstride = elementBytes;
         for (std::size_t s = 0; s < count; ++s) {
             const auto target = std::size_t(readComponent(*idx + s * istride, a.sparse.indices.componentType, false));
-            if (target >= a.count) return core::fail(file, at, "sparse index " + std::to_string(target) + " is out of range");
+            if (target >= a.count) return core::fail(file, at, "sparse index " + std::to_string(target) + " is out of range [accessor-sparse]");
             for (int c = 0; c < components; ++c)
                 out[target * std::size_t(components) + std::size_t(c)] =
                     float(readComponent(*val + s * vstride + std::size_t(c * cbytes), a.componentType, a.normalized));
@@ -147,15 +147,15 @@ core::Expected<std::vector<std::uint32_t>> readIndices(const tinygltf::Model& m,
                                                        const std::string& field) {
     const std::string at = field + " (accessor " + std::to_string(index) + ")";
     if (index < 0 || std::size_t(index) >= m.accessors.size())
-        return core::fail(file, field, "accessor " + std::to_string(index) + " does not exist");
+        return core::fail(file, field, "accessor " + std::to_string(index) + " does not exist [reference-range]");
     const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
-    if (a.type != TINYGLTF_TYPE_SCALAR) return core::fail(file, at, "indices must be scalars");
+    if (a.type != TINYGLTF_TYPE_SCALAR) return core::fail(file, at, "indices must be scalars [mesh-indices-type]");
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-        return core::fail(file, at, "indices must be unsigned byte, short or int");
+        return core::fail(file, at, "indices must be unsigned byte, short or int [mesh-indices-type]");
     if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT && a.bufferView >= 0 && !a.sparse.isSparse) {
         // Floats cannot hold every 32-bit index: read them exactly (with the same checks readFloats makes).
-        if (a.count > kMaxAccessorCount) return core::fail(file, at, "count " + std::to_string(a.count) + " is absurd");
+        if (a.count > kMaxAccessorCount) return core::fail(file, at, "count " + std::to_string(a.count) + " is absurd [accessor-count]");
         std::size_t stride = 0;
         auto data = viewData(m, a.bufferView, a.byteOffset, a.count, 4, stride, file, at);
         if (!data) return std::unexpected(data.error());

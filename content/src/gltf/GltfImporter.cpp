@@ -7,7 +7,11 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include <facet/content/GltfImporter.hpp>
 #include <facet/core/File.hpp>
@@ -16,7 +20,10 @@
 #include <facet/ecs/Hierarchy.hpp>
 
 #include "GltfAccessor.hpp"
+#include "GltfCompat.hpp"
+#include "GltfGlb.hpp"
 #include "GltfTypeCheck.hpp"
+#include "GltfValidator.hpp"
 
 namespace facet::content {
 namespace {
@@ -39,13 +46,28 @@ struct FsContext {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-// Wraps tinygltf's own image decoder to time decoding apart from parsing.
-bool timedImageLoader(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int w, int h,
-                      const unsigned char* bytes, int size, void* user) {
+// Image decoding inside tinygltf's load: timed apart from parsing, and an image that does not decode is an
+// empty image (the importer gives it the placeholder texture, as for a missing file) instead of a failed load.
+struct ImageDecoding {
+    double ms = 0.0;
+    std::vector<std::pair<int, std::string>> failed;  // image index, the decoder's reason
+};
+
+bool tolerantImageLoader(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int w, int h,
+                         const unsigned char* bytes, int size, void* user) {
+    auto* decoding = static_cast<ImageDecoding*>(user);
     const auto start = Clock::now();
-    const bool ok = tinygltf::LoadImageData(image, index, err, warn, w, h, bytes, size, nullptr);
-    *static_cast<double*>(user) += msSince(start);
-    return ok;
+    std::string reason;
+    const bool ok = tinygltf::LoadImageData(image, index, &reason, warn, w, h, bytes, size, nullptr);
+    decoding->ms += msSince(start);
+    if (!ok) {
+        while (!reason.empty() && reason.back() == '\n') reason.pop_back();
+        decoding->failed.emplace_back(index, reason.empty() ? "unknown format" : reason);
+        image->image.clear();
+        image->width = image->height = 0;
+    }
+    (void)err;
+    return true;
 }
 
 bool fileExists(const std::string& path, void* user) {
@@ -127,26 +149,38 @@ struct Importer {
     };
     std::vector<std::vector<PrimitiveRef>> meshPrimitives;  // per glTF mesh
     std::vector<ecs::Material> materials;
+    gltf::Findings findings;  // the validation's, then the import's own
 
     void warn(const std::string& message) {
         result.warnings.push_back(message);
         core::logWarning(fileName + ": " + message);
     }
+    // The validation's warnings and notes, into the result and the log.
+    void report() {
+        for (const gltf::Finding& f : findings.list) {
+            if (f.severity == gltf::Severity::Warn) warn(f.text());
+            if (f.severity == gltf::Severity::Info) {
+                result.notes.push_back(f.text());
+                core::logInfo(fileName + ": " + f.text());
+            }
+        }
+        findings.list.clear();
+    }
 
     core::Expected<TextureHandle> texture(int index, ColorSpace cs, const std::string& field) {
         if (index < 0) return TextureHandle{};
-        if (std::size_t(index) >= model.textures.size())
-            return core::fail(fileName, field, "texture " + std::to_string(index) + " does not exist");
-        const int source = model.textures[std::size_t(index)].source;
-        if (source < 0 || std::size_t(source) >= model.images.size())
-            return core::fail(fileName, field, "texture " + std::to_string(index) + " has no valid image");
+        // A texture that does not exist, has no image, or whose image is missing or does not decode: the
+        // placeholder (the validation or tinygltf warned, naming which).
+        const int source = std::size_t(index) < model.textures.size() ? model.textures[std::size_t(index)].source : -1;
+        if (source < 0 || std::size_t(source) >= model.images.size()) return assets.addTexture(placeholderImage(), cs, "placeholder");
         const tinygltf::Image& img = model.images[std::size_t(source)];
         if (img.width <= 0 || img.height <= 0 || img.image.empty()) {
-            warn(field + ": image " + std::to_string(source) + " could not be read or decoded; using the placeholder texture");
+            if (img.uri.empty() || img.uri.starts_with("data:")) return assets.addTexture(placeholderImage(), cs, "placeholder");
+            warn(field + ": image " + std::to_string(source) + " (" + img.uri + ") could not be read; the placeholder texture is used [image-missing]");
             return assets.addTexture(placeholderImage(), cs, "placeholder");
         }
         if (img.width > kMaxImageDimension || img.height > kMaxImageDimension)
-            return core::fail(fileName, field, "image " + std::to_string(source) + " is larger than 16384 on a side");
+            return core::fail(fileName, field, "image " + std::to_string(source) + " is larger than 16384 on a side [image-size]");
         const TextureSampler sampler = textureSampler(model.textures[std::size_t(index)].sampler, field);
         char samplerKey[32];
         std::snprintf(samplerKey, sizeof samplerKey, "#s%d%d%d%d%d%d", int(sampler.wrapS), int(sampler.wrapT), sampler.magLinear,
@@ -167,7 +201,7 @@ struct Importer {
             return s;
         }
         const tinygltf::Sampler& g = model.samplers[std::size_t(index)];
-        const std::string at = "samplers/" + std::to_string(index);
+        const std::string at = "/samplers/" + std::to_string(index);
         auto wrap = [&](int mode, const char* name) {
             switch (mode) {
                 case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureSampler::Wrap::Repeat;
@@ -234,20 +268,24 @@ struct Importer {
     core::Expected<void> buildMaterials() {
         for (std::size_t i = 0; i < model.materials.size(); ++i) {
             const tinygltf::Material& g = model.materials[i];
-            const std::string at = "materials/" + std::to_string(i);
+            const std::string at = "/materials/" + std::to_string(i);
             ecs::Material m;
             const auto& pbr = g.pbrMetallicRoughness;
-            for (int c = 0; c < 4 && std::size_t(c) < pbr.baseColorFactor.size(); ++c) m.baseColorFactor[c] = float(pbr.baseColorFactor[std::size_t(c)]);
-            m.metallic = float(pbr.metallicFactor);
-            m.roughness = float(pbr.roughnessFactor);
-            for (int c = 0; c < 3 && std::size_t(c) < g.emissiveFactor.size(); ++c) m.emissive[c] = float(g.emissiveFactor[std::size_t(c)]);
+            // Factors outside [0, 1] were warned by the validation (material-factor-range) and are clamped here.
+            auto unit = [](double v) { return std::isfinite(v) ? float(std::clamp(v, 0.0, 1.0)) : 0.0f; };
+            for (int c = 0; c < 4 && std::size_t(c) < pbr.baseColorFactor.size(); ++c) m.baseColorFactor[c] = unit(pbr.baseColorFactor[std::size_t(c)]);
+            m.metallic = unit(pbr.metallicFactor);
+            m.roughness = unit(pbr.roughnessFactor);
+            for (int c = 0; c < 3 && std::size_t(c) < g.emissiveFactor.size(); ++c) m.emissive[c] = unit(g.emissiveFactor[std::size_t(c)]);
             if (auto it = g.extensions.find("KHR_materials_emissive_strength"); it != g.extensions.end() &&
-                                                                             it->second.Has("emissiveStrength"))
-                m.emissiveStrength = float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+                                                                             it->second.Has("emissiveStrength")) {
+                const double strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
+                if (std::isfinite(strength) && strength >= 0.0) m.emissiveStrength = float(strength);  // else 1 (warned)
+            }
             m.normalScale = float(g.normalTexture.scale);
-            m.occlusionStrength = float(g.occlusionTexture.strength);
+            m.occlusionStrength = unit(g.occlusionTexture.strength);
             m.alphaMode = g.alphaMode == "MASK" ? ecs::AlphaMode::Mask : g.alphaMode == "BLEND" ? ecs::AlphaMode::Blend : ecs::AlphaMode::Opaque;
-            m.alphaCutoff = float(g.alphaCutoff);
+            m.alphaCutoff = g.alphaCutoff >= 0.0 ? float(g.alphaCutoff) : 0.5f;
             m.doubleSided = g.doubleSided;
             struct Slot {
                 int index, texCoord;
@@ -257,8 +295,8 @@ struct Importer {
                 ColorSpace cs;
                 const char* name;
             } slots[] = {
-                {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions, &m.baseColorTexture, &m.baseColorTransform, ColorSpace::Srgb, "baseColorTexture"},
-                {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions, &m.metallicRoughnessTexture, &m.metallicRoughnessTransform, ColorSpace::Linear, "metallicRoughnessTexture"},
+                {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions, &m.baseColorTexture, &m.baseColorTransform, ColorSpace::Srgb, "pbrMetallicRoughness/baseColorTexture"},
+                {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions, &m.metallicRoughnessTexture, &m.metallicRoughnessTransform, ColorSpace::Linear, "pbrMetallicRoughness/metallicRoughnessTexture"},
                 {g.normalTexture.index, g.normalTexture.texCoord, &g.normalTexture.extensions, &m.normalTexture, &m.normalTransform, ColorSpace::Linear, "normalTexture"},
                 {g.occlusionTexture.index, g.occlusionTexture.texCoord, &g.occlusionTexture.extensions, &m.occlusionTexture, &m.occlusionTransform, ColorSpace::Linear, "occlusionTexture"},
                 {g.emissiveTexture.index, g.emissiveTexture.texCoord, &g.emissiveTexture.extensions, &m.emissiveTexture, &m.emissiveTransform, ColorSpace::Srgb, "emissiveTexture"},
@@ -276,22 +314,24 @@ struct Importer {
         return {};
     }
 
-    core::Expected<MeshData> primitive(const tinygltf::Primitive& p, const std::string& at) {
+    // The primitive's mesh, or nothing for one the specification says to skip (no POSITION; warned by the
+    // validation) or that has no triangle of non-zero area (warned here).
+    core::Expected<std::optional<MeshData>> primitive(const tinygltf::Primitive& p, const std::string& at) {
         MeshData mesh;
         auto pos = p.attributes.find("POSITION");
-        if (pos == p.attributes.end()) return core::fail(fileName, at, "primitive has no POSITION attribute");
+        if (pos == p.attributes.end()) return std::nullopt;
         auto positions = gltf::readFloats(model, pos->second, 3, fileName, at + "/attributes/POSITION");
         if (!positions) return std::unexpected(positions.error());
         const std::size_t n = positions->size() / 3;
         for (std::size_t i = 0; i < n; ++i) {
             const vec3 v((*positions)[3 * i], (*positions)[3 * i + 1], (*positions)[3 * i + 2]);
-            if (!isFinite(v)) return core::fail(fileName, at + "/attributes/POSITION", "vertex " + std::to_string(i) + " is not finite");
+            if (!isFinite(v)) return core::fail(fileName, at + "/attributes/POSITION", "vertex " + std::to_string(i) + " is not finite [mesh-finite]");
             mesh.positions.push_back(v);
         }
         if (auto it = p.attributes.find("NORMAL"); it != p.attributes.end()) {
             auto normals = gltf::readFloats(model, it->second, 3, fileName, at + "/attributes/NORMAL");
             if (!normals) return std::unexpected(normals.error());
-            if (normals->size() != positions->size()) return core::fail(fileName, at + "/attributes/NORMAL", "count differs from POSITION");
+            if (normals->size() != positions->size()) return core::fail(fileName, at + "/attributes/NORMAL", "count differs from POSITION [mesh-attribute-count]");
             std::size_t fixed = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 vec3 v((*normals)[3 * i], (*normals)[3 * i + 1], (*normals)[3 * i + 2]);
@@ -309,13 +349,13 @@ struct Importer {
         if (auto it = p.attributes.find("TEXCOORD_0"); it != p.attributes.end()) {
             auto uvs = gltf::readFloats(model, it->second, 2, fileName, at + "/attributes/TEXCOORD_0");
             if (!uvs) return std::unexpected(uvs.error());
-            if (uvs->size() / 2 != n) return core::fail(fileName, at + "/attributes/TEXCOORD_0", "count differs from POSITION");
+            if (uvs->size() / 2 != n) return core::fail(fileName, at + "/attributes/TEXCOORD_0", "count differs from POSITION [mesh-attribute-count]");
             for (std::size_t i = 0; i < n; ++i) mesh.uvs.emplace_back((*uvs)[2 * i], (*uvs)[2 * i + 1]);
         }
         if (auto it = p.attributes.find("TEXCOORD_1"); it != p.attributes.end()) {
             auto uvs = gltf::readFloats(model, it->second, 2, fileName, at + "/attributes/TEXCOORD_1");
             if (!uvs) return std::unexpected(uvs.error());
-            if (uvs->size() / 2 != n) return core::fail(fileName, at + "/attributes/TEXCOORD_1", "count differs from POSITION");
+            if (uvs->size() / 2 != n) return core::fail(fileName, at + "/attributes/TEXCOORD_1", "count differs from POSITION [mesh-attribute-count]");
             for (std::size_t i = 0; i < n; ++i) mesh.uvs1.emplace_back((*uvs)[2 * i], (*uvs)[2 * i + 1]);
         }
         // Authored tangents are kept when every one is usable (unit xyz after normalising, w = +-1); otherwise
@@ -324,7 +364,7 @@ struct Importer {
         if (auto it = p.attributes.find("TANGENT"); it != p.attributes.end() && !mesh.normals.empty()) {
             auto tangents = gltf::readFloats(model, it->second, 4, fileName, at + "/attributes/TANGENT");
             if (!tangents) return std::unexpected(tangents.error());
-            if (tangents->size() / 4 != n) return core::fail(fileName, at + "/attributes/TANGENT", "count differs from POSITION");
+            if (tangents->size() / 4 != n) return core::fail(fileName, at + "/attributes/TANGENT", "count differs from POSITION [mesh-attribute-count]");
             std::size_t bad = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 vec3 t((*tangents)[4 * i], (*tangents)[4 * i + 1], (*tangents)[4 * i + 2]);
@@ -348,13 +388,17 @@ struct Importer {
             for (std::size_t i = 0; i < indices.size(); ++i)
                 if (indices[i] >= n)
                     return core::fail(fileName, at + "/indices", "index " + std::to_string(indices[i]) + " at position " +
-                                                                     std::to_string(i) + " is past the vertex count " + std::to_string(n));
+                                                                     std::to_string(i) + " is past the vertex count " + std::to_string(n) +
+                                                                     " [mesh-indices-range]");
         } else {
             for (std::size_t i = 0; i < n; ++i) indices.push_back(std::uint32_t(i));
         }
         switch (p.mode) {
             case TINYGLTF_MODE_TRIANGLES:
             case -1:
+                if (indices.size() % 3 != 0)
+                    warn(at + ": " + std::to_string(indices.size()) + " indices do not make whole triangles; the last " +
+                         std::to_string(indices.size() % 3) + " are dropped [mesh-triangle-count]");
                 indices.resize(indices.size() / 3 * 3);
                 mesh.indices = std::move(indices);
                 break;
@@ -369,7 +413,7 @@ struct Importer {
                 for (std::size_t i = 2; i < indices.size(); ++i) mesh.indices.insert(mesh.indices.end(), {indices[0], indices[i - 1], indices[i]});
                 break;
             default:
-                return core::fail(fileName, at + "/mode", "points and lines are not drawn");
+                return core::fail(fileName, at + "/mode", "points and lines are not drawn [mesh-points-lines]");
         }
         // Drop triangles that collapse to a line or point (their normals and tangents are undefined).
         std::vector<std::uint32_t> kept;
@@ -378,12 +422,17 @@ struct Importer {
             if (glm::length(glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a])) > 0.0f)
                 kept.insert(kept.end(), {a, b, c});
         }
-        if (kept.size() != mesh.indices.size()) warn(at + ": " + std::to_string((mesh.indices.size() - kept.size()) / 3) + " degenerate triangles removed");
+        if (kept.empty()) {
+            warn(at + ": " + (mesh.indices.empty() ? std::string("no triangles") : "all " + std::to_string(mesh.indices.size() / 3) + " triangles have zero area") +
+                 "; the primitive is skipped [mesh-degenerate]");
+            return std::nullopt;
+        }
+        if (kept.size() != mesh.indices.size())
+            warn(at + ": " + std::to_string((mesh.indices.size() - kept.size()) / 3) + " degenerate triangles removed [mesh-degenerate]");
         mesh.indices = std::move(kept);
-        if (mesh.indices.empty()) return core::fail(fileName, at, "primitive has no triangles");
         if (mesh.normals.empty()) computeNormals(mesh);
         if (!authoredTangents) computeTangents(mesh);
-        return mesh;
+        return std::optional<MeshData>(std::move(mesh));
     }
 
     core::Expected<void> buildMeshes() {
@@ -391,23 +440,24 @@ struct Importer {
         for (std::size_t mi = 0; mi < model.meshes.size(); ++mi) {
             for (std::size_t pi = 0; pi < model.meshes[mi].primitives.size(); ++pi) {
                 const tinygltf::Primitive& p = model.meshes[mi].primitives[pi];
-                const std::string at = "meshes/" + std::to_string(mi) + "/primitives/" + std::to_string(pi);
+                const std::string at = "/meshes/" + std::to_string(mi) + "/primitives/" + std::to_string(pi);
                 if (p.mode == TINYGLTF_MODE_POINTS || p.mode == TINYGLTF_MODE_LINE || p.mode == TINYGLTF_MODE_LINE_LOOP ||
                     p.mode == TINYGLTF_MODE_LINE_STRIP) {
-                    warn(at + ": points and lines are not drawn; skipped");
+                    warn(at + ": points and lines are not drawn; skipped [mesh-points-lines]");
                     continue;
                 }
-                if (!p.targets.empty()) warn(at + ": morph targets are ignored (the base mesh is imported)");
-                if (p.material >= int(materials.size())) return core::fail(fileName, at + "/material", "material " + std::to_string(p.material) + " does not exist");
                 // Importing the same file again shares its meshes (keyed by canonical path and primitive).
                 const std::string key = canonicalFile + "#mesh" + std::to_string(mi) + "/" + std::to_string(pi);
                 MeshHandle handle = assets.findMesh(key);
                 if (!handle) {
                     auto mesh = primitive(p, at);
                     if (!mesh) return std::unexpected(mesh.error());
-                    handle = assets.addMesh(std::move(*mesh), key);
+                    if (!*mesh) continue;
+                    handle = assets.addMesh(std::move(**mesh), key);
                 }
-                meshPrimitives[mi].push_back({handle, p.material, castsShadowsExtra(p.extras)});
+                // A material that does not exist was warned by the validation: the default material.
+                const int material = p.material < int(materials.size()) ? p.material : -1;
+                meshPrimitives[mi].push_back({handle, material, castsShadowsExtra(p.extras)});
                 ++result.meshes;
             }
         }
@@ -420,14 +470,14 @@ struct Importer {
             mat4 m;
             for (int c = 0; c < 4; ++c)
                 for (int r = 0; r < 4; ++r) m[c][r] = float(n.matrix[std::size_t(c * 4 + r)]);
-            if (!isFinite(m)) return core::fail(fileName, at + "/matrix", "matrix is not finite");
+            if (!isFinite(m)) return core::fail(fileName, at + "/matrix", "matrix is not finite [node-transform]");
             vec3 axes[3] = {vec3(m[0]), vec3(m[1]), vec3(m[2])};
             vec3 scale(glm::length(axes[0]), glm::length(axes[1]), glm::length(axes[2]));
-            if (scale.x <= 0 || scale.y <= 0 || scale.z <= 0) return core::fail(fileName, at + "/matrix", "matrix has a zero scale axis");
+            if (scale.x <= 0 || scale.y <= 0 || scale.z <= 0) return core::fail(fileName, at + "/matrix", "matrix has a zero scale axis [node-transform]");
             for (int i = 0; i < 3; ++i) axes[i] /= scale[i];
             if (std::abs(glm::dot(axes[0], axes[1])) > 1e-4f || std::abs(glm::dot(axes[1], axes[2])) > 1e-4f ||
                 std::abs(glm::dot(axes[0], axes[2])) > 1e-4f)
-                return core::fail(fileName, at + "/matrix", "matrix has shear, which a TRS transform cannot represent");
+                return core::fail(fileName, at + "/matrix", "matrix has shear, which a TRS transform cannot represent [node-transform]");
             if (glm::dot(glm::cross(axes[0], axes[1]), axes[2]) < 0) {  // mirrored: put the flip into scale.x
                 scale.x = -scale.x;
                 axes[0] = -axes[0];
@@ -441,7 +491,7 @@ struct Importer {
         if (n.rotation.size() == 4) t.rotation = glm::normalize(quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
         if (n.scale.size() == 3) t.scale = vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2]));
         if (!isFinite(t.translation) || !isFinite(t.rotation) || !isFinite(t.scale))
-            return core::fail(fileName, at, "translation, rotation or scale is not finite");
+            return core::fail(fileName, at, "translation, rotation or scale is not finite [node-transform]");
         return t;
     }
 
@@ -458,21 +508,21 @@ struct Importer {
                     if (c >= 0 && std::size_t(c) < isChild.size()) isChild[std::size_t(c)] = true;
             for (std::size_t i = 0; i < model.nodes.size(); ++i)
                 if (!isChild[i]) roots.push_back(int(i));
-            if (!model.nodes.empty() && roots.empty()) return core::fail(fileName, "nodes", "every node is some node's child: the node graph is cyclic");
+            if (!model.nodes.empty() && roots.empty()) return core::fail(fileName, "/nodes", "every node is some node's child: the node graph is cyclic [node-graph]");
         }
         std::vector<int> state(model.nodes.size(), 0);  // 0 unseen, 1 on the path, 2 done
         std::function<core::Expected<void>(int, const std::string&)> visit = [&](int i, const std::string& at) -> core::Expected<void> {
-            if (i < 0 || std::size_t(i) >= model.nodes.size()) return core::fail(fileName, at, "node " + std::to_string(i) + " does not exist");
-            if (state[std::size_t(i)] == 1) return core::fail(fileName, "nodes/" + std::to_string(i), "node graph is cyclic");
-            if (state[std::size_t(i)] == 2) return core::fail(fileName, "nodes/" + std::to_string(i), "node has more than one parent");
+            if (i < 0 || std::size_t(i) >= model.nodes.size()) return core::fail(fileName, at, "node " + std::to_string(i) + " does not exist [reference-range]");
+            if (state[std::size_t(i)] == 1) return core::fail(fileName, "/nodes/" + std::to_string(i), "node graph is cyclic [node-graph]");
+            if (state[std::size_t(i)] == 2) return core::fail(fileName, "/nodes/" + std::to_string(i), "node has more than one parent [node-graph]");
             state[std::size_t(i)] = 1;
             for (int c : model.nodes[std::size_t(i)].children)
-                if (auto r = visit(c, "nodes/" + std::to_string(i) + "/children"); !r) return r;
+                if (auto r = visit(c, "/nodes/" + std::to_string(i) + "/children"); !r) return r;
             state[std::size_t(i)] = 2;
             return {};
         };
         for (int r : roots)
-            if (auto ok = visit(r, "scenes/" + std::to_string(sceneIndex) + "/nodes"); !ok) return std::unexpected(ok.error());
+            if (auto ok = visit(r, "/scenes/" + std::to_string(sceneIndex) + "/nodes"); !ok) return std::unexpected(ok.error());
         return roots;
     }
 
@@ -484,7 +534,7 @@ struct Importer {
         const tinygltf::Value& extras = model.scenes[std::size_t(sceneIndex)].extras;
         if (!extras.IsObject() || !extras.Has("facetEnvironment")) return;
         const tinygltf::Value& o = extras.Get("facetEnvironment");
-        const std::string at = "scenes/" + std::to_string(sceneIndex) + "/extras/facetEnvironment";
+        const std::string at = "/scenes/" + std::to_string(sceneIndex) + "/extras/facetEnvironment";
         if (!o.IsObject()) return warn(at + ": expected an object; ignored");
         ecs::Environment env;
         auto number = [&](const char* key, float& out, double lo, double hi) {
@@ -533,7 +583,7 @@ struct Importer {
         if (!parent.isNull()) ecs::setParent(reg, e, parent);
         if (n.camera >= 0 && std::size_t(n.camera) < model.cameras.size()) {
             const tinygltf::Camera& c = model.cameras[std::size_t(n.camera)];
-            if (c.type == "perspective") {
+            if (c.type == "perspective") {  // orthographic cameras were warned by the validation and are dropped
                 ecs::Camera cam;
                 cam.verticalFov = float(std::clamp(c.perspective.yfov, 1e-4, 3.1));
                 cam.nearPlane = float(std::max(c.perspective.znear, 1e-6));
@@ -548,8 +598,6 @@ struct Importer {
                 extra("facetIso", cam.iso, 1.0f, 1e6f);
                 reg.emplace<ecs::Camera>(e, cam);
                 ++result.cameras;
-            } else {
-                warn("cameras/" + std::to_string(n.camera) + ": orthographic cameras are not supported; skipped");
             }
         }
         if (auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light")) {
@@ -558,17 +606,19 @@ struct Importer {
                 const tinygltf::Light& g = model.lights[std::size_t(li)];
                 ecs::Light l;
                 l.type = g.type == "spot" ? ecs::LightType::Spot : g.type == "directional" ? ecs::LightType::Directional : ecs::LightType::Point;
-                if (g.color.size() == 3) l.color = vec3(float(g.color[0]), float(g.color[1]), float(g.color[2]));
-                l.intensity = float(std::max(g.intensity, 0.0));
-                l.range = float(std::max(g.range, 0.0));
-                l.innerConeAngle = float(g.spot.innerConeAngle);
-                l.outerConeAngle = float(g.spot.outerConeAngle);
+                // Out-of-range values were warned by the validation (light-*): clamped here.
+                auto unit = [](double v) { return std::isfinite(v) ? float(std::clamp(v, 0.0, 1.0)) : 1.0f; };
+                if (g.color.size() == 3) l.color = vec3(unit(g.color[0]), unit(g.color[1]), unit(g.color[2]));
+                l.intensity = std::isfinite(g.intensity) ? float(std::max(g.intensity, 0.0)) : 0.0f;
+                l.range = std::isfinite(g.range) ? float(std::max(g.range, 0.0)) : 0.0f;
+                constexpr double kHalfPi = 1.57079632679489661923;
+                const double outer = std::clamp(std::isfinite(g.spot.outerConeAngle) ? g.spot.outerConeAngle : kHalfPi / 2, 1e-3, kHalfPi);
+                l.outerConeAngle = float(outer);
+                l.innerConeAngle = float(std::clamp(std::isfinite(g.spot.innerConeAngle) ? g.spot.innerConeAngle : 0.0, 0.0, outer - 1e-3));
                 l.castsShadows = castsShadowsExtra(g.extras);
                 reg.emplace<ecs::Light>(e, l);
                 ++result.lights;
-            } else {
-                warn("nodes/" + std::to_string(index) + ": KHR_lights_punctual light " + std::to_string(li) + " does not exist");
-            }
+            }  // a light that does not exist was refused by the validation
         }
         if (n.mesh >= 0 && std::size_t(n.mesh) < meshPrimitives.size()) {
             for (const PrimitiveRef& ref : meshPrimitives[std::size_t(n.mesh)]) {
@@ -586,49 +636,95 @@ struct Importer {
 
 core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Registry& registry, AssetCache& assets,
                                       const GltfImportOptions& options) {
-    Importer im{file, file.string(), std::filesystem::weakly_canonical(std::filesystem::absolute(file)).string(), {}, assets, {}, {}, {}};
+    Importer im{file, file.string(), std::filesystem::weakly_canonical(std::filesystem::absolute(file)).string(), {}, assets, {}, {}, {}, {}};
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) return core::fail(file.string(), "", "file not found");
     const std::filesystem::path root = std::filesystem::weakly_canonical(std::filesystem::absolute(file).parent_path(), ec);
+    const auto parseStart = Clock::now();
+    auto bytes = core::readFile(file, std::size_t(1) << 31);
+    if (!bytes) return std::unexpected(bytes.error());
+
+    // The container and the JSON, checked and parsed once, before tinygltf sees them.
+    gltf::Findings& findings = im.findings;
+    auto refused = [&]() -> std::optional<core::Error> {
+        const gltf::Finding* f = findings.firstRefusal();
+        if (!f) return std::nullopt;
+        return core::Error{file.string(), f->pointer, f->message + " [" + f->rule + "]"};
+    };
+    const bool binary = bytes->size() >= 4 && std::memcmp(bytes->data(), "glTF", 4) == 0;
+    gltf::GlbLayout glb;
+    std::string_view text(bytes->data(), bytes->size());
+    if (binary) {
+        glb = gltf::readGlb(text, findings);
+        if (auto e = refused()) return std::unexpected(*e);
+        text = glb.json;
+    }
+    const bool bom = text.starts_with("\xEF\xBB\xBF");
+    if (bom) {
+        findings.warn("", "json-bom", "the JSON starts with a byte order mark, which glTF forbids; skipped");
+        text.remove_prefix(3);
+    }
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::parse_error& e) {
+        return core::fail(file.string(), "", "malformed JSON at byte " + std::to_string(e.byte) + " [json-syntax]");
+    }
+    if (const std::string field = gltf::oversizedDataUri(doc, options.maxDataUriBytes); !field.empty())
+        return core::fail(file.string(), field, "data URI larger than " + std::to_string(options.maxDataUriBytes) +
+                                                    " bytes; refused (store it in a .bin or image file) [data-uri]");
+    gltf::checkJsonTypes(doc, findings);
+    gltf::validateDocument(doc, {binary, glb.bin.size(), &kSupportedExtensions}, findings);
+    if (auto e = refused()) return std::unexpected(*e);
+
+    // What tinygltf reads: the file itself, or a rewrite where the file is valid but tinygltf would refuse it.
+    std::vector<unsigned char> rewritten;
+    const gltf::Rewrite compat = gltf::makeReadableByTinygltf(doc, binary, findings);
+    const bool rewrite = compat.changed || (binary && (!glb.canonical || bom));
+    std::string json;
+    if (rewrite) {
+        json = doc.dump();
+        if (binary) rewritten = gltf::writeGlb(json, glb.bin);
+    }
     FsContext fs{root, {}};
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandPath, &readWholeFile, &writeWholeFile, &fs});
-    double decodeMs = 0.0;
-    loader.SetImageLoader(&timedImageLoader, &decodeMs);
-    const auto parseStart = Clock::now();
+    ImageDecoding decoding;
+    loader.SetImageLoader(&tolerantImageLoader, &decoding);
     std::string err, warn;
-    auto bytes = core::readFile(file, std::size_t(1) << 31);
-    if (!bytes) return std::unexpected(bytes.error());
-    const bool binary = bytes->size() >= 4 && std::memcmp(bytes->data(), "glTF", 4) == 0;
-    const std::string_view json(binary ? gltf::glbJsonChunk(std::string_view(bytes->data(), bytes->size()))
-                                       : std::string_view(bytes->data(), bytes->size()));
-    if (const std::string field = gltf::oversizedDataUri(json, options.maxDataUriBytes); !field.empty())
-        return core::fail(file.string(), field, "data URI larger than " + std::to_string(options.maxDataUriBytes) +
-                                                    " bytes; refused (store it in a .bin or image file)");
-    const auto* data = reinterpret_cast<const unsigned char*>(bytes->data());
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&im.model, &err, &warn, data, unsigned(bytes->size()), root.string())
-                           : loader.LoadASCIIFromString(&im.model, &err, &warn, bytes->data(), unsigned(bytes->size()), root.string());
-    im.result.timings.decodeMs = decodeMs;
-    im.result.timings.parseMs = msSince(parseStart) - decodeMs;
-    if (!warn.empty()) im.warn(warn);
-    for (const std::string& problem : gltf::checkJsonTypes(json)) im.warn(problem);
+    bool ok = false;
+    if (binary) {
+        const auto* data = rewrite ? rewritten.data() : reinterpret_cast<const unsigned char*>(bytes->data());
+        const std::size_t size = rewrite ? rewritten.size() : bytes->size();
+        ok = loader.LoadBinaryFromMemory(&im.model, &err, &warn, data, unsigned(size), root.string());
+    } else {
+        const std::string_view source = rewrite ? std::string_view(json) : text;
+        ok = loader.LoadASCIIFromString(&im.model, &err, &warn, source.data(), unsigned(source.size()), root.string());
+    }
+    im.result.timings.decodeMs = decoding.ms;
+    im.result.timings.parseMs = msSince(parseStart) - decoding.ms;
+    // tinygltf's own warnings, but for missing images, which the texture import reports with its pointer.
+    std::istringstream tinygltfWarnings(warn);
+    for (std::string line; std::getline(tinygltfWarnings, line);)
+        if (!line.empty() && line.find("for image[") == std::string::npos && !line.starts_with("File not found")) im.warn(line);
     if (!ok) {
         std::string message = err.empty() ? "not a valid glTF file" : err;
         while (!message.empty() && message.back() == '\n') message.pop_back();
         if (!fs.refused.empty()) message = "refused to read '" + fs.refused + "' outside the asset's directory; " + message;
         return core::fail(file.string(), "", message);
     }
+    for (const auto& [index, reason] : decoding.failed)
+        if (!compat.placeholderImages.count(index))
+            findings.warn("/images/" + std::to_string(index), "image-undecodable", "could not be decoded (" + reason + "); the placeholder texture is used");
     // tinygltf treats an unreadable image as a warning; a path that leaves the asset's directory is refused outright.
     for (std::size_t i = 0; i < im.model.images.size(); ++i) {
         const std::string& uri = im.model.images[i].uri;
         if (uri.empty() || uri.starts_with("data:")) continue;
-        if (auto resolved = AssetCache::resolve(uri, root, "images/" + std::to_string(i) + "/uri"); !resolved)
+        if (auto resolved = AssetCache::resolve(uri, root, "/images/" + std::to_string(i) + "/uri"); !resolved)
             return core::fail(file.string(), resolved.error().field, resolved.error().message + " (outside the asset's directory)");
     }
-    for (const std::string& ext : im.model.extensionsRequired)
-        if (!kSupportedExtensions.count(ext)) return core::fail(file.string(), "extensionsRequired", "required extension " + ext + " is not supported");
-    for (const std::string& ext : im.model.extensionsUsed)
-        if (!kSupportedExtensions.count(ext)) im.warn("extension " + ext + " is not supported; ignored");
+    gltf::validateData(im.model, findings);
+    im.report();
 
     auto roots = im.sceneRoots();
     if (!roots) return std::unexpected(roots.error());
@@ -641,7 +737,7 @@ core::Expected<GltfImport> importGltf(const std::filesystem::path& file, ecs::Re
     // Validate every node transform before creating anything.
     std::vector<ecs::Transform> transforms;
     for (std::size_t i = 0; i < im.model.nodes.size(); ++i) {
-        auto t = im.nodeTransform(im.model.nodes[i], "nodes/" + std::to_string(i));
+        auto t = im.nodeTransform(im.model.nodes[i], "/nodes/" + std::to_string(i));
         if (!t) return std::unexpected(t.error());
         transforms.push_back(*t);
     }

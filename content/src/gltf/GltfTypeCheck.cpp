@@ -1,7 +1,6 @@
 // Schema type checks (see GltfTypeCheck.hpp). The tables list the glTF 2.0 properties that the importer uses,
 // with the JSON type the schema gives them (glTF 2.0 specification, section 5 "Properties Reference").
 #include <cstdint>
-#include <cstring>
 #include <initializer_list>
 
 #include <nlohmann/json.hpp>
@@ -120,11 +119,11 @@ bool matches(const json& j, Type t) {
     return false;
 }
 
-void check(const json& object, const Shape& shape, const std::string& path, std::vector<std::string>& out) {
+void check(const json& object, const Shape& shape, const std::string& path, Findings& out) {
     for (const Field& f : shape.fields) {
         auto it = object.find(std::string(f.name));
         if (it == object.end()) continue;
-        const std::string at = (path.empty() ? "" : path + "/") + std::string(f.name);
+        const std::string at = path + "/" + std::string(f.name);
         if (!matches(*it, f.type)) {
             std::string what = found(*it);
             if (f.type == Type::NumberArray || f.type == Type::IndexArray || f.type == Type::ObjectArray) {
@@ -132,7 +131,7 @@ void check(const json& object, const Shape& shape, const std::string& path, std:
             } else if (f.type == Type::IndexMap && it->is_object()) {
                 what = "an object with other values";
             }
-            out.push_back(at + ": expected " + expected(f.type) + ", found " + what + "; ignored (the default applies)");
+            out.warn(at, "schema-type", "expected " + std::string(expected(f.type)) + ", found " + what + "; ignored (the default applies)");
             continue;
         }
         if (!f.shape) continue;
@@ -146,19 +145,12 @@ void check(const json& object, const Shape& shape, const std::string& path, std:
 
 }  // namespace
 
-std::vector<std::string> checkJsonTypes(std::string_view text) {
-    std::vector<std::string> out;
-    const json doc = json::parse(text.begin(), text.end(), nullptr, false);
-    if (doc.is_discarded() || !doc.is_object()) return out;
-    check(doc, kRoot, "", out);
-    return out;
+void checkJsonTypes(const json& doc, Findings& findings) {
+    if (doc.is_object()) check(doc, kRoot, "", findings);
 }
 
-std::string oversizedDataUri(std::string_view text, std::size_t maxBytes) {
-    // Cheap first: a document no longer than the limit cannot hold a longer URI (the common case skips parsing).
-    if (text.size() <= maxBytes) return {};
-    const json doc = json::parse(text.begin(), text.end(), nullptr, false);
-    if (doc.is_discarded() || !doc.is_object()) return {};
+std::string oversizedDataUri(const json& doc, std::size_t maxBytes) {
+    if (!doc.is_object()) return {};
     for (const char* array : {"buffers", "images"}) {
         auto it = doc.find(array);
         if (it == doc.end() || !it->is_array()) continue;
@@ -168,23 +160,10 @@ std::string oversizedDataUri(std::string_view text, std::size_t maxBytes) {
             auto uri = entry.find("uri");
             if (uri != entry.end() && uri->is_string() && uri->get_ref<const std::string&>().starts_with("data:") &&
                 uri->get_ref<const std::string&>().size() > maxBytes)
-                return std::string(array) + "/" + std::to_string(i) + "/uri";
+                return "/" + std::string(array) + "/" + std::to_string(i) + "/uri";
         }
     }
     return {};
-}
-
-std::string_view glbJsonChunk(std::string_view glb) {
-    // GLB layout (glTF 2.0 section 4.4): 12-byte header, then chunk 0 = uint32 length, uint32 type "JSON", data.
-    auto u32 = [&](std::size_t at) {
-        std::uint32_t v = 0;
-        std::memcpy(&v, glb.data() + at, 4);
-        return v;  // little-endian host, as everywhere Facet runs
-    };
-    if (glb.size() < 20 || u32(16) != 0x4E4F534Au) return {};
-    const std::size_t length = u32(12);
-    if (length > glb.size() - 20) return {};
-    return glb.substr(20, length);
 }
 
 }  // namespace facet::content::gltf

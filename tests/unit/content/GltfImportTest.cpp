@@ -150,9 +150,10 @@ TEST(GltfImportTest, MalformedFilesNeverCrashAndFailuresNameFileAndProblem) {
         const char* field;
         const char* message;
     };
-    for (const Expect& e : {Expect{"IndexOutOfRange/IndexOutOfRange.gltf", "meshes/0/primitives/0/indices", "past the vertex count"},
-                            Expect{"RecursiveNodes/RecursiveNodes.gltf", "nodes/0", "cyclic"},
-                            Expect{"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "meshes/0/primitives/0/attributes/POSITION", "not finite"},
+    for (const Expect& e : {Expect{"IndexOutOfRange/IndexOutOfRange.gltf", "/meshes/0/primitives/0/indices", "past the vertex count"},
+                            // Node 0 is its own child and the scene's root: refused before the cycle is walked.
+                            Expect{"RecursiveNodes/RecursiveNodes.gltf", "/scenes/0/nodes/0", "another node's child [node-scene-root]"},
+                            Expect{"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "/meshes/0/primitives/0/attributes/POSITION", "not finite"},
                             Expect{"MissingBin/BoxTextured.gltf", "", "BoxTextured0.bin"}}) {
         SCOPED_TRACE(e.file);
         auto im = import(kAssets / "malformed/assimp" / e.file);
@@ -197,18 +198,20 @@ TEST(GltfImportTest, HostileSyntheticInputs) {
         content::AssetCache assets;
         auto bounded = content::importGltf(write("bounded.gltf", triangleGltf()), registry, assets, {.maxDataUriBytes = 32});
         ASSERT_FALSE(bounded);
-        EXPECT_EQ(bounded.error().field, "buffers/0/uri");
+        EXPECT_EQ(bounded.error().field, "/buffers/0/uri");
         EXPECT_EQ(registry.aliveCount(), 0u) << "nothing is created";
     }
     {
         auto im = import(write("toomany.gltf", triangleGltf("", 2147483647)));
         ASSERT_FALSE(im->result);
-        EXPECT_NE(im->result.error().message.find("absurd"), std::string::npos) << im->result.error().toString();
+        EXPECT_EQ(im->result.error().field, "/accessors/1/count");
+        EXPECT_NE(im->result.error().message.find("[accessor-count]"), std::string::npos) << im->result.error().toString();
     }
     {
         auto im = import(write("pastview.gltf", triangleGltf("", 6)));
         ASSERT_FALSE(im->result);
-        EXPECT_NE(im->result.error().message.find("bytes but bufferView"), std::string::npos) << im->result.error().toString();
+        EXPECT_NE(im->result.error().message.find("need 12 bytes of bufferView 1, which has 6 [accessor-bounds]"), std::string::npos)
+            << im->result.error().toString();
     }
     {
         auto im = import(write("escape.gltf", triangleGltf("", 3, R"(, "images": [{"uri": "../../etc/passwd.png"}], "textures": [{"source": 0}])")));
@@ -227,7 +230,7 @@ TEST(GltfImportTest, HostileSyntheticInputs) {
     {
         auto im = import(write("required.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["EXT_unknown"], "extensionsRequired": ["EXT_unknown"]})"));
         ASSERT_FALSE(im->result);
-        EXPECT_EQ(im->result.error().field, "extensionsRequired");
+        EXPECT_EQ(im->result.error().field, "/extensionsRequired/0");
         EXPECT_NE(im->result.error().message.find("EXT_unknown"), std::string::npos);
     }
     {
@@ -314,12 +317,11 @@ TEST(SceneInstanceTest, BadReferencesFailTheWholeLoad) {
 TEST(GltfImportTest, MistypedPropertiesWarnWithTheirJsonPath) {
     const fs::path dir = kAssets / "malformed/assimp/wrongTypes";
     const std::pair<const char*, const char*> cases[] = {
-        {"badArray.gltf", "meshes/0/primitives: expected an array of objects, found an object"},
-        {"badExtension.gltf", "materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform: expected an object"},
-        {"badNumber.gltf", "materials/0/normalTexture/scale: expected a number, found a string"},
-        {"badObject.gltf", "materials/0/pbrMetallicRoughness: expected an object, found an array"},
-        {"badString.gltf", "scenes/0/name: expected a string, found a number"},
-        {"badUint.gltf", "materials/0/pbrMetallicRoughness/baseColorTexture/index: expected a non-negative integer, found the negative integer -1"},
+        {"badExtension.gltf", "/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform: expected an object"},
+        {"badNumber.gltf", "/materials/0/normalTexture/scale: expected a number, found a string"},
+        {"badObject.gltf", "/materials/0/pbrMetallicRoughness: expected an object, found an array"},
+        {"badString.gltf", "/scenes/0/name: expected a string, found a number"},
+        {"badUint.gltf", "/materials/0/pbrMetallicRoughness/baseColorTexture/index: expected a non-negative integer, found the negative integer -1"},
     };
     for (const auto& [file, warning] : cases) {
         SCOPED_TRACE(file);
@@ -327,6 +329,11 @@ TEST(GltfImportTest, MistypedPropertiesWarnWithTheirJsonPath) {
         ASSERT_TRUE(im->result) << im->result.error().toString();
         EXPECT_TRUE(mentions(im->result->warnings, warning));
     }
+    // A mistyped required property is as good as missing: a mesh whose primitives are an object is refused.
+    auto array = import(dir / "badArray.gltf");
+    ASSERT_FALSE(array->result);
+    EXPECT_EQ(array->result.error().field, "/meshes/0/primitives");
+    EXPECT_NE(array->result.error().message.find("[schema-required]"), std::string::npos) << array->result.error().toString();
     // A well-formed sample gets no type warnings.
     auto box = import(kAssets / "gltf/BoxTextured/glTF-Binary/BoxTextured.glb");
     ASSERT_TRUE(box->result);

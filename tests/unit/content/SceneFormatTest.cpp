@@ -164,6 +164,8 @@ struct BadScene {
     std::string message;  // expected substring of the message
 };
 
+void PrintTo(const BadScene& c, std::ostream* os) { *os << c.what; }
+
 class SceneFormatBadInputTest : public ::testing::TestWithParam<BadScene> {};
 
 TEST_P(SceneFormatBadInputTest, NamesFileAndFieldAndLeavesRegistryUntouched) {

@@ -145,6 +145,8 @@ struct BadCase {
     const char* mustMention; // besides the file name
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
 class CliBadSceneTest : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(CliBadSceneTest, ExitsNonZeroNamesFileAndFieldAndWritesNothing) {
@@ -207,7 +209,7 @@ TEST(CliTest, RendersAGltfModelWithADefaultCameraAndLights) {
     const CliRun bad = runFacet("render " + std::string(FACET_TEST_ASSETS_DIR) +
                                 "/malformed/assimp/RecursiveNodes/RecursiveNodes.gltf -o " + out.string() + "x.png --headless");
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_TRUE(contains(bad.output, "RecursiveNodes.gltf: nodes/0: node graph is cyclic")) << bad.output;
+    EXPECT_TRUE(contains(bad.output, "RecursiveNodes.gltf: /scenes/0/nodes/0: node 0 is listed as a root but is another node's child [node-scene-root]")) << bad.output;
 }
 
 TEST(CliTest, ConvertsTheShowcaseToGlbAndRendersIt) {

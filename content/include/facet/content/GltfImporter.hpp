@@ -33,7 +33,8 @@ struct GltfImportTimings {
 struct GltfImport {
     std::vector<ecs::Entity> roots;     // the scene's root nodes
     std::vector<ecs::Entity> entities;  // every entity created
-    std::vector<std::string> warnings;  // also logged
+    std::vector<std::string> warnings;  // "pointer: what was wrong and what was done instead [rule]"; also logged
+    std::vector<std::string> notes;     // the validation's info findings (also logged at info level)
     std::size_t cameras = 0, lights = 0, meshes = 0;
     GltfImportTimings timings;
 };
