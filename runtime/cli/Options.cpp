@@ -111,6 +111,8 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             o.depthPrepass = true;
         } else if (a == "--no-cache") {
             o.cache = false;
+        } else if (a == "--allow-outside-content-root") {
+            o.allowOutsideContentRoot = true;
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a == "--headless") {

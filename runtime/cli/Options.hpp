@@ -21,6 +21,7 @@ struct RenderOptions {
     int hdrBits = 16;
     bool stats = false;
     bool cache = true;  // IBL bake cache (--no-cache)
+    bool allowOutsideContentRoot = false;  // --allow-outside-content-root
     bool depthPrepass = false;
     bool specularAntiAliasing = false;
     render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory

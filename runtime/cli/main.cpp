@@ -66,6 +66,9 @@ constexpr const char* kRenderUsage =
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
     "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
+    "  --allow-outside-content-root\n"
+    "                      let the scene reference files outside its own directory (refused otherwise, so that a\n"
+    "                      scene from elsewhere cannot read what it likes); see facet convert --reference-outside\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
 
@@ -74,12 +77,17 @@ constexpr const char* kInfoUsage =
     "Creates an OpenGL 4.5 core context and prints what it is and which platform created it.\n";
 
 constexpr const char* kConvertUsage =
-    "usage: facet convert SCENE -o OUT [--separate-bin] [--reference-textures]\n"
+    "usage: facet convert SCENE -o OUT [--separate-bin] [--reference-textures] [--reference-outside]\n"
+    "                     [--allow-outside-content-root]\n"
     "SCENE is a built-in scene name, a .json scene or a .gltf/.glb model. OUT's extension picks the format:\n"
     ".glb/.gltf (glTF 2.0 with embedded buffers and images) or .json (the native scene format). For .gltf,\n"
     "--separate-bin writes the buffer to OUT's name with .bin, and --reference-textures references textures that\n"
     "come from image files by relative URI instead of embedding them. Writes are atomic: on failure any previous\n"
-    "OUT is untouched.\n";
+    "OUT is untouched.\n"
+    "A model converted to .json becomes a scene that references it by a path relative to OUT. A scene may only\n"
+    "reference files below its own directory unless its loader allows more, so a model elsewhere needs\n"
+    "--reference-outside: the reference then leaves OUT's directory ('../models/a.glb'), and loading the scene\n"
+    "needs --allow-outside-content-root (facet render and convert take it; AssetCache::setAllowOutsideContentRoot).\n";
 
 constexpr const char* kBenchUsage =
     "usage: facet bench import FILE [--runs N]\n"
@@ -131,6 +139,7 @@ int runRender(const std::vector<std::string>& args) {
         return 0;
     }
     runtime::Engine engine;
+    engine.assets().setAllowOutsideContentRoot(options->allowOutsideContentRoot);
     if (auto loaded = engine.loadScene(options->scene); !loaded) {
         printError(loaded.error());
         return 1;
@@ -306,6 +315,7 @@ int runInfo(const std::vector<std::string>& args) {
 int runConvert(const std::vector<std::string>& args) {
     std::string scene, output;
     content::GltfExportOptions gltfOptions;
+    bool referenceOutside = false, allowOutside = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i] == "-h" || args[i] == "--help") {
             std::fputs(kConvertUsage, stdout);
@@ -317,6 +327,10 @@ int runConvert(const std::vector<std::string>& args) {
             gltfOptions.separateBinary = true;
         } else if (args[i] == "--reference-textures") {
             gltfOptions.referenceTextures = true;
+        } else if (args[i] == "--reference-outside") {
+            referenceOutside = true;
+        } else if (args[i] == "--allow-outside-content-root") {
+            allowOutside = true;
         } else if (!args[i].empty() && args[i][0] == '-') {
             std::fprintf(stderr, "facet: error: %s: unknown option (see facet convert --help)\n", args[i].c_str());
             return 2;
@@ -334,14 +348,18 @@ int runConvert(const std::vector<std::string>& args) {
     }
     const bool modelIn = scene.ends_with(".glb") || scene.ends_with(".gltf");
     if (modelIn && ext == ".json") {
-        // A model becomes a one-entity scene that references it (SceneInstance), so no mesh data is copied.
-        // The reference must stay inside the scene's directory, which is its content root.
+        // A model becomes a one-entity scene that references it (SceneInstance), so no mesh data is copied. The
+        // reference is relative to the scene's directory, its content root; one that leaves it takes
+        // --reference-outside, and loading it then takes the loader's explicit permission.
         std::error_code ec;
         const auto outDir = std::filesystem::weakly_canonical(std::filesystem::absolute(output).parent_path(), ec);
         const auto model = std::filesystem::weakly_canonical(std::filesystem::absolute(scene), ec);
         const auto rel = model.lexically_relative(outDir);
-        if (rel.empty() || rel.begin()->string() == "..") {
-            printError({scene, "--output", "the model must be inside the output scene's directory to be referenced"});
+        const bool outside = rel.empty() || rel.begin()->string() == "..";
+        if (outside && !referenceOutside) {
+            printError({scene, "--output", "the model is outside " + outDir.string() + ", the directory of the scene, and a scene may only "
+                                           "reference files below it: write the scene next to the model, or pass --reference-outside to "
+                                           "reference it as '" + rel.generic_string() + "' (loading it then needs --allow-outside-content-root)"});
             return 1;
         }
         ecs::Registry registry;
@@ -349,6 +367,7 @@ int runConvert(const std::vector<std::string>& args) {
         registry.create(ecs::Name{model.stem().string()}, ecs::Transform{}, ecs::SceneInstance{rel.generic_string()});
         ecs::Registry check;  // prove the reference loads before writing it
         content::AssetCache checkAssets;
+        checkAssets.setAllowOutsideContentRoot(outside);
         if (auto text = content::sceneToText(registry, assets, outDir); !text) {
             printError(text.error());
             return 1;
@@ -360,10 +379,12 @@ int runConvert(const std::vector<std::string>& args) {
             printError(saved.error());
             return 1;
         }
-        std::printf("wrote %s (references %s)\n", output.c_str(), rel.generic_string().c_str());
+        std::printf("wrote %s (references %s%s)\n", output.c_str(), rel.generic_string().c_str(),
+                    outside ? "; load it with --allow-outside-content-root" : "");
         return 0;
     }
     runtime::Engine engine;
+    engine.assets().setAllowOutsideContentRoot(allowOutside);
     if (auto loaded = engine.loadScene(scene); !loaded) {
         printError(loaded.error());
         return 1;

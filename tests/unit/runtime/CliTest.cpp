@@ -229,10 +229,25 @@ TEST(CliTest, ConvertsTheShowcaseToGlbAndRendersIt) {
     const CliRun again = runFacet("render " + (dir / "back.json").string() + " -o " + (dir / "y.png").string() + " --size 32x18 --headless");
     EXPECT_EQ(again.exitCode, 0) << again.output;
     EXPECT_TRUE(contains(again.output, "draws 30")) << again.output;
+    // A model outside the scene's directory: refused with what to do, unless asked for by --reference-outside;
+    // the scene then loads only where the loader allows it.
     std::filesystem::create_directory(dir / "sub");
-    const CliRun outside = runFacet("convert " + glb.string() + " -o " + (dir / "sub" / "x.json").string());
+    const auto outsideScene = (dir / "sub" / "x.json").string();
+    const CliRun outside = runFacet("convert " + glb.string() + " -o " + outsideScene);
     EXPECT_EQ(outside.exitCode, 1) << outside.output;
-    EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "x.json"));
+    EXPECT_TRUE(contains(outside.output, "--reference-outside")) << outside.output;
+    EXPECT_FALSE(std::filesystem::exists(outsideScene));
+    const CliRun referenced = runFacet("convert " + glb.string() + " -o " + outsideScene + " --reference-outside");
+    ASSERT_EQ(referenced.exitCode, 0) << referenced.output;
+    EXPECT_TRUE(contains(referenced.output, "references ../showcase.glb")) << referenced.output;
+    const CliRun refusedLoad = runFacet("render " + outsideScene + " -o " + (dir / "z.png").string() + " --size 32x18 --headless");
+    EXPECT_EQ(refusedLoad.exitCode, 1) << refusedLoad.output;
+    EXPECT_TRUE(contains(refusedLoad.output, "escapes the content root")) << refusedLoad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "z.png"));
+    const CliRun allowedLoad = runFacet("render " + outsideScene + " -o " + (dir / "z.png").string() +
+                                        " --size 32x18 --headless --allow-outside-content-root");
+    EXPECT_EQ(allowedLoad.exitCode, 0) << allowedLoad.output;
+    EXPECT_TRUE(contains(allowedLoad.output, "draws 30")) << "the model's meshes: " << allowedLoad.output;
 }
 
 TEST(CliTest, BenchImportReportsEveryPhase) {
