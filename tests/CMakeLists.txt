@@ -52,30 +52,40 @@ file(GLOB runtime_tests CONFIGURE_DEPENDS unit/runtime/*.cpp)
 facet_test(facet_core_tests SOURCES ${core_tests} LABELS unit)
 facet_test(facet_ecs_tests SOURCES ${ecs_tests} LABELS unit)
 facet_test(facet_content_tests SOURCES ${content_tests} LABELS unit)
-facet_test(facet_render_tests SOURCES ${render_tests} LABELS "unit;gpu")
-# Deep-texture tests write 16-bit files directly; render tests reach the renderer's internal GPU asset cache.
+# Deep-texture tests write 16-bit files directly.
 target_link_libraries(facet_content_tests PRIVATE OpenImageIO::OpenImageIO)
-target_link_libraries(facet_render_tests PRIVATE OpenImageIO::OpenImageIO)
-target_include_directories(facet_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 facet_test(facet_runtime_tests SOURCES ${runtime_tests} LABELS "unit;cli")
 add_dependencies(facet_runtime_tests facet)
-facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu" OWN_MAIN)
-# One test per tests/golden/*.json: relink (and so re-discover the tests) whenever that set changes.
-file(GLOB golden_specs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/golden/*.json")
-set_property(TARGET facet_capture_tests APPEND PROPERTY LINK_DEPENDS ${golden_specs})
 
-# Goldens are only ever rewritten on request: `cmake --build --preset ci --target update-goldens`. Only this
-# target passes --update-goldens; under ctest the capture tests can only compare.
-add_custom_target(update-goldens
-  COMMAND $<TARGET_FILE:facet_capture_tests> --update-goldens
-  DEPENDS facet_capture_tests
-  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-  COMMENT "Re-rendering every golden image in tests/golden/ (review the diff before committing)")
+# The fuzz targets' inputs replayed without a fuzzer (seed corpora and fixed crashes; tests/fuzz/).
+add_subdirectory(fuzz)
+
+# Tests that render in-process (GL contexts in the test process). The sanitizer preset leaves them out
+# (FACET_GPU_TESTS=OFF): the GL driver's own allocations drown LeakSanitizer, and the engine code they cover runs
+# under the sanitizers through the CLI tests.
+if(FACET_GPU_TESTS)
+  facet_test(facet_render_tests SOURCES ${render_tests} LABELS "unit;gpu")
+  # Render tests reach the renderer's internal GPU asset cache.
+  target_link_libraries(facet_render_tests PRIVATE OpenImageIO::OpenImageIO)
+  target_include_directories(facet_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+  facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu" OWN_MAIN)
+  # One test per tests/golden/*.json: relink (and so re-discover the tests) whenever that set changes.
+  file(GLOB golden_specs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/golden/*.json")
+  set_property(TARGET facet_capture_tests APPEND PROPERTY LINK_DEPENDS ${golden_specs})
+
+  # Goldens are only ever rewritten on request: `cmake --build --preset ci --target update-goldens`. Only this
+  # target passes --update-goldens; under ctest the capture tests can only compare.
+  add_custom_target(update-goldens
+    COMMAND $<TARGET_FILE:facet_capture_tests> --update-goldens
+    DEPENDS facet_capture_tests
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+    COMMENT "Re-rendering every golden image in tests/golden/ (review the diff before committing)")
+endif()
 
 # The editor end to end in a real (virtual) X window: opens the showcase, draws three frames with its UI and
 # writes a screenshot, failing on any GL error.
 # A missing xvfb-run is a configure error, not a test that silently disappears.
-if(FACET_BUILD_EDITOR)
+if(FACET_BUILD_EDITOR AND FACET_GPU_TESTS)
   find_program(FACET_XVFB_RUN xvfb-run)
   if(NOT FACET_XVFB_RUN)
     facet_missing("xvfb-run for the editor's end-to-end test (or configure with -DFACET_BUILD_EDITOR=OFF)" "xvfb xauth")

@@ -6,19 +6,35 @@
 #include <facet/content/AssetCache.hpp>
 #include <facet/core/Log.hpp>
 #include <facet/content/ProceduralMesh.hpp>
+#include <facet/core/File.hpp>
+
+#include <cctype>
+#include <sstream>
+
+#include "MeshFileCheck.hpp"
 
 namespace facet::content {
 namespace {
 
 constexpr std::string_view kBuiltinPrefix = "builtin:";
+constexpr std::size_t kMaxMeshFileBytes = std::size_t(1) << 30;  // 1 GiB: larger files are refused before reading
 
 core::Expected<MeshData> readMeshFile(const std::filesystem::path& path, const std::string& field) {
+    // The file's structure is checked first (MeshFileCheck.hpp: OpenMesh trusts its input), then OpenMesh reads
+    // the same bytes from memory.
+    auto bytes = core::readFile(path, kMaxMeshFileBytes);
+    if (!bytes) return std::unexpected(core::Error{path.string(), field, bytes.error().message});
+    std::string extension = path.extension().string();
+    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (auto ok = checkMeshFile(*bytes, extension, path.string()); !ok)
+        return std::unexpected(core::Error{path.string(), field + ": " + ok.error().field, ok.error().message});
     using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
     TriMesh om;
     om.request_vertex_normals();
     om.request_vertex_texcoords2D();
     OpenMesh::IO::Options opts = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexTexCoord;
-    if (!OpenMesh::IO::read_mesh(om, path.string(), opts))
+    std::istringstream in(*bytes, std::ios::binary);
+    if (!OpenMesh::IO::read_mesh(om, in, extension.substr(1), opts))
         return core::fail(path.string(), field, "cannot read mesh (supported: .obj .off .ply .stl)");
     MeshData mesh;
     mesh.positions.reserve(om.n_vertices());

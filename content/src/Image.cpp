@@ -6,6 +6,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <fstream>
+#include <cstring>
 #include <cmath>
 #include <memory>
 #include <cstdio>
@@ -66,10 +68,68 @@ core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRg
 }
 
 namespace {
+constexpr std::uint64_t kMaxTexelsPerFileByte = 4096;
+
+// OpenEXR headers, checked before OpenImageIO opens the file (OpenEXR file layout: magic 76 2f 31 01, a version
+// word whose bit 12 marks multi-part files, then per part (name, type, size, value) attributes ending in an
+// empty name; "dataWindow", a box2i, bounds the pixels). OpenEXR allocates what the header declares while
+// OpenImageIO opens the file, before Facet sees a spec: an attribute claiming 1.7 GiB in a 740-byte file made it
+// allocate that much (found by fuzzing). Refused: an attribute longer than the file, a data window outside
+// [1, 16384] per side or with more texels per byte of file than any codec reaches. A header this cannot follow
+// is left to OpenImageIO, which reports it.
+core::Expected<void> checkExrHeader(const std::filesystem::path& path, std::uintmax_t fileBytes) {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(std::size_t(1) << 16, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in.gcount()));
+    auto u32 = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        std::memcpy(&v, head.data() + at, 4);
+        return v;
+    };
+    if (head.size() < 8 || u32(0) != 20000630u) return {};  // not OpenEXR (the magic number 76 2f 31 01)
+    const bool multipart = (u32(4) >> 12) & 1u;
+    std::size_t at = 8;
+    for (int part = 0; part < 64; ++part) {
+        bool empty = true;
+        while (true) {
+            const std::size_t nameEnd = head.find('\0', at);
+            if (nameEnd == std::string::npos) return {};
+            const std::string name = head.substr(at, nameEnd - at);
+            at = nameEnd + 1;
+            if (name.empty()) break;  // end of this part's header
+            empty = false;
+            const std::size_t typeEnd = head.find('\0', at);
+            if (typeEnd == std::string::npos || typeEnd + 5 > head.size()) return {};
+            const std::string type = head.substr(at, typeEnd - at);
+            const std::uint32_t size = u32(typeEnd + 1);
+            at = typeEnd + 5;
+            if (size > fileBytes - std::min<std::uintmax_t>(fileBytes, at))
+                return core::fail(path.string(), "header", "OpenEXR attribute '" + name + "' claims " + std::to_string(size) +
+                                                               " bytes; the file has " + std::to_string(fileBytes));
+            if (size > head.size() - at) return {};
+            if (name == "dataWindow" && type == "box2i" && size == 16) {
+                std::int32_t box[4];
+                std::memcpy(box, head.data() + at, 16);
+                const std::int64_t w = std::int64_t(box[2]) - box[0] + 1, h = std::int64_t(box[3]) - box[1] + 1;
+                if (w <= 0 || h <= 0 || w > kMaxImageDimension || h > kMaxImageDimension ||
+                    std::uint64_t(w) * std::uint64_t(h) > std::uint64_t(fileBytes) * kMaxTexelsPerFileByte)
+                    return core::fail(path.string(), "size", "the OpenEXR header declares " + std::to_string(w) + "x" + std::to_string(h) + " pixels in " +
+                                                                 std::to_string(fileBytes) + " bytes: out of range (1 to 16384 per side, at most " +
+                                                                 std::to_string(kMaxTexelsPerFileByte) + " texels per byte of file)");
+            }
+            at += size;
+        }
+        if (!multipart || empty) break;
+    }
+    return {};
+}
+
 // Opens an image for reading, refusing missing files and sizes outside [1, 16384] (field "size").
 core::Expected<std::unique_ptr<OIIO::ImageInput>> openImage(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
+    if (auto exr = checkExrHeader(path, std::filesystem::file_size(path, ec)); !exr) return std::unexpected(exr.error());
     // Keep straight alpha as stored: by default OIIO premultiplies colour by alpha on read, which would darken
     // every partly transparent texel of a glTF texture (glTF 2.0 spec: colour is not premultiplied).
     OIIO::ImageSpec config;
@@ -80,6 +140,15 @@ core::Expected<std::unique_ptr<OIIO::ImageInput>> openImage(const std::filesyste
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
         return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" +
                                                      std::to_string(spec.height) + " is out of range (1 to 16384 per side)");
+    // A header may claim any size: more texels per byte of file than any of these codecs reaches (deflate stops
+    // near 1032:1 on bytes, flat JPEG blocks and RGBE runs well below 4096 texels per byte) means a truncated or
+    // forged file, refused before gigabytes are allocated for it (found by fuzzing: a 4 KiB EXR claiming 1.7 GiB).
+    const std::uintmax_t fileBytes = std::filesystem::file_size(path, ec);
+    const std::uint64_t texels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+    if (!ec && texels > std::uint64_t(fileBytes) * kMaxTexelsPerFileByte)
+        return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                                                     " in a file of " + std::to_string(fileBytes) + " bytes: more than " +
+                                                     std::to_string(kMaxTexelsPerFileByte) + " texels per byte, which no image codec reaches");
     return in;
 }
 
@@ -107,11 +176,18 @@ struct DecodedRgba {
 template <class T>
 core::Expected<DecodedRgba<T>> decodeRgba(OIIO::ImageInput& in, const std::filesystem::path& path, OIIO::TypeDesc type, T one) {
     const OIIO::ImageSpec& spec = in.spec();
-    const int channels = spec.nchannels;
+    const int channels = std::clamp(spec.nchannels, 1, 4);
     const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
+    // RGBA files decode in place; others need the file's channels and the RGBA expansion at once.
+    if (const std::size_t bytes = texels * std::size_t(channels == 4 ? 4 : channels + 4) * sizeof(T); bytes > kMaxDecodedImageBytes)
+        return core::fail(path.string(), "size", "image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " would take " +
+                                                     std::to_string(bytes >> 20) + " MiB to decode; at most " +
+                                                     std::to_string(kMaxDecodedImageBytes >> 20) + " MiB are read");
+    if (spec.nchannels < 1) return core::fail(path.string(), "channels", "the image has no channels");
     std::vector<T> raw(texels * std::size_t(channels));
     if (!in.read_image(0, 0, 0, channels, type, raw.data()))
         return core::fail(path.string(), "", "decode failed: " + in.geterror());
+    if (channels == 4) return DecodedRgba<T>{spec.width, spec.height, std::move(raw)};
     return DecodedRgba<T>{spec.width, spec.height, expandToRgba(raw, texels, channels, one)};
 }
 }  // namespace
@@ -152,17 +228,18 @@ core::Expected<TextureImage> readTextureImage(const std::filesystem::path& path)
     }
     const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
     TextureImage out;
-    out.rgba8 = {spec.width, spec.height, std::vector<std::uint8_t>(texels * 4)};
     if (isFloat) {
         auto image = decodeFloat(*in, path);  // the file is open already: decode it, do not open it again
         if (!image) return std::unexpected(image.error());
         out.rgbaF = std::move(image->pixels);
+        out.rgba8 = {spec.width, spec.height, std::vector<std::uint8_t>(texels * 4)};
         for (std::size_t i = 0; i < out.rgbaF.size(); ++i)
             out.rgba8.pixels[i] = std::uint8_t(std::lround(std::clamp(out.rgbaF[i], 0.0f, 1.0f) * 255.0f));
     } else {
         auto decoded = decodeRgba(*in, path, OIIO::TypeDesc::UINT16, std::uint16_t(65535));
         if (!decoded) return std::unexpected(decoded.error());
         out.rgba16 = std::move(decoded->pixels);
+        out.rgba8 = {spec.width, spec.height, std::vector<std::uint8_t>(texels * 4)};
         for (std::size_t i = 0; i < out.rgba16.size(); ++i) out.rgba8.pixels[i] = std::uint8_t((out.rgba16[i] * 255u + 32767u) / 65535u);
     }
     return out;

@@ -25,8 +25,23 @@ struct CliRun {
     std::string output;  // stdout and stderr together
 };
 
+// In sanitizer builds, the facet processes run with leak detection off: Mesa's GL driver keeps allocations for
+// the process's life and is unloaded before LeakSanitizer runs, so its leaks show as <unknown module> and no
+// suppression can name them. Address and undefined-behaviour checks stay on; leaks of Facet's own loading code
+// are checked in-process by the content and core tests. (This process read ASAN_OPTIONS when it started.)
+void quietDriverLeaks() {
+#if defined(__SANITIZE_ADDRESS__)
+    static const bool set = [] {
+        const char* options = std::getenv("ASAN_OPTIONS");
+        return ::setenv("ASAN_OPTIONS", (std::string(options ? options : "") + ":detect_leaks=0").c_str(), 1) == 0;
+    }();
+    (void)set;
+#endif
+}
+
 CliRun runFacet(const std::string& args) {
     facet::test::pinTestPlatform();
+    quietDriverLeaks();
     const std::string command = std::string(FACET_CLI_PATH) + " " + args + " 2>&1";
     FILE* pipe = ::popen(command.c_str(), "r");
     std::string out;

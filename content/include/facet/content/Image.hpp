@@ -30,6 +30,10 @@ inline float srgbToLinear(float encoded) {
 
 // Largest width or height accepted from a file or a request (keeps absurd sizes from allocating gigabytes).
 inline constexpr int kMaxImageDimension = 16384;
+// Largest decoded image read from a file (the file's channels plus the RGBA expansion, at the type read; 16384^2
+// RGBA8 fits): a header claiming 16384 x 16384 float texels in a few bytes is refused before anything is
+// allocated. Files with more than 4 channels are read for their first 4.
+inline constexpr std::size_t kMaxDecodedImageBytes = std::size_t(1) << 31;
 
 // Writes by extension: .png (8-bit), .jpg, .tga; atomic (never leaves a partial file at `path`).
 core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgba8& image);
