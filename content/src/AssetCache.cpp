@@ -8,6 +8,7 @@
 #include <facet/content/ProceduralMesh.hpp>
 #include <facet/core/File.hpp>
 
+#include <atomic>
 #include <cctype>
 #include <sstream>
 
@@ -18,6 +19,15 @@ namespace {
 
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 constexpr std::size_t kMaxMeshFileBytes = std::size_t(1) << 30;  // 1 GiB: larger files are refused before reading
+
+// Turns every "mtllib" statement of an OBJ into a comment (same length, so line numbers stay).
+void neutraliseMaterialLibraries(std::string& obj) {
+    for (std::size_t at = 0; (at = obj.find("mtllib", at)) != std::string::npos; at += 6) {
+        std::size_t lineStart = obj.rfind('\n', at);
+        lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
+        if (obj.find_first_not_of(" \t\v\f\r", lineStart) == at) obj[at] = '#';
+    }
+}
 
 core::Expected<MeshData> readMeshFile(const std::filesystem::path& path, const std::string& field) {
     // The file's structure is checked first (MeshFileCheck.hpp: OpenMesh trusts its input), then OpenMesh reads
@@ -33,6 +43,9 @@ core::Expected<MeshData> readMeshFile(const std::filesystem::path& path, const s
     om.request_vertex_normals();
     om.request_vertex_texcoords2D();
     OpenMesh::IO::Options opts = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexTexCoord;
+    // OpenMesh opens an OBJ's material libraries itself, relative to the working directory when it reads a
+    // stream: a path the content root does not contain. Facet takes materials from the scene, so those lines go.
+    if (extension == ".obj") neutraliseMaterialLibraries(*bytes);
     std::istringstream in(*bytes, std::ios::binary);
     if (!OpenMesh::IO::read_mesh(om, in, extension.substr(1), opts))
         return core::fail(path.string(), field, "cannot read mesh (supported: .obj .off .ply .stl)");
@@ -60,6 +73,11 @@ core::Expected<MeshData> readMeshFile(const std::filesystem::path& path, const s
 }
 
 }  // namespace
+
+AssetCache::AssetCache() {
+    static std::atomic<std::uint64_t> next{1};
+    id_ = next++;
+}
 
 core::Expected<MeshData> makeBuiltinMesh(std::string_view name) {
     if (name == "sphere") return makeUvSphere();

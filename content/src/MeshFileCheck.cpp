@@ -30,17 +30,27 @@ private:
     std::size_t at_ = 0, line_ = 0;
 };
 
-// Splits on spaces and tabs.
+// What C++ streams skip, and so what OpenMesh's readers split on: space, \t, \v, \f, \r (a form feed between
+// "f" and its corners made a face this check did not see; found by fuzzing).
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; }
+
 std::vector<std::string_view> words(std::string_view s) {
     std::vector<std::string_view> out;
     std::size_t i = 0;
     while (i < s.size()) {
-        while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+        while (i < s.size() && isSpace(s[i])) ++i;
         const std::size_t start = i;
-        while (i < s.size() && s[i] != ' ' && s[i] != '\t') ++i;
+        while (i < s.size() && !isSpace(s[i])) ++i;
         if (i > start) out.push_back(s.substr(start, i - start));
     }
     return out;
+}
+
+// Printable ASCII and whitespace only (headers: OpenMesh's PLY header parser hung on a NUL in an element line).
+bool printable(std::string_view s) {
+    for (char c : s)
+        if (!(isSpace(c) || (c >= 0x20 && c < 0x7F))) return false;
+    return true;
 }
 
 bool integer(std::string_view s, long long& out) {
@@ -82,6 +92,10 @@ core::Expected<void> checkObj(std::string_view bytes, const std::string& file) {
             ++counts[w[0] == "v" ? 0 : w[0] == "vt" ? 1 : 2];
         }
         if (w[0] != "f") continue;
+        // OpenMesh reads a face line to its end, a '#' included: "f 1 2 3 #/4" made a corner of vertex -1 (found
+        // by fuzzing). A comment after a vertex's numbers is harmless; after a face's corners it is refused.
+        if (l.find('#') != std::string_view::npos)
+            return core::fail(file, lineField(lines.line()), "a comment ('#') on a face line is not supported");
         if (w.size() < 4) return core::fail(file, lineField(lines.line()), "a face needs at least 3 corners");
         for (std::size_t c = 1; c < w.size(); ++c) {
             std::string_view corner = w[c];
@@ -109,24 +123,44 @@ core::Expected<void> checkObj(std::string_view bytes, const std::string& file) {
 core::Expected<void> checkOff(std::string_view bytes, const std::string& file) {
     Lines lines(bytes);
     std::string_view l;
+    // OpenMesh reads OFF as a stream of numbers and knows no comments: one read as a count loops for as long as
+    // the garbage it leaves says (found by this check's own test), so a comment is refused.
+    bool comment = false;
     auto nextContent = [&](std::vector<std::string_view>& w) {
         while (lines.next(l)) {
-            const std::size_t hash = l.find('#');
-            w = words(hash == std::string_view::npos ? l : l.substr(0, hash));
+            comment |= l.find('#') != std::string_view::npos;
+            w = words(l);
             if (!w.empty()) return true;
         }
         return false;
     };
     // Strict, as OpenMesh reads it: the keyword alone on the first line, then exactly "nv nf ne".
     std::vector<std::string_view> w;
+    const auto refuseComments = [&]() -> core::Expected<void> {
+        if (comment) return core::fail(file, lineField(lines.line()), "comments ('#') are not supported in OFF files");
+        return {};
+    };
     if (!nextContent(w) || !w[0].ends_with("OFF")) return core::fail(file, "header", "an OFF file starts with OFF");
     if (w.size() > 1 && w[1] == "BINARY") return core::fail(file, "header", "binary OFF is not supported (ASCII OFF is)");
     if (w.size() > 1) return core::fail(file, "header", "the counts go on the line after the OFF keyword");
     if (w[0].find('4') != std::string_view::npos || w[0].find('n') != std::string_view::npos)
         return core::fail(file, "header", "OFF in 4 or n dimensions is not supported");
-    const std::size_t perVertex = 3 + (w[0].find('N') != std::string_view::npos ? 3 : 0) + (w[0].find("ST") != std::string_view::npos ? 2 : 0);
+    // The keyword is exactly [ST][C][N]OFF: OpenMesh reads its prefix letters loosely, and "7777...252OFF"
+    // made it reserve 16 GiB (found by fuzzing).
+    {
+        std::string_view k = w[0];
+        for (std::string_view prefix : {"ST", "C", "N"})
+            if (k.starts_with(prefix)) k.remove_prefix(prefix.size());
+        if (k != "OFF") return core::fail(file, "header", "the OFF keyword is [ST][C][N]OFF, not '" + std::string(w[0].substr(0, 32)) + "'");
+    }
+    // Numbers per vertex: position, then normal (N), colour (C: RGB or RGBA) and texture coordinate (ST) as the
+    // keyword's prefixes say; exactly those, since OpenMesh reads by position.
+    const std::string_view keyword = w[0];
+    const std::size_t perVertex = 3 + (keyword.find('N') != std::string_view::npos ? 3 : 0) + (keyword.find("ST") != std::string_view::npos ? 2 : 0);
+    const bool vertexColour = keyword.find('C') != std::string_view::npos;
     std::vector<std::string_view> countsLine;
     if (!nextContent(countsLine)) return core::fail(file, "header", "the vertex, face and edge counts are missing");
+    if (auto ok = refuseComments(); !ok) return ok;
     long long nv = 0, nf = 0, ne = 0;
     if (countsLine.size() != 3 || !integer(countsLine[0], nv) || !integer(countsLine[1], nf) || !integer(countsLine[2], ne) || nv < 0 ||
         nf < 0 || ne < 0)
@@ -139,11 +173,15 @@ core::Expected<void> checkOff(std::string_view bytes, const std::string& file) {
                                                              " faces cannot fit in the " + std::to_string(rest) + " bytes that follow");
     for (long long v = 0; v < nv; ++v) {
         if (!nextContent(w)) return core::fail(file, "vertices", "the file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices");
-        if (!numbers(w, 0, w.size()) || w.size() < perVertex)
-            return core::fail(file, lineField(lines.line()), "a vertex needs " + std::to_string(perVertex) + " or more numbers");
+        if (auto ok = refuseComments(); !ok) return ok;
+        const bool countOk = w.size() == perVertex || (vertexColour && (w.size() == perVertex + 3 || w.size() == perVertex + 4));
+        if (!numbers(w, 0, w.size()) || !countOk)
+            return core::fail(file, lineField(lines.line()), "a vertex of " + std::string(keyword) + " is " + std::to_string(perVertex) + " numbers" +
+                                                                 (vertexColour ? " and a colour of 3 or 4" : ""));
     }
     for (long long f = 0; f < nf; ++f) {
         if (!nextContent(w)) return core::fail(file, "faces", "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+        if (auto ok = refuseComments(); !ok) return ok;
         long long n = 0;
         if (!integer(w[0], n) || n < 3 || n > nv || std::size_t(n) + 1 > w.size())
             return core::fail(file, lineField(lines.line()), "a face is its corner count (3 to the vertex count) and that many vertex indices");
@@ -153,8 +191,14 @@ core::Expected<void> checkOff(std::string_view bytes, const std::string& file) {
                 return core::fail(file, lineField(lines.line()), "vertex index '" + std::string(w[std::size_t(c)]) + "' is not in [0, " +
                                                                      std::to_string(nv) + ")");
         }
-        if (!numbers(w, std::size_t(n) + 1, w.size() - std::size_t(n) - 1))
-            return core::fail(file, lineField(lines.line()), "a face's colour must be numbers");
+        // An optional colour: 3 or 4 numbers in [0, 255] (OpenMesh read a 100-digit one as an integer and looped).
+        const std::size_t colour = w.size() - std::size_t(n) - 1;
+        bool colourOk = colour == 0 || colour == 3 || colour == 4;
+        for (std::size_t c = std::size_t(n) + 1; colourOk && c < w.size(); ++c) {
+            double v = 0.0;
+            colourOk = number(w[c]) && std::from_chars(w[c].data(), w[c].data() + w[c].size(), v).ec == std::errc() && v >= 0.0 && v <= 255.0;
+        }
+        if (!colourOk) return core::fail(file, lineField(lines.line()), "a face's colour is 3 or 4 numbers in [0, 255]");
     }
     return {};
 }
@@ -227,6 +271,7 @@ core::Expected<void> checkPly(std::string_view bytes, const std::string& file) {
         const auto w = words(l);
         if (w.empty()) continue;
         const std::string field = lineField(lines.line());
+        if (!printable(l)) return core::fail(file, field, "the header holds characters other than printable ASCII");
         if (w[0] == "comment" || w[0] == "obj_info") continue;
         if (w[0] == "end_header") {
             ended = true;

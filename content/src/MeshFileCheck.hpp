@@ -6,7 +6,8 @@
 // or the header field:
 //   OBJ  (Wavefront)    every face has >= 3 corners whose v, vt and vn indices (1-based, or negative:
 //                       relative) name elements defined before the face;
-//   OFF  (Geomview)     ASCII only; the header's counts fit the file; each face has 3..n corners, all in range;
+//   OFF  (Geomview)     ASCII only, no comments, the keyword alone on the first line and "nv nf ne" on the
+//                       next; the counts fit the file; each face has 3..n corners, all in range;
 //   PLY  (Turk 1994)    a header of known keywords and types ending in end_header; element counts fit the
 //                       file; the body, ASCII or binary, walked property by property; face vertex indices in
 //                       range;

@@ -538,11 +538,24 @@ core::Expected<std::vector<ecs::Entity>> loadSceneFromText(std::string_view text
             parentOf[i] = it->second;
         }
     }
-    for (std::size_t i = 0; i < records.size(); ++i) {  // reject cycles before touching the registry
-        std::size_t steps = 0;
-        for (auto a = parentOf[i]; a; a = parentOf[*a])
-            if (++steps > records.size() || *a == i)
-                return core::fail(file, records[i].pointer + "/parent", "parent chain forms a cycle");
+    // Reject cycles before touching the registry, in time linear in the entity count (a 100,000-deep chain
+    // took minutes when each entity walked its whole ancestry): each walk stops at an entity already known to
+    // lead to a root, and meeting one on the current walk is a cycle.
+    enum : std::uint8_t { kUnseen, kOnWalk, kRooted };
+    std::vector<std::uint8_t> state(records.size(), kUnseen);
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        std::size_t a = i;
+        while (state[a] == kUnseen) {
+            state[a] = kOnWalk;
+            if (!parentOf[a]) break;
+            a = *parentOf[a];
+        }
+        if (state[a] == kOnWalk && parentOf[a])
+            return core::fail(file, records[a].pointer + "/parent", "parent chain forms a cycle");
+        for (std::size_t b = i; state[b] == kOnWalk; b = *parentOf[b]) {
+            state[b] = kRooted;
+            if (!parentOf[b]) break;
+        }
     }
 
     // Phase 2: create.

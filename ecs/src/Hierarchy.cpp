@@ -59,8 +59,14 @@ Entity parentOf(const Registry& registry, Entity e) {
 
 bool setParent(Registry& r, Entity child, Entity parent) {
     if (!r.valid(child) || (!parent.isNull() && !r.valid(parent))) return false;
-    for (Entity a = parent; !a.isNull(); a = parentOf(r, a))
-        if (a == child) return false;
+    // Refuse a cycle: `parent` may not be `child` or below it. A child without children can only be the parent
+    // itself, so the ancestor walk is needed only for one that has some (a loader attaching a 100,000-deep chain
+    // top-down made it quadratic).
+    const Hierarchy* own = r.tryGet<Hierarchy>(child);
+    if (parent == child) return false;
+    if (own && r.valid(own->firstChild))
+        for (Entity a = parent; !a.isNull(); a = parentOf(r, a))
+            if (a == child) return false;
     ensureObserver(r);
     // Add the components first: emplace may move rows, so references are taken only afterwards.
     if (!r.has<Hierarchy>(child)) r.emplace<Hierarchy>(child);

@@ -60,6 +60,11 @@ struct TextureAsset {
 
 class AssetCache {
 public:
+    AssetCache();
+    // Unique among the caches of this process: renderers key their GPU copies by it, so that a handle of one
+    // cache is never taken for the same-numbered handle of another (a new scene's cache starts at 0 again).
+    std::uint64_t id() const { return id_; }
+
     // `field` names the referencing field in errors (e.g. "/entities/2/components/MeshRenderer/mesh").
     core::Expected<MeshHandle> loadMesh(std::string_view uri, const std::filesystem::path& contentRoot,
                                              const std::string& field = "mesh");
@@ -103,6 +108,7 @@ public:
 
 private:
     bool allowOutsideRoot_ = false;
+    std::uint64_t id_;
     std::vector<MeshAsset> meshes_;
     std::vector<TextureAsset> textures_;
     std::unordered_map<std::string, std::uint32_t> meshByKey_;
