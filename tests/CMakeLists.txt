@@ -69,6 +69,8 @@ if(FACET_GPU_TESTS)
   target_link_libraries(facet_render_tests PRIVATE OpenImageIO::OpenImageIO)
   target_include_directories(facet_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
   facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu" OWN_MAIN)
+  # 10,000 frames of loading, rendering and unloading: outside the default run (ctest --preset soak).
+  facet_test(facet_soak_tests SOURCES soak/SoakTest.cpp LABELS "soak;gpu")
   # One test per tests/golden/*.json: relink (and so re-discover the tests) whenever that set changes.
   file(GLOB golden_specs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/golden/*.json")
   set_property(TARGET facet_capture_tests APPEND PROPERTY LINK_DEPENDS ${golden_specs})

@@ -1,6 +1,9 @@
 #pragma once
-// GPU copies of content assets, made on first use and kept for the renderer's lifetime. Keyed by the asset
-// handle; a mesh or texture that cannot be uploaded is remembered as failed so it is reported once.
+// GPU copies of content assets, made on first use and kept while the renderer draws from the same AssetCache:
+// keyed by the handle (index and generation); a frame from another cache (a new scene, whose handles start at
+// 0 again) releases every copy first, so one scene's mesh is never drawn for another's (the editor, which keeps
+// its renderer across loads, drew the old meshes before; found by the soak test). A mesh or texture that cannot
+// be uploaded is remembered as failed so it is reported once.
 #include <cstdint>
 #include <unordered_map>
 
@@ -25,9 +28,17 @@ public:
     std::size_t bytesAllocated() const { return bytes_; }
 
 private:
-    std::unordered_map<std::uint32_t, GpuMesh> meshes_;
-    std::unordered_map<std::uint32_t, gl::Texture2D> textures_;
-    std::unordered_map<std::uint32_t, bool> failedMeshes_, failedTextures_;
+    // Releases everything when `assets` is not the cache the copies came from.
+    void follow(const content::AssetCache& assets);
+    template <class Tag>
+    static std::uint64_t key(const core::Handle<Tag>& h) {
+        return std::uint64_t(h.index) << 32 | h.generation;
+    }
+
+    std::uint64_t cacheId_ = 0;
+    std::unordered_map<std::uint64_t, GpuMesh> meshes_;
+    std::unordered_map<std::uint64_t, gl::Texture2D> textures_;
+    std::unordered_map<std::uint64_t, bool> failedMeshes_, failedTextures_;
     std::size_t bytes_ = 0;
 };
 

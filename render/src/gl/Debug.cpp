@@ -1,5 +1,5 @@
-// KHR_debug routing: driver messages go to the Facet log; errors are also counted so that tests (and the CLI in
-// GL-debug builds) fail on any GL error. Context set-up that every Facet context needs lives here too.
+// KHR_debug routing: driver messages go to the Facet log; errors and warnings are also counted so that tests
+// (and the CLI in GL-debug builds) fail on any GL error, and the live GL objects so that soak tests can watch them. Context set-up that every Facet context needs lives here too.
 #include <epoxy/gl.h>
 
 #include <atomic>
@@ -10,7 +10,8 @@
 
 namespace facet::render::gl {
 namespace {
-std::atomic<int> gErrors{0};
+std::atomic<int> gErrors{0}, gWarnings{0};
+std::atomic<std::int64_t> gLiveObjects{0};
 
 void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
                                const void*) {
@@ -19,6 +20,7 @@ void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, 
         ++gErrors;
         core::logError(text);
     } else if (severity == GL_DEBUG_SEVERITY_HIGH || severity == GL_DEBUG_SEVERITY_MEDIUM) {
+        ++gWarnings;
         core::logWarning(text);
     } else if (severity != GL_DEBUG_SEVERITY_NOTIFICATION) {
         core::logDebug(text);
@@ -47,5 +49,13 @@ int takeErrorCount() {
     }
     return n;
 }
+
+int takeDebugWarningCount() { return gWarnings.exchange(0); }
+
+std::int64_t liveObjectCount() { return gLiveObjects.load(); }
+
+namespace detail {
+void countLiveObjects(int delta) { gLiveObjects += delta; }
+}  // namespace detail
 
 }  // namespace facet::render::gl

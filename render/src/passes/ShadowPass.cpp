@@ -31,6 +31,11 @@ std::string meshName(const content::AssetCache& assets, MeshHandle h) {
 }  // namespace
 
 const shadows::CasterMesh* ShadowPass::casterFor(MeshHandle mesh, const content::AssetCache& assets) {
+    // Handles are per cache: another cache's (a new scene's) mesh 0 is not this one's (GpuAssets does the same).
+    if (assets.id() != casterCache_) {
+        casters_.clear();
+        casterCache_ = assets.id();
+    }
     auto [it, inserted] = casters_.try_emplace(keyOf(mesh));
     if (inserted) {
         const content::MeshAsset* asset = assets.mesh(mesh);

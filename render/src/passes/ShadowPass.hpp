@@ -73,6 +73,7 @@ private:
     };
     const shadows::CasterMesh* casterFor(MeshHandle mesh, const content::AssetCache& assets);
     std::unordered_map<std::uint64_t, std::unique_ptr<shadows::CasterMesh>> casters_;  // null: not usable
+    std::uint64_t casterCache_ = 0;  // the AssetCache the casters' handles belong to
     std::vector<shadows::PlacedCaster> placed_;
     std::vector<ShadowedLight> lights_;
     bool wanted_ = false;

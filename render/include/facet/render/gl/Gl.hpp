@@ -278,5 +278,10 @@ ContextInfo queryContextInfo();
 
 // Count of GL errors reported through KHR_debug (and glGetError) since the last call; resets the count.
 int takeErrorCount();
+// Count of KHR_debug messages of high or medium severity that are not errors (performance, deprecated or
+// undefined behaviour), since the last call; resets the count.
+int takeDebugWarningCount();
+// GL objects (buffers, textures, framebuffers, vertex arrays, programs, queries) alive in Facet's wrappers.
+std::int64_t liveObjectCount();
 
 }  // namespace facet::render::gl

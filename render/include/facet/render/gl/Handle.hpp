@@ -7,11 +7,18 @@
 
 namespace facet::render::gl {
 
+namespace detail {
+// Counts the GL names GlName owns (liveObjectCount in Gl.hpp): soak tests check that it stays flat.
+void countLiveObjects(int delta);
+}  // namespace detail
+
 template <void (*Deleter)(std::uint32_t)>
 class GlName {
 public:
     GlName() = default;
-    explicit GlName(std::uint32_t name) : name_(name) {}
+    explicit GlName(std::uint32_t name) : name_(name) {
+        if (name_) detail::countLiveObjects(1);
+    }
     GlName(GlName&& o) noexcept : name_(std::exchange(o.name_, 0)) {}
     GlName& operator=(GlName&& o) noexcept {
         if (this != &o) {
@@ -27,7 +34,10 @@ public:
     std::uint32_t get() const { return name_; }
     explicit operator bool() const { return name_ != 0; }
     void reset() {
-        if (name_) Deleter(name_);
+        if (name_) {
+            Deleter(name_);
+            detail::countLiveObjects(-1);
+        }
         name_ = 0;
     }
 
