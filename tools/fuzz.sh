@@ -49,13 +49,13 @@ fuzz() {
   cmake --build "$build" --target "facet_fuzz_$target" >/dev/null
   mkdir -p "$build/corpus/$target" "$build/crashes/$target"
   echo "fuzz: $target for $seconds s (corpus build/fuzz/corpus/$target, seeds ${seeds[*]#$root/})"
-  # Leaks are reported, but for those tests/fuzz/lsan.supp names (inside Debian's libraries; for the image
+  # Leaks are reported, but for those tests/lsan.supp names (inside Debian's libraries; for the image
   # targets the full unwind lets the suppressions see those frames, at a quarter of the speed). The malloc limit
   # sits just above Facet's own largest allocation (kMaxDecodedImageBytes, 2 GiB): anything larger is a limit
   # Facet failed to enforce.
   local unwind=""
   case "$target" in image_*) unwind="fast_unwind_on_malloc=0:" ;; esac
-  ASAN_OPTIONS="detect_leaks=1:$unwind${ASAN_OPTIONS:-}" LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp" \
+  ASAN_OPTIONS="detect_leaks=1:$unwind${ASAN_OPTIONS:-}" LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   UBSAN_OPTIONS="print_stacktrace=1:${UBSAN_OPTIONS:-}" \
     "$build/tests/fuzz/facet_fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=6144 -malloc_limit_mb=2100 \
     -print_final_stats=1 -artifact_prefix="$build/crashes/$target/" "$@" "$build/corpus/$target" "${seeds[@]}"
@@ -65,7 +65,8 @@ configure
 if [ "$1" = "--all" ]; then
   [ $# -ge 2 ] || die "usage: tools/fuzz.sh --all SECONDS"
   status=0
-  for t in $(targets); do fuzz "$t" "$2" >"$build/$t.log" 2>&1 || { status=1; echo "fuzz: $t FAILED:"; tail -n 40 "$build/$t.log"; }
+  # A fixed seed: the same corpus and time give the same run (CI starts from the seeds alone).
+  for t in $(targets); do fuzz "$t" "$2" -seed=1 >"$build/$t.log" 2>&1 || { status=1; echo "fuzz: $t FAILED:"; tail -n 40 "$build/$t.log"; }
     grep -E "stat::number_of_executed_units|cov: " "$build/$t.log" | tail -n 2 | sed "s/^/fuzz: $t: /"
   done
   exit $status

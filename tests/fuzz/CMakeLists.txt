@@ -23,10 +23,10 @@ foreach(line IN LISTS facet_fuzz_lines)
       list(APPEND inputs "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
     endif()
     add_test(NAME fuzz.replay.${name} COMMAND ${target} ${inputs})
-    # In sanitizer builds, the leaks tests/fuzz/lsan.supp names (inside Debian's libraries) are not Facet's; the
+    # In sanitizer builds, the leaks tests/lsan.supp names (inside Debian's libraries) are not Facet's; the
     # full unwind lets the suppressions see their frames.
     set_tests_properties(fuzz.replay.${name} PROPERTIES LABELS "unit;fuzz" TIMEOUT 300
-      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
   endif()
   target_link_libraries(${target} PRIVATE facet::content)
   if(NOT extension STREQUAL "-")
