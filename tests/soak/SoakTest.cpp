@@ -57,7 +57,9 @@ TEST_F(SoakTest, SceneAfterSceneOnOneRendererNothingGrows) {
     auto renderer = render::Renderer::create(settings);
     ASSERT_TRUE(renderer) << renderer.error().toString();
 
-    std::size_t baselineMemory = 0, baselineHeap = 0, peakMemory = 0;
+    // Compared at the same point of every round, after its last scene: between rounds the renderer still holds
+    // the GPU copies of the scene it drew last (until a frame from another asset cache arrives).
+    std::size_t baselineMemory = 0, baselineHeap = 0, peakMemory = 0, endMemory = 0, endHeap = 0;
     std::int64_t baselineObjects = -1;
     int frames = 0, loads = 0;
     while (frames < total) {
@@ -82,25 +84,27 @@ TEST_F(SoakTest, SceneAfterSceneOnOneRendererNothingGrows) {
                 // The same point of the round each time: after the last scene.
                 EXPECT_EQ(objects, baselineObjects) << "GL objects alive after round " << loads / int(scenes.size());
             }
-            if (scene == scenes.back())
+            if (scene == scenes.back()) {
+                endMemory = memory;
+                endHeap = heapBytes();
                 std::printf("soak: round %d: resident %.1f MiB, malloc in use %.1f MiB, %lld GL objects\n", loads / int(scenes.size()),
-                            double(memory) / (1 << 20), double(heapBytes()) / (1 << 20), static_cast<long long>(objects));
+                            double(memory) / (1 << 20), double(endHeap) / (1 << 20), static_cast<long long>(objects));
+            }
             peakMemory = std::max(peakMemory, memory);
             EXPECT_EQ(render::gl::takeErrorCount(), 0) << scene;
             EXPECT_EQ(render::gl::takeDebugWarningCount(), 0) << scene;
             if (frames >= total) break;
         }
     }
-    const std::size_t endMemory = residentBytes(), endHeap = heapBytes();
-    std::printf("soak: %d frames, %d scene loads; after the first round resident %.1f MiB and malloc %.1f MiB, at the end %.1f and "
-                "%.1f (resident peak %.1f); %lld GL objects alive after each round\n",
+    std::printf("soak: %d frames, %d scene loads; after the first round resident %.1f MiB and malloc %.1f MiB, after the last "
+                "%.1f and %.1f (resident peak %.1f); %lld GL objects alive after each round\n",
                 frames, loads, double(baselineMemory) / (1 << 20), double(baselineHeap) / (1 << 20), double(endMemory) / (1 << 20),
                 double(endHeap) / (1 << 20), double(peakMemory) / (1 << 20), static_cast<long long>(baselineObjects));
     ASSERT_GT(loads, int(scenes.size()) * 2) << "too few frames to compare rounds";
-    // The heap is the leak measure: a mesh or texture kept per scene load would add its bytes 200 times (measured:
-    // +1.4 MiB over the first four rounds, then flat). Resident memory also holds what the driver maps outside
-    // malloc and what malloc has freed but not returned, and moves by 30 MiB from round to round (measured
-    // 273-305 MiB at a flat heap), so its bound only catches growth beyond that.
+    // The heap is the leak measure: a mesh or texture kept per scene load would add its bytes 200 times (measured
+    // over 10,000 frames: +1.0 MiB, all in the first rounds, then flat). Resident memory also holds what the driver
+    // maps outside malloc and what malloc has freed but not returned, and moves by 30 MiB from round to round
+    // (measured +29 MiB after the last round, peak +36, at a flat heap), so its bound only catches growth beyond.
     EXPECT_LT(double(endHeap) - double(baselineHeap), 4.0 * (1 << 20)) << "the heap grew";
-    EXPECT_LT(double(endMemory) - double(baselineMemory), 64.0 * (1 << 20)) << "resident memory grew";
+    EXPECT_LT(double(endMemory) - double(baselineMemory), 48.0 * (1 << 20)) << "resident memory grew";
 }
