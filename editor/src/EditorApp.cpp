@@ -146,6 +146,7 @@ int EditorApp::run() {
         if (w > 0 && h > 0) (void)renderer_->resize(w, h);
         render::ExtractSettings extract;
         extract.aspect = float(renderer_->width()) / float(std::max(renderer_->height(), 1));
+        extract.warnings = &engine_->frameWarnings();
         auto stats = renderer_->render(render::extractRenderWorld(engine_->registry(), extract), engine_->assets());
         if (stats) {
             lastStats_ = *stats;

@@ -161,6 +161,7 @@ int runBenchLights(const std::vector<std::string>& args) {
             surface /= std::max(measured, 1);
             render::ExtractSettings es;
             es.aspect = float(width) / float(height);
+            es.warnings = &engine.frameWarnings();
             const render::LightEvaluationStats ev = (*renderer)->measureLightEvaluations(render::extractRenderWorld(engine.registry(), es));
             const char* name = path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
             if (path == render::RenderPath::Forward) forwardMs = gpu;

@@ -111,6 +111,7 @@ bool isModelFile(std::string_view path) {
 }  // namespace
 
 core::Expected<void> Engine::loadScene(std::string_view sceneOrFile) {
+    frameWarnings_.reset();
     if (isModelFile(sceneOrFile)) {
         auto imported = content::importGltf(std::string(sceneOrFile), registry_, assets_);
         if (!imported) return std::unexpected(imported.error());

@@ -22,6 +22,7 @@ core::Expected<SceneRenderResult> renderFrames(Engine& engine, render::Renderer&
         render::ExtractSettings extract;
         extract.aspect = float(renderer.width()) / float(renderer.height());
         extract.ev100Override = options.ev100Override;
+        extract.warnings = &engine.frameWarnings();
         const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
         result.updateMs.push_back(ms(t0, t1));
         result.extractMs.push_back(ms(t1, Clock::now()));

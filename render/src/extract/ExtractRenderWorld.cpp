@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include <facet/core/Log.hpp>
+#include <facet/core/OnceLog.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 
@@ -106,7 +106,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
         r.rotation = std::isfinite(env.rotation) ? env.rotation : 0.0f;
         world.environment = r;
     });
-    if (environments > 1) core::logWarning(std::to_string(environments) + " Environment components; using the first");
+    if (environments > 1) core::warnOnce(settings.warnings, "environments", std::to_string(environments) + " Environment components; using the first");
 
     // Active camera: lowest entity index, for a deterministic choice.
     const ecs::Camera* camera = nullptr;
@@ -133,13 +133,13 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
         const float radius = world.draws.size() ? glm::length(hi - lo) * 0.5f + 1.0f : 1.0f;
         const float distance = radius / std::sin(cam.verticalFov * 0.5f);
         cameraWorld = glm::translate(mat4(1.0f), center + vec3(0.0f, 0.0f, distance));
-        core::logWarning("scene has no camera; using a default camera framing the scene");
+        core::warnOnce(settings.warnings, "no camera", "scene has no camera; using a default camera framing the scene");
     }
     // Re-base everything on the camera (see RenderWorld::origin).
     world.origin = vec3(cameraWorld[3]);
     for (mat4& m : world.draws.model) m[3] = vec4(vec3(m[3]) - world.origin, 1.0f);
     for (GpuLight& l : world.lights) l.positionRange = vec4(vec3(l.positionRange) - world.origin, l.positionRange.w);
-    extractSdf(registry, world.origin, world.sdf);
+    extractSdf(registry, world.origin, world.sdf, settings.warnings);
     cameraWorld[3] = vec4(0.0f, 0.0f, 0.0f, 1.0f);
     world.camera.view = rigidInverse(cameraWorld);
     world.camera.position = vec3(0.0f);
@@ -149,7 +149,9 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     world.camera.ev100 = settings.ev100Override ? *settings.ev100Override : ev100FromCamera(cam.aperture, cam.shutter, cam.iso);
     world.camera.exposure = exposureFromEv100(world.camera.ev100);
 
-    if (skipped) core::logWarning(std::to_string(skipped) + " entities with non-finite transforms were not rendered");
+    if (skipped)
+        core::warnOnce(settings.warnings, "non-finite transforms " + std::to_string(skipped),
+                       std::to_string(skipped) + " entities with non-finite transforms were not rendered");
     return world;
 }
 

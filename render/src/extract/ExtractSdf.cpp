@@ -52,7 +52,8 @@ GpuSdfMaterial materialOf(const ecs::Material* m) {
 
 class Compiler {
 public:
-    Compiler(const ecs::Registry& r, const vec3& origin, SdfScene& out) : r_(r), origin_(origin), out_(out) {}
+    Compiler(const ecs::Registry& r, const vec3& origin, SdfScene& out, core::OnceLog* warnings)
+        : r_(r), origin_(origin), out_(out), warnings_(warnings) {}
 
     bool isSdf(ecs::Entity e) const { return r_.has<ecs::SdfShape>(e) || r_.has<ecs::SdfOp>(e); }
 
@@ -106,11 +107,11 @@ private:
             m[3] = vec4(vec3(m[3]) - origin_, 1.0f);
         }
         if (!isFinite(m)) {
-            core::logWarning("SDF entity " + std::to_string(e.index) + " has a non-finite transform; its shape is not drawn");
+            core::warnOnce(warnings_, "sdf transform " + std::to_string(e.index), "SDF entity " + std::to_string(e.index) + " has a non-finite transform; its shape is not drawn");
             return std::nullopt;
         }
         if (!(sdf::smallestSingularValue(m) > 1e-12f)) {
-            core::logWarning("SDF entity " + std::to_string(e.index) + " has a zero scale; its shape is not drawn");
+            core::warnOnce(warnings_, "sdf scale " + std::to_string(e.index), "SDF entity " + std::to_string(e.index) + " has a zero scale; its shape is not drawn");
             return std::nullopt;
         }
         return m;
@@ -157,7 +158,7 @@ private:
             if (isSdf(c)) children.push_back(c);
         std::reverse(children.begin(), children.end());  // childrenOf lists the latest attached first
         if (children.empty()) {
-            core::logWarning("SdfOp entity " + std::to_string(e.index) + " has no SdfShape or SdfOp children; nothing to draw");
+            core::warnOnce(warnings_, "sdf op " + std::to_string(e.index), "SdfOp entity " + std::to_string(e.index) + " has no SdfShape or SdfOp children; nothing to draw");
             return std::nullopt;
         }
         const Mark start = mark();
@@ -222,13 +223,14 @@ private:
     const ecs::Registry& r_;
     vec3 origin_;
     SdfScene& out_;
+    core::OnceLog* warnings_;
     std::size_t depth_ = 0, maxDepth_ = 0;
 };
 
 }  // namespace
 
-void extractSdf(const ecs::Registry& registry, const vec3& origin, SdfScene& out) {
-    Compiler compiler(registry, origin, out);
+void extractSdf(const ecs::Registry& registry, const vec3& origin, SdfScene& out, core::OnceLog* warnings) {
+    Compiler compiler(registry, origin, out, warnings);
     std::vector<ecs::Entity> roots;
     auto consider = [&](ecs::Entity e) {
         const ecs::Entity parent = ecs::parentOf(registry, e);

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include <facet/core/OnceLog.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
@@ -88,6 +91,35 @@ TEST(ExtractTest, SceneWithoutCameraGetsOneThatSeesTheDraws) {
     EXPECT_GT(clip.w, 0.0f);
     EXPECT_LE(std::abs(clip.x / clip.w), 1.0f);
     EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);
+}
+
+TEST(ExtractTest, AFrameLoopWarnsOncePerCauseNotEveryFrame) {
+    ecs::Registry r;
+    const auto mesh = r.create();
+    r.emplace<ecs::Transform>(mesh, ecs::Transform{vec3(0, 0, 0)});
+    r.emplace<ecs::MeshRenderer>(mesh, ecs::MeshRenderer{MeshHandle{0, 0}});
+    const auto broken = r.create();
+    r.emplace<ecs::Transform>(broken, ecs::Transform{vec3(NAN, 0, 0)});
+    r.emplace<ecs::MeshRenderer>(broken, ecs::MeshRenderer{MeshHandle{0, 0}});
+    ecs::updateWorldTransforms(r);
+    std::vector<std::string> warnings;
+    core::setLogSink([&](core::LogLevel level, std::string_view m) {
+        if (level == core::LogLevel::Warning) warnings.emplace_back(m);
+    });
+    core::OnceLog once;
+    render::ExtractSettings settings;
+    settings.warnings = &once;
+    for (int frame = 0; frame < 60; ++frame) (void)render::extractRenderWorld(r, settings);
+    EXPECT_EQ(warnings, (std::vector<std::string>{"scene has no camera; using a default camera framing the scene",
+                                                  "1 entities with non-finite transforms were not rendered"}))
+        << "60 frames, two causes, two warnings";
+    once.reset();  // a new scene
+    (void)render::extractRenderWorld(r, settings);
+    EXPECT_EQ(warnings.size(), 4u) << "reported again for the next scene";
+    (void)render::extractRenderWorld(r, {});
+    (void)render::extractRenderWorld(r, {});
+    EXPECT_EQ(warnings.size(), 8u) << "without a OnceLog every extraction warns";
+    core::setLogSink(nullptr);
 }
 
 TEST(NormalMatrixTest, FiniteForSingularAndOutwardForMirrored) {

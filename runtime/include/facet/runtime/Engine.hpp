@@ -13,6 +13,7 @@
 #include <facet/content/AssetCache.hpp>
 #include <facet/core/Error.hpp>
 #include <facet/core/JobSystem.hpp>
+#include <facet/core/OnceLog.hpp>
 #include <facet/ecs/Registry.hpp>
 #include <facet/ecs/Scheduler.hpp>
 
@@ -51,6 +52,9 @@ public:
     // The engine's worker pool (EngineSettings::threads), created on first use; the renderer can share it
     // (RendererSettings::jobs) for CPU work that splits, such as shadow volume extraction.
     core::JobSystem& jobs();
+    // The causes of per-frame warnings (render extraction's) already reported for this scene: each is reported
+    // once, and again after the next loadScene.
+    core::OnceLog& frameWarnings() { return frameWarnings_; }
     std::uint64_t fixedStepCount() const { return fixedSteps_; }
     double simulatedSeconds() const { return double(fixedSteps_) * settings_.fixedTimestep; }
     double interpolationAlpha() const { return accumulator_ / settings_.fixedTimestep; }
@@ -66,6 +70,7 @@ private:
     ecs::Scheduler scheduler_;
     std::unique_ptr<core::JobSystem> jobs_;  // created on the first fixed step or jobs() call
     std::vector<NamedSystem> frameSystems_;
+    core::OnceLog frameWarnings_;
     double accumulator_ = 0.0;
     std::uint64_t fixedSteps_ = 0;
 };

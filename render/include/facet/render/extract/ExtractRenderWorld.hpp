@@ -3,6 +3,8 @@
 // Expects WorldTransform to be up to date (run ecs::updateWorldTransforms first).
 #include <optional>
 
+#include <facet/core/OnceLog.hpp>
+
 #include <facet/ecs/Registry.hpp>
 #include <facet/render/RenderWorld.hpp>
 
@@ -11,6 +13,9 @@ namespace facet::render {
 struct ExtractSettings {
     float aspect = 16.0f / 9.0f;
     std::optional<float> ev100Override;  // replaces the camera's physical exposure when set
+    // Reports each warning's cause once across the frames that share it (the caller's frame loop owns it and
+    // resets it for a new scene); null: every extraction warns.
+    core::OnceLog* warnings = nullptr;
 };
 
 // The active camera is the Camera entity with the lowest index. A scene with no camera gets a default one that
