@@ -1,7 +1,8 @@
-// Renderer: owns GPU state for a context; each frame it declares the passes the RenderWorld needs in a frame
-// graph (opaque, sky when there is an environment, transparent when there are blended draws, tonemap), which
-// culls, allocates and times them. Image-based lighting is baked when a scene's environment first appears or
-// changes, and not at all for scenes without one.
+// Renderer: owns GPU state for a context. Each frame it prepares what the RenderWorld needs (the environment
+// bake, shadowed lights, the light and frame buffers), decides which features the frame needs (FrameSetup), and
+// has them declare their passes on a frame graph in the order composeFrame() gives, which culls, allocates,
+// runs and times them. Image-based lighting is baked when a scene's environment first appears or changes, and
+// not at all for scenes without one.
 #include <algorithm>
 #include <chrono>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "ibl/EnvironmentLighting.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/ForwardPass.hpp"
+#include "passes/LightCullingPasses.hpp"
 #include "passes/SdfPass.hpp"
 #include "passes/ShadowPass.hpp"
 #include "passes/SkyPass.hpp"
@@ -42,7 +44,7 @@ struct Renderer::Impl {
     TonemapPass tonemap;
     graph::TexturePool pool;
     graph::PassTimers timers;
-    std::uint64_t frame = 0;
+    std::uint64_t frameIndex = 0;
     float lastExposure = 1.0f;
     bool reportedSkips = false;
     bool reportedOverflow = false;
@@ -51,6 +53,16 @@ struct Renderer::Impl {
     SdfPass sdf;
     std::vector<std::uint32_t> shadowSlots;  // per light of the last frame: 1 + mask slot, 0 unshadowed
     std::vector<GpuLight> shadedLights;      // the frame's lights with their shadow slots (when any is shadowed)
+
+    // The steps of Renderer::render.
+    core::Expected<void> prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats);
+    core::Expected<FrameSetup> prepareFrame(const RenderWorld& world, const content::AssetCache& assets);
+    void uploadFrameData(const RenderWorld& world, bool shadowed);
+    PassContext passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need);
+    void composeFrame(graph::FrameGraph& graph, Frame& frame);
+    void recordPasses(const std::vector<graph::PassRecord>& records, bool timed, FrameStats& stats);
+    void recordClusters(FrameStats& stats);
+    void recordMemory(bool clustered, FrameStats& stats) const;
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -97,296 +109,196 @@ int Renderer::width() const { return impl_->targets.width; }
 int Renderer::height() const { return impl_->targets.height; }
 ShaderLibrary& Renderer::shaders() { return impl_->shaders; }
 
+// The frame, in order. Each feature declares its passes (render/src/passes/) when the frame needs them; this
+// function is where the order of the frame is decided, and the only place besides the feature that a new pass
+// touches.
+void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
+    const FrameSetup& need = frame.setup;
+    if (need.clustered) declareLightCulling(graph, frame, clusters);
+    if (need.deferred) {
+        forward.declareGBuffer(graph, frame);
+        if (need.sdf) sdf.declareMarch(graph, frame);  // into the G-buffer, before shadows so that they receive them
+        if (need.surfaceLists) declareSurfaceCulling(graph, frame, clusters);  // after the SDFs: lighting shades them too
+        if (need.shadowed) shadows.declare(graph, frame);
+        deferredLighting.declare(graph, frame);
+    } else {
+        if (need.prepass) forward.declareDepthPrepass(graph, frame);
+        // Surface lists hold the meshes' points only (SDF shading and transparent surfaces use the froxel lists).
+        if (need.surfaceLists) declareSurfaceCulling(graph, frame, clusters);
+        // SDFs are traced once depth holds the meshes: after the prepass, else after the opaque pass.
+        if (need.sdf && need.prepass) sdf.declareMarch(graph, frame);
+        if (need.shadowed) shadows.declare(graph, frame);
+        forward.declareOpaque(graph, frame);
+        if (need.sdf && !need.prepass) sdf.declareMarch(graph, frame);
+        if (need.sdf) sdf.declareShading(graph, frame);
+    }
+    if (need.sky) sky.declare(graph, frame);
+    if (need.blended) forward.declareTransparent(graph, frame);
+    tonemap.declare(graph, frame);
+}
+
 core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const content::AssetCache& assets) {
     const auto start = std::chrono::steady_clock::now();
     Impl& s = *impl_;
-
     FrameStats stats;
     // Bakes first: they use the compute bindings (storage buffer 0, image unit 0) that the frame binds below.
-    if (world.environment) {
-        if (!s.bakedFrom || !s.bakedFrom->sameBakeAs(*world.environment)) {
-            const auto bakeStart = std::chrono::steady_clock::now();
-            const std::filesystem::path& cacheDir = s.settings.ibl.cacheDirectory;
-            const std::uint64_t key = cacheDir.empty() ? 0 : ibl::bakeKey(*world.environment, assets, s.settings.ibl);
-            std::optional<ibl::BakedEnvironment> cached;
-            if (!cacheDir.empty()) cached = ibl::loadBake(ibl::bakeCachePath(cacheDir, key), key, s.settings.ibl);
-            if (cached) {
-                s.environment = std::move(*cached);
-                s.environment->bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bakeStart).count();
-            } else {
-                auto baked = ibl::bakeEnvironment(*world.environment, assets, s.shaders, s.settings.ibl);
-                if (!baked) return std::unexpected(baked.error());
-                s.environment = std::move(*baked);
-                if (!cacheDir.empty())
-                    if (auto stored = ibl::storeBake(ibl::bakeCachePath(cacheDir, key), key, *s.environment); !stored)
-                        core::logWarning("IBL cache not written: " + stored.error().toString());  // the bake itself is fine
-            }
-            stats.environmentFromCache = s.environment->fromCache;
-            s.bakedFrom = world.environment;
-            stats.environmentBakeMs = s.environment->bakeMs;
-        }
-        stats.environmentIrradianceCube = bool(s.environment->irradiance);
-        stats.environmentShError = s.environment->shError;
-        EnvironmentUniforms env{};
-        std::copy(s.environment->sh.begin(), s.environment->sh.end(), env.sh);
-        env.params = vec4(world.environment->intensity, std::cos(world.environment->rotation),
-                          std::sin(world.environment->rotation), float(s.environment->specular.levels() - 1));
-        s.environmentUniforms.update(0, sizeof env, &env);
-        gl::bindUniformBuffer(kEnvironmentUniformBinding, s.environmentUniforms);
-        gl::bindTexture(kSpecularEnvironmentUnit, s.environment->specular);
-        gl::bindTexture(kSourceEnvironmentUnit, s.environment->source);
-        if (s.environment->irradiance) gl::bindTexture(kIrradianceEnvironmentUnit, s.environment->irradiance);
-    } else if (s.environment) {
-        s.environment.reset();  // a scene without an environment keeps no IBL memory
-        s.bakedFrom.reset();
-    }
-    gl::bindTexture(kDfgUnit, s.dfg);
+    if (auto baked = s.prepareEnvironment(world, assets, stats); !baked) return std::unexpected(baked.error());
+    auto setup = s.prepareFrame(world, assets);
+    if (!setup) return std::unexpected(setup.error());
+    PassContext ctx = s.passContext(world, assets, *setup);
+    Frame frame{world, s.settings, ctx, *setup, s.forward.lightBits()};
 
-    // Shadowed lights first: their mask slots go into the light buffer, and they decide whether depth needs
-    // stencil (kept while the scene has shadow-casting lights and casters, so a light leaving the view for a
-    // frame does not reallocate the target).
-    s.sdf.prepare(world, s.settings.sdf);
-    if (s.settings.shadows) {
-        s.shadows.prepare(world, assets, s.targets.width, s.targets.height, s.settings.shadowScissor,
-                          s.settings.truncateShadowVolumes, s.settings.jobs, s.shadowSlots);
-        s.shadows.releaseUnused();
-    } else {
-        s.shadowSlots.assign(world.lights.size(), 0);
-    }
-    const bool shadowed = s.settings.shadows && s.shadows.active();
-    const bool wantStencil = s.settings.shadows && s.shadows.wanted();
-    if (wantStencil != s.targets.hasStencil()) {
-        auto targets = RenderTargets::create(s.targets.width, s.targets.height, wantStencil);
-        if (!targets) return std::unexpected(targets.error());
-        s.targets = std::move(*targets);
-        s.pool.invalidateFramebuffers();
-        s.shadows.invalidateFramebuffers();
-    }
-    const std::vector<GpuLight>* lights = &world.lights;
-    if (shadowed) {
-        s.shadedLights = world.lights;
-        for (std::size_t i = 0; i < s.shadedLights.size(); ++i) s.shadedLights[i].colorIntensity.w = float(s.shadowSlots[i]);
-        lights = &s.shadedLights;
-    }
-
-    FrameUniforms frame{};
-    frame.view = world.camera.view;
-    frame.projection = world.camera.projection;
-    frame.viewProjection = world.camera.projection * world.camera.view;
-    frame.cameraPositionExposure = vec4(world.camera.position, world.camera.exposure);
-    frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()),
-                              s.settings.multiscatterCompensation ? 0u : kShadingNoMultiscatter, 0, 0);
-    s.frameUniforms.update(0, sizeof frame, &frame);
-    const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
-    if (s.lights.size() < lightBytes) s.lights = gl::Buffer::create(lightBytes * 2, nullptr, true);
-    s.lights.update(0, lights->size() * sizeof(GpuLight), lights->data());
-    gl::bindUniformBuffer(kFrameUniformBinding, s.frameUniforms);
-    gl::bindStorageBuffer(kLightStorageBinding, s.lights);
-    s.lastExposure = world.camera.exposure;
-
-
-    const bool deferred = s.settings.path == RenderPath::Deferred;
-    const bool clustered = s.settings.path == RenderPath::ForwardPlus || deferred;  // deferred lighting is clustered
-    PassContext ctx{s.shaders, s.gpu, assets, s.targets, s.settings.debugView, s.settings.tonemapper, clustered,
-                    world.environment.has_value(), s.settings.specularAntiAliasing, shadowed,
-                    shadowed && s.sdf.active() && s.sdf.castsShadows(),
-                    world.environment && s.environment && bool(s.environment->irradiance)};
-    s.forward.prepare(world);
-    const bool sdf = s.sdf.active();
-    if (clustered) s.clusters.prepare(world, s.targets.width, s.targets.height, s.settings.clusters);
-    const bool surfaceLists = clustered && s.clusters.surfaceLists();
-    ctx.surfaceLists = surfaceLists;
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
     s.timers.setEnabled(timed);
-    s.timers.beginFrame(s.frame);
-
+    s.timers.beginFrame(s.frameIndex);
     graph::FrameGraph frameGraph(s.pool, s.timers);
-    const graph::ResourceId hdr = frameGraph.importTexture("hdr", s.targets.hdr);
-    const graph::ResourceId depth = frameGraph.importTexture("depth", s.targets.depth);
-    const graph::ResourceId display = frameGraph.importTexture("display", s.targets.display);
-    core::Expected<void> failure;
-    // Stencil shadow volumes, once scene depth exists: they write the mask that opaque lighting reads.
-    graph::ResourceId shadowMask = 0;
-    if (shadowed) shadowMask = frameGraph.importTexture("shadow mask", s.shadows.mask());
-    // `sdfSurfaces`: the texture telling SDF pixels apart (kNoResource without SDFs), in the G-buffer when
-    // `inGBuffer`.
-    constexpr graph::ResourceId kNoResource = UINT32_MAX;
-    auto addShadowPass = [&](graph::ResourceId sdfSurfaces, graph::ResourceId sdfNormals, bool inGBuffer) {
-        frameGraph.addPass("shadow volumes",
-                           [&, sdfSurfaces, sdfNormals](graph::PassBuilder& b) {
-                               b.read(depth);
-                               if (sdfSurfaces != kNoResource) b.read(sdfSurfaces);
-                               if (sdfNormals != kNoResource) b.read(sdfNormals);
-                               b.write(shadowMask);
-                           },
-                           [&, sdfSurfaces, sdfNormals, inGBuffer](const graph::PassResources& r) {
-                               std::optional<ShadowPass::SdfShadows> sdfShadows;
-                               if (s.sdf.active() && s.sdf.castsShadows())
-                                   sdfShadows = ShadowPass::SdfShadows{s.sdf.defines(false),
-                                                                       s.sdf.marchUniform(world, s.settings.sdf, s.targets.height),
-                                                                       s.settings.sdf.maxDistance, s.settings.sdf.shadowSoftness,
-                                                                       sdfSurfaces != kNoResource ? &r.texture(sdfSurfaces) : nullptr,
-                                                                       sdfNormals != kNoResource ? &r.texture(sdfNormals) : nullptr,
-                                                                       inGBuffer};
-                               if (auto e = s.shadows.execute(ctx, world, s.targets.depth, s.settings.measureShadowFill,
-                                                              sdfShadows ? &*sdfShadows : nullptr);
-                                   !e)
-                                   failure = e;
-                           });
-    };
-    if (clustered) {
-        // Writes the cluster light lists (buffers, which the graph does not track): never culled.
-        frameGraph.addPass("light culling", [](graph::PassBuilder& b) { b.sideEffect(); }, [&](const graph::PassResources&) {
-            if (auto r = s.clusters.cull(s.shaders); !r) failure = r;
-            s.clusters.bind();
-        });
-    }
-    // Surface light lists, once the opaque depth they are built from exists (buffers: a side effect).
-    auto addSurfaceCulling = [&] {
-        frameGraph.addPass("surface light culling",
-                           [&](graph::PassBuilder& b) {
-                               b.read(depth);
-                               b.sideEffect();
-                           },
-                           [&](const graph::PassResources&) {
-                               if (auto r = s.clusters.cullSurfaces(s.shaders, s.targets.depth); !r) failure = r;
-                               s.clusters.bind();
-                           });
-    };
-    if (deferred) {
-        // G-buffer, 12 bytes per pixel of colour (docs/architecture.md): transient, pooled across frames.
-        const int w = s.targets.width, h = s.targets.height;
-        graph::ResourceId g0 = 0, g1 = 0, g2 = 0;
-        frameGraph.addPass("gbuffer",
-                           [&](graph::PassBuilder& b) {
-                               g0 = b.createTexture("gbuffer base colour", {w, h, gl::Format::Srgb8Alpha8});
-                               g1 = b.createTexture("gbuffer normal", {w, h, gl::Format::Rg16});
-                               g2 = b.createTexture("gbuffer material", {w, h, gl::Format::Rgba8});
-                               b.writeColor(g0);
-                               b.writeColor(g1);
-                               b.writeColor(g2);
-                               b.writeColor(hdr);  // emission
-                               b.writeDepth(depth);
-                           },
-                           [&](const graph::PassResources& r) { s.forward.drawGBuffer(world, ctx, *r.framebuffer()); });
-        if (sdf) {
-            // SDF surfaces into the same G-buffer and depth, before shadows so that they receive them.
-            frameGraph.addPass("sdf march",
-                               [&](graph::PassBuilder& b) {
-                                   for (graph::ResourceId g : {g0, g1, g2, hdr}) {
-                                       b.read(g);
-                                       b.writeColor(g);
-                                   }
-                                   b.read(depth);
-                                   b.writeDepth(depth);
-                               },
-                               [&](const graph::PassResources& r) {
-                                   if (auto e = s.sdf.march(ctx, world, s.settings.sdf, true, *r.framebuffer()); !e) failure = e;
-                               });
-        }
-        if (surfaceLists) addSurfaceCulling();  // after the SDFs: the lighting pass shades their pixels too
-        if (shadowed) addShadowPass(sdf ? g2 : kNoResource, sdf ? g1 : kNoResource, true);
-        frameGraph.addPass("deferred lighting",
-                           [&](graph::PassBuilder& b) {
-                               b.read(g0);
-                               b.read(g1);
-                               b.read(g2);
-                               b.read(depth);
-                               b.read(hdr);
-                               if (shadowed) b.read(shadowMask);
-                               b.writeColor(hdr);
-                           },
-                           [&, g0, g1, g2](const graph::PassResources& r) {
-                               const GBufferTextures g{&r.texture(g0), &r.texture(g1), &r.texture(g2), &s.targets.depth};
-                               if (auto e = s.deferredLighting.execute(ctx, g, s.forward.lightBits()); !e) failure = e;
-                           });
-    } else {
-        // Shadow volumes and surface light lists need depth before shading: such frames always lay it down first.
-        const bool prepass = s.settings.depthPrepass || shadowed || surfaceLists;
-        if (prepass)
-            frameGraph.addPass("depth prepass", [&](graph::PassBuilder& b) { b.writeDepth(depth); },
-                               [&](const graph::PassResources& r) { s.forward.drawDepthOnly(world, ctx, *r.framebuffer()); });
-        // Before the SDF march writes its depth: the lists then hold the meshes' points only (SDF shading and
-        // transparent surfaces use the froxel lists).
-        if (surfaceLists) addSurfaceCulling();
-        // SDFs: traced once depth holds the meshes (after the prepass, else after the opaque pass), writing their
-        // depth and root ids; shaded after the opaque pass, with the shadow mask when there is one.
-        graph::ResourceId sdfIds = 0, sdfNormals = 0;
-        auto addSdfMarch = [&] {
-            const int w = s.targets.width, h = s.targets.height;
-            frameGraph.addPass("sdf march",
-                               [&](graph::PassBuilder& b) {
-                                   sdfIds = b.createTexture("sdf ids", {w, h, gl::Format::R32UI});
-                                   sdfNormals = b.createTexture("sdf normals", {w, h, gl::Format::Rg16});
-                                   b.writeColor(sdfIds);
-                                   b.writeColor(sdfNormals);
-                                   b.read(depth);
-                                   b.writeDepth(depth);
-                               },
-                               [&](const graph::PassResources& r) {
-                                   if (auto e = s.sdf.march(ctx, world, s.settings.sdf, false, *r.framebuffer()); !e) failure = e;
-                               });
-        };
-        if (sdf && prepass) addSdfMarch();
-        if (shadowed) addShadowPass(sdf ? sdfIds : kNoResource, sdf ? sdfNormals : kNoResource, false);
-        frameGraph.addPass("opaque",
-                           [&](graph::PassBuilder& b) {
-                               if (prepass) b.read(depth);
-                               if (shadowed) b.read(shadowMask);
-                               b.writeColor(hdr);
-                               b.writeDepth(depth);
-                           },
-                           [&, prepass](const graph::PassResources& r) { s.forward.drawOpaque(world, ctx, *r.framebuffer(), prepass); });
-        if (sdf && !prepass) addSdfMarch();
-        if (sdf) {
-            frameGraph.addPass("sdf shading",
-                               [&](graph::PassBuilder& b) {
-                                   b.read(sdfIds);
-                                   b.read(sdfNormals);
-                                   b.read(depth);
-                                   b.read(hdr);
-                                   if (shadowed) b.read(shadowMask);
-                                   b.writeColor(hdr);
-                               },
-                               [&, sdfIds, sdfNormals](const graph::PassResources& r) {
-                                   if (auto e = s.sdf.shade(ctx, world, s.settings.sdf, s.targets.depth, r.texture(sdfIds),
-                                                            r.texture(sdfNormals),
-                                                            s.forward.lightBits());
-                                       !e)
-                                       failure = e;
-                               });
-        }
-    }
-    if (world.environment && s.settings.debugView == DebugView::None) {
-        frameGraph.addPass("sky",
-                           [&](graph::PassBuilder& b) { b.read(hdr); b.read(depth); b.writeColor(hdr); b.writeDepth(depth); },
-                           [&](const graph::PassResources&) {
-                               if (auto r = s.sky.execute(ctx); !r) failure = r;
-                           });
-    }
-    if (s.forward.hasBlended()) {
-        frameGraph.addPass("transparent",
-                           [&](graph::PassBuilder& b) { b.read(hdr); b.read(depth); b.writeColor(hdr); b.writeDepth(depth); },
-                           [&](const graph::PassResources&) { s.forward.drawBlended(world, ctx); });
-    }
-    frameGraph.addPass("tonemap", [&](graph::PassBuilder& b) { b.read(hdr); b.writeColor(display); },
-                       [&](const graph::PassResources&) {
-                           if (auto r = s.tonemap.execute(ctx); !r) failure = r;
-                       });
-    frameGraph.markOutput(display);
-    frameGraph.markOutput(hdr);  // readHdr() may read it after the frame
+    frameGraph.blackboard().put(SceneTargets{frameGraph.importTexture("hdr", s.targets.hdr), frameGraph.importTexture("depth", s.targets.depth),
+                                             frameGraph.importTexture("display", s.targets.display)});
+    s.composeFrame(frameGraph, frame);
+    const SceneTargets& out = frameGraph.blackboard().get<SceneTargets>();
+    frameGraph.markOutput(out.display);
+    frameGraph.markOutput(out.hdr);  // readHdr() may read it after the frame
     if (auto compiled = frameGraph.compile(); !compiled) return std::unexpected(compiled.error());
-    const std::vector<graph::PassRecord> records = frameGraph.execute();
-    if (!failure) return std::unexpected(failure.error());
+    const auto records = frameGraph.execute();
+    if (!records) return std::unexpected(records.error());
     s.pool.endFrame();
     const std::size_t skipped = s.forward.skipped();
     if (skipped && !s.reportedSkips) {
         core::logWarning(std::to_string(skipped) + " draws were skipped (see earlier messages)");
         s.reportedSkips = true;
     }
+    s.recordPasses(*records, timed, stats);
+    ++s.frameIndex;
+    if (setup->clustered) s.recordClusters(stats);
+    stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats.drawCount = world.draws.size() - skipped;
+    stats.lightCount = world.lights.size();
+    s.recordMemory(setup->clustered, stats);
+    return stats;
+}
 
+core::Expected<void> Renderer::Impl::prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats) {
+    if (!world.environment) {
+        environment.reset();  // a scene without an environment keeps no IBL memory
+        bakedFrom.reset();
+        gl::bindTexture(kDfgUnit, dfg);
+        return {};
+    }
+    if (!bakedFrom || !bakedFrom->sameBakeAs(*world.environment)) {
+        const auto bakeStart = std::chrono::steady_clock::now();
+        const std::filesystem::path& cacheDir = settings.ibl.cacheDirectory;
+        const std::uint64_t key = cacheDir.empty() ? 0 : ibl::bakeKey(*world.environment, assets, settings.ibl);
+        std::optional<ibl::BakedEnvironment> cached;
+        if (!cacheDir.empty()) cached = ibl::loadBake(ibl::bakeCachePath(cacheDir, key), key, settings.ibl);
+        if (cached) {
+            environment = std::move(*cached);
+            environment->bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bakeStart).count();
+        } else {
+            auto baked = ibl::bakeEnvironment(*world.environment, assets, shaders, settings.ibl);
+            if (!baked) return std::unexpected(baked.error());
+            environment = std::move(*baked);
+            if (!cacheDir.empty())
+                if (auto stored = ibl::storeBake(ibl::bakeCachePath(cacheDir, key), key, *environment); !stored)
+                    core::logWarning("IBL cache not written: " + stored.error().toString());  // the bake itself is fine
+        }
+        stats.environmentFromCache = environment->fromCache;
+        bakedFrom = world.environment;
+        stats.environmentBakeMs = environment->bakeMs;
+    }
+    stats.environmentIrradianceCube = bool(environment->irradiance);
+    stats.environmentShError = environment->shError;
+    EnvironmentUniforms env{};
+    std::copy(environment->sh.begin(), environment->sh.end(), env.sh);
+    env.params = vec4(world.environment->intensity, std::cos(world.environment->rotation), std::sin(world.environment->rotation),
+                      float(environment->specular.levels() - 1));
+    environmentUniforms.update(0, sizeof env, &env);
+    gl::bindUniformBuffer(kEnvironmentUniformBinding, environmentUniforms);
+    gl::bindTexture(kSpecularEnvironmentUnit, environment->specular);
+    gl::bindTexture(kSourceEnvironmentUnit, environment->source);
+    if (environment->irradiance) gl::bindTexture(kIrradianceEnvironmentUnit, environment->irradiance);
+    gl::bindTexture(kDfgUnit, dfg);
+    return {};
+}
+
+core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world, const content::AssetCache& assets) {
+    // Shadowed lights first: their mask slots go into the light buffer, and they decide whether depth needs
+    // stencil (kept while the scene has shadow-casting lights and casters, so a light leaving the view for a
+    // frame does not reallocate the target).
+    sdf.prepare(world, settings.sdf);
+    if (settings.shadows) {
+        shadows.prepare(world, assets, targets.width, targets.height, settings.shadowScissor, settings.truncateShadowVolumes, settings.jobs,
+                        shadowSlots);
+        shadows.releaseUnused();
+    } else {
+        shadowSlots.assign(world.lights.size(), 0);
+    }
+    const bool wantStencil = settings.shadows && shadows.wanted();
+    if (wantStencil != targets.hasStencil()) {
+        auto remade = RenderTargets::create(targets.width, targets.height, wantStencil);
+        if (!remade) return std::unexpected(remade.error());
+        targets = std::move(*remade);
+        pool.invalidateFramebuffers();
+        shadows.invalidateFramebuffers();
+    }
+    FrameSetup need;
+    need.shadowed = settings.shadows && shadows.active();
+    need.deferred = settings.path == RenderPath::Deferred;
+    need.clustered = settings.path == RenderPath::ForwardPlus || need.deferred;  // deferred lighting is clustered
+    need.sdf = sdf.active();
+    need.sky = world.environment && settings.debugView == DebugView::None;
+    uploadFrameData(world, need.shadowed);
+    forward.prepare(world);
+    need.blended = forward.hasBlended();
+    if (need.clustered) clusters.prepare(world, targets.width, targets.height, settings.clusters);
+    need.surfaceLists = need.clustered && clusters.surfaceLists();
+    // Shadow volumes and surface light lists need depth before shading: such forward frames lay it down first.
+    need.prepass = !need.deferred && (settings.depthPrepass || need.shadowed || need.surfaceLists);
+    return need;
+}
+
+void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
+    const std::vector<GpuLight>* frameLights = &world.lights;
+    if (shadowed) {
+        shadedLights = world.lights;
+        for (std::size_t i = 0; i < shadedLights.size(); ++i) shadedLights[i].colorIntensity.w = float(shadowSlots[i]);
+        frameLights = &shadedLights;
+    }
+    FrameUniforms frame{};
+    frame.view = world.camera.view;
+    frame.projection = world.camera.projection;
+    frame.viewProjection = world.camera.projection * world.camera.view;
+    frame.cameraPositionExposure = vec4(world.camera.position, world.camera.exposure);
+    frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), settings.multiscatterCompensation ? 0u : kShadingNoMultiscatter, 0, 0);
+    frameUniforms.update(0, sizeof frame, &frame);
+    const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
+    if (lights.size() < lightBytes) lights = gl::Buffer::create(lightBytes * 2, nullptr, true);
+    lights.update(0, frameLights->size() * sizeof(GpuLight), frameLights->data());
+    gl::bindUniformBuffer(kFrameUniformBinding, frameUniforms);
+    gl::bindStorageBuffer(kLightStorageBinding, lights);
+    lastExposure = world.camera.exposure;
+}
+
+PassContext Renderer::Impl::passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need) {
+    return PassContext{
+        .shaders = shaders,
+        .gpu = gpu,
+        .assets = assets,
+        .targets = targets,
+        .debugView = settings.debugView,
+        .tonemapper = settings.tonemapper,
+        .clustered = need.clustered,
+        .environment = world.environment.has_value(),
+        .specularAntiAliasing = settings.specularAntiAliasing,
+        .shadowMask = need.shadowed,
+        .sdfShadows = need.shadowed && need.sdf && sdf.castsShadows(),
+        .irradianceCube = world.environment && environment && bool(environment->irradiance),
+        .surfaceLists = need.surfaceLists,
+    };
+}
+
+void Renderer::Impl::recordPasses(const std::vector<graph::PassRecord>& records, bool timed, FrameStats& stats) {
     const std::vector<graph::PassTiming> timings =
-        timed ? s.timers.collect(s.settings.gpuTimings == RendererSettings::GpuTimings::Blocking) : std::vector<graph::PassTiming>{};
+        timed ? timers.collect(settings.gpuTimings == RendererSettings::GpuTimings::Blocking) : std::vector<graph::PassTiming>{};
     for (const graph::PassRecord& r : records) {
         if (r.culled) {
             stats.culledPasses.push_back(r.name);
@@ -398,43 +310,37 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
             if (g.name == r.name) t.gpuMs = g.gpuMs;
         stats.passes.push_back(t);
     }
-    ++s.frame;
-    if (clustered) {
-        stats.clusters = s.clusters.grid().count();
-        {
-            // Blocking: this frame's counters. Otherwise the last ones read (a frame late), without a stall.
-            const clusters::CullCounters c = s.settings.gpuTimings == RendererSettings::GpuTimings::Blocking
-                                                 ? s.clusters.readCounters() : s.clusters.lastCounters();
-            stats.clusterEntries = c.listedEntries;
-            stats.clusterDroppedEntries = c.droppedEntries;
-            stats.clustersOverflowing = c.overflowingClusters;
-            stats.surfaceTiles = s.clusters.surfaceLists() ? s.clusters.grid().surfaceTileCount() : 0;
-            stats.surfaceEntries = c.listedSurfaceEntries;
-            stats.surfaceFallbackTiles = c.surfaceTilesPastCapacity + c.surfaceTilesPastPool;
-            if (c.droppedEntries && !s.reportedOverflow) {
-                core::logWarning(std::to_string(c.overflowingClusters) + " clusters hold more than " +
-                                 std::to_string(s.settings.clusters.maxLightsPerCluster) + " lights or found the index pool full; " +
-                                 std::to_string(c.droppedEntries) +
-                                 " light entries were not shaded (the pool grows for the next frame; raise the capacity if it persists)");
-                s.reportedOverflow = true;
-            }
-        }
-    }
+}
 
-    stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    stats.drawCount = world.draws.size() - skipped;
-    stats.lightCount = world.lights.size();
-    stats.shaderVariants = s.shaders.variantCount();
-    stats.memory.targets = s.targets.bytes();
-    stats.memory.transient = s.pool.bytes();
-    stats.memory.lightLists = clustered ? s.clusters.bytes() : 0;
-    stats.memory.shadows = s.shadows.bytes();
-    stats.memory.sdf = s.sdf.bytes();
-    stats.shadows = s.settings.shadows ? s.shadows.stats() : ShadowStats{};
-    stats.memory.assets = s.gpu.bytesAllocated();
-    stats.memory.environment = std::size_t(s.dfg.width()) * std::size_t(s.dfg.height()) * 8 +
-                               (s.environment ? s.environment->bytes : 0);
-    return stats;
+void Renderer::Impl::recordClusters(FrameStats& stats) {
+    stats.clusters = clusters.grid().count();
+    // Blocking: this frame's counters. Otherwise the last ones read (a frame late), without a stall.
+    const clusters::CullCounters c =
+        settings.gpuTimings == RendererSettings::GpuTimings::Blocking ? clusters.readCounters() : clusters.lastCounters();
+    stats.clusterEntries = c.listedEntries;
+    stats.clusterDroppedEntries = c.droppedEntries;
+    stats.clustersOverflowing = c.overflowingClusters;
+    stats.surfaceTiles = clusters.surfaceLists() ? clusters.grid().surfaceTileCount() : 0;
+    stats.surfaceEntries = c.listedSurfaceEntries;
+    stats.surfaceFallbackTiles = c.surfaceTilesPastCapacity + c.surfaceTilesPastPool;
+    if (c.droppedEntries && !reportedOverflow) {
+        core::logWarning(std::to_string(c.overflowingClusters) + " clusters hold more than " + std::to_string(settings.clusters.maxLightsPerCluster) +
+                         " lights or found the index pool full; " + std::to_string(c.droppedEntries) +
+                         " light entries were not shaded (the pool grows for the next frame; raise the capacity if it persists)");
+        reportedOverflow = true;
+    }
+}
+
+void Renderer::Impl::recordMemory(bool clustered, FrameStats& stats) const {
+    stats.shaderVariants = shaders.variantCount();
+    stats.memory.targets = targets.bytes();
+    stats.memory.transient = pool.bytes();
+    stats.memory.lightLists = clustered ? clusters.bytes() : 0;
+    stats.memory.shadows = shadows.bytes();
+    stats.memory.sdf = sdf.bytes();
+    stats.shadows = settings.shadows ? shadows.stats() : ShadowStats{};
+    stats.memory.assets = gpu.bytesAllocated();
+    stats.memory.environment = std::size_t(dfg.width()) * std::size_t(dfg.height()) * 8 + (environment ? environment->bytes : 0);
 }
 
 LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world) const {

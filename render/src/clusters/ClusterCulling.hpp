@@ -31,6 +31,9 @@ public:
     // Whether this frame has surface light lists (grid().surfaceTile > 0): then cullSurfaces runs once the frame's
     // opaque depth exists, and opaque shading reads them (SURFACE_LISTS).
     bool surfaceLists() const { return grid_.surfaceTile > 0; }
+    // The buffers that hold the lists (what the frame graph tracks; bind() binds them with the rest).
+    const gl::Buffer& froxelLists() const { return indices_; }
+    const gl::Buffer& surfaceListBuffer() const { return surfaceIndices_; }
     // Builds them from `depth` (reversed-Z, the target's size) and the froxel lists `cull` wrote.
     core::Expected<void> cullSurfaces(ShaderLibrary& shaders, const gl::Texture2D& depth);
     // Binds the lists and the ClusterData block for shading.

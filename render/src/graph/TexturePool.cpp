@@ -21,6 +21,12 @@ std::size_t bytesOf(const TextureDesc& d) {
     return std::size_t(d.width) * std::size_t(d.height) * texel;
 }
 
+namespace {
+std::unique_ptr<gl::Texture2D> makeTexture(const TextureDesc& desc) {
+    return std::make_unique<gl::Texture2D>(gl::Texture2D::create(desc.width, desc.height, desc.format, 1, {false, false, false, 1.0f}));
+}
+}  // namespace
+
 const gl::Texture2D* TexturePool::acquire(const TextureDesc& desc) {
     for (Entry& e : entries_)
         if (!e.inUse && e.desc == desc) {
@@ -28,16 +34,35 @@ const gl::Texture2D* TexturePool::acquire(const TextureDesc& desc) {
             e.lastFrame = frame_;
             return e.texture.get();
         }
-    Entry e{desc, std::make_unique<gl::Texture2D>(gl::Texture2D::create(desc.width, desc.height, desc.format, 1,
-                                                                         {false, false, false, 1.0f})),
-            true, frame_};
-    entries_.push_back(std::move(e));
+    entries_.push_back(Entry{desc, makeTexture(desc), true, frame_});
     return entries_.back().texture.get();
 }
 
 void TexturePool::release(const gl::Texture2D* texture) {
     for (Entry& e : entries_)
         if (e.texture.get() == texture) e.inUse = false;
+}
+
+PersistentTexture TexturePool::persistent(const std::string& key, const TextureDesc& desc) {
+    auto it = persistent_.find(key);
+    const bool remake = it == persistent_.end() || !(it->second.desc == desc);
+    if (remake) {
+        if (it != persistent_.end()) forgetFramebuffers(it->second.texture->name());
+        it = persistent_.insert_or_assign(key, Entry{desc, makeTexture(desc), true, frame_}).first;
+    }
+    it->second.lastFrame = frame_;
+    return {it->second.texture.get(), remake};
+}
+
+void TexturePool::releasePersistent(const std::string& key) {
+    if (auto it = persistent_.find(key); it != persistent_.end()) {
+        forgetFramebuffers(it->second.texture->name());
+        persistent_.erase(it);
+    }
+}
+
+void TexturePool::forgetFramebuffers(std::uint32_t name) {
+    std::erase_if(framebuffers_, [&](const auto& f) { return std::find(f.first.begin(), f.first.end(), name) != f.first.end(); });
 }
 
 core::Expected<const gl::Framebuffer*> TexturePool::framebuffer(const std::vector<const gl::Texture2D*>& colors,
@@ -55,19 +80,24 @@ void TexturePool::endFrame(int keepFrames) {
     ++frame_;
     for (auto it = entries_.begin(); it != entries_.end();) {
         if (!it->inUse && frame_ - it->lastFrame > std::uint64_t(keepFrames)) {
-            const std::uint32_t name = it->texture->name();
-            std::erase_if(framebuffers_, [&](const auto& f) { return std::find(f.first.begin(), f.first.end(), name) != f.first.end(); });
+            forgetFramebuffers(it->texture->name());
             it = entries_.erase(it);
         } else {
             ++it;
         }
     }
     for (Entry& e : entries_) e.inUse = false;
+    std::erase_if(persistent_, [&](const auto& p) {
+        const bool idle = frame_ - p.second.lastFrame > std::uint64_t(keepFrames);
+        if (idle) forgetFramebuffers(p.second.texture->name());
+        return idle;
+    });
 }
 
 std::size_t TexturePool::bytes() const {
     std::size_t b = 0;
     for (const Entry& e : entries_) b += bytesOf(e.desc);
+    for (const auto& [key, e] : persistent_) b += bytesOf(e.desc);
     return b;
 }
 

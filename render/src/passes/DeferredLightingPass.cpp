@@ -5,6 +5,29 @@
 
 namespace facet::render {
 
+void DeferredLightingPass::declare(graph::FrameGraph& graph, Frame& frame) {
+    const GBuffer g = graph.blackboard().get<GBuffer>();
+    graph.addPass("deferred lighting",
+                  [&](graph::PassBuilder& b) {
+                      graph::Blackboard& board = graph.blackboard();
+                      auto t = board.get<SceneTargets>();
+                      b.read(g.baseColor);
+                      b.read(g.normal);
+                      b.read(g.material);
+                      b.read(t.depth);
+                      if (const auto* m = board.find<ShadowMask>()) b.read(m->mask);
+                      const auto& lists = board.get<LightLists>();
+                      b.read(lists.froxels);
+                      if (lists.surfaces) b.read(lists.surfaces);
+                      t.hdr = b.writeColor(b.read(t.hdr));
+                      board.put(t);
+                  },
+                  [this, &frame, g](const graph::PassResources& r) {
+                      const GBufferTextures textures{&r.texture(g.baseColor), &r.texture(g.normal), &r.texture(g.material), &frame.ctx.targets.depth};
+                      return execute(frame.ctx, textures, frame.lightBits);
+                  });
+}
+
 core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBufferTextures& g, std::uint32_t lightBits) {
     constexpr std::uint32_t kIblBit = 1u << 0, kLambertBit = 1u << 1, kShadowBit = 1u << 2, kSdfShadowBit = 1u << 3,
                             kIrradianceCubeBit = 1u << 4, kSurfaceListsBit = 1u << 5;

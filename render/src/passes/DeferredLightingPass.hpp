@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "PassContext.hpp"
+#include "Frame.hpp"
 
 namespace facet::render {
 
@@ -17,6 +17,9 @@ struct GBufferTextures {
 
 class DeferredLightingPass {
 public:
+    // The feature's pass: reads GBuffer, SceneTargets' depth, the light lists and the shadow mask when there is
+    // one, and adds the lighting onto the HDR target.
+    void declare(graph::FrameGraph& graph, Frame& frame);
     // `lightBits` are ForwardPass's light-kind variant bits for this frame.
     core::Expected<void> execute(PassContext& ctx, const GBufferTextures& gbuffer, std::uint32_t lightBits);
 

@@ -90,6 +90,76 @@ void ForwardPass::prepare(const RenderWorld& world) {
     skipped_ = 0;
 }
 
+void ForwardPass::declareDepthPrepass(graph::FrameGraph& graph, Frame& frame) {
+    graph.addPass("depth prepass",
+                  [&](graph::PassBuilder& b) {
+                      auto t = graph.blackboard().get<SceneTargets>();
+                      t.depth = b.writeDepth(t.depth);
+                      graph.blackboard().put(t);
+                  },
+                  [this, &frame](const graph::PassResources& r) -> core::Expected<void> {
+                      drawDepthOnly(frame.world, frame.ctx, *r.framebuffer());
+                      return {};
+                  });
+}
+
+void ForwardPass::declareOpaque(graph::FrameGraph& graph, Frame& frame) {
+    graph.addPass("opaque",
+                  [&](graph::PassBuilder& b) {
+                      auto t = graph.blackboard().get<SceneTargets>();
+                      if (frame.setup.prepass) b.read(t.depth);
+                      if (const auto* m = graph.blackboard().find<ShadowMask>()) b.read(m->mask);
+                      if (const auto* l = graph.blackboard().find<LightLists>()) {
+                          b.read(l->froxels);
+                          if (l->surfaces) b.read(l->surfaces);
+                      }
+                      t.hdr = b.writeColor(t.hdr);
+                      t.depth = b.writeDepth(t.depth);
+                      graph.blackboard().put(t);
+                  },
+                  [this, &frame](const graph::PassResources& r) -> core::Expected<void> {
+                      drawOpaque(frame.world, frame.ctx, *r.framebuffer(), frame.setup.prepass);
+                      return {};
+                  });
+}
+
+void ForwardPass::declareGBuffer(graph::FrameGraph& graph, Frame& frame) {
+    // 12 bytes per pixel of colour (docs/architecture.md): transient, pooled across frames.
+    const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
+    graph.addPass("gbuffer",
+                  [&](graph::PassBuilder& b) {
+                      auto t = graph.blackboard().get<SceneTargets>();
+                      GBuffer g;
+                      g.baseColor = b.writeColor(b.createTexture("gbuffer base colour", {w, h, gl::Format::Srgb8Alpha8}));
+                      g.normal = b.writeColor(b.createTexture("gbuffer normal", {w, h, gl::Format::Rg16}));
+                      g.material = b.writeColor(b.createTexture("gbuffer material", {w, h, gl::Format::Rgba8}));
+                      t.hdr = b.writeColor(t.hdr);  // emission
+                      t.depth = b.writeDepth(t.depth);
+                      graph.blackboard().put(t);
+                      graph.blackboard().put(g);
+                  },
+                  [this, &frame](const graph::PassResources& r) -> core::Expected<void> {
+                      drawGBuffer(frame.world, frame.ctx, *r.framebuffer());
+                      return {};
+                  });
+}
+
+void ForwardPass::declareTransparent(graph::FrameGraph& graph, Frame& frame) {
+    graph.addPass("transparent",
+                  [&](graph::PassBuilder& b) {
+                      auto t = graph.blackboard().get<SceneTargets>();
+                      // Blended surfaces are not in the depth the shadow mask and surface lists were made from.
+                      if (const auto* l = graph.blackboard().find<LightLists>()) b.read(l->froxels);
+                      t.hdr = b.writeColor(b.read(t.hdr));
+                      t.depth = b.writeDepth(b.read(t.depth));
+                      graph.blackboard().put(t);
+                  },
+                  [this, &frame](const graph::PassResources&) -> core::Expected<void> {
+                      drawBlended(frame.world, frame.ctx);
+                      return {};
+                  });
+}
+
 void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
     gl::clearDepth(target, 0.0f);
     static constexpr std::string_view kFiles[] = {"forward.vert", "depth_only.frag"};

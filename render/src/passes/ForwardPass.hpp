@@ -9,7 +9,7 @@
 
 #include <facet/render/RenderWorld.hpp>
 
-#include "PassContext.hpp"
+#include "Frame.hpp"
 
 namespace facet::render {
 
@@ -25,6 +25,13 @@ public:
     // kinds exist so that only their code is compiled into the shader variants.
     void prepare(const RenderWorld& world);
     bool hasBlended() const { return !blended_.empty(); }
+
+    // The geometry feature's passes. Each reads SceneTargets (and what else it needs) from the graph's blackboard
+    // and puts back the versions it wrote; the deferred G-buffer pass also puts GBuffer.
+    void declareDepthPrepass(graph::FrameGraph& graph, Frame& frame);
+    void declareOpaque(graph::FrameGraph& graph, Frame& frame);
+    void declareGBuffer(graph::FrameGraph& graph, Frame& frame);
+    void declareTransparent(graph::FrameGraph& graph, Frame& frame);
     // Clears `target`'s depth and writes the depth of the opaque and alpha-masked draws (masked ones discard by
     // their alpha, as in the main pass).
     void drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target);

@@ -6,6 +6,7 @@
 #include "SdfPass.hpp"
 
 namespace facet::render {
+using graph::Blackboard;
 namespace {
 
 constexpr std::uint32_t kSdfNodeBinding = 6, kSdfProgramBinding = 7, kSdfRootBinding = 8, kSdfMaterialBinding = 9;
@@ -70,6 +71,60 @@ vec4 SdfPass::marchUniform(const RenderWorld& world, const SdfSettings& settings
     // Half the angle a pixel subtends at the centre of the image, times the epsilon in pixels.
     const float pixelAngle = settings.pixelEpsilon / (world.camera.projection[1][1] * float(height));
     return vec4(float(std::clamp(settings.maxSteps, 1, 4096)), pixelAngle, std::max(settings.relaxation, 1.0f), float(roots_));
+}
+
+void SdfPass::declareMarch(graph::FrameGraph& graph, Frame& frame) {
+    const bool gbuffer = frame.setup.deferred;
+    graph.addPass("sdf march",
+                  [&, gbuffer](graph::PassBuilder& b) {
+                      Blackboard& board = graph.blackboard();
+                      auto t = board.get<SceneTargets>();
+                      SdfSurfaces surfaces;
+                      surfaces.inGBuffer = gbuffer;
+                      if (gbuffer) {
+                          // Into the same G-buffer and depth as the meshes, before shadows so that they receive them.
+                          auto g = board.get<GBuffer>();
+                          g.baseColor = b.writeColor(b.read(g.baseColor));
+                          g.normal = b.writeColor(b.read(g.normal));
+                          g.material = b.writeColor(b.read(g.material));
+                          t.hdr = b.writeColor(b.read(t.hdr));
+                          board.put(g);
+                          surfaces.ids = g.material;
+                          surfaces.normals = g.normal;
+                      } else {
+                          const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
+                          surfaces.ids = b.writeColor(b.createTexture("sdf ids", {w, h, gl::Format::R32UI}));
+                          surfaces.normals = b.writeColor(b.createTexture("sdf normals", {w, h, gl::Format::Rg16}));
+                      }
+                      t.depth = b.writeDepth(b.read(t.depth));
+                      board.put(t);
+                      board.put(surfaces);
+                      if (castsShadows_)
+                          board.put(SdfShadowCasting{defines(false), marchUniform(frame.world, frame.settings.sdf, frame.ctx.targets.height)});
+                  },
+                  [this, &frame, gbuffer](const graph::PassResources& r) {
+                      return march(frame.ctx, frame.world, frame.settings.sdf, gbuffer, *r.framebuffer());
+                  });
+}
+
+void SdfPass::declareShading(graph::FrameGraph& graph, Frame& frame) {
+    const SdfSurfaces surfaces = graph.blackboard().get<SdfSurfaces>();
+    graph.addPass("sdf shading",
+                  [&](graph::PassBuilder& b) {
+                      Blackboard& board = graph.blackboard();
+                      auto t = board.get<SceneTargets>();
+                      b.read(surfaces.ids);
+                      b.read(surfaces.normals);
+                      b.read(t.depth);
+                      if (const auto* m = board.find<ShadowMask>()) b.read(m->mask);
+                      if (const auto* l = board.find<LightLists>()) b.read(l->froxels);
+                      t.hdr = b.writeColor(b.read(t.hdr));
+                      board.put(t);
+                  },
+                  [this, &frame, surfaces](const graph::PassResources& r) {
+                      return shade(frame.ctx, frame.world, frame.settings.sdf, frame.ctx.targets.depth, r.texture(surfaces.ids),
+                                   r.texture(surfaces.normals), frame.lightBits);
+                  });
 }
 
 core::Expected<void> SdfPass::march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer,

@@ -8,7 +8,7 @@
 
 #include <facet/render/SdfSettings.hpp>
 
-#include "PassContext.hpp"
+#include "Frame.hpp"
 
 namespace facet::render {
 
@@ -16,6 +16,12 @@ class SdfPass {
 public:
     void prepare(const RenderWorld& world, const SdfSettings& settings);
     bool active() const { return roots_ > 0; }
+
+    // The SDF feature's passes. The march (into the G-buffer on the deferred path, else into its own id and normal
+    // targets) puts SdfSurfaces on the blackboard, and SdfShadowCasting when a root casts shadows; the forward
+    // paths' shading pass then lights the SDF pixels.
+    void declareMarch(graph::FrameGraph& graph, Frame& frame);
+    void declareShading(graph::FrameGraph& graph, Frame& frame);
     // Into `target` (bound by the frame graph): the G-buffer attachments + HDR + depth when `gbuffer`, else the
     // id target (cleared here) + the normal target + depth.
     core::Expected<void> march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer,

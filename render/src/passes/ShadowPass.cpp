@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <chrono>
 #include <functional>
@@ -201,6 +202,30 @@ void ShadowPass::releaseUnused() {
     vertices_ = {};
     vertexArray_ = {};
     framebufferDepth_ = 0;
+}
+
+void ShadowPass::declare(graph::FrameGraph& graph, Frame& frame) {
+    const graph::Blackboard& board = graph.blackboard();
+    const std::optional<SdfSurfaces> surfaces = board.find<SdfSurfaces>() ? std::optional(board.get<SdfSurfaces>()) : std::nullopt;
+    const std::optional<SdfShadowCasting> casting =
+        board.find<SdfShadowCasting>() ? std::optional(board.get<SdfShadowCasting>()) : std::nullopt;
+    graph.addPass("shadow volumes",
+                  [&](graph::PassBuilder& b) {
+                      b.read(graph.blackboard().get<SceneTargets>().depth);
+                      if (surfaces) {
+                          b.read(surfaces->ids);
+                          b.read(surfaces->normals);
+                      }
+                      graph.blackboard().put(ShadowMask{b.write(graph.importTexture("shadow mask", mask_))});
+                  },
+                  [this, &frame, surfaces, casting](const graph::PassResources& r) {
+                      std::optional<SdfShadows> sdf;
+                      if (casting && surfaces)
+                          sdf = SdfShadows{casting->defines,   casting->march,        frame.settings.sdf.maxDistance,
+                                           frame.settings.sdf.shadowSoftness, &r.texture(surfaces->ids), &r.texture(surfaces->normals),
+                                           surfaces->inGBuffer};
+                      return execute(frame.ctx, frame.world, frame.ctx.targets.depth, frame.settings.measureShadowFill, sdf ? &*sdf : nullptr);
+                  });
 }
 
 core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& world, const gl::Texture2D& depth,

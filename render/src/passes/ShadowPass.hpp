@@ -18,7 +18,7 @@
 
 #include "../shadows/ShadowCulling.hpp"
 #include "../shadows/ShadowVolumes.hpp"
-#include "PassContext.hpp"
+#include "Frame.hpp"
 
 namespace facet::render {
 
@@ -32,6 +32,9 @@ public:
                  bool truncate, core::JobSystem* jobs, std::vector<std::uint32_t>& slots);
     // Any shadowed light this frame (then the lighting reads the mask).
     bool active() const { return !lights_.empty(); }
+    // The feature's pass, once scene depth exists: reads SceneTargets' depth (and SdfSurfaces with
+    // SdfShadowCasting when SDFs cast shadows), puts ShadowMask.
+    void declare(graph::FrameGraph& graph, Frame& frame);
     // Frees the GPU memory once the scene has no shadow-casting lights with casters (kept while it has, so that
     // a light leaving the view for a frame does not reallocate). Call after prepare().
     void releaseUnused();

@@ -2,6 +2,17 @@
 
 namespace facet::render {
 
+void TonemapPass::declare(graph::FrameGraph& graph, Frame& frame) {
+    graph.addPass("tonemap",
+                  [&](graph::PassBuilder& b) {
+                      auto t = graph.blackboard().get<SceneTargets>();
+                      b.read(t.hdr);
+                      t.display = b.writeColor(t.display);
+                      graph.blackboard().put(t);
+                  },
+                  [this, &frame](const graph::PassResources&) { return execute(frame.ctx); });
+}
+
 core::Expected<void> TonemapPass::execute(PassContext& ctx) {
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "tonemap.frag"};
     static const std::vector<std::string> kAces, kNeutral{"TONEMAP_NEUTRAL"}, kAgx{"TONEMAP_AGX"};

@@ -14,12 +14,16 @@ using namespace facet;
 using render::graph::FrameGraph;
 using render::graph::PassBuilder;
 using render::graph::PassResources;
-using render::graph::ResourceId;
+using render::graph::TextureId;
 
 namespace {
 class FrameGraphTest : public test::GlTest {};
 
 const render::graph::TextureDesc kSmall{16, 16, render::gl::Format::Rgba16F};
+}  // namespace
+
+namespace {
+core::Expected<void> ok() { return {}; }
 }  // namespace
 
 TEST_F(FrameGraphTest, CullsPassesWhoseOutputsNobodyReadsAndPoolsTransients) {
@@ -30,28 +34,37 @@ TEST_F(FrameGraphTest, CullsPassesWhoseOutputsNobodyReadsAndPoolsTransients) {
     const render::gl::Texture2D* firstFrameTexture = nullptr;
     for (int frame = 0; frame < 2; ++frame) {
         FrameGraph g(pool, timers);
-        const ResourceId out = g.importTexture("output", output);
-        ResourceId a = 0, unused = 0, b = 0;
-        g.addPass("makes a", [&](PassBuilder& p) { a = p.createTexture("a", kSmall); p.writeColor(a); },
+        TextureId out = g.importTexture("output", output);
+        TextureId a, b;
+        g.addPass("makes a", [&](PassBuilder& p) { a = p.writeColor(p.createTexture("a", kSmall)); },
                   [&](const PassResources& r) {
                       ran.push_back("makes a");
                       if (frame == 0) firstFrameTexture = &r.texture(a);
                       else EXPECT_EQ(&r.texture(a), firstFrameTexture) << "the pool reuses last frame's texture";
+                      return ok();
                   });
-        g.addPass("debug view", [&](PassBuilder& p) { unused = p.createTexture("debug", kSmall); p.writeColor(unused); },
-                  [&](const PassResources&) { ran.push_back("debug view"); });
-        g.addPass("uses a", [&](PassBuilder& p) { p.read(a); b = p.createTexture("b", kSmall); p.writeColor(b); },
-                  [&](const PassResources&) { ran.push_back("uses a"); });
-        g.addPass("final", [&](PassBuilder& p) { p.read(b); p.writeColor(out); }, [&](const PassResources& r) {
+        g.addPass("debug view", [&](PassBuilder& p) { (void)p.writeColor(p.createTexture("debug", kSmall)); },
+                  [&](const PassResources&) {
+                      ran.push_back("debug view");
+                      return ok();
+                  });
+        g.addPass("uses a", [&](PassBuilder& p) { p.read(a); b = p.writeColor(p.createTexture("b", kSmall)); },
+                  [&](const PassResources&) {
+                      ran.push_back("uses a");
+                      return ok();
+                  });
+        g.addPass("final", [&](PassBuilder& p) { p.read(b); out = p.writeColor(out); }, [&](const PassResources& r) {
             ran.push_back("final");
             EXPECT_TRUE(r.framebuffer());
+            return ok();
         });
         g.markOutput(out);
         ASSERT_TRUE(g.compile());
         const auto records = g.execute();
-        ASSERT_EQ(records.size(), 4u);
-        EXPECT_TRUE(records[1].culled) << "nobody reads the debug target";
-        EXPECT_FALSE(records[0].culled || records[2].culled || records[3].culled);
+        ASSERT_TRUE(records);
+        ASSERT_EQ(records->size(), 4u);
+        EXPECT_TRUE((*records)[1].culled) << "nobody reads the debug target";
+        EXPECT_FALSE((*records)[0].culled || (*records)[2].culled || (*records)[3].culled);
         pool.endFrame();
     }
     EXPECT_EQ(ran, (std::vector<std::string>{"makes a", "uses a", "final", "makes a", "uses a", "final"}));
@@ -65,18 +78,141 @@ TEST_F(FrameGraphTest, TransientsWithDisjointLifetimesShareOneTexture) {
     render::graph::PassTimers timers;
     render::gl::Texture2D output = render::gl::Texture2D::create(16, 16, render::gl::Format::Rgba8);
     FrameGraph g(pool, timers);
-    const ResourceId out = g.importTexture("output", output);
-    ResourceId a = 0, b = 0, c = 0;
+    TextureId out = g.importTexture("output", output);
+    TextureId a, b, c;
     const render::gl::Texture2D *ta = nullptr, *tc = nullptr;
-    g.addPass("a", [&](PassBuilder& p) { a = p.createTexture("a", kSmall); p.writeColor(a); }, [&](const PassResources& r) { ta = &r.texture(a); });
-    g.addPass("b", [&](PassBuilder& p) { p.read(a); b = p.createTexture("b", kSmall); p.writeColor(b); }, [](const PassResources&) {});
-    g.addPass("c", [&](PassBuilder& p) { p.read(b); c = p.createTexture("c", kSmall); p.writeColor(c); }, [&](const PassResources& r) { tc = &r.texture(c); });
-    g.addPass("out", [&](PassBuilder& p) { p.read(c); p.writeColor(out); }, [](const PassResources&) {});
+    g.addPass("a", [&](PassBuilder& p) { a = p.writeColor(p.createTexture("a", kSmall)); }, [&](const PassResources& r) {
+        ta = &r.texture(a);
+        return ok();
+    });
+    g.addPass("b", [&](PassBuilder& p) { p.read(a); b = p.writeColor(p.createTexture("b", kSmall)); }, [](const PassResources&) { return ok(); });
+    g.addPass("c", [&](PassBuilder& p) { p.read(b); c = p.writeColor(p.createTexture("c", kSmall)); }, [&](const PassResources& r) {
+        tc = &r.texture(c);
+        return ok();
+    });
+    g.addPass("out", [&](PassBuilder& p) { p.read(c); out = p.writeColor(out); }, [](const PassResources&) { return ok(); });
     g.markOutput(out);
     ASSERT_TRUE(g.compile());
-    g.execute();
+    ASSERT_TRUE(g.execute());
     EXPECT_EQ(ta, tc) << "a is dead once b is written, so c reuses its texture";
     EXPECT_EQ(pool.textureCount(), 2u);
+}
+
+TEST_F(FrameGraphTest, UsingAVersionALaterWriteReplacedIsRefusedWhenTheGraphIsBuilt) {
+    render::graph::TexturePool pool;
+    render::graph::PassTimers timers;
+    render::gl::Texture2D target = render::gl::Texture2D::create(16, 16, render::gl::Format::Rgba8);
+    FrameGraph g(pool, timers);
+    const TextureId first = g.importTexture("hdr", target);
+    TextureId second;
+    g.addPass("opaque", [&](PassBuilder& p) { second = p.writeColor(first); }, [](const PassResources&) { return ok(); });
+    EXPECT_EQ(second.index, first.index);
+    EXPECT_EQ(second.version, first.version + 1);
+    g.addPass("sky", [&](PassBuilder& p) { (void)p.writeColor(p.read(first)); }, [](const PassResources&) { return ok(); });
+    g.markOutput(second);
+    const auto compiled = g.compile();
+    ASSERT_FALSE(compiled) << "the sky pass read the hdr target as it was before the opaque pass";
+    EXPECT_NE(compiled.error().message.find("pass 'sky' uses version 0 of 'hdr'"), std::string::npos) << compiled.error().toString();
+
+    // Reading a created texture no pass has written, and using a texture handle's index as a buffer, are refused too.
+    FrameGraph h(pool, timers);
+    h.addPass("reads nothing written", [&](PassBuilder& p) { p.read(p.createTexture("t", kSmall)); }, [](const PassResources&) { return ok(); });
+    const auto unwritten = h.compile();
+    ASSERT_FALSE(unwritten);
+    EXPECT_NE(unwritten.error().message.find("reads 't' before any pass wrote it"), std::string::npos) << unwritten.error().toString();
+    FrameGraph k(pool, timers);
+    const TextureId t = k.importTexture("t", target);
+    k.addPass("confused", [&](PassBuilder& p) { p.read(render::graph::BufferId{t.index, 0}); }, [](const PassResources&) { return ok(); });
+    const auto confused = k.compile();
+    ASSERT_FALSE(confused);
+    EXPECT_NE(confused.error().message.find("uses texture 't' as a buffer"), std::string::npos) << confused.error().toString();
+}
+
+TEST_F(FrameGraphTest, BufferWritesKeepTheirProducersAndAFailingPassStopsTheFrameNamingIt) {
+    render::graph::TexturePool pool;
+    render::graph::PassTimers timers;
+    render::gl::Texture2D target = render::gl::Texture2D::create(16, 16, render::gl::Format::Rgba8);
+    render::gl::Buffer listsBuffer = render::gl::Buffer::create(64, nullptr, true);
+    render::gl::Buffer unreadBuffer = render::gl::Buffer::create(64, nullptr, true);
+    std::vector<std::string> ran;
+    FrameGraph g(pool, timers);
+    TextureId out = g.importTexture("output", target);
+    render::graph::BufferId lists = g.importBuffer("lists", listsBuffer);
+    const render::graph::BufferId unread = g.importBuffer("unread", unreadBuffer);
+    g.addPass("culling", [&](PassBuilder& p) { lists = p.write(lists); }, [&](const PassResources& r) {
+        EXPECT_EQ(&r.buffer(lists), &listsBuffer);
+        ran.push_back("culling");
+        return ok();
+    });
+    g.addPass("unread culling", [&](PassBuilder& p) { (void)p.write(unread); }, [&](const PassResources&) {
+        ran.push_back("unread culling");
+        return ok();
+    });
+    g.addPass("shading", [&](PassBuilder& p) { p.read(lists); out = p.writeColor(out); }, [&](const PassResources&) -> core::Expected<void> {
+        ran.push_back("shading");
+        return core::fail("", "", "shader variant failed to build");
+    });
+    g.addPass("after", [&](PassBuilder& p) { out = p.writeColor(p.read(out)); }, [&](const PassResources&) {
+        ran.push_back("after");
+        return ok();
+    });
+    g.markOutput(out);
+    ASSERT_TRUE(g.compile());
+    const auto records = g.execute();
+    ASSERT_FALSE(records);
+    EXPECT_EQ(records.error().field, "pass shading");
+    EXPECT_EQ(ran, (std::vector<std::string>{"culling", "shading"})) << "the buffer's writer lives, the unread one is culled, nothing runs after the failure";
+}
+
+TEST_F(FrameGraphTest, PersistentTexturesKeepTheirContentsAcrossFramesUntilUndeclared) {
+    render::graph::TexturePool pool;
+    render::graph::PassTimers timers;
+    render::gl::Texture2D target = render::gl::Texture2D::create(16, 16, render::gl::Format::Rgba8);
+    const render::gl::Texture2D* history = nullptr;
+    auto frame = [&](const render::graph::TextureDesc& desc, bool& isNew) {
+        FrameGraph g(pool, timers);
+        TextureId out = g.importTexture("output", target);
+        TextureId h = g.persistentTexture("taa history", desc);
+        g.addPass("resolve", [&](PassBuilder& p) { p.read(h); h = p.write(h); out = p.writeColor(out); }, [&](const PassResources& r) {
+            isNew = r.isNew(h);
+            history = &r.texture(h);
+            return ok();
+        });
+        g.markOutput(out);
+        EXPECT_TRUE(g.compile());
+        EXPECT_TRUE(g.execute());
+        pool.endFrame();
+    };
+    bool isNew = false;
+    frame(kSmall, isNew);
+    EXPECT_TRUE(isNew) << "made this frame: no history yet";
+    const render::gl::Texture2D* first = history;
+    frame(kSmall, isNew);
+    EXPECT_FALSE(isNew);
+    EXPECT_EQ(history, first) << "the same texture, with last frame's contents";
+    EXPECT_EQ(pool.persistentCount(), 1u);
+    frame({32, 16, kSmall.format}, isNew);
+    EXPECT_TRUE(isNew) << "a new size remakes it";
+    EXPECT_EQ(pool.bytes(), render::graph::bytesOf({32, 16, kSmall.format}));
+    for (int idle = 1; idle < 3; ++idle) pool.endFrame();
+    EXPECT_EQ(pool.persistentCount(), 1u) << "kept through 2 frames without a declaration";
+    pool.endFrame();
+    EXPECT_EQ(pool.persistentCount(), 0u) << "freed after 3, as transients are";
+    (void)pool.persistent("dof history", kSmall);
+    pool.releasePersistent("dof history");
+    EXPECT_EQ(pool.persistentCount(), 0u) << "or when its feature lets it go";
+}
+
+TEST_F(FrameGraphTest, TheBlackboardHoldsOneEntryPerType) {
+    render::graph::Blackboard board;
+    struct Lists {
+        render::graph::BufferId froxels;
+    };
+    EXPECT_EQ(board.find<Lists>(), nullptr);
+    board.put(Lists{{3, 1}});
+    board.put(Lists{{3, 2}});
+    ASSERT_NE(board.find<Lists>(), nullptr);
+    EXPECT_EQ(board.get<Lists>().froxels.version, 2u) << "a put replaces";
 }
 
 namespace {

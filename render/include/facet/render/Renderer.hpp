@@ -1,7 +1,10 @@
 #pragma once
 // Renderer: turns a RenderWorld into an image in the context that is current when it is created (render never
-// creates a context or a window). Frame: forward pass into an RGBA16F HDR target with a 32-bit float reversed-Z
-// depth buffer, then tonemapping into an RGBA8 target holding sRGB-encoded display values.
+// creates a context or a window). The frame is composed of the features the world needs (forward, forward+ or
+// deferred geometry and lighting, light culling, shadow volumes, SDFs, sky, transparent surfaces) drawing into
+// an RGBA16F HDR target with a 32-bit float reversed-Z depth buffer (with stencil when lights cast shadows),
+// then tonemapping into an RGBA8 target holding sRGB-encoded display values (docs/architecture.md, "The frame
+// as features").
 #include <memory>
 #include <string>
 #include <vector>

@@ -1,0 +1,64 @@
+#pragma once
+// One frame as the features see it while they declare their passes: what the frame needs (FrameSetup, decided
+// from the world and the settings before anything is declared), the world and settings, and the handles that
+// features share through the frame graph's blackboard. Each feature reads the handles it needs from the
+// blackboard and puts back the versions its passes wrote.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <facet/render/RenderWorld.hpp>
+#include <facet/render/Renderer.hpp>
+
+#include "../graph/FrameGraph.hpp"
+#include "PassContext.hpp"
+
+namespace facet::render {
+
+// The passes a frame declares follow from these; a feature the frame does not need declares nothing.
+struct FrameSetup {
+    bool deferred = false;
+    bool clustered = false;     // froxel light lists (forward+ and deferred)
+    bool surfaceLists = false;  // with clustered: per-tile lists built from opaque depth
+    bool prepass = false;       // forward paths: depth first (asked for, or needed by shadows or surface lists)
+    bool sdf = false;           // SDF shapes in the frame
+    bool shadowed = false;      // a shadowed light in view: stencil volumes write the shadow mask
+    bool sky = false;           // an environment, drawn where nothing else is
+    bool blended = false;       // alpha-blended draws
+};
+
+struct Frame {
+    const RenderWorld& world;
+    const RendererSettings& settings;
+    PassContext& ctx;
+    FrameSetup setup;
+    std::uint32_t lightBits = 0;  // ForwardPass's light-kind variant bits of this frame
+};
+
+// Blackboard entries.
+struct SceneTargets {
+    graph::TextureId hdr, depth, display;
+};
+struct LightLists {
+    graph::BufferId froxels;   // written by light culling
+    graph::BufferId surfaces;  // valid when the frame has surface lists
+};
+struct GBuffer {
+    graph::TextureId baseColor, normal, material;
+};
+// Which pixels SDFs drew: the forward paths' root ids and normals, or the G-buffer's material and normal (the
+// material's alpha is 1 on SDF pixels) when `inGBuffer`.
+struct SdfSurfaces {
+    graph::TextureId ids, normals;
+    bool inGBuffer = false;
+};
+// What the shadow volumes need to add the SDF casters' shadows (only when a shadow-casting SDF root exists).
+struct SdfShadowCasting {
+    std::vector<std::string> defines;
+    vec4 march{0.0f};
+};
+struct ShadowMask {
+    graph::TextureId mask;
+};
+
+}  // namespace facet::render
