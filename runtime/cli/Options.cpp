@@ -35,6 +35,12 @@ bool isImageExtension(const std::string& ext, bool& hdr) {
 
 }  // namespace
 
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
 core::Expected<std::pair<int, int>> parseSize(const std::string& text) {
     const auto x = text.find('x');
     if (x == std::string::npos) return core::fail("", "--size", "expected WIDTHxHEIGHT, got '" + text + "'");
@@ -130,10 +136,8 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
     }
     if (o.help) return o;
     if (o.output.empty()) return core::fail("", "--output", "missing: facet render [SCENE] -o OUT.png");
-    bool hdr = false;
-    std::string ext = std::filesystem::path(o.output).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (!isImageExtension(ext, hdr))
+    const std::string ext = lowerExtension(o.output);
+    if (!isImageExtension(ext, o.hdrOutput))
         return core::fail("", "--output", "unsupported extension '" + ext + "' (use .png, .jpg, .tga, .exr or .hdr)");
     const auto dir = std::filesystem::path(o.output).parent_path();
     std::error_code ec;

@@ -19,6 +19,7 @@ struct RenderOptions {
     int frames = 1;
     std::optional<float> ev100;
     int hdrBits = 16;
+    bool hdrOutput = false;  // the output's extension (any case) is .exr or .hdr: the HDR buffer is written
     bool stats = false;
     bool cache = true;  // IBL bake cache (--no-cache)
     bool allowOutsideContentRoot = false;  // --allow-outside-content-root
@@ -38,6 +39,9 @@ struct InfoOptions {
 
 core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>& args);
 core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& args);
+
+// A path's extension in lower case ("scene.GLB" -> ".glb"): the one place the CLI decides a format by extension.
+std::string lowerExtension(const std::string& path);
 
 // "WxH" with each side in [1, 16384].
 core::Expected<std::pair<int, int>> parseSize(const std::string& text);

@@ -174,8 +174,7 @@ int runRender(const std::vector<std::string>& args) {
         printError(renderer.error());
         return 1;
     }
-    const std::string ext = std::filesystem::path(options->output).extension().string();
-    const bool hdr = ext == ".exr" || ext == ".hdr" || ext == ".EXR" || ext == ".HDR";
+    const bool hdr = options->hdrOutput;
     runtime::SceneRenderOptions ro;
     ro.frames = options->frames;
     ro.ev100Override = options->ev100;
@@ -187,6 +186,10 @@ int runRender(const std::vector<std::string>& args) {
         return 1;
     }
     if (int rc = checkGlErrors()) return rc;
+    if (result->frames.empty()) {  // the window was closed before the first frame: nothing was rendered
+        std::fprintf(stderr, "facet: the window was closed before the first frame; %s not written\n", options->output.c_str());
+        return 1;
+    }
 
     auto written = hdr ? content::writeImage(options->output, result->hdr, options->hdrBits == 32)
                        : content::writeImage(options->output, result->color);
@@ -341,12 +344,12 @@ int runConvert(const std::vector<std::string>& args) {
             return 2;
         }
     }
-    const std::string ext = std::filesystem::path(output).extension().string();
+    const std::string ext = cli::lowerExtension(output);
     if (scene.empty() || output.empty() || (ext != ".glb" && ext != ".gltf" && ext != ".json")) {
         std::fprintf(stderr, "facet: error: --output: expected facet convert SCENE -o OUT.glb|.gltf|.json\n");
         return 2;
     }
-    const bool modelIn = scene.ends_with(".glb") || scene.ends_with(".gltf");
+    const bool modelIn = cli::lowerExtension(scene) == ".glb" || cli::lowerExtension(scene) == ".gltf";
     if (modelIn && ext == ".json") {
         // A model becomes a one-entity scene that references it (SceneInstance), so no mesh data is copied. The
         // reference is relative to the scene's directory, its content root; one that leaves it takes

@@ -1,6 +1,8 @@
 #include <algorithm>
-#include <limits>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
+#include <limits>
 
 #include <facet/content/BuiltinScenes.hpp>
 #include <facet/content/GltfImporter.hpp>
@@ -105,7 +107,9 @@ void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
 }
 
 bool isModelFile(std::string_view path) {
-    return path.ends_with(".gltf") || path.ends_with(".glb") || path.ends_with(".GLTF") || path.ends_with(".GLB");
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".gltf" || ext == ".glb";  // any case: "Model.Glb" is a model too
 }
 
 }  // namespace

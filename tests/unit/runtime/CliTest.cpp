@@ -136,6 +136,13 @@ TEST(CliTest, RendersTheShowcaseGoldenFrame) {
 
 TEST(CliTest, RendersLinearExr) {
     facet::test::TempDir dir;
+    // The extension decides the format in any case (".Exr" was validated as HDR and then written as 8-bit).
+    const auto mixedCase = dir / "frame.Exr";
+    const CliRun mixed = runFacet("render -o " + mixedCase.string() + " --size 32x18 --hdr-bits 32 --headless");
+    ASSERT_EQ(mixed.exitCode, 0) << mixed.output;
+    auto mixedIn = OIIO::ImageInput::open(mixedCase.string());
+    ASSERT_TRUE(mixedIn);
+    EXPECT_EQ(mixedIn->spec().format, OIIO::TypeDesc::FLOAT) << "frame.Exr holds the HDR buffer";
     const auto out = dir / "frame.exr";
     const CliRun r = runFacet("render -o " + out.string() + " --size 32x18 --hdr-bits 32 --headless");
     ASSERT_EQ(r.exitCode, 0) << r.output;
