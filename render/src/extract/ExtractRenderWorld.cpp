@@ -48,12 +48,9 @@ mat4 rigidInverse(const mat4& world) {
     return glm::inverse(r);
 }
 
-}  // namespace
-
-RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSettings& settings) {
-    RenderWorld world;
+// Draws and their materials; returns how many entities were skipped for non-finite transforms.
+std::size_t extractDraws(const ecs::Registry& registry, RenderWorld& world) {
     std::size_t skipped = 0;
-
     registry.each<ecs::MeshRenderer, ecs::WorldTransform>(
         [&](ecs::Entity e, const ecs::MeshRenderer& mr, const ecs::WorldTransform& wt) {
             if (mr.mesh.isNull()) return;
@@ -65,7 +62,12 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
             world.materials.push_back(m ? toRenderMaterial(*m) : toRenderMaterial(ecs::Material{}));
             world.draws.push(wt.matrix, mr.mesh, static_cast<std::uint32_t>(world.materials.size() - 1), mr.castsShadows);
         });
+    return skipped;
+}
 
+// Lights, packed for the GPU; returns how many were skipped (non-finite transform or direction).
+std::size_t extractLights(const ecs::Registry& registry, RenderWorld& world) {
+    std::size_t skipped = 0;
     registry.each<ecs::Light, ecs::WorldTransform>([&](ecs::Entity, const ecs::Light& l, const ecs::WorldTransform& wt) {
         if (!isFinite(wt.matrix)) {
             ++skipped;
@@ -83,7 +85,10 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
                                          l.falloff == ecs::LightFalloff::ConstantLinearQuadratic, l.attenuation));
         world.lightCastsShadows.push_back(l.castsShadows ? 1 : 0);
     });
+    return skipped;
+}
 
+void extractEnvironment(const ecs::Registry& registry, const ExtractSettings& settings, RenderWorld& world) {
     // Environment: the one with the lowest entity index, like the camera.
     std::uint32_t environmentIndex = std::numeric_limits<std::uint32_t>::max();
     std::size_t environments = 0;
@@ -107,10 +112,13 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
         world.environment = r;
     });
     if (environments > 1) core::warnOnce(settings.warnings, "environments", std::to_string(environments) + " Environment components; using the first");
+}
 
+// The active camera's settings and world matrix (a default one framing the draws when the scene has none).
+ecs::Camera activeCamera(const ecs::Registry& registry, const ExtractSettings& settings, const RenderWorld& world, mat4& cameraWorld) {
     // Active camera: lowest entity index, for a deterministic choice.
     const ecs::Camera* camera = nullptr;
-    mat4 cameraWorld(1.0f);
+    cameraWorld = mat4(1.0f);
     std::uint32_t cameraIndex = std::numeric_limits<std::uint32_t>::max();
     registry.each<ecs::Camera, ecs::WorldTransform>([&](ecs::Entity e, const ecs::Camera& c, const ecs::WorldTransform& wt) {
         if (e.index < cameraIndex && isFinite(wt.matrix)) {
@@ -135,6 +143,17 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
         cameraWorld = glm::translate(mat4(1.0f), center + vec3(0.0f, 0.0f, distance));
         core::warnOnce(settings.warnings, "no camera", "scene has no camera; using a default camera framing the scene");
     }
+    return cam;
+}
+
+}  // namespace
+
+RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSettings& settings) {
+    RenderWorld world;
+    const std::size_t skipped = extractDraws(registry, world) + extractLights(registry, world);
+    extractEnvironment(registry, settings, world);
+    mat4 cameraWorld(1.0f);
+    const ecs::Camera cam = activeCamera(registry, settings, world, cameraWorld);
     // Re-base everything on the camera (see RenderWorld::origin).
     world.origin = vec3(cameraWorld[3]);
     for (mat4& m : world.draws.model) m[3] = vec4(vec3(m[3]) - world.origin, 1.0f);

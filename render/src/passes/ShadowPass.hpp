@@ -74,7 +74,36 @@ private:
         std::vector<vec4> zPass, zFail, zFailCaps;  // volume triangles
         std::uint32_t zPassFirst = 0, zFailFirst = 0, zFailCapsFirst = 0;  // in the frame's vertex buffer
     };
+    // What prepare() works from: the frame's casting draws with their render-space bounds and caster meshes
+    // (null: not usable), the SDF casters' bounds, then per shadowed light its casters (index, z-fail) and
+    // triangle counts.
+    struct FrameCasters {
+        std::vector<std::size_t> draws;
+        std::vector<shadows::Sphere> bounds;
+        std::vector<const shadows::CasterMesh*> meshes;
+        std::vector<char> used;  // some light needs the caster's render-space vertices
+        std::vector<shadows::Sphere> sdfBounds;
+        std::vector<char> sdfUnbounded;
+        std::vector<std::vector<std::pair<std::uint32_t, bool>>> perLight;
+        std::vector<shadows::VolumeCounts> counts;
+    };
     const shadows::CasterMesh* casterFor(MeshHandle mesh, const content::AssetCache& assets);
+    // The steps of prepare(): the casting draws and SDF casters, the draws' caster meshes and bounds (only when
+    // some light may use them), the lights that get a slot (returns the sum of their scissor rectangles' screen
+    // fractions), their volumes.
+    FrameCasters collectCasters(const RenderWorld& world);
+    void boundCasters(const RenderWorld& world, const content::AssetCache& assets, FrameCasters& casters);
+    double chooseLights(const RenderWorld& world, FrameCasters& casters, int width, int height, bool scissor,
+                        std::vector<std::uint32_t>& slots);
+    void extractVolumes(const RenderWorld& world, FrameCasters& casters, bool truncate, core::JobSystem* jobs);
+    // The steps of execute(): the mask and its layer framebuffers for `depth`, the frame's volume vertices, the
+    // SDF visibility layers (freed when not `wanted`), then per light its SDF shadow rays and its volumes.
+    core::Expected<void> ensureMask(const gl::Texture2D& depth);
+    void uploadVolumes();
+    core::Expected<void> ensureSdfVisibility(int width, int height, bool wanted);
+    void traceSdfShadow(const ShadowedLight& light, const gl::Program& program, const SdfShadows& sdf, const RenderWorld& world,
+                        const gl::Texture2D& depth);
+    void drawVolumes(const ShadowedLight& light, const gl::Program& volume, const gl::Program& resolve, bool measureFill);
     std::unordered_map<std::uint64_t, std::unique_ptr<shadows::CasterMesh>> casters_;  // null: not usable
     std::uint64_t casterCache_ = 0;  // the AssetCache the casters' handles belong to
     std::vector<shadows::PlacedCaster> placed_;

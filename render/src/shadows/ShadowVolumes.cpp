@@ -112,8 +112,12 @@ float extrusionDistance(const GpuLight& light, const vec3& center, float radius)
     return std::isfinite(D) ? D : 0.0f;
 }
 
-VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, std::vector<vec4>& sides,
-                                std::vector<vec4>* caps, std::vector<std::int8_t>& orientation, float extrusion) {
+namespace {
+
+// Per triangle, which side of it the light is on, in `orientation` (one more entry, 0, stands for the triangle
+// across every boundary edge): +1 facing the light, -1 facing away where both sides bound the volume (open
+// meshes, or a light inside the caster's bounds), 0 for triangles that bound nothing.
+void orientTriangles(const PlacedCaster& caster, const vec4& light, std::vector<std::int8_t>& orientation) {
     const CasterMesh& m = *caster.mesh;
     const std::size_t triangles = m.triangles.size();
     const vec4 objectLight = caster.inverseModel * light;
@@ -158,6 +162,18 @@ VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, s
                 if (!(glm::dot(e, e) > 1e-12f)) orientation[t] = 0;
             }
     }
+}
+
+}  // namespace
+
+VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, std::vector<vec4>& sides,
+                                std::vector<vec4>* caps, std::vector<std::int8_t>& orientation, float extrusion) {
+    orientTriangles(caster, light, orientation);
+    const CasterMesh& m = *caster.mesh;
+    const std::size_t triangles = m.triangles.size();
+    const std::vector<vec3>& P = caster.renderPositions;
+    const bool point = light.w != 0.0f;
+    const vec3 L(light);
     const bool finite = point && extrusion > 0.0f;
     auto extruded = [&](std::uint32_t i) {
         if (finite) return vec4(L + glm::normalize(P[i] - L) * extrusion, 1.0f);
