@@ -34,5 +34,18 @@ inline constexpr std::uint32_t kDfgUnit = 7;
 inline constexpr std::uint32_t kIrradianceEnvironmentUnit = 15;  // only bound when the bake kept the cube
 inline constexpr std::uint32_t kSceneDepthUnit = 11;  // scene depth, for passes that rebuild positions from it
 inline constexpr std::uint32_t kLightStorageBinding = 0;
+// Material maps (include/material.glsl).
+inline constexpr std::uint32_t kBaseColorMapUnit = 0, kMetallicRoughnessMapUnit = 1, kNormalMapUnit = 2, kOcclusionMapUnit = 3,
+                               kEmissiveMapUnit = 4;
+// The tonemap pass's HDR input (tonemap.frag).
+inline constexpr std::uint32_t kTonemapInputUnit = 0;
+// The deferred lighting pass's G-buffer (deferred_lighting.frag); depth is kSceneDepthUnit.
+inline constexpr std::uint32_t kGBufferBaseColorUnit = 8, kGBufferNormalUnit = 9, kGBufferMaterialUnit = 10;
+// Which pixels SDFs drew, for SDF shading and SDF shadow rays (sdf_shade.frag, sdf_shadow.frag): the forward
+// paths' root ids and normals, or on the deferred path the G-buffer's material (alpha 1 on SDF pixels) and
+// normal at their G-buffer units.
+inline constexpr std::uint32_t kSdfIdUnit = 13, kSdfNormalUnit = 9;
+inline constexpr std::uint32_t kSdfGBufferIdUnit = kGBufferMaterialUnit;
+static_assert(kSdfNormalUnit == kGBufferNormalUnit, "sdf_shadow.frag reads normals at one unit on every path");
 
 }  // namespace facet::render

@@ -54,9 +54,9 @@ core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBuff
     if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
     gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Additive, false});
     cached->second->use();
-    gl::bindTexture(8, *g.baseColor);
-    gl::bindTexture(9, *g.normal);
-    gl::bindTexture(10, *g.material);
+    gl::bindTexture(kGBufferBaseColorUnit, *g.baseColor);
+    gl::bindTexture(kGBufferNormalUnit, *g.normal);
+    gl::bindTexture(kGBufferMaterialUnit, *g.material);
     gl::bindTexture(kSceneDepthUnit, *g.depth);
     empty_.bind();
     gl::drawFullscreenTriangle();

@@ -5,6 +5,7 @@
 
 #include <facet/core/Log.hpp>
 
+#include "../FrameUniforms.hpp"
 #include "ForwardPass.hpp"
 
 namespace facet::render {
@@ -189,7 +190,7 @@ void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, cons
             p.set(2, m.baseColor);
             p.set(5, m.alphaCutoff);
             p.set(7, std::span<const vec4>(m.uvTransforms));
-            if (baseColor) gl::bindTexture(0, *baseColor);
+            if (baseColor) gl::bindTexture(kBaseColorMapUnit, *baseColor);
         }
         mesh->vertexArray.bind();
         gl::drawIndexed(mesh->indexCount);
@@ -261,11 +262,11 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
     p.set(5, m.alphaCutoff);
     p.set(6, draws.mirrored[i] ? -1.0f : 1.0f);
     p.set(7, std::span<const vec4>(m.uvTransforms));
-    if (tex.baseColor) gl::bindTexture(0, *tex.baseColor);
-    if (tex.metallicRoughness) gl::bindTexture(1, *tex.metallicRoughness);
-    if (tex.normal) gl::bindTexture(2, *tex.normal);
-    if (tex.occlusion) gl::bindTexture(3, *tex.occlusion);
-    if (tex.emissive) gl::bindTexture(4, *tex.emissive);
+    if (tex.baseColor) gl::bindTexture(kBaseColorMapUnit, *tex.baseColor);
+    if (tex.metallicRoughness) gl::bindTexture(kMetallicRoughnessMapUnit, *tex.metallicRoughness);
+    if (tex.normal) gl::bindTexture(kNormalMapUnit, *tex.normal);
+    if (tex.occlusion) gl::bindTexture(kOcclusionMapUnit, *tex.occlusion);
+    if (tex.emissive) gl::bindTexture(kEmissiveMapUnit, *tex.emissive);
     mesh->vertexArray.bind();
     gl::drawIndexed(mesh->indexCount);
 }

@@ -10,7 +10,6 @@ using graph::Blackboard;
 namespace {
 
 constexpr std::uint32_t kSdfNodeBinding = 6, kSdfProgramBinding = 7, kSdfRootBinding = 8, kSdfMaterialBinding = 9;
-constexpr std::uint32_t kSdfIdUnit = 13, kSdfNormalUnit = 9;
 
 template <class T>
 void upload(gl::Buffer& buffer, const std::vector<T>& data) {

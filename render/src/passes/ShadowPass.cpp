@@ -346,8 +346,8 @@ void ShadowPass::traceSdfShadow(const ShadowedLight& s, const gl::Program& progr
     program.set(3, sdf.maxDistance);
     program.set(4, world.lights[s.light].positionRange.w);
     gl::bindTexture(kSceneDepthUnit, depth);
-    if (sdf.surfaceIds) gl::bindTexture(sdf.idsInGBuffer ? 10 : 13, *sdf.surfaceIds);
-    if (sdf.surfaceNormals) gl::bindTexture(9, *sdf.surfaceNormals);
+    if (sdf.surfaceIds) gl::bindTexture(sdf.idsInGBuffer ? kSdfGBufferIdUnit : kSdfIdUnit, *sdf.surfaceIds);
+    if (sdf.surfaceNormals) gl::bindTexture(kSdfNormalUnit, *sdf.surfaceNormals);
     empty_.bind();
     gl::drawFullscreenTriangle();
 }

@@ -1,3 +1,4 @@
+#include "../FrameUniforms.hpp"
 #include "TonemapPass.hpp"
 
 namespace facet::render {
@@ -27,7 +28,7 @@ core::Expected<void> TonemapPass::execute(PassContext& ctx) {
     gl::setViewport(0, 0, t.width, t.height);
     gl::applyState({});
     (*program)->use();
-    gl::bindTexture(0, t.hdr);
+    gl::bindTexture(kTonemapInputUnit, t.hdr);
     empty_.bind();
     gl::drawFullscreenTriangle();
     return {};
