@@ -10,6 +10,7 @@
 #include <facet/core/Log.hpp>
 #include <facet/render/Renderer.hpp>
 
+#include "RendererImpl.hpp"
 #include "FrameUniforms.hpp"
 #include "GpuAssets.hpp"
 #include "RenderTargets.hpp"
@@ -27,43 +28,6 @@
 
 namespace facet::render {
 
-struct Renderer::Impl {
-    RendererSettings settings;
-    ShaderLibrary shaders;
-    GpuAssets gpu;
-    RenderTargets targets;
-    gl::Buffer frameUniforms;
-    gl::Buffer lights;
-    gl::Buffer environmentUniforms;
-    gl::Texture2D dfg;
-    std::optional<ibl::BakedEnvironment> environment;
-    std::optional<RenderEnvironment> bakedFrom;
-    ForwardPass forward;
-    DeferredLightingPass deferredLighting;
-    SkyPass sky;
-    TonemapPass tonemap;
-    graph::TexturePool pool;
-    graph::PassTimers timers;
-    std::uint64_t frameIndex = 0;
-    float lastExposure = 1.0f;
-    bool reportedSkips = false;
-    bool reportedOverflow = false;
-    clusters::ClusterCulling clusters;
-    ShadowPass shadows;
-    SdfPass sdf;
-    std::vector<std::uint32_t> shadowSlots;  // per light of the last frame: 1 + mask slot, 0 unshadowed
-    std::vector<GpuLight> shadedLights;      // the frame's lights with their shadow slots (when any is shadowed)
-
-    // The steps of Renderer::render.
-    core::Expected<void> prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats);
-    core::Expected<FrameSetup> prepareFrame(const RenderWorld& world, const content::AssetCache& assets);
-    void uploadFrameData(const RenderWorld& world, bool shadowed);
-    PassContext passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need);
-    void composeFrame(graph::FrameGraph& graph, Frame& frame);
-    void recordPasses(const std::vector<graph::PassRecord>& records, bool timed, FrameStats& stats);
-    void recordClusters(FrameStats& stats);
-    void recordMemory(bool clustered, FrameStats& stats) const;
-};
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
@@ -107,7 +71,6 @@ core::Expected<void> Renderer::resize(int width, int height) {
 
 int Renderer::width() const { return impl_->targets.width; }
 int Renderer::height() const { return impl_->targets.height; }
-ShaderLibrary& Renderer::shaders() { return impl_->shaders; }
 
 // The frame, in order. Each feature declares its passes (render/src/passes/) when the frame needs them; this
 // function is where the order of the frame is decided, and the only place besides the feature that a new pass
@@ -343,65 +306,6 @@ void Renderer::Impl::recordMemory(bool clustered, FrameStats& stats) const {
     stats.memory.environment = std::size_t(dfg.width()) * std::size_t(dfg.height()) * 8 + (environment ? environment->bytes : 0);
 }
 
-LightEvaluationStats Renderer::measureLightEvaluations(const RenderWorld& world) const {
-    const Impl& s = *impl_;
-    const RenderTargets& t = s.targets;
-    const clusters::LightSets sets = clusters::splitLights(world.lights);
-    const clusters::Grid grid = clusters::makeGrid(t.width, t.height, s.settings.clusters, world.camera, world.lights, sets);
-    // The CPU lists are a superset of every light reaching a cluster's points (the cluster test checks the GPU
-    // lists match them), so the exact count only needs to look at them.
-    const auto lists = clusters::cullOnCpu(grid, world.camera, world.lights, sets);
-    const std::vector<float> depth = t.depth.readDepth();
-    const bool clustered = s.settings.path != RenderPath::Forward;
-    // Opaque pixels on clustered paths loop over their tile's surface list when the frame had them.
-    const int surfaceTile = clustered ? grid.surfaceTile : 0;
-    const auto surfaceLists = surfaceTile > 0 ? clusters::cullSurfacesOnCpu(grid, surfaceTile, world.camera, world.lights, lists, depth)
-                                              : std::vector<std::vector<std::uint32_t>>{};
-    const std::size_t surfaceTilesX = grid.surfaceTilesX;
-    LightEvaluationStats out;
-    double evaluated = 0.0, exact = 0.0;
-    for (int y = 0; y < t.height; ++y)
-        for (int x = 0; x < t.width; ++x) {
-            const float d = depth[std::size_t(y) * std::size_t(t.width) + std::size_t(x)];
-            if (d <= 0.0f) continue;  // sky
-            const vec3 p = clusters::surfacePoint(world.camera.projection, t.width, t.height, x, y, d);
-            const auto& list = lists[clusters::clusterAt(grid, float(x) + 0.5f, float(y) + 0.5f, -p.z)];
-            std::size_t reaching = sets.global.size();
-            for (std::uint32_t i : list) reaching += clusters::lightReaches(world.lights[i], world.camera.view, p);
-            exact += double(reaching);
-            const std::size_t froxel = std::min<std::size_t>(list.size(), grid.maxPerCluster);
-            std::size_t listed = froxel;  // also for tiles that fell back to their froxel lists
-            if (surfaceTile > 0) {
-                const auto& tileList = surfaceLists[std::size_t(y / surfaceTile) * surfaceTilesX + std::size_t(x / surfaceTile)];
-                if (tileList.size() != 1 || tileList.front() != clusters::kSurfaceFallback) listed = tileList.size();
-            }
-            evaluated += clustered ? double(listed + sets.global.size()) : double(world.lights.size());
-            ++out.pixels;
-        }
-    if (out.pixels) {
-        out.evaluatedPerPixel = evaluated / double(out.pixels);
-        out.exactPerPixel = exact / double(out.pixels);
-    }
-    return out;
-}
-
-std::vector<std::uint32_t> Renderer::readShadowMask(int layer) const {
-    const Impl& s = *impl_;
-    if (!s.settings.shadows || !s.shadows.active() || layer < 0 || layer >= s.shadows.mask().layers()) return {};
-    const std::vector<std::uint32_t> bottomUp = s.shadows.mask().readUint(layer);
-    const int w = s.shadows.mask().width(), h = s.shadows.mask().height();
-    std::vector<std::uint32_t> out(bottomUp.size());
-    for (int y = 0; y < h; ++y)
-        std::copy_n(&bottomUp[std::size_t(h - 1 - y) * std::size_t(w)], w, &out[std::size_t(y) * std::size_t(w)]);
-    return out;
-}
-
-std::vector<std::vector<std::uint32_t>> Renderer::readSurfaceLightLists() const {
-    const Impl& s = *impl_;
-    if (s.settings.path == RenderPath::Forward || !s.clusters.surfaceLists()) return {};
-    return s.clusters.readSurfaceLists();
-}
-
 std::vector<float> Renderer::readDepth() const {
     const RenderTargets& t = impl_->targets;
     const std::vector<float> bottomUp = t.depth.readDepth();
@@ -411,18 +315,6 @@ std::vector<float> Renderer::readDepth() const {
     return out;
 }
 
-std::vector<float> Renderer::readSdfShadowVisibility(int slot) const {
-    const Impl& s = *impl_;
-    const gl::Texture2D& v = s.shadows.sdfVisibility();
-    if (!v || slot < 0 || slot >= v.layers()) return {};
-    const std::vector<float> bottomUp = v.readRed(slot);
-    std::vector<float> out(bottomUp.size());
-    for (int y = 0; y < v.height(); ++y)
-        std::copy_n(&bottomUp[std::size_t(v.height() - 1 - y) * std::size_t(v.width())], v.width(), &out[std::size_t(y) * std::size_t(v.width())]);
-    return out;
-}
-
-const std::vector<std::uint32_t>& Renderer::shadowSlots() const { return impl_->shadowSlots; }
 
 content::ImageRgba8 Renderer::readColor() const {
     const RenderTargets& t = impl_->targets;

@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/BenchScenes.hpp>
 #include <facet/runtime/GlContext.hpp>
@@ -162,7 +163,7 @@ int runBenchLights(const std::vector<std::string>& args) {
             render::ExtractSettings es;
             es.aspect = float(width) / float(height);
             es.warnings = &engine.frameWarnings();
-            const render::LightEvaluationStats ev = (*renderer)->measureLightEvaluations(render::extractRenderWorld(engine.registry(), es));
+            const render::LightEvaluationStats ev = render::diagnostics::measureLightEvaluations(**renderer, render::extractRenderWorld(engine.registry(), es));
             const char* name = path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
             if (path == render::RenderPath::Forward) forwardMs = gpu;
             std::printf("%8d  %-13s %5d %6d %7d %12.2f %12.2f %12.2f %14.1f %14.2f %10.2f", count, name, config.tile, config.slices,

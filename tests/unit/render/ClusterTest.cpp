@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/BenchScenes.hpp>
@@ -116,7 +117,7 @@ TEST_F(ClusterTest, SurfaceListsHoldEveryLightReachingTheirPixels) {
         ASSERT_TRUE(renderer);
         ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
         const render::RenderWorld world = extractField(engine, float(width) / float(height));
-        const auto gpu = (*renderer)->readSurfaceLightLists();
+        const auto gpu = render::diagnostics::readSurfaceLightLists(**renderer);
         const std::vector<float> topDown = (*renderer)->readDepth();
         const int tile = settings.clusters.surfaceTileSize, tilesX = (width + tile - 1) / tile;
         ASSERT_EQ(gpu.size(), std::size_t(tilesX) * std::size_t((height + tile - 1) / tile));
@@ -213,7 +214,7 @@ TEST_F(ClusterTest, TilesWithTooManyCandidatesShadeFromTheirFroxelLists) {
         ASSERT_TRUE(result);
         EXPECT_EQ(result->frames.back().clusterDroppedEntries, 0u);
         EXPECT_GT(result->frames.back().surfaceFallbackTiles, 0u);
-        const auto lists = (*renderer)->readSurfaceLightLists();
+        const auto lists = render::diagnostics::readSurfaceLightLists(**renderer);
         auto isFallback = [](const std::vector<std::uint32_t>& l) { return l.size() == 1 && l.front() == cl::kSurfaceFallback; };
         EXPECT_TRUE(std::any_of(lists.begin(), lists.end(), isFallback));
         // The CPU mirror marks the same tiles (its candidate filter and cap are the shader's).

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
@@ -247,7 +248,7 @@ SceneRun renderScene(bool rich) {
     EXPECT_TRUE(renderer);
     auto result = runtime::renderFrames(engine, **renderer, {});
     EXPECT_TRUE(result) << result.error().toString();
-    return {result->frames.back(), (*renderer)->shaders().variantKeys()};
+    return {result->frames.back(), render::diagnostics::shaders(**renderer).variantKeys()};
 }
 
 bool anyVariantWith(const std::vector<std::string>& keys, const std::string& define) {

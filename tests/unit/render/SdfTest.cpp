@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/content/Image.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
@@ -349,7 +350,7 @@ TEST_F(SdfGpuTest, HardSdfShadowsMatchAnalyticOcclusionOnEveryPath) {
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer);
         ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
-        const std::vector<float> visibility = (*renderer)->readSdfShadowVisibility(0);
+        const std::vector<float> visibility = render::diagnostics::readSdfShadowVisibility(**renderer, 0);
         ASSERT_EQ(visibility.size(), std::size_t(w * h));
         const std::vector<float> depth = (*renderer)->readDepth();
         render::ExtractSettings extract;
@@ -444,7 +445,7 @@ TEST_F(SdfGpuTest, SoftShadowPenumbraeWidenWithTheLightsSize) {
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer);
         ASSERT_TRUE(runtime::renderFrames(engine, **renderer, {}));
-        for (float v : (*renderer)->readSdfShadowVisibility(0)) {
+        for (float v : render::diagnostics::readSdfShadowVisibility(**renderer, 0)) {
             ASSERT_GE(v, 0.0f);
             ASSERT_LE(v, 1.0f);
             penumbra[k] += v > 0.02f && v < 0.98f;

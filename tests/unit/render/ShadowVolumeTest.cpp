@@ -13,6 +13,7 @@
 #include <numbers>
 #include <tuple>
 
+#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/content/Image.hpp>
 #include <facet/content/MeshTopology.hpp>
 #include <facet/content/ProceduralMesh.hpp>
@@ -304,7 +305,7 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
     }
 
     const std::vector<float> depth = (*renderer)->readDepth();
-    const std::vector<std::uint32_t>& slots = (*renderer)->shadowSlots();
+    const std::vector<std::uint32_t>& slots = render::diagnostics::shadowSlots(**renderer);
     const render::FrameStats& stats = result->frames.back();
     MaskComparison out;
     out.zFailVolumes = stats.shadows.zFailVolumes;
@@ -315,7 +316,7 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
         if (!slots[l]) continue;
         ++out.slotted;
         const std::uint32_t slot = slots[l] - 1;
-        const std::vector<std::uint32_t> mask = (*renderer)->readShadowMask(int(slot / 32));
+        const std::vector<std::uint32_t> mask = render::diagnostics::readShadowMask(**renderer, int(slot / 32));
         EXPECT_EQ(mask.size(), std::size_t(kWidth) * kHeight);
         if (mask.size() != std::size_t(kWidth) * kHeight) return out;
         const render::GpuLight& light = world.lights[l];
@@ -498,7 +499,7 @@ TEST_F(ShadowReferenceTest, NormalMapsDoNotMoveTheShadowTerminator) {
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer);
         ASSERT_TRUE(runtime::renderFrames(scene.engine, **renderer, {}));
-        masks[withMap] = (*renderer)->readShadowMask(0);
+        masks[withMap] = render::diagnostics::readShadowMask(**renderer, 0);
     }
     ASSERT_FALSE(masks[0].empty());
     EXPECT_EQ(masks[0], masks[1]);

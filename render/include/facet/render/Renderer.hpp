@@ -164,32 +164,12 @@ public:
     // The last frame's depth buffer, top row first: reversed-Z (near / view distance; 0 where nothing was drawn).
     std::vector<float> readDepth() const;
 
-    // Reads the last frame's depth back and counts, on the CPU, the light evaluations per pixel of the current
-    // path for `world` (the world that frame rendered). A diagnostic: it stalls and costs a CPU culling pass.
-    // It counts every covered pixel as opaque mesh surface (surface lists where the frame had them); forward+ SDF
-    // pixels, which shade from froxel lists, are not told apart (the benchmark scenes have none).
-    LightEvaluationStats measureLightEvaluations(const RenderWorld& world) const;
-
-    // The last frame's shadow mask layer `layer` (lights 32 * layer ... 32 * layer + 31 by slot, bit per light),
-    // top row first; empty when the frame had no shadowed light. Slots follow the order of the world's lights
-    // among those shadowed (stats().shadows.shadowedLights).
-    std::vector<std::uint32_t> readShadowMask(int layer = 0) const;
-    // The last frame's surface light lists (ClusterSettings::surfaceTileSize), per tile in rows of
-    // ceil(width / tile size), bottom row first (tile rows start at the bottom edge, as GL's window coordinates:
-    // a partial row is the top one), ascending light indices; empty when the frame had none.
-    std::vector<std::vector<std::uint32_t>> readSurfaceLightLists() const;
-    // The last frame's visibility past SDF shadow casters for mask slot `slot` (1 lit, 0 shadowed, penumbrae
-    // between), top row first; empty when the frame had no SDF shadows.
-    std::vector<float> readSdfShadowVisibility(int slot) const;
-    // The mask slot of each world light in the last frame (0: unshadowed, else 1 + slot).
-    const std::vector<std::uint32_t>& shadowSlots() const;
-
     // Copies the last frame's display image to the default framebuffer (window presentation).
     void presentToDefaultFramebuffer() const;
 
-    ShaderLibrary& shaders();
-
+    // Tests' and benchmarks' read-backs of internal state: RendererDiagnostics.hpp.
 private:
+    friend struct RendererDiagnosticsAccess;
     struct Impl;
     explicit Renderer(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;

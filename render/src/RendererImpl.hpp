@@ -1,0 +1,68 @@
+#pragma once
+// The Renderer's state, shared by Renderer.cpp (the frame) and RendererDiagnostics.cpp (read-backs for tests and
+// benchmarks).
+#include <optional>
+#include <vector>
+
+#include <facet/render/Renderer.hpp>
+
+#include "FrameUniforms.hpp"
+#include "GpuAssets.hpp"
+#include "RenderTargets.hpp"
+#include "clusters/ClusterCulling.hpp"
+#include "graph/FrameGraph.hpp"
+#include "ibl/EnvironmentLighting.hpp"
+#include "passes/DeferredLightingPass.hpp"
+#include "passes/ForwardPass.hpp"
+#include "passes/SdfPass.hpp"
+#include "passes/ShadowPass.hpp"
+#include "passes/SkyPass.hpp"
+#include "passes/TonemapPass.hpp"
+
+namespace facet::render {
+
+struct Renderer::Impl {
+    RendererSettings settings;
+    ShaderLibrary shaders;
+    GpuAssets gpu;
+    RenderTargets targets;
+    gl::Buffer frameUniforms;
+    gl::Buffer lights;
+    gl::Buffer environmentUniforms;
+    gl::Texture2D dfg;
+    std::optional<ibl::BakedEnvironment> environment;
+    std::optional<RenderEnvironment> bakedFrom;
+    ForwardPass forward;
+    DeferredLightingPass deferredLighting;
+    SkyPass sky;
+    TonemapPass tonemap;
+    graph::TexturePool pool;
+    graph::PassTimers timers;
+    std::uint64_t frameIndex = 0;
+    float lastExposure = 1.0f;
+    bool reportedSkips = false;
+    bool reportedOverflow = false;
+    clusters::ClusterCulling clusters;
+    ShadowPass shadows;
+    SdfPass sdf;
+    std::vector<std::uint32_t> shadowSlots;  // per light of the last frame: 1 + mask slot, 0 unshadowed
+    std::vector<GpuLight> shadedLights;      // the frame's lights with their shadow slots (when any is shadowed)
+
+    // The steps of Renderer::render.
+    core::Expected<void> prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats);
+    core::Expected<FrameSetup> prepareFrame(const RenderWorld& world, const content::AssetCache& assets);
+    void uploadFrameData(const RenderWorld& world, bool shadowed);
+    PassContext passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need);
+    void composeFrame(graph::FrameGraph& graph, Frame& frame);
+    void recordPasses(const std::vector<graph::PassRecord>& records, bool timed, FrameStats& stats);
+    void recordClusters(FrameStats& stats);
+    void recordMemory(bool clustered, FrameStats& stats) const;
+};
+
+// What RendererDiagnostics.cpp reaches through (Renderer befriends it).
+struct RendererDiagnosticsAccess {
+    static const Renderer::Impl& impl(const Renderer& r) { return *r.impl_; }
+    static Renderer::Impl& impl(Renderer& r) { return *r.impl_; }
+};
+
+}  // namespace facet::render
