@@ -50,18 +50,30 @@ mat4 reversedZInfinitePerspective(float verticalFov, float aspect, float nearPla
     return p;
 }
 
-GpuLight packLight(LightKind kind, const vec3& position, const vec3& direction, const vec3& color, float intensity,
-                   float range, float innerCone, float outerCone, bool constantLinearQuadratic, const vec3& clq) {
-    GpuLight g;
-    g.positionRange = vec4(position, range);
-    g.directionType = vec4(glm::normalize(direction), float(static_cast<int>(kind)));
-    g.colorIntensity = vec4(glm::min(color * intensity, vec3(1e30f)), 0.0f);  // finite even for absurd inputs
+RenderLight makeLight(const LightParams& p) {
+    RenderLight l;
+    l.kind = p.kind;
+    l.position = p.position;
+    l.range = p.range;
+    l.direction = glm::normalize(p.direction);
+    l.radiance = glm::min(p.color * p.intensity, vec3(1e30f));  // finite even for absurd inputs
     // KHR_lights_punctual's recommended smooth cone: scale/offset so that cos(outer) -> 0 and cos(inner) -> 1.
-    const float cosOuter = std::cos(outerCone);
-    const float cosInner = std::cos(std::min(innerCone, outerCone));
-    const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
-    g.spotFalloff = vec4(scale, -cosOuter * scale, constantLinearQuadratic ? 1.0f : 0.0f, 0.0f);
-    g.attenuation = vec4(clq, 0.0f);
+    const float cosOuter = std::cos(p.outerCone);
+    const float cosInner = std::cos(std::min(p.innerCone, p.outerCone));
+    l.coneScale = 1.0f / std::max(0.001f, cosInner - cosOuter);
+    l.coneOffset = -cosOuter * l.coneScale;
+    l.constantLinearQuadratic = p.constantLinearQuadratic;
+    l.attenuation = p.attenuation;
+    return l;
+}
+
+GpuLight packLight(const RenderLight& l, std::uint32_t shadowSlot) {
+    GpuLight g;
+    g.positionRange = vec4(l.position, l.range);
+    g.directionType = vec4(l.direction, float(static_cast<int>(l.kind)));
+    g.colorIntensity = vec4(l.radiance, float(shadowSlot));
+    g.spotFalloff = vec4(l.coneScale, l.coneOffset, l.constantLinearQuadratic ? 1.0f : 0.0f, 0.0f);
+    g.attenuation = vec4(l.attenuation, 0.0f);
     return g;
 }
 

@@ -220,12 +220,9 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
 }
 
 void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
-    const std::vector<GpuLight>* frameLights = &world.lights;
-    if (shadowed) {
-        shadedLights = world.lights;
-        for (std::size_t i = 0; i < shadedLights.size(); ++i) shadedLights[i].colorIntensity.w = float(shadowSlots[i]);
-        frameLights = &shadedLights;
-    }
+    // The lights' GPU records, with their shadow mask slots.
+    gpuLights.resize(world.lights.size());
+    for (std::size_t i = 0; i < world.lights.size(); ++i) gpuLights[i] = packLight(world.lights[i], shadowed ? shadowSlots[i] : 0u);
     FrameUniforms frame{};
     frame.view = world.camera.view;
     frame.projection = world.camera.projection;
@@ -235,7 +232,7 @@ void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
     frameUniforms.update(0, sizeof frame, &frame);
     const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
     if (lights.size() < lightBytes) lights = gl::Buffer::create(lightBytes * 2, nullptr, true);
-    lights.update(0, frameLights->size() * sizeof(GpuLight), frameLights->data());
+    lights.update(0, gpuLights.size() * sizeof(GpuLight), gpuLights.data());
     gl::bindUniformBuffer(kFrameUniformBinding, frameUniforms);
     gl::bindStorageBuffer(kLightStorageBinding, lights);
     lastExposure = world.camera.exposure;

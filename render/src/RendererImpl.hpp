@@ -46,7 +46,7 @@ struct Renderer::Impl {
     ShadowPass shadows;
     SdfPass sdf;
     std::vector<std::uint32_t> shadowSlots;  // per light of the last frame: 1 + mask slot, 0 unshadowed
-    std::vector<GpuLight> shadedLights;      // the frame's lights with their shadow slots (when any is shadowed)
+    std::vector<GpuLight> gpuLights;         // the frame's lights as uploaded, with their shadow slots
 
     // The steps of Renderer::render.
     core::Expected<void> prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats);

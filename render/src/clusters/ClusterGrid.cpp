@@ -5,18 +5,18 @@
 
 namespace facet::render::clusters {
 namespace {
-float cosOuterOf(const GpuLight& l) { return -l.spotFalloff.y / l.spotFalloff.x; }
-bool isRanged(const GpuLight& l) { return std::uint32_t(l.directionType.w) != 2u && l.positionRange.w > 0.0f; }
+float cosOuterOf(const RenderLight& l) { return l.cosOuterCone(); }
+bool isRanged(const RenderLight& l) { return l.kind != LightKind::Directional && l.range > 0.0f; }
 }  // namespace
 
-LightSets splitLights(const std::vector<GpuLight>& lights) {
+LightSets splitLights(const std::vector<RenderLight>& lights) {
     LightSets s;
     for (std::uint32_t i = 0; i < lights.size(); ++i) (isRanged(lights[i]) ? s.ranged : s.global).push_back(i);
     return s;
 }
 
 Grid makeGrid(int width, int height, const ClusterSettings& settings, const RenderCamera& camera,
-              const std::vector<GpuLight>& lights, const LightSets& sets) {
+              const std::vector<RenderLight>& lights, const LightSets& sets) {
     Grid g;
     g.width = std::max(width, 1);
     g.height = std::max(height, 1);
@@ -35,8 +35,8 @@ Grid makeGrid(int width, int height, const ClusterSettings& settings, const Rend
     g.nearPlane = camera.nearPlane;
     float farthest = 2.0f * g.nearPlane;
     for (std::uint32_t i : sets.ranged) {
-        const vec3 p = vec3(camera.view * vec4(vec3(lights[i].positionRange), 1.0f));
-        farthest = std::max(farthest, -p.z + lights[i].positionRange.w);
+        const vec3 p = vec3(camera.view * vec4(lights[i].position, 1.0f));
+        farthest = std::max(farthest, -p.z + lights[i].range);
     }
     g.farPlane = farthest;
     return g;
@@ -69,15 +69,15 @@ Aabb clusterBounds(const Grid& g, const mat4& projection, std::uint32_t x, std::
     return box;
 }
 
-bool lightMayTouch(const GpuLight& l, const mat4& view, const Aabb& box) {
-    const vec3 c = vec3(view * vec4(vec3(l.positionRange), 1.0f));
-    const float range = l.positionRange.w;
+bool lightMayTouch(const RenderLight& l, const mat4& view, const Aabb& box) {
+    const vec3 c = vec3(view * vec4(l.position, 1.0f));
+    const float range = l.range;
     const vec3 closest = glm::clamp(c, box.min, box.max);
     const vec3 toBox = closest - c;
     if (glm::dot(toBox, toBox) > range * range) return false;
-    if (std::uint32_t(l.directionType.w) != 1u) return true;
+    if (l.kind != LightKind::Spot) return true;
     // Spot: cone against the box's bounding sphere.
-    const vec3 axis = glm::normalize(mat3(view) * vec3(l.directionType));
+    const vec3 axis = glm::normalize(mat3(view) * l.direction);
     const vec3 center = (box.min + box.max) * 0.5f;
     const float radius = glm::length(box.max - center);
     const vec3 v = center - c;
@@ -88,19 +88,19 @@ bool lightMayTouch(const GpuLight& l, const mat4& view, const Aabb& box) {
     return !(closestDistance > radius || along > radius + range || along < -radius);
 }
 
-bool lightReaches(const GpuLight& l, const mat4& view, const vec3& p) {
-    const vec3 c = vec3(view * vec4(vec3(l.positionRange), 1.0f));
+bool lightReaches(const RenderLight& l, const mat4& view, const vec3& p) {
+    const vec3 c = vec3(view * vec4(l.position, 1.0f));
     const vec3 d = p - c;
-    const float range = l.positionRange.w;
+    const float range = l.range;
     if (glm::dot(d, d) >= range * range) return false;  // the range window is exactly zero from `range` on
-    if (std::uint32_t(l.directionType.w) != 1u) return true;
-    const vec3 axis = glm::normalize(mat3(view) * vec3(l.directionType));
+    if (l.kind != LightKind::Spot) return true;
+    const vec3 axis = glm::normalize(mat3(view) * l.direction);
     const float len = glm::length(d);
     return len == 0.0f || glm::dot(d / len, axis) > cosOuterOf(l);
 }
 
 std::vector<std::vector<std::uint32_t>> cullOnCpu(const Grid& g, const RenderCamera& camera,
-                                                  const std::vector<GpuLight>& lights, const LightSets& sets) {
+                                                  const std::vector<RenderLight>& lights, const LightSets& sets) {
     std::vector<std::vector<std::uint32_t>> out(g.count());
     for (std::uint32_t z = 0; z < g.slices; ++z)
         for (std::uint32_t y = 0; y < g.tilesY; ++y)
@@ -120,7 +120,7 @@ vec3 surfacePoint(const mat4& projection, int width, int height, int x, int y, f
 }
 
 std::vector<std::vector<std::uint32_t>> cullSurfacesOnCpu(const Grid& g, int tileSize, const RenderCamera& camera,
-                                                          const std::vector<GpuLight>& lights,
+                                                          const std::vector<RenderLight>& lights,
                                                           const std::vector<std::vector<std::uint32_t>>& lists,
                                                           const std::vector<float>& depth) {
     const int tilesX = (g.width + tileSize - 1) / tileSize, tilesY = (g.height + tileSize - 1) / tileSize;
@@ -151,9 +151,9 @@ std::vector<std::vector<std::uint32_t>> cullSurfacesOnCpu(const Grid& g, int til
                 hi = glm::max(hi, p);
             }
             std::erase_if(candidates, [&](std::uint32_t i) {
-                const vec3 c = vec3(camera.view * vec4(vec3(lights[i].positionRange), 1.0f));
+                const vec3 c = vec3(camera.view * vec4(lights[i].position, 1.0f));
                 const vec3 toBox = glm::clamp(c, lo, hi) - c;
-                return glm::dot(toBox, toBox) >= lights[i].positionRange.w * lights[i].positionRange.w * (1.0f + 1e-4f);
+                return glm::dot(toBox, toBox) >= lights[i].range * lights[i].range * (1.0f + 1e-4f);
             });
             if (candidates.size() > kSurfaceCandidates) {
                 list = {kSurfaceFallback};

@@ -37,11 +37,11 @@ struct LightSets {
     std::vector<std::uint32_t> ranged;  // point and spot lights with a range: culled per cluster
     std::vector<std::uint32_t> global;  // directional and unlimited lights: shaded everywhere
 };
-LightSets splitLights(const std::vector<GpuLight>& lights);
+LightSets splitLights(const std::vector<RenderLight>& lights);
 
 // The grid for a frame; `far` is the largest view distance that a ranged light reaches (at least 2 x near).
 Grid makeGrid(int width, int height, const ClusterSettings& settings, const RenderCamera& camera,
-              const std::vector<GpuLight>& lights, const LightSets& sets);
+              const std::vector<RenderLight>& lights, const LightSets& sets);
 
 // The cluster of window position (x, y) (pixels, origin bottom-left) at view distance `d`: the CPU mirror of
 // clusterOf() in include/clusters.glsl.
@@ -51,14 +51,14 @@ std::uint32_t clusterAt(const Grid& grid, float x, float y, float d);
 Aabb clusterBounds(const Grid& grid, const mat4& projection, std::uint32_t x, std::uint32_t y, std::uint32_t z);
 
 // Whether light `l` (world space) may reach cluster bounds `box` (view space).
-bool lightMayTouch(const GpuLight& l, const mat4& view, const Aabb& box);
+bool lightMayTouch(const RenderLight& l, const mat4& view, const Aabb& box);
 
 // Whether the light reaches view-space point p at all (its range and cone), the exact per-point test.
-bool lightReaches(const GpuLight& l, const mat4& view, const vec3& p);
+bool lightReaches(const RenderLight& l, const mat4& view, const vec3& p);
 
 // CPU culling: per cluster, the ranged light indices in ascending order (uncapped).
 std::vector<std::vector<std::uint32_t>> cullOnCpu(const Grid& grid, const RenderCamera& camera,
-                                                  const std::vector<GpuLight>& lights, const LightSets& sets);
+                                                  const std::vector<RenderLight>& lights, const LightSets& sets);
 
 // View-space surface point of pixel (x, y) (origin bottom-left) from reversed-Z infinite depth `depth` (> 0), as
 // include/clusters.glsl's surfacePoint().
@@ -73,7 +73,7 @@ vec3 surfacePoint(const mat4& projection, int width, int height, int x, int y, f
 inline constexpr std::uint32_t kSurfaceFallback = 0xffffffffu;  // SURFACE_FALLBACK in include/clusters.glsl
 inline constexpr std::size_t kSurfaceCandidates = 256;          // SURFACE_CAPACITY in surface_cull.comp
 std::vector<std::vector<std::uint32_t>> cullSurfacesOnCpu(const Grid& grid, int tileSize, const RenderCamera& camera,
-                                                          const std::vector<GpuLight>& lights,
+                                                          const std::vector<RenderLight>& lights,
                                                           const std::vector<std::vector<std::uint32_t>>& lists,
                                                           const std::vector<float>& depth);
 

@@ -80,9 +80,16 @@ std::size_t extractLights(const ecs::Registry& registry, RenderWorld& world) {
             ++skipped;
             return;
         }
-        world.lights.push_back(packLight(static_cast<LightKind>(static_cast<int>(l.type)), position, forward, l.color,
-                                         l.intensity, l.range, l.innerConeAngle, l.outerConeAngle,
-                                         l.falloff == ecs::LightFalloff::ConstantLinearQuadratic, l.attenuation));
+        world.lights.push_back(makeLight({.kind = static_cast<LightKind>(static_cast<int>(l.type)),
+                                          .position = position,
+                                          .direction = forward,
+                                          .color = l.color,
+                                          .intensity = l.intensity,
+                                          .range = l.range,
+                                          .innerCone = l.innerConeAngle,
+                                          .outerCone = l.outerConeAngle,
+                                          .constantLinearQuadratic = l.falloff == ecs::LightFalloff::ConstantLinearQuadratic,
+                                          .attenuation = l.attenuation}));
         world.lightCastsShadows.push_back(l.castsShadows ? 1 : 0);
     });
     return skipped;
@@ -157,7 +164,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     // Re-base everything on the camera (see RenderWorld::origin).
     world.origin = vec3(cameraWorld[3]);
     for (mat4& m : world.draws.model) m[3] = vec4(vec3(m[3]) - world.origin, 1.0f);
-    for (GpuLight& l : world.lights) l.positionRange = vec4(vec3(l.positionRange) - world.origin, l.positionRange.w);
+    for (RenderLight& l : world.lights) l.position -= world.origin;
     extractSdf(registry, world.origin, world.sdf, settings.warnings);
     cameraWorld[3] = vec4(0.0f, 0.0f, 0.0f, 1.0f);
     world.camera.view = rigidInverse(cameraWorld);

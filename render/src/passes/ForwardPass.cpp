@@ -84,10 +84,8 @@ void ForwardPass::prepare(const RenderWorld& world) {
     std::stable_sort(opaque_.begin(), opaque_.end(), [&](std::size_t a, std::size_t b) { return viewDepth[a] < viewDepth[b]; });
     std::stable_sort(blended_.begin(), blended_.end(), [&](std::size_t a, std::size_t b) { return viewDepth[a] > viewDepth[b]; });
     lightBits_ = 0;
-    for (const GpuLight& l : world.lights) {
-        const auto kind = static_cast<LightKind>(static_cast<std::uint32_t>(l.directionType.w));
-        lightBits_ |= kind == LightKind::Point ? kPointLights : kind == LightKind::Spot ? kSpotLights : kDirectionalLights;
-    }
+    for (const RenderLight& l : world.lights)
+        lightBits_ |= l.kind == LightKind::Point ? kPointLights : l.kind == LightKind::Spot ? kSpotLights : kDirectionalLights;
     skipped_ = 0;
 }
 

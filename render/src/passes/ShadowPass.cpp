@@ -128,7 +128,7 @@ double ShadowPass::chooseLights(const RenderWorld& world, FrameCasters& casters,
     double scissorArea = 0.0;
     for (std::uint32_t l = 0; l < world.lights.size(); ++l) {
         if (l >= world.lightCastsShadows.size() || !world.lightCastsShadows[l]) continue;
-        const GpuLight& light = world.lights[l];
+        const RenderLight& light = world.lights[l];
         if (!shadows::lightReachesView(frustum, light)) {
             ++stats_.skippedLights;
             continue;
@@ -138,7 +138,7 @@ double ShadowPass::chooseLights(const RenderWorld& world, FrameCasters& casters,
         for (std::uint32_t c = 0; c < casters.draws.size(); ++c) {
             if (!casters.meshes[c]) continue;
             if (!shadows::casterInLightRange(casters.bounds[c], light) ||
-                !shadows::volumeMayBeVisible(frustum, casters.bounds[c], h, light.positionRange.w)) {
+                !shadows::volumeMayBeVisible(frustum, casters.bounds[c], h, light.range)) {
                 ++stats_.culledVolumes;
                 continue;
             }
@@ -152,7 +152,7 @@ double ShadowPass::chooseLights(const RenderWorld& world, FrameCasters& casters,
         bool sdfInReach = false;
         for (std::size_t k = 0; k < casters.sdfBounds.size() && !sdfInReach; ++k)
             sdfInReach = casters.sdfUnbounded[k] || (shadows::casterInLightRange(casters.sdfBounds[k], light) &&
-                                                     shadows::volumeMayBeVisible(frustum, casters.sdfBounds[k], h, light.positionRange.w));
+                                                     shadows::volumeMayBeVisible(frustum, casters.sdfBounds[k], h, light.range));
         if ((list.empty() && !sdfInReach) || rect.width <= 0 || rect.height <= 0) {
             ++stats_.skippedLights;  // nothing in view can be shadowed from it: it shades unshadowed
             continue;
@@ -344,7 +344,7 @@ void ShadowPass::traceSdfShadow(const ShadowedLight& s, const gl::Program& progr
     program.set(1, shadows::homogeneousLight(world.lights[s.light]));
     program.set(2, sdf.march);
     program.set(3, sdf.maxDistance);
-    program.set(4, world.lights[s.light].positionRange.w);
+    program.set(4, world.lights[s.light].range);
     gl::bindTexture(kSceneDepthUnit, depth);
     if (sdf.surfaceIds) gl::bindTexture(sdf.idsInGBuffer ? kSdfGBufferIdUnit : kSdfIdUnit, *sdf.surfaceIds);
     if (sdf.surfaceNormals) gl::bindTexture(kSdfNormalUnit, *sdf.surfaceNormals);

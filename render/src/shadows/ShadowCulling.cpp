@@ -6,8 +6,8 @@
 namespace facet::render::shadows {
 namespace {
 
-bool isDirectional(const GpuLight& l) {
-    return static_cast<LightKind>(static_cast<int>(l.directionType.w)) == LightKind::Directional;
+bool isDirectional(const RenderLight& l) {
+    return l.kind == LightKind::Directional;
 }
 float planeDistance(const vec4& plane, const vec3& p) { return glm::dot(vec3(plane), p) + plane.w; }
 
@@ -29,14 +29,14 @@ bool sphereInFrustum(const Frustum& f, const Sphere& s) {
     return true;
 }
 
-bool lightReachesView(const Frustum& f, const GpuLight& light) {
-    if (isDirectional(light) || light.positionRange.w <= 0.0f) return true;
-    return sphereInFrustum(f, {vec3(light.positionRange), light.positionRange.w});
+bool lightReachesView(const Frustum& f, const RenderLight& light) {
+    if (isDirectional(light) || light.range <= 0.0f) return true;
+    return sphereInFrustum(f, {light.position, light.range});
 }
 
-bool casterInLightRange(const Sphere& caster, const GpuLight& light) {
-    if (isDirectional(light) || light.positionRange.w <= 0.0f) return true;
-    return glm::distance(caster.center, vec3(light.positionRange)) <= caster.radius + light.positionRange.w;
+bool casterInLightRange(const Sphere& caster, const RenderLight& light) {
+    if (isDirectional(light) || light.range <= 0.0f) return true;
+    return glm::distance(caster.center, light.position) <= caster.radius + light.range;
 }
 
 bool volumeMayBeVisible(const Frustum& f, const Sphere& s, const vec4& light, float range) {
@@ -87,11 +87,11 @@ bool nearPlaneMayBeShadowed(const RenderCamera& camera, const Sphere& s, const v
     return phi <= std::asin(s.radius / D) + std::asin(std::min(1.0f, rq / dw));
 }
 
-gl::ScissorRect lightScissor(const RenderCamera& camera, const GpuLight& light, int width, int height) {
+gl::ScissorRect lightScissor(const RenderCamera& camera, const RenderLight& light, int width, int height) {
     const gl::ScissorRect full{0, 0, width, height};
-    const float R = light.positionRange.w;
+    const float R = light.range;
     if (isDirectional(light) || R <= 0.0f) return full;
-    const vec3 c = vec3(camera.view * vec4(vec3(light.positionRange), 1.0f));
+    const vec3 c = vec3(camera.view * vec4(light.position, 1.0f));
     if (c.z + R > -camera.nearPlane) return full;  // reaches the near plane or behind the camera
     vec2 lo(1e30f), hi(-1e30f);
     for (int i = 0; i < 8; ++i) {

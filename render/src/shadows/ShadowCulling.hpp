@@ -22,9 +22,9 @@ Frustum viewFrustum(const RenderCamera& camera);
 bool sphereInFrustum(const Frustum& f, const Sphere& s);
 
 // The light's range sphere (unbounded lights: radius 0 means infinite).
-bool lightReachesView(const Frustum& f, const GpuLight& light);
+bool lightReachesView(const Frustum& f, const RenderLight& light);
 // The caster can shadow something the light reaches (its bounds meet the light's range).
-bool casterInLightRange(const Sphere& caster, const GpuLight& light);
+bool casterInLightRange(const Sphere& caster, const RenderLight& light);
 // The caster's shadow volume, clipped to the light's range, may be visible: the region behind the caster
 // sphere from the light (`light` homogeneous) lies in the convex hull of the caster sphere and the cone's
 // cross-section at the range, or runs to infinity along the cone.
@@ -37,6 +37,6 @@ bool nearPlaneMayBeShadowed(const RenderCamera& camera, const Sphere& caster, co
 
 // Pixels the light's range can touch (the projected bounding box of its range sphere); the whole target
 // for unbounded and directional lights, or when the sphere reaches the near plane.
-gl::ScissorRect lightScissor(const RenderCamera& camera, const GpuLight& light, int width, int height);
+gl::ScissorRect lightScissor(const RenderCamera& camera, const RenderLight& light, int width, int height);
 
 }  // namespace facet::render::shadows

@@ -86,10 +86,9 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
     return c;
 }
 
-vec4 homogeneousLight(const GpuLight& light) {
-    if (static_cast<LightKind>(static_cast<int>(light.directionType.w)) == LightKind::Directional)
-        return vec4(-vec3(light.directionType), 0.0f);
-    return vec4(vec3(light.positionRange), 1.0f);
+vec4 homogeneousLight(const RenderLight& light) {
+    if (light.kind == LightKind::Directional) return vec4(-light.direction, 0.0f);
+    return vec4(light.position, 1.0f);
 }
 
 void placeCaster(const CasterMesh& mesh, const mat4& model, bool mirrored, PlacedCaster& out) {
@@ -103,10 +102,10 @@ void placeCaster(const CasterMesh& mesh, const mat4& model, bool mirrored, Place
     out.radius = mesh.radius * scale;
 }
 
-float extrusionDistance(const GpuLight& light, const vec3& center, float radius) {
-    const float range = light.positionRange.w;
-    if (static_cast<LightKind>(static_cast<int>(light.directionType.w)) == LightKind::Directional || range <= 0.0f) return 0.0f;
-    const float d = glm::distance(center, vec3(light.positionRange));
+float extrusionDistance(const RenderLight& light, const vec3& center, float radius) {
+    const float range = light.range;
+    if (light.kind == LightKind::Directional || range <= 0.0f) return 0.0f;
+    const float d = glm::distance(center, light.position);
     if (d <= radius * 1.001f) return 0.0f;
     const float D = std::max(range * d / std::sqrt(d * d - radius * radius), d + radius) * 1.01f;
     return std::isfinite(D) ? D : 0.0f;

@@ -49,7 +49,7 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
 
 // A light as a homogeneous point: (position, 1) for point and spot lights, (-direction of travel, 0) for
 // directional ones (the point at infinity the light comes from). Render space.
-vec4 homogeneousLight(const GpuLight& light);
+vec4 homogeneousLight(const RenderLight& light);
 
 // Per caster and frame: its vertices in render space, shared by every light that it shadows.
 struct PlacedCaster {
@@ -83,6 +83,6 @@ VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, s
 // beyond the range (1% margin), and D >= d + r keeps every vertex extruding away from the light. 0 (extrude to
 // infinity) for unlimited and directional lights and lights inside the bounds. Truncating saves the stencil
 // fill of volumes running off to the horizon, where the light contributes nothing.
-float extrusionDistance(const GpuLight& light, const vec3& center, float radius);
+float extrusionDistance(const RenderLight& light, const vec3& center, float radius);
 
 }  // namespace facet::render::shadows

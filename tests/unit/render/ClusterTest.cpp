@@ -45,7 +45,9 @@ TEST_F(ClusterTest, GpuListsMatchTheCpuCullingAndAreConservative) {
     frame.viewProjection = world.camera.projection * world.camera.view;
     frame.counts = glm::uvec4(std::uint32_t(world.lights.size()), 0, 0, 0);
     auto frameBuffer = render::gl::Buffer::create(sizeof frame, &frame, false);
-    auto lights = render::gl::Buffer::create(world.lights.size() * sizeof(render::GpuLight), world.lights.data(), false);
+    std::vector<render::GpuLight> packed;
+    for (const render::RenderLight& l : world.lights) packed.push_back(render::packLight(l));
+    auto lights = render::gl::Buffer::create(packed.size() * sizeof(render::GpuLight), packed.data(), false);
     render::gl::bindUniformBuffer(render::kFrameUniformBinding, frameBuffer);
     render::gl::bindStorageBuffer(render::kLightStorageBinding, lights);
 

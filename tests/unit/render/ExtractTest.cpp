@@ -68,13 +68,19 @@ TEST(ExtractTest, PicksLowestIndexCameraAndPacksLightsAndDraws) {
     EXPECT_NEAR(w.camera.ev100, std::log2(25600.0f), 1e-4f);
     ASSERT_EQ(w.lights.size(), 1u);
     const auto& g = w.lights[0];
-    EXPECT_EQ(g.directionType.w, 1.0f);
-    EXPECT_NEAR(glm::length(vec3(g.directionType) - vec3(0, -1, 0)), 0.0f, 1e-6f);
-    EXPECT_EQ(vec3(g.positionRange), vec3(0, 5, 0) - vec3(1, 2, 3));
-    EXPECT_EQ(vec3(g.colorIntensity), vec3(100, 50, 25));
+    EXPECT_EQ(g.kind, render::LightKind::Spot);
+    EXPECT_NEAR(glm::length(g.direction - vec3(0, -1, 0)), 0.0f, 1e-6f);
+    EXPECT_EQ(g.position, vec3(0, 5, 0) - vec3(1, 2, 3));
+    EXPECT_EQ(g.radiance, vec3(100, 50, 25));
     // Cone: cos(outer) maps to 0, cos(inner) maps to 1.
-    EXPECT_NEAR(std::cos(0.4f) * g.spotFalloff.x + g.spotFalloff.y, 0.0f, 1e-5f);
-    EXPECT_NEAR(std::cos(0.2f) * g.spotFalloff.x + g.spotFalloff.y, 1.0f, 1e-4f);
+    EXPECT_NEAR(std::cos(0.4f) * g.coneScale + g.coneOffset, 0.0f, 1e-5f);
+    EXPECT_NEAR(std::cos(0.2f) * g.coneScale + g.coneOffset, 1.0f, 1e-4f);
+    // Packed for the GPU only at upload: the kind as the shader's float code, the slot in colorIntensity.w.
+    const render::GpuLight packed = render::packLight(g, 3);
+    EXPECT_EQ(packed.directionType.w, 1.0f);
+    EXPECT_EQ(vec3(packed.positionRange), g.position);
+    EXPECT_EQ(packed.colorIntensity, vec4(100, 50, 25, 3));
+    EXPECT_EQ(packed.spotFalloff.x, g.coneScale);
     ASSERT_EQ(w.draws.size(), 1u) << "the entity with an infinite transform is skipped";
     const auto w2 = render::extractRenderWorld(r, {.aspect = 1.0f, .ev100Override = 3.0f});
     EXPECT_EQ(w2.camera.ev100, 3.0f);

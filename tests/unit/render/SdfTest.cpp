@@ -356,7 +356,7 @@ TEST_F(SdfGpuTest, HardSdfShadowsMatchAnalyticOcclusionOnEveryPath) {
         render::ExtractSettings extract;
         extract.aspect = float(w) / float(h);
         const render::RenderWorld world = render::extractRenderWorld(r, extract);
-        const glm::dvec3 L(vec3(world.lights[0].positionRange));
+        const glm::dvec3 L(world.lights[0].position);
         const glm::dvec3 sphereCentre(sphereAt - world.origin);
         const glm::dvec3 boxLo(boxAt - boxHalf * boxScale - world.origin), boxHi(boxAt + boxHalf * boxScale - world.origin);
         const float groundY = -world.origin.y;

@@ -119,8 +119,8 @@ TEST(ShadowVolumes, TruncatedVolumesAreClosedAndWoundOutwardInEachBatch) {
     cases.push_back({"box missing a face", boxMissingTop()});
     const mat4 models[] = {glm::translate(mat4(1.0f), vec3(0.0f, 0.0f, -5.0f)),
                            glm::translate(mat4(1.0f), vec3(0.5f, 0.0f, -4.0f)) * glm::scale(mat4(1.0f), vec3(-1.0f, 0.7f, 1.3f))};
-    render::GpuLight light = render::packLight(render::LightKind::Point, vec3(0.0f), vec3(0, 0, -1), vec3(1.0f), 10.0f, 10.0f,
-                                               0.0f, 0.5f, false, vec3(1.0f));
+    const render::RenderLight light = render::makeLight(
+        {.kind = render::LightKind::Point, .intensity = 10.0f, .range = 10.0f, .outerCone = 0.5f, .attenuation = vec3(1.0f)});
     for (VolumeCase& c : cases) {
         const content::MeshTopology topology = content::computeTopology(c.mesh);
         const render::shadows::CasterMesh caster = render::shadows::buildCasterMesh(c.mesh, topology);
@@ -319,8 +319,8 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
         const std::vector<std::uint32_t> mask = render::diagnostics::readShadowMask(**renderer, int(slot / 32));
         EXPECT_EQ(mask.size(), std::size_t(kWidth) * kHeight);
         if (mask.size() != std::size_t(kWidth) * kHeight) return out;
-        const render::GpuLight& light = world.lights[l];
-        const bool directional = light.directionType.w == 2.0f;
+        const render::RenderLight& light = world.lights[l];
+        const bool directional = light.kind == render::LightKind::Directional;
         std::vector<int> reference(mask.size(), -1);  // -1 no geometry, 0 lit, 1 shadowed
         for (int y = 0; y < kHeight; ++y)
             for (int x = 0; x < kWidth; ++x) {
@@ -330,10 +330,10 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
                 const float ndcX = (float(x) + 0.5f) / kWidth * 2.0f - 1.0f, ndcY = 1.0f - (float(y) + 0.5f) / kHeight * 2.0f;
                 const vec3 view(ndcX * distance / world.camera.projection[0][0], ndcY * distance / world.camera.projection[1][1], -distance);
                 const vec3 P = vec3(toRender * vec4(view, 1.0f));
-                const vec3 toLight = directional ? -vec3(light.directionType) * 1e4f : vec3(light.positionRange) - P;
+                const vec3 toLight = directional ? -light.direction * 1e4f : light.position - P;
                 const float length = glm::length(toLight);
                 // Beyond its range a light adds nothing, and volumes are truncated there: not compared.
-                if (!directional && light.positionRange.w > 0.0f && length >= light.positionRange.w) continue;
+                if (!directional && light.range > 0.0f && length >= light.range) continue;
                 const vec3 dir = toLight / length;
                 const float eps = 2e-3f * std::max(1.0f, distance * 0.1f);
                 bool hit = false;

@@ -22,6 +22,39 @@ struct RenderCamera {
 };
 
 // Packed exactly as the GLSL GpuLight in render/shaders/include/frame.glsl (std430, 80 bytes).
+// A light of the render world, in render space, as the renderer's CPU side reads it; the GPU sees it only as
+// GpuLight, packed at upload (packLight).
+enum class LightKind : std::uint8_t { Point = 0, Spot = 1, Directional = 2 };
+struct RenderLight {
+    LightKind kind = LightKind::Point;
+    vec3 position{0.0f};                // points and spots
+    float range = 0.0f;                 // 0: unlimited
+    vec3 direction{0.0f, 0.0f, -1.0f};  // unit direction of travel (spots and directional lights)
+    vec3 radiance{0.0f};                // colour * intensity (cd or lux), finite
+    // Spots: KHR_lights_punctual's smooth cone, cos(angle) * coneScale + coneOffset (0 at the outer angle, 1 at
+    // the inner one).
+    float coneScale = 1.0f;
+    float coneOffset = 0.0f;
+    bool constantLinearQuadratic = false;  // 1 / (c + l d + q d^2) falloff instead of inverse square
+    vec3 attenuation{0.0f};                // c, l, q
+    float cosOuterCone() const { return -coneOffset / coneScale; }
+};
+
+// A Light component's terms, for makeLight (directions and cone angles as the component documents them).
+struct LightParams {
+    LightKind kind = LightKind::Point;
+    vec3 position{0.0f};
+    vec3 direction{0.0f, 0.0f, -1.0f};
+    vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;
+    float innerCone = 0.0f, outerCone = 0.785398f;
+    bool constantLinearQuadratic = false;
+    vec3 attenuation{0.0f};
+};
+RenderLight makeLight(const LightParams& params);
+
+// The GPU record of a light (std430; include/frame.glsl).
 struct GpuLight {
     vec4 positionRange{0.0f};   // xyz world position, w range (0: unlimited)
     vec4 directionType{0.0f};   // xyz unit direction of travel, w type (0 point, 1 spot, 2 directional)
@@ -122,7 +155,7 @@ struct RenderWorld {
     vec3 origin{0.0f};  // world position of render space's origin (the camera)
     RenderCamera camera;
     std::optional<RenderEnvironment> environment;
-    std::vector<GpuLight> lights;
+    std::vector<RenderLight> lights;
     // Per light (same order): whether it casts stencil shadows. The renderer writes each shadowed light's slot
     // in the frame's shadow mask into its GPU copy (GpuLight::colorIntensity.w), never into this world.
     std::vector<std::uint8_t> lightCastsShadows;
@@ -142,9 +175,7 @@ float exposureFromEv100(float ev100);
 // Reversed-Z perspective with an infinite far plane: depth = near / -z_view (1 at the near plane, 0 at infinity).
 mat4 reversedZInfinitePerspective(float verticalFov, float aspect, float nearPlane);
 
-// Fills a GpuLight; directions and cone angles as the Light component documents.
-enum class LightKind : std::uint8_t { Point = 0, Spot = 1, Directional = 2 };
-GpuLight packLight(LightKind kind, const vec3& position, const vec3& direction, const vec3& color, float intensity,
-                   float range, float innerCone, float outerCone, bool constantLinearQuadratic, const vec3& clq);
+// The GPU record of `light`; `shadowSlot` is 1 + its shadow mask slot, or 0 when it is unshadowed.
+GpuLight packLight(const RenderLight& light, std::uint32_t shadowSlot = 0);
 
 }  // namespace facet::render
