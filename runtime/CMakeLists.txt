@@ -4,6 +4,13 @@ if(FACET_GL_DEBUG)
   target_compile_definitions(facet_runtime PUBLIC FACET_GL_DEBUG=1)
 endif()
 
+# Generated benchmark scenes: the bench commands and the tests link them; the runtime library does not hold them.
+add_library(facet_bench STATIC bench/src/BenchScenes.cpp)
+add_library(facet::bench ALIAS facet_bench)
+target_include_directories(facet_bench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/bench/include")
+target_link_libraries(facet_bench PUBLIC facet::runtime)
+facet_warnings(facet_bench)
+
 add_executable(facet cli/main.cpp cli/Options.cpp cli/BenchLights.cpp cli/BenchIbl.cpp cli/BenchShadows.cpp cli/BenchSdf.cpp)
-target_link_libraries(facet PRIVATE facet::runtime)
+target_link_libraries(facet PRIVATE facet::runtime facet::bench)
 facet_warnings(facet)

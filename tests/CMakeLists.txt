@@ -16,7 +16,7 @@ add_library(facet_test_support STATIC support/GlTestContext.cpp support/GoldenSp
             support/TempDir.cpp)
 target_include_directories(facet_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 target_compile_definitions(facet_test_support PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(facet_test_support PUBLIC facet::runtime GTest::gtest OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+target_link_libraries(facet_test_support PUBLIC facet::runtime facet::bench GTest::gtest OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 facet_warnings(facet_test_support)
 
 # facet_test(<name> SOURCES ... [LABELS ...] [OWN_MAIN]): OWN_MAIN when a source defines main() itself.

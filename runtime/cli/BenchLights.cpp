@@ -4,7 +4,7 @@
 
 #include <facet/render/RendererDiagnostics.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
-#include <facet/runtime/BenchScenes.hpp>
+#include <facet/bench/BenchScenes.hpp>
 #include <facet/runtime/GlContext.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
@@ -18,7 +18,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: facet bench lights [--size WxH] [--lights N,N,...] [--frames N] [--paths P,P,...] [--tiles T,T,...]\n"
     "                          [--slices S,S,...] [--surface-tiles T,T,...]\n"
-    "Renders runtime::buildLightField (40 boxes on a 40 m ground, N point and spot lights whose range shrinks as\n"
+    "Renders bench::buildLightField (40 boxes on a 40 m ground, N point and spot lights whose range shrinks as\n"
     "sqrt(1024 / N)) on each path (forward, forward_plus, deferred) and prints the GPU time per frame (mean of\n"
     "frames 2..N, GL timer queries), the light-culling share, and light evaluations per covered pixel against the\n"
     "exact count (lights whose range and cone contain the pixel's surface point).\n"
@@ -119,7 +119,7 @@ int runBenchLights(const std::vector<std::string>& args) {
         for (const Config& config : configs) {
             const render::RenderPath path = config.path;
             runtime::Engine engine;
-            runtime::buildLightField(engine, count, 1);
+            bench::buildLightField(engine, count, 1);
             render::RendererSettings settings;
             settings.width = width;
             settings.height = height;

@@ -1,7 +1,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include <facet/runtime/BenchScenes.hpp>
+#include <facet/bench/BenchScenes.hpp>
 #include <facet/runtime/GlContext.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
@@ -14,7 +14,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: facet bench shadows [--size WxH] [--lights N] [--grid N] [--segments N] [--frames N]\n"
-    "Renders runtime::buildShadowField (a grid x grid field of UV spheres with `segments` x segments/2 quads each,\n"
+    "Renders bench::buildShadowField (a grid x grid field of UV spheres with `segments` x segments/2 quads each,\n"
     "under N shadow-casting point and spot lights) and prints, as means of frames 2..N:\n"
     "  - CPU shadow volume extraction (culling, placement, silhouettes, caps) per frame, on one thread and on the\n"
     "    job system, and per million caster triangles per light;\n"
@@ -36,7 +36,7 @@ struct Mode {
 Run runOnce(int width, int height, int lights, int grid, int segments, int frames, const Mode& mode) {
     Run run;
     runtime::Engine engine;
-    runtime::buildShadowField(engine, lights, grid, segments);
+    bench::buildShadowField(engine, lights, grid, segments);
     render::RendererSettings settings;
     settings.width = width;
     settings.height = height;
@@ -111,7 +111,7 @@ int runBenchShadows(const std::vector<std::string>& args) {
     if (!context) return 1;
     const auto info = render::gl::queryContextInfo();
     runtime::Engine probe;
-    const std::size_t triangles = runtime::buildShadowField(probe, lights, grid, segments);
+    const std::size_t triangles = bench::buildShadowField(probe, lights, grid, segments);
     std::printf("facet bench shadows: %dx%d, %zu caster triangles (%d spheres), %d lights, %d frames, GL renderer %s\n", width,
                 height, triangles, grid * grid, lights, frames, info.renderer.c_str());
 

@@ -8,7 +8,7 @@
 #include <facet/render/RendererDiagnostics.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
-#include <facet/runtime/BenchScenes.hpp>
+#include <facet/bench/BenchScenes.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "FrameUniforms.hpp"
@@ -23,7 +23,7 @@ namespace cl = render::clusters;
 namespace {
 class ClusterTest : public test::GlTest {};
 
-using runtime::buildLightField;
+using bench::buildLightField;
 
 render::RenderWorld extractField(runtime::Engine& engine, float aspect) {
     engine.update(0.0);

@@ -1,19 +1,20 @@
 #pragma once
-// Generated scenes for benchmarks and tests.
+// Generated scenes for benchmarks and tests (the facet_bench target: the `facet bench` commands and Facet's tests
+// link it; the runtime library a game links does not contain it).
 #include <cstdint>
 
 #include <facet/runtime/Engine.hpp>
 
-namespace facet::runtime {
+namespace facet::bench {
 
 // A 28 m field of 40 boxes on a ground plane under `lights` small point and spot lights (every third a spot),
 // seen from above and ahead. Ranges shrink as sqrt(1024 / lights) so that any point is reached by about the
 // same number of lights at every count (the "many small lights" case clustered shading is for).
-void buildLightField(Engine& engine, int lights, std::uint32_t seed);
+void buildLightField(runtime::Engine& engine, int lights, std::uint32_t seed);
 
 // Stencil shadow load: a `grid` x `grid` field of UV spheres (`segments` x segments/2 each, one shared mesh) on a
 // ground that casts nothing, under `lights` shadow-casting lights (points with an 8 m range, every fourth a
 // spot) above it, seen from above and ahead. Returns the caster triangle count.
-std::size_t buildShadowField(Engine& engine, int lights, int grid, int segments);
+std::size_t buildShadowField(runtime::Engine& engine, int lights, int grid, int segments);
 
-}  // namespace facet::runtime
+}  // namespace facet::bench

@@ -3,9 +3,11 @@
 
 #include <facet/content/ProceduralMesh.hpp>
 #include <facet/ecs/Components.hpp>
-#include <facet/runtime/BenchScenes.hpp>
+#include <facet/bench/BenchScenes.hpp>
 
-namespace facet::runtime {
+namespace facet::bench {
+
+using runtime::Engine;
 
 void buildLightField(Engine& engine, int lights, std::uint32_t seed) {
     auto& r = engine.registry();
@@ -69,4 +71,4 @@ std::size_t buildShadowField(Engine& engine, int lights, int grid, int segments)
     return trianglesPerSphere * std::size_t(grid) * std::size_t(grid);
 }
 
-}  // namespace facet::runtime
+}  // namespace facet::bench
