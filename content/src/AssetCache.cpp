@@ -9,7 +9,6 @@
 #include <facet/core/File.hpp>
 
 #include <atomic>
-#include <cctype>
 #include <sstream>
 
 #include "MeshFileCheck.hpp"
@@ -34,8 +33,7 @@ core::Expected<MeshData> readMeshFile(const std::filesystem::path& path, const s
     // the same bytes from memory.
     auto bytes = core::readFile(path, kMaxMeshFileBytes);
     if (!bytes) return std::unexpected(core::Error{path.string(), field, bytes.error().message});
-    std::string extension = path.extension().string();
-    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string extension = core::lowerExtension(path);
     if (auto ok = checkMeshFile(*bytes, extension, path.string()); !ok)
         return std::unexpected(core::Error{path.string(), field + ": " + ok.error().field, ok.error().message});
     using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;

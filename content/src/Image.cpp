@@ -79,15 +79,17 @@ constexpr std::uint64_t kMaxTexelsPerFileByte = 4096;
 // is left to OpenImageIO, which reports it.
 core::Expected<void> checkExrHeader(const std::filesystem::path& path, std::uintmax_t fileBytes) {
     std::ifstream in(path, std::ios::binary);
-    std::string head(std::size_t(1) << 16, '\0');
+    std::string head(8, '\0');
     in.read(head.data(), std::streamsize(head.size()));
-    head.resize(std::size_t(in.gcount()));
     auto u32 = [&](std::size_t at) {
         std::uint32_t v = 0;
         std::memcpy(&v, head.data() + at, 4);
         return v;
     };
-    if (head.size() < 8 || u32(0) != 20000630u) return {};  // not OpenEXR (the magic number 76 2f 31 01)
+    if (in.gcount() < 8 || u32(0) != 20000630u) return {};  // not OpenEXR (the magic number 76 2f 31 01)
+    head.resize(std::size_t(1) << 16);  // the headers: the first 64 KiB
+    in.read(head.data() + 8, std::streamsize(head.size() - 8));
+    head.resize(8 + std::size_t(in.gcount()));
     const bool multipart = (u32(4) >> 12) & 1u;
     std::size_t at = 8;
     for (int part = 0; part < 64; ++part) {
@@ -129,7 +131,9 @@ core::Expected<void> checkExrHeader(const std::filesystem::path& path, std::uint
 core::Expected<std::unique_ptr<OIIO::ImageInput>> openImage(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return core::fail(path.string(), "", "image file not found");
-    if (auto exr = checkExrHeader(path, std::filesystem::file_size(path, ec)); !exr) return std::unexpected(exr.error());
+    const std::uintmax_t fileBytes = std::filesystem::file_size(path, ec);
+    if (ec) return core::fail(path.string(), "", "cannot read image: " + ec.message());
+    if (auto exr = checkExrHeader(path, fileBytes); !exr) return std::unexpected(exr.error());
     // Keep straight alpha as stored: by default OIIO premultiplies colour by alpha on read, which would darken
     // every partly transparent texel of a glTF texture (glTF 2.0 spec: colour is not premultiplied).
     OIIO::ImageSpec config;
@@ -143,9 +147,8 @@ core::Expected<std::unique_ptr<OIIO::ImageInput>> openImage(const std::filesyste
     // A header may claim any size: more texels per byte of file than any of these codecs reaches (deflate stops
     // near 1032:1 on bytes, flat JPEG blocks and RGBE runs well below 4096 texels per byte) means a truncated or
     // forged file, refused before gigabytes are allocated for it (found by fuzzing: a 4 KiB EXR claiming 1.7 GiB).
-    const std::uintmax_t fileBytes = std::filesystem::file_size(path, ec);
     const std::uint64_t texels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
-    if (!ec && texels > std::uint64_t(fileBytes) * kMaxTexelsPerFileByte)
+    if (texels > std::uint64_t(fileBytes) * kMaxTexelsPerFileByte)
         return core::fail(path.string(), "size", "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                                                      " in a file of " + std::to_string(fileBytes) + " bytes: more than " +
                                                      std::to_string(kMaxTexelsPerFileByte) + " texels per byte, which no image codec reaches");

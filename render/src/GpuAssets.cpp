@@ -22,13 +22,13 @@ void GpuAssets::follow(const content::AssetCache& assets) {
 
 const GpuMesh* GpuAssets::mesh(MeshHandle handle, const content::AssetCache& assets) {
     follow(assets);
-    if (auto it = meshes_.find(key(handle)); it != meshes_.end()) return &it->second;
-    if (failedMeshes_.count(key(handle))) return nullptr;
+    if (auto it = meshes_.find(handle.key()); it != meshes_.end()) return &it->second;
+    if (failedMeshes_.count(handle.key())) return nullptr;
     const content::MeshAsset* asset = assets.mesh(handle);
     auto valid = asset ? content::validateMesh(asset->data, "mesh") : core::Expected<void>{};
     if (!asset || !valid) {
         core::logWarning(asset ? "mesh not drawable: " + valid.error().toString() : "draw references a stale mesh handle");
-        failedMeshes_[key(handle)] = true;
+        failedMeshes_[handle.key()] = true;
         return nullptr;
     }
     const content::MeshData& m = asset->data;
@@ -49,18 +49,18 @@ const GpuMesh* GpuAssets::mesh(MeshHandle handle, const content::AssetCache& ass
     g.vertexArray = gl::VertexArray::create(g.vertices, 56, attributes, &g.indices);
     g.indexCount = static_cast<std::uint32_t>(m.indices.size());
     bytes_ += g.vertices.size() + g.indices.size();
-    return &meshes_.emplace(key(handle), std::move(g)).first->second;
+    return &meshes_.emplace(handle.key(), std::move(g)).first->second;
 }
 
 const gl::Texture2D* GpuAssets::texture(TextureHandle handle, const content::AssetCache& assets) {
     if (handle.isNull()) return nullptr;
     follow(assets);
-    if (auto it = textures_.find(key(handle)); it != textures_.end()) return &it->second;
-    if (failedTextures_.count(key(handle))) return nullptr;
+    if (auto it = textures_.find(handle.key()); it != textures_.end()) return &it->second;
+    if (failedTextures_.count(handle.key())) return nullptr;
     const content::TextureAsset* asset = assets.texture(handle);
     if (!asset || asset->image.width <= 0 || asset->image.height <= 0) {
         core::logWarning("material references a stale or empty texture");
-        failedTextures_[key(handle)] = true;
+        failedTextures_[handle.key()] = true;
         return nullptr;
     }
     const int w = asset->image.width, h = asset->image.height;
@@ -106,7 +106,7 @@ const gl::Texture2D* GpuAssets::texture(TextureHandle handle, const content::Ass
     if (!(s == content::TextureSampler{}))
         t.setSampling(wrap(s.wrapS), wrap(s.wrapT), s.magLinear, s.minLinear, s.mipmaps, s.mipLinear);
     bytes_ += texels * bytesPerTexel * 4 / 3;
-    return &textures_.emplace(key(handle), std::move(t)).first->second;
+    return &textures_.emplace(handle.key(), std::move(t)).first->second;
 }
 
 }  // namespace facet::render

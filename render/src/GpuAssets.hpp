@@ -30,10 +30,6 @@ public:
 private:
     // Releases everything when `assets` is not the cache the copies came from.
     void follow(const content::AssetCache& assets);
-    template <class Tag>
-    static std::uint64_t key(const core::Handle<Tag>& h) {
-        return std::uint64_t(h.index) << 32 | h.generation;
-    }
 
     std::uint64_t cacheId_ = 0;
     std::unordered_map<std::uint64_t, GpuMesh> meshes_;

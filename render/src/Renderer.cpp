@@ -305,23 +305,14 @@ void Renderer::Impl::recordMemory(bool clustered, FrameStats& stats) const {
 
 std::vector<float> Renderer::readDepth() const {
     const RenderTargets& t = impl_->targets;
-    const std::vector<float> bottomUp = t.depth.readDepth();
-    std::vector<float> out(bottomUp.size());
-    for (int y = 0; y < t.height; ++y)
-        std::copy_n(&bottomUp[std::size_t(t.height - 1 - y) * std::size_t(t.width)], t.width, &out[std::size_t(y) * std::size_t(t.width)]);
-    return out;
+    return topRowFirst(t.depth.readDepth(), t.height);
 }
-
 
 content::ImageRgba8 Renderer::readColor() const {
     const RenderTargets& t = impl_->targets;
-    content::ImageRgba8 image{t.width, t.height, std::vector<std::uint8_t>(std::size_t(t.width) * t.height * 4)};
-    std::vector<std::uint8_t> bottomUp(image.pixels.size());
+    std::vector<std::uint8_t> bottomUp(std::size_t(t.width) * std::size_t(t.height) * 4);
     t.displayFramebuffer.readRgba8(0, t.width, t.height, bottomUp.data());
-    const std::size_t row = std::size_t(t.width) * 4;
-    for (int y = 0; y < t.height; ++y)
-        std::copy_n(&bottomUp[std::size_t(t.height - 1 - y) * row], row, &image.pixels[std::size_t(y) * row]);
-    return image;
+    return content::ImageRgba8{t.width, t.height, topRowFirst(bottomUp, t.height)};
 }
 
 content::ImageRgbaF Renderer::readHdr() const {

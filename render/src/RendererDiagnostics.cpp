@@ -52,12 +52,7 @@ LightEvaluationStats measureLightEvaluations(const Renderer& renderer, const Ren
 std::vector<std::uint32_t> readShadowMask(const Renderer& renderer, int layer) {
     const auto& s = RendererDiagnosticsAccess::impl(renderer);
     if (!s.settings.shadows || !s.shadows.active() || layer < 0 || layer >= s.shadows.mask().layers()) return {};
-    const std::vector<std::uint32_t> bottomUp = s.shadows.mask().readUint(layer);
-    const int w = s.shadows.mask().width(), h = s.shadows.mask().height();
-    std::vector<std::uint32_t> out(bottomUp.size());
-    for (int y = 0; y < h; ++y)
-        std::copy_n(&bottomUp[std::size_t(h - 1 - y) * std::size_t(w)], w, &out[std::size_t(y) * std::size_t(w)]);
-    return out;
+    return topRowFirst(s.shadows.mask().readUint(layer), s.shadows.mask().height());
 }
 
 std::vector<std::vector<std::uint32_t>> readSurfaceLightLists(const Renderer& renderer) {
@@ -70,11 +65,7 @@ std::vector<float> readSdfShadowVisibility(const Renderer& renderer, int slot) {
     const auto& s = RendererDiagnosticsAccess::impl(renderer);
     const gl::Texture2D& v = s.shadows.sdfVisibility();
     if (!v || slot < 0 || slot >= v.layers()) return {};
-    const std::vector<float> bottomUp = v.readRed(slot);
-    std::vector<float> out(bottomUp.size());
-    for (int y = 0; y < v.height(); ++y)
-        std::copy_n(&bottomUp[std::size_t(v.height() - 1 - y) * std::size_t(v.width())], v.width(), &out[std::size_t(y) * std::size_t(v.width())]);
-    return out;
+    return topRowFirst(v.readRed(slot), v.height());
 }
 
 const std::vector<std::uint32_t>& shadowSlots(const Renderer& renderer) { return RendererDiagnosticsAccess::impl(renderer).shadowSlots; }

@@ -1,6 +1,7 @@
 #pragma once
 // The Renderer's state, shared by Renderer.cpp (the frame) and RendererDiagnostics.cpp (read-backs for tests and
 // benchmarks).
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -58,6 +59,15 @@ struct Renderer::Impl {
     void recordClusters(FrameStats& stats);
     void recordMemory(bool clustered, FrameStats& stats) const;
 };
+
+// GL reads images bottom row first; Facet's read-backs give the top row first.
+template <class T>
+std::vector<T> topRowFirst(const std::vector<T>& bottomUp, int height) {
+    std::vector<T> out(bottomUp.size());
+    const std::size_t row = bottomUp.size() / std::size_t(std::max(height, 1));
+    for (int y = 0; y < height; ++y) std::copy_n(&bottomUp[std::size_t(height - 1 - y) * row], row, &out[std::size_t(y) * row]);
+    return out;
+}
 
 // What RendererDiagnostics.cpp reaches through (Renderer befriends it).
 struct RendererDiagnosticsAccess {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include <facet/content/Image.hpp>
+#include <facet/core/File.hpp>
 
 #include "Options.hpp"
 
@@ -34,12 +35,6 @@ bool isImageExtension(const std::string& ext, bool& hdr) {
 }
 
 }  // namespace
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
 
 core::Expected<std::pair<int, int>> parseSize(const std::string& text) {
     const auto x = text.find('x');
@@ -136,7 +131,7 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
     }
     if (o.help) return o;
     if (o.output.empty()) return core::fail("", "--output", "missing: facet render [SCENE] -o OUT.png");
-    const std::string ext = lowerExtension(o.output);
+    const std::string ext = core::lowerExtension(o.output);
     if (!isImageExtension(ext, o.hdrOutput))
         return core::fail("", "--output", "unsupported extension '" + ext + "' (use .png, .jpg, .tga, .exr or .hdr)");
     const auto dir = std::filesystem::path(o.output).parent_path();

@@ -40,9 +40,6 @@ struct InfoOptions {
 core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>& args);
 core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& args);
 
-// A path's extension in lower case ("scene.GLB" -> ".glb"): the one place the CLI decides a format by extension.
-std::string lowerExtension(const std::string& path);
-
 // "WxH" with each side in [1, 16384].
 core::Expected<std::pair<int, int>> parseSize(const std::string& text);
 // Value parsers of the bench commands' options: each prints the error naming `option` and returns false when

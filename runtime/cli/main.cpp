@@ -13,6 +13,7 @@
 #include <facet/content/GltfImporter.hpp>
 #include <facet/content/SceneFormat.hpp>
 #include <facet/ecs/Components.hpp>
+#include <facet/core/File.hpp>
 #include <facet/core/Log.hpp>
 #include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/Engine.hpp>
@@ -344,12 +345,12 @@ int runConvert(const std::vector<std::string>& args) {
             return 2;
         }
     }
-    const std::string ext = cli::lowerExtension(output);
+    const std::string ext = core::lowerExtension(output);
     if (scene.empty() || output.empty() || (ext != ".glb" && ext != ".gltf" && ext != ".json")) {
         std::fprintf(stderr, "facet: error: --output: expected facet convert SCENE -o OUT.glb|.gltf|.json\n");
         return 2;
     }
-    const bool modelIn = cli::lowerExtension(scene) == ".glb" || cli::lowerExtension(scene) == ".gltf";
+    const bool modelIn = core::lowerExtension(scene) == ".glb" || core::lowerExtension(scene) == ".gltf";
     if (modelIn && ext == ".json") {
         // A model becomes a one-entity scene that references it (SceneInstance), so no mesh data is copied. The
         // reference is relative to the scene's directory, its content root; one that leaves it takes

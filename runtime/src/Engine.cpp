@@ -1,11 +1,11 @@
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 
 #include <facet/content/BuiltinScenes.hpp>
 #include <facet/content/GltfImporter.hpp>
+#include <facet/core/File.hpp>
 #include <facet/core/Log.hpp>
 #include <facet/content/SceneFormat.hpp>
 #include <facet/ecs/Components.hpp>
@@ -107,8 +107,7 @@ void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
 }
 
 bool isModelFile(std::string_view path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = core::lowerExtension(std::filesystem::path(path));
     return ext == ".gltf" || ext == ".glb";  // any case: "Model.Glb" is a model too
 }
 

@@ -1,5 +1,6 @@
 // KHR_debug routing: driver messages go to the Facet log; errors and warnings are also counted so that tests
-// (and the CLI in GL-debug builds) fail on any GL error, and the live GL objects so that soak tests can watch them. Context set-up that every Facet context needs lives here too.
+// (and the CLI in GL-debug builds) fail on any GL error, and the live GL objects so that soak tests can watch
+// them. Context set-up that every Facet context needs lives here too.
 #include <epoxy/gl.h>
 
 #include <atomic>

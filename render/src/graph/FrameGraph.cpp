@@ -110,7 +110,7 @@ bool FrameGraph::check(std::size_t pass, std::uint32_t index, std::uint32_t vers
 std::uint32_t FrameGraph::readAccess(std::size_t pass, std::uint32_t index, std::uint32_t version, Kind kind) {
     if (!check(pass, index, version, kind)) return index;
     const Resource& r = resources_[index];
-    if (!r.imported && version == 0 && kind == Kind::Texture && r.texture == nullptr) {
+    if (!r.imported && version == 0) {
         // A created texture before any pass wrote it has no contents to read.
         if (!declarationError_)
             declarationError_ = core::Error{"", "frame graph", "pass '" + passes_[pass].name + "' reads '" + r.name + "' before any pass wrote it"};

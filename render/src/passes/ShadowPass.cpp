@@ -20,7 +20,6 @@ constexpr std::uint32_t kShadowMaskUnit = 12, kSdfVisibilityUnit = 14;  // inclu
 // the receivers they pass in front of (measured: a lit band below every terminator).
 constexpr float kVolumeOffsetFactor = -1.0f, kVolumeOffsetUnits = -2.0f;
 
-std::uint64_t keyOf(MeshHandle h) { return (std::uint64_t(h.index) << 32) | h.generation; }
 
 std::string meshName(const content::AssetCache& assets, MeshHandle h) {
     const content::MeshAsset* a = assets.mesh(h);
@@ -37,7 +36,7 @@ const shadows::CasterMesh* ShadowPass::casterFor(MeshHandle mesh, const content:
         casters_.clear();
         casterCache_ = assets.id();
     }
-    auto [it, inserted] = casters_.try_emplace(keyOf(mesh));
+    auto [it, inserted] = casters_.try_emplace(mesh.key());
     if (inserted) {
         const content::MeshAsset* asset = assets.mesh(mesh);
         const content::MeshTopology* topology = asset ? assets.topology(mesh) : nullptr;

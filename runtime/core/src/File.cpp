@@ -2,6 +2,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -54,6 +55,12 @@ Expected<void> writeFileAtomic(const std::filesystem::path& path, std::string_vi
         return fail(path.string(), "", "rename failed: " + reason);
     }
     return {};
+}
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
 }
 
 }  // namespace facet::core

@@ -15,6 +15,8 @@ struct Handle {
 
     constexpr bool isNull() const { return index == kInvalidIndex; }
     constexpr explicit operator bool() const { return !isNull(); }
+    // Index and generation in one integer, for maps keyed by handle.
+    constexpr std::uint64_t key() const { return std::uint64_t(index) << 32 | generation; }
     friend constexpr auto operator<=>(const Handle&, const Handle&) = default;
 };
 
