@@ -135,6 +135,7 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     if (setup->clustered) s.recordClusters(stats);
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.drawCount = world.draws.size() - skipped;
+    stats.drawBatches = s.forward.drawCalls();
     stats.lightCount = world.lights.size();
     s.recordMemory(setup->clustered, stats);
     return stats;

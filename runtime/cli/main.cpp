@@ -22,6 +22,7 @@
 #include "BenchIbl.hpp"
 #include "BenchLights.hpp"
 #include "BenchSdf.hpp"
+#include "BenchDraws.hpp"
 #include "BenchShadows.hpp"
 #include "Options.hpp"
 
@@ -41,6 +42,7 @@ constexpr const char* kUsage =
     "  bench lights            many-light GPU times and light evaluations per pixel on every render path\n"
     "  bench ibl               specular prefilter GPU time against error per sample count\n"
     "  bench shadows           stencil shadow volumes: extraction per million triangles, GPU ms and fill per light\n"
+    "  bench draws             draw submission: renderer CPU ms per frame against entity count, per path\n"
     "  bench sdf               SDF sphere tracing GPU time against hit and image error per step count and epsilon\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
@@ -96,6 +98,7 @@ constexpr const char* kBenchUsage =
     "       facet bench ibl [--hdr FILE] (prefilter speed against error; see facet bench ibl --help)\n"
     "       facet bench shadows [--size WxH] [--lights N] [--grid N] [--segments N] (see facet bench shadows --help)\n"
     "       facet bench sdf [--size WxH] [--frames N] [--scene NAME|FILE] (see facet bench sdf --help)\n"
+    "       facet bench draws [--size WxH] [--counts N,N] [--frames N] [--paths P,P] (see facet bench draws --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
@@ -417,6 +420,7 @@ int runBench(const std::vector<std::string>& args) {
     if (args[0] == "ibl") return cli::runBenchIbl(args);
     if (args[0] == "shadows") return cli::runBenchShadows(args);
     if (args[0] == "sdf") return cli::runBenchSdf(args);
+    if (args[0] == "draws") return cli::runBenchDraws(args);
     if (args[0] != "import" || args.size() < 2) {
         std::fprintf(stderr, "facet: error: expected 'facet bench import FILE' or 'facet bench lights' (see facet bench --help)\n");
         return 2;

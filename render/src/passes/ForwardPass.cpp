@@ -87,6 +87,7 @@ void ForwardPass::prepare(const RenderWorld& world) {
     for (const RenderLight& l : world.lights)
         lightBits_ |= l.kind == LightKind::Point ? kPointLights : l.kind == LightKind::Spot ? kSpotLights : kDirectionalLights;
     skipped_ = 0;
+    drawCalls_ = 0;
 }
 
 void ForwardPass::declareDepthPrepass(graph::FrameGraph& graph, Frame& frame) {
@@ -192,6 +193,7 @@ void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, cons
         }
         mesh->vertexArray.bind();
         gl::drawIndexed(mesh->indexCount);
+    ++drawCalls_;
     }
 }
 
@@ -267,6 +269,7 @@ void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i
     if (tex.emissive) gl::bindTexture(kEmissiveMapUnit, *tex.emissive);
     mesh->vertexArray.bind();
     gl::drawIndexed(mesh->indexCount);
+    ++drawCalls_;
 }
 
 }  // namespace facet::render

@@ -46,6 +46,7 @@ public:
     void drawBlended(const RenderWorld& world, PassContext& ctx);
     // Draws skipped this frame (missing mesh or shader variant).
     std::size_t skipped() const { return skipped_; }
+    std::size_t drawCalls() const { return drawCalls_; }  // this frame's, over every pass
     std::uint32_t lightBits() const { return lightBits_; }
 
 private:
@@ -58,6 +59,7 @@ private:
     std::vector<std::size_t> opaque_, blended_;
     std::uint32_t lightBits_ = 0;
     std::size_t skipped_ = 0;
+    std::size_t drawCalls_ = 0;
 };
 
 }  // namespace facet::render

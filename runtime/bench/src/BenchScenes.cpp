@@ -71,4 +71,29 @@ std::size_t buildShadowField(Engine& engine, int lights, int grid, int segments)
     return trianglesPerSphere * std::size_t(grid) * std::size_t(grid);
 }
 
+void buildDrawField(Engine& engine, int count, std::uint32_t seed) {
+    auto& r = engine.registry();
+    const int side = std::max(1, int(std::ceil(std::sqrt(float(count)))));
+    const float spacing = 1.5f, extent = spacing * float(side);
+    r.create(ecs::Name{"Camera"}, ecs::Transform{vec3(0, 0.55f * extent, 0.8f * extent), glm::angleAxis(-0.6f, vec3(1, 0, 0))},
+             ecs::Camera{0.9f, 0.1f, 2.0f, 1.0f / 60.0f, 100.0f});
+    ecs::Light sun;
+    sun.type = ecs::LightType::Directional;
+    sun.intensity = 3.0f;
+    sun.castsShadows = false;  // submission, not shadows (`facet bench shadows`)
+    r.create(ecs::Name{"Sun"}, ecs::Transform{vec3(0), glm::angleAxis(-0.9f, vec3(1, 0.3f, 0))}, sun);
+    const MeshHandle cube = *engine.assets().loadMesh("builtin:cube", {});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (int i = 0; i < count; ++i) {
+        const int x = i % side, z = i / side;
+        ecs::Material m;
+        m.baseColorFactor = vec4(0.2f + 0.8f * u(rng), 0.2f + 0.8f * u(rng), 0.2f + 0.8f * u(rng), 1.0f);
+        m.roughness = 0.2f + 0.8f * u(rng);
+        m.metallic = u(rng) < 0.3f ? 1.0f : 0.0f;
+        const vec3 at((float(x) - 0.5f * float(side - 1)) * spacing, 0.5f, (float(z) - 0.5f * float(side - 1)) * spacing);
+        r.create(ecs::Transform{at, glm::angleAxis(u(rng) * 6.2831853f, vec3(0, 1, 0))}, ecs::MeshRenderer{cube}, m);
+    }
+}
+
 }  // namespace facet::bench

@@ -110,6 +110,7 @@ struct FrameStats {
     std::vector<std::string> culledPasses;  // declared but culled (their outputs were not needed)
     GpuMemory memory;
     std::size_t drawCount = 0;
+    std::size_t drawBatches = 0;  // mesh draw calls over every pass that draws meshes (prepass, opaque or G-buffer, blended)
     std::size_t lightCount = 0;
     std::size_t shaderVariants = 0;  // compiled so far
     double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting (or loaded it)

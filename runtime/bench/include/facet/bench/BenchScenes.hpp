@@ -17,4 +17,9 @@ void buildLightField(runtime::Engine& engine, int lights, std::uint32_t seed);
 // spot) above it, seen from above and ahead. Returns the caster triangle count.
 std::size_t buildShadowField(runtime::Engine& engine, int lights, int grid, int segments);
 
+// Draw submission load: `count` cubes (one shared mesh, each with its own material: base colour, roughness and
+// metallic vary) in a square grid on the XZ plane, under one directional light and no environment, with the
+// camera above and ahead seeing the whole grid. Seeded, so every run draws the same frame.
+void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed);
+
 }  // namespace facet::bench

@@ -1,0 +1,138 @@
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include <facet/bench/BenchScenes.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "BenchDraws.hpp"
+#include "Headless.hpp"
+#include "Options.hpp"
+
+namespace facet::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: facet bench draws [--size WxH] [--counts N,N,...] [--frames N] [--paths P,P,...] [--prepass]\n"
+    "Renders bench::buildDrawField (N cubes, one mesh, a material each, one directional light) on each path\n"
+    "(forward, forward_plus, deferred) and prints, as the mean of frames 2..N (the first compiles and uploads):\n"
+    "the renderer's CPU ms per frame, the CPU ms of the passes that draw meshes (depth prepass, opaque, G-buffer),\n"
+    "extraction ms, GPU ms, the draw batches submitted, and CPU microseconds per entity.\n"
+    "Defaults: --size 320x180 --counts 1000,10000,50000,200000 --frames 4 --paths forward,deferred.\n";
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+    return out;
+}
+
+const char* pathName(render::RenderPath path) {
+    return path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
+}
+
+bool isMeshPass(const std::string& name) { return name == "depth prepass" || name == "opaque" || name == "gbuffer"; }
+
+}  // namespace
+
+int runBenchDraws(const std::vector<std::string>& args) {
+    int width = 320, height = 180, frames = 4;
+    bool prepass = false;
+    std::vector<int> counts{1000, 10000, 50000, 200000};
+    std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::Deferred};
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const bool hasValue = i + 1 < args.size();
+        if (a == "-h" || a == "--help") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        } else if (a == "--size" && hasValue) {
+            if (!parseSizeOption(args[++i], width, height)) return 2;
+        } else if (a == "--frames" && hasValue) {
+            if (!parseIntOption(a, args[++i], 2, 1000, frames)) return 2;
+        } else if (a == "--counts" && hasValue) {
+            counts.clear();
+            for (const std::string& c : splitList(args[++i])) {
+                const int n = std::atoi(c.c_str());
+                if (n < 1 || n > 1 << 22) {
+                    std::fprintf(stderr, "facet: error: --counts: expected counts from 1 to 4194304, got '%s'\n", c.c_str());
+                    return 2;
+                }
+                counts.push_back(n);
+            }
+        } else if (a == "--paths" && hasValue) {
+            paths.clear();
+            for (const std::string& p : splitList(args[++i])) {
+                if (p == "forward") paths.push_back(render::RenderPath::Forward);
+                else if (p == "forward_plus") paths.push_back(render::RenderPath::ForwardPlus);
+                else if (p == "deferred") paths.push_back(render::RenderPath::Deferred);
+                else {
+                    std::fprintf(stderr, "facet: error: --paths: unknown path '%s'\n", p.c_str());
+                    return 2;
+                }
+            }
+        } else if (a == "--prepass") {
+            prepass = true;
+        } else {
+            return unknownBenchOption(a, "draws");
+        }
+    }
+    const auto context = headlessContextOrReport();
+    if (!context) return 1;
+    const auto info = render::gl::queryContextInfo();
+    std::printf("facet bench draws: %dx%d, %d frames, depth prepass %s, GL renderer %s\n", width, height, frames,
+                prepass ? "on" : "off", info.renderer.c_str());
+    std::printf("%8s  %-13s %14s %14s %12s %12s %8s %12s\n", "entities", "path", "render cpu ms", "mesh pass cpu",
+                "extract ms", "gpu ms", "batches", "cpu us/ent");
+    for (int count : counts) {
+        for (render::RenderPath path : paths) {
+            runtime::Engine engine;
+            bench::buildDrawField(engine, count, 1);
+            render::RendererSettings settings;
+            settings.width = width;
+            settings.height = height;
+            settings.path = path;
+            settings.depthPrepass = prepass;
+            auto renderer = render::Renderer::create(settings);
+            if (!renderer) {
+                std::fprintf(stderr, "facet: error: %s\n", renderer.error().toString().c_str());
+                return 1;
+            }
+            runtime::SceneRenderOptions ro;
+            ro.frames = frames;
+            auto result = runtime::renderFrames(engine, **renderer, ro);
+            if (!result) {
+                std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
+                return 1;
+            }
+            double cpu = 0.0, meshCpu = 0.0, extract = 0.0, gpu = 0.0;
+            int gpuFrames = 0;
+            const std::size_t measured = result->frames.size() - 1;
+            for (std::size_t f = 1; f < result->frames.size(); ++f) {
+                const render::FrameStats& s = result->frames[f];
+                cpu += s.cpuMs;
+                extract += f < result->extractMs.size() ? result->extractMs[f] : 0.0;
+                double frameGpu = 0.0;
+                bool complete = true;
+                for (const render::PassTiming& p : s.passes) {
+                    if (isMeshPass(p.name)) meshCpu += p.cpuMs;
+                    if (p.gpuMs < 0.0) complete = false;
+                    frameGpu += p.gpuMs;
+                }
+                if (complete) {
+                    gpu += frameGpu;
+                    ++gpuFrames;
+                }
+            }
+            const double n = double(std::max<std::size_t>(measured, 1));
+            std::printf("%8d  %-13s %14.2f %14.2f %12.2f %12.2f %8zu %12.3f\n", count, pathName(path), cpu / n, meshCpu / n,
+                        extract / n, gpuFrames ? gpu / gpuFrames : -1.0, result->frames.back().drawBatches,
+                        1000.0 * cpu / n / double(count));
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
+
+}  // namespace facet::cli
