@@ -11,6 +11,12 @@ add_test(NAME repo.self_contained
   COMMAND sh -c "! grep -rInE '[.][.]/shar[e]d' CMakeLists.txt CMakePresets.json cmake tests tools .ci ecs content render runtime editor"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(repo.self_contained PROPERTIES LABELS "unit")
+# Binding points and texture units are names from one table (render/include/facet/render/GpuLayouts.hpp): no
+# shader declares a literal binding and no render code binds to a literal one.
+add_test(NAME repo.bindings_declared_once
+  COMMAND sh -c "! grep -rnE 'binding *= *[0-9]' render/shaders && ! grep -rnE 'bind(Texture|Image|StorageBuffer|UniformBuffer)\\([0-9]' render/src runtime editor"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(repo.bindings_declared_once PROPERTIES LABELS "unit")
 
 add_library(facet_test_support STATIC support/GlTestContext.cpp support/GoldenSpec.cpp support/ImageCompare.cpp
             support/TempDir.cpp)

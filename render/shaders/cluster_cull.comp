@@ -9,7 +9,7 @@
 // groups per axis at any target size.
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 // dropped entries, overflowing clusters (capacity or pool), listed entries, pool head
-layout(std430, binding = 5) buffer CullStats { uint stats[4]; };
+layout(std430, binding = SSBO_CLUSTER_STATS) buffer CullStats { uint stats[4]; };
 #ifndef CLUSTER_CAPACITY
 #define CLUSTER_CAPACITY 256
 #endif

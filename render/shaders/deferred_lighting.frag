@@ -14,10 +14,10 @@
 #endif
 #include "shading.glsl"
 
-layout(binding = 8) uniform sampler2D uGBaseColor;
-layout(binding = 9) uniform sampler2D uGNormal;
-layout(binding = 10) uniform sampler2D uGMaterial;
-layout(binding = 11) uniform sampler2D uGDepth;
+layout(binding = UNIT_GBUFFER_BASE_COLOR) uniform sampler2D uGBaseColor;
+layout(binding = UNIT_GBUFFER_NORMAL) uniform sampler2D uGNormal;
+layout(binding = UNIT_GBUFFER_MATERIAL) uniform sampler2D uGMaterial;
+layout(binding = UNIT_SCENE_DEPTH) uniform sampler2D uGDepth;
 
 in vec2 vUv;
 layout(location = 0) out vec4 outColor;

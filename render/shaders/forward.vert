@@ -9,21 +9,27 @@ layout(location = 2) in vec4 aTangent;
 layout(location = 3) in vec2 aUv;
 layout(location = 4) in vec2 aUv1;
 
-layout(location = 0) uniform mat4 uModel;
-layout(location = 1) uniform mat3 uNormalMatrix;
-layout(location = 6) uniform float uDeterminantSign;  // -1 for mirrored transforms: the bitangent flips too
+// A batch is one instanced draw of one mesh (render/src/passes/DrawBatches.hpp): its instance i draws
+// draws[drawOrder[uDrawBase + i]].
+layout(std430, binding = SSBO_DRAWS) readonly buffer Draws { GpuDraw draws[]; };
+layout(std430, binding = SSBO_DRAW_ORDER) readonly buffer DrawOrder { uint drawOrder[]; };
+layout(location = 0) uniform uint uDrawBase;
 
 out vec3 vWorldPosition;
 out vec3 vNormal;
 out vec4 vTangent;
 out vec2 vUv;
 out vec2 vUv1;
+flat out uint vMaterial;
 
 void main() {
-    vec4 world = uModel * vec4(aPosition, 1.0);
+    GpuDraw d = draws[drawOrder[uDrawBase + uint(gl_InstanceID)]];
+    vec4 world = d.model * vec4(aPosition, 1.0);
     vWorldPosition = world.xyz;
-    vNormal = uNormalMatrix * aNormal;
-    vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w * uDeterminantSign);
+    vNormal = mat3(d.normal0.xyz, d.normal1.xyz, d.normal2.xyz) * aNormal;
+    // normal0.w: the determinant's sign, -1 for mirrored transforms (the bitangent flips too).
+    vTangent = vec4(mat3(d.model) * aTangent.xyz, aTangent.w * d.normal0.w);
+    vMaterial = d.info.x;
     vUv = aUv;
     vUv1 = aUv1;
     gl_Position = uViewProjection * world;

@@ -51,7 +51,7 @@ void main() {
 #ifdef SDF_GBUFFER
     vec3 P = origin + dir * best;
     vec3 n = sdfNormal(bestRoot, P, max(best * uMarch.y, 1e-5));
-    SdfMaterial m = sdfSurfaceMaterial(bestRoot, P);
+    GpuSdfMaterial m = sdfSurfaceMaterial(bestRoot, P);
     outBaseColor = vec4(m.baseColor.rgb, 1.0);
     outNormal = octEncode(n);
     // Alpha marks SDF pixels (meshes write 0) for the SDF shadow rays, which start off SDF surfaces.

@@ -20,9 +20,9 @@
 #include "sdf.glsl"
 
 layout(location = 0) uniform vec4 uMarch;  // as sdf_march.frag: y is the pixel half-angle
-layout(binding = 11) uniform sampler2D uDepth;
-layout(binding = 13) uniform usampler2D uSdfIds;
-layout(binding = 9) uniform sampler2D uSdfNormals;  // octahedral, from sdf_march.frag
+layout(binding = UNIT_SCENE_DEPTH) uniform sampler2D uDepth;
+layout(binding = UNIT_SDF_IDS) uniform usampler2D uSdfIds;
+layout(binding = UNIT_SDF_NORMALS) uniform sampler2D uSdfNormals;  // octahedral, from sdf_march.frag
 
 layout(location = 0) out vec4 outColor;
 
@@ -34,7 +34,7 @@ void main() {
     float depth = texelFetch(uDepth, pixel, 0).r;
     vec3 P = viewToWorld(surfacePoint(pixel, vec2(textureSize(uDepth, 0)), depth));
     vec3 n = octDecode(texelFetch(uSdfNormals, pixel, 0).rg);
-    SdfMaterial m = sdfSurfaceMaterial(r, P);
+    GpuSdfMaterial m = sdfSurfaceMaterial(r, P);
     float occlusion = sdfOcclusion(r, P, n);
     vec3 radiance = shadeSurface(P, n, m.baseColor.rgb, clamp(m.params.x, 0.0, 1.0), clamp(m.params.y, 0.0, 1.0), occlusion, gl_FragCoord.xy);
 #ifndef DEBUG_LAMBERT

@@ -12,20 +12,20 @@ layout(location = 1) uniform vec4 uLight;  // homogeneous render-space light: (p
 layout(location = 2) uniform vec4 uMarch;  // max steps, pixel half-angle, -, root count
 layout(location = 3) uniform float uMaxDistance;
 layout(location = 4) uniform float uRange;  // the light's range (0: unlimited): beyond it the light adds nothing
-layout(binding = 11) uniform sampler2D uDepth;
+layout(binding = UNIT_SCENE_DEPTH) uniform sampler2D uDepth;
 
 layout(location = 0) out vec4 outVisibility;
 
 // Whether an SDF drew this pixel (the forward paths' id target holds root + 1; the deferred G-buffer's material
 // alpha is 1 on SDF pixels), and its normal (octahedral: the forward SDF normal target or the G-buffer's).
 #ifdef SDF_IDS_IN_GBUFFER
-layout(binding = 10) uniform sampler2D uSurfaceIds;
+layout(binding = UNIT_SDF_GBUFFER_IDS) uniform sampler2D uSurfaceIds;
 bool sdfPixel(ivec2 pixel) { return texelFetch(uSurfaceIds, pixel, 0).a > 0.5; }
 #else
-layout(binding = 13) uniform usampler2D uSurfaceIds;
+layout(binding = UNIT_SDF_IDS) uniform usampler2D uSurfaceIds;
 bool sdfPixel(ivec2 pixel) { return texelFetch(uSurfaceIds, pixel, 0).r != 0u; }
 #endif
-layout(binding = 9) uniform sampler2D uSurfaceNormals;
+layout(binding = UNIT_SDF_NORMALS) uniform sampler2D uSurfaceNormals;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -57,7 +57,7 @@ void main() {
         if (sdfRoots[r].program.z == 0u) continue;
         // A penumbra reaches uSoftness * t beyond a caster t along the ray, and t is at most the distance to the
         // far side of the root's bounds: they grow by that much for the interval test.
-        SdfRoot root = sdfRoots[r];
+        GpuSdfRoot root = sdfRoots[r];
         float farSide = root.boundsMin.w > 0.5 ? lightDistance
                                                : distance(P, 0.5 * (root.boundsMin.xyz + root.boundsMax.xyz)) +
                                                      0.5 * length(root.boundsMax.xyz - root.boundsMin.xyz);

@@ -10,11 +10,11 @@
 #include "clusters.glsl"
 
 layout(local_size_x = SURFACE_TILE, local_size_y = SURFACE_TILE) in;
-layout(binding = 11) uniform sampler2D uDepth;
-layout(std430, binding = 10) writeonly buffer SurfaceRanges { uvec2 surfaceRangesOut[]; };
-layout(std430, binding = 11) writeonly buffer SurfaceIndices { uint surfaceIndicesOut[]; };
+layout(binding = UNIT_SCENE_DEPTH) uniform sampler2D uDepth;
+layout(std430, binding = SSBO_SURFACE_RANGES) writeonly buffer SurfaceRanges { uvec2 surfaceRangesOut[]; };
+layout(std430, binding = SSBO_SURFACE_INDICES) writeonly buffer SurfaceIndices { uint surfaceIndicesOut[]; };
 // tiles past the candidate capacity, tiles past the pool, listed entries, pool head
-layout(std430, binding = 12) buffer SurfaceStats { uint surfaceStats[4]; };
+layout(std430, binding = SSBO_SURFACE_STATS) buffer SurfaceStats { uint surfaceStats[4]; };
 // Candidates per tile held in shared memory (44 bytes each: 11 KiB, inside GL's 32 KiB guarantee).
 const uint SURFACE_CAPACITY = 256u;
 layout(location = 0) uniform uint uSurfacePoolCapacity;

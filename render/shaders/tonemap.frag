@@ -1,9 +1,10 @@
 // HDR -> display: the input is already pre-exposed; apply the selected tone curve (include/tonemap.glsl:
 // TONEMAP_NEUTRAL, TONEMAP_AGX, else ACES fitted), then the sRGB transfer function.
+#include "layouts.glsl"
 #include "tonemap.glsl"
 
 in vec2 vUv;
-layout(binding = 0) uniform sampler2D uHdr;
+layout(binding = UNIT_TONEMAP_INPUT) uniform sampler2D uHdr;
 layout(location = 0) out vec4 outColor;
 
 // IEC 61966-2-1 sRGB encoding.

@@ -72,7 +72,7 @@ GpuLight packLight(const RenderLight& l, std::uint32_t shadowSlot) {
     g.positionRange = vec4(l.position, l.range);
     g.directionType = vec4(l.direction, float(static_cast<int>(l.kind)));
     g.colorIntensity = vec4(l.radiance, float(shadowSlot));
-    g.spotFalloff = vec4(l.coneScale, l.coneOffset, l.constantLinearQuadratic ? 1.0f : 0.0f, 0.0f);
+    g.spotFalloff = vec4(l.coneScale, l.coneOffset, float(l.constantLinearQuadratic ? gpu::FalloffClq : gpu::FalloffInverseSquare), 0.0f);
     g.attenuation = vec4(l.attenuation, 0.0f);
     return g;
 }

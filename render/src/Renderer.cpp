@@ -11,7 +11,7 @@
 #include <facet/render/Renderer.hpp>
 
 #include "RendererImpl.hpp"
-#include "FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "GpuAssets.hpp"
 #include "RenderTargets.hpp"
 #include "clusters/ClusterCulling.hpp"
@@ -136,6 +136,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.drawCount = world.draws.size() - skipped;
     stats.drawBatches = s.forward.drawCalls();
+    stats.meshSubmitMs = s.forward.submitMs();
+    stats.meshDrawCallMs = s.forward.drawCallMs();
     stats.lightCount = world.lights.size();
     s.recordMemory(setup->clustered, stats);
     return stats;
@@ -145,7 +147,7 @@ core::Expected<void> Renderer::Impl::prepareEnvironment(const RenderWorld& world
     if (!world.environment) {
         environment.reset();  // a scene without an environment keeps no IBL memory
         bakedFrom.reset();
-        gl::bindTexture(kDfgUnit, dfg);
+        gl::bindTexture(unit::Dfg, dfg);
         return {};
     }
     if (!bakedFrom || !bakedFrom->sameBakeAs(*world.environment)) {
@@ -173,14 +175,14 @@ core::Expected<void> Renderer::Impl::prepareEnvironment(const RenderWorld& world
     stats.environmentShError = environment->shError;
     EnvironmentUniforms env{};
     std::copy(environment->sh.begin(), environment->sh.end(), env.sh);
-    env.params = vec4(world.environment->intensity, std::cos(world.environment->rotation), std::sin(world.environment->rotation),
+    env.environmentParams = vec4(world.environment->intensity, std::cos(world.environment->rotation), std::sin(world.environment->rotation),
                       float(environment->specular.levels() - 1));
     environmentUniforms.update(0, sizeof env, &env);
-    gl::bindUniformBuffer(kEnvironmentUniformBinding, environmentUniforms);
-    gl::bindTexture(kSpecularEnvironmentUnit, environment->specular);
-    gl::bindTexture(kSourceEnvironmentUnit, environment->source);
-    if (environment->irradiance) gl::bindTexture(kIrradianceEnvironmentUnit, environment->irradiance);
-    gl::bindTexture(kDfgUnit, dfg);
+    gl::bindUniformBuffer(ubo::Environment, environmentUniforms);
+    gl::bindTexture(unit::SpecularEnvironment, environment->specular);
+    gl::bindTexture(unit::SourceEnvironment, environment->source);
+    if (environment->irradiance) gl::bindTexture(unit::IrradianceEnvironment, environment->irradiance);
+    gl::bindTexture(unit::Dfg, dfg);
     return {};
 }
 
@@ -229,13 +231,13 @@ void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
     frame.projection = world.camera.projection;
     frame.viewProjection = world.camera.projection * world.camera.view;
     frame.cameraPositionExposure = vec4(world.camera.position, world.camera.exposure);
-    frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), settings.multiscatterCompensation ? 0u : kShadingNoMultiscatter, 0, 0);
+    frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), settings.multiscatterCompensation ? 0u : gpu::ShadingNoMultiscatter, 0, 0);
     frameUniforms.update(0, sizeof frame, &frame);
     const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
     if (lights.size() < lightBytes) lights = gl::Buffer::create(lightBytes * 2, nullptr, true);
     lights.update(0, gpuLights.size() * sizeof(GpuLight), gpuLights.data());
-    gl::bindUniformBuffer(kFrameUniformBinding, frameUniforms);
-    gl::bindStorageBuffer(kLightStorageBinding, lights);
+    gl::bindUniformBuffer(ubo::Frame, frameUniforms);
+    gl::bindStorageBuffer(ssbo::Lights, lights);
     lastExposure = world.camera.exposure;
 }
 
@@ -299,6 +301,7 @@ void Renderer::Impl::recordMemory(bool clustered, FrameStats& stats) const {
     stats.memory.lightLists = clustered ? clusters.bytes() : 0;
     stats.memory.shadows = shadows.bytes();
     stats.memory.sdf = sdf.bytes();
+    stats.memory.draws = forward.gpuBytes();
     stats.shadows = settings.shadows ? shadows.stats() : ShadowStats{};
     stats.memory.assets = gpu.bytesAllocated();
     stats.memory.environment = std::size_t(dfg.width()) * std::size_t(dfg.height()) * 8 + (environment ? environment->bytes : 0);

@@ -7,7 +7,7 @@
 
 #include <facet/render/Renderer.hpp>
 
-#include "FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "GpuAssets.hpp"
 #include "RenderTargets.hpp"
 #include "clusters/ClusterCulling.hpp"

@@ -2,17 +2,21 @@
 // stage, with #line directives so driver messages point at the right line), compile, link, cache.
 #include <set>
 
+#include <facet/render/GpuLayouts.hpp>
 #include <facet/render/ShaderLibrary.hpp>
 
 namespace facet::render {
 namespace {
 
+constexpr std::string_view kLayoutsInclude = "include/layouts.glsl";
+
 core::Expected<void> appendExpanded(std::string_view file, std::string& out, std::set<std::string>& included,
                                     int depth) {
-    const core::EmbeddedFile* f = core::findEmbedded(embeddedShaders(), file);
-    if (!f) return core::fail(std::string(file), "", "no such embedded shader file");
+    // layouts.glsl is generated from the C++ layout tables (facet/render/GpuLayouts.hpp), not embedded.
+    const core::EmbeddedFile* f = file == kLayoutsInclude ? nullptr : core::findEmbedded(embeddedShaders(), file);
+    if (!f && file != kLayoutsInclude) return core::fail(std::string(file), "", "no such embedded shader file");
     if (depth > 16) return core::fail(std::string(file), "", "#include nested too deeply");
-    std::string_view text = f->data;
+    std::string_view text = f ? std::string_view(f->data) : std::string_view(gpuLayoutsGlsl());
     int line = 1;
     while (!text.empty()) {
         const std::size_t end = text.find('\n');

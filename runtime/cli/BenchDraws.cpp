@@ -15,11 +15,17 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: facet bench draws [--size WxH] [--counts N,N,...] [--frames N] [--paths P,P,...] [--prepass]\n"
+    "                         [--mesh cube|tile]\n"
     "Renders bench::buildDrawField (N cubes, one mesh, a material each, one directional light) on each path\n"
     "(forward, forward_plus, deferred) and prints, as the mean of frames 2..N (the first compiles and uploads):\n"
-    "the renderer's CPU ms per frame, the CPU ms of the passes that draw meshes (depth prepass, opaque, G-buffer),\n"
-    "extraction ms, GPU ms, the draw batches submitted, and CPU microseconds per entity.\n"
-    "Defaults: --size 320x180 --counts 1000,10000,50000,200000 --frames 4 --paths forward,deferred.\n";
+    "the renderer's CPU ms per frame; the CPU ms of the passes that draw meshes (depth prepass, opaque, G-buffer),\n"
+    "split into Facet's submission work (sorting, batching, per-draw records and uploads, state: 'submit') and\n"
+    "the time inside the mesh draw calls ('draw calls': a GPU driver's per-call cost; llvmpipe also shades\n"
+    "vertices there); extraction ms; GPU ms; the draw calls submitted; submit microseconds per entity.\n"
+    "--mesh tile draws a 2-triangle quad per entity instead of a 12-triangle cube: on a software rasteriser\n"
+    "(llvmpipe runs vertex shaders on the CPU inside the draw call) that leaves the submission cost to measure.\n"
+    "FACET_BENCH_NO_TIMERS=1 turns GPU timer queries off (CPU times without their cost).\n"
+    "Defaults: --size 320x180 --counts 1000,10000,50000,200000 --frames 4 --paths forward,deferred --mesh cube.\n";
 
 std::vector<std::string> splitList(const std::string& s) {
     std::vector<std::string> out;
@@ -32,13 +38,11 @@ const char* pathName(render::RenderPath path) {
     return path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
 }
 
-bool isMeshPass(const std::string& name) { return name == "depth prepass" || name == "opaque" || name == "gbuffer"; }
-
 }  // namespace
 
 int runBenchDraws(const std::vector<std::string>& args) {
     int width = 320, height = 180, frames = 4;
-    bool prepass = false;
+    bool prepass = false, tiles = false;
     std::vector<int> counts{1000, 10000, 50000, 200000};
     std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::Deferred};
     for (std::size_t i = 1; i < args.size(); ++i) {
@@ -72,6 +76,13 @@ int runBenchDraws(const std::vector<std::string>& args) {
                     return 2;
                 }
             }
+        } else if (a == "--mesh" && hasValue) {
+            const std::string& m = args[++i];
+            if (m != "cube" && m != "tile") {
+                std::fprintf(stderr, "facet: error: --mesh: expected cube or tile, got '%s'\n", m.c_str());
+                return 2;
+            }
+            tiles = m == "tile";
         } else if (a == "--prepass") {
             prepass = true;
         } else {
@@ -81,19 +92,20 @@ int runBenchDraws(const std::vector<std::string>& args) {
     const auto context = headlessContextOrReport();
     if (!context) return 1;
     const auto info = render::gl::queryContextInfo();
-    std::printf("facet bench draws: %dx%d, %d frames, depth prepass %s, GL renderer %s\n", width, height, frames,
-                prepass ? "on" : "off", info.renderer.c_str());
-    std::printf("%8s  %-13s %14s %14s %12s %12s %8s %12s\n", "entities", "path", "render cpu ms", "mesh pass cpu",
-                "extract ms", "gpu ms", "batches", "cpu us/ent");
+    std::printf("facet bench draws: %dx%d, %d frames, %s per entity, depth prepass %s, GL renderer %s\n", width, height, frames,
+                tiles ? "a 2-triangle tile" : "a 12-triangle cube", prepass ? "on" : "off", info.renderer.c_str());
+    std::printf("%8s  %-13s %13s %10s %11s %10s %10s %8s %14s\n", "entities", "path", "render cpu ms", "submit ms",
+                "draw calls", "extract ms", "gpu ms", "batches", "submit us/ent");
     for (int count : counts) {
         for (render::RenderPath path : paths) {
             runtime::Engine engine;
-            bench::buildDrawField(engine, count, 1);
+            bench::buildDrawField(engine, count, 1, tiles);
             render::RendererSettings settings;
             settings.width = width;
             settings.height = height;
             settings.path = path;
             settings.depthPrepass = prepass;
+            if (std::getenv("FACET_BENCH_NO_TIMERS")) settings.gpuTimings = render::RendererSettings::GpuTimings::Off;
             auto renderer = render::Renderer::create(settings);
             if (!renderer) {
                 std::fprintf(stderr, "facet: error: %s\n", renderer.error().toString().c_str());
@@ -106,17 +118,18 @@ int runBenchDraws(const std::vector<std::string>& args) {
                 std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
                 return 1;
             }
-            double cpu = 0.0, meshCpu = 0.0, extract = 0.0, gpu = 0.0;
+            double cpu = 0.0, submit = 0.0, drawCalls = 0.0, extract = 0.0, gpu = 0.0;
             int gpuFrames = 0;
             const std::size_t measured = result->frames.size() - 1;
             for (std::size_t f = 1; f < result->frames.size(); ++f) {
                 const render::FrameStats& s = result->frames[f];
                 cpu += s.cpuMs;
+                submit += s.meshSubmitMs;
+                drawCalls += s.meshDrawCallMs;
                 extract += f < result->extractMs.size() ? result->extractMs[f] : 0.0;
                 double frameGpu = 0.0;
                 bool complete = true;
                 for (const render::PassTiming& p : s.passes) {
-                    if (isMeshPass(p.name)) meshCpu += p.cpuMs;
                     if (p.gpuMs < 0.0) complete = false;
                     frameGpu += p.gpuMs;
                 }
@@ -126,9 +139,9 @@ int runBenchDraws(const std::vector<std::string>& args) {
                 }
             }
             const double n = double(std::max<std::size_t>(measured, 1));
-            std::printf("%8d  %-13s %14.2f %14.2f %12.2f %12.2f %8zu %12.3f\n", count, pathName(path), cpu / n, meshCpu / n,
-                        extract / n, gpuFrames ? gpu / gpuFrames : -1.0, result->frames.back().drawBatches,
-                        1000.0 * cpu / n / double(count));
+            std::printf("%8d  %-13s %13.2f %10.2f %11.2f %10.2f %10.2f %8zu %14.3f\n", count, pathName(path), cpu / n, submit / n,
+                        drawCalls / n, extract / n, gpuFrames ? gpu / gpuFrames : -1.0, result->frames.back().drawBatches,
+                        1000.0 * submit / n / double(count));
             std::fflush(stdout);
         }
     }

@@ -264,9 +264,9 @@ int runRender(const std::vector<std::string>& args) {
                         last.environmentIrradianceCube ? "irradiance cube" : "9 SH coefficients", double(last.environmentShError) * 100.0);
         auto mb = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
         std::printf("gpu memory: targets %.2f MiB | transient %.2f MiB | assets %.2f MiB | environment %.2f MiB | "
-                    "light lists %.2f MiB | shadows %.2f MiB | sdf %.2f MiB | total %.2f MiB\n", mb(last.memory.targets),
+                    "light lists %.2f MiB | shadows %.2f MiB | sdf %.2f MiB | draws %.2f MiB | total %.2f MiB\n", mb(last.memory.targets),
                     mb(last.memory.transient), mb(last.memory.assets), mb(last.memory.environment), mb(last.memory.lightLists),
-                    mb(last.memory.shadows), mb(last.memory.sdf), mb(last.memory.total()));
+                    mb(last.memory.shadows), mb(last.memory.sdf), mb(last.memory.draws), mb(last.memory.total()));
         const render::ShadowStats& sh = last.shadows;
         if (sh.shadowedLights || sh.skippedLights)
             std::printf("shadows: %u lights shadowed (%u needed no pass) | %u volumes, %u z-fail, %u culled | %zu triangles "

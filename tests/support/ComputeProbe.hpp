@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include <facet/render/GpuLayouts.hpp>
 #include <facet/render/ShaderLibrary.hpp>
 #include <facet/render/gl/Gl.hpp>
 
@@ -21,8 +22,8 @@ std::vector<vec4> runComputeProbe(std::string_view file, const std::vector<Input
     if (!program) return {};
     auto in = render::gl::Buffer::create(inputs.size() * sizeof(Input), inputs.data(), false);
     auto out = render::gl::Buffer::create(inputs.size() * outputsPerInput * sizeof(vec4), nullptr, false);
-    render::gl::bindStorageBuffer(0, in);
-    render::gl::bindStorageBuffer(1, out);
+    render::gl::bindStorageBuffer(render::ssbo::ComputeInput, in);
+    render::gl::bindStorageBuffer(render::ssbo::ComputeOutput, out);
     (*program)->use();
     (*program)->set(0, std::uint32_t(inputs.size()));
     render::gl::dispatchCompute(std::uint32_t((inputs.size() + 63) / 64), 1, 1);

@@ -1,5 +1,6 @@
 // Evaluates the shared BRDF at arbitrary (n, v, l, roughness, f0, diffuseColor) samples so tests can compare
 // the GPU implementation against render/BrdfReference.hpp.
+#include "layouts.glsl"
 #include "brdf.glsl"
 
 layout(local_size_x = 64) in;
@@ -11,8 +12,8 @@ struct ProbeSample {
     vec4 f0Rough;  // rgb f0, a perceptual roughness
     vec4 diffuse;  // rgb diffuse colour
 };
-layout(std430, binding = 0) readonly buffer Samples { ProbeSample samples[]; };
-layout(std430, binding = 1) writeonly buffer Results { vec4 results[]; };  // 2 per sample: diffuse, specular
+layout(std430, binding = SSBO_COMPUTE_INPUT) readonly buffer Samples { ProbeSample samples[]; };
+layout(std430, binding = SSBO_COMPUTE_OUTPUT) writeonly buffer Results { vec4 results[]; };  // 2 per sample: diffuse, specular
 
 layout(location = 0) uniform uint uCount;
 

@@ -1,11 +1,12 @@
 // Round trip of unit normals through the G-buffer's encoding: octahedral (octahedral.glsl), quantised to 16-bit
 // unorm by packUnorm2x16 (round(clamp(c, 0, 1) * 65535), the conversion GL specifies for RG16 colour targets),
 // decoded again; so tests measure the GLSL functions the passes use, not a copy.
+#include "layouts.glsl"
 #include "octahedral.glsl"
 
 layout(local_size_x = 64) in;
-layout(std430, binding = 0) readonly buffer Directions { vec4 directions[]; };
-layout(std430, binding = 1) writeonly buffer Results { vec4 results[]; };  // 1 per input: the decoded normal
+layout(std430, binding = SSBO_COMPUTE_INPUT) readonly buffer Directions { vec4 directions[]; };
+layout(std430, binding = SSBO_COMPUTE_OUTPUT) writeonly buffer Results { vec4 results[]; };  // 1 per input: the decoded normal
 layout(location = 0) uniform uint uCount;
 
 void main() {

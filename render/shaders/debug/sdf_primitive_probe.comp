@@ -1,6 +1,7 @@
 // Evaluates sdfPrimitive (include/sdf.glsl) at arbitrary (kind, point, size, rounding) samples so tests can
 // check the GPU primitive distances against closed forms and brute-force surface distances.
 // sdf.glsl's node-buffer interpreter needs its stack depths defined; this probe never runs it.
+#include "layouts.glsl"
 #define SDF_STACK 8
 #define SDF_POINTS 4
 #include "sdf.glsl"
@@ -12,8 +13,8 @@ struct ProbeSample {
     vec4 size;   // xyz as ecs::SdfShape::size
     uvec4 kind;  // x as GpuSdfNode::info.x
 };
-layout(std430, binding = 0) readonly buffer Samples { ProbeSample samples[]; };
-layout(std430, binding = 1) writeonly buffer Results { vec4 results[]; };  // 1 per sample: distance, 0, 0, 0
+layout(std430, binding = SSBO_COMPUTE_INPUT) readonly buffer Samples { ProbeSample samples[]; };
+layout(std430, binding = SSBO_COMPUTE_OUTPUT) writeonly buffer Results { vec4 results[]; };  // 1 per sample: distance, 0, 0, 0
 
 layout(location = 0) uniform uint uCount;
 

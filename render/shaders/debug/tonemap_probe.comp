@@ -1,9 +1,10 @@
 // Evaluates the three tone curves at arbitrary inputs so tests can compare them with render/TonemapReference.hpp.
+#include "layouts.glsl"
 #include "tonemap.glsl"
 
 layout(local_size_x = 64) in;
-layout(std430, binding = 0) readonly buffer Inputs { vec4 inputs[]; };
-layout(std430, binding = 1) writeonly buffer Outputs { vec4 outputs[]; };  // 3 per input: ACES, Neutral, AgX
+layout(std430, binding = SSBO_COMPUTE_INPUT) readonly buffer Inputs { vec4 inputs[]; };
+layout(std430, binding = SSBO_COMPUTE_OUTPUT) writeonly buffer Outputs { vec4 outputs[]; };  // 3 per input: ACES, Neutral, AgX
 layout(location = 0) uniform uint uCount;
 
 void main() {

@@ -5,11 +5,12 @@
 // so the single-scattering directional albedo is E(f0) = f0 * A + B, with the same GGX and height-correlated
 // Smith visibility as brdf.glsl. Visible-normal sampling: f cos / pdf = G2 / G1(v) = 4 V n.l n.v / G1(v).
 // (GGX NDF sampling was measured 0.006 off at n.v = 0.02 even with 4096 samples; VNDF stays within 0.002.)
+#include "layouts.glsl"
 #include "brdf.glsl"
 #include "sampling.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba16f, binding = 0) uniform writeonly image2D uOut;
+layout(rgba16f, binding = UNIT_BAKE_OUTPUT) uniform writeonly image2D uOut;
 layout(location = 0) uniform int uSize;
 layout(location = 1) uniform uint uSamples;
 

@@ -1,11 +1,12 @@
 // Equirectangular (latitude-longitude) HDR image -> cube map. Direction convention (shared with
 // render/src/ibl/EnvironmentMapping.hpp): u = 0.5 + atan(d.x, -d.z) / 2pi, v = acos(d.y) / pi, so the image's
 // centre column faces -Z (the default camera's view) and its top row is straight up.
+#include "layouts.glsl"
 #include "cubemap.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba16f, binding = 0) uniform writeonly imageCube uOut;
-layout(binding = 0) uniform sampler2D uEquirect;
+layout(rgba16f, binding = UNIT_BAKE_OUTPUT) uniform writeonly imageCube uOut;
+layout(binding = UNIT_BAKE_SOURCE) uniform sampler2D uEquirect;
 layout(location = 0) uniform int uSize;
 layout(location = 1) uniform float uSourceLod;  // mip of the equirect whose texels match 2x2 samples per cube texel
 

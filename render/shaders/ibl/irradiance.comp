@@ -2,11 +2,12 @@
 // L(w) max(0, n.w) dOmega(w), with each texel's exact solid angle. Used instead of the 9 SH coefficients when
 // their band limit misrepresents an environment (small bright sources; EnvironmentLighting.hpp). 8x8 output
 // texels per work group share each 64-texel tile of the source, so the source is read once per group.
+#include "layouts.glsl"
 #include "cubemap.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform samplerCube uSource;
-layout(rgba16f, binding = 0) uniform writeonly imageCube uOut;
+layout(binding = UNIT_BAKE_SOURCE) uniform samplerCube uSource;
+layout(rgba16f, binding = UNIT_BAKE_OUTPUT) uniform writeonly imageCube uOut;
 layout(location = 0) uniform int uSize;         // output face size
 layout(location = 1) uniform int uSourceLevel;  // source mip integrated
 layout(location = 2) uniform int uSourceSize;   // that mip's face size (a multiple of 8)

@@ -5,12 +5,13 @@
 // low sample counts at the cost of a little extra blur. Their +1 lod bias is dropped: `facet bench ibl` measured
 // it 1.5-3x worse against the exact lobe on potsdamer_platz and no better on studio_small_03 at 64 samples
 // (it only helps a tiny sun on an otherwise flat sky).
+#include "layouts.glsl"
 #include "cubemap.glsl"
 #include "sampling.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform samplerCube uSource;
-layout(rgba16f, binding = 0) uniform writeonly imageCube uOut;
+layout(binding = UNIT_BAKE_SOURCE) uniform samplerCube uSource;
+layout(rgba16f, binding = UNIT_BAKE_OUTPUT) uniform writeonly imageCube uOut;
 layout(location = 0) uniform int uSize;          // output level size
 layout(location = 1) uniform float uRoughness;   // perceptual
 layout(location = 2) uniform uint uSamples;

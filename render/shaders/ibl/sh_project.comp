@@ -1,11 +1,12 @@
 // Projects a cube map level onto 9 real SH coefficients of radiance: L_lm = sum over texels of L * Y_lm * dOmega,
 // with each texel's exact solid angle. One work group; the coefficient sums are reduced in shared memory.
+#include "layouts.glsl"
 #include "cubemap.glsl"
 #include "sh.glsl"
 
 layout(local_size_x = 128) in;
-layout(binding = 0) uniform samplerCube uSource;
-layout(std430, binding = 0) writeonly buffer Coefficients { vec4 coefficients[9]; };
+layout(binding = UNIT_BAKE_SOURCE) uniform samplerCube uSource;
+layout(std430, binding = SSBO_COMPUTE_OUTPUT) writeonly buffer Coefficients { vec4 coefficients[9]; };
 layout(location = 0) uniform int uLevel;
 layout(location = 1) uniform int uSize;  // size of that level
 

@@ -1,9 +1,10 @@
 // Procedural sky into a cube map: a zenith-to-horizon gradient over a ground colour, plus a sun disc. Radiance
 // in nits. Used when a scene's Environment names no image (the embedded showcase needs no file).
+#include "layouts.glsl"
 #include "cubemap.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba16f, binding = 0) uniform writeonly imageCube uOut;
+layout(rgba16f, binding = UNIT_BAKE_OUTPUT) uniform writeonly imageCube uOut;
 
 layout(location = 0) uniform int uSize;
 layout(location = 1) uniform vec3 uZenith;

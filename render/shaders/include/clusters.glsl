@@ -1,22 +1,18 @@
 // Clustered light lists (render/src/clusters/ClusterGrid.hpp; filled by cluster_cull.comp). Needs frame.glsl.
-layout(std140, binding = 2) uniform ClusterData {
-    uvec4 uClusterGrid;    // tiles x, tiles y, slices, list capacity per cluster
-    vec4 uClusterParams;   // near, far, slices / log(far / near), tile size in pixels
-    uvec4 uClusterLights;  // x: global light count, y: ranged light count, z: index pool capacity
-    uvec4 uSurfaceTiles;   // surface light lists (surface_cull.comp): x: tiles per row, y: tile size (0: none)
-};
+// ClusterData (uClusterGrid, uClusterParams, uClusterLights, uSurfaceTiles; ClusterUniforms in
+// facet/render/GpuLayouts.hpp) comes from layouts.glsl.
 
 // Each cluster's lights are a range (offset, count) of one shared index pool, so memory follows the lights
 // actually listed rather than clusters x capacity.
 #ifdef CLUSTER_CULL
-layout(std430, binding = 1) writeonly buffer ClusterRanges { uvec2 clusterRanges[]; };
-layout(std430, binding = 2) writeonly buffer ClusterIndices { uint clusterIndices[]; };
+layout(std430, binding = SSBO_CLUSTER_RANGES) writeonly buffer ClusterRanges { uvec2 clusterRanges[]; };
+layout(std430, binding = SSBO_CLUSTER_INDICES) writeonly buffer ClusterIndices { uint clusterIndices[]; };
 #else
-layout(std430, binding = 1) readonly buffer ClusterRanges { uvec2 clusterRanges[]; };
-layout(std430, binding = 2) readonly buffer ClusterIndices { uint clusterIndices[]; };
+layout(std430, binding = SSBO_CLUSTER_RANGES) readonly buffer ClusterRanges { uvec2 clusterRanges[]; };
+layout(std430, binding = SSBO_CLUSTER_INDICES) readonly buffer ClusterIndices { uint clusterIndices[]; };
 #endif
-layout(std430, binding = 3) readonly buffer GlobalLights { uint globalLights[]; };
-layout(std430, binding = 4) readonly buffer RangedLights { uint rangedLights[]; };
+layout(std430, binding = SSBO_GLOBAL_LIGHTS) readonly buffer GlobalLights { uint globalLights[]; };
+layout(std430, binding = SSBO_RANGED_LIGHTS) readonly buffer RangedLights { uint rangedLights[]; };
 
 // Cluster of a fragment from its window position and view distance (positive, metres).
 uint clusterOf(vec2 fragCoord, float viewDistance) {
@@ -31,8 +27,8 @@ uint clusterOf(vec2 fragCoord, float viewDistance) {
 // full): its pixels use their froxel lists.
 const uint SURFACE_FALLBACK = 0xffffffffu;
 #ifdef SURFACE_LISTS
-layout(std430, binding = 10) readonly buffer SurfaceRanges { uvec2 surfaceRanges[]; };
-layout(std430, binding = 11) readonly buffer SurfaceIndices { uint surfaceIndices[]; };
+layout(std430, binding = SSBO_SURFACE_RANGES) readonly buffer SurfaceRanges { uvec2 surfaceRanges[]; };
+layout(std430, binding = SSBO_SURFACE_INDICES) readonly buffer SurfaceIndices { uint surfaceIndices[]; };
 
 uint surfaceTileOf(vec2 fragCoord) {
     uvec2 tile = uvec2(fragCoord) / uSurfaceTiles.y;

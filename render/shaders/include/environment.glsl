@@ -1,15 +1,12 @@
-// Image-based lighting inputs, as packed by render/src/FrameUniforms.hpp (EnvironmentUniforms).
+// Image-based lighting inputs (EnvironmentUniforms: facet/render/GpuLayouts.hpp).
+#include "layouts.glsl"
 #include "sh.glsl"
 
-layout(std140, binding = 1) uniform EnvironmentData {
-    vec4 uSh[9];                // irradiance SH (rgb), environment units
-    vec4 uEnvironmentParams;    // x: intensity (nits per unit); y, z: cos and sin of the rotation about +Y; w: max lod
-};
-
-layout(binding = 5) uniform samplerCube uSpecularEnvironment;  // GGX-prefiltered, roughness = lod / max lod
-layout(binding = 6) uniform samplerCube uSourceEnvironment;    // the environment itself (background)
+// EnvironmentData (uSh[9], uEnvironmentParams) comes from layouts.glsl.
+layout(binding = UNIT_SPECULAR_ENVIRONMENT) uniform samplerCube uSpecularEnvironment;  // GGX-prefiltered, roughness = lod / max lod
+layout(binding = UNIT_SOURCE_ENVIRONMENT) uniform samplerCube uSourceEnvironment;    // the environment itself (background)
 #ifdef HAS_IRRADIANCE_CUBE
-layout(binding = 15) uniform samplerCube uIrradianceEnvironment;  // quadrature irradiance, where SH fall short
+layout(binding = UNIT_IRRADIANCE_ENVIRONMENT) uniform samplerCube uIrradianceEnvironment;  // quadrature irradiance, where SH fall short
 #endif
 
 // World direction -> environment direction (the environment is rotated by +rotation about +Y).

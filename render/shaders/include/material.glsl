@@ -1,25 +1,25 @@
 // Material evaluation shared by the forward and G-buffer passes: the glTF metallic-roughness inputs of one
-// fragment, from the per-draw uniforms and the texture maps the variant has (HAS_BASE_COLOR_MAP,
+// fragment, from its draw's material record (materials[vMaterial]) and the texture maps the variant has (HAS_BASE_COLOR_MAP,
 // HAS_METALLIC_ROUGHNESS_MAP, HAS_NORMAL_MAP, HAS_OCCLUSION_MAP, HAS_EMISSIVE_MAP, ALPHA_MASK, SPECULAR_AA).
 in vec3 vWorldPosition;
 in vec3 vNormal;
 in vec4 vTangent;
 in vec2 vUv;
 in vec2 vUv1;
+flat in uint vMaterial;
 
-layout(location = 2) uniform vec4 uBaseColor;
-layout(location = 3) uniform vec4 uEmissive;        // rgb * strength, in nits
-layout(location = 4) uniform vec4 uMaterialParams;  // metallic, roughness, normal scale, occlusion strength
-layout(location = 5) uniform float uAlphaCutoff;
-// Per texture slot, the KHR_texture_transform rows (a, b, tx, uvSet) and (c, d, ty, 0); locations 7..16.
+#include "layouts.glsl"
+layout(std430, binding = SSBO_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
+// Per texture slot, the KHR_texture_transform rows (a, b, tx, uvSet) and (c, d, ty, 0); locations 7..16. Set per
+// batch: draws whose materials sample maps batch only with draws of the same maps and transforms.
 layout(location = 7) uniform vec4 uUvTransforms[10];
 const int SLOT_BASE_COLOR = 0, SLOT_METALLIC_ROUGHNESS = 1, SLOT_NORMAL = 2, SLOT_OCCLUSION = 3, SLOT_EMISSIVE = 4;
 
-layout(binding = 0) uniform sampler2D uBaseColorMap;
-layout(binding = 1) uniform sampler2D uMetallicRoughnessMap;
-layout(binding = 2) uniform sampler2D uNormalMap;
-layout(binding = 3) uniform sampler2D uOcclusionMap;
-layout(binding = 4) uniform sampler2D uEmissiveMap;
+layout(binding = UNIT_BASE_COLOR_MAP) uniform sampler2D uBaseColorMap;
+layout(binding = UNIT_METALLIC_ROUGHNESS_MAP) uniform sampler2D uMetallicRoughnessMap;
+layout(binding = UNIT_NORMAL_MAP) uniform sampler2D uNormalMap;
+layout(binding = UNIT_OCCLUSION_MAP) uniform sampler2D uOcclusionMap;
+layout(binding = UNIT_EMISSIVE_MAP) uniform sampler2D uEmissiveMap;
 
 vec2 slotUv(int slot) {
     vec4 r0 = uUvTransforms[2 * slot], r1 = uUvTransforms[2 * slot + 1];
@@ -38,16 +38,17 @@ struct Surface {
 
 // Discards alpha-masked fragments below the cutoff.
 Surface sampleSurface() {
+    GpuMaterial m = materials[vMaterial];
     Surface s;
-    s.baseColor = uBaseColor;
+    s.baseColor = m.baseColor;
 #ifdef HAS_BASE_COLOR_MAP
     s.baseColor *= texture(uBaseColorMap, slotUv(SLOT_BASE_COLOR));
 #endif
 #ifdef ALPHA_MASK
-    if (s.baseColor.a < uAlphaCutoff) discard;
+    if (s.baseColor.a < m.emissiveCutoff.w) discard;
 #endif
-    s.metallic = uMaterialParams.x;
-    s.roughness = uMaterialParams.y;
+    s.metallic = m.params.x;
+    s.roughness = m.params.y;
 #ifdef HAS_METALLIC_ROUGHNESS_MAP
     vec4 mr = texture(uMetallicRoughnessMap, slotUv(SLOT_METALLIC_ROUGHNESS));
     s.roughness *= mr.g;
@@ -58,7 +59,7 @@ Surface sampleSurface() {
     vec3 t = normalize(vTangent.xyz - n * dot(n, vTangent.xyz));
     vec3 b = cross(n, t) * vTangent.w;
     vec3 tn = texture(uNormalMap, slotUv(SLOT_NORMAL)).xyz * 2.0 - 1.0;
-    tn.xy *= uMaterialParams.z;
+    tn.xy *= m.params.z;
     // A zero-length texel (a (0.5, 0.5, 0.5) hole in the map) keeps the geometric normal instead of a NaN.
     if (dot(tn, tn) > 1e-8) n = normalize(mat3(t, b, n) * tn);
 #endif
@@ -76,9 +77,9 @@ Surface sampleSurface() {
 #endif
     s.occlusion = 1.0;
 #ifdef HAS_OCCLUSION_MAP
-    s.occlusion = 1.0 + uMaterialParams.w * (texture(uOcclusionMap, slotUv(SLOT_OCCLUSION)).r - 1.0);
+    s.occlusion = 1.0 + m.params.w * (texture(uOcclusionMap, slotUv(SLOT_OCCLUSION)).r - 1.0);
 #endif
-    s.emissive = uEmissive.rgb;
+    s.emissive = m.emissiveCutoff.rgb;
 #ifdef HAS_EMISSIVE_MAP
     s.emissive *= texture(uEmissiveMap, slotUv(SLOT_EMISSIVE)).rgb;
 #endif

@@ -11,31 +11,14 @@
 //   slanted edges (the axis edge is interior to the revolved solid), negative inside.
 // Smooth operations: the quadratic polynomial smooth minimum (Quilez 2013), 1-Lipschitz like its inputs.
 
-struct SdfNode {
-    mat4 toLocal;
-    mat4 toRender;
-    vec4 params;  // size.xyz, rounding | smoothness k
-    vec4 repeat;  // spacing.xyz, distance scale
-    uvec4 info;   // kind, material, packed repeat counts, -
-};
-struct SdfRoot {
-    vec4 boundsMin;  // w = 1: unbounded
-    vec4 boundsMax;
-    uvec4 program;   // first instruction, count, casts shadows, -
-};
-struct SdfMaterial {
-    vec4 baseColor;
-    vec4 emissive;
-    vec4 params;  // metallic, roughness
-};
-layout(std430, binding = 6) readonly buffer SdfNodes { SdfNode sdfNodes[]; };
-layout(std430, binding = 7) readonly buffer SdfProgram { uvec2 sdfProgram[]; };
-layout(std430, binding = 8) readonly buffer SdfRoots { SdfRoot sdfRoots[]; };
-layout(std430, binding = 9) readonly buffer SdfMaterials { SdfMaterial sdfMaterials[]; };
+#include "layouts.glsl"
+// GpuSdfNode, GpuSdfRoot, GpuSdfMaterial and the SDF_* opcodes come from layouts.glsl.
+layout(std430, binding = SSBO_SDF_NODES) readonly buffer SdfNodes { GpuSdfNode sdfNodes[]; };
+layout(std430, binding = SSBO_SDF_PROGRAM) readonly buffer SdfProgram { uvec2 sdfProgram[]; };
+layout(std430, binding = SSBO_SDF_ROOTS) readonly buffer SdfRoots { GpuSdfRoot sdfRoots[]; };
+layout(std430, binding = SSBO_SDF_MATERIALS) readonly buffer SdfMaterials { GpuSdfMaterial sdfMaterials[]; };
 
 const int SDF_REFINEMENT_STEPS = 4;  // as render/src/sdf/SdfMath.cpp march()
-const uint SDF_LEAF = 0u, SDF_COMBINE = 1u, SDF_PUSH_POINT = 2u, SDF_POP_POINT = 3u;
-const uint SDF_OPERATION_BASE = 16u;
 
 float sdfBox(vec3 p, vec3 b) {
     vec3 q = abs(p) - b;
@@ -107,13 +90,13 @@ float sdfCombine(uint op, float a, float b, float k, out float weight) {
     return max(a, b) + h * h * k * 0.25;
 }
 
-float sdfLeaf(SdfNode n, vec3 p) {
+float sdfLeaf(GpuSdfNode n, vec3 p) {
     vec3 local = (n.toLocal * vec4(p, 1.0)).xyz;
     local = sdfRepeat(local, n.repeat.xyz, n.info.z);
     return sdfPrimitive(n.info.x, local, n.params.xyz, n.params.w) * n.repeat.w;
 }
 
-vec3 sdfFoldPoint(SdfNode n, vec3 p) {
+vec3 sdfFoldPoint(GpuSdfNode n, vec3 p) {
     vec3 local = sdfRepeat((n.toLocal * vec4(p, 1.0)).xyz, n.repeat.xyz, n.info.z);
     return (n.toRender * vec4(local, 1.0)).xyz;
 }
@@ -135,7 +118,7 @@ float sdfDistance(uint r, vec3 p) {
             stack[++top] = sdfLeaf(sdfNodes[ins.y], points[pointTop]);
         } else if (ins.x == SDF_COMBINE) {
             float weight;
-            SdfNode n = sdfNodes[ins.y];
+            GpuSdfNode n = sdfNodes[ins.y];
             stack[top - 1] = sdfCombine(n.info.x - SDF_OPERATION_BASE, stack[top - 1], stack[top], n.params.x, weight);
             --top;
         } else if (ins.x == SDF_PUSH_POINT) {
@@ -151,16 +134,16 @@ float sdfDistance(uint r, vec3 p) {
 
 #ifdef SDF_MATERIAL
 // The same walk, blending materials as the operations blend distances.
-SdfMaterial sdfSurfaceMaterial(uint r, vec3 p) {
+GpuSdfMaterial sdfSurfaceMaterial(uint r, vec3 p) {
     float stack[SDF_STACK];
-    SdfMaterial materials[SDF_STACK];
+    GpuSdfMaterial materials[SDF_STACK];
     vec3 points[SDF_POINTS];
     int top = -1, pointTop = 0;
     points[0] = p;
     uint first = sdfRoots[r].program.x, count = sdfRoots[r].program.y;
     for (uint i = first; i < first + count; ++i) {
         uvec2 ins = sdfProgram[i];
-        SdfNode n = sdfNodes[ins.y];
+        GpuSdfNode n = sdfNodes[ins.y];
         if (ins.x == SDF_LEAF) {
             ++top;
             stack[top] = sdfLeaf(n, points[pointTop]);
@@ -185,7 +168,7 @@ SdfMaterial sdfSurfaceMaterial(uint r, vec3 p) {
 
 // Ray against a root's bounds grown by `grow` metres: the entry and exit distances (entry > exit: missed).
 vec2 sdfRootInterval(uint r, vec3 origin, vec3 dir, float grow) {
-    SdfRoot root = sdfRoots[r];
+    GpuSdfRoot root = sdfRoots[r];
     if (root.boundsMin.w > 0.5) return vec2(0.0, 3.0e38);
     vec3 inv = 1.0 / mix(dir, vec3(1e-30), lessThan(abs(dir), vec3(1e-30)));
     vec3 t0 = (root.boundsMin.xyz - grow - origin) * inv, t1 = (root.boundsMax.xyz + grow - origin) * inv;

@@ -5,7 +5,7 @@
 // Kulla and Conty 2017), for punctual and image-based light alike. DEBUG_LAMBERT returns only the Lambert term
 // E * albedo / pi of the punctual lights (falloff tests). Needs frame.glsl, brdf.glsl, lighting.glsl, and
 // environment.glsl / clusters.glsl / shadows.glsl (HAS_SHADOW_MASK: stencil-shadowed lights) for their variants.
-layout(binding = 7) uniform sampler2D uDfg;  // (A, B) of the split sum at (n.v, perceptual roughness)
+layout(binding = UNIT_DFG) uniform sampler2D uDfg;  // (A, B) of the split sum at (n.v, perceptual roughness)
 
 // The DFG table's texel i holds n.v or roughness i / (size - 1), both ends included (dfg.comp).
 vec2 sampleDfg(float NoV, float roughness) {

@@ -2,11 +2,11 @@
 // layer (render/src/passes/ShadowPass.hpp), and with HAS_SDF_SHADOWS the SDF casters' visibility, one layer per
 // shadowed light. A light's slot is GpuLight.colorIntensity.w - 1 (0: unshadowed).
 // Needs frame.glsl. Opaque surfaces only: the mask holds the depth buffer's surface at each pixel.
-layout(binding = 12) uniform usampler2DArray uShadowMask;
+layout(binding = UNIT_SHADOW_MASK) uniform usampler2DArray uShadowMask;
 
 #ifdef HAS_SDF_SHADOWS
 // Per shadowed light (layer = slot): the fraction of the light that passes SDF casters, penumbrae included.
-layout(binding = 14) uniform sampler2DArray uSdfShadows;
+layout(binding = UNIT_SDF_SHADOWS) uniform sampler2DArray uSdfShadows;
 #endif
 
 // The fraction of `light` that reaches this pixel's surface: 0 inside a stencil (mesh) shadow, else the SDF

@@ -1,22 +1,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
+
 #include "ClusterCulling.hpp"
 
 namespace facet::render::clusters {
 namespace {
-struct ClusterUniforms {
-    glm::uvec4 grid;    // tiles x, tiles y, slices, capacity
-    vec4 params;        // near, far, slices / log(far / near), tile size
-    glm::uvec4 lights;  // global count, ranged count, pool capacity
-    glm::uvec4 surface; // surface tiles per row, surface tile size (0: no surface lists)
-};
-static_assert(sizeof(ClusterUniforms) == 64);
-
-constexpr std::uint32_t kClusterUniformBinding = 2;
-constexpr std::uint32_t kCountsBinding = 1, kIndicesBinding = 2, kGlobalBinding = 3, kRangedBinding = 4, kStatsBinding = 5;
-constexpr std::uint32_t kSurfaceRangesBinding = 10, kSurfaceIndicesBinding = 11, kSurfaceStatsBinding = 12;
 
 // Grows `buffer` to hold `bytes` (never shrinks within a run, so steady frames allocate nothing).
 void ensure(gl::Buffer& buffer, std::size_t bytes) {
@@ -39,7 +29,7 @@ void ClusterCulling::prepare(const RenderWorld& world, int width, int height, co
     // The pool holds what the frame lists; it grows (to twice the need) when a frame overflowed it.
     poolCapacity_ = std::max(poolCapacity_, std::uint32_t(std::clamp<std::uint64_t>(std::uint64_t(grid_.count()) * 4u, 1u << 16, 1u << 28)));
     ClusterUniforms withPool = u;
-    withPool.lights.z = poolCapacity_;
+    withPool.clusterLights.z = poolCapacity_;
     ensure(uniforms_, sizeof withPool);
     uniforms_.update(0, sizeof withPool, &withPool);
     ensure(counts_, std::size_t(grid_.count()) * 8);
@@ -67,13 +57,13 @@ core::Expected<void> ClusterCulling::cullSurfaces(ShaderLibrary& shaders, const 
     const std::vector<std::string> defines{"SURFACE_TILE " + std::to_string(grid_.surfaceTile)};
     auto program = shaders.program(kFiles, defines);
     if (!program) return std::unexpected(program.error());
-    gl::bindUniformBuffer(kClusterUniformBinding, uniforms_);
-    gl::bindStorageBuffer(kCountsBinding, counts_);
-    gl::bindStorageBuffer(kIndicesBinding, indices_);
-    gl::bindStorageBuffer(kSurfaceRangesBinding, surfaceRanges_);
-    gl::bindStorageBuffer(kSurfaceIndicesBinding, surfaceIndices_);
-    gl::bindStorageBuffer(kSurfaceStatsBinding, surfaceStats_);
-    gl::bindTexture(kSceneDepthUnit, depth);
+    gl::bindUniformBuffer(ubo::Clusters, uniforms_);
+    gl::bindStorageBuffer(ssbo::ClusterRanges, counts_);
+    gl::bindStorageBuffer(ssbo::ClusterIndices, indices_);
+    gl::bindStorageBuffer(ssbo::SurfaceRanges, surfaceRanges_);
+    gl::bindStorageBuffer(ssbo::SurfaceIndices, surfaceIndices_);
+    gl::bindStorageBuffer(ssbo::SurfaceStats, surfaceStats_);
+    gl::bindTexture(unit::SceneDepth, depth);
     (*program)->use();
     (*program)->set(0, surfacePoolCapacity_);
     gl::dispatchCompute(grid_.surfaceTilesX, grid_.surfaceTilesY, 1);
@@ -87,12 +77,12 @@ core::Expected<void> ClusterCulling::cull(ShaderLibrary& shaders) {
     const std::vector<std::string> capacity{"CLUSTER_CAPACITY " + std::to_string(grid_.maxPerCluster)};
     auto program = shaders.program(kFiles, capacity);
     if (!program) return std::unexpected(program.error());
-    gl::bindUniformBuffer(kClusterUniformBinding, uniforms_);
-    gl::bindStorageBuffer(kCountsBinding, counts_);
-    gl::bindStorageBuffer(kIndicesBinding, indices_);
-    gl::bindStorageBuffer(kGlobalBinding, global_);
-    gl::bindStorageBuffer(kRangedBinding, ranged_);
-    gl::bindStorageBuffer(kStatsBinding, stats_);
+    gl::bindUniformBuffer(ubo::Clusters, uniforms_);
+    gl::bindStorageBuffer(ssbo::ClusterRanges, counts_);
+    gl::bindStorageBuffer(ssbo::ClusterIndices, indices_);
+    gl::bindStorageBuffer(ssbo::GlobalLights, global_);
+    gl::bindStorageBuffer(ssbo::RangedLights, ranged_);
+    gl::bindStorageBuffer(ssbo::ClusterStats, stats_);
     (*program)->use();
     (*program)->set(0, vec2(float(width_), float(height_)));
     gl::dispatchCompute((grid_.tilesX + 3) / 4, (grid_.tilesY + 3) / 4, (grid_.slices + 3) / 4);
@@ -102,13 +92,13 @@ core::Expected<void> ClusterCulling::cull(ShaderLibrary& shaders) {
 }
 
 void ClusterCulling::bind() const {
-    gl::bindUniformBuffer(kClusterUniformBinding, uniforms_);
-    gl::bindStorageBuffer(kCountsBinding, counts_);
-    gl::bindStorageBuffer(kIndicesBinding, indices_);
-    gl::bindStorageBuffer(kGlobalBinding, global_);
+    gl::bindUniformBuffer(ubo::Clusters, uniforms_);
+    gl::bindStorageBuffer(ssbo::ClusterRanges, counts_);
+    gl::bindStorageBuffer(ssbo::ClusterIndices, indices_);
+    gl::bindStorageBuffer(ssbo::GlobalLights, global_);
     if (surfaceLists()) {
-        gl::bindStorageBuffer(kSurfaceRangesBinding, surfaceRanges_);
-        gl::bindStorageBuffer(kSurfaceIndicesBinding, surfaceIndices_);
+        gl::bindStorageBuffer(ssbo::SurfaceRanges, surfaceRanges_);
+        gl::bindStorageBuffer(ssbo::SurfaceIndices, surfaceIndices_);
     }
 }
 

@@ -548,6 +548,9 @@ void imageBarrier() {
 void bindUniformBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_UNIFORM_BUFFER, binding, b.name()); }
 void bindStorageBuffer(std::uint32_t binding, const Buffer& b) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, b.name()); }
 void drawIndexed(std::uint32_t indexCount) { glDrawElements(GL_TRIANGLES, GLsizei(indexCount), GL_UNSIGNED_INT, nullptr); }
+void drawIndexedInstanced(std::uint32_t indexCount, std::uint32_t instances) {
+    glDrawElementsInstanced(GL_TRIANGLES, GLsizei(indexCount), GL_UNSIGNED_INT, nullptr, GLsizei(instances));
+}
 void drawFullscreenTriangle() { glDrawArrays(GL_TRIANGLES, 0, 3); }
 void dispatchCompute(std::uint32_t x, std::uint32_t y, std::uint32_t z) { glDispatchCompute(x, y, z); }
 void storageBarrier() { glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT); }

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "../FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "EnvironmentLighting.hpp"
 
 namespace facet::render::ibl {
@@ -45,8 +45,8 @@ core::Expected<void> renderSourceCube(const RenderEnvironment& env, const conten
         (*program)->set(0, size);
         // A face spans a quarter of the image's width; 2x2 samples per cube texel.
         (*program)->set(1, std::max(0.0f, std::log2(float(w) / (4.0f * float(size) * 2.0f))));
-        gl::bindTexture(0, equirect);
-        gl::bindImage(0, cube, 0, gl::ImageAccess::Write);
+        gl::bindTexture(unit::BakeSource, equirect);
+        gl::bindImage(unit::BakeOutput, cube, 0, gl::ImageAccess::Write);
         gl::dispatchCompute(groups(size), groups(size), 6);
         gl::imageBarrier();
         return {};
@@ -62,7 +62,7 @@ core::Expected<void> renderSourceCube(const RenderEnvironment& env, const conten
     p.set(3, env.ground);
     p.set(4, vec4(env.sunDirection, env.sunCosRadius));
     p.set(5, vec3(env.sunRadiance));
-    gl::bindImage(0, cube, 0, gl::ImageAccess::Write);
+    gl::bindImage(unit::BakeOutput, cube, 0, gl::ImageAccess::Write);
     gl::dispatchCompute(groups(size), groups(size), 6);
     gl::imageBarrier();
     return {};
@@ -76,8 +76,8 @@ core::Expected<std::array<vec4, 9>> projectSh(ShaderLibrary& shaders, const gl::
     (*program)->use();
     (*program)->set(0, level);
     (*program)->set(1, std::max(1, source.size() >> level));
-    gl::bindTexture(0, source);
-    gl::bindStorageBuffer(0, coefficients);
+    gl::bindTexture(unit::BakeSource, source);
+    gl::bindStorageBuffer(ssbo::ComputeOutput, coefficients);
     gl::dispatchCompute(1, 1, 1);
     gl::storageBarrier();
     std::array<vec4, 9> out{};
@@ -166,7 +166,7 @@ core::Expected<gl::TextureCube> prefilterSpecular(ShaderLibrary& shaders, const 
         start = std::chrono::steady_clock::now();
     }
     p.use();
-    gl::bindTexture(0, source);
+    gl::bindTexture(unit::BakeSource, source);
     for (int level = 0; level < settings.specularLevels; ++level) {
         const int size = std::max(1, settings.specularSize >> level);
         p.set(0, size);
@@ -174,7 +174,7 @@ core::Expected<gl::TextureCube> prefilterSpecular(ShaderLibrary& shaders, const 
         p.set(2, settings.specularSamples);
         p.set(3, source.size());
         p.set(4, settings.filteredImportanceSampling ? 1 : 0);
-        gl::bindImage(0, specular, level, gl::ImageAccess::Write);
+        gl::bindImage(unit::BakeOutput, specular, level, gl::ImageAccess::Write);
         gl::dispatchCompute(groups(size), groups(size), 6);
     }
     gl::imageBarrier();
@@ -231,8 +231,8 @@ core::Expected<gl::TextureCube> bakeIrradianceCube(ShaderLibrary& shaders, const
     (*program)->set(0, size);
     (*program)->set(1, level);
     (*program)->set(2, sourceSize);
-    gl::bindTexture(0, source);
-    gl::bindImage(0, cube, 0, gl::ImageAccess::Write);
+    gl::bindTexture(unit::BakeSource, source);
+    gl::bindImage(unit::BakeOutput, cube, 0, gl::ImageAccess::Write);
     gl::dispatchCompute(groups(size), groups(size), 6);
     gl::imageBarrier();
     if (gpuMs) {
@@ -258,10 +258,10 @@ core::Expected<std::vector<vec3>> evaluateDiffuseIrradiance(ShaderLibrary& shade
     for (const vec3& d : directions) in.emplace_back(d, 0.0f);
     gl::Buffer input = gl::Buffer::create(in.size() * sizeof(vec4), in.data(), false);
     gl::Buffer output = gl::Buffer::create(in.size() * sizeof(vec4), nullptr, false);
-    gl::bindUniformBuffer(kEnvironmentUniformBinding, block);
-    if (cube) gl::bindTexture(kIrradianceEnvironmentUnit, *cube);
-    gl::bindStorageBuffer(0, input);
-    gl::bindStorageBuffer(1, output);
+    gl::bindUniformBuffer(ubo::Environment, block);
+    if (cube) gl::bindTexture(unit::IrradianceEnvironment, *cube);
+    gl::bindStorageBuffer(ssbo::ComputeInput, input);
+    gl::bindStorageBuffer(ssbo::ComputeOutput, output);
     (*program)->use();
     (*program)->set(0, std::uint32_t(in.size()));
     gl::dispatchCompute(std::uint32_t((in.size() + 63) / 64), 1, 1);
@@ -363,7 +363,7 @@ core::Expected<gl::Texture2D> bakeDfgLut(ShaderLibrary& shaders, int size, std::
     (*program)->use();
     (*program)->set(0, size);
     (*program)->set(1, samples);
-    gl::bindImage(0, lut, 0, gl::ImageAccess::Write);
+    gl::bindImage(unit::BakeOutput, lut, 0, gl::ImageAccess::Write);
     gl::dispatchCompute(groups(size), groups(size), 1);
     gl::imageBarrier();
     return lut;

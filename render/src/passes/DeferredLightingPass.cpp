@@ -1,6 +1,6 @@
 #include "DeferredLightingPass.hpp"
 
-#include "../FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "ForwardPass.hpp"
 
 namespace facet::render {
@@ -54,10 +54,10 @@ core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBuff
     if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
     gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Additive, false});
     cached->second->use();
-    gl::bindTexture(kGBufferBaseColorUnit, *g.baseColor);
-    gl::bindTexture(kGBufferNormalUnit, *g.normal);
-    gl::bindTexture(kGBufferMaterialUnit, *g.material);
-    gl::bindTexture(kSceneDepthUnit, *g.depth);
+    gl::bindTexture(unit::GBufferBaseColor, *g.baseColor);
+    gl::bindTexture(unit::GBufferNormal, *g.normal);
+    gl::bindTexture(unit::GBufferMaterial, *g.material);
+    gl::bindTexture(unit::SceneDepth, *g.depth);
     empty_.bind();
     gl::drawFullscreenTriangle();
     return {};

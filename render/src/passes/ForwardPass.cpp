@@ -5,19 +5,10 @@
 
 #include <facet/core/Log.hpp>
 
-#include "../FrameUniforms.hpp"
 #include "ForwardPass.hpp"
 
 namespace facet::render {
 namespace {
-
-struct MaterialTextures {
-    const gl::Texture2D* baseColor = nullptr;
-    const gl::Texture2D* metallicRoughness = nullptr;
-    const gl::Texture2D* normal = nullptr;
-    const gl::Texture2D* occlusion = nullptr;  // only looked up when the scene has image-based light to occlude
-    const gl::Texture2D* emissive = nullptr;
-};
 
 // Variant features as bits, so the per-draw lookup is an integer key rather than a list of strings.
 enum VariantBit : std::uint32_t {
@@ -72,7 +63,16 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
 
 }  // namespace
 
+namespace {
+// Milliseconds since `start` (the mesh passes' CPU split: ForwardPass::submitMs, drawCallMs).
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
 void ForwardPass::prepare(const RenderWorld& world) {
+    const auto start = std::chrono::steady_clock::now();
+    batches_.upload(world);
     // Order: opaque/mask near-to-far (early depth rejection); blend far-to-near.
     const DrawList& draws = world.draws;
     std::vector<float> viewDepth(draws.size());
@@ -88,6 +88,8 @@ void ForwardPass::prepare(const RenderWorld& world) {
         lightBits_ |= l.kind == LightKind::Point ? kPointLights : l.kind == LightKind::Spot ? kSpotLights : kDirectionalLights;
     skipped_ = 0;
     drawCalls_ = 0;
+    drawCallMs_ = 0.0;
+    passMs_ = msSince(start);
 }
 
 void ForwardPass::declareDepthPrepass(graph::FrameGraph& graph, Frame& frame) {
@@ -160,115 +162,163 @@ void ForwardPass::declareTransparent(graph::FrameGraph& graph, Frame& frame) {
                   });
 }
 
-void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
-    gl::clearDepth(target, 0.0f);
-    static constexpr std::string_view kFiles[] = {"forward.vert", "depth_only.frag"};
+namespace {
+
+// Looks meshes up once per run of equal handles (draws of one mesh tend to be neighbours).
+class MeshLookup {
+public:
+    explicit MeshLookup(PassContext& ctx) : ctx_(ctx) {}
+    const GpuMesh* operator()(MeshHandle h) {
+        if (h != last_ || first_) {
+            mesh_ = ctx_.gpu.mesh(h, ctx_.assets);
+            last_ = h;
+            first_ = false;
+        }
+        return mesh_;
+    }
+
+private:
+    PassContext& ctx_;
+    MeshHandle last_;
+    const GpuMesh* mesh_ = nullptr;
+    bool first_ = true;
+};
+
+// One batch key per draw of `order`: the mesh and state here, the material's part from `materialKey`. A draw
+// whose mesh cannot be drawn keeps a null mesh, which drops it from the batches.
+template <class MaterialKey>
+void fillKeys(const RenderWorld& world, PassContext& ctx, std::span<const std::size_t> order, std::vector<BatchKey>& keys,
+              MaterialKey&& materialKey) {
     const DrawList& draws = world.draws;
-    for (std::size_t i : opaque_) {
+    MeshLookup meshOf(ctx);
+    keys.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
         const RenderMaterial& m = world.materials[draws.material[i]];
-        const GpuMesh* mesh = ctx.gpu.mesh(draws.mesh[i], ctx.assets);
-        if (!mesh) continue;
-        // Masked materials discard by their base colour's alpha, so their variant samples it; others write
-        // depth with an empty fragment shader.
+        BatchKey& key = keys[k];
+        key = {};
+        key.mesh = meshOf(draws.mesh[i]);
+        if (!key.mesh) continue;
+        materialKey(m, key);
+        key.doubleSided = m.doubleSided;
+        key.mirrored = draws.mirrored[i] != 0;
+    }
+}
+
+}  // namespace
+
+void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
+    const auto start = std::chrono::steady_clock::now();
+    gl::clearDepth(target, 0.0f);
+    // Masked materials discard by their base colour's alpha, so their variant samples it; others write depth with
+    // an empty fragment shader, and batch regardless of their material.
+    fillKeys(world, ctx, opaque_, keys_, [&](const RenderMaterial& m, BatchKey& key) {
         const bool masked = m.alphaMode == RenderAlphaMode::Mask;
-        const gl::Texture2D* baseColor = masked ? ctx.gpu.texture(m.baseColorTexture, ctx.assets) : nullptr;
-        const std::uint32_t key = masked ? (kAlphaMask | (baseColor ? kBaseColorMap : 0u)) : 0u;
-        auto cached = depthPrograms_.find(key);
+        key.textures.baseColor = masked ? ctx.gpu.texture(m.baseColorTexture, ctx.assets) : nullptr;
+        key.variant = masked ? (kAlphaMask | (key.textures.baseColor ? kBaseColorMap : 0u)) : 0u;
+        key.uvTransforms = key.textures.baseColor ? &m.uvTransforms : nullptr;
+    });
+    batches_.bind();
+    static constexpr std::string_view kFiles[] = {"forward.vert", "depth_only.frag"};
+    for (const DrawBatch& batch : batches_.build(opaque_, keys_, DrawBatches::Merge::AllOfKey)) {
+        auto cached = depthPrograms_.find(batch.key.variant);
         if (cached == depthPrograms_.end()) {
-            auto program = ctx.shaders.program(kFiles, variantDefines(key));
+            auto program = ctx.shaders.program(kFiles, variantDefines(batch.key.variant));
             if (!program) core::logError(program.error().toString());
-            cached = depthPrograms_.emplace(key, program ? *program : nullptr).first;
+            cached = depthPrograms_.emplace(batch.key.variant, program ? *program : nullptr).first;
         }
         if (!cached->second) continue;
-        const gl::Program& p = *cached->second;
-        gl::applyState({gl::DepthTest::Greater, true, m.doubleSided ? gl::Cull::None : gl::Cull::Back, gl::Blend::Off,
-                        draws.mirrored[i] != 0});
-        p.use();
-        p.set(0, draws.model[i]);
-        if (masked) {
-            p.set(2, m.baseColor);
-            p.set(5, m.alphaCutoff);
-            p.set(7, std::span<const vec4>(m.uvTransforms));
-            if (baseColor) gl::bindTexture(kBaseColorMapUnit, *baseColor);
-        }
-        mesh->vertexArray.bind();
-        gl::drawIndexed(mesh->indexCount);
-    ++drawCalls_;
+        if (batch.key.textures.baseColor) gl::bindTexture(unit::BaseColorMap, *batch.key.textures.baseColor);
+        submit(*cached->second, batch, {gl::DepthTest::Greater, true, batch.key.doubleSided ? gl::Cull::None : gl::Cull::Back,
+                                        gl::Blend::Off, batch.key.mirrored});
     }
+    passMs_ += msSince(start);
 }
 
 void ForwardPass::drawOpaque(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target, bool afterPrepass) {
+    const auto start = std::chrono::steady_clock::now();
     gl::clearColor(target, 0, vec4(0.0f, 0.0f, 0.0f, 1.0f));
     if (!afterPrepass) gl::clearDepth(target, 0.0f);  // reversed-Z: 0 is infinitely far
-    for (std::size_t i : opaque_) draw(world, ctx, i, false, false, afterPrepass);
+    drawShaded(world, ctx, opaque_, Shading::Opaque, afterPrepass);
+    passMs_ += msSince(start);
 }
 
 void ForwardPass::drawGBuffer(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
+    const auto start = std::chrono::steady_clock::now();
     for (int attachment = 0; attachment < 4; ++attachment) gl::clearColor(target, attachment, vec4(0.0f, 0.0f, 0.0f, 1.0f));
     gl::clearDepth(target, 0.0f);
     gl::setFramebufferSrgb(true);  // base colour is stored sRGB-encoded (8 bits where the eye needs them)
-    for (std::size_t i : opaque_) draw(world, ctx, i, false, true);
+    drawShaded(world, ctx, opaque_, Shading::GBuffer, false);
     gl::setFramebufferSrgb(false);
+    passMs_ += msSince(start);
 }
 
 void ForwardPass::drawBlended(const RenderWorld& world, PassContext& ctx) {
-    for (std::size_t i : blended_) draw(world, ctx, i, true);
+    const auto start = std::chrono::steady_clock::now();
+    drawShaded(world, ctx, blended_, Shading::Blended, false);
+    passMs_ += msSince(start);
 }
 
-void ForwardPass::draw(const RenderWorld& world, PassContext& ctx, std::size_t i, bool blend, bool gbuffer, bool depthEqual) {
-    static constexpr std::string_view kForward[] = {"forward.vert", "forward.frag"};
-    static constexpr std::string_view kGBuffer[] = {"forward.vert", "gbuffer.frag"};
-    const DrawList& draws = world.draws;
-    const RenderMaterial& m = world.materials[draws.material[i]];
-    const GpuMesh* mesh = ctx.gpu.mesh(draws.mesh[i], ctx.assets);
-    if (!mesh) {
-        ++skipped_;
-        return;
-    }
-    MaterialTextures tex{ctx.gpu.texture(m.baseColorTexture, ctx.assets),
-                         ctx.gpu.texture(m.metallicRoughnessTexture, ctx.assets),
-                         ctx.gpu.texture(m.normalTexture, ctx.assets),
-                         ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,
-                         ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
+std::uint32_t ForwardPass::shadedVariant(const RenderMaterial& m, const MaterialTextures& tex, const PassContext& ctx, Shading shading) const {
     // The G-buffer variant has only material features; lighting features belong to the lighting pass.
     const std::uint32_t aa = ctx.specularAntiAliasing ? kSpecularAa : 0u;
-    const std::uint32_t bits = gbuffer ? (variantBits(m, tex, ctx.debugView, ctx.environment) & ~kIbl) | kGBufferVariant | aa
-                                       : variantBits(m, tex, ctx.debugView, ctx.environment) | lightBits_ |
-                                             (ctx.environment && ctx.irradianceCube ? kIrradianceCube : 0u) |
-                                             (ctx.clustered ? kClustered : 0u) | aa |
-                                             (ctx.shadowMask && !blend ? kShadowMask : 0u) |
-                                             (ctx.clustered && ctx.surfaceLists && !blend ? kSurfaceLists : 0u) |
-                                             (ctx.sdfShadows && !blend ? kSdfShadows : 0u);
-    auto cached = programs_.find(bits);
-    if (cached == programs_.end()) {
-        auto program = ctx.shaders.program(gbuffer ? std::span(kGBuffer) : std::span(kForward), variantDefines(bits & ~kGBufferVariant));
-        if (!program) core::logError(program.error().toString());  // once per variant: the failure is cached
-        cached = programs_.emplace(bits, program ? *program : nullptr).first;
+    const std::uint32_t material = variantBits(m, tex, ctx.debugView, ctx.environment);
+    if (shading == Shading::GBuffer) return (material & ~kIbl) | kGBufferVariant | aa;
+    const bool opaque = shading == Shading::Opaque;
+    return material | lightBits_ | (ctx.environment && ctx.irradianceCube ? kIrradianceCube : 0u) |
+           (ctx.clustered ? kClustered : 0u) | aa | (ctx.shadowMask && opaque ? kShadowMask : 0u) |
+           (ctx.clustered && ctx.surfaceLists && opaque ? kSurfaceLists : 0u) | (ctx.sdfShadows && opaque ? kSdfShadows : 0u);
+}
+
+void ForwardPass::drawShaded(const RenderWorld& world, PassContext& ctx, std::span<const std::size_t> order, Shading shading,
+                             bool depthEqual) {
+    fillKeys(world, ctx, order, keys_, [&](const RenderMaterial& m, BatchKey& key) {
+        key.textures = {ctx.gpu.texture(m.baseColorTexture, ctx.assets), ctx.gpu.texture(m.metallicRoughnessTexture, ctx.assets),
+                        ctx.gpu.texture(m.normalTexture, ctx.assets),
+                        ctx.environment ? ctx.gpu.texture(m.occlusionTexture, ctx.assets) : nullptr,  // occludes image-based light only
+                        ctx.gpu.texture(m.emissiveTexture, ctx.assets)};
+        key.variant = shadedVariant(m, key.textures, ctx, shading);
+        key.uvTransforms = key.textures.any() ? &m.uvTransforms : nullptr;
+    });
+    skipped_ += std::size_t(std::count_if(keys_.begin(), keys_.end(), [](const BatchKey& k) { return !k.mesh; }));
+    static constexpr std::string_view kForward[] = {"forward.vert", "forward.frag"};
+    static constexpr std::string_view kGBuffer[] = {"forward.vert", "gbuffer.frag"};
+    const bool blend = shading == Shading::Blended;
+    batches_.bind();
+    for (const DrawBatch& batch : batches_.build(order, keys_, blend ? DrawBatches::Merge::Consecutive : DrawBatches::Merge::AllOfKey)) {
+        const std::uint32_t bits = batch.key.variant;
+        auto cached = programs_.find(bits);
+        if (cached == programs_.end()) {
+            auto program = ctx.shaders.program(bits & kGBufferVariant ? std::span(kGBuffer) : std::span(kForward),
+                                               variantDefines(bits & ~kGBufferVariant));
+            if (!program) core::logError(program.error().toString());  // once per variant: the failure is cached
+            cached = programs_.emplace(bits, program ? *program : nullptr).first;
+        }
+        if (!cached->second) {
+            skipped_ += batch.count;
+            continue;
+        }
+        const MaterialTextures& tex = batch.key.textures;
+        if (tex.baseColor) gl::bindTexture(unit::BaseColorMap, *tex.baseColor);
+        if (tex.metallicRoughness) gl::bindTexture(unit::MetallicRoughnessMap, *tex.metallicRoughness);
+        if (tex.normal) gl::bindTexture(unit::NormalMap, *tex.normal);
+        if (tex.occlusion) gl::bindTexture(unit::OcclusionMap, *tex.occlusion);
+        if (tex.emissive) gl::bindTexture(unit::EmissiveMap, *tex.emissive);
+        submit(*cached->second, batch,
+               {depthEqual ? gl::DepthTest::Equal : gl::DepthTest::Greater, !blend && !depthEqual,
+                batch.key.doubleSided ? gl::Cull::None : gl::Cull::Back, blend ? gl::Blend::Alpha : gl::Blend::Off, batch.key.mirrored});
     }
-    if (!cached->second) {
-        ++skipped_;
-        return;
-    }
-    const gl::Program& p = *cached->second;
-    gl::applyState({depthEqual ? gl::DepthTest::Equal : gl::DepthTest::Greater, !blend && !depthEqual,
-                    m.doubleSided ? gl::Cull::None : gl::Cull::Back,
-                    blend ? gl::Blend::Alpha : gl::Blend::Off, draws.mirrored[i] != 0});
+}
+
+void ForwardPass::submit(const gl::Program& p, const DrawBatch& batch, const gl::PipelineState& state) {
+    gl::applyState(state);
     p.use();
-    p.set(0, draws.model[i]);
-    p.set(1, draws.normalMatrix[i]);
-    p.set(2, m.baseColor);
-    p.set(3, vec4(m.emissive, 0.0f));
-    p.set(4, vec4(m.metallic, m.roughness, m.normalScale, m.occlusionStrength));
-    p.set(5, m.alphaCutoff);
-    p.set(6, draws.mirrored[i] ? -1.0f : 1.0f);
-    p.set(7, std::span<const vec4>(m.uvTransforms));
-    if (tex.baseColor) gl::bindTexture(kBaseColorMapUnit, *tex.baseColor);
-    if (tex.metallicRoughness) gl::bindTexture(kMetallicRoughnessMapUnit, *tex.metallicRoughness);
-    if (tex.normal) gl::bindTexture(kNormalMapUnit, *tex.normal);
-    if (tex.occlusion) gl::bindTexture(kOcclusionMapUnit, *tex.occlusion);
-    if (tex.emissive) gl::bindTexture(kEmissiveMapUnit, *tex.emissive);
-    mesh->vertexArray.bind();
-    gl::drawIndexed(mesh->indexCount);
+    p.set(0, batch.first);
+    if (batch.key.uvTransforms) p.set(7, std::span<const vec4>(*batch.key.uvTransforms));
+    batch.key.mesh->vertexArray.bind();
+    const auto start = std::chrono::steady_clock::now();
+    gl::drawIndexedInstanced(batch.key.mesh->indexCount, batch.count);
+    drawCallMs_ += msSince(start);
     ++drawCalls_;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // ForwardPass: clears the HDR target and depth (reversed-Z: depth cleared to 0, test GREATER), draws opaque and
-// alpha-masked geometry front-to-back by shader variant, then alpha-blended geometry back-to-front without
+// alpha-masked geometry front-to-back in instanced batches (DrawBatches.hpp), then alpha-blended geometry back-to-front without
 // depth writes. Every fragment loops over every light (the reference path that later paths must match).
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 
 #include <facet/render/RenderWorld.hpp>
 
+#include "DrawBatches.hpp"
 #include "Frame.hpp"
 
 namespace facet::render {
@@ -47,11 +49,21 @@ public:
     // Draws skipped this frame (missing mesh or shader variant).
     std::size_t skipped() const { return skipped_; }
     std::size_t drawCalls() const { return drawCalls_; }  // this frame's, over every pass
+    // This frame's CPU time in the mesh passes outside the draw calls (prepare() included), and inside them.
+    double submitMs() const { return passMs_ - drawCallMs_; }
+    double drawCallMs() const { return drawCallMs_; }
     std::uint32_t lightBits() const { return lightBits_; }
 
+    std::size_t gpuBytes() const { return batches_.gpuBytes(); }  // the draw and material records
+
 private:
-    void draw(const RenderWorld& world, PassContext& ctx, std::size_t index, bool blend, bool gbuffer = false,
-              bool depthEqual = false);
+    enum class Shading { Opaque, GBuffer, Blended };
+    std::uint32_t shadedVariant(const RenderMaterial& m, const MaterialTextures& tex, const PassContext& ctx, Shading shading) const;
+    // Batches `order`'s draws by their key under `shading` and submits each batch as one instanced draw.
+    void drawShaded(const RenderWorld& world, PassContext& ctx, std::span<const std::size_t> order, Shading shading, bool depthEqual);
+    void submit(const gl::Program& program, const DrawBatch& batch, const gl::PipelineState& state);
+    DrawBatches batches_;
+    std::vector<BatchKey> keys_;  // scratch: one key per draw of the pass
     // Program per variant bit set (null: failed to build); programs are owned by the ShaderLibrary, which
     // outlives the pass.
     std::unordered_map<std::uint32_t, const gl::Program*> programs_;
@@ -60,6 +72,7 @@ private:
     std::uint32_t lightBits_ = 0;
     std::size_t skipped_ = 0;
     std::size_t drawCalls_ = 0;
+    double passMs_ = 0.0, drawCallMs_ = 0.0;
 };
 
 }  // namespace facet::render

@@ -1,6 +1,6 @@
 #include <algorithm>
 
-#include "../FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "../sdf/SdfCodegen.hpp"
 #include "ForwardPass.hpp"
 #include "SdfPass.hpp"
@@ -9,7 +9,6 @@ namespace facet::render {
 using graph::Blackboard;
 namespace {
 
-constexpr std::uint32_t kSdfNodeBinding = 6, kSdfProgramBinding = 7, kSdfRootBinding = 8, kSdfMaterialBinding = 9;
 
 template <class T>
 void upload(gl::Buffer& buffer, const std::vector<T>& data) {
@@ -44,10 +43,10 @@ void SdfPass::prepare(const RenderWorld& world, const SdfSettings& settings) {
         if (ins.x == kSdfPopPoint) --depth;
     }
     generated_ = settings.generatedShader ? sdf::generateDistanceFunction(s) : std::string();
-    gl::bindStorageBuffer(kSdfNodeBinding, nodes_);
-    gl::bindStorageBuffer(kSdfProgramBinding, program_);
-    gl::bindStorageBuffer(kSdfRootBinding, roots_buffer_);
-    gl::bindStorageBuffer(kSdfMaterialBinding, materials_);
+    gl::bindStorageBuffer(ssbo::SdfNodes, nodes_);
+    gl::bindStorageBuffer(ssbo::SdfProgram, program_);
+    gl::bindStorageBuffer(ssbo::SdfRoots, roots_buffer_);
+    gl::bindStorageBuffer(ssbo::SdfMaterials, materials_);
 }
 
 std::vector<std::string> SdfPass::defines(bool gbuffer) const {
@@ -163,9 +162,9 @@ core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, 
     const gl::Program& p = **program;
     p.use();
     p.set(0, marchUniform(world, settings, ctx.targets.height));
-    gl::bindTexture(kSceneDepthUnit, depth);
-    gl::bindTexture(kSdfIdUnit, ids);
-    gl::bindTexture(kSdfNormalUnit, normals);
+    gl::bindTexture(unit::SceneDepth, depth);
+    gl::bindTexture(unit::SdfIds, ids);
+    gl::bindTexture(unit::SdfNormals, normals);
     empty_.bind();
     gl::drawFullscreenTriangle();
     return {};

@@ -6,13 +6,12 @@
 
 #include <facet/core/Log.hpp>
 
-#include "../FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "ShadowPass.hpp"
 
 namespace facet::render {
 namespace {
 
-constexpr std::uint32_t kShadowMaskUnit = 12, kSdfVisibilityUnit = 14;  // include/shadows.glsl
 // Caps are pushed a little away from the camera (reversed-Z: towards 0) so that a light cap, which lies
 // exactly on its caster's lit triangle, fails the depth test there in every case: the lit surface counts the
 // cap (-1) and the dark cap (+1) behind it and stays lit, instead of depending on how two rasterisations of
@@ -58,9 +57,10 @@ void ShadowPass::prepare(const RenderWorld& world, const content::AssetCache& as
     lights_.clear();
     stats_ = {};
     slots.assign(world.lights.size(), 0);
-    FrameCasters casters = collectCasters(world);
     bool anyLight = false;
     for (std::size_t l = 0; l < world.lights.size(); ++l) anyLight |= l < world.lightCastsShadows.size() && world.lightCastsShadows[l];
+    // Without a shadow-casting light the casters are not even listed (a frame pays only for what it uses).
+    FrameCasters casters = anyLight ? collectCasters(world) : FrameCasters{};
     wanted_ = anyLight && !casters.draws.empty();
     keep_ = wanted_ || (anyLight && !casters.sdfBounds.empty());
     if (!wanted_) casters_.clear();  // no mesh casters: nothing to keep their CPU data for
@@ -271,8 +271,8 @@ core::Expected<void> ShadowPass::execute(PassContext& ctx, const RenderWorld& wo
     }
     gl::disableStencil();
     gl::setScissor(nullptr);
-    gl::bindTexture(kShadowMaskUnit, mask_);
-    if (sdfVisibility_) gl::bindTexture(kSdfVisibilityUnit, sdfVisibility_);
+    gl::bindTexture(unit::ShadowMask, mask_);
+    if (sdfVisibility_) gl::bindTexture(unit::SdfShadows, sdfVisibility_);
     return {};
 }
 
@@ -344,9 +344,9 @@ void ShadowPass::traceSdfShadow(const ShadowedLight& s, const gl::Program& progr
     program.set(2, sdf.march);
     program.set(3, sdf.maxDistance);
     program.set(4, world.lights[s.light].range);
-    gl::bindTexture(kSceneDepthUnit, depth);
-    if (sdf.surfaceIds) gl::bindTexture(sdf.idsInGBuffer ? kSdfGBufferIdUnit : kSdfIdUnit, *sdf.surfaceIds);
-    if (sdf.surfaceNormals) gl::bindTexture(kSdfNormalUnit, *sdf.surfaceNormals);
+    gl::bindTexture(unit::SceneDepth, depth);
+    if (sdf.surfaceIds) gl::bindTexture(sdf.idsInGBuffer ? unit::SdfGBufferIds : unit::SdfIds, *sdf.surfaceIds);
+    if (sdf.surfaceNormals) gl::bindTexture(unit::SdfNormals, *sdf.surfaceNormals);
     empty_.bind();
     gl::drawFullscreenTriangle();
 }

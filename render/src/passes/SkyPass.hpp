@@ -9,7 +9,7 @@ class SkyPass {
 public:
     // The feature's pass (scenes with an environment): behind everything on the HDR target.
     void declare(graph::FrameGraph& graph, Frame& frame);
-    // Expects the HDR framebuffer bound with this frame's depth, and the environment bound (kSourceEnvironmentUnit).
+    // Expects the HDR framebuffer bound with this frame's depth, and the environment bound (unit::SourceEnvironment).
     core::Expected<void> execute(PassContext& ctx);
 
 private:

@@ -1,4 +1,4 @@
-#include "../FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "TonemapPass.hpp"
 
 namespace facet::render {
@@ -28,7 +28,7 @@ core::Expected<void> TonemapPass::execute(PassContext& ctx) {
     gl::setViewport(0, 0, t.width, t.height);
     gl::applyState({});
     (*program)->use();
-    gl::bindTexture(kTonemapInputUnit, t.hdr);
+    gl::bindTexture(unit::TonemapInput, t.hdr);
     empty_.bind();
     gl::drawFullscreenTriangle();
     return {};

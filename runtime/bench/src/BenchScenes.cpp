@@ -71,7 +71,7 @@ std::size_t buildShadowField(Engine& engine, int lights, int grid, int segments)
     return trianglesPerSphere * std::size_t(grid) * std::size_t(grid);
 }
 
-void buildDrawField(Engine& engine, int count, std::uint32_t seed) {
+void buildDrawField(Engine& engine, int count, std::uint32_t seed, bool tiles) {
     auto& r = engine.registry();
     const int side = std::max(1, int(std::ceil(std::sqrt(float(count)))));
     const float spacing = 1.5f, extent = spacing * float(side);
@@ -82,7 +82,8 @@ void buildDrawField(Engine& engine, int count, std::uint32_t seed) {
     sun.intensity = 3.0f;
     sun.castsShadows = false;  // submission, not shadows (`facet bench shadows`)
     r.create(ecs::Name{"Sun"}, ecs::Transform{vec3(0), glm::angleAxis(-0.9f, vec3(1, 0.3f, 0))}, sun);
-    const MeshHandle cube = *engine.assets().loadMesh("builtin:cube", {});
+    const MeshHandle mesh = tiles ? engine.assets().addMesh(content::makePlane(0.5f, 1), "bench:tile")
+                                  : *engine.assets().loadMesh("builtin:cube", {});
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     for (int i = 0; i < count; ++i) {
@@ -92,7 +93,7 @@ void buildDrawField(Engine& engine, int count, std::uint32_t seed) {
         m.roughness = 0.2f + 0.8f * u(rng);
         m.metallic = u(rng) < 0.3f ? 1.0f : 0.0f;
         const vec3 at((float(x) - 0.5f * float(side - 1)) * spacing, 0.5f, (float(z) - 0.5f * float(side - 1)) * spacing);
-        r.create(ecs::Transform{at, glm::angleAxis(u(rng) * 6.2831853f, vec3(0, 1, 0))}, ecs::MeshRenderer{cube}, m);
+        r.create(ecs::Transform{at, glm::angleAxis(u(rng) * 6.2831853f, vec3(0, 1, 0))}, ecs::MeshRenderer{mesh}, m);
     }
 }
 

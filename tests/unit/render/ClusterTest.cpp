@@ -11,7 +11,7 @@
 #include <facet/bench/BenchScenes.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
-#include "FrameUniforms.hpp"
+#include <facet/render/GpuLayouts.hpp>
 #include "GlTestContext.hpp"
 #include "RenderScene.hpp"
 #include "ImageCompare.hpp"
@@ -48,8 +48,8 @@ TEST_F(ClusterTest, GpuListsMatchTheCpuCullingAndAreConservative) {
     std::vector<render::GpuLight> packed;
     for (const render::RenderLight& l : world.lights) packed.push_back(render::packLight(l));
     auto lights = render::gl::Buffer::create(packed.size() * sizeof(render::GpuLight), packed.data(), false);
-    render::gl::bindUniformBuffer(render::kFrameUniformBinding, frameBuffer);
-    render::gl::bindStorageBuffer(render::kLightStorageBinding, lights);
+    render::gl::bindUniformBuffer(render::ubo::Frame, frameBuffer);
+    render::gl::bindStorageBuffer(render::ssbo::Lights, lights);
 
     cl::ClusterCulling culling;
     render::ClusterSettings settings;

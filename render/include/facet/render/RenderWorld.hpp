@@ -8,6 +8,7 @@
 
 #include <facet/core/AssetHandles.hpp>
 #include <facet/core/Math.hpp>
+#include <facet/render/GpuLayouts.hpp>
 
 namespace facet::render {
 
@@ -21,10 +22,9 @@ struct RenderCamera {
     float exposure = 1.0f;  // 1 / (1.2 * 2^EV100): scene luminance (nits) -> [0, 1]-ish display-referred
 };
 
-// Packed exactly as the GLSL GpuLight in render/shaders/include/frame.glsl (std430, 80 bytes).
 // A light of the render world, in render space, as the renderer's CPU side reads it; the GPU sees it only as
 // GpuLight, packed at upload (packLight).
-enum class LightKind : std::uint8_t { Point = 0, Spot = 1, Directional = 2 };
+enum class LightKind : std::uint8_t { Point = gpu::LightPoint, Spot = gpu::LightSpot, Directional = gpu::LightDirectional };
 struct RenderLight {
     LightKind kind = LightKind::Point;
     vec3 position{0.0f};                // points and spots
@@ -54,15 +54,6 @@ struct LightParams {
 };
 RenderLight makeLight(const LightParams& params);
 
-// The GPU record of a light (std430; include/frame.glsl).
-struct GpuLight {
-    vec4 positionRange{0.0f};   // xyz world position, w range (0: unlimited)
-    vec4 directionType{0.0f};   // xyz unit direction of travel, w type (0 point, 1 spot, 2 directional)
-    vec4 colorIntensity{0.0f};  // rgb colour * intensity (cd or lux); w: 1 + shadow mask slot, 0 unshadowed (renderer)
-    vec4 spotFalloff{0.0f};     // x cone scale, y cone offset, z falloff mode (0 inverse square, 1 CLQ)
-    vec4 attenuation{0.0f};     // constant, linear, quadratic
-};
-static_assert(sizeof(GpuLight) == 80);
 
 enum class RenderAlphaMode : std::uint8_t { Opaque, Mask, Blend };
 
@@ -116,28 +107,14 @@ struct RenderEnvironment {
 // sdf.glsl). A root's instructions, run with a point, leave its distance on a stack: kSdfLeaf pushes a shape's
 // distance, kSdfCombine pops two and pushes the op's result, kSdfPushPoint / kSdfPopPoint bracket an op whose
 // subtree is repeated (the point is folded into its cell for the children).
-inline constexpr std::uint32_t kSdfLeaf = 0, kSdfCombine = 1, kSdfPushPoint = 2, kSdfPopPoint = 3;
-// GpuSdfNode::info.x: primitives 0..7 (ecs::SdfPrimitive order), operations 16..21 (ecs::SdfOperation order).
-inline constexpr std::uint32_t kSdfOperationBase = 16;
-struct GpuSdfNode {
-    mat4 toLocal{1.0f};   // render space -> the node's space
-    mat4 toRender{1.0f};  // the node's space -> render space
-    vec4 params{0.0f};    // shapes: size.xyz, rounding; operations: smoothness k
-    vec4 repeat{1.0f};    // spacing.xyz; w: distance scale, the smallest singular value of toRender's linear part
-    glm::uvec4 info{0u};  // x kind, y material index, z repeat counts (count - 1, 10 bits per axis), w unused
-};
-static_assert(sizeof(GpuSdfNode) == 176);
-struct GpuSdfRoot {
-    vec4 boundsMin{0.0f};  // render-space AABB (xyz); w: 1 when unbounded (a plane): the ray is not clipped
-    vec4 boundsMax{0.0f};
-    glm::uvec4 program{0u};  // x first instruction, y instruction count, z casts shadows, w unused
-};
-static_assert(sizeof(GpuSdfRoot) == 48);
-struct GpuSdfMaterial {
-    vec4 baseColor{1.0f};
-    vec4 emissive{0.0f};     // rgb nits
-    vec4 params{1.0f, 1.0f, 0.0f, 0.0f};  // metallic, roughness
-};
+inline constexpr std::uint32_t kSdfLeaf = gpu::SdfLeaf, kSdfCombine = gpu::SdfCombine, kSdfPushPoint = gpu::SdfPushPoint,
+                               kSdfPopPoint = gpu::SdfPopPoint;
+inline constexpr std::uint32_t kSdfOperationBase = gpu::SdfOperationBase;
+// GpuSdfNode, GpuSdfRoot, GpuSdfMaterial: facet/render/GpuLayouts.hpp. GpuSdfNode::info.x: primitives 0..7
+// (ecs::SdfPrimitive order), operations 16..21 (ecs::SdfOperation order); GpuSdfNode::repeat.w: the distance
+// scale, the smallest singular value of toRender's linear part; GpuSdfNode::info.z: repeat counts (count - 1, 10
+// bits per axis); GpuSdfRoot::boundsMin.w: 1 when unbounded (a plane: the ray is not clipped), program: first
+// instruction, instruction count, casts shadows.
 struct SdfScene {
     std::vector<GpuSdfNode> nodes;
     std::vector<glm::uvec2> program;  // (opcode, node)

@@ -86,7 +86,8 @@ struct GpuMemory {
     std::size_t lightLists = 0;   // forward+ cluster lists
     std::size_t shadows = 0;      // shadow mask and the frame's shadow volume vertices
     std::size_t sdf = 0;          // SDF node, program, root and material buffers
-    std::size_t total() const { return targets + transient + assets + environment + lightLists + shadows + sdf; }
+    std::size_t draws = 0;        // per-draw transform and material records, and the instance order of the batches
+    std::size_t total() const { return targets + transient + assets + environment + lightLists + shadows + sdf + draws; }
 };
 
 // Stencil shadow volumes of one frame (zero when no light casts shadows).
@@ -110,7 +111,11 @@ struct FrameStats {
     std::vector<std::string> culledPasses;  // declared but culled (their outputs were not needed)
     GpuMemory memory;
     std::size_t drawCount = 0;
-    std::size_t drawBatches = 0;  // mesh draw calls over every pass that draws meshes (prepass, opaque or G-buffer, blended)
+    // CPU time of the passes that draw meshes, split: Facet's own work (sorting, batching, per-draw records and
+    // uploads, state) and the time inside the mesh draw calls (a GPU driver's per-call cost; a software
+    // rasteriser such as llvmpipe also shades vertices there).
+    double meshSubmitMs = 0.0, meshDrawCallMs = 0.0;
+    std::size_t drawBatches = 0;  // mesh draw calls (instanced batches) over the passes that draw meshes: prepass, opaque or G-buffer, blended
     std::size_t lightCount = 0;
     std::size_t shaderVariants = 0;  // compiled so far
     double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting (or loaded it)

@@ -238,6 +238,8 @@ void imageBarrier();
 void bindUniformBuffer(std::uint32_t binding, const Buffer& buffer);
 void bindStorageBuffer(std::uint32_t binding, const Buffer& buffer);
 void drawIndexed(std::uint32_t indexCount);
+// `instances` instances of the bound indexed triangle list (gl_InstanceID 0..instances-1).
+void drawIndexedInstanced(std::uint32_t indexCount, std::uint32_t instances);
 void drawTriangles(std::uint32_t firstVertex, std::uint32_t vertexCount);  // non-indexed triangle list
 
 // State the stencil shadow passes use on top of PipelineState; each setter has an "off" that restores the

@@ -19,7 +19,9 @@ std::size_t buildShadowField(runtime::Engine& engine, int lights, int grid, int 
 
 // Draw submission load: `count` cubes (one shared mesh, each with its own material: base colour, roughness and
 // metallic vary) in a square grid on the XZ plane, under one directional light and no environment, with the
-// camera above and ahead seeing the whole grid. Seeded, so every run draws the same frame.
-void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed);
+// camera above and ahead seeing the whole grid. Seeded, so every run draws the same frame. With `tiles`, each
+// entity is a 1 m quad (2 triangles) instead of a cube (12): on a software rasteriser, where vertex work runs
+// on the CPU inside the draw call, this leaves the submission cost itself to measure.
+void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed, bool tiles = false);
 
 }  // namespace facet::bench
