@@ -1,14 +1,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 
 #include <facet/bench/BenchScenes.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "BenchDraws.hpp"
 #include "Headless.hpp"
-#include "Options.hpp"
+#include "OptionTable.hpp"
 
 namespace facet::cli {
 namespace {
@@ -27,13 +26,6 @@ constexpr const char* kUsage =
     "FACET_BENCH_NO_TIMERS=1 turns GPU timer queries off (CPU times without their cost).\n"
     "Defaults: --size 320x180 --counts 1000,10000,50000,200000 --frames 4 --paths forward,deferred --mesh cube.\n";
 
-std::vector<std::string> splitList(const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream in(s);
-    for (std::string item; std::getline(in, item, ',');) out.push_back(item);
-    return out;
-}
-
 const char* pathName(render::RenderPath path) {
     return path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
 }
@@ -45,50 +37,15 @@ int runBenchDraws(const std::vector<std::string>& args) {
     bool prepass = false, tiles = false;
     std::vector<int> counts{1000, 10000, 50000, 200000};
     std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::Deferred};
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        const bool hasValue = i + 1 < args.size();
-        if (a == "-h" || a == "--help") {
-            std::fputs(kUsage, stdout);
-            return 0;
-        } else if (a == "--size" && hasValue) {
-            if (!parseSizeOption(args[++i], width, height)) return 2;
-        } else if (a == "--frames" && hasValue) {
-            if (!parseIntOption(a, args[++i], 2, 1000, frames)) return 2;
-        } else if (a == "--counts" && hasValue) {
-            counts.clear();
-            for (const std::string& c : splitList(args[++i])) {
-                const int n = std::atoi(c.c_str());
-                if (n < 1 || n > 1 << 22) {
-                    std::fprintf(stderr, "facet: error: --counts: expected counts from 1 to 4194304, got '%s'\n", c.c_str());
-                    return 2;
-                }
-                counts.push_back(n);
-            }
-        } else if (a == "--paths" && hasValue) {
-            paths.clear();
-            for (const std::string& p : splitList(args[++i])) {
-                if (p == "forward") paths.push_back(render::RenderPath::Forward);
-                else if (p == "forward_plus") paths.push_back(render::RenderPath::ForwardPlus);
-                else if (p == "deferred") paths.push_back(render::RenderPath::Deferred);
-                else {
-                    std::fprintf(stderr, "facet: error: --paths: unknown path '%s'\n", p.c_str());
-                    return 2;
-                }
-            }
-        } else if (a == "--mesh" && hasValue) {
-            const std::string& m = args[++i];
-            if (m != "cube" && m != "tile") {
-                std::fprintf(stderr, "facet: error: --mesh: expected cube or tile, got '%s'\n", m.c_str());
-                return 2;
-            }
-            tiles = m == "tile";
-        } else if (a == "--prepass") {
-            prepass = true;
-        } else {
-            return unknownBenchOption(a, "draws");
-        }
-    }
+    const OptionTable table =
+        OptionTable("bench draws", kUsage)
+            .value({"--size"}, intoSize(width, height))
+            .value({"--frames"}, intoInt(frames, 2, 1000))
+            .value({"--counts"}, into(counts, [](const std::string& v) { return integerList(v, 1, 1 << 22); }))
+            .value({"--paths"}, into(paths, renderPaths))
+            .value({"--mesh"}, into(tiles, [](const std::string& v) { return oneOf<bool>(v, {{"cube", false}, {"tile", true}}); }))
+            .flag({"--prepass"}, [&] { prepass = true; });
+    if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
     const auto context = headlessContextOrReport();
     if (!context) return 1;
     const auto info = render::gl::queryContextInfo();

@@ -8,6 +8,7 @@
 
 #include "BenchIbl.hpp"
 #include "Headless.hpp"
+#include "OptionTable.hpp"
 
 namespace facet::cli {
 namespace {
@@ -24,17 +25,7 @@ constexpr const char* kUsage =
 
 int runBenchIbl(const std::vector<std::string>& args) {
     std::string hdr;
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        if (args[i] == "-h" || args[i] == "--help") {
-            std::fputs(kUsage, stdout);
-            return 0;
-        } else if (args[i] == "--hdr" && i + 1 < args.size()) {
-            hdr = args[++i];
-        } else {
-            std::fprintf(stderr, "facet: error: %s: unknown option or missing value (see facet bench ibl --help)\n", args[i].c_str());
-            return 2;
-        }
-    }
+    if (const auto exit = OptionTable("bench ibl", kUsage).value({"--hdr"}, intoString(hdr)).run(std::span(args).subspan(1))) return *exit;
     const auto context = headlessContextOrReport();
     if (!context) return 1;
     content::AssetCache assets;

@@ -1,16 +1,15 @@
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 
+#include <facet/bench/BenchScenes.hpp>
 #include <facet/render/RendererDiagnostics.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
-#include <facet/bench/BenchScenes.hpp>
 #include <facet/runtime/GlContext.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "BenchLights.hpp"
 #include "Headless.hpp"
-#include "Options.hpp"
+#include "OptionTable.hpp"
 
 namespace facet::cli {
 namespace {
@@ -28,13 +27,6 @@ constexpr const char* kUsage =
     "Defaults: --size 1280x720 --lights 1024,16384 --frames 3 --paths forward,forward_plus,deferred, and the\n"
     "renderer's default grid.\n";
 
-std::vector<std::string> splitList(const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream in(s);
-    for (std::string item; std::getline(in, item, ',');) out.push_back(item);
-    return out;
-}
-
 }  // namespace
 
 int runBenchLights(const std::vector<std::string>& args) {
@@ -44,55 +36,16 @@ int runBenchLights(const std::vector<std::string>& args) {
     bool prepass = false;
     std::vector<int> tiles{defaults.tileSize}, slices{defaults.slices}, surfaceTiles{defaults.surfaceTileSize};
     std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred};
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        const bool hasValue = i + 1 < args.size();
-        if (a == "-h" || a == "--help") {
-            std::fputs(kUsage, stdout);
-            return 0;
-        } else if (a == "--size" && hasValue) {
-            if (!parseSizeOption(args[++i], width, height)) return 2;
-        } else if (a == "--lights" && hasValue) {
-            counts.clear();
-            for (const std::string& c : splitList(args[++i])) {
-                const int n = std::atoi(c.c_str());
-                if (n < 1 || n > 1 << 20) {
-                    std::fprintf(stderr, "facet: error: --lights: expected counts from 1 to 1048576, got '%s'\n", c.c_str());
-                    return 2;
-                }
-                counts.push_back(n);
-            }
-        } else if (a == "--frames" && hasValue) {
-            if (!parseIntOption(a, args[++i], 2, 1000, frames)) return 2;
-        } else if ((a == "--tiles" || a == "--slices" || a == "--surface-tiles") && hasValue) {
-            std::vector<int>& out = a == "--tiles" ? tiles : a == "--slices" ? slices : surfaceTiles;
-            out.clear();
-            const int lowest = a == "--surface-tiles" ? 0 : 1;
-            for (const std::string& c : splitList(args[++i])) {
-                const int n = std::atoi(c.c_str());
-                if (n < lowest || n > 512) {
-                    std::fprintf(stderr, "facet: error: %s: expected values from %d to 512, got '%s'\n", a.c_str(), lowest, c.c_str());
-                    return 2;
-                }
-                out.push_back(n);
-            }
-        } else if (a == "--prepass") {
-            prepass = true;
-        } else if (a == "--paths" && hasValue) {
-            paths.clear();
-            for (const std::string& p : splitList(args[++i])) {
-                if (p == "forward") paths.push_back(render::RenderPath::Forward);
-                else if (p == "forward_plus") paths.push_back(render::RenderPath::ForwardPlus);
-                else if (p == "deferred") paths.push_back(render::RenderPath::Deferred);
-                else {
-                    std::fprintf(stderr, "facet: error: --paths: unknown path '%s'\n", p.c_str());
-                    return 2;
-                }
-            }
-        } else {
-            return unknownBenchOption(a, "lights");
-        }
-    }
+    const OptionTable table = OptionTable("bench lights", kUsage)
+                                  .value({"--size"}, intoSize(width, height))
+                                  .value({"--lights"}, into(counts, [](const std::string& v) { return integerList(v, 1, 1 << 20); }))
+                                  .value({"--frames"}, intoInt(frames, 2, 1000))
+                                  .value({"--tiles"}, into(tiles, [](const std::string& v) { return integerList(v, 1, 512); }))
+                                  .value({"--slices"}, into(slices, [](const std::string& v) { return integerList(v, 1, 512); }))
+                                  .value({"--surface-tiles"}, into(surfaceTiles, [](const std::string& v) { return integerList(v, 0, 512); }))
+                                  .flag({"--prepass"}, [&] { prepass = true; })
+                                  .value({"--paths"}, into(paths, renderPaths));
+    if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
     const auto context = headlessContextOrReport();
     if (!context) return 1;
     const auto info = render::gl::queryContextInfo();

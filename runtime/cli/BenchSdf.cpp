@@ -7,7 +7,7 @@
 
 #include "BenchSdf.hpp"
 #include "Headless.hpp"
-#include "Options.hpp"
+#include "OptionTable.hpp"
 
 namespace facet::cli {
 namespace {
@@ -104,22 +104,11 @@ void errors(const Result& a, const Result& reference, double& hit, double& cover
 int runBenchSdf(const std::vector<std::string>& args) {
     int width = 640, height = 360, frames = 3;
     std::string scene = "cages";
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        const bool hasValue = i + 1 < args.size();
-        if (a == "-h" || a == "--help") {
-            std::fputs(kUsage, stdout);
-            return 0;
-        } else if (a == "--size" && hasValue) {
-            if (!parseSizeOption(args[++i], width, height)) return 2;
-        } else if (a == "--frames" && hasValue) {
-            if (!parseIntOption(a, args[++i], 2, 1000, frames)) return 2;
-        } else if (a == "--scene" && hasValue) {
-            scene = args[++i];
-        } else {
-            return unknownBenchOption(a, "sdf");
-        }
-    }
+    const OptionTable table = OptionTable("bench sdf", kUsage)
+                                  .value({"--size"}, intoSize(width, height))
+                                  .value({"--frames"}, intoInt(frames, 2, 1000))
+                                  .value({"--scene"}, intoString(scene));
+    if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
     const auto context = headlessContextOrReport();
     if (!context) return 1;
     const auto info = render::gl::queryContextInfo();

@@ -7,7 +7,7 @@
 
 #include "BenchShadows.hpp"
 #include "Headless.hpp"
-#include "Options.hpp"
+#include "OptionTable.hpp"
 
 namespace facet::cli {
 namespace {
@@ -86,27 +86,13 @@ Run runOnce(int width, int height, int lights, int grid, int segments, int frame
 
 int runBenchShadows(const std::vector<std::string>& args) {
     int width = 1280, height = 720, lights = 8, grid = 16, segments = 64, frames = 4;
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        const bool hasValue = i + 1 < args.size();
-        auto intArg = [&](int& out, int lo, int hi) { return parseIntOption(a, args[++i], lo, hi, out); };
-        if (a == "-h" || a == "--help") {
-            std::fputs(kUsage, stdout);
-            return 0;
-        } else if (a == "--size" && hasValue) {
-            if (!parseSizeOption(args[++i], width, height)) return 2;
-        } else if (a == "--lights" && hasValue) {
-            if (!intArg(lights, 1, 4096)) return 2;
-        } else if (a == "--grid" && hasValue) {
-            if (!intArg(grid, 1, 256)) return 2;
-        } else if (a == "--segments" && hasValue) {
-            if (!intArg(segments, 4, 1024)) return 2;
-        } else if (a == "--frames" && hasValue) {
-            if (!intArg(frames, 2, 1000)) return 2;
-        } else {
-            return unknownBenchOption(a, "shadows");
-        }
-    }
+    const OptionTable table = OptionTable("bench shadows", kUsage)
+                                  .value({"--size"}, intoSize(width, height))
+                                  .value({"--lights"}, intoInt(lights, 1, 4096))
+                                  .value({"--grid"}, intoInt(grid, 1, 256))
+                                  .value({"--segments"}, intoInt(segments, 4, 1024))
+                                  .value({"--frames"}, intoInt(frames, 2, 1000));
+    if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
     const auto context = headlessContextOrReport();
     if (!context) return 1;
     const auto info = render::gl::queryContextInfo();

@@ -1,6 +1,6 @@
 #pragma once
-// Command-line parsing for `facet`. Each subcommand's options are validated here, before any file is read or any
-// context is created, and errors name the option.
+// The render and info commands' options, validated before any file is read or any context is created (through
+// OptionTable: errors name the option).
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,14 +39,5 @@ struct InfoOptions {
 
 core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>& args);
 core::Expected<InfoOptions> parseInfoOptions(const std::vector<std::string>& args);
-
-// "WxH" with each side in [1, 16384].
-core::Expected<std::pair<int, int>> parseSize(const std::string& text);
-// Value parsers of the bench commands' options: each prints the error naming `option` and returns false when
-// the value is invalid.
-bool parseSizeOption(const std::string& text, int& width, int& height);
-bool parseIntOption(const std::string& option, const std::string& text, int lo, int hi, int& out);
-// Prints that `option` of `facet bench <command>` is unknown or lacks its value; returns the exit status 2.
-int unknownBenchOption(const std::string& option, const char* command);
 
 }  // namespace facet::cli

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include <facet/content/BuiltinScenes.hpp>
+#include <facet/content/FileFormat.hpp>
 #include <facet/content/GltfExporter.hpp>
 #include <facet/content/GltfImporter.hpp>
 #include <facet/content/SceneFormat.hpp>
-#include <facet/ecs/Components.hpp>
 #include <facet/core/File.hpp>
 #include <facet/core/Log.hpp>
+#include <facet/ecs/Components.hpp>
 #include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/Engine.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
@@ -24,6 +25,7 @@
 #include "BenchSdf.hpp"
 #include "BenchDraws.hpp"
 #include "BenchShadows.hpp"
+#include "OptionTable.hpp"
 #include "Options.hpp"
 
 namespace {
@@ -134,10 +136,7 @@ int checkGlErrors() {
 
 int runRender(const std::vector<std::string>& args) {
     auto options = cli::parseRenderOptions(args);
-    if (!options) {
-        printError(options.error());
-        return 2;
-    }
+    if (!options) return cli::reportUsageError(options.error(), "render");
     if (options->help) {
         std::fputs(kRenderUsage, stdout);
         return 0;
@@ -287,10 +286,7 @@ int runRender(const std::vector<std::string>& args) {
 
 int runInfo(const std::vector<std::string>& args) {
     auto options = cli::parseInfoOptions(args);
-    if (!options) {
-        printError(options.error());
-        return 2;
-    }
+    if (!options) return cli::reportUsageError(options.error(), "info");
     if (options->help) {
         std::fputs(kInfoUsage, stdout);
         return 0;
@@ -323,38 +319,20 @@ int runConvert(const std::vector<std::string>& args) {
     std::string scene, output;
     content::GltfExportOptions gltfOptions;
     bool referenceOutside = false, allowOutside = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "-h" || args[i] == "--help") {
-            std::fputs(kConvertUsage, stdout);
-            return 0;
-        }
-        if ((args[i] == "-o" || args[i] == "--output") && i + 1 < args.size()) {
-            output = args[++i];
-        } else if (args[i] == "--separate-bin") {
-            gltfOptions.separateBinary = true;
-        } else if (args[i] == "--reference-textures") {
-            gltfOptions.referenceTextures = true;
-        } else if (args[i] == "--reference-outside") {
-            referenceOutside = true;
-        } else if (args[i] == "--allow-outside-content-root") {
-            allowOutside = true;
-        } else if (!args[i].empty() && args[i][0] == '-') {
-            std::fprintf(stderr, "facet: error: %s: unknown option (see facet convert --help)\n", args[i].c_str());
-            return 2;
-        } else if (scene.empty()) {
-            scene = args[i];
-        } else {
-            std::fprintf(stderr, "facet: error: %s: unexpected argument\n", args[i].c_str());
-            return 2;
-        }
-    }
-    const std::string ext = core::lowerExtension(output);
-    if (scene.empty() || output.empty() || (ext != ".glb" && ext != ".gltf" && ext != ".json")) {
-        std::fprintf(stderr, "facet: error: --output: expected facet convert SCENE -o OUT.glb|.gltf|.json\n");
-        return 2;
-    }
-    const bool modelIn = core::lowerExtension(scene) == ".glb" || core::lowerExtension(scene) == ".gltf";
-    if (modelIn && ext == ".json") {
+    const cli::OptionTable table = cli::OptionTable("convert", kConvertUsage)
+                                       .value({"-o", "--output"}, cli::intoString(output))
+                                       .flag({"--separate-bin"}, [&] { gltfOptions.separateBinary = true; })
+                                       .flag({"--reference-textures"}, [&] { gltfOptions.referenceTextures = true; })
+                                       .flag({"--reference-outside"}, [&] { referenceOutside = true; })
+                                       .flag({"--allow-outside-content-root"}, [&] { allowOutside = true; })
+                                       .positional("SCENE", 1, cli::intoString(scene));
+    if (const auto exit = table.run(args)) return *exit;
+    const content::FileFormat format = content::fileFormatOf(output);
+    if (scene.empty() || output.empty() || !(content::isModel(format) || format == content::FileFormat::SceneJson))
+        return table.report({"", "--output", "expected facet convert SCENE -o OUT.glb|.gltf|.json"});
+    const bool modelIn = content::isModel(content::fileFormatOf(scene));
+    const bool jsonOut = format == content::FileFormat::SceneJson;
+    if (modelIn && jsonOut) {
         // A model becomes a one-entity scene that references it (SceneInstance), so no mesh data is copied. The
         // reference is relative to the scene's directory, its content root; one that leaves it takes
         // --reference-outside, and loading it then takes the loader's explicit permission.
@@ -396,7 +374,7 @@ int runConvert(const std::vector<std::string>& args) {
         printError(loaded.error());
         return 1;
     }
-    auto written = ext == ".json" ? content::saveScene(output, engine.registry(), engine.assets())
+    auto written = jsonOut ? content::saveScene(output, engine.registry(), engine.assets())
                                   : content::exportGltf(output, engine.registry(), engine.assets(), gltfOptions);
     if (!written) {
         printError(written.error());
@@ -421,24 +399,15 @@ int runBench(const std::vector<std::string>& args) {
     if (args[0] == "shadows") return cli::runBenchShadows(args);
     if (args[0] == "sdf") return cli::runBenchSdf(args);
     if (args[0] == "draws") return cli::runBenchDraws(args);
-    if (args[0] != "import" || args.size() < 2) {
-        std::fprintf(stderr, "facet: error: expected 'facet bench import FILE' or 'facet bench lights' (see facet bench --help)\n");
-        return 2;
-    }
-    const std::string file = args[1];
+    if (args[0] != "import")
+        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf or draws"}, "bench");
+    std::string file;
     int runs = 7;
-    for (std::size_t i = 2; i < args.size(); ++i) {
-        if (args[i] == "--runs" && i + 1 < args.size()) {
-            runs = std::atoi(args[++i].c_str());
-            if (runs < 1 || runs > 1000) {
-                std::fprintf(stderr, "facet: error: --runs: expected 1 to 1000\n");
-                return 2;
-            }
-        } else {
-            std::fprintf(stderr, "facet: error: %s: unknown option (see facet bench --help)\n", args[i].c_str());
-            return 2;
-        }
-    }
+    const cli::OptionTable table = cli::OptionTable("bench import", kBenchUsage)
+                                       .value({"--runs"}, cli::intoInt(runs, 1, 1000))
+                                       .positional("FILE", 1, cli::intoString(file));
+    if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
+    if (file.empty()) return table.report({"", "FILE", "missing: facet bench import FILE"});
     std::vector<double> parse, decode, mesh, scene, topology, total, bare;
     for (int run = 0; run < runs; ++run) {
         ecs::Registry registry;
@@ -498,14 +467,7 @@ int runBench(const std::vector<std::string>& args) {
 }
 
 int runScenes(const std::vector<std::string>& args) {
-    for (const auto& a : args) {
-        if (a == "-h" || a == "--help") {
-            std::fputs(kScenesUsage, stdout);
-            return 0;
-        }
-        std::fprintf(stderr, "facet: error: %s: unknown option (see facet scenes --help)\n", a.c_str());
-        return 2;
-    }
+    if (const auto exit = cli::OptionTable("scenes", kScenesUsage).run(args)) return *exit;
     for (const auto& s : content::builtinScenes()) std::printf("%-16s %s\n", s.name.c_str(), s.description.c_str());
     return 0;
 }

@@ -4,10 +4,11 @@
 #include <limits>
 
 #include <facet/content/BuiltinScenes.hpp>
+#include <facet/content/FileFormat.hpp>
 #include <facet/content/GltfImporter.hpp>
+#include <facet/content/SceneFormat.hpp>
 #include <facet/core/File.hpp>
 #include <facet/core/Log.hpp>
-#include <facet/content/SceneFormat.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 #include <facet/runtime/Engine.hpp>
@@ -106,10 +107,7 @@ void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
     }
 }
 
-bool isModelFile(std::string_view path) {
-    const std::string ext = core::lowerExtension(std::filesystem::path(path));
-    return ext == ".gltf" || ext == ".glb";  // any case: "Model.Glb" is a model too
-}
+bool isModelFile(std::string_view path) { return content::isModel(content::fileFormatOf(std::filesystem::path(path))); }
 
 }  // namespace
 

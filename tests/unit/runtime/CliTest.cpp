@@ -8,10 +8,11 @@
 #include <cstring>
 #include <map>
 #include <sstream>
+
 #include <sys/wait.h>
+#include <OpenImageIO/imageio.h>
 
 #include <facet/content/Image.hpp>
-#include <OpenImageIO/imageio.h>
 
 #include "GlTestContext.hpp"
 #include "GoldenSpec.hpp"
@@ -293,6 +294,37 @@ TEST(CliTest, BenchImportReportsEveryPhase) {
     EXPECT_NEAR(number(ratio[0][1]), ms["full import"] / ms["tinygltf alone"], 0.01 + 0.01 * ms["full import"] / ms["tinygltf alone"]);
     EXPECT_EQ(runFacet("bench import /nonexistent.glb").exitCode, 1);
     EXPECT_EQ(runFacet("bench frobnicate").exitCode, 2);
+}
+
+TEST(CliTest, EverySubcommandReportsABadOptionInOneStyle) {
+    for (const char* command : {"render", "info", "scenes", "convert", "bench import", "bench lights", "bench ibl", "bench shadows",
+                                "bench sdf", "bench draws"}) {
+        const CliRun r = runFacet(std::string(command) + " --bogus");
+        EXPECT_EQ(r.exitCode, 2) << command << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, "facet: error: --bogus: unknown option (see facet " + std::string(command) + " --help)"))
+            << command << ": " << r.output;
+    }
+    const CliRun missing = runFacet("bench draws --frames");
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_TRUE(contains(missing.output, "--frames: needs a value")) << missing.output;
+}
+
+TEST(CliTest, BenchDrawsSubmitsOneMeshAsOneBatchAtEveryCount) {
+    const CliRun r = runFacet("bench draws --size 64x36 --counts 50,400 --frames 2 --paths forward,deferred --mesh tile");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    // Rows: entities, path, render cpu ms, submit ms, draw calls ms, extract ms, gpu ms, batches, submit us/entity.
+    for (const char* count : {"50 ", "400 "}) {
+        const auto rows = rowsStartingWith(r.output, count);
+        ASSERT_EQ(rows.size(), 2u) << r.output;
+        for (const auto& row : rows) {
+            ASSERT_EQ(row.size(), 9u) << r.output;
+            EXPECT_EQ(number(row[7]), 1.0) << "one mesh, one state: one instanced draw per pass";
+            EXPECT_GT(number(row[3]), 0.0) << "submission costs something";
+            EXPECT_LE(number(row[3]), number(row[2])) << "submission is part of the renderer's CPU time";
+        }
+    }
+    EXPECT_EQ(runFacet("bench draws --mesh sphere").exitCode, 2);
+    EXPECT_EQ(runFacet("bench draws --counts 0").exitCode, 2);
 }
 
 TEST(CliTest, BenchLightsTabulatesEveryPath) {
