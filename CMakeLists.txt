@@ -30,7 +30,7 @@ include(FacetDependencies)
 include(FacetModule)
 include(FacetEmbed)
 
-add_subdirectory(runtime/core)
+add_subdirectory(core)
 add_subdirectory(ecs)
 add_subdirectory(content)
 if(FACET_FUZZ)

@@ -1,4 +1,13 @@
 facet_module(NAME render DEPS facet::core facet::content PRIVATE_DEPS PkgConfig::EPOXY)
+# The renderer's internal units that Facet's own tests reach (frame graph, light clusters, shadow volume and SDF
+# maths, IBL bakes, the GPU asset cache): headers in render/internal/, used by render itself and by the
+# facet::render_internal target that only tests link. They are not part of the public API (include/) and are
+# not installed.
+target_include_directories(facet_render PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/internal/include")
+add_library(facet_render_internal INTERFACE)
+add_library(facet::render_internal ALIAS facet_render_internal)
+target_include_directories(facet_render_internal INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/internal/include")
+target_link_libraries(facet_render_internal INTERFACE facet::render)
 # render/extract/ is the only part of render that reads the ECS.
 target_link_libraries(facet_render PUBLIC facet::ecs)
 file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl"

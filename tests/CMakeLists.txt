@@ -8,13 +8,13 @@ set(FACET_TEST_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 # ... and nothing in the build, the tests, the tools or CI may reach outside the repository for it again. (The
 # pattern is spelt so that this file does not match itself.)
 add_test(NAME repo.self_contained
-  COMMAND sh -c "! grep -rInE '[.][.]/shar[e]d' CMakeLists.txt CMakePresets.json cmake tests tools .ci ecs content render runtime editor"
+  COMMAND sh -c "! grep -rInE '[.][.]/shar[e]d' CMakeLists.txt CMakePresets.json cmake tests tools .ci core ecs content render runtime editor"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(repo.self_contained PROPERTIES LABELS "unit")
 # Binding points and texture units are names from one table (render/include/facet/render/GpuLayouts.hpp): no
 # shader declares a literal binding and no render code binds to a literal one.
 add_test(NAME repo.bindings_declared_once
-  COMMAND sh -c "! grep -rnE 'binding *= *[0-9]' render/shaders && ! grep -rnE 'bind(Texture|Image|StorageBuffer|UniformBuffer)\\([0-9]' render/src runtime editor"
+  COMMAND sh -c "! grep -rnE 'binding *= *[0-9]' render/shaders && ! grep -rnE 'bind(Texture|Image|StorageBuffer|UniformBuffer)\\([0-9]' render/src core runtime editor"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(repo.bindings_declared_once PROPERTIES LABELS "unit")
 
@@ -71,9 +71,8 @@ add_subdirectory(fuzz)
 # under the sanitizers through the CLI tests.
 if(FACET_GPU_TESTS)
   facet_test(facet_render_tests SOURCES ${render_tests} LABELS "unit;gpu")
-  # Render tests reach the renderer's internal GPU asset cache.
-  target_link_libraries(facet_render_tests PRIVATE OpenImageIO::OpenImageIO)
-  target_include_directories(facet_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+  # Render tests reach the renderer's internal units (render/internal/) through their own target, never render/src.
+  target_link_libraries(facet_render_tests PRIVATE OpenImageIO::OpenImageIO facet::render_internal)
   facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu" OWN_MAIN)
   # 10,000 frames of loading, rendering and unloading: outside the default run (ctest --preset soak).
   facet_test(facet_soak_tests SOURCES soak/SoakTest.cpp LABELS "soak;gpu")

@@ -5,8 +5,7 @@
 #include <vector>
 
 #include <facet/core/Log.hpp>
-
-#include "GpuAssets.hpp"
+#include <facet/render/internal/GpuAssets.hpp>
 
 namespace facet::render {
 

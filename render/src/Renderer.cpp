@@ -8,16 +8,16 @@
 #include <optional>
 
 #include <facet/core/Log.hpp>
+#include <facet/render/GpuLayouts.hpp>
 #include <facet/render/Renderer.hpp>
+#include <facet/render/internal/GpuAssets.hpp>
+#include <facet/render/internal/clusters/ClusterCulling.hpp>
+#include <facet/render/internal/graph/FrameGraph.hpp>
+#include <facet/render/internal/ibl/BakeCache.hpp>
+#include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 
 #include "RendererImpl.hpp"
-#include <facet/render/GpuLayouts.hpp>
-#include "GpuAssets.hpp"
 #include "RenderTargets.hpp"
-#include "clusters/ClusterCulling.hpp"
-#include "graph/FrameGraph.hpp"
-#include "ibl/BakeCache.hpp"
-#include "ibl/EnvironmentLighting.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/ForwardPass.hpp"
 #include "passes/LightCullingPasses.hpp"

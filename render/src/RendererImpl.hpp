@@ -5,14 +5,14 @@
 #include <optional>
 #include <vector>
 
-#include <facet/render/Renderer.hpp>
-
 #include <facet/render/GpuLayouts.hpp>
-#include "GpuAssets.hpp"
+#include <facet/render/Renderer.hpp>
+#include <facet/render/internal/GpuAssets.hpp>
+#include <facet/render/internal/clusters/ClusterCulling.hpp>
+#include <facet/render/internal/graph/FrameGraph.hpp>
+#include <facet/render/internal/ibl/EnvironmentLighting.hpp>
+
 #include "RenderTargets.hpp"
-#include "clusters/ClusterCulling.hpp"
-#include "graph/FrameGraph.hpp"
-#include "ibl/EnvironmentLighting.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/ForwardPass.hpp"
 #include "passes/SdfPass.hpp"

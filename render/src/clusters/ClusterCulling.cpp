@@ -2,8 +2,7 @@
 #include <cmath>
 
 #include <facet/render/GpuLayouts.hpp>
-
-#include "ClusterCulling.hpp"
+#include <facet/render/internal/clusters/ClusterCulling.hpp>
 
 namespace facet::render::clusters {
 namespace {

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ClusterGrid.hpp"
+#include <facet/render/internal/clusters/ClusterGrid.hpp>
 
 namespace facet::render::clusters {
 namespace {

@@ -6,8 +6,8 @@
 #include <facet/core/Log.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
+#include <facet/render/internal/sdf/SdfMath.hpp>
 
-#include "../sdf/SdfMath.hpp"
 #include "ExtractSdf.hpp"
 
 namespace facet::render {

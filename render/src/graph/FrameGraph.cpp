@@ -2,7 +2,7 @@
 #include <chrono>
 #include <set>
 
-#include "FrameGraph.hpp"
+#include <facet/render/internal/graph/FrameGraph.hpp>
 
 namespace facet::render::graph {
 

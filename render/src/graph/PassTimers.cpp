@@ -1,6 +1,6 @@
 #include <algorithm>
 
-#include "PassTimers.hpp"
+#include <facet/render/internal/graph/PassTimers.hpp>
 
 namespace facet::render::graph {
 

@@ -1,6 +1,6 @@
 #include <algorithm>
 
-#include "TexturePool.hpp"
+#include <facet/render/internal/graph/TexturePool.hpp>
 
 namespace facet::render::graph {
 

@@ -4,8 +4,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include <facet/core/File.hpp>
-
-#include "BakeCache.hpp"
+#include <facet/render/internal/ibl/BakeCache.hpp>
 
 namespace facet::render::ibl {
 namespace {

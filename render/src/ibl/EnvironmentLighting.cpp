@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include <facet/render/GpuLayouts.hpp>
-#include "EnvironmentLighting.hpp"
+#include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 
 namespace facet::render::ibl {
 namespace {

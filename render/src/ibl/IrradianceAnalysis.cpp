@@ -5,8 +5,7 @@
 #include <cmath>
 
 #include <facet/render/IblAnalysis.hpp>
-
-#include "EnvironmentLighting.hpp"
+#include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 
 namespace facet::render {
 

@@ -3,8 +3,7 @@
 #include <cmath>
 
 #include <facet/render/IblAnalysis.hpp>
-
-#include "EnvironmentLighting.hpp"
+#include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 
 namespace facet::render {
 core::Expected<std::vector<PrefilterErrorRow>> measurePrefilterError(const RenderEnvironment& environment,

@@ -13,8 +13,7 @@
 #include <facet/render/GpuLayouts.hpp>
 #include <facet/render/RenderWorld.hpp>
 #include <facet/render/gl/Gl.hpp>
-
-#include "../GpuAssets.hpp"
+#include <facet/render/internal/GpuAssets.hpp>
 
 namespace facet::render {
 

@@ -9,8 +9,8 @@
 
 #include <facet/render/RenderWorld.hpp>
 #include <facet/render/Renderer.hpp>
+#include <facet/render/internal/graph/FrameGraph.hpp>
 
-#include "../graph/FrameGraph.hpp"
 #include "PassContext.hpp"
 
 namespace facet::render {

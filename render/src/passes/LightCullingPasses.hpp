@@ -2,7 +2,8 @@
 // The light-culling feature of the clustered paths: froxel lists first (every frame of forward+ and deferred),
 // then, when the frame has them, the per-tile surface lists built from the opaque depth. Both put LightLists
 // on the blackboard; the lit passes read it.
-#include "../clusters/ClusterCulling.hpp"
+#include <facet/render/internal/clusters/ClusterCulling.hpp>
+
 #include "Frame.hpp"
 
 namespace facet::render {

@@ -3,8 +3,8 @@
 #include <facet/content/AssetCache.hpp>
 #include <facet/render/Renderer.hpp>
 #include <facet/render/ShaderLibrary.hpp>
+#include <facet/render/internal/GpuAssets.hpp>
 
-#include "../GpuAssets.hpp"
 #include "../RenderTargets.hpp"
 
 namespace facet::render {

@@ -15,9 +15,9 @@
 
 #include <facet/core/JobSystem.hpp>
 #include <facet/render/Renderer.hpp>
+#include <facet/render/internal/shadows/ShadowCulling.hpp>
+#include <facet/render/internal/shadows/ShadowVolumes.hpp>
 
-#include "../shadows/ShadowCulling.hpp"
-#include "../shadows/ShadowVolumes.hpp"
 #include "Frame.hpp"
 
 namespace facet::render {

@@ -3,7 +3,7 @@
 #include <limits>
 #include <vector>
 
-#include "SdfMath.hpp"
+#include <facet/render/internal/sdf/SdfMath.hpp>
 
 namespace facet::render::sdf {
 namespace {

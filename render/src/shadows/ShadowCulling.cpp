@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ShadowCulling.hpp"
+#include <facet/render/internal/shadows/ShadowCulling.hpp>
 
 namespace facet::render::shadows {
 namespace {

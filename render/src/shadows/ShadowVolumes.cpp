@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "ShadowVolumes.hpp"
+#include <facet/render/internal/shadows/ShadowVolumes.hpp>
 
 namespace facet::render::shadows {
 

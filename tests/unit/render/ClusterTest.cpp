@@ -5,17 +5,17 @@
 #include <algorithm>
 #include <random>
 
-#include <facet/render/RendererDiagnostics.hpp>
-#include <facet/ecs/Components.hpp>
-#include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/bench/BenchScenes.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/render/GpuLayouts.hpp>
+#include <facet/render/RendererDiagnostics.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/render/internal/clusters/ClusterCulling.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
-#include <facet/render/GpuLayouts.hpp>
 #include "GlTestContext.hpp"
 #include "RenderScene.hpp"
 #include "ImageCompare.hpp"
-#include "clusters/ClusterCulling.hpp"
 
 using namespace facet;
 namespace cl = render::clusters;

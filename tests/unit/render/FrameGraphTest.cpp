@@ -4,12 +4,12 @@
 
 #include <algorithm>
 
-#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/ecs/Components.hpp>
+#include <facet/render/RendererDiagnostics.hpp>
+#include <facet/render/internal/graph/FrameGraph.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
-#include "graph/FrameGraph.hpp"
 
 using namespace facet;
 using render::graph::FrameGraph;

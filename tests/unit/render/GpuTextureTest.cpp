@@ -6,9 +6,9 @@
 
 #include <facet/content/AssetCache.hpp>
 #include <facet/content/Image.hpp>
+#include <facet/render/internal/GpuAssets.hpp>
 
 #include "GlTestContext.hpp"
-#include "GpuAssets.hpp"
 #include "TempDir.hpp"
 
 using namespace facet;

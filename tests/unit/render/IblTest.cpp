@@ -14,13 +14,13 @@
 #include <facet/ecs/Components.hpp>
 #include <facet/render/BrdfReference.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/render/internal/ibl/BakeCache.hpp>
+#include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
 #include "RenderScene.hpp"
 #include "TempDir.hpp"
-#include "ibl/BakeCache.hpp"
-#include "ibl/EnvironmentLighting.hpp"
 
 using namespace facet;
 namespace fs = std::filesystem;

@@ -13,10 +13,10 @@
 #include <vector>
 
 #include <facet/core/Math.hpp>
+#include <facet/render/internal/sdf/SdfMath.hpp>
 
 #include "ComputeProbe.hpp"
 #include "GlTestContext.hpp"
-#include "sdf/SdfMath.hpp"
 
 using namespace facet;
 

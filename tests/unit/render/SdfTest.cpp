@@ -12,19 +12,19 @@
 #include <string>
 #include <vector>
 
-#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/content/Image.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 #include <facet/render/Renderer.hpp>
+#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/render/internal/sdf/SdfMath.hpp>
 #include <facet/runtime/Engine.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
 #include "ImageCompare.hpp"
 #include "RenderScene.hpp"
-#include "sdf/SdfMath.hpp"
 
 using namespace facet;
 

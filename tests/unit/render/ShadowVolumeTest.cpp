@@ -13,20 +13,20 @@
 #include <numbers>
 #include <tuple>
 
-#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/content/Image.hpp>
 #include <facet/content/MeshTopology.hpp>
 #include <facet/content/ProceduralMesh.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/render/Renderer.hpp>
+#include <facet/render/RendererDiagnostics.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/render/internal/shadows/ShadowCulling.hpp>
+#include <facet/render/internal/shadows/ShadowVolumes.hpp>
 #include <facet/runtime/Engine.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
 #include "RenderScene.hpp"
-#include "shadows/ShadowCulling.hpp"
-#include "shadows/ShadowVolumes.hpp"
 
 using namespace facet;
 

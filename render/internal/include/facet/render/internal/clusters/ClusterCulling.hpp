@@ -7,8 +7,7 @@
 #include <facet/core/Error.hpp>
 #include <facet/render/ShaderLibrary.hpp>
 #include <facet/render/gl/Gl.hpp>
-
-#include "ClusterGrid.hpp"
+#include <facet/render/internal/clusters/ClusterGrid.hpp>
 
 namespace facet::render::clusters {
 

@@ -25,9 +25,8 @@
 #include <facet/core/Assert.hpp>
 #include <facet/core/Error.hpp>
 #include <facet/render/gl/Gl.hpp>
-
-#include "PassTimers.hpp"
-#include "TexturePool.hpp"
+#include <facet/render/internal/graph/PassTimers.hpp>
+#include <facet/render/internal/graph/TexturePool.hpp>
 
 namespace facet::render::graph {
 

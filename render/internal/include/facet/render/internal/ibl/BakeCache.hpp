@@ -9,8 +9,7 @@
 #include <optional>
 
 #include <facet/content/AssetCache.hpp>
-
-#include "EnvironmentLighting.hpp"
+#include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 
 namespace facet::render::ibl {
 
