@@ -39,6 +39,11 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             .flag({"--stats"}, [&] { o.stats = true; })
             .flag({"--headless"}, [&] { o.context = runtime::ContextKind::Headless; })
             .flag({"--window"}, [&] { o.context = runtime::ContextKind::Window; })
+            .flag({"--reference"}, [&] { o.reference = true; })
+            .value({"--spp"}, intoInt(o.samplesPerPixel, 1, 1 << 20))
+            .value({"--bounces"}, intoInt(o.bounces, 1, 1024))
+            .value({"--seed"}, intoInt(o.seed, 0, 2147483647))
+            .value({"--time-limit"}, into(o.timeLimit, [](const std::string& v) { return finiteNumber(v, 0.0f, 1e7f); }))
             .positional("SCENE", 1, intoString(o.scene));
     auto help = table.parse(args);
     if (!help) return std::unexpected(help.error());

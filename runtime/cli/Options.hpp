@@ -29,6 +29,12 @@ struct RenderOptions {
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;
     runtime::ContextKind context = runtime::ContextKind::Auto;
+    // --reference: the reference path tracer (render/reference/) instead of the GL renderer.
+    bool reference = false;
+    int samplesPerPixel = 64;  // --spp
+    int bounces = 1;           // --bounces
+    int seed = 1;              // --seed
+    float timeLimit = 0.0f;    // --time-limit seconds, 0: none
     bool help = false;
 };
 

@@ -1,4 +1,4 @@
-// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes, convert, bench.
+// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes, convert, compare, bench.
 // Exit status: 0 on success, 1 on a failure (bad input, missing file, GL error in GL-debug builds), 2 on a usage
 // error. A failed render writes no output file.
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include <facet/content/FileFormat.hpp>
 #include <facet/content/GltfExporter.hpp>
 #include <facet/content/GltfImporter.hpp>
+#include <facet/content/ImageMetrics.hpp>
 #include <facet/content/SceneFormat.hpp>
 #include <facet/core/File.hpp>
 #include <facet/core/Log.hpp>
@@ -27,6 +28,7 @@
 #include "BenchShadows.hpp"
 #include "OptionTable.hpp"
 #include "Options.hpp"
+#include "RenderReference.hpp"
 
 namespace {
 
@@ -40,6 +42,7 @@ constexpr const char* kUsage =
     "  info                    print the OpenGL vendor, renderer, version, limits and platform\n"
     "  scenes                  list the built-in scenes\n"
     "  convert SCENE -o OUT    write a scene as glTF (.glb/.gltf) or the native JSON format (.json)\n"
+    "  compare TEST REF        error of a linear HDR image against a reference: relative MSE, relative luminance\n"
     "  bench import FILE       time a glTF import phase by phase against tinygltf's bare load\n"
     "  bench lights            many-light GPU times and light evaluations per pixel on every render path\n"
     "  bench ibl               specular prefilter GPU time against error per sample count\n"
@@ -74,6 +77,13 @@ constexpr const char* kRenderUsage =
     "  --allow-outside-content-root\n"
     "                      let the scene reference files outside its own directory (refused otherwise, so that a\n"
     "                      scene from elsewhere cannot read what it likes); see facet convert --reference-outside\n"
+    "  --reference         render with the reference path tracer on the CPU (no GL context): linear radiance\n"
+    "                      and, beside HDR output, its per-pixel standard error (OUT.stderr.exr)\n"
+    "  --spp N             reference: samples per pixel (default 64)\n"
+    "  --bounces N         reference: scattering events per path (default 1: direct light, what the real-time\n"
+    "                      frame models; more: global illumination)\n"
+    "  --seed N            reference: random seed (default 1); the image does not depend on the thread count\n"
+    "  --time-limit S      reference: stop after the pass of samples that crosses S seconds\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
 
@@ -104,6 +114,14 @@ constexpr const char* kBenchUsage =
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
+
+constexpr const char* kCompareUsage =
+    "usage: facet compare TEST.exr REFERENCE.exr [-o DIFF.png] [--scale E]\n"
+    "Both images hold linear radiance (.exr/.hdr, as 'facet render -o X.exr' writes them) of the same size.\n"
+    "Prints the relative MSE over pixels and channels, (t - r)^2 / (r^2 + 0.01) (Rousselle et al. 2011), the mean\n"
+    "and 99th-percentile relative luminance error (Rec. 709 luminance, |L(t) - L(r)| / L(r), L(r) floored at 1e-3\n"
+    "of the reference's mean) and the RMSE. -o writes the per-pixel relative luminance error as a false-colour\n"
+    "image: black (0) through blue, green and yellow to red at E and above (--scale, default 0.1: 10%).\n";
 
 constexpr const char* kScenesUsage = "usage: facet scenes\nLists the scenes built into this binary.\n";
 
@@ -141,6 +159,7 @@ int runRender(const std::vector<std::string>& args) {
         std::fputs(kRenderUsage, stdout);
         return 0;
     }
+    if (options->reference) return cli::runReferenceRender(*options);
     runtime::Engine engine;
     engine.assets().setAllowOutsideContentRoot(options->allowOutsideContentRoot);
     if (auto loaded = engine.loadScene(options->scene); !loaded) {
@@ -466,6 +485,55 @@ int runBench(const std::vector<std::string>& args) {
     return 0;
 }
 
+int runCompare(const std::vector<std::string>& args) {
+    std::vector<std::string> images;
+    std::string diff;
+    double scale = 0.1;
+    const cli::OptionTable table =
+        cli::OptionTable("compare", kCompareUsage)
+            .value({"-o", "--output"}, cli::intoString(diff))
+            .value({"--scale"}, cli::into(scale, [](const std::string& v) { return cli::finiteNumber(v, 1e-6f, 1e6f); }))
+            .positional("IMAGE", 2, [&](const std::string& v) -> core::Expected<void> {
+                images.push_back(v);
+                return {};
+            });
+    if (const auto exit = table.run(args)) return *exit;
+    if (images.size() != 2) return table.report({"", "IMAGE", "expected TEST and REFERENCE images"});
+    if (!diff.empty() && content::fileFormatOf(diff) != content::FileFormat::Png)
+        return table.report({"", "--output", "the difference image is written as .png"});
+    content::ImageRgbaF loaded[2];
+    for (int i = 0; i < 2; ++i) {
+        if (!content::isHdrImage(content::fileFormatOf(images[std::size_t(i)]))) {
+            printError({images[std::size_t(i)], "", "expected a linear .exr or .hdr image"});
+            return 1;
+        }
+        auto image = content::readImageRgbaF(images[std::size_t(i)]);
+        if (!image) {
+            printError(image.error());
+            return 1;
+        }
+        loaded[i] = std::move(*image);
+    }
+    auto error = content::compareImages(loaded[0], loaded[1], images[0], images[1]);
+    if (!error) {
+        printError(error.error());
+        return 1;
+    }
+    std::printf("facet compare: %s against %s (%dx%d)\n", images[0].c_str(), images[1].c_str(), loaded[1].width, loaded[1].height);
+    std::printf("relative MSE              %.6g\n", error->relativeMse);
+    std::printf("mean relative luminance   %.6g\n", error->meanRelativeLuminance);
+    std::printf("p99 relative luminance    %.6g\n", error->p99RelativeLuminance);
+    std::printf("RMSE                      %.6g\n", error->rmse);
+    if (!diff.empty()) {
+        if (auto written = content::writeImage(diff, content::falseColourDifference(loaded[0], loaded[1], scale)); !written) {
+            printError(written.error());
+            return 1;
+        }
+        std::printf("wrote %s\n", diff.c_str());
+    }
+    return 0;
+}
+
 int runScenes(const std::vector<std::string>& args) {
     if (const auto exit = cli::OptionTable("scenes", kScenesUsage).run(args)) return *exit;
     for (const auto& s : content::builtinScenes()) std::printf("%-16s %s\n", s.name.c_str(), s.description.c_str());
@@ -486,6 +554,7 @@ int main(int argc, char** argv) {
     if (command == "info") return runInfo(args);
     if (command == "scenes") return runScenes(args);
     if (command == "convert") return runConvert(args);
+    if (command == "compare") return runCompare(args);
     if (command == "bench") return runBench(args);
     std::fprintf(stderr, "facet: error: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;

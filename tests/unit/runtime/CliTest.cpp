@@ -79,7 +79,8 @@ double number(const std::string& word) {
 }  // namespace
 
 TEST(CliTest, HelpForEverySubcommand) {
-    for (const char* cmd : {"--help", "render --help", "info --help", "scenes --help", "convert --help"}) {
+    for (const char* cmd :
+         {"--help", "render --help", "info --help", "scenes --help", "convert --help", "compare --help", "bench draws --help"}) {
         const CliRun r = runFacet(cmd);
         EXPECT_EQ(r.exitCode, 0) << cmd;
         EXPECT_TRUE(contains(r.output, "usage: facet")) << cmd << ": " << r.output;
@@ -297,8 +298,8 @@ TEST(CliTest, BenchImportReportsEveryPhase) {
 }
 
 TEST(CliTest, EverySubcommandReportsABadOptionInOneStyle) {
-    for (const char* command : {"render", "info", "scenes", "convert", "bench import", "bench lights", "bench ibl", "bench shadows",
-                                "bench sdf", "bench draws"}) {
+    for (const char* command : {"render", "info", "scenes", "convert", "compare", "bench import", "bench lights", "bench ibl",
+                                "bench shadows", "bench sdf", "bench draws"}) {
         const CliRun r = runFacet(std::string(command) + " --bogus");
         EXPECT_EQ(r.exitCode, 2) << command << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "facet: error: --bogus: unknown option (see facet " + std::string(command) + " --help)"))
@@ -307,6 +308,51 @@ TEST(CliTest, EverySubcommandReportsABadOptionInOneStyle) {
     const CliRun missing = runFacet("bench draws --frames");
     EXPECT_EQ(missing.exitCode, 2);
     EXPECT_TRUE(contains(missing.output, "--frames: needs a value")) << missing.output;
+}
+
+TEST(CliTest, CompareReportsTheErrorAndWritesTheDifference) {
+    facet::test::TempDir dir;
+    facet::content::ImageRgbaF reference{4, 2, std::vector<float>(32, 1.0f)}, test = reference, small{2, 2, std::vector<float>(16, 1.0f)};
+    for (std::size_t i = 0; i < 32; i += 4) test.pixels[i] = test.pixels[i + 1] = test.pixels[i + 2] = 1.1f;
+    const auto ref = (dir / "ref.exr").string(), out = (dir / "test.EXR").string(), tiny = (dir / "small.exr").string();
+    ASSERT_TRUE(facet::content::writeImage(ref, reference, true));
+    ASSERT_TRUE(facet::content::writeImage(out, test, true));
+    ASSERT_TRUE(facet::content::writeImage(tiny, small, true));
+    const auto diff = (dir / "diff.png").string();
+    const CliRun r = runFacet("compare " + out + " " + ref + " -o " + diff);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto rows = rowsStartingWith(r.output, "mean relative luminance");
+    ASSERT_EQ(rows.size(), 1u) << r.output;
+    EXPECT_NEAR(number(rows[0][3]), 0.1, 1e-4);  // 1.1 against 1.0 (float EXR: exact enough)
+    EXPECT_TRUE(std::filesystem::exists(diff));
+    const CliRun mismatch = runFacet("compare " + tiny + " " + ref);
+    EXPECT_EQ(mismatch.exitCode, 1);
+    EXPECT_TRUE(contains(mismatch.output, tiny + ": size: 2x2 against")) << mismatch.output;
+    EXPECT_EQ(runFacet("compare " + ref).exitCode, 2);
+    EXPECT_EQ(runFacet("compare " + out + " " + ref + " -o d.bmp").exitCode, 2);
+}
+
+TEST(CliTest, ReferenceRenderWritesRadianceAndItsStandardError) {
+    facet::test::TempDir dir;
+    const auto out = (dir / "ref.exr").string();
+    const CliRun r = runFacet("render showcase --reference --spp 2 --size 32x18 --seed 3 -o " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "2 samples per pixel")) << r.output;
+    ASSERT_TRUE(std::filesystem::exists(out));
+    ASSERT_TRUE(std::filesystem::exists(dir / "ref.stderr.exr"));
+    const auto radiance = facet::content::readImageRgbaF(out);
+    ASSERT_TRUE(radiance);
+    EXPECT_EQ(radiance->width, 32);
+    double sum = 0.0;
+    for (float v : radiance->pixels) {
+        ASSERT_TRUE(std::isfinite(v));
+        sum += v;
+    }
+    EXPECT_GT(sum, 0.0);
+    const CliRun same = runFacet("compare " + out + " " + out);
+    ASSERT_EQ(same.exitCode, 0) << same.output;
+    EXPECT_EQ(number(rowsStartingWith(same.output, "RMSE").at(0).at(1)), 0.0);
+    EXPECT_EQ(runFacet("render --reference --spp 0 -o " + out).exitCode, 2);
 }
 
 TEST(CliTest, BenchDrawsSubmitsOneMeshAsOneBatchAtEveryCount) {

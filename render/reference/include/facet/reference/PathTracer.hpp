@@ -1,0 +1,55 @@
+#pragma once
+// The reference path tracer (render/reference/): renders a RenderWorld to linear radiance with its per-pixel
+// standard error, in the units and orientation of Renderer::readHdr (nits, top row first), so the two can be
+// compared pixel for pixel (`facet render --reference`, `facet compare`).
+//
+// Light transport: the glTF 2.0 metallic-roughness BRDF (BrdfModel.hpp, written independently of the GLSL) with
+// visible-normal sampling; point, spot and directional lights with the engine's units, falloff and range window,
+// sampled directly; the environment (procedural sky evaluated exactly, or an equirectangular HDR image)
+// importance-sampled and combined with BRDF sampling by multiple importance sampling (power heuristic);
+// emissive surfaces where paths hit them; Russian roulette after three bounces. Shadows follow castsShadows
+// (lights and meshes), alpha-masked and blended materials cast none, as in the real-time renderer; back faces of
+// single-sided materials are invisible, as under back-face culling.
+//
+// Not yet: SDF shapes (skipped with a warning), normal maps, a thin-lens camera, pixel filters other than the
+// box, tiles and sample batches for spreading a render over machines.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <facet/content/AssetCache.hpp>
+#include <facet/content/Image.hpp>
+#include <facet/core/Error.hpp>
+#include <facet/core/JobSystem.hpp>
+#include <facet/render/RenderWorld.hpp>
+
+namespace facet::reference {
+
+struct ReferenceSettings {
+    int width = 320;
+    int height = 180;
+    int samplesPerPixel = 64;
+    // Scattering events a path may have. 1: light reaching the first surface hit straight from the lights, the
+    // environment or an emitter (what the real-time frame models, though it leaves the environment unoccluded);
+    // more: global illumination.
+    int maxBounces = 1;
+    std::uint32_t seed = 1;
+    double timeLimitSeconds = 0.0;  // > 0: stop after the pass that crosses it (fewer samples, said in the result)
+    bool progress = false;          // a progress line with an ETA on stderr after each pass
+};
+
+struct ReferenceImage {
+    content::ImageRgbaF radiance;       // mean radiance per pixel (rgb, nits); alpha 1
+    content::ImageRgbaF standardError;  // standard error of that mean per channel; alpha 0
+    int samplesPerPixel = 0;            // taken (fewer than asked when the time limit ended the render)
+    double seconds = 0.0;
+    std::uint64_t rays = 0;             // camera, bounce and shadow rays
+    std::vector<std::string> warnings;  // what the tracer left out of this world (SDF shapes, ...)
+};
+
+// Renders `world` (camera-relative, as extraction makes it) with the meshes and textures of `assets`. Runs on
+// `jobs` when given (rows in parallel); the image does not depend on the thread count.
+core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world, const content::AssetCache& assets,
+                                               const ReferenceSettings& settings, core::JobSystem* jobs = nullptr);
+
+}  // namespace facet::reference

@@ -1,0 +1,60 @@
+#pragma once
+// The render world's meshes as Embree scenes for the reference tracer: every draw's triangles in render space
+// (one geometry per draw, so a hit names its draw), a second scene of the shadow casters only (opaque materials
+// of draws with castsShadows, as the stencil shadows treat them), and what shading needs at a hit: the
+// interpolated normal and UVs, the material and its textures.
+#include <cstdint>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+
+#include <facet/content/AssetCache.hpp>
+#include <facet/render/RenderWorld.hpp>
+
+namespace facet::reference {
+
+using glm::dvec2;
+using glm::dvec3;
+
+struct SurfaceHit {
+    double distance = 0.0;
+    dvec3 position{0.0};
+    dvec3 geometricNormal{0.0, 0.0, 1.0};  // unit, on the side the ray came from
+    dvec3 shadingNormal{0.0, 0.0, 1.0};    // unit, interpolated, on the same side as geometricNormal
+    bool frontFace = true;
+    double extent = 0.0;  // size of the hit triangle, for offsetting rays that leave it
+    const render::RenderMaterial* material = nullptr;
+    dvec2 uv{0.0}, uv1{0.0};
+};
+
+class TraceScene {
+public:
+    TraceScene(const render::RenderWorld& world, const content::AssetCache& assets);
+    ~TraceScene();
+    TraceScene(const TraceScene&) = delete;
+    TraceScene& operator=(const TraceScene&) = delete;
+
+    // Nearest surface along the ray within (0, maxDistance], or false.
+    bool intersect(const dvec3& origin, const dvec3& direction, double maxDistance, SurfaceHit& hit) const;
+    // Whether a shadow caster lies between origin and origin + direction * maxDistance.
+    bool occluded(const dvec3& origin, const dvec3& direction, double maxDistance) const;
+    std::size_t triangleCount() const { return triangles_; }
+
+private:
+    struct Geometry {
+        std::vector<float> positions;  // xyz per vertex, render space, one float of padding at the end (Embree)
+        std::vector<std::uint32_t> indices;
+        std::vector<glm::vec3> normals;  // render space, unit; empty: use the geometric normal
+        std::vector<glm::vec2> uvs, uvs1;
+        const render::RenderMaterial* material = nullptr;
+        bool mirrored = false;
+    };
+    void attach(RTCScene scene, const Geometry& g, unsigned id) const;
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr, casters_ = nullptr;
+    std::vector<Geometry> geometries_;
+    std::size_t triangles_ = 0;
+};
+
+}  // namespace facet::reference

@@ -1,0 +1,91 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <facet/content/Image.hpp>
+#include <facet/reference/PathTracer.hpp>
+#include <facet/render/TonemapReference.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/Engine.hpp>
+
+#include "RenderReference.hpp"
+
+namespace facet::cli {
+namespace {
+
+// IEC 61966-2-1 sRGB encoding of a linear value in [0, 1].
+double encodeSrgb(double linear) {
+    const double c = std::clamp(linear, 0.0, 1.0);
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+// What the GL tonemap pass does to the pre-exposed HDR target, on the CPU curves (render/TonemapReference.hpp).
+content::ImageRgba8 displayImage(const content::ImageRgbaF& radiance, double exposure, render::Tonemapper curve) {
+    content::ImageRgba8 out{radiance.width, radiance.height, std::vector<std::uint8_t>(radiance.pixels.size(), 255)};
+    for (std::size_t i = 0; i < radiance.pixels.size(); i += 4) {
+        const glm::dvec3 c = glm::dvec3(radiance.pixels[i], radiance.pixels[i + 1], radiance.pixels[i + 2]) * exposure;
+        const glm::dvec3 t = curve == render::Tonemapper::PbrNeutral ? render::reference::tonemapPbrNeutral(c)
+                             : curve == render::Tonemapper::AgX      ? render::reference::tonemapAgx(c)
+                                                                     : render::reference::tonemapAcesFitted(c);
+        for (std::size_t k = 0; k < 3; ++k) out.pixels[i + k] = std::uint8_t(std::lround(255.0 * encodeSrgb(t[int(k)])));
+    }
+    return out;
+}
+
+void printError(const core::Error& e) { std::fprintf(stderr, "facet: error: %s\n", e.toString().c_str()); }
+
+}  // namespace
+
+int runReferenceRender(const RenderOptions& options) {
+    runtime::Engine engine;
+    engine.assets().setAllowOutsideContentRoot(options.allowOutsideContentRoot);
+    if (auto loaded = engine.loadScene(options.scene); !loaded) {
+        printError(loaded.error());
+        return 1;
+    }
+    const double step = 1.0 / 60.0;  // the GL render's simulated frames, so both see the same scene state
+    for (int f = 0; f < options.frames; ++f) engine.update(step);
+    render::ExtractSettings extract;
+    extract.aspect = float(options.width) / float(options.height);
+    extract.ev100Override = options.ev100;
+    extract.warnings = &engine.frameWarnings();
+    const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+    reference::ReferenceSettings settings;
+    settings.width = options.width;
+    settings.height = options.height;
+    settings.samplesPerPixel = options.samplesPerPixel;
+    settings.maxBounces = options.bounces;
+    settings.seed = std::uint32_t(options.seed);
+    settings.timeLimitSeconds = options.timeLimit;
+    settings.progress = true;
+    auto image = reference::renderReference(world, engine.assets(), settings, &engine.jobs());
+    if (!image) {
+        printError(image.error());
+        return 1;
+    }
+    for (const std::string& w : image->warnings) std::fprintf(stderr, "facet: warning: %s\n", w.c_str());
+    if (options.hdrOutput) {
+        if (auto written = content::writeImage(options.output, image->radiance, options.hdrBits == 32); !written) {
+            printError(written.error());
+            return 1;
+        }
+        std::filesystem::path errorPath(options.output);
+        errorPath.replace_extension(".stderr" + errorPath.extension().string());
+        if (auto written = content::writeImage(errorPath, image->standardError, options.hdrBits == 32); !written) {
+            printError(written.error());
+            return 1;
+        }
+        std::printf("wrote %s and %s\n", options.output.c_str(), errorPath.string().c_str());
+    } else {
+        if (auto written = content::writeImage(options.output, displayImage(image->radiance, world.camera.exposure, options.tonemapper)); !written) {
+            printError(written.error());
+            return 1;
+        }
+        std::printf("wrote %s\n", options.output.c_str());
+    }
+    std::printf("reference: %dx%d, %d samples per pixel, %d bounces, %.2f s, %.2f M rays/s\n", settings.width, settings.height,
+                image->samplesPerPixel, settings.maxBounces, image->seconds, double(image->rays) / std::max(image->seconds, 1e-9) * 1e-6);
+    return 0;
+}
+
+}  // namespace facet::cli

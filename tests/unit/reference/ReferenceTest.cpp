@@ -1,0 +1,265 @@
+// The reference path tracer checked against what is exactly known: the glTF BRDF under a point light evaluated
+// in closed form at the analytic sphere, and the white furnace, where a convex object under a uniform
+// environment shows its directional albedo, integrated here by a quadrature of its own. The BRDF in this file is
+// written again from the glTF specification (Appendix B), independently of the tracer's BrdfModel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include <facet/content/AssetCache.hpp>
+#include <facet/content/ProceduralMesh.hpp>
+#include <facet/core/JobSystem.hpp>
+#include <facet/reference/PathTracer.hpp>
+#include <facet/render/RenderWorld.hpp>
+
+using namespace facet;
+using glm::dvec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// glTF 2.0 Appendix B: f = (1 - F) c_diff / pi + F D V.
+dvec3 gltfBrdf(const dvec3& n, const dvec3& v, const dvec3& l, const dvec3& baseColor, double metallic, double roughness) {
+    const double nl = glm::dot(n, l), nv = glm::dot(n, v);
+    if (nl <= 0.0 || nv <= 0.0) return dvec3(0.0);
+    const dvec3 h = glm::normalize(l + v);
+    const double nh = glm::dot(n, h), vh = glm::dot(v, h);
+    const double r = std::max(roughness, 0.045), a = r * r, a2 = a * a;
+    const double d = a2 / (kPi * std::pow(nh * nh * (a2 - 1.0) + 1.0, 2.0));
+    // Height-correlated Smith (Heitz 2014, eq. 99), as glTF's appendix recommends over the separable form.
+    const double vis = 0.5 / (nl * std::sqrt(nv * nv * (1.0 - a2) + a2) + nv * std::sqrt(nl * nl * (1.0 - a2) + a2));
+    const dvec3 f0 = glm::mix(dvec3(0.04), baseColor, metallic);
+    const dvec3 f = f0 + (dvec3(1.0) - f0) * std::pow(1.0 - std::abs(vh), 5.0);
+    return (dvec3(1.0) - f) * (baseColor * (1.0 - metallic)) / kPi + f * (d * vis);
+}
+
+// Directional albedo at n.v = mu: midpoint quadrature over the hemisphere in (cos theta, phi).
+dvec3 albedo(double mu, const dvec3& baseColor, double metallic, double roughness) {
+    const dvec3 n(0, 0, 1), v(std::sqrt(1.0 - mu * mu), 0.0, mu);
+    const int nt = 512, np = 256;
+    dvec3 sum(0.0);
+    for (int i = 0; i < nt; ++i) {
+        const double ct = (double(i) + 0.5) / nt, st = std::sqrt(1.0 - ct * ct);
+        for (int j = 0; j < np; ++j) {
+            const double phi = (double(j) + 0.5) / np * 2.0 * kPi;
+            const dvec3 l(st * std::cos(phi), st * std::sin(phi), ct);
+            sum += gltfBrdf(n, v, l, baseColor, metallic, roughness) * ct;
+        }
+    }
+    return sum * (2.0 * kPi / (double(nt) * double(np)));
+}
+
+struct SphereScene {
+    content::AssetCache assets;
+    render::RenderWorld world;
+    dvec3 centre{0.0, 0.0, -4.0};
+    double radius = 1.0;
+    SphereScene(int width, int height, const render::RenderMaterial& material) {
+        world.camera.projection = render::reversedZInfinitePerspective(0.6f, float(width) / float(height), 0.05f);
+        const MeshHandle sphere = assets.addMesh(content::makeUvSphere(1.0f, 256, 128), "test:sphere");
+        world.materials.push_back(material);
+        world.draws.push(glm::translate(mat4(1.0f), vec3(centre)), sphere, 0);
+    }
+    // The analytic sphere's hit for the point (ox, oy) inside pixel (x, y) (default: its centre), if any.
+    std::optional<dvec3> hitAt(int x, int y, int width, int height, dvec3& dir, double ox = 0.5, double oy = 0.5) const {
+        const double sx = 1.0 / world.camera.projection[0][0], sy = 1.0 / world.camera.projection[1][1];
+        dir = glm::normalize(dvec3(((x + ox) / width * 2.0 - 1.0) * sx, (1.0 - (y + oy) / height * 2.0) * sy, -1.0));
+        const double b = glm::dot(dir, -centre), c = glm::dot(centre, centre) - radius * radius, disc = b * b - c;
+        if (disc < 0.0) return std::nullopt;
+        return dir * (-b - std::sqrt(disc));
+    }
+};
+
+const float* pixel(const content::ImageRgbaF& im, int x, int y) { return &im.pixels[4 * (std::size_t(y) * std::size_t(im.width) + std::size_t(x))]; }
+
+}  // namespace
+
+TEST(ReferenceTest, TheBrdfUnderAPointLightMatchesTheClosedFormPerPixel) {
+    const int w = 64, h = 64;
+    render::RenderMaterial m;
+    m.baseColor = vec4(0.8f, 0.5f, 0.3f, 1.0f);
+    m.metallic = 0.0f;
+    m.roughness = 0.5f;
+    SphereScene s(w, h, m);
+    render::LightParams p;
+    p.kind = render::LightKind::Point;
+    p.position = vec3(2.0f, 2.5f, -1.5f);
+    p.intensity = 40.0f;
+    s.world.lights.push_back(render::makeLight(p));
+    s.world.lightCastsShadows.push_back(1);
+    reference::ReferenceSettings settings;
+    settings.width = w;
+    settings.height = h;
+    settings.samplesPerPixel = 64;
+    const auto image = reference::renderReference(s.world, s.assets, settings);
+    ASSERT_TRUE(image) << image.error().toString();
+    // The closed form at a point of the analytic sphere, averaged over an 8x8 grid in the pixel (the tracer's box
+    // filter), where the whole pixel sees the sphere away from its silhouette and terminator.
+    auto closedForm = [&](int x, int y, std::optional<dvec3>& expected) {
+        dvec3 sum(0.0);
+        for (int j = 0; j < 8; ++j)
+            for (int i = 0; i < 8; ++i) {
+                dvec3 dir;
+                const auto hit = s.hitAt(x, y, w, h, dir, (i + 0.5) / 8.0, (j + 0.5) / 8.0);
+                if (!hit) return;
+                const dvec3 n = glm::normalize(*hit - s.centre), toLight = dvec3(p.position) - *hit;
+                const dvec3 l = glm::normalize(toLight);
+                if (glm::dot(n, -dir) < 0.5 || glm::dot(n, l) < 0.3) return;
+                sum += gltfBrdf(n, -dir, l, dvec3(m.baseColor), m.metallic, m.roughness) * (double(p.intensity) / glm::dot(toLight, toLight)) *
+                       glm::dot(n, l);
+            }
+        expected = sum / 64.0;
+    };
+    double sumRelative = 0.0;
+    int counted = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            std::optional<dvec3> closed;
+            closedForm(x, y, closed);
+            if (!closed) continue;
+            const dvec3 expected = *closed;
+            const float* got = pixel(image->radiance, x, y);
+            for (int c = 0; c < 3; ++c) {
+                const double rel = std::abs(got[c] - expected[c]) / expected[c];
+                EXPECT_LT(rel, 0.03) << x << "," << y << " channel " << c << ": " << got[c] << " against " << expected[c];
+                sumRelative += rel;
+                ++counted;
+            }
+        }
+    ASSERT_GT(counted, 300);
+    EXPECT_LT(sumRelative / counted, 0.003) << "mean relative error";  // measured 0.0022 (2,541 pixel channels)
+}
+
+TEST(ReferenceTest, AWhiteFurnaceShowsTheDirectionalAlbedoAndConvergesAsOneOverRootN) {
+    struct Case {
+        dvec3 baseColor;
+        double metallic, roughness;
+    };
+    for (const Case& c : {Case{dvec3(1.0), 1.0, 0.3}, Case{dvec3(0.5), 0.0, 0.6}, Case{dvec3(0.9, 0.6, 0.3), 1.0, 1.0}}) {
+        SCOPED_TRACE(c.roughness);
+        const int w = 40, h = 40;
+        render::RenderMaterial m;
+        m.baseColor = vec4(vec3(c.baseColor), 1.0f);
+        m.metallic = float(c.metallic);
+        m.roughness = float(c.roughness);
+        SphereScene s(w, h, m);
+        render::RenderEnvironment env;
+        env.zenith = env.horizon = env.ground = vec3(1.0f);
+        s.world.environment = env;
+        // Albedo against n.v on a grid, interpolated per pixel.
+        std::vector<dvec3> table;
+        for (int i = 0; i <= 32; ++i) table.push_back(albedo(std::max(double(i) / 32.0, 1e-3), c.baseColor, c.metallic, c.roughness));
+        auto expectedAt = [&](double mu) {
+            const double f = mu * 32.0;
+            const int i = std::min(int(f), 31);
+            return glm::mix(table[std::size_t(i)], table[std::size_t(i) + 1], f - i);
+        };
+        double rms[2] = {0.0, 0.0}, meanError[2] = {0.0, 0.0}, bias = 0.0;
+        const int spps[2] = {4, 64};
+        for (int run = 0; run < 2; ++run) {
+            reference::ReferenceSettings settings;
+            settings.width = w;
+            settings.height = h;
+            settings.samplesPerPixel = spps[run];
+            const auto image = reference::renderReference(s.world, s.assets, settings);
+            ASSERT_TRUE(image) << image.error().toString();
+            int counted = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    dvec3 dir;
+                    const auto hit = s.hitAt(x, y, w, h, dir);
+                    if (!hit) continue;
+                    const double mu = glm::dot(glm::normalize(*hit - s.centre), -dir);
+                    if (mu < 0.3) continue;
+                    const dvec3 expected = expectedAt(mu);
+                    const float* got = pixel(image->radiance, x, y);
+                    const float* se = pixel(image->standardError, x, y);
+                    for (int k = 0; k < 3; ++k) {
+                        const double d = (got[k] - expected[k]) / expected[k];
+                        rms[run] += d * d;
+                        meanError[run] += se[k] / expected[k];
+                        if (run == 1) bias += d;
+                        ++counted;
+                    }
+                }
+            rms[run] = std::sqrt(rms[run] / counted);
+            meanError[run] /= counted;
+            if (run == 1) bias /= counted;
+        }
+        // Unbiased: the mean error over the sphere is a fraction of a percent (measured -0.26%, -0.09%, -0.33%;
+        // pixel averaging and the albedo table's interpolation account for it); the error is what the standard
+        // error says (RMS 0.041 / 0.035 / 0.088 against mean standard errors 0.040 / 0.035 / 0.090); and it
+        // falls as 1 / sqrt(samples): 3.91x, 3.86x, 4.06x from 4 to 64 (sqrt(16) = 4).
+        EXPECT_LT(std::abs(bias), 0.005) << "mean relative error at 64 spp";
+        EXPECT_LT(rms[1], 1.2 * meanError[1] + 0.005) << "error against the standard error";
+        EXPECT_GT(rms[0] / rms[1], 3.3);
+        EXPECT_LT(rms[0] / rms[1], 4.8);
+    }
+}
+
+TEST(ReferenceTest, ShadowsFollowCastsShadowsOfLightsAndMeshes) {
+    // A unit cube 2 m above a ground plane under a sun travelling along (1, -1, 0): its shadow falls around
+    // (2, -10, 0), which the camera above sees past the cube. Direct light only (no environment), so a shadowed
+    // ground pixel is black.
+    auto groundPixel = [](bool meshCasts, bool lightCasts) {
+        content::AssetCache assets;
+        render::RenderWorld world;
+        world.camera.projection = render::reversedZInfinitePerspective(0.5f, 1.0f, 0.05f);
+        world.camera.view = glm::lookAt(vec3(0.0f), vec3(0.0f, -1.0f, -0.001f), vec3(0, 0, -1));
+        render::RenderMaterial grey;
+        grey.baseColor = vec4(0.5f, 0.5f, 0.5f, 1.0f);
+        grey.metallic = 0.0f;
+        world.materials.push_back(grey);
+        world.draws.push(glm::scale(glm::translate(mat4(1.0f), vec3(0, -10, 0)), vec3(20, 1, 20)), assets.addMesh(content::makePlane(0.5f, 1), "plane"), 0);
+        world.draws.push(glm::translate(mat4(1.0f), vec3(0, -8, 0)), assets.addMesh(content::makeCube(0.5f), "cube"), 0, meshCasts);
+        render::LightParams sun;
+        sun.kind = render::LightKind::Directional;
+        sun.direction = glm::normalize(vec3(1, -1, 0));
+        sun.intensity = 10.0f;
+        world.lights.push_back(render::makeLight(sun));
+        world.lightCastsShadows.push_back(lightCasts ? 1 : 0);
+        reference::ReferenceSettings settings;
+        settings.width = settings.height = 33;
+        settings.samplesPerPixel = 1;
+        auto image = reference::renderReference(world, assets, settings);
+        EXPECT_TRUE(image);
+        const vec4 clip = world.camera.projection * world.camera.view * vec4(2.0f, -10.0f, 0.0f, 1.0f);
+        const int x = int((clip.x / clip.w * 0.5f + 0.5f) * 33.0f), y = int((0.5f - clip.y / clip.w * 0.5f) * 33.0f);
+        return image ? pixel(image->radiance, x, y)[0] : -1.0f;
+    };
+    EXPECT_EQ(groundPixel(true, true), 0.0f) << "in the cube's shadow";
+    EXPECT_GT(groundPixel(false, true), 0.5f) << "a mesh with castsShadows false casts none";
+    EXPECT_GT(groundPixel(true, false), 0.5f) << "a light with castsShadows false is never occluded";
+}
+
+TEST(ReferenceTest, TheImageDoesNotDependOnTheThreadCountAndBadSettingsNameTheField) {
+    render::RenderMaterial m;
+    m.roughness = 0.4f;
+    SphereScene s(24, 16, m);
+    render::RenderEnvironment env;
+    env.zenith = vec3(0.3f, 0.5f, 1.0f);
+    env.horizon = vec3(1.0f);
+    env.ground = vec3(0.2f);
+    env.sunDirection = glm::normalize(vec3(0.3f, 1.0f, 0.2f));
+    env.sunCosRadius = std::cos(0.05f);
+    env.sunRadiance = 5e4f;
+    s.world.environment = env;
+    reference::ReferenceSettings settings;
+    settings.width = 24;
+    settings.height = 16;
+    settings.samplesPerPixel = 8;
+    settings.maxBounces = 4;
+    core::JobSystem jobs(3);
+    const auto one = reference::renderReference(s.world, s.assets, settings);
+    const auto many = reference::renderReference(s.world, s.assets, settings, &jobs);
+    ASSERT_TRUE(one && many);
+    EXPECT_EQ(one->radiance.pixels, many->radiance.pixels);
+    for (float v : one->radiance.pixels) ASSERT_TRUE(std::isfinite(v));
+    settings.width = 0;
+    const auto bad = reference::renderReference(s.world, s.assets, settings);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().field, "size");
+}
