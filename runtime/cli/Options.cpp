@@ -1,6 +1,7 @@
 #include <filesystem>
 
 #include <facet/content/FileFormat.hpp>
+#include <facet/content/Image.hpp>
 #include <facet/core/File.hpp>
 
 #include "OptionTable.hpp"
@@ -44,11 +45,24 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             .value({"--bounces"}, intoInt(o.bounces, 1, 1024))
             .value({"--seed"}, intoInt(o.seed, 0, 2147483647))
             .value({"--time-limit"}, into(o.timeLimit, [](const std::string& v) { return finiteNumber(v, 0.0f, 1e7f); }))
+            .value({"--tile"}, [&](const std::string& v) -> core::Expected<void> {
+                const auto slash = v.find('/');
+                if (slash == std::string::npos) return core::fail("", "", "expected I/N, got '" + v + "'");
+                auto n = integerIn(v.substr(slash + 1), 1, content::kMaxImageDimension);
+                if (!n) return std::unexpected(n.error());
+                auto i = integerIn(v.substr(0, slash), 0, *n - 1);
+                if (!i) return std::unexpected(i.error());
+                o.tileIndex = *i;
+                o.tileCount = *n;
+                return {};
+            })
+            .value({"--samples-from"}, intoInt(o.firstSample, 0, 1 << 30))
             .positional("SCENE", 1, intoString(o.scene));
     auto help = table.parse(args);
     if (!help) return std::unexpected(help.error());
     o.help = *help;
     if (o.help) return o;
+    if (o.tileCount > o.height) return core::fail("", "--tile", "more tiles than the image has rows");
     if (o.output.empty()) return core::fail("", "--output", "missing: facet render [SCENE] -o OUT.png");
     const content::FileFormat format = content::fileFormatOf(o.output);
     if (!content::isImage(format))

@@ -35,6 +35,8 @@ struct RenderOptions {
     int bounces = 1;           // --bounces
     int seed = 1;              // --seed
     float timeLimit = 0.0f;    // --time-limit seconds, 0: none
+    int tileIndex = 0, tileCount = 1;  // --tile I/N
+    int firstSample = 0;               // --samples-from K
     bool help = false;
 };
 

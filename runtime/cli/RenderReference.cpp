@@ -36,6 +36,18 @@ void printError(const core::Error& e) { std::fprintf(stderr, "facet: error: %s\n
 
 }  // namespace
 
+std::filesystem::path standardErrorPath(const std::filesystem::path& radiance) {
+    std::filesystem::path p = radiance;
+    p.replace_extension(".stderr" + radiance.extension().string());
+    return p;
+}
+
+core::Expected<void> writeReferenceImage(const std::filesystem::path& path, const reference::ReferenceImage& image) {
+    // Full float: the standard error's alpha holds sample counts, which half floats hold exactly only to 2048.
+    if (auto written = content::writeImage(path, image.radiance, true); !written) return written;
+    return content::writeImage(standardErrorPath(path), image.standardError, true);
+}
+
 int runReferenceRender(const RenderOptions& options) {
     runtime::Engine engine;
     engine.assets().setAllowOutsideContentRoot(options.allowOutsideContentRoot);
@@ -57,6 +69,9 @@ int runReferenceRender(const RenderOptions& options) {
     settings.maxBounces = options.bounces;
     settings.seed = std::uint32_t(options.seed);
     settings.timeLimitSeconds = options.timeLimit;
+    settings.tileIndex = options.tileIndex;
+    settings.tileCount = options.tileCount;
+    settings.firstSample = options.firstSample;
     settings.progress = true;
     auto image = reference::renderReference(world, engine.assets(), settings, &engine.jobs());
     if (!image) {
@@ -65,17 +80,11 @@ int runReferenceRender(const RenderOptions& options) {
     }
     for (const std::string& w : image->warnings) std::fprintf(stderr, "facet: warning: %s\n", w.c_str());
     if (options.hdrOutput) {
-        if (auto written = content::writeImage(options.output, image->radiance, options.hdrBits == 32); !written) {
+        if (auto written = writeReferenceImage(options.output, *image); !written) {
             printError(written.error());
             return 1;
         }
-        std::filesystem::path errorPath(options.output);
-        errorPath.replace_extension(".stderr" + errorPath.extension().string());
-        if (auto written = content::writeImage(errorPath, image->standardError, options.hdrBits == 32); !written) {
-            printError(written.error());
-            return 1;
-        }
-        std::printf("wrote %s and %s\n", options.output.c_str(), errorPath.string().c_str());
+        std::printf("wrote %s and %s\n", options.output.c_str(), standardErrorPath(options.output).string().c_str());
     } else {
         if (auto written = content::writeImage(options.output, displayImage(image->radiance, world.camera.exposure, options.tonemapper)); !written) {
             printError(written.error());
@@ -83,6 +92,7 @@ int runReferenceRender(const RenderOptions& options) {
         }
         std::printf("wrote %s\n", options.output.c_str());
     }
+    if (options.tileCount > 1) std::printf("tile %d of %d\n", options.tileIndex, options.tileCount);
     std::printf("reference: %dx%d, %d samples per pixel, %d bounces, %.2f s, %.2f M rays/s\n", settings.width, settings.height,
                 image->samplesPerPixel, settings.maxBounces, image->seconds, double(image->rays) / std::max(image->seconds, 1e-9) * 1e-6);
     return 0;

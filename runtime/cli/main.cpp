@@ -1,4 +1,5 @@
-// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes, convert, compare, bench.
+// `facet`: the command-line front end of the runtime. Subcommands: render, info, scenes, convert, compare, merge,
+// bench.
 // Exit status: 0 on success, 1 on a failure (bad input, missing file, GL error in GL-debug builds), 2 on a usage
 // error. A failed render writes no output file.
 #include <algorithm>
@@ -42,6 +43,7 @@ constexpr const char* kUsage =
     "  info                    print the OpenGL vendor, renderer, version, limits and platform\n"
     "  scenes                  list the built-in scenes\n"
     "  convert SCENE -o OUT    write a scene as glTF (.glb/.gltf) or the native JSON format (.json)\n"
+    "  merge -o OUT PIECE...   combine reference render pieces (--tile, --samples-from) by their sample counts\n"
     "  compare TEST REF        error of a linear HDR image against a reference: relative MSE, relative luminance\n"
     "  bench import FILE       time a glTF import phase by phase against tinygltf's bare load\n"
     "  bench lights            many-light GPU times and light evaluations per pixel on every render path\n"
@@ -84,6 +86,8 @@ constexpr const char* kRenderUsage =
     "                      frame models; more: global illumination)\n"
     "  --seed N            reference: random seed (default 1); the image does not depend on the thread count\n"
     "  --time-limit S      reference: stop after the pass of samples that crosses S seconds\n"
+    "  --tile I/N          reference: render only tile I of N horizontal bands (combine with facet merge)\n"
+    "  --samples-from K    reference: sample indices from K on (batches to combine with facet merge)\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
 
@@ -122,6 +126,13 @@ constexpr const char* kCompareUsage =
     "and 99th-percentile relative luminance error (Rec. 709 luminance, |L(t) - L(r)| / L(r), L(r) floored at 1e-3\n"
     "of the reference's mean) and the RMSE. -o writes the per-pixel relative luminance error as a false-colour\n"
     "image: black (0) through blue, green and yellow to red at E and above (--scale, default 0.1: 10%).\n";
+
+constexpr const char* kMergeUsage =
+    "usage: facet merge -o OUT.exr PIECE.exr [PIECE.exr ...]\n"
+    "Combines pieces of one 'facet render --reference' render (tiles from --tile I/N, sample batches from\n"
+    "--samples-from K, or both) pixel by pixel, weighting each by its sample count and pooling variances. Each\n"
+    "PIECE.exr is read with its PIECE.stderr.exr; OUT.exr and OUT.stderr.exr are written. Pixels only one piece\n"
+    "sampled (tiles) are copied exactly, so a tiled render merges bit for bit into the single render.\n";
 
 constexpr const char* kScenesUsage = "usage: facet scenes\nLists the scenes built into this binary.\n";
 
@@ -534,6 +545,48 @@ int runCompare(const std::vector<std::string>& args) {
     return 0;
 }
 
+int runMerge(const std::vector<std::string>& args) {
+    std::vector<std::string> pieces;
+    std::string output;
+    const cli::OptionTable table = cli::OptionTable("merge", kMergeUsage)
+                                       .value({"-o", "--output"}, cli::intoString(output))
+                                       .positional("PIECE", 1 << 16, [&](const std::string& v) -> core::Expected<void> {
+                                           pieces.push_back(v);
+                                           return {};
+                                       });
+    if (const auto exit = table.run(args)) return *exit;
+    if (content::fileFormatOf(output) != content::FileFormat::Exr) return table.report({"", "--output", "expected OUT.exr"});
+    if (pieces.empty()) return table.report({"", "PIECE", "expected at least one piece"});
+    std::vector<reference::ReferenceImage> images;
+    for (const std::string& piece : pieces) {
+        reference::ReferenceImage image;
+        auto radiance = content::readImageRgbaF(piece);
+        if (!radiance) {
+            printError(radiance.error());
+            return 1;
+        }
+        auto error = content::readImageRgbaF(cli::standardErrorPath(piece));
+        if (!error) {
+            printError(error.error());
+            return 1;
+        }
+        image.radiance = std::move(*radiance);
+        image.standardError = std::move(*error);
+        images.push_back(std::move(image));
+    }
+    auto merged = reference::mergeReferenceImages(images);
+    if (!merged) {
+        printError(merged.error());
+        return 1;
+    }
+    if (auto written = cli::writeReferenceImage(output, *merged); !written) {
+        printError(written.error());
+        return 1;
+    }
+    std::printf("merged %zu pieces into %s (up to %d samples per pixel)\n", pieces.size(), output.c_str(), merged->samplesPerPixel);
+    return 0;
+}
+
 int runScenes(const std::vector<std::string>& args) {
     if (const auto exit = cli::OptionTable("scenes", kScenesUsage).run(args)) return *exit;
     for (const auto& s : content::builtinScenes()) std::printf("%-16s %s\n", s.name.c_str(), s.description.c_str());
@@ -555,6 +608,7 @@ int main(int argc, char** argv) {
     if (command == "scenes") return runScenes(args);
     if (command == "convert") return runConvert(args);
     if (command == "compare") return runCompare(args);
+    if (command == "merge") return runMerge(args);
     if (command == "bench") return runBench(args);
     std::fprintf(stderr, "facet: error: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;

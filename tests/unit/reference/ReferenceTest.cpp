@@ -263,3 +263,58 @@ TEST(ReferenceTest, TheImageDoesNotDependOnTheThreadCountAndBadSettingsNameTheFi
     ASSERT_FALSE(bad);
     EXPECT_EQ(bad.error().field, "size");
 }
+
+TEST(ReferenceTest, TilesMergeBitForBitAndSampleBatchesIntoTheRenderOfTheirSum) {
+    render::RenderMaterial m;
+    m.roughness = 0.5f;
+    SphereScene s(30, 17, m);
+    render::RenderEnvironment env;
+    env.zenith = vec3(0.2f, 0.4f, 1.0f);
+    env.horizon = vec3(1.0f);
+    env.ground = vec3(0.3f);
+    s.world.environment = env;
+    reference::ReferenceSettings settings;
+    settings.width = 30;
+    settings.height = 17;
+    settings.samplesPerPixel = 16;
+    const auto whole = reference::renderReference(s.world, s.assets, settings);
+    ASSERT_TRUE(whole);
+    std::vector<reference::ReferenceImage> tiles;
+    for (int t = 0; t < 4; ++t) {
+        reference::ReferenceSettings tile = settings;
+        tile.tileIndex = t;
+        tile.tileCount = 4;
+        auto piece = reference::renderReference(s.world, s.assets, tile);
+        ASSERT_TRUE(piece);
+        tiles.push_back(std::move(*piece));
+    }
+    const auto merged = reference::mergeReferenceImages(tiles);
+    ASSERT_TRUE(merged);
+    EXPECT_EQ(merged->radiance.pixels, whole->radiance.pixels);
+    EXPECT_EQ(merged->standardError.pixels, whole->standardError.pixels);
+
+    std::vector<reference::ReferenceImage> batches;
+    for (int b = 0; b < 2; ++b) {
+        reference::ReferenceSettings batch = settings;
+        batch.samplesPerPixel = 8;
+        batch.firstSample = 8 * b;
+        auto piece = reference::renderReference(s.world, s.assets, batch);
+        ASSERT_TRUE(piece);
+        batches.push_back(std::move(*piece));
+    }
+    const auto pooled = reference::mergeReferenceImages(batches);
+    ASSERT_TRUE(pooled);
+    EXPECT_EQ(pooled->samplesPerPixel, 16);
+    for (std::size_t i = 0; i < whole->radiance.pixels.size(); ++i) {
+        const float a = pooled->radiance.pixels[i], b = whole->radiance.pixels[i];
+        ASSERT_NEAR(a, b, 1e-5f * std::max(1.0f, std::abs(b))) << "radiance " << i;
+        const float ea = pooled->standardError.pixels[i], eb = whole->standardError.pixels[i];
+        ASSERT_NEAR(ea, eb, 1e-3f * std::max(1e-3f, std::abs(eb))) << "standard error (alpha: count) " << i;
+    }
+    reference::ReferenceImage wrong = batches[1];
+    wrong.radiance.width = 31;
+    const reference::ReferenceImage mismatched[] = {batches[0], wrong};
+    const auto bad = reference::mergeReferenceImages(mismatched);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().field, "piece 1");
+}

@@ -298,8 +298,8 @@ TEST(CliTest, BenchImportReportsEveryPhase) {
 }
 
 TEST(CliTest, EverySubcommandReportsABadOptionInOneStyle) {
-    for (const char* command : {"render", "info", "scenes", "convert", "compare", "bench import", "bench lights", "bench ibl",
-                                "bench shadows", "bench sdf", "bench draws"}) {
+    for (const char* command : {"render", "info", "scenes", "convert", "compare", "merge", "bench import", "bench lights",
+                                "bench ibl", "bench shadows", "bench sdf", "bench draws"}) {
         const CliRun r = runFacet(std::string(command) + " --bogus");
         EXPECT_EQ(r.exitCode, 2) << command << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "facet: error: --bogus: unknown option (see facet " + std::string(command) + " --help)"))
@@ -353,6 +353,20 @@ TEST(CliTest, ReferenceRenderWritesRadianceAndItsStandardError) {
     ASSERT_EQ(same.exitCode, 0) << same.output;
     EXPECT_EQ(number(rowsStartingWith(same.output, "RMSE").at(0).at(1)), 0.0);
     EXPECT_EQ(runFacet("render --reference --spp 0 -o " + out).exitCode, 2);
+    EXPECT_EQ(runFacet("render --reference --tile 3/3 -o " + out).exitCode, 2);
+
+    // Two tiles merged are the whole render, to the bit.
+    const std::string common = "render showcase --reference --spp 2 --size 32x18 --seed 3 -o ";
+    ASSERT_EQ(runFacet(common + (dir / "t0.exr").string() + " --tile 0/2").exitCode, 0);
+    ASSERT_EQ(runFacet(common + (dir / "t1.exr").string() + " --tile 1/2").exitCode, 0);
+    const auto merged = (dir / "merged.exr").string();
+    const CliRun merge = runFacet("merge -o " + merged + " " + (dir / "t0.exr").string() + " " + (dir / "t1.exr").string());
+    ASSERT_EQ(merge.exitCode, 0) << merge.output;
+    const auto whole = facet::content::readImageRgbaF(out), parts = facet::content::readImageRgbaF(merged);
+    ASSERT_TRUE(whole && parts);
+    EXPECT_EQ(whole->pixels, parts->pixels);
+    EXPECT_EQ(runFacet("merge -o " + merged).exitCode, 2);
+    EXPECT_EQ(runFacet("merge -o " + merged + " " + (dir / "missing.exr").string()).exitCode, 1);
 }
 
 TEST(CliTest, BenchDrawsSubmitsOneMeshAsOneBatchAtEveryCount) {

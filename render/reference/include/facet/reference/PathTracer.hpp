@@ -12,8 +12,9 @@
 // single-sided materials are invisible, as under back-face culling.
 //
 // Not yet: SDF shapes (skipped with a warning), normal maps, a thin-lens camera, pixel filters other than the
-// box, tiles and sample batches for spreading a render over machines.
+// box.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,16 @@ struct ReferenceSettings {
     std::uint32_t seed = 1;
     double timeLimitSeconds = 0.0;  // > 0: stop after the pass that crosses it (fewer samples, said in the result)
     bool progress = false;          // a progress line with an ETA on stderr after each pass
+    // Pieces of one render, for spreading it over machines (mergeReferenceImages puts them together): the rows of
+    // tile `tileIndex` of `tileCount` horizontal bands (the others get no samples), and sample indices from
+    // `firstSample` on (batches [0, n) and [n, 2n) merge into the render of 2n samples).
+    int tileIndex = 0, tileCount = 1;
+    int firstSample = 0;
 };
 
 struct ReferenceImage {
-    content::ImageRgbaF radiance;       // mean radiance per pixel (rgb, nits); alpha 1
-    content::ImageRgbaF standardError;  // standard error of that mean per channel; alpha 0
+    content::ImageRgbaF radiance;       // mean radiance per pixel (rgb, nits); alpha 1 (0 where a tile left no samples)
+    content::ImageRgbaF standardError;  // standard error of that mean per channel; alpha: the pixel's sample count
     int samplesPerPixel = 0;            // taken (fewer than asked when the time limit ended the render)
     double seconds = 0.0;
     std::uint64_t rays = 0;             // camera, bounce and shadow rays
@@ -51,5 +57,10 @@ struct ReferenceImage {
 // `jobs` when given (rows in parallel); the image does not depend on the thread count.
 core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world, const content::AssetCache& assets,
                                                const ReferenceSettings& settings, core::JobSystem* jobs = nullptr);
+
+// Combines pieces of one render (tiles, sample batches, or both) pixel by pixel, weighting each by its sample
+// count (the standard error's alpha) and pooling their variances. Tiles merge bit for bit into the render they
+// split. Fails naming the piece whose size differs.
+core::Expected<ReferenceImage> mergeReferenceImages(std::span<const ReferenceImage> pieces);
 
 }  // namespace facet::reference
