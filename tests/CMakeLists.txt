@@ -73,10 +73,10 @@ if(FACET_GPU_TESTS)
   facet_test(facet_render_tests SOURCES ${render_tests} LABELS "unit;gpu")
   # Render tests reach the renderer's internal units (render/internal/) through their own target, never render/src.
   target_link_libraries(facet_render_tests PRIVATE OpenImageIO::OpenImageIO facet::render_internal)
-  # The reference path tracer (CPU only). Not under the sanitizers yet: Embree is a prebuilt, uninstrumented
-  # library with its own threads and allocators.
+  # The reference path tracer, and the real-time frame against it (which renders in-process). Not under the
+  # sanitizers: Embree is a prebuilt, uninstrumented library with its own threads and allocators.
   file(GLOB reference_tests CONFIGURE_DEPENDS unit/reference/*.cpp)
-  facet_test(facet_reference_tests SOURCES ${reference_tests} LABELS "unit")
+  facet_test(facet_reference_tests SOURCES ${reference_tests} LABELS "unit;gpu")
   target_link_libraries(facet_reference_tests PRIVATE facet::reference)
   facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu" OWN_MAIN)
   # 10,000 frames of loading, rendering and unloading: outside the default run (ctest --preset soak).

@@ -25,13 +25,14 @@ double relativeLuminanceError(const float* t, const float* r, double floor) {
 }  // namespace
 
 core::Expected<ImageError> compareImages(const ImageRgbaF& test, const ImageRgbaF& reference, const std::string& testName,
-                                         const std::string& referenceName) {
+                                         const std::string& referenceName, const std::vector<std::uint8_t>* mask) {
     if (test.width != reference.width || test.height != reference.height)
         return core::fail(testName, "size",
                           std::to_string(test.width) + "x" + std::to_string(test.height) + " against " + referenceName + "'s " +
                               std::to_string(reference.width) + "x" + std::to_string(reference.height));
-    const std::size_t n = std::size_t(test.width) * std::size_t(test.height);
+    std::size_t n = std::size_t(test.width) * std::size_t(test.height);
     if (n == 0) return core::fail(testName, "size", "empty image");
+    if (mask && mask->size() != n) return core::fail(testName, "mask", "expected one value per pixel");
     for (const auto* image : {&test, &reference})
         for (std::size_t i = 0; i < n * 4; ++i)
             if (!std::isfinite(image->pixels[i]))
@@ -39,11 +40,12 @@ core::Expected<ImageError> compareImages(const ImageRgbaF& test, const ImageRgba
                                   "pixel " + std::to_string((i / 4) % std::size_t(test.width)) + "," + std::to_string((i / 4) / std::size_t(test.width)),
                                   "not finite");
     ImageError e;
-    e.pixels = n;
     const double floor = luminanceFloor(reference);
-    std::vector<double> relative(n);
+    std::vector<double> relative;
+    relative.reserve(n);
     double relMse = 0.0, squared = 0.0, relSum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
+        if (mask && !(*mask)[i]) continue;
         const float* t = &test.pixels[4 * i];
         const float* r = &reference.pixels[4 * i];
         for (int c = 0; c < 3; ++c) {
@@ -51,9 +53,12 @@ core::Expected<ImageError> compareImages(const ImageRgbaF& test, const ImageRgba
             squared += d * d;
             relMse += d * d / (double(r[c]) * double(r[c]) + 0.01);
         }
-        relative[i] = relativeLuminanceError(t, r, floor);
-        relSum += relative[i];
+        relative.push_back(relativeLuminanceError(t, r, floor));
+        relSum += relative.back();
     }
+    n = relative.size();
+    if (n == 0) return core::fail(testName, "mask", "no pixel is inside the mask");
+    e.pixels = n;
     e.relativeMse = relMse / double(3 * n);
     e.rmse = std::sqrt(squared / double(3 * n));
     e.meanRelativeLuminance = relSum / double(n);

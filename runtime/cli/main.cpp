@@ -120,12 +120,13 @@ constexpr const char* kBenchUsage =
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
 
 constexpr const char* kCompareUsage =
-    "usage: facet compare TEST.exr REFERENCE.exr [-o DIFF.png] [--scale E]\n"
+    "usage: facet compare TEST.exr REFERENCE.exr [-o DIFF.png] [--scale E] [--mask MASK.png]\n"
     "Both images hold linear radiance (.exr/.hdr, as 'facet render -o X.exr' writes them) of the same size.\n"
     "Prints the relative MSE over pixels and channels, (t - r)^2 / (r^2 + 0.01) (Rousselle et al. 2011), the mean\n"
     "and 99th-percentile relative luminance error (Rec. 709 luminance, |L(t) - L(r)| / L(r), L(r) floored at 1e-3\n"
     "of the reference's mean) and the RMSE. -o writes the per-pixel relative luminance error as a false-colour\n"
-    "image: black (0) through blue, green and yellow to red at E and above (--scale, default 0.1: 10%).\n";
+    "image: black (0) through blue, green and yellow to red at E and above (--scale, default 0.1: 10%).\n"
+    "--mask counts only the pixels whose red channel in MASK (an image of the same size) is not 0.\n";
 
 constexpr const char* kMergeUsage =
     "usage: facet merge -o OUT.exr PIECE.exr [PIECE.exr ...]\n"
@@ -498,12 +499,13 @@ int runBench(const std::vector<std::string>& args) {
 
 int runCompare(const std::vector<std::string>& args) {
     std::vector<std::string> images;
-    std::string diff;
+    std::string diff, maskFile;
     double scale = 0.1;
     const cli::OptionTable table =
         cli::OptionTable("compare", kCompareUsage)
             .value({"-o", "--output"}, cli::intoString(diff))
             .value({"--scale"}, cli::into(scale, [](const std::string& v) { return cli::finiteNumber(v, 1e-6f, 1e6f); }))
+            .value({"--mask"}, cli::intoString(maskFile))
             .positional("IMAGE", 2, [&](const std::string& v) -> core::Expected<void> {
                 images.push_back(v);
                 return {};
@@ -525,7 +527,20 @@ int runCompare(const std::vector<std::string>& args) {
         }
         loaded[i] = std::move(*image);
     }
-    auto error = content::compareImages(loaded[0], loaded[1], images[0], images[1]);
+    std::vector<std::uint8_t> mask;
+    if (!maskFile.empty()) {
+        auto m = content::readImageRgba8(maskFile);
+        if (!m) {
+            printError(m.error());
+            return 1;
+        }
+        if (m->width != loaded[1].width || m->height != loaded[1].height) {
+            printError({maskFile, "size", "the mask must be " + std::to_string(loaded[1].width) + "x" + std::to_string(loaded[1].height)});
+            return 1;
+        }
+        for (std::size_t i = 0; i < m->pixels.size(); i += 4) mask.push_back(m->pixels[i] ? 1 : 0);
+    }
+    auto error = content::compareImages(loaded[0], loaded[1], images[0], images[1], maskFile.empty() ? nullptr : &mask);
     if (!error) {
         printError(error.error());
         return 1;

@@ -85,3 +85,18 @@ TEST(ImageMetricsTest, TheFalseColourRampRunsFromBlackThroughGreenToRed) {
     const std::vector<std::uint8_t> expected{0, 0, 0, 255, 0, 255, 0, 255, 255, 0, 0, 255};
     EXPECT_EQ(d.pixels, expected);
 }
+
+TEST(ImageMetricsTest, AMaskLeavesOutThePixelsItDoesNotCover) {
+    const content::ImageRgbaF r = uniform(2, 1, 1.0f, 1.0f, 1.0f);
+    content::ImageRgbaF t = r;
+    for (int c = 0; c < 3; ++c) t.pixels[4 + std::size_t(c)] = 5.0f;  // the second pixel is far off
+    const std::vector<std::uint8_t> first{1, 0}, none{0, 0}, wrong{1};
+    const auto e = content::compareImages(t, r, "t", "r", &first);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->pixels, 1u);
+    EXPECT_EQ(e->meanRelativeLuminance, 0.0);
+    EXPECT_FALSE(content::compareImages(t, r, "t", "r", &none));
+    const auto bad = content::compareImages(t, r, "t", "r", &wrong);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().field, "mask");
+}

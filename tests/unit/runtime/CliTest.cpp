@@ -328,6 +328,15 @@ TEST(CliTest, CompareReportsTheErrorAndWritesTheDifference) {
     const CliRun mismatch = runFacet("compare " + tiny + " " + ref);
     EXPECT_EQ(mismatch.exitCode, 1);
     EXPECT_TRUE(contains(mismatch.output, tiny + ": size: 2x2 against")) << mismatch.output;
+    // A mask that covers only column 0 of the 4x2 image: still 10% (every pixel is off by the same).
+    facet::content::ImageRgba8 maskImage{4, 2, std::vector<std::uint8_t>(32, 0)};
+    maskImage.pixels[0] = maskImage.pixels[16] = 255;
+    const auto maskFile = (dir / "mask.png").string();
+    ASSERT_TRUE(facet::content::writeImage(maskFile, maskImage));
+    const CliRun masked = runFacet("compare " + out + " " + ref + " --mask " + maskFile);
+    ASSERT_EQ(masked.exitCode, 0) << masked.output;
+    EXPECT_NEAR(number(rowsStartingWith(masked.output, "mean relative luminance").at(0).at(3)), 0.1, 1e-4);
+    EXPECT_EQ(runFacet("compare " + out + " " + ref + " --mask " + (dir / "missing.png").string()).exitCode, 1);
     EXPECT_EQ(runFacet("compare " + ref).exitCode, 2);
     EXPECT_EQ(runFacet("compare " + out + " " + ref + " -o d.bmp").exitCode, 2);
 }

@@ -2,6 +2,9 @@
 // The error of an image against a reference, in the metrics Facet's speed-against-error figures use (`facet
 // compare`). Both images hold linear radiance (EXR/HDR as `facet render -o X.exr` writes them).
 #include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
@@ -21,9 +24,10 @@ struct ImageError {
     std::size_t pixels = 0;
 };
 
-// Fails naming `testName`/`referenceName` when the sizes differ or a pixel is not finite.
+// Fails naming `testName`/`referenceName` when the sizes differ or a pixel is not finite. With `mask` (one byte
+// per pixel, top row first), only pixels whose byte is non-zero count; a mask that leaves none is an error.
 core::Expected<ImageError> compareImages(const ImageRgbaF& test, const ImageRgbaF& reference, const std::string& testName = "test",
-                                         const std::string& referenceName = "reference");
+                                         const std::string& referenceName = "reference", const std::vector<std::uint8_t>* mask = nullptr);
 
 // Per-pixel relative luminance error as a false-colour image: black (no error) through blue, green and yellow to
 // red at `fullScale` (0.1: 10% reads red) and above.

@@ -1,0 +1,109 @@
+// The real-time renderer against the reference path tracer, per technique where it can be isolated. Direct light
+// from punctual lights, unshadowed, with multiscatter compensation off (the reference is single-scattering): what
+// the two should agree on up to the pixel filter (the real-time frame takes one sample per pixel centre, the
+// reference a box filter) and the reference's noise. Bounds sit just above what was measured (comments).
+#include <gtest/gtest.h>
+
+#include <facet/content/ImageMetrics.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/reference/PathTracer.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "RenderScene.hpp"
+
+using namespace facet;
+
+namespace {
+
+class RealtimeAgainstReferenceTest : public test::GlTest {};
+
+// A 5 x 3 grid of spheres (roughness across, metallic down) on a ground, under a point light, a spot and a
+// directional light, none casting shadows; no environment.
+void buildDirectLightScene(runtime::Engine& engine) {
+    auto& r = engine.registry();
+    r.create(ecs::Transform{vec3(0, 0.4f, 7.5f)}, ecs::Camera{0.75f, 0.1f, 2.0f, 1.0f / 60.0f, 100.0f});
+    const MeshHandle sphere = *engine.assets().loadMesh("builtin:sphere", {});
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 5; ++col) {
+            ecs::Material m;
+            m.baseColorFactor = vec4(0.9f, 0.55f, 0.35f, 1.0f);
+            m.metallic = float(row) * 0.5f;
+            m.roughness = 0.1f + 0.2f * float(col);
+            r.create(ecs::Transform{vec3(1.2f * float(col - 2), 1.2f * float(1 - row), 0.0f), quat(1, 0, 0, 0), vec3(0.5f)},
+                     ecs::MeshRenderer{sphere, false}, m);
+        }
+    ecs::Light point;
+    point.intensity = 60.0f;
+    point.range = 20.0f;
+    point.castsShadows = false;
+    r.create(ecs::Transform{vec3(-2.5f, 2.5f, 3.0f)}, point);
+    ecs::Light spot = point;
+    spot.type = ecs::LightType::Spot;
+    spot.color = vec3(0.6f, 0.8f, 1.0f);
+    spot.outerConeAngle = 0.6f;
+    spot.innerConeAngle = 0.3f;
+    r.create(ecs::Transform{vec3(3.0f, 1.0f, 4.0f), glm::angleAxis(0.6f, vec3(0, 1, 0))}, spot);
+    ecs::Light sun;
+    sun.type = ecs::LightType::Directional;
+    sun.intensity = 2.0f;
+    sun.castsShadows = false;
+    r.create(ecs::Transform{vec3(0.0f), glm::angleAxis(-0.7f, vec3(1, 0.4f, 0))}, sun);
+}
+
+// Pixels whose 3x3 neighbourhood in `coverage` is all geometry (the background is black): inside surfaces, away
+// from the edges where one sample per pixel and a box filter must differ.
+std::vector<std::uint8_t> interiorMask(const content::ImageRgbaF& coverage) {
+    const int w = coverage.width, h = coverage.height;
+    std::vector<std::uint8_t> mask(std::size_t(w) * std::size_t(h), 0);
+    for (int y = 1; y + 1 < h; ++y)
+        for (int x = 1; x + 1 < w; ++x) {
+            bool inside = true;
+            for (int dy = -1; inside && dy <= 1; ++dy)
+                for (int dx = -1; inside && dx <= 1; ++dx) {
+                    const float* p = &coverage.pixels[4 * (std::size_t(y + dy) * std::size_t(w) + std::size_t(x + dx))];
+                    inside = p[0] + p[1] + p[2] > 0.0f;
+                }
+            mask[std::size_t(y) * std::size_t(w) + std::size_t(x)] = inside ? 1 : 0;
+        }
+    return mask;
+}
+
+}  // namespace
+
+TEST_F(RealtimeAgainstReferenceTest, DirectLightAgreesOnEveryPath) {
+    const int w = 160, h = 90;
+    runtime::Engine engine;
+    buildDirectLightScene(engine);
+    engine.update(1.0 / 60.0);
+    render::ExtractSettings es;
+    es.aspect = float(w) / float(h);
+    const render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
+    reference::ReferenceSettings rs;
+    rs.width = w;
+    rs.height = h;
+    rs.samplesPerPixel = 64;
+    core::JobSystem jobs(2);
+    const auto ref = reference::renderReference(world, engine.assets(), rs, &jobs);
+    ASSERT_TRUE(ref) << ref.error().toString();
+    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        render::RendererSettings settings = test::sized(w, h, path);
+        settings.multiscatterCompensation = false;
+        runtime::SceneRenderOptions options;
+        options.readHdr = true;
+        const runtime::SceneRenderResult gl = test::renderScene(engine, settings, options);
+        const auto e = content::compareImages(gl.hdr, ref->radiance, "real-time", "reference");
+        ASSERT_TRUE(e) << e.error().toString();
+        const std::vector<std::uint8_t> mask = interiorMask(gl.hdr);
+        const auto ie = content::compareImages(gl.hdr, ref->radiance, "real-time", "reference", &mask);
+        ASSERT_TRUE(ie) << ie.error().toString();
+        // Measured (forward, forward+ / deferred): mean relative luminance error 4.25% / 4.22% over the image,
+        // 3.45% / 3.28% inside surfaces with a 99th percentile of 38% / 35% there (the rough-0.1 highlights,
+        // sampled at one point per pixel in the real-time frame and box-filtered in the reference).
+        EXPECT_LT(e->meanRelativeLuminance, 0.05);
+        EXPECT_LT(ie->meanRelativeLuminance, 0.04);
+        EXPECT_LT(ie->p99RelativeLuminance, 0.45);
+    }
+}
