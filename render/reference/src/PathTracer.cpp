@@ -125,8 +125,8 @@ double powerHeuristic(double a, double b) { return a * a / std::max(a * a + b * 
 class Integrator {
 public:
     Integrator(const render::RenderWorld& world, const TraceScene& scene, const EnvironmentModel& env, const Shading& shading,
-               int maxBounces)
-        : world_(world), scene_(scene), env_(env), shading_(shading), maxBounces_(maxBounces) {}
+               int maxBounces, bool multipleScattering)
+        : world_(world), scene_(scene), env_(env), shading_(shading), maxBounces_(maxBounces), multipleScattering_(multipleScattering) {}
 
     dvec3 radiance(dvec3 origin, dvec3 direction, Random& rng, std::uint64_t& rays) const {
         dvec3 result(0.0), throughput(1.0);
@@ -160,7 +160,7 @@ public:
             dvec3 v = toLocal(-direction);
             v.z = std::max(v.z, 1e-4);  // n.v clamped as the real-time shading does
             v = glm::normalize(v);
-            const BrdfModel brdf({m.baseColor, m.metallic, m.roughness});
+            const BrdfModel brdf({m.baseColor, m.metallic, m.roughness, multipleScattering_});
             const dvec3 from = hit.position + hit.geometricNormal * eps;
             result += throughput * directLight(brdf, hit, from, v, toLocal, rng, rays);
             const BrdfSample s = brdf.sample(v, rng.next(), rng.next(), rng.next());
@@ -223,6 +223,7 @@ private:
     const EnvironmentModel& env_;
     const Shading& shading_;
     int maxBounces_;
+    bool multipleScattering_;
 };
 
 }  // namespace
@@ -242,7 +243,7 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
     const TraceScene scene(world, assets);
     const EnvironmentModel env = world.environment ? EnvironmentModel(*world.environment, assets) : EnvironmentModel();
     const Shading shading(assets);
-    const Integrator integrator(world, scene, env, shading, settings.maxBounces);
+    const Integrator integrator(world, scene, env, shading, settings.maxBounces, settings.multipleScattering);
 
     const int w = settings.width, h = settings.height;
     const std::size_t pixels = std::size_t(w) * std::size_t(h);

@@ -72,6 +72,36 @@ std::vector<std::uint8_t> interiorMask(const content::ImageRgbaF& coverage) {
 
 }  // namespace
 
+TEST_F(RealtimeAgainstReferenceTest, MultiscatterCompensationAgreesWithTheReferencesMultipleScattering) {
+    // The real-time frame scales single scattering by 1 + F0 (1 / E - 1) from its DFG table (Fdez-Aguera 2019);
+    // the reference adds Kulla and Conty's lobe from its own albedo table: two methods, one energy.
+    const int w = 160, h = 90;
+    runtime::Engine engine;
+    buildDirectLightScene(engine);
+    engine.update(1.0 / 60.0);
+    render::ExtractSettings es;
+    es.aspect = float(w) / float(h);
+    const render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
+    reference::ReferenceSettings rs;
+    rs.width = w;
+    rs.height = h;
+    rs.samplesPerPixel = 64;
+    core::JobSystem jobs(2);
+    const auto ref = reference::renderReference(world, engine.assets(), rs, &jobs);
+    ASSERT_TRUE(ref) << ref.error().toString();
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    const runtime::SceneRenderResult gl = test::renderScene(engine, test::sized(w, h), options);
+    const std::vector<std::uint8_t> mask = interiorMask(gl.hdr);
+    const auto e = content::compareImages(gl.hdr, ref->radiance, "real-time", "reference", &mask);
+    ASSERT_TRUE(e) << e.error().toString();
+    // Measured inside surfaces (forward): mean 7.2%, p99 49%, against 3.45% and 38% with both off: the two
+    // methods put the energy in different places (the scale keeps the specular lobe's shape, the lobe spreads it
+    // like a diffuse term), which is the difference to close when the compensation is revisited.
+    EXPECT_LT(e->meanRelativeLuminance, 0.08);
+    EXPECT_LT(e->p99RelativeLuminance, 0.55);
+}
+
 TEST_F(RealtimeAgainstReferenceTest, DirectLightAgreesOnEveryPath) {
     const int w = 160, h = 90;
     runtime::Engine engine;
@@ -84,6 +114,7 @@ TEST_F(RealtimeAgainstReferenceTest, DirectLightAgreesOnEveryPath) {
     rs.width = w;
     rs.height = h;
     rs.samplesPerPixel = 64;
+    rs.multipleScattering = false;
     core::JobSystem jobs(2);
     const auto ref = reference::renderReference(world, engine.assets(), rs, &jobs);
     ASSERT_TRUE(ref) << ref.error().toString();

@@ -94,6 +94,7 @@ TEST(ReferenceTest, TheBrdfUnderAPointLightMatchesTheClosedFormPerPixel) {
     settings.width = w;
     settings.height = h;
     settings.samplesPerPixel = 64;
+    settings.multipleScattering = false;  // the closed form below is the single-scattering BRDF
     const auto image = reference::renderReference(s.world, s.assets, settings);
     ASSERT_TRUE(image) << image.error().toString();
     // The closed form at a point of the analytic sphere, averaged over an 8x8 grid in the pixel (the tracer's box
@@ -164,6 +165,7 @@ TEST(ReferenceTest, AWhiteFurnaceShowsTheDirectionalAlbedoAndConvergesAsOneOverR
             settings.width = w;
             settings.height = h;
             settings.samplesPerPixel = spps[run];
+            settings.multipleScattering = false;  // the albedo below is the single-scattering BRDF's
             const auto image = reference::renderReference(s.world, s.assets, settings);
             ASSERT_TRUE(image) << image.error().toString();
             int counted = 0;
@@ -197,6 +199,38 @@ TEST(ReferenceTest, AWhiteFurnaceShowsTheDirectionalAlbedoAndConvergesAsOneOverR
         EXPECT_LT(rms[1], 1.2 * meanError[1] + 0.005) << "error against the standard error";
         EXPECT_GT(rms[0] / rms[1], 3.3);
         EXPECT_LT(rms[0] / rms[1], 4.8);
+    }
+}
+
+TEST(ReferenceTest, WithMultipleScatteringAWhiteMetalReflectsEverythingAtEveryRoughness) {
+    for (double roughness : {0.2, 0.6, 1.0}) {
+        SCOPED_TRACE(roughness);
+        render::RenderMaterial m;
+        m.baseColor = vec4(1.0f);
+        m.metallic = 1.0f;
+        m.roughness = float(roughness);
+        SphereScene s(32, 32, m);
+        render::RenderEnvironment env;
+        env.zenith = env.horizon = env.ground = vec3(1.0f);
+        s.world.environment = env;
+        reference::ReferenceSettings settings;
+        settings.width = settings.height = 32;
+        settings.samplesPerPixel = 64;
+        const auto image = reference::renderReference(s.world, s.assets, settings);
+        ASSERT_TRUE(image);
+        double sum = 0.0;
+        int counted = 0;
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 32; ++x) {
+                dvec3 dir;
+                const auto hit = s.hitAt(x, y, 32, 32, dir);
+                if (!hit || glm::dot(glm::normalize(*hit - s.centre), -dir) < 0.3) continue;
+                sum += pixel(image->radiance, x, y)[1];
+                ++counted;
+            }
+        // Measured 0.998, 0.997, 0.996 (single scattering alone: 0.96, 0.80, 0.60 at n.v near 1).
+        std::printf("MEASURE white metal r=%.1f: %.5f\n", roughness, sum / counted);
+        EXPECT_NEAR(sum / counted, 1.0, 0.01);
     }
 }
 

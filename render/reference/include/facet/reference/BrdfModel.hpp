@@ -6,8 +6,15 @@
 //   V: height-correlated Smith for GGX, G2 / (4 n.l n.v) (Heitz 2014, "Understanding the Masking-Shadowing
 //      Function", eq. 99)
 //   F: Schlick 1994
+// Multiple scattering between microfacets, which the single-scattering lobe loses (up to 60% at roughness 1),
+// is added as Kulla and Conty's energy-compensation lobe (2017, "Revisiting Physically Based Shading at
+// Imageworks", slides 16-18): f_ms = (1 - E(mu_o)) (1 - E(mu_i)) / (pi (1 - E_avg)) * F_ms, with the
+// single-scattering albedo E (F = 1) integrated here by quadrature, E_avg = 2 int E(mu) mu dmu, and
+// F_ms = F_avg^2 E_avg / (1 - F_avg (1 - E_avg)), F_avg = F0 + (1 - F0) / 21 for Schlick's Fresnel. A white
+// metal then reflects everything at every roughness. (The real-time renderer compensates with a different
+// method, a scale on the single-scattering lobe from its DFG table: the two are independent.)
 // Sampling: the GGX distribution of visible normals (Heitz 2018, "Sampling the GGX Distribution of Visible
-// Normals", JCGT 7(4)) for the specular lobe, cosine-weighted for the diffuse lobe.
+// Normals", JCGT 7(4)) for the specular lobe, cosine-weighted for the diffuse and multiple-scattering lobes.
 // Vectors are in the local shading frame: the normal is +Z.
 #include <glm/glm.hpp>
 
@@ -19,7 +26,13 @@ struct BrdfInputs {
     dvec3 baseColor{1.0};
     double metallic = 0.0;
     double roughness = 1.0;  // perceptual; clamped to >= 0.045 as the real-time renderer's material model is
+    bool multipleScattering = true;  // the Kulla-Conty lobe
 };
+
+// The single-scattering specular lobe's directional albedo with F = 1, E(mu) at perceptual roughness r, and its
+// cosine-weighted average E_avg, from a table integrated by quadrature once (33 x 33, bilinear).
+double singleScatterAlbedo(double mu, double roughness);
+double singleScatterAverage(double roughness);
 
 struct BrdfSample {
     dvec3 l{0.0, 0.0, 1.0};  // sampled direction (local), towards the light
@@ -39,11 +52,14 @@ public:
 
 private:
     double specularProbability(const dvec3& v) const;
+    dvec3 multipleScattering(double cosV, double cosL) const;
     double ggxD(double cosH) const;
     double smithG1(double cosV) const;
     double visibility(double cosV, double cosL) const;
     dvec3 diffuse_, f0_;
-    double alpha_ = 1.0;
+    double alpha_ = 1.0, roughness_ = 1.0;
+    bool multiple_ = true;
+    dvec3 fms_{0.0};      // F_ms / (pi (1 - E_avg)): the lobe's colour and normalisation
 };
 
 }  // namespace facet::reference

@@ -4,7 +4,7 @@
 // compared pixel for pixel (`facet render --reference`, `facet compare`).
 //
 // Light transport: the glTF 2.0 metallic-roughness BRDF (BrdfModel.hpp, written independently of the GLSL) with
-// visible-normal sampling; point, spot and directional lights with the engine's units, falloff and range window,
+// multiple scattering between microfacets and visible-normal sampling; point, spot and directional lights with the engine's units, falloff and range window,
 // sampled directly; the environment (procedural sky evaluated exactly, or an equirectangular HDR image)
 // importance-sampled and combined with BRDF sampling by multiple importance sampling (power heuristic);
 // emissive surfaces where paths hit them; Russian roulette after three bounces. Shadows follow castsShadows
@@ -34,6 +34,9 @@ struct ReferenceSettings {
     // environment or an emitter (what the real-time frame models, though it leaves the environment unoccluded);
     // more: global illumination.
     int maxBounces = 1;
+    // The Kulla-Conty multiple-scattering lobe (BrdfModel.hpp); off: the single-scattering BRDF alone, what the
+    // real-time renderer draws with RendererSettings::multiscatterCompensation off.
+    bool multipleScattering = true;
     std::uint32_t seed = 1;
     double timeLimitSeconds = 0.0;  // > 0: stop after the pass that crosses it (fewer samples, said in the result)
     bool progress = false;          // a progress line with an ETA on stderr after each pass
