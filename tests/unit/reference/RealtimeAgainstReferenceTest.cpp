@@ -70,14 +70,8 @@ std::vector<std::uint8_t> interiorMask(const content::ImageRgbaF& coverage) {
     return mask;
 }
 
-}  // namespace
-
-TEST_F(RealtimeAgainstReferenceTest, MultiscatterCompensationAgreesWithTheReferencesMultipleScattering) {
-    // The real-time frame scales single scattering by 1 + F0 (1 / E - 1) from its DFG table (Fdez-Aguera 2019);
-    // the reference adds Kulla and Conty's lobe from its own albedo table: two methods, one energy.
-    const int w = 160, h = 90;
-    runtime::Engine engine;
-    buildDirectLightScene(engine);
+// The scene after one simulated frame (as renderScene's first frame sees it) through the reference, 64 spp.
+core::Expected<reference::ReferenceImage> referenceOf(runtime::Engine& engine, int w, int h, bool multipleScattering) {
     engine.update(1.0 / 60.0);
     render::ExtractSettings es;
     es.aspect = float(w) / float(h);
@@ -86,8 +80,20 @@ TEST_F(RealtimeAgainstReferenceTest, MultiscatterCompensationAgreesWithTheRefere
     rs.width = w;
     rs.height = h;
     rs.samplesPerPixel = 64;
+    rs.multipleScattering = multipleScattering;
     core::JobSystem jobs(2);
-    const auto ref = reference::renderReference(world, engine.assets(), rs, &jobs);
+    return reference::renderReference(world, engine.assets(), rs, &jobs);
+}
+
+}  // namespace
+
+TEST_F(RealtimeAgainstReferenceTest, MultiscatterCompensationAgreesWithTheReferencesMultipleScattering) {
+    // The real-time frame scales single scattering by 1 + F0 (1 / E - 1) from its DFG table (Fdez-Aguera 2019);
+    // the reference adds Kulla and Conty's lobe from its own albedo table: two methods, one energy.
+    const int w = 160, h = 90;
+    runtime::Engine engine;
+    buildDirectLightScene(engine);
+    const auto ref = referenceOf(engine, w, h, true);
     ASSERT_TRUE(ref) << ref.error().toString();
     runtime::SceneRenderOptions options;
     options.readHdr = true;
@@ -106,17 +112,7 @@ TEST_F(RealtimeAgainstReferenceTest, DirectLightAgreesOnEveryPath) {
     const int w = 160, h = 90;
     runtime::Engine engine;
     buildDirectLightScene(engine);
-    engine.update(1.0 / 60.0);
-    render::ExtractSettings es;
-    es.aspect = float(w) / float(h);
-    const render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
-    reference::ReferenceSettings rs;
-    rs.width = w;
-    rs.height = h;
-    rs.samplesPerPixel = 64;
-    rs.multipleScattering = false;
-    core::JobSystem jobs(2);
-    const auto ref = reference::renderReference(world, engine.assets(), rs, &jobs);
+    const auto ref = referenceOf(engine, w, h, false);
     ASSERT_TRUE(ref) << ref.error().toString();
     for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
         SCOPED_TRACE(int(path));
