@@ -29,6 +29,7 @@ struct Material {
     double alpha = 1.0;
     double metallic = 1.0, roughness = 1.0;
     dvec3 emissive{0.0};
+    dvec3 normal{0.0, 0.0, 1.0};  // shading normal, the normal map applied, on the side the ray came from
 };
 
 dvec3 textureRgb(const content::TextureAsset& t, dvec2 uv, double& alpha) {
@@ -72,10 +73,27 @@ public:
             out.metallic *= mr.z;
         }
         if (const auto* t = texture(m.emissiveTexture)) out.emissive *= textureRgb(*t, slotUv(m, 4, h), a);
+        out.normal = h.shadingNormal;
+        if (const auto* t = texture(m.normalTexture); t && h.tangent.w != 0.0) out.normal = mapped(*t, m, h);
         return out;
     }
 
 private:
+    // glTF's tangent-space normal map: n = normalize(T tn.x s + B tn.y s + N tn.z) with the interpolated normal N
+    // of the front side, T made orthogonal to it, B = cross(N, T) * handedness (glTF 2.0, 3.9.3); then flipped
+    // to the side the ray came from, as the shading normal is. A zero-length texel keeps the interpolated normal.
+    static dvec3 mapped(const content::TextureAsset& t, const render::RenderMaterial& m, const SurfaceHit& h) {
+        double a = 1.0;
+        dvec3 tn = textureRgb(t, slotUv(m, 2, h), a) * 2.0 - 1.0;
+        tn.x *= m.normalScale;
+        tn.y *= m.normalScale;
+        const dvec3 n = h.frontFace ? h.shadingNormal : -h.shadingNormal;
+        const dvec3 tangent = dvec3(h.tangent) - n * glm::dot(n, dvec3(h.tangent));
+        if (glm::dot(tn, tn) < 1e-8 || glm::dot(tangent, tangent) < 1e-24) return h.shadingNormal;
+        const dvec3 tu = glm::normalize(tangent), bu = glm::cross(n, tu) * h.tangent.w;
+        const dvec3 mappedNormal = glm::normalize(tu * tn.x + bu * tn.y + n * tn.z);
+        return h.frontFace ? mappedNormal : -mappedNormal;
+    }
     const content::TextureAsset* texture(TextureHandle h) const {
         const content::TextureAsset* t = h.isNull() ? nullptr : assets_.texture(h);
         return t && t->image.width > 0 && t->image.height > 0 ? t : nullptr;
@@ -156,7 +174,7 @@ public:
             result += throughput * m.emissive;
             if (bounce >= maxBounces_) break;
             dvec3 t, b;
-            const dvec3 n = hit.shadingNormal;
+            const dvec3 n = m.normal;
             orthonormalFrame(n, t, b);
             auto toLocal = [&](const dvec3& d) { return dvec3(glm::dot(d, t), glm::dot(d, b), glm::dot(d, n)); };
             dvec3 v = toLocal(-direction);

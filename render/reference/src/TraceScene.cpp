@@ -34,6 +34,13 @@ TraceScene::TraceScene(const render::RenderWorld& world, const content::AssetCac
                 g.normals[v] = len > 0.0f ? n / len : glm::vec3(0.0f);
             }
         }
+        if (m.tangents.size() == m.positions.size()) {
+            g.tangents.resize(m.tangents.size());
+            const glm::mat3 linear(draws.model[i]);
+            const float sign = draws.mirrored[i] ? -1.0f : 1.0f;  // a mirrored transform flips the bitangent
+            for (std::size_t v = 0; v < m.tangents.size(); ++v)
+                g.tangents[v] = glm::vec4(linear * glm::vec3(m.tangents[v]), m.tangents[v].w * sign);
+        }
         g.uvs = m.uvs;
         g.uvs1 = m.uvs1;
         g.indices = m.indices;
@@ -112,6 +119,10 @@ bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double m
     auto interpolate = [&](const std::vector<glm::vec2>& uvs) {
         return uvs.empty() ? dvec2(0.0) : w * dvec2(uvs[tri[0]]) + u * dvec2(uvs[tri[1]]) + v * dvec2(uvs[tri[2]]);
     };
+    if (!g.tangents.empty()) {
+        const glm::dvec4 t = w * glm::dvec4(g.tangents[tri[0]]) + u * glm::dvec4(g.tangents[tri[1]]) + v * glm::dvec4(g.tangents[tri[2]]);
+        hit.tangent = glm::dvec4(dvec3(t), g.tangents[tri[0]].w < 0.0f ? -1.0 : 1.0);
+    }
     hit.uv = interpolate(g.uvs);
     hit.uv1 = interpolate(g.uvs1);
     return true;

@@ -26,6 +26,9 @@ struct SurfaceHit {
     double extent = 0.0;  // size of the hit triangle, for offsetting rays that leave it
     const render::RenderMaterial* material = nullptr;
     dvec2 uv{0.0}, uv1{0.0};
+    // Interpolated render-space tangent (xyz, not normalised) and bitangent sign (w, with the transform's
+    // determinant folded in); w = 0 when the mesh has no tangents.
+    glm::dvec4 tangent{0.0};
 };
 
 class TraceScene {
@@ -46,6 +49,7 @@ private:
         std::vector<float> positions;  // xyz per vertex, render space, one float of padding at the end (Embree)
         std::vector<std::uint32_t> indices;
         std::vector<glm::vec3> normals;  // render space, unit; empty: use the geometric normal
+        std::vector<glm::vec4> tangents;  // render space (model's 3x3), w: handedness times the determinant's sign
         std::vector<glm::vec2> uvs, uvs1;
         const render::RenderMaterial* material = nullptr;
         bool mirrored = false;

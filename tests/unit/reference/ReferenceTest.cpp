@@ -234,6 +234,50 @@ TEST(ReferenceTest, WithMultipleScatteringAWhiteMetalReflectsEverythingAtEveryRo
     }
 }
 
+TEST(ReferenceTest, ANormalMapTiltsTheShadingNormalAsGltfDefinesIt) {
+    // A ground plane seen from straight above, its normal map one constant texel tilting the normal along both
+    // tangent-frame axes; a directional light. The centre pixel against the closed form at the tilted
+    // normal built from the mesh's own tangent (glTF 2.0, 3.9.3: B = cross(N, T) * w).
+    content::AssetCache assets;
+    render::RenderWorld world;
+    world.camera.projection = render::reversedZInfinitePerspective(0.3f, 1.0f, 0.05f);
+    world.camera.view = glm::lookAt(vec3(0.0f), vec3(0.0f, -1.0f, 0.0f), vec3(0, 0, -1));
+    const content::MeshData plane = content::makePlane(0.5f, 1);
+    const glm::vec4 tangent = plane.tangents.at(0);
+    const MeshHandle mesh = assets.addMesh(plane, "plane");
+    const std::uint8_t texel[4] = {191, 160, 230, 255};  // tilts along both T and B, so the handedness matters
+    content::ImageRgba8 map{2, 2, {}};
+    for (int i = 0; i < 4; ++i) map.pixels.insert(map.pixels.end(), texel, texel + 4);
+    render::RenderMaterial m;
+    m.baseColor = vec4(0.7f, 0.7f, 0.7f, 1.0f);
+    m.metallic = 0.0f;
+    m.roughness = 0.4f;
+    m.normalTexture = assets.addTexture(map, content::ColorSpace::Linear, "tilt");
+    world.materials.push_back(m);
+    world.draws.push(glm::scale(glm::translate(mat4(1.0f), vec3(0, -3, 0)), vec3(10, 1, 10)), mesh, 0);
+    render::LightParams sun;
+    sun.kind = render::LightKind::Directional;
+    sun.direction = glm::normalize(vec3(0.6f, -1.0f, 0.3f));
+    sun.intensity = 5.0f;
+    world.lights.push_back(render::makeLight(sun));
+    world.lightCastsShadows.push_back(0);
+    reference::ReferenceSettings settings;
+    settings.width = settings.height = 9;
+    settings.samplesPerPixel = 4;
+    settings.multipleScattering = false;
+    const auto image = reference::renderReference(world, assets, settings);
+    ASSERT_TRUE(image) << image.error().toString();
+    const dvec3 n(0, 1, 0), t = glm::normalize(dvec3(tangent)), b = glm::cross(n, t) * double(tangent.w);
+    const dvec3 tn = dvec3(texel[0], texel[1], texel[2]) / 255.0 * 2.0 - 1.0;
+    const dvec3 tilted = glm::normalize(t * tn.x + b * tn.y + n * tn.z);
+    const dvec3 l = -glm::normalize(dvec3(sun.direction)), v(0, 1, 0);
+    const dvec3 expected = gltfBrdf(tilted, v, l, dvec3(0.7), 0.0, 0.4) * 5.0 * glm::dot(tilted, l);
+    const dvec3 flat = gltfBrdf(n, v, l, dvec3(0.7), 0.0, 0.4) * 5.0 * glm::dot(n, l);
+    const float* got = pixel(image->radiance, 4, 4);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 0.01 * expected[c]) << c;
+    EXPECT_GT(std::abs(expected.x - flat.x), 0.05 * flat.x) << "the map changes the shading measurably";
+}
+
 TEST(ReferenceTest, ShadowsFollowCastsShadowsOfLightsAndMeshes) {
     // A unit cube 2 m above a ground plane under a sun travelling along (1, -1, 0): its shadow falls around
     // (2, -10, 0), which the camera above sees past the cube. Direct light only (no environment), so a shadowed

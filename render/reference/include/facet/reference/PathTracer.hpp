@@ -11,8 +11,7 @@
 // (lights and meshes), alpha-masked and blended materials cast none, as in the real-time renderer; back faces of
 // single-sided materials are invisible, as under back-face culling.
 //
-// Not yet: SDF shapes (skipped with a warning), normal maps, a thin-lens camera, pixel filters other than the
-// box.
+// Not yet: SDF shapes (skipped with a warning), a thin-lens camera, pixel filters other than the box.
 #include <cstdint>
 #include <span>
 #include <string>
