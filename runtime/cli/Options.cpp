@@ -57,6 +57,9 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
                 return {};
             })
             .value({"--samples-from"}, intoInt(o.firstSample, 0, 1 << 30))
+            .value({"--filter"}, into(o.blackmanHarris, [](const std::string& v) {
+                       return oneOf<bool>(v, {{"box", false}, {"blackman-harris", true}});
+                   }))
             .positional("SCENE", 1, intoString(o.scene));
     auto help = table.parse(args);
     if (!help) return std::unexpected(help.error());

@@ -37,6 +37,7 @@ struct RenderOptions {
     float timeLimit = 0.0f;    // --time-limit seconds, 0: none
     int tileIndex = 0, tileCount = 1;  // --tile I/N
     int firstSample = 0;               // --samples-from K
+    bool blackmanHarris = false;       // --filter blackman-harris (else box)
     bool help = false;
 };
 

@@ -72,6 +72,7 @@ int runReferenceRender(const RenderOptions& options) {
     settings.tileIndex = options.tileIndex;
     settings.tileCount = options.tileCount;
     settings.firstSample = options.firstSample;
+    settings.filter = options.blackmanHarris ? reference::PixelFilter::BlackmanHarris : reference::PixelFilter::Box;
     settings.progress = true;
     auto image = reference::renderReference(world, engine.assets(), settings, &engine.jobs());
     if (!image) {

@@ -88,6 +88,7 @@ constexpr const char* kRenderUsage =
     "  --time-limit S      reference: stop after the pass of samples that crosses S seconds\n"
     "  --tile I/N          reference: render only tile I of N horizontal bands (combine with facet merge)\n"
     "  --samples-from K    reference: sample indices from K on (batches to combine with facet merge)\n"
+    "  --filter F          reference: pixel filter, box (default) or blackman-harris (4 px wide)\n"
     "  --headless          render offscreen through EGL (default when no display exists)\n"
     "  --window            render in a GLFW window\n";
 

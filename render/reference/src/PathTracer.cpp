@@ -14,6 +14,7 @@
 #include <facet/reference/PathTracer.hpp>
 
 #include "EnvironmentModel.hpp"
+#include "PixelFilter.hpp"
 #include "Frames.hpp"
 #include "Random.hpp"
 #include "TraceScene.hpp"
@@ -288,6 +289,7 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
     const EnvironmentModel env = world.environment ? EnvironmentModel(*world.environment, assets) : EnvironmentModel();
     const Shading shading(assets);
     const Integrator integrator(world, scene, env, shading, settings.maxBounces, settings.multipleScattering);
+    const PixelFilterSampler filter(settings.filter);
 
     const int w = settings.width, h = settings.height;
     const std::size_t pixels = std::size_t(w) * std::size_t(h);
@@ -309,9 +311,9 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
                     const std::size_t pixel = y * std::size_t(w) + std::size_t(x);
                     for (int k = first; k < first + count; ++k) {
                         Random rng(settings.seed, pixel, std::uint32_t(k));
-                        // Box filter: uniform over the pixel. Row 0 is the top of the image (ndc y = +1).
-                        const double ndcX = (double(x) + rng.next()) / double(w) * 2.0 - 1.0;
-                        const double ndcY = 1.0 - (double(y) + rng.next()) / double(h) * 2.0;
+                        // Around the pixel's centre by the filter. Row 0 is the top of the image (ndc y = +1).
+                        const double ndcX = (double(x) + 0.5 + filter.offset(rng.next())) / double(w) * 2.0 - 1.0;
+                        const double ndcY = 1.0 - (double(y) + 0.5 + filter.offset(rng.next())) / double(h) * 2.0;
                         const dvec3 d = glm::normalize(toWorld * dvec3(ndcX * sx, ndcY * sy, -1.0));
                         dvec3 l = integrator.radiance(eye, d, rng, localRays);
                         if (!std::isfinite(l.x) || !std::isfinite(l.y) || !std::isfinite(l.z)) l = dvec3(0.0);

@@ -396,3 +396,41 @@ TEST(ReferenceTest, TilesMergeBitForBitAndSampleBatchesIntoTheRenderOfTheirSum) 
     ASSERT_FALSE(bad);
     EXPECT_EQ(bad.error().field, "piece 1");
 }
+
+TEST(ReferenceTest, TheBlackmanHarrisFilterSpreadsAnEdgeOverTwoPixelsEachSideAndKeepsFlatRegions) {
+    // An emissive quad covering the left half of the view exactly to a pixel boundary (column 16 of 32).
+    content::AssetCache assets;
+    render::RenderWorld world;
+    world.camera.projection = render::reversedZInfinitePerspective(0.5f, 4.0f, 0.05f);
+    render::RenderMaterial glow;
+    glow.baseColor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    glow.emissive = vec3(1.0f);
+    world.materials.push_back(glow);
+    // makePlane faces +Y: turned to face the camera (+Z), 20 m wide, its right edge at x = 0.
+    const mat4 model = glm::translate(mat4(1.0f), vec3(-10.0f, 0.0f, -5.0f)) * glm::rotate(mat4(1.0f), 1.5707963f, vec3(1, 0, 0)) *
+                       glm::scale(mat4(1.0f), vec3(20.0f, 1.0f, 20.0f));
+    world.draws.push(model, assets.addMesh(content::makePlane(0.5f, 1), "quad"), 0);
+    auto rowOf = [&](reference::PixelFilter filter) {
+        reference::ReferenceSettings settings;
+        settings.width = 32;
+        settings.height = 8;
+        settings.samplesPerPixel = 256;
+        settings.filter = filter;
+        auto image = reference::renderReference(world, assets, settings);
+        EXPECT_TRUE(image);
+        std::vector<float> row;
+        for (int x = 0; x < 32; ++x) row.push_back(image ? pixel(image->radiance, x, 4)[0] : -1.0f);
+        return row;
+    };
+    const std::vector<float> box = rowOf(reference::PixelFilter::Box), bh = rowOf(reference::PixelFilter::BlackmanHarris);
+    EXPECT_EQ(box[15], 1.0f);
+    EXPECT_EQ(box[16], 0.0f);
+    // Two pixels each side of the edge blend; beyond the filter's 2-pixel radius the flat regions are exact.
+    EXPECT_EQ(bh[13], 1.0f);
+    EXPECT_EQ(bh[18], 0.0f);
+    EXPECT_LT(bh[15], 0.99f);
+    EXPECT_GT(bh[16], 0.01f);
+    EXPECT_GT(bh[15], bh[16]);
+    // The window is symmetric: the pixels either side of the edge sum to 1 within the noise of 256 samples.
+    EXPECT_NEAR(bh[15] + bh[16], 1.0f, 0.06f);
+}

@@ -363,6 +363,8 @@ TEST(CliTest, ReferenceRenderWritesRadianceAndItsStandardError) {
     EXPECT_EQ(number(rowsStartingWith(same.output, "RMSE").at(0).at(1)), 0.0);
     EXPECT_EQ(runFacet("render --reference --spp 0 -o " + out).exitCode, 2);
     EXPECT_EQ(runFacet("render --reference --tile 3/3 -o " + out).exitCode, 2);
+    EXPECT_EQ(runFacet("render --reference --filter gauss -o " + out).exitCode, 2);
+    EXPECT_EQ(runFacet("render showcase --reference --spp 1 --size 16x9 --filter blackman-harris -o " + (dir / "bh.exr").string()).exitCode, 0);
 
     // Two tiles merged are the whole render, to the bit.
     const std::string common = "render showcase --reference --spp 2 --size 32x18 --seed 3 -o ";

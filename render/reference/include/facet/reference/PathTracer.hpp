@@ -11,7 +11,7 @@
 // (lights and meshes), alpha-masked and blended materials cast none, as in the real-time renderer; back faces of
 // single-sided materials are invisible, as under back-face culling.
 //
-// Not yet: SDF shapes (skipped with a warning), a thin-lens camera, pixel filters other than the box.
+// Not yet: SDF shapes (skipped with a warning), a thin-lens camera.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -25,6 +25,10 @@
 
 namespace facet::reference {
 
+// Box: uniform over the pixel. Blackman-Harris: the 4-term window 4 pixels wide (the usual reference for
+// anti-aliasing comparisons: little aliasing, little blur).
+enum class PixelFilter { Box, BlackmanHarris };
+
 struct ReferenceSettings {
     int width = 320;
     int height = 180;
@@ -36,6 +40,7 @@ struct ReferenceSettings {
     // The Kulla-Conty multiple-scattering lobe (BrdfModel.hpp); off: the single-scattering BRDF alone, what the
     // real-time renderer draws with RendererSettings::multiscatterCompensation off.
     bool multipleScattering = true;
+    PixelFilter filter = PixelFilter::Box;
     std::uint32_t seed = 1;
     double timeLimitSeconds = 0.0;  // > 0: stop after the pass that crosses it (fewer samples, said in the result)
     bool progress = false;          // a progress line with an ETA on stderr after each pass
