@@ -14,7 +14,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: facet bench draws [--size WxH] [--counts N,N,...] [--frames N] [--paths P,P,...] [--prepass]\n"
-    "                         [--mesh cube|tile]\n"
+    "                         [--mesh cube|tile] [--no-gpu-timers]\n"
     "Renders bench::buildDrawField (N cubes, one mesh, a material each, one directional light) on each path\n"
     "(forward, forward_plus, deferred) and prints, as the mean of frames 2..N (the first compiles and uploads):\n"
     "the renderer's CPU ms per frame; the CPU ms of the passes that draw meshes (depth prepass, opaque, G-buffer),\n"
@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "vertices there); extraction ms; GPU ms; the draw calls submitted; submit microseconds per entity.\n"
     "--mesh tile draws a 2-triangle quad per entity instead of a 12-triangle cube: on a software rasteriser\n"
     "(llvmpipe runs vertex shaders on the CPU inside the draw call) that leaves the submission cost to measure.\n"
-    "FACET_BENCH_NO_TIMERS=1 turns GPU timer queries off (CPU times without their cost).\n"
+    "--no-gpu-timers turns GPU timer queries off (CPU times without their cost).\n"
     "Defaults: --size 320x180 --counts 1000,10000,50000,200000 --frames 4 --paths forward,deferred --mesh cube.\n";
 
 const char* pathName(render::RenderPath path) {
@@ -34,7 +34,7 @@ const char* pathName(render::RenderPath path) {
 
 int runBenchDraws(const std::vector<std::string>& args) {
     int width = 320, height = 180, frames = 4;
-    bool prepass = false, tiles = false;
+    bool prepass = false, tiles = false, timers = true;
     std::vector<int> counts{1000, 10000, 50000, 200000};
     std::vector<render::RenderPath> paths{render::RenderPath::Forward, render::RenderPath::Deferred};
     const OptionTable table =
@@ -44,7 +44,8 @@ int runBenchDraws(const std::vector<std::string>& args) {
             .value({"--counts"}, into(counts, [](const std::string& v) { return integerList(v, 1, 1 << 22); }))
             .value({"--paths"}, into(paths, renderPaths))
             .value({"--mesh"}, into(tiles, [](const std::string& v) { return oneOf<bool>(v, {{"cube", false}, {"tile", true}}); }))
-            .flag({"--prepass"}, [&] { prepass = true; });
+            .flag({"--prepass"}, [&] { prepass = true; })
+            .flag({"--no-gpu-timers"}, [&] { timers = false; });
     if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
     const auto context = headlessContextOrReport();
     if (!context) return 1;
@@ -62,19 +63,10 @@ int runBenchDraws(const std::vector<std::string>& args) {
             settings.height = height;
             settings.path = path;
             settings.depthPrepass = prepass;
-            if (std::getenv("FACET_BENCH_NO_TIMERS")) settings.gpuTimings = render::RendererSettings::GpuTimings::Off;
-            auto renderer = render::Renderer::create(settings);
-            if (!renderer) {
-                std::fprintf(stderr, "facet: error: %s\n", renderer.error().toString().c_str());
-                return 1;
-            }
-            runtime::SceneRenderOptions ro;
-            ro.frames = frames;
-            auto result = runtime::renderFrames(engine, **renderer, ro);
-            if (!result) {
-                std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
-                return 1;
-            }
+            if (!timers) settings.gpuTimings = render::RendererSettings::GpuTimings::Off;
+            const auto run = benchFrames(engine, settings, frames);
+            if (!run) return 1;
+            const runtime::SceneRenderResult* result = &run->frames;
             double cpu = 0.0, submit = 0.0, drawCalls = 0.0, extract = 0.0, gpu = 0.0;
             int gpuFrames = 0;
             const std::size_t measured = result->frames.size() - 1;

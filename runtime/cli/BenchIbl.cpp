@@ -39,7 +39,7 @@ int runBenchIbl(const std::vector<std::string>& args) {
         }
         auto map = assets.loadTexture(path.filename().string(), path.parent_path(), content::ColorSpace::Linear, "--hdr");
         if (!map) {
-            std::fprintf(stderr, "facet: error: %s\n", map.error().toString().c_str());
+            printError(map.error());
             return 1;
         }
         env.map = *map;
@@ -54,7 +54,7 @@ int runBenchIbl(const std::vector<std::string>& args) {
     const std::vector<std::uint32_t> counts{8, 16, 32, 64, 128, 256, 512, 1024};
     auto rows = render::measurePrefilterError(env, assets, counts);
     if (!rows) {
-        std::fprintf(stderr, "facet: error: %s\n", rows.error().toString().c_str());
+        printError(rows.error());
         return 1;
     }
     std::printf("facet bench ibl: %s; GL renderer %s\n", hdr.empty() ? "procedural sky with sun" : hdr.c_str(),
@@ -67,7 +67,7 @@ int runBenchIbl(const std::vector<std::string>& args) {
     }
     auto irradiance = render::measureIrradianceError(env, assets, {8, 16, 32, 64}, {3, 2});
     if (!irradiance) {
-        std::fprintf(stderr, "facet: error: %s\n", irradiance.error().toString().c_str());
+        printError(irradiance.error());
         return 1;
     }
     std::printf("\ndiffuse irradiance\n%-16s %8s %10s %14s %14s\n", "representation", "source", "ms", "mean rel err", "worst rel err");

@@ -83,18 +83,9 @@ int runBenchLights(const std::vector<std::string>& args) {
                 settings.clusters.slices = config.slices;
                 settings.clusters.surfaceTileSize = config.surfaceTile;
             }
-            auto renderer = render::Renderer::create(settings);
-            if (!renderer) {
-                std::fprintf(stderr, "facet: error: %s\n", renderer.error().toString().c_str());
-                return 1;
-            }
-            runtime::SceneRenderOptions ro;
-            ro.frames = frames;
-            auto result = runtime::renderFrames(engine, **renderer, ro);
-            if (!result) {
-                std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
-                return 1;
-            }
+            const auto run = benchFrames(engine, settings, frames);
+            if (!run) return 1;
+            const runtime::SceneRenderResult* result = &run->frames;
             double gpu = 0.0, culling = 0.0, surface = 0.0;
             int measured = 0;
             for (std::size_t f = 1; f < result->frames.size(); ++f) {
@@ -116,7 +107,7 @@ int runBenchLights(const std::vector<std::string>& args) {
             render::ExtractSettings es;
             es.aspect = float(width) / float(height);
             es.warnings = &engine.frameWarnings();
-            const render::LightEvaluationStats ev = render::diagnostics::measureLightEvaluations(**renderer, render::extractRenderWorld(engine.registry(), es));
+            const render::LightEvaluationStats ev = render::diagnostics::measureLightEvaluations(*run->renderer, render::extractRenderWorld(engine.registry(), es));
             const char* name = path == render::RenderPath::Forward ? "forward" : path == render::RenderPath::ForwardPlus ? "forward_plus" : "deferred";
             if (path == render::RenderPath::Forward) forwardMs = gpu;
             std::printf("%8d  %-13s %5d %6d %7d %12.2f %12.2f %12.2f %14.1f %14.2f %10.2f", count, name, config.tile, config.slices,

@@ -32,25 +32,16 @@ Result renderWith(const std::string& scene, int width, int height, int frames, c
     Result out;
     runtime::Engine engine;
     if (auto loaded = engine.loadScene(scene); !loaded) {
-        std::fprintf(stderr, "facet: error: %s\n", loaded.error().toString().c_str());
+        printError(loaded.error());
         return out;
     }
     render::RendererSettings settings;
     settings.width = width;
     settings.height = height;
     settings.sdf = sdf;
-    auto renderer = render::Renderer::create(settings);
-    if (!renderer) {
-        std::fprintf(stderr, "facet: error: %s\n", renderer.error().toString().c_str());
-        return out;
-    }
-    runtime::SceneRenderOptions options;
-    options.frames = frames;
-    auto result = runtime::renderFrames(engine, **renderer, options);
-    if (!result) {
-        std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
-        return out;
-    }
+    const auto run = benchFrames(engine, settings, frames);
+    if (!run) return out;
+    const runtime::SceneRenderResult* result = &run->frames;
     out.firstFrameCpuMs = result->frames.front().cpuMs;  // shader compilation included
     int measured = 0;
     for (std::size_t f = 1; f < result->frames.size(); ++f) {
@@ -71,7 +62,7 @@ Result renderWith(const std::string& scene, int width, int height, int frames, c
     out.sdfMs /= std::max(measured, 1);
     out.shadowMs /= std::max(measured, 1);
     out.frameMs /= std::max(measured, 1);
-    out.depth = (*renderer)->readDepth();
+    out.depth = run->renderer->readDepth();
     out.color = result->color;
     out.ok = true;
     return out;

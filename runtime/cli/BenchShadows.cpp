@@ -45,18 +45,9 @@ Run runOnce(int width, int height, int lights, int grid, int segments, int frame
     settings.truncateShadowVolumes = mode.truncate;
     settings.measureShadowFill = mode.measureFill;
     settings.jobs = mode.threaded ? &engine.jobs() : nullptr;
-    auto renderer = render::Renderer::create(settings);
-    if (!renderer) {
-        std::fprintf(stderr, "facet: error: %s\n", renderer.error().toString().c_str());
-        return run;
-    }
-    runtime::SceneRenderOptions options;
-    options.frames = frames;
-    auto result = runtime::renderFrames(engine, **renderer, options);
-    if (!result) {
-        std::fprintf(stderr, "facet: error: %s\n", result.error().toString().c_str());
-        return run;
-    }
+    const auto rendered = benchFrames(engine, settings, frames);
+    if (!rendered) return run;
+    const runtime::SceneRenderResult* result = &rendered->frames;
     int measured = 0;
     for (std::size_t f = 1; f < result->frames.size(); ++f) {
         const render::FrameStats& s = result->frames[f];

@@ -1,9 +1,13 @@
 #pragma once
-// The headless GL context the bench commands run in; prints the reason and returns null when it cannot be made.
-#include <cstdio>
+// What the bench commands share: the headless GL context they run in, and rendering a scene's frames with a
+// fresh renderer. Both print the reason and return nothing when they fail.
 #include <memory>
+#include <optional>
 
 #include <facet/runtime/GlContext.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "OptionTable.hpp"
 
 namespace facet::cli {
 
@@ -12,10 +16,32 @@ inline std::unique_ptr<runtime::GlContext> headlessContextOrReport() {
     options.kind = runtime::ContextKind::Headless;
     auto context = runtime::createGlContext(options);
     if (!context) {
-        std::fprintf(stderr, "facet: error: %s\n", context.error().toString().c_str());
+        printError(context.error());
         return nullptr;
     }
     return std::move(*context);
+}
+
+// The renderer stays with the frames, for read-backs after them.
+struct BenchRun {
+    std::unique_ptr<render::Renderer> renderer;
+    runtime::SceneRenderResult frames;
+};
+
+inline std::optional<BenchRun> benchFrames(runtime::Engine& engine, const render::RendererSettings& settings, int frames) {
+    auto renderer = render::Renderer::create(settings);
+    if (!renderer) {
+        printError(renderer.error());
+        return std::nullopt;
+    }
+    runtime::SceneRenderOptions options;
+    options.frames = frames;
+    auto result = runtime::renderFrames(engine, **renderer, options);
+    if (!result) {
+        printError(result.error());
+        return std::nullopt;
+    }
+    return BenchRun{std::move(*renderer), std::move(*result)};
 }
 
 }  // namespace facet::cli

@@ -75,6 +75,8 @@ std::optional<int> OptionTable::run(std::span<const std::string> args) const {
 
 int OptionTable::report(const core::Error& error) const { return reportUsageError(error, command_); }
 
+void printError(const core::Error& error) { std::fprintf(stderr, "facet: error: %s\n", error.toString().c_str()); }
+
 int reportUsageError(const core::Error& error, std::string_view command) {
     std::fprintf(stderr, "facet: error: %s (see facet %.*s --help)\n", error.toString().c_str(), int(command.size()), command.data());
     return 2;

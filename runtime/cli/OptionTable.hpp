@@ -55,6 +55,9 @@ private:
     Apply positional_;
 };
 
+// Prints a failure (bad input, a missing file, a GL error) as the CLI reports every one: "facet: error: ...".
+void printError(const core::Error& error);
+
 // Prints `error` as the CLI's usage errors read, "facet: error: OPTION: MESSAGE (see facet COMMAND --help)";
 // returns 2, the usage-error exit status.
 int reportUsageError(const core::Error& error, std::string_view command);

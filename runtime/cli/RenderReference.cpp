@@ -8,6 +8,7 @@
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/Engine.hpp>
 
+#include "OptionTable.hpp"
 #include "RenderReference.hpp"
 
 namespace facet::cli {
@@ -31,8 +32,6 @@ content::ImageRgba8 displayImage(const content::ImageRgbaF& radiance, double exp
     }
     return out;
 }
-
-void printError(const core::Error& e) { std::fprintf(stderr, "facet: error: %s\n", e.toString().c_str()); }
 
 }  // namespace
 

@@ -146,7 +146,7 @@ std::filesystem::path defaultCacheDirectory() {
     return {};
 }
 
-void printError(const core::Error& e) { std::fprintf(stderr, "facet: error: %s\n", e.toString().c_str()); }
+using cli::printError;
 
 bool isDebugGl() {
 #if defined(FACET_GL_DEBUG)

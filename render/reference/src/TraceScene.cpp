@@ -73,19 +73,29 @@ void TraceScene::attach(RTCScene scene, const Geometry& g, unsigned id) const {
     rtcReleaseGeometry(geometry);
 }
 
+namespace {
+
+RTCRay rayOf(const dvec3& origin, const dvec3& direction, double maxDistance) {
+    RTCRay ray{};
+    ray.org_x = float(origin.x);
+    ray.org_y = float(origin.y);
+    ray.org_z = float(origin.z);
+    ray.dir_x = float(direction.x);
+    ray.dir_y = float(direction.y);
+    ray.dir_z = float(direction.z);
+    ray.tnear = 0.0f;
+    ray.tfar = float(std::min(maxDistance, double(std::numeric_limits<float>::max())));
+    ray.mask = ~0u;
+    return ray;
+}
+
+}  // namespace
+
 bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double maxDistance, SurfaceHit& hit) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rh{};
-    rh.ray.org_x = float(origin.x);
-    rh.ray.org_y = float(origin.y);
-    rh.ray.org_z = float(origin.z);
-    rh.ray.dir_x = float(direction.x);
-    rh.ray.dir_y = float(direction.y);
-    rh.ray.dir_z = float(direction.z);
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = float(std::min(maxDistance, double(std::numeric_limits<float>::max())));
-    rh.ray.mask = ~0u;
+    rh.ray = rayOf(origin, direction, maxDistance);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
@@ -131,16 +141,7 @@ bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double m
 bool TraceScene::occluded(const dvec3& origin, const dvec3& direction, double maxDistance) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRay ray{};
-    ray.org_x = float(origin.x);
-    ray.org_y = float(origin.y);
-    ray.org_z = float(origin.z);
-    ray.dir_x = float(direction.x);
-    ray.dir_y = float(direction.y);
-    ray.dir_z = float(direction.z);
-    ray.tnear = 0.0f;
-    ray.tfar = float(std::min(maxDistance, double(std::numeric_limits<float>::max())));
-    ray.mask = ~0u;
+    RTCRay ray = rayOf(origin, direction, maxDistance);
     rtcOccluded1(casters_, &context, &ray);
     return ray.tfar < 0.0f;  // Embree sets tfar to -inf when it finds an occluder
 }

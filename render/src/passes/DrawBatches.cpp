@@ -1,26 +1,10 @@
 #include <algorithm>
 #include <functional>
-#include <unordered_map>
 
 #include "DrawBatches.hpp"
 
 namespace facet::render {
 namespace {
-
-struct KeyHash {
-    std::size_t operator()(const BatchKey& k) const {
-        std::size_t h = std::hash<std::uint64_t>{}(std::uint64_t(k.variant) << 2 | std::uint64_t(k.doubleSided) << 1 | k.mirrored);
-        auto mix = [&h](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
-        mix(std::hash<const void*>{}(k.mesh));
-        for (const void* t : {static_cast<const void*>(k.textures.baseColor), static_cast<const void*>(k.textures.metallicRoughness),
-                              static_cast<const void*>(k.textures.normal), static_cast<const void*>(k.textures.occlusion),
-                              static_cast<const void*>(k.textures.emissive)})
-            mix(std::hash<const void*>{}(t));
-        if (k.uvTransforms)
-            for (const vec4& row : *k.uvTransforms) mix(std::hash<float>{}(row.x + 3.0f * row.y + 7.0f * row.z + 11.0f * row.w));
-        return h;
-    }
-};
 
 // A buffer of at least `bytes`, grown to twice the need when too small and given back when more than four times
 // too large (a scene that shrinks keeps no memory it no longer uses).
@@ -34,6 +18,19 @@ void fit(gl::Buffer& buffer, std::size_t bytes) {
 }
 
 }  // namespace
+
+std::size_t BatchKeyHash::operator()(const BatchKey& k) const {
+    std::size_t h = std::hash<std::uint64_t>{}(std::uint64_t(k.variant) << 2 | std::uint64_t(k.doubleSided) << 1 | k.mirrored);
+    auto mix = [&h](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+    mix(std::hash<const void*>{}(k.mesh));
+    for (const void* t : {static_cast<const void*>(k.textures.baseColor), static_cast<const void*>(k.textures.metallicRoughness),
+                          static_cast<const void*>(k.textures.normal), static_cast<const void*>(k.textures.occlusion),
+                          static_cast<const void*>(k.textures.emissive)})
+        mix(std::hash<const void*>{}(t));
+    if (k.uvTransforms)
+        for (const vec4& row : *k.uvTransforms) mix(std::hash<float>{}(row.x + 3.0f * row.y + 7.0f * row.z + 11.0f * row.w));
+    return h;
+}
 
 void DrawBatches::upload(const RenderWorld& world) {
     const DrawList& d = world.draws;
@@ -72,7 +69,7 @@ void DrawBatches::bind() const {
 std::span<const DrawBatch> DrawBatches::build(std::span<const std::size_t> draws, std::span<const BatchKey> keys, Merge merge) {
     batches_.clear();
     batchOf_.assign(draws.size(), ~0u);
-    std::unordered_map<BatchKey, std::uint32_t, KeyHash> byKey;
+    byKey_.clear();  // keeps its buckets: steady frames allocate nothing here
     for (std::size_t k = 0; k < draws.size(); ++k) {
         const BatchKey& key = keys[k];
         if (!key.mesh) continue;
@@ -80,7 +77,7 @@ std::span<const DrawBatch> DrawBatches::build(std::span<const std::size_t> draws
         if (!batches_.empty() && batches_.back().key == key) {
             b = std::uint32_t(batches_.size() - 1);  // the common case: a run of one key
         } else if (merge == Merge::AllOfKey) {
-            auto [it, added] = byKey.try_emplace(key, std::uint32_t(batches_.size()));
+            auto [it, added] = byKey_.try_emplace(key, std::uint32_t(batches_.size()));
             if (added) batches_.push_back({key, 0, 0});
             b = it->second;
         } else {
@@ -98,10 +95,10 @@ std::span<const DrawBatch> DrawBatches::build(std::span<const std::size_t> draws
     }
     const std::size_t total = next - orderUsed_;
     orderScratch_.resize(total);
-    std::vector<std::uint32_t> cursor(batches_.size());
-    for (std::size_t b = 0; b < batches_.size(); ++b) cursor[b] = batches_[b].first - std::uint32_t(orderUsed_);
+    cursor_.resize(batches_.size());
+    for (std::size_t b = 0; b < batches_.size(); ++b) cursor_[b] = batches_[b].first - std::uint32_t(orderUsed_);
     for (std::size_t k = 0; k < draws.size(); ++k)
-        if (batchOf_[k] != ~0u) orderScratch_[cursor[batchOf_[k]]++] = std::uint32_t(draws[k]);
+        if (batchOf_[k] != ~0u) orderScratch_[cursor_[batchOf_[k]]++] = std::uint32_t(draws[k]);
     if (total == 0) return batches_;
     const std::size_t needed = (orderUsed_ + total) * sizeof(std::uint32_t);
     if (order_.size() < needed) {

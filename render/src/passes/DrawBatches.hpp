@@ -7,7 +7,9 @@
 // G-buffer passes and the blended pass share the records and differ only in their keys.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include <facet/render/GpuLayouts.hpp>
@@ -43,6 +45,10 @@ struct BatchKey {
     }
 };
 
+struct BatchKeyHash {
+    std::size_t operator()(const BatchKey& k) const;
+};
+
 struct DrawBatch {
     BatchKey key;
     std::uint32_t first = 0;  // into the instance order buffer (uDrawBase)
@@ -73,6 +79,8 @@ private:
     std::size_t orderUsed_ = 0;                 // entries of order_ written this frame
     std::vector<DrawBatch> batches_;
     std::vector<std::uint32_t> batchOf_;  // per input draw, its batch (scratch)
+    std::vector<std::uint32_t> cursor_;   // per batch, the next free slot of its range (scratch)
+    std::unordered_map<BatchKey, std::uint32_t, BatchKeyHash> byKey_;  // scratch
 };
 
 }  // namespace facet::render

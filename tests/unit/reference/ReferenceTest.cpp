@@ -73,6 +73,15 @@ struct SphereScene {
     }
 };
 
+// A procedural sky without a sun (uniform when the three colours are equal: a white furnace).
+render::RenderEnvironment sky(const vec3& zenith, const vec3& horizon, const vec3& ground) {
+    render::RenderEnvironment env;
+    env.zenith = zenith;
+    env.horizon = horizon;
+    env.ground = ground;
+    return env;
+}
+
 const float* pixel(const content::ImageRgbaF& im, int x, int y) { return &im.pixels[4 * (std::size_t(y) * std::size_t(im.width) + std::size_t(x))]; }
 
 }  // namespace
@@ -147,9 +156,7 @@ TEST(ReferenceTest, AWhiteFurnaceShowsTheDirectionalAlbedoAndConvergesAsOneOverR
         m.metallic = float(c.metallic);
         m.roughness = float(c.roughness);
         SphereScene s(w, h, m);
-        render::RenderEnvironment env;
-        env.zenith = env.horizon = env.ground = vec3(1.0f);
-        s.world.environment = env;
+        s.world.environment = sky(vec3(1.0f), vec3(1.0f), vec3(1.0f));
         // Albedo against n.v on a grid, interpolated per pixel.
         std::vector<dvec3> table;
         for (int i = 0; i <= 32; ++i) table.push_back(albedo(std::max(double(i) / 32.0, 1e-3), c.baseColor, c.metallic, c.roughness));
@@ -210,9 +217,7 @@ TEST(ReferenceTest, WithMultipleScatteringAWhiteMetalReflectsEverythingAtEveryRo
         m.metallic = 1.0f;
         m.roughness = float(roughness);
         SphereScene s(32, 32, m);
-        render::RenderEnvironment env;
-        env.zenith = env.horizon = env.ground = vec3(1.0f);
-        s.world.environment = env;
+        s.world.environment = sky(vec3(1.0f), vec3(1.0f), vec3(1.0f));
         reference::ReferenceSettings settings;
         settings.width = settings.height = 32;
         settings.samplesPerPixel = 64;
@@ -317,10 +322,7 @@ TEST(ReferenceTest, TheImageDoesNotDependOnTheThreadCountAndBadSettingsNameTheFi
     render::RenderMaterial m;
     m.roughness = 0.4f;
     SphereScene s(24, 16, m);
-    render::RenderEnvironment env;
-    env.zenith = vec3(0.3f, 0.5f, 1.0f);
-    env.horizon = vec3(1.0f);
-    env.ground = vec3(0.2f);
+    render::RenderEnvironment env = sky(vec3(0.3f, 0.5f, 1.0f), vec3(1.0f), vec3(0.2f));
     env.sunDirection = glm::normalize(vec3(0.3f, 1.0f, 0.2f));
     env.sunCosRadius = std::cos(0.05f);
     env.sunRadiance = 5e4f;
@@ -346,11 +348,7 @@ TEST(ReferenceTest, TilesMergeBitForBitAndSampleBatchesIntoTheRenderOfTheirSum) 
     render::RenderMaterial m;
     m.roughness = 0.5f;
     SphereScene s(30, 17, m);
-    render::RenderEnvironment env;
-    env.zenith = vec3(0.2f, 0.4f, 1.0f);
-    env.horizon = vec3(1.0f);
-    env.ground = vec3(0.3f);
-    s.world.environment = env;
+    s.world.environment = sky(vec3(0.2f, 0.4f, 1.0f), vec3(1.0f), vec3(0.3f));
     reference::ReferenceSettings settings;
     settings.width = 30;
     settings.height = 17;
