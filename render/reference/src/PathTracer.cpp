@@ -56,7 +56,7 @@ class Shading {
 public:
     explicit Shading(const content::AssetCache& assets) : assets_(assets) {}
     Material at(const SurfaceHit& h) const {
-        const render::RenderMaterial& m = *h.material;
+        const render::RenderMaterial& m = h.surfaceMaterial();
         Material out;
         out.baseColor = dvec3(m.baseColor);
         out.alpha = m.baseColor.a;
@@ -163,7 +163,7 @@ public:
             }
             const double eps = offset(hit);
             const Material m = shading_.at(hit);
-            const render::RenderMaterial& rm = *hit.material;
+            const render::RenderMaterial& rm = hit.surfaceMaterial();
             const bool invisible = (!hit.frontFace && !rm.doubleSided) ||
                                    (rm.alphaMode == render::RenderAlphaMode::Mask && m.alpha < rm.alphaCutoff) ||
                                    (rm.alphaMode == render::RenderAlphaMode::Blend && rng.next() >= m.alpha);
@@ -284,7 +284,6 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
     if (settings.firstSample < 0) return core::fail("", "firstSample", "expected 0 or more");
     const auto start = std::chrono::steady_clock::now();
     ReferenceImage out;
-    if (!world.sdf.empty()) out.warnings.emplace_back("SDF shapes are not traced by the reference yet: the image leaves them out");
     const TraceScene scene(world, assets);
     const EnvironmentModel env = world.environment ? EnvironmentModel(*world.environment, assets) : EnvironmentModel();
     const Shading shading(assets);

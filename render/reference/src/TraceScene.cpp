@@ -6,7 +6,7 @@
 
 namespace facet::reference {
 
-TraceScene::TraceScene(const render::RenderWorld& world, const content::AssetCache& assets) {
+TraceScene::TraceScene(const render::RenderWorld& world, const content::AssetCache& assets) : sdf_(world.sdf) {
     device_ = rtcNewDevice(nullptr);
     scene_ = rtcNewScene(device_);
     casters_ = rtcNewScene(device_);
@@ -98,7 +98,26 @@ bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double m
     rh.ray = rayOf(origin, direction, maxDistance);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    const bool meshHit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    SdfSurface s;
+    if (!sdf_.empty() && sdf_.intersect(origin, direction, meshHit ? double(rh.ray.tfar) : maxDistance, s)) {
+        hit.distance = s.distance;
+        hit.position = s.position;
+        hit.geometricNormal = hit.shadingNormal = s.normal;
+        hit.frontFace = s.frontFace;
+        hit.extent = 1e-4;  // offsets of 1e-7 m and up off a surface found to 1e-7 of its distance from the camera
+        hit.material = nullptr;
+        hit.sdfMaterial = render::RenderMaterial{};
+        hit.sdfMaterial.baseColor = glm::vec4(glm::vec3(s.baseColor), float(s.alpha));
+        hit.sdfMaterial.emissive = glm::vec3(s.emissive);
+        hit.sdfMaterial.metallic = float(s.metallic);
+        hit.sdfMaterial.roughness = float(s.roughness);
+        hit.sdfMaterial.doubleSided = true;  // a camera inside a solid sees its inside, as the SDF march shows it
+        hit.uv = hit.uv1 = dvec2(0.0);
+        hit.tangent = glm::dvec4(0.0);
+        return true;
+    }
+    if (!meshHit) return false;
     const Geometry& g = geometries_[rh.hit.geomID];
     const std::uint32_t* tri = &g.indices[3 * std::size_t(rh.hit.primID)];
     auto position = [&](std::uint32_t v) { return dvec3(g.positions[3 * v], g.positions[3 * v + 1], g.positions[3 * v + 2]); };
@@ -143,7 +162,8 @@ bool TraceScene::occluded(const dvec3& origin, const dvec3& direction, double ma
     rtcInitIntersectContext(&context);
     RTCRay ray = rayOf(origin, direction, maxDistance);
     rtcOccluded1(casters_, &context, &ray);
-    return ray.tfar < 0.0f;  // Embree sets tfar to -inf when it finds an occluder
+    if (ray.tfar < 0.0f) return true;  // Embree sets tfar to -inf when it finds an occluder
+    return !sdf_.empty() && sdf_.occluded(origin, direction, maxDistance);
 }
 
 }  // namespace facet::reference

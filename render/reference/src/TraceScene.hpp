@@ -2,7 +2,8 @@
 // The render world's meshes as Embree scenes for the reference tracer: every draw's triangles in render space
 // (one geometry per draw, so a hit names its draw), a second scene of the shadow casters only (opaque materials
 // of draws with castsShadows, as the stencil shadows treat them), and what shading needs at a hit: the
-// interpolated normal and UVs, the material and its textures.
+// interpolated normal and UVs, the material and its textures. The SDF trees are traced beside them (SdfField)
+// and the nearer surface wins.
 #include <cstdint>
 #include <vector>
 
@@ -11,6 +12,8 @@
 
 #include <facet/content/AssetCache.hpp>
 #include <facet/render/RenderWorld.hpp>
+
+#include "SdfField.hpp"
 
 namespace facet::reference {
 
@@ -24,7 +27,9 @@ struct SurfaceHit {
     dvec3 shadingNormal{0.0, 0.0, 1.0};    // unit, interpolated, on the same side as geometricNormal
     bool frontFace = true;
     double extent = 0.0;  // size of the hit triangle, for offsetting rays that leave it
-    const render::RenderMaterial* material = nullptr;
+    const render::RenderMaterial* material = nullptr;  // a mesh's; null on an SDF surface (sdfMaterial holds it)
+    render::RenderMaterial sdfMaterial;
+    const render::RenderMaterial& surfaceMaterial() const { return material ? *material : sdfMaterial; }
     dvec2 uv{0.0}, uv1{0.0};
     // Interpolated render-space tangent (xyz, not normalised) and bitangent sign (w, with the transform's
     // determinant folded in); w = 0 when the mesh has no tangents.
@@ -43,6 +48,7 @@ public:
     // Whether a shadow caster lies between origin and origin + direction * maxDistance.
     bool occluded(const dvec3& origin, const dvec3& direction, double maxDistance) const;
     std::size_t triangleCount() const { return triangles_; }
+    std::size_t sdfRootCount() const { return sdf_.rootCount(); }
 
 private:
     struct Geometry {
@@ -59,6 +65,7 @@ private:
     RTCScene scene_ = nullptr, casters_ = nullptr;
     std::vector<Geometry> geometries_;
     std::size_t triangles_ = 0;
+    SdfField sdf_;
 };
 
 }  // namespace facet::reference

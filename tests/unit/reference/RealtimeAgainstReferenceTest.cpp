@@ -20,8 +20,8 @@ namespace {
 class RealtimeAgainstReferenceTest : public test::GlTest {};
 
 // A 5 x 3 grid of spheres (roughness across, metallic down) on a ground, under a point light, a spot and a
-// directional light, none casting shadows; no environment.
-void buildDirectLightScene(runtime::Engine& engine) {
+// directional light, none casting shadows; no environment. The spheres are meshes or SDF spheres.
+void buildDirectLightScene(runtime::Engine& engine, bool sdfSpheres = false) {
     auto& r = engine.registry();
     r.create(ecs::Transform{vec3(0, 0.4f, 7.5f)}, ecs::Camera{0.75f, 0.1f, 2.0f, 1.0f / 60.0f, 100.0f});
     const MeshHandle sphere = *engine.assets().loadMesh("builtin:sphere", {});
@@ -31,8 +31,15 @@ void buildDirectLightScene(runtime::Engine& engine) {
             m.baseColorFactor = vec4(0.9f, 0.55f, 0.35f, 1.0f);
             m.metallic = float(row) * 0.5f;
             m.roughness = 0.1f + 0.2f * float(col);
-            r.create(ecs::Transform{vec3(1.2f * float(col - 2), 1.2f * float(1 - row), 0.0f), quat(1, 0, 0, 0), vec3(0.5f)},
-                     ecs::MeshRenderer{sphere, false}, m);
+            const vec3 at(1.2f * float(col - 2), 1.2f * float(1 - row), 0.0f);
+            if (sdfSpheres) {
+                ecs::SdfShape shape;
+                shape.size = vec3(0.5f);
+                shape.castsShadows = false;
+                r.create(ecs::Transform{at}, shape, m);
+            } else {
+                r.create(ecs::Transform{at, quat(1, 0, 0, 0), vec3(0.5f)}, ecs::MeshRenderer{sphere, false}, m);
+            }
         }
     ecs::Light point;
     point.intensity = 60.0f;
@@ -85,6 +92,23 @@ core::Expected<reference::ReferenceImage> referenceOf(runtime::Engine& engine, i
     return reference::renderReference(world, engine.assets(), rs, &jobs);
 }
 
+// The real-time frame under `settings` against the reference: over the whole image and inside surfaces.
+struct FrameErrors {
+    content::ImageError whole, interior;
+};
+FrameErrors errorsAgainst(runtime::Engine& engine, const reference::ReferenceImage& ref, const render::RendererSettings& settings) {
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    const runtime::SceneRenderResult gl = test::renderScene(engine, settings, options);
+    const std::vector<std::uint8_t> mask = interiorMask(gl.hdr);
+    const auto whole = content::compareImages(gl.hdr, ref.radiance, "real-time", "reference");
+    const auto interior = content::compareImages(gl.hdr, ref.radiance, "real-time", "reference", &mask);
+    EXPECT_TRUE(whole && interior);
+    return whole && interior ? FrameErrors{*whole, *interior} : FrameErrors{};
+}
+
+constexpr render::RenderPath kPaths[] = {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred};
+
 }  // namespace
 
 TEST_F(RealtimeAgainstReferenceTest, MultiscatterCompensationAgreesWithTheReferencesMultipleScattering) {
@@ -95,42 +119,48 @@ TEST_F(RealtimeAgainstReferenceTest, MultiscatterCompensationAgreesWithTheRefere
     buildDirectLightScene(engine);
     const auto ref = referenceOf(engine, w, h, true);
     ASSERT_TRUE(ref) << ref.error().toString();
-    runtime::SceneRenderOptions options;
-    options.readHdr = true;
-    const runtime::SceneRenderResult gl = test::renderScene(engine, test::sized(w, h), options);
-    const std::vector<std::uint8_t> mask = interiorMask(gl.hdr);
-    const auto e = content::compareImages(gl.hdr, ref->radiance, "real-time", "reference", &mask);
-    ASSERT_TRUE(e) << e.error().toString();
+    const content::ImageError e = errorsAgainst(engine, *ref, test::sized(w, h)).interior;
     // Measured inside surfaces (forward): mean 7.2%, p99 49%, against 3.45% and 38% with both off: the two
     // methods put the energy in different places (the scale keeps the specular lobe's shape, the lobe spreads it
     // like a diffuse term), which is the difference to close when the compensation is revisited.
-    EXPECT_LT(e->meanRelativeLuminance, 0.08);
-    EXPECT_LT(e->p99RelativeLuminance, 0.55);
+    EXPECT_LT(e.meanRelativeLuminance, 0.08);
+    EXPECT_LT(e.p99RelativeLuminance, 0.55);
 }
 
-TEST_F(RealtimeAgainstReferenceTest, DirectLightAgreesOnEveryPath) {
+// The direct-light grid (meshes or SDF spheres) on every path against one reference render, with the bounds
+// (whole-image mean, interior mean, interior p99) every path must meet.
+void expectDirectLightErrorsBelow(bool sdfSpheres, double wholeMean, double interiorMean, double interiorP99) {
     const int w = 160, h = 90;
     runtime::Engine engine;
-    buildDirectLightScene(engine);
+    buildDirectLightScene(engine, sdfSpheres);
     const auto ref = referenceOf(engine, w, h, false);
     ASSERT_TRUE(ref) << ref.error().toString();
-    for (render::RenderPath path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+    for (render::RenderPath path : kPaths) {
         SCOPED_TRACE(int(path));
         render::RendererSettings settings = test::sized(w, h, path);
         settings.multiscatterCompensation = false;
-        runtime::SceneRenderOptions options;
-        options.readHdr = true;
-        const runtime::SceneRenderResult gl = test::renderScene(engine, settings, options);
-        const auto e = content::compareImages(gl.hdr, ref->radiance, "real-time", "reference");
-        ASSERT_TRUE(e) << e.error().toString();
-        const std::vector<std::uint8_t> mask = interiorMask(gl.hdr);
-        const auto ie = content::compareImages(gl.hdr, ref->radiance, "real-time", "reference", &mask);
-        ASSERT_TRUE(ie) << ie.error().toString();
-        // Measured (forward, forward+ / deferred): mean relative luminance error 4.25% / 4.22% over the image,
-        // 3.45% / 3.28% inside surfaces with a 99th percentile of 38% / 35% there (the rough-0.1 highlights,
-        // sampled at one point per pixel in the real-time frame and box-filtered in the reference).
-        EXPECT_LT(e->meanRelativeLuminance, 0.05);
-        EXPECT_LT(ie->meanRelativeLuminance, 0.04);
-        EXPECT_LT(ie->p99RelativeLuminance, 0.45);
+        const auto [e, ie] = errorsAgainst(engine, *ref, settings);
+        EXPECT_LT(e.meanRelativeLuminance, wholeMean);
+        EXPECT_LT(ie.meanRelativeLuminance, interiorMean);
+        EXPECT_LT(ie.p99RelativeLuminance, interiorP99);
     }
+}
+
+TEST_F(RealtimeAgainstReferenceTest, DirectLightAgreesOnEveryPath) {
+    // Measured (forward, forward+ / deferred): mean relative luminance error 4.25% / 4.22% over the image,
+    // 3.45% / 3.28% inside surfaces with a 99th percentile of 38% / 35% there (the rough-0.1 highlights,
+    // sampled at one point per pixel in the real-time frame and box-filtered in the reference).
+    expectDirectLightErrorsBelow(false, 0.05, 0.04, 0.45);
+}
+
+TEST_F(RealtimeAgainstReferenceTest, SdfSpheresAgreeUnderDirectLightOnEveryPath) {
+    // The same grid as SDF spheres: the real-time march (relaxed, stopped within a pixel footprint, refined by
+    // secant steps, normals by a tetrahedron of field samples) against the reference's double-precision march
+    // bisected to the surface with a central-difference gradient. Measured (forward and forward+, deferred): mean
+    // 7.04%, 7.09% over the image; inside surfaces 5.01%, 4.78% with a p99 of 42%, 39%. Against the mesh spheres
+    // (3.45% inside) the excess is in the roughness-0.1 highlights of the metallic spheres: around the half-metal
+    // one the real-time SDF sum is 1.9x the reference's where the mesh's is 0.70x, and the rougher spheres read
+    // 0.5-1.5% brighter than the mesh ones do. Silhouettes add more than for meshes (the march's edge pixels
+    // against the box filter).
+    expectDirectLightErrorsBelow(true, 0.075, 0.055, 0.45);
 }

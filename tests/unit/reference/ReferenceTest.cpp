@@ -52,13 +52,46 @@ dvec3 albedo(double mu, const dvec3& baseColor, double metallic, double roughnes
     return sum * (2.0 * kPi / (double(nt) * double(np)));
 }
 
+// One SDF root of a single primitive (ecs::SdfPrimitive order: 0 sphere, 1 box, 7 plane) placed by `toRender`, as
+// extraction compiles it: a leaf node, a one-instruction program, the root's render-space bounds.
+void addSdfPrimitive(render::SdfScene& sdf, std::uint32_t kind, const vec3& size, const mat4& toRender, const render::RenderMaterial& m,
+                     bool castsShadows = true) {
+    render::GpuSdfNode node;
+    node.toRender = toRender;
+    node.toLocal = glm::inverse(toRender);
+    node.params = vec4(size, 0.0f);
+    node.repeat = vec4(1.0f, 1.0f, 1.0f, 1.0f);  // w: the distance scale of a rigid transform
+    node.info = glm::uvec4(kind, std::uint32_t(sdf.materials.size()), 0u, 0u);
+    render::GpuSdfMaterial material;
+    material.baseColor = m.baseColor;
+    material.emissive = vec4(m.emissive, 0.0f);
+    material.params = vec4(m.metallic, m.roughness, 0.0f, 0.0f);
+    sdf.materials.push_back(material);
+    render::GpuSdfRoot root;
+    const bool unbounded = kind == 7;
+    const vec3 centre(toRender[3]);
+    const float extent = 2.0f * glm::length(size) * std::max({glm::length(vec3(toRender[0])), glm::length(vec3(toRender[1])), glm::length(vec3(toRender[2]))});
+    root.boundsMin = unbounded ? vec4(vec3(-1e30f), 1.0f) : vec4(centre - vec3(extent), 0.0f);
+    root.boundsMax = unbounded ? vec4(vec3(1e30f), 1.0f) : vec4(centre + vec3(extent), 0.0f);
+    root.program = glm::uvec4(std::uint32_t(sdf.program.size()), 1u, castsShadows ? 1u : 0u, 0u);
+    sdf.program.emplace_back(render::kSdfLeaf, std::uint32_t(sdf.nodes.size()));
+    sdf.nodes.push_back(node);
+    sdf.roots.push_back(root);
+    sdf.maxStackDepth = std::max<std::size_t>(sdf.maxStackDepth, 1);
+}
+
+// A sphere in front of the camera: a tessellated mesh, or the SDF sphere (exact).
 struct SphereScene {
     content::AssetCache assets;
     render::RenderWorld world;
     dvec3 centre{0.0, 0.0, -4.0};
     double radius = 1.0;
-    SphereScene(int width, int height, const render::RenderMaterial& material) {
+    SphereScene(int width, int height, const render::RenderMaterial& material, bool asSdf = false) {
         world.camera.projection = render::reversedZInfinitePerspective(0.6f, float(width) / float(height), 0.05f);
+        if (asSdf) {
+            addSdfPrimitive(world.sdf, 0, vec3(float(radius)), glm::translate(mat4(1.0f), vec3(centre)), material);
+            return;
+        }
         const MeshHandle sphere = assets.addMesh(content::makeUvSphere(1.0f, 256, 128), "test:sphere");
         world.materials.push_back(material);
         world.draws.push(glm::translate(mat4(1.0f), vec3(centre)), sphere, 0);
@@ -84,15 +117,16 @@ render::RenderEnvironment sky(const vec3& zenith, const vec3& horizon, const vec
 
 const float* pixel(const content::ImageRgbaF& im, int x, int y) { return &im.pixels[4 * (std::size_t(y) * std::size_t(im.width) + std::size_t(x))]; }
 
-}  // namespace
 
-TEST(ReferenceTest, TheBrdfUnderAPointLightMatchesTheClosedFormPerPixel) {
+// The sphere under a point light against the BRDF's closed form at the analytic sphere, per pixel: the mean
+// relative error over the pixel channels that see only the sphere, away from its silhouette and terminator.
+double closedFormSphereError(bool asSdf) {
     const int w = 64, h = 64;
     render::RenderMaterial m;
     m.baseColor = vec4(0.8f, 0.5f, 0.3f, 1.0f);
     m.metallic = 0.0f;
     m.roughness = 0.5f;
-    SphereScene s(w, h, m);
+    SphereScene s(w, h, m, asSdf);
     render::LightParams p;
     p.kind = render::LightKind::Point;
     p.position = vec3(2.0f, 2.5f, -1.5f);
@@ -105,7 +139,10 @@ TEST(ReferenceTest, TheBrdfUnderAPointLightMatchesTheClosedFormPerPixel) {
     settings.samplesPerPixel = 64;
     settings.multipleScattering = false;  // the closed form below is the single-scattering BRDF
     const auto image = reference::renderReference(s.world, s.assets, settings);
-    ASSERT_TRUE(image) << image.error().toString();
+    if (!image) {
+        ADD_FAILURE() << image.error().toString();
+        return 1.0;
+    }
     // The closed form at a point of the analytic sphere, averaged over an 8x8 grid in the pixel (the tracer's box
     // filter), where the whole pixel sees the sphere away from its silhouette and terminator.
     auto closedForm = [&](int x, int y, std::optional<dvec3>& expected) {
@@ -139,9 +176,23 @@ TEST(ReferenceTest, TheBrdfUnderAPointLightMatchesTheClosedFormPerPixel) {
                 ++counted;
             }
         }
-    ASSERT_GT(counted, 300);
-    EXPECT_LT(sumRelative / counted, 0.003) << "mean relative error";  // measured 0.0022 (2,541 pixel channels)
+    EXPECT_GT(counted, 300);
+    return counted > 0 ? sumRelative / counted : 1.0;
 }
+
+}  // namespace
+
+TEST(ReferenceTest, TheBrdfUnderAPointLightMatchesTheClosedFormPerPixel) {
+    EXPECT_LT(closedFormSphereError(false), 0.003) << "mean relative error";  // measured 0.0022 (2,541 pixel channels)
+}
+
+TEST(ReferenceTest, AnSdfSphereIsTracedToTheExactSurface) {
+    // The same sphere as an SDF: sphere traced, bisected to the surface, its normal the field's gradient. No
+    // tessellation, so only the sampling noise is left: measured 0.0022 as for the mesh (the same samples).
+    EXPECT_LT(closedFormSphereError(true), 0.003) << "mean relative error";
+}
+
+
 
 TEST(ReferenceTest, AWhiteFurnaceShowsTheDirectionalAlbedoAndConvergesAsOneOverRootN) {
     struct Case {
@@ -283,11 +334,11 @@ TEST(ReferenceTest, ANormalMapTiltsTheShadingNormalAsGltfDefinesIt) {
     EXPECT_GT(std::abs(expected.x - flat.x), 0.05 * flat.x) << "the map changes the shading measurably";
 }
 
-TEST(ReferenceTest, ShadowsFollowCastsShadowsOfLightsAndMeshes) {
+TEST(ReferenceTest, ShadowsFollowCastsShadowsOfLightsMeshesAndSdfShapes) {
     // A unit cube 2 m above a ground plane under a sun travelling along (1, -1, 0): its shadow falls around
     // (2, -10, 0), which the camera above sees past the cube. Direct light only (no environment), so a shadowed
-    // ground pixel is black.
-    auto groundPixel = [](bool meshCasts, bool lightCasts) {
+    // ground pixel is black. The cube and the ground are each a mesh or an SDF (a box; the unbounded plane).
+    auto groundPixel = [](bool meshCasts, bool lightCasts, bool sdfCube, bool sdfGround) {
         content::AssetCache assets;
         render::RenderWorld world;
         world.camera.projection = render::reversedZInfinitePerspective(0.5f, 1.0f, 0.05f);
@@ -296,8 +347,11 @@ TEST(ReferenceTest, ShadowsFollowCastsShadowsOfLightsAndMeshes) {
         grey.baseColor = vec4(0.5f, 0.5f, 0.5f, 1.0f);
         grey.metallic = 0.0f;
         world.materials.push_back(grey);
-        world.draws.push(glm::scale(glm::translate(mat4(1.0f), vec3(0, -10, 0)), vec3(20, 1, 20)), assets.addMesh(content::makePlane(0.5f, 1), "plane"), 0);
-        world.draws.push(glm::translate(mat4(1.0f), vec3(0, -8, 0)), assets.addMesh(content::makeCube(0.5f), "cube"), 0, meshCasts);
+        const mat4 ground = glm::translate(mat4(1.0f), vec3(0, -10, 0)), cube = glm::translate(mat4(1.0f), vec3(0, -8, 0));
+        if (sdfGround) addSdfPrimitive(world.sdf, 7, vec3(0.0f), ground, grey);
+        else world.draws.push(glm::scale(ground, vec3(20, 1, 20)), assets.addMesh(content::makePlane(0.5f, 1), "plane"), 0);
+        if (sdfCube) addSdfPrimitive(world.sdf, 1, vec3(0.5f), cube, grey, meshCasts);
+        else world.draws.push(cube, assets.addMesh(content::makeCube(0.5f), "cube"), 0, meshCasts);
         render::LightParams sun;
         sun.kind = render::LightKind::Directional;
         sun.direction = glm::normalize(vec3(1, -1, 0));
@@ -313,9 +367,14 @@ TEST(ReferenceTest, ShadowsFollowCastsShadowsOfLightsAndMeshes) {
         const int x = int((clip.x / clip.w * 0.5f + 0.5f) * 33.0f), y = int((0.5f - clip.y / clip.w * 0.5f) * 33.0f);
         return image ? pixel(image->radiance, x, y)[0] : -1.0f;
     };
-    EXPECT_EQ(groundPixel(true, true), 0.0f) << "in the cube's shadow";
-    EXPECT_GT(groundPixel(false, true), 0.5f) << "a mesh with castsShadows false casts none";
-    EXPECT_GT(groundPixel(true, false), 0.5f) << "a light with castsShadows false is never occluded";
+    for (const bool sdfCube : {false, true})
+        for (const bool sdfGround : {false, true}) {
+            SCOPED_TRACE(std::string(sdfCube ? "SDF" : "mesh") + " cube over " + (sdfGround ? "SDF" : "mesh") + " ground");
+            EXPECT_EQ(groundPixel(true, true, sdfCube, sdfGround), 0.0f) << "in the cube's shadow";
+            // E cos / pi * albedo: 10 lux at 45 degrees on a 0.5 grey Lambertian (F0 0.04 takes a little).
+            EXPECT_NEAR(groundPixel(false, true, sdfCube, sdfGround), 10.0 * std::sqrt(0.5) * 0.5 / 3.14159265358979, 0.1) << "castsShadows false casts none";
+            EXPECT_GT(groundPixel(true, false, sdfCube, sdfGround), 0.5f) << "a light with castsShadows false is never occluded";
+        }
 }
 
 TEST(ReferenceTest, TheImageDoesNotDependOnTheThreadCountAndBadSettingsNameTheField) {
