@@ -16,7 +16,10 @@ void registerEngineComponents() {
         .field("nearPlane", &Camera::nearPlane, {.min = 1e-6f, .max = 1e6f, .unit = "m"})
         .field("aperture", &Camera::aperture, {.min = 0.5f, .max = 128.0f, .unit = "f-stops"})
         .field("shutter", &Camera::shutter, {.min = 1e-6f, .max = 3600.0f, .unit = "s"})
-        .field("iso", &Camera::iso, {.min = 1.0f, .max = 1e6f, .unit = "ISO"});
+        .field("iso", &Camera::iso, {.min = 1.0f, .max = 1e6f, .unit = "ISO"})
+        .field("sensorHeight", &Camera::sensorHeight, {.min = 1e-4f, .max = 1.0f, .unit = "m"})
+        .field("focusDistance", &Camera::focusDistance, {.min = 1e-3f, .max = 1e9f, .unit = "m"})
+        .field("depthOfField", &Camera::depthOfField);
     reflect<Light>("Light", "Punctual light shining down local -Z (KHR_lights_punctual units)")
         .field("type", &Light::type, {"point", "spot", "directional"})
         .field("color", &Light::color, {.min = 0.0f, .color = true})

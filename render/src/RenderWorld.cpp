@@ -34,6 +34,8 @@ void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bo
     material.push_back(materialIndex);
 }
 
+float focalLength(float sensorHeight, float verticalFov) { return 0.5f * sensorHeight / std::tan(0.5f * verticalFov); }
+
 float ev100FromCamera(float aperture, float shutterSeconds, float iso) {
     return std::log2((aperture * aperture) / shutterSeconds * 100.0f / iso);
 }

@@ -202,11 +202,14 @@ struct Writer {
             cam.perspective.yfov = c->verticalFov;
             cam.perspective.znear = c->nearPlane;
             cam.perspective.zfar = 0.0;  // infinite
-            // glTF has no physical exposure: keep it in extras so Facet reads it back (others ignore it).
+            // glTF has no physical exposure or lens: keep them in extras so Facet reads it back (others ignore it).
             cam.extras = tinygltf::Value(tinygltf::Value::Object{
                 {"facetAperture", tinygltf::Value(double(c->aperture))},
                 {"facetShutter", tinygltf::Value(double(c->shutter))},
-                {"facetIso", tinygltf::Value(double(c->iso))}});
+                {"facetIso", tinygltf::Value(double(c->iso))},
+                {"facetSensorHeight", tinygltf::Value(double(c->sensorHeight))},
+                {"facetFocusDistance", tinygltf::Value(double(c->focusDistance))},
+                {"facetDepthOfField", tinygltf::Value(c->depthOfField)}});
             model.cameras.push_back(cam);
             n.camera = int(model.cameras.size() - 1);
         }

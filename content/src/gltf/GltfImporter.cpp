@@ -596,6 +596,10 @@ struct Importer {
                 extra("facetAperture", cam.aperture, 0.5f, 128.0f);
                 extra("facetShutter", cam.shutter, 1e-6f, 3600.0f);
                 extra("facetIso", cam.iso, 1.0f, 1e6f);
+                extra("facetSensorHeight", cam.sensorHeight, 1e-4f, 1.0f);
+                extra("facetFocusDistance", cam.focusDistance, 1e-3f, 1e9f);
+                if (c.extras.IsObject() && c.extras.Has("facetDepthOfField") && c.extras.Get("facetDepthOfField").IsBool())
+                    cam.depthOfField = c.extras.Get("facetDepthOfField").Get<bool>();
                 reg.emplace<ecs::Camera>(e, cam);
                 ++result.cameras;
             }

@@ -13,6 +13,7 @@
 #include <facet/reference/BrdfModel.hpp>
 #include <facet/reference/PathTracer.hpp>
 
+#include "CameraRays.hpp"
 #include "EnvironmentModel.hpp"
 #include "PixelFilter.hpp"
 #include "Frames.hpp"
@@ -294,9 +295,7 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
     const std::size_t pixels = std::size_t(w) * std::size_t(h);
     std::vector<glm::dvec3> sum(pixels, glm::dvec3(0.0)), sumSquares(pixels, glm::dvec3(0.0));
     std::atomic<std::uint64_t> rays{0};
-    const glm::dmat3 toWorld = glm::transpose(glm::dmat3(world.camera.view));
-    const double sx = 1.0 / world.camera.projection[0][0], sy = 1.0 / world.camera.projection[1][1];
-    const dvec3 eye(world.camera.position);
+    const CameraRays camera(world.camera);
 
     // Passes of samples, so that a time limit can stop between them and the progress line has something to say.
     const int passSamples = std::max(1, settings.samplesPerPixel / 16);
@@ -313,8 +312,14 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
                         // Around the pixel's centre by the filter. Row 0 is the top of the image (ndc y = +1).
                         const double ndcX = (double(x) + 0.5 + filter.offset(rng.next())) / double(w) * 2.0 - 1.0;
                         const double ndcY = 1.0 - (double(y) + 0.5 + filter.offset(rng.next())) / double(h) * 2.0;
-                        const dvec3 d = glm::normalize(toWorld * dvec3(ndcX * sx, ndcY * sy, -1.0));
-                        dvec3 l = integrator.radiance(eye, d, rng, localRays);
+                        dvec3 origin, direction;
+                        if (camera.thinLens()) {
+                            const double u1 = rng.next(), u2 = rng.next();
+                            camera.ray(ndcX, ndcY, u1, u2, origin, direction);
+                        } else {
+                            camera.ray(ndcX, ndcY, 0.0, 0.0, origin, direction);
+                        }
+                        dvec3 l = integrator.radiance(origin, direction, rng, localRays);
                         if (!std::isfinite(l.x) || !std::isfinite(l.y) || !std::isfinite(l.z)) l = dvec3(0.0);
                         sum[pixel] += l;
                         sumSquares[pixel] += l * l;

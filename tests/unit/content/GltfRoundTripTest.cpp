@@ -173,3 +173,21 @@ TEST(GltfRoundTripTest, GltfWithSeparateBinaryAndReferencedTextures) {
     }
     EXPECT_GE(checked, referenced);
 }
+
+TEST(GltfRoundTripTest, APhysicalCameraKeepsEveryFieldThroughItsExtras) {
+    // glTF's perspective camera holds the field of view and the near plane; exposure and lens travel in extras.
+    test::TempDir dir;
+    ecs::Registry ra;
+    content::AssetCache aa;
+    const ecs::Entity e = ra.create(ecs::Transform{vec3(1, 2, 3)});
+    ra.emplace<ecs::Camera>(e, ecs::Camera{0.61f, 0.02f, 1.8f, 1.0f / 125.0f, 400.0f, 0.036f, 4.5f, true});
+    ecs::updateWorldTransforms(ra);
+    ASSERT_TRUE(content::exportGltf(dir / "camera.gltf", ra, aa));
+    ecs::Registry rb;
+    content::AssetCache ab;
+    auto imported = content::importGltf(dir / "camera.gltf", rb, ab);
+    ASSERT_TRUE(imported) << imported.error().toString();
+    ASSERT_EQ(imported->entities.size(), 1u);
+    ASSERT_TRUE(rb.has<ecs::Camera>(imported->entities[0]));
+    EXPECT_EQ(rb.get<ecs::Camera>(imported->entities[0]), ra.get<ecs::Camera>(e));
+}

@@ -11,8 +11,11 @@
 #include <facet/content/AssetCache.hpp>
 #include <facet/content/ProceduralMesh.hpp>
 #include <facet/core/JobSystem.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Hierarchy.hpp>
 #include <facet/reference/PathTracer.hpp>
 #include <facet/render/RenderWorld.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
 
 using namespace facet;
 using glm::dvec3;
@@ -490,4 +493,62 @@ TEST(ReferenceTest, TheBlackmanHarrisFilterSpreadsAnEdgeOverTwoPixelsEachSideAnd
     EXPECT_GT(bh[15], bh[16]);
     // The window is symmetric: the pixels either side of the edge sum to 1 within the noise of 256 samples.
     EXPECT_NEAR(bh[15] + bh[16], 1.0f, 0.06f);
+}
+
+TEST(ReferenceTest, AThinLensBlursAnEdgeIntoTheDiskOfItsCircleOfConfusion) {
+    // An emissive half-plane (x >= 0) in front of a black background, seen through the thin lens of an ECS camera
+    // (sensor 0.1 m, field of view 0.5 rad: f = 0.196 m; f/1: lens radius 0.098 m) focused at 2 m. Out of focus
+    // at 1 m, a point blurs into a disk of radius r |z - zf| / (z zf) / tan(fov / 2) in NDC (3.07 pixels here),
+    // so the edge's profile is the disk's edge-spread function (acos(-u) + u sqrt(1 - u^2)) / pi, u = x / R,
+    // averaged over each pixel (the box filter). At 2 m the edge stays sharp.
+    const int size = 32;
+    auto render = [&](float depth) {
+        ecs::Registry registry;
+        registry.create(ecs::Transform{}, ecs::Camera{0.5f, 0.05f, 1.0f, 1.0f / 60.0f, 100.0f, 0.1f, 2.0f, true});
+        ecs::updateWorldTransforms(registry);
+        render::ExtractSettings es;
+        es.aspect = 1.0f;
+        render::RenderWorld world = render::extractRenderWorld(registry, es);
+        EXPECT_NEAR(world.camera.lensRadius, 0.5 * 0.1 / std::tan(0.25) / 2.0, 1e-6) << "f / (2 N)";
+        content::AssetCache assets;
+        render::RenderMaterial glow;
+        glow.baseColor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        glow.emissive = vec3(1.0f);
+        world.materials.push_back(glow);
+        // The plane's +Y normal turned towards the camera, its left edge on x = 0.
+        const mat4 model = glm::translate(mat4(1.0f), vec3(2.0f, 0.0f, -depth)) * glm::rotate(mat4(1.0f), 1.5707963f, vec3(1, 0, 0)) *
+                           glm::scale(mat4(1.0f), vec3(4.0f));
+        world.draws.push(model, assets.addMesh(content::makePlane(0.5f, 1), "plane"), 0);
+        reference::ReferenceSettings settings;
+        settings.width = settings.height = size;
+        settings.samplesPerPixel = 1024;
+        core::JobSystem jobs(2);
+        auto image = reference::renderReference(world, assets, settings, &jobs);
+        EXPECT_TRUE(image) << image.error().toString();
+        return image ? image->radiance : content::ImageRgbaF{};
+    };
+    const content::ImageRgbaF blurred = render(1.0f), sharp = render(2.0f);
+    ASSERT_EQ(blurred.width, size);
+    ASSERT_EQ(sharp.width, size);
+    const double radius = 0.5 * 0.1 / std::tan(0.25) / 2.0 * (2.0 - 1.0) / (1.0 * 2.0) / std::tan(0.25);  // NDC
+    auto edgeSpread = [&](double ndc) {
+        const double u = std::clamp(ndc / radius, -1.0, 1.0);
+        return (std::acos(-u) + u * std::sqrt(1.0 - u * u)) / 3.14159265358979;
+    };
+    double sumError = 0.0;
+    int blurredColumns = 0;
+    for (int x = 0; x < size; ++x) {
+        double expected = 0.0;
+        for (int i = 0; i < 64; ++i) expected += edgeSpread(((x + (i + 0.5) / 64.0) / size) * 2.0 - 1.0) / 64.0;
+        const int y = size / 2;
+        const double got = pixel(blurred, x, y)[0];
+        EXPECT_NEAR(got, expected, 0.05) << "column " << x;
+        sumError += std::abs(got - expected);
+        if (expected > 0.01 && expected < 0.99) ++blurredColumns;
+        const float s = pixel(sharp, x, y)[0];
+        EXPECT_EQ(s, x < size / 2 ? 0.0f : 1.0f) << "in focus, column " << x;
+    }
+    EXPECT_GE(blurredColumns, 5) << "the blur spans the circle of confusion's 6 pixels";
+    // Measured 0.0019 (a radius 20% off reads 0.0081).
+    EXPECT_LT(sumError / size, 0.004) << "mean absolute error against the edge-spread function";
 }

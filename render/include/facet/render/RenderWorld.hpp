@@ -20,6 +20,10 @@ struct RenderCamera {
     float verticalFov = 0.87f;  // radians
     float ev100 = 0.0f;
     float exposure = 1.0f;  // 1 / (1.2 * 2^EV100): scene luminance (nits) -> [0, 1]-ish display-referred
+    // The thin lens (ecs::Camera): 0 lensRadius is a pinhole. Radius = f / (2 N) with the focal length from the
+    // sensor height and the field of view; the field of view holds at the focus distance (no focus breathing).
+    float lensRadius = 0.0f;      // metres
+    float focusDistance = 10.0f;  // metres
 };
 
 // A light of the render world, in render space, as the renderer's CPU side reads it; the GPU sees it only as
@@ -148,6 +152,8 @@ mat3 normalMatrixOf(const mat4& model);
 //   EV100 = log2(N^2 / t * 100 / S),   exposure = 1 / (1.2 * 2^EV100)   (saturation-based sensitivity)
 float ev100FromCamera(float aperture, float shutterSeconds, float iso);
 float exposureFromEv100(float ev100);
+// Focal length (metres) of a lens that covers `sensorHeight` with vertical field of view `verticalFov`.
+float focalLength(float sensorHeight, float verticalFov);
 
 // Reversed-Z perspective with an infinite far plane: depth = near / -z_view (1 at the near plane, 0 at infinity).
 mat4 reversedZInfinitePerspective(float verticalFov, float aspect, float nearPlane);
