@@ -69,16 +69,41 @@ core::Expected<ImageError> compareImages(const ImageRgbaF& test, const ImageRgba
     return e;
 }
 
-ImageRgba8 falseColourDifference(const ImageRgbaF& test, const ImageRgbaF& reference, double fullScale) {
-    ImageRgba8 out{reference.width, reference.height, {}};
+std::vector<float> perPixelError(ErrorMetric metric, const ImageRgbaF& test, const ImageRgbaF& reference) {
     const std::size_t n = std::size_t(reference.width) * std::size_t(reference.height);
-    out.pixels.assign(n * 4, 255);
+    std::vector<float> out(n, 0.0f);
     if (test.width != reference.width || test.height != reference.height) return out;
     const double floor = luminanceFloor(reference);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float* t = &test.pixels[4 * i];
+        const float* r = &reference.pixels[4 * i];
+        if (metric == ErrorMetric::RelativeLuminance) {
+            out[i] = float(relativeLuminanceError(t, r, floor));
+        } else {
+            double sum = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                const double d = double(t[c]) - double(r[c]);
+                sum += d * d / (double(r[c]) * double(r[c]) + 0.01);
+            }
+            out[i] = float(sum / 3.0);
+        }
+    }
+    return out;
+}
+
+ImageRgba8 falseColourDifference(const ImageRgbaF& test, const ImageRgbaF& reference, double fullScale) {
+    return falseColour(perPixelError(ErrorMetric::RelativeLuminance, test, reference), reference.width, reference.height, fullScale);
+}
+
+ImageRgba8 falseColour(const std::vector<float>& values, int width, int height, double fullScale) {
+    ImageRgba8 out{width, height, {}};
+    const std::size_t n = std::size_t(width) * std::size_t(height);
+    out.pixels.assign(n * 4, 255);
+    if (values.size() != n) return out;
     // A ramp through black, blue, green, yellow and red, equally spaced in the error.
     static constexpr double kRamp[5][3] = {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}};
     for (std::size_t i = 0; i < n; ++i) {
-        double x = relativeLuminanceError(&test.pixels[4 * i], &reference.pixels[4 * i], floor) / std::max(fullScale, 1e-12);
+        double x = double(values[i]) / std::max(fullScale, 1e-12);
         if (!std::isfinite(x)) x = 1.0;
         const double s = std::clamp(x, 0.0, 1.0) * 4.0;
         const int k = std::min(int(s), 3);

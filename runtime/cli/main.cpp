@@ -11,6 +11,7 @@
 
 #include <facet/content/BuiltinScenes.hpp>
 #include <facet/content/FileFormat.hpp>
+#include <facet/content/Flip.hpp>
 #include <facet/content/GltfExporter.hpp>
 #include <facet/content/GltfImporter.hpp>
 #include <facet/content/ImageMetrics.hpp>
@@ -121,12 +122,17 @@ constexpr const char* kBenchUsage =
     "first frame (upload + shader variants), and the ratio of the full import to tinygltf's bare load.\n";
 
 constexpr const char* kCompareUsage =
-    "usage: facet compare TEST.exr REFERENCE.exr [-o DIFF.png] [--scale E] [--mask MASK.png]\n"
+    "usage: facet compare TEST.exr REFERENCE.exr [--metric rel|mse|flip] [-o DIFF.png] [--scale E] [--mask MASK.png]\n"
+    "                     [--ppd N]\n"
     "Both images hold linear radiance (.exr/.hdr, as 'facet render -o X.exr' writes them) of the same size.\n"
     "Prints the relative MSE over pixels and channels, (t - r)^2 / (r^2 + 0.01) (Rousselle et al. 2011), the mean\n"
     "and 99th-percentile relative luminance error (Rec. 709 luminance, |L(t) - L(r)| / L(r), L(r) floored at 1e-3\n"
-    "of the reference's mean) and the RMSE. -o writes the per-pixel relative luminance error as a false-colour\n"
-    "image: black (0) through blue, green and yellow to red at E and above (--scale, default 0.1: 10%).\n"
+    "of the reference's mean) and the RMSE; with --metric flip also HDR-FLIP (Andersson et al. 2020, 2021: the\n"
+    "perceptual difference in [0, 1], the largest LDR-FLIP over exposures from the reference's brightest pixel to\n"
+    "its median; mean, 99th percentile and the exposures) for a viewer at N pixels per degree (--ppd, default 67:\n"
+    "a 0.7 m wide 4K monitor at 0.7 m). -o writes the chosen metric per pixel (--metric: rel, the default; mse, the\n"
+    "relative squared error; flip) as a false-colour image: black (0) through blue, green and yellow to red at E\n"
+    "and above (--scale; default 0.1 for rel and mse, 1 for flip).\n"
     "--mask counts only the pixels whose red channel in MASK (an image of the same size) is not 0.\n";
 
 constexpr const char* kMergeUsage =
@@ -501,12 +507,18 @@ int runBench(const std::vector<std::string>& args) {
 int runCompare(const std::vector<std::string>& args) {
     std::vector<std::string> images;
     std::string diff, maskFile;
-    double scale = 0.1;
+    std::optional<double> scale;
+    double ppd = content::kFlipPixelsPerDegree;
+    enum class Metric { Relative, Mse, Flip } metric = Metric::Relative;
     const cli::OptionTable table =
         cli::OptionTable("compare", kCompareUsage)
             .value({"-o", "--output"}, cli::intoString(diff))
             .value({"--scale"}, cli::into(scale, [](const std::string& v) { return cli::finiteNumber(v, 1e-6f, 1e6f); }))
             .value({"--mask"}, cli::intoString(maskFile))
+            .value({"--metric"}, cli::into(metric, [](const std::string& v) {
+                       return cli::oneOf<Metric>(v, {{"rel", Metric::Relative}, {"mse", Metric::Mse}, {"flip", Metric::Flip}});
+                   }))
+            .value({"--ppd"}, cli::into(ppd, [](const std::string& v) { return cli::finiteNumber(v, 1.0f, 1e4f); }))
             .positional("IMAGE", 2, [&](const std::string& v) -> core::Expected<void> {
                 images.push_back(v);
                 return {};
@@ -551,8 +563,23 @@ int runCompare(const std::vector<std::string>& args) {
     std::printf("mean relative luminance   %.6g\n", error->meanRelativeLuminance);
     std::printf("p99 relative luminance    %.6g\n", error->p99RelativeLuminance);
     std::printf("RMSE                      %.6g\n", error->rmse);
+    const std::vector<std::uint8_t>* counted = maskFile.empty() ? nullptr : &mask;
+    std::vector<float> perPixel;
+    if (metric == Metric::Flip) {
+        content::FlipExposures exposures;
+        content::FlipMap flip = content::hdrFlip(loaded[0], loaded[1], ppd, &exposures);
+        std::printf("HDR-FLIP mean             %.6g\n", flip.mean(counted));
+        std::printf("HDR-FLIP p99              %.6g\n", flip.percentile(0.99, counted));
+        std::printf("HDR-FLIP exposures        %d from %.3g to %.3g stops (%.1f pixels per degree)\n", exposures.count, exposures.start,
+                    exposures.stop, ppd);
+        perPixel = std::move(flip.error);
+    } else if (!diff.empty()) {
+        perPixel = content::perPixelError(metric == Metric::Mse ? content::ErrorMetric::RelativeSquared : content::ErrorMetric::RelativeLuminance,
+                                          loaded[0], loaded[1]);
+    }
     if (!diff.empty()) {
-        if (auto written = content::writeImage(diff, content::falseColourDifference(loaded[0], loaded[1], scale)); !written) {
+        const double fullScale = scale.value_or(metric == Metric::Flip ? 1.0 : 0.1);
+        if (auto written = content::writeImage(diff, content::falseColour(perPixel, loaded[1].width, loaded[1].height, fullScale)); !written) {
             printError(written.error());
             return 1;
         }

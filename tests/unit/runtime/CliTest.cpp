@@ -339,6 +339,17 @@ TEST(CliTest, CompareReportsTheErrorAndWritesTheDifference) {
     EXPECT_EQ(runFacet("compare " + out + " " + ref + " --mask " + (dir / "missing.png").string()).exitCode, 1);
     EXPECT_EQ(runFacet("compare " + ref).exitCode, 2);
     EXPECT_EQ(runFacet("compare " + out + " " + ref + " -o d.bmp").exitCode, 2);
+    // HDR-FLIP on request, with its map as the difference image; an identical pair reads 0.
+    const CliRun flip = runFacet("compare " + out + " " + ref + " --metric flip -o " + diff);
+    ASSERT_EQ(flip.exitCode, 0) << flip.output;
+    const double flipMean = number(rowsStartingWith(flip.output, "HDR-FLIP mean").at(0).at(2));
+    EXPECT_GT(flipMean, 0.0);
+    EXPECT_LT(flipMean, 0.5);
+    EXPECT_EQ(number(rowsStartingWith(runFacet("compare " + ref + " " + ref + " --metric flip").output, "HDR-FLIP mean").at(0).at(2)), 0.0);
+    EXPECT_TRUE(rowsStartingWith(r.output, "HDR-FLIP").empty()) << "only on request: it costs an LDR-FLIP per exposure";
+    EXPECT_EQ(runFacet("compare " + out + " " + ref + " --metric mse -o " + diff).exitCode, 0);
+    EXPECT_EQ(runFacet("compare " + out + " " + ref + " --metric psnr").exitCode, 2);
+    EXPECT_EQ(runFacet("compare " + out + " " + ref + " --metric flip --ppd 0").exitCode, 2);
 }
 
 TEST(CliTest, ReferenceRenderWritesRadianceAndItsStandardError) {

@@ -29,8 +29,15 @@ struct ImageError {
 core::Expected<ImageError> compareImages(const ImageRgbaF& test, const ImageRgbaF& reference, const std::string& testName = "test",
                                          const std::string& referenceName = "reference", const std::vector<std::uint8_t>* mask = nullptr);
 
-// Per-pixel relative luminance error as a false-colour image: black (no error) through blue, green and yellow to
-// red at `fullScale` (0.1: 10% reads red) and above.
+// The per-pixel form of a metric: relative luminance error, or relative squared error (mean over RGB). An image
+// of another size gives zeros.
+enum class ErrorMetric { RelativeLuminance, RelativeSquared };
+std::vector<float> perPixelError(ErrorMetric metric, const ImageRgbaF& test, const ImageRgbaF& reference);
+
+// Per-pixel values as a false-colour image: black (0) through blue, green and yellow to red at `fullScale` and
+// above; non-finite values read red.
+ImageRgba8 falseColour(const std::vector<float>& values, int width, int height, double fullScale);
+// The relative luminance error so (0.1: 10% reads red).
 ImageRgba8 falseColourDifference(const ImageRgbaF& test, const ImageRgbaF& reference, double fullScale = 0.1);
 
 }  // namespace facet::content
