@@ -74,6 +74,25 @@ glm::dvec2 splitSumDfg(double NoV, double perceptualRoughness, int uSteps, int p
     return glm::dvec2(a, b) * cell;
 }
 
+double diffuseFresnelWeight(double NoV, int muSteps, int phiSteps) {
+    constexpr double kPi = 3.14159265358979323846;
+    NoV = std::max(NoV, kMinNdotV);
+    const glm::dvec3 v(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
+    // n.l dw = d(sin^2 theta) dphi / 2; over phi in [0, pi] (even in phi) that is twice the half.
+    double sum = 0.0;
+    for (int i = 0; i < muSteps; ++i) {
+        const double sin2 = (double(i) + 0.5) / double(muSteps), sinTheta = std::sqrt(sin2), cosTheta = std::sqrt(1.0 - sin2);
+        for (int j = 0; j < phiSteps; ++j) {
+            const double phi = (double(j) + 0.5) / double(phiSteps) * kPi;
+            const glm::dvec3 l(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+            const double VoH = std::sqrt(std::max(0.0, 0.5 * (1.0 + glm::dot(v, l))));  // v.h for h = (v + l) / |v + l|
+            sum += 1.0 - std::pow(1.0 - VoH, 5.0);
+        }
+    }
+    // (1 / pi) * (1 / 2) * (2 over the mirrored half) * (1 * pi) * mean = mean.
+    return sum / (double(muSteps) * double(phiSteps));
+}
+
 glm::dvec3 energyCompensation(const glm::dvec3& f0, const glm::dvec2& dfg) {
     return glm::dvec3(1.0) + f0 * (1.0 / std::max(dfg.x + dfg.y, 1e-4) - 1.0);
 }

@@ -4,6 +4,8 @@
 //   A = integral of (1 - Fc) * f_spec/F * n.l,  B = integral of Fc * f_spec/F * n.l,  Fc = (1 - v.h)^5,
 // so the single-scattering directional albedo is E(f0) = f0 * A + B, with the same GGX and height-correlated
 // Smith visibility as brdf.glsl. Visible-normal sampling: f cos / pdf = G2 / G1(v) = 4 V n.l n.v / G1(v).
+// The third channel is the diffuse lobe's Fresnel weight C = (1 / pi) integral of (1 - Fc) n.l dw (brdf.glsl's
+// (1 - F) Lambert: (1 - F) = (1 - f0)(1 - Fc)), by cosine-weighted samples; it does not depend on roughness.
 // (GGX NDF sampling was measured 0.006 off at n.v = 0.02 even with 4096 samples; VNDF stays within 0.002.)
 #include "layouts.glsl"
 #include "brdf.glsl"
@@ -35,5 +37,12 @@ void main() {
         a += (1.0 - fc) * g;
         b += fc * g;
     }
-    imageStore(uOut, id, vec4(a / float(uSamples), b / float(uSamples), 0.0, 1.0));
+    float c = 0.0;
+    for (uint i = 0u; i < uSamples; ++i) {
+        vec2 u = hammersley(i, uSamples);
+        float sinTheta = sqrt(u.x), phi = 2.0 * PI * u.y;
+        vec3 l = vec3(sinTheta * cos(phi), sinTheta * sin(phi), sqrt(1.0 - u.x));
+        c += 1.0 - pow(1.0 - clamp(dot(v, normalize(v + l)), 0.0, 1.0), 5.0);
+    }
+    imageStore(uOut, id, vec4(a / float(uSamples), b / float(uSamples), c / float(uSamples), 1.0));
 }

@@ -5,12 +5,13 @@
 // Kulla and Conty 2017), for punctual and image-based light alike. DEBUG_LAMBERT returns only the Lambert term
 // E * albedo / pi of the punctual lights (falloff tests). Needs frame.glsl, brdf.glsl, lighting.glsl, and
 // environment.glsl / clusters.glsl / shadows.glsl (HAS_SHADOW_MASK: stencil-shadowed lights) for their variants.
-layout(binding = UNIT_DFG) uniform sampler2D uDfg;  // (A, B) of the split sum at (n.v, perceptual roughness)
+// (A, B) of the split sum and the diffuse Fresnel weight C at (n.v, perceptual roughness)
+layout(binding = UNIT_DFG) uniform sampler2D uDfg;
 
 // The DFG table's texel i holds n.v or roughness i / (size - 1), both ends included (dfg.comp).
-vec2 sampleDfg(float NoV, float roughness) {
+vec3 sampleDfg(float NoV, float roughness) {
     float size = float(textureSize(uDfg, 0).x);
-    return textureLod(uDfg, (vec2(NoV, roughness) * (size - 1.0) + 0.5) / size, 0.0).rg;
+    return textureLod(uDfg, (vec2(NoV, roughness) * (size - 1.0) + 0.5) / size, 0.0).rgb;
 }
 
 vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughness, float occlusion, vec2 fragCoord) {
@@ -19,7 +20,7 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     vec3 f0 = mix(vec3(0.04), baseColor, metallic);
     float NoV = max(dot(n, v), MIN_N_DOT_V);
     float clampedRoughness = clampRoughness(roughness);
-    vec2 dfg = sampleDfg(NoV, clampedRoughness);
+    vec3 dfg = sampleDfg(NoV, clampedRoughness);
     vec3 energyCompensation = (uCounts.y & SHADING_NO_MULTISCATTER) != 0u ? vec3(1.0)
                                                                           : 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
 
@@ -71,12 +72,21 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     vec3 specularAlbedo = (f0 * dfg.x + dfg.y) * energyCompensation;
     vec3 irradiance = diffuseIrradiance(toEnvironment(n));
     vec3 r = reflect(-v, n);
+    // The prefiltered lobe is looked up in the lobe's dominant direction, which leans from the mirror direction
+    // towards the normal as the roughness grows (Lagarde and de Rousiers 2014, "Moving Frostbite to PBR", sec.
+    // 4.9.3, with alpha): the split sum's n = v = r assumption made rough metals up to 1.46x too bright against
+    // the reference tracer (studio, roughness 1; 1.21x warehouse, 1.09x at roughness 0.6); with it 1.21x, 1.00x,
+    // 1.03x (IblAgainstReferenceTest). Filament's mix(r, n, alpha^2) closed less of it.
+    {
+        float alpha = clampedRoughness * clampedRoughness, smoothness = 1.0 - alpha;
+        r = normalize(mix(n, r, smoothness * (sqrt(smoothness) + alpha)));
+    }
     vec3 prefiltered = textureLod(uSpecularEnvironment, toEnvironment(r), clampedRoughness * uEnvironmentParams.w).rgb;
-    // Diffuse gets the energy the specular lobe, multiple scattering included, did not reflect: a white
-    // dielectric in a white furnace then reflects exactly all of it (Fdez-Aguera 2019, eq. 13). With the
-    // single-scattering albedo here, as Filament has it, compensation created energy (0.11% for a white
-    // dielectric at roughness 1 seen head-on; IblTest's furnaces now measure 1 within 0.04%).
-    vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (1.0 - specularAlbedo) + prefiltered * specularAlbedo;
+    // Diffuse is the BRDF's own (1 - F(v.h)) Lambert lobe integrated over the incident directions, (1 - f0) C,
+    // as the punctual lights evaluate it per direction: weighting by 1 - E_spec instead (energy-conserving,
+    // Fdez-Aguera 2019) made dielectrics 2-4% brighter at roughness 1 and 2% darker at 0.3 than the glTF BRDF
+    // the reference tracer integrates (IblAgainstReferenceTest).
+    vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (vec3(1.0) - f0) * dfg.z + prefiltered * specularAlbedo;
     radiance += ibl * occlusion * uEnvironmentParams.x;
 #endif
     return radiance;

@@ -103,9 +103,11 @@ TEST_F(IblTest, DfgTableMatchesTheQuadrature) {
             const double NoV = double(i) / (size - 1), roughness = double(j) / (size - 1);
             const glm::dvec2 ref = render::reference::splitSumDfg(NoV, roughness, 512, 128);
             const float* t = &texels[(std::size_t(j) * size + std::size_t(i)) * 4];
-            worst = std::max({worst, std::abs(t[0] - ref.x), std::abs(t[1] - ref.y)});
+            const double c = render::reference::diffuseFresnelWeight(NoV, 256, 128);
+            worst = std::max({worst, std::abs(t[0] - ref.x), std::abs(t[1] - ref.y), std::abs(t[2] - c)});
             ASSERT_NEAR(t[0], ref.x, kDfgTableBound) << "A at n.v " << NoV << " roughness " << roughness;
             ASSERT_NEAR(t[1], ref.y, kDfgTableBound) << "B at n.v " << NoV << " roughness " << roughness;
+            ASSERT_NEAR(t[2], c, kDfgTableBound) << "C at n.v " << NoV << " roughness " << roughness;
         }
     std::printf("DFG table (VNDF Monte Carlo, 1024 samples, fp16) vs quadrature: worst absolute error %.5f over 484 texels\n", worst);
 }
@@ -346,14 +348,32 @@ private:
     static constexpr int kNodes = 128;
     std::array<glm::dvec2, kNodes + 1> nodes_{};
 };
+
+// The diffuse Fresnel weight C(n.v) of the quadrature, interpolated likewise.
+class DiffuseWeightOfNoV {
+public:
+    DiffuseWeightOfNoV() {
+        for (int i = 0; i <= kNodes; ++i) nodes_[std::size_t(i)] = render::reference::diffuseFresnelWeight(double(i) / kNodes, 256, 128);
+    }
+    double operator()(double NoV) const {
+        const double t = std::clamp(NoV, 0.0, 1.0) * kNodes;
+        const int i = std::min(int(t), kNodes - 1);
+        return glm::mix(nodes_[std::size_t(i)], nodes_[std::size_t(i + 1)], t - i);
+    }
+
+private:
+    static constexpr int kNodes = 128;
+    std::array<double, kNodes + 1> nodes_{};
+};
 }  // namespace
 
 TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
     // Under uniform radiance 1 the reflected radiance is the material's directional albedo. The references are
     // built from the quadrature's (A, B), not from the GPU table the shading reads:
     //   metal:      E_ss(f0) = f0 A + B, times the compensation 1 + f0 (1 / (A + B) - 1) when on;
-    //   dielectric: E_spec = E_ss(0.04) (x compensation), plus baseColor (1 - E_spec) diffuse, so a white
-    //               dielectric reflects exactly 1: nothing absorbs (Fdez-Aguera 2019).
+    //   dielectric: E_spec = E_ss(0.04) (x compensation), plus the diffuse lobe's baseColor (1 - 0.04) C(n.v),
+    //               C the quadrature of its Fresnel weight (the glTF BRDF's, which is not energy-conserving: a
+    //               white dielectric reflects 1.00-1.05 here, more with the compensation's extra specular).
     struct Case {
         const char* name;
         float metallic;
@@ -366,6 +386,7 @@ TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
                           {"white dielectric, compensation off", 0.0f, vec3(1.0f), false},
                           {"grey dielectric", 0.0f, vec3(0.5f), true}};
     const int size = 64;
+    const DiffuseWeightOfNoV diffuseWeight;
     double worstOverall = 0.0;
     // Every roughness on forward; roughness 1 on forward+ and deferred (the same shading, deferred's from a
     // G-buffer whose 8-bit sRGB albedo adds up to 0.5% of its own).
@@ -390,7 +411,7 @@ TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
                     const glm::dvec2 ab = dfg(NoV);
                     const glm::dvec3 compensation = c.compensation ? render::reference::energyCompensation(f0, ab) : glm::dvec3(1.0);
                     const glm::dvec3 spec = (f0 * ab.x + ab.y) * compensation;
-                    const glm::dvec3 want = spec + (c.metallic > 0.5f ? glm::dvec3(0.0) : glm::dvec3(c.baseColor) * (1.0 - spec));
+                    const glm::dvec3 want = spec + (c.metallic > 0.5f ? glm::dvec3(0.0) : glm::dvec3(c.baseColor) * (1.0 - f0) * diffuseWeight(NoV));
                     const float* px = &hdr.pixels[(std::size_t(y) * size + std::size_t(x)) * 4];
                     for (int ch = 0; ch < 3; ++ch) {
                         ASSERT_TRUE(std::isfinite(px[ch]));

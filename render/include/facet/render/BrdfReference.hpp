@@ -30,6 +30,12 @@ Lobes evaluateBrdf(const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l
 // clamped as in the shader. Checked against closed forms at alpha = 1 and in the mirror limit (IblTest).
 glm::dvec2 splitSumDfg(double NoV, double perceptualRoughness, int uSteps = 1024, int phiSteps = 256);
 
+// The directional albedo of the diffuse lobe's Fresnel weight: C(n.v) = (1 / pi) integral of (1 - (1 - v.h)^5)
+// n.l dw_l over the hemisphere, so that a surface under uniform light reflects diffuseColor (1 - f0) C of it
+// diffusely ((1 - F) = (1 - f0)(1 - Fc), and neither depends on the roughness). Midpoint quadrature in
+// (sin^2 theta, phi), where n.l dw is uniform; the GPU table's third channel samples it by Monte Carlo.
+double diffuseFresnelWeight(double NoV, int muSteps = 512, int phiSteps = 256);
+
 // Multiscatter energy compensation of the shading (shading.glsl): 1 + f0 (1 / E(1) - 1), E(1) = A + B.
 glm::dvec3 energyCompensation(const glm::dvec3& f0, const glm::dvec2& dfg);
 
