@@ -95,6 +95,10 @@ int runReferenceRender(const RenderOptions& options) {
     if (options.tileCount > 1) std::printf("tile %d of %d\n", options.tileIndex, options.tileCount);
     std::printf("reference: %dx%d, %d samples per pixel, %d bounces, %.2f s, %.2f M rays/s\n", settings.width, settings.height,
                 image->samplesPerPixel, settings.maxBounces, image->seconds, double(image->rays) / std::max(image->seconds, 1e-9) * 1e-6);
+    // Noise as facet compare would measure it against the converged image, and what 1% would take at this rate.
+    const double noise = reference::expectedRelativeRmse(*image), factor = (noise / 0.01) * (noise / 0.01);
+    std::printf("noise: relative RMSE %.3g%% (from the standard error); 1%% needs about %.0f samples per pixel, %.1f s\n", noise * 100.0,
+                std::ceil(image->samplesPerPixel * factor), image->seconds * factor);
     return 0;
 }
 

@@ -354,4 +354,20 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
     return out;
 }
 
+double expectedRelativeRmse(const ReferenceImage& image) {
+    const std::size_t n = std::size_t(image.radiance.width) * std::size_t(image.radiance.height);
+    if (image.standardError.pixels.size() != n * 4 || image.radiance.pixels.size() != n * 4) return 0.0;
+    double sum = 0.0;
+    std::size_t counted = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (image.standardError.pixels[4 * i + 3] < 1.0f) continue;  // no samples here (another tile's rows)
+        for (std::size_t c = 0; c < 3; ++c) {
+            const double se = image.standardError.pixels[4 * i + c], r = image.radiance.pixels[4 * i + c];
+            sum += se * se / (r * r + 0.01);
+        }
+        counted += 3;
+    }
+    return counted ? std::sqrt(sum / double(counted)) : 0.0;
+}
+
 }  // namespace facet::reference

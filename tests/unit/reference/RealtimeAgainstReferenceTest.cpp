@@ -4,6 +4,7 @@
 // reference a box filter) and the reference's noise. Bounds sit just above what was measured (comments).
 #include <gtest/gtest.h>
 
+#include <facet/content/Flip.hpp>
 #include <facet/content/ImageMetrics.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/reference/PathTracer.hpp>
@@ -95,6 +96,7 @@ core::Expected<reference::ReferenceImage> referenceOf(runtime::Engine& engine, i
 // The real-time frame under `settings` against the reference: over the whole image and inside surfaces.
 struct FrameErrors {
     content::ImageError whole, interior;
+    double flip = 0.0;  // HDR-FLIP mean over the whole image
 };
 FrameErrors errorsAgainst(runtime::Engine& engine, const reference::ReferenceImage& ref, const render::RendererSettings& settings) {
     runtime::SceneRenderOptions options;
@@ -104,7 +106,7 @@ FrameErrors errorsAgainst(runtime::Engine& engine, const reference::ReferenceIma
     const auto whole = content::compareImages(gl.hdr, ref.radiance, "real-time", "reference");
     const auto interior = content::compareImages(gl.hdr, ref.radiance, "real-time", "reference", &mask);
     EXPECT_TRUE(whole && interior);
-    return whole && interior ? FrameErrors{*whole, *interior} : FrameErrors{};
+    return whole && interior ? FrameErrors{*whole, *interior, content::hdrFlip(gl.hdr, ref.radiance).mean()} : FrameErrors{};
 }
 
 constexpr render::RenderPath kPaths[] = {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred};
@@ -139,7 +141,7 @@ void expectDirectLightErrorsBelow(bool sdfSpheres, double wholeMean, double inte
         SCOPED_TRACE(int(path));
         render::RendererSettings settings = test::sized(w, h, path);
         settings.multiscatterCompensation = false;
-        const auto [e, ie] = errorsAgainst(engine, *ref, settings);
+        const auto [e, ie, flip] = errorsAgainst(engine, *ref, settings);
         EXPECT_LT(e.meanRelativeLuminance, wholeMean);
         EXPECT_LT(ie.meanRelativeLuminance, interiorMean);
         EXPECT_LT(ie.p99RelativeLuminance, interiorP99);
@@ -163,4 +165,40 @@ TEST_F(RealtimeAgainstReferenceTest, SdfSpheresAgreeUnderDirectLightOnEveryPath)
     // 0.5-1.5% brighter than the mesh ones do. Silhouettes add more than for meshes (the march's edge pixels
     // against the box filter).
     expectDirectLightErrorsBelow(true, 0.075, 0.055, 0.45);
+}
+
+TEST_F(RealtimeAgainstReferenceTest, WholeScenesOnEveryPathStayWithinTheirMeasuredError) {
+    // The default frame (multiscatter on in both) of each test scene against the reference at 64 samples per
+    // pixel, bounces 1, 160x90: regression bounds just above what was measured, for either renderer. What the
+    // error is made of: image-based light the real-time frame leaves unoccluded (hard_cases' mirror sphere shows
+    // the sky's ground where the reference, at one bounce, sees the floor black, so near-black reference pixels
+    // dominate its relative metrics: HDR-FLIP is the perceptual summary), aliased edges against a box filter, soft
+    // SDF shadows against the reference's hard ones (cages), and the reference's own noise.
+    struct Bounds {
+        const char* scene;
+        double relativeMse, mean, p99, flip;  // measured max over paths: see docs/architecture.md
+    };
+    const std::string scenes = std::string(FACET_SOURCE_DIR) + "/tests/scenes/";
+    const Bounds table[] = {{"showcase", 0.047, 0.26, 1.75, 0.090},
+                            {"cages", 0.87, 0.21, 3.3, 0.132},
+                            {"materials.json", 0.013, 0.038, 0.90, 0.056},
+                            {"hard_cases.json", 860.0, 10.1, 625.0, 0.166}};
+    const int w = 160, h = 90;
+    for (const Bounds& b : table) {
+        SCOPED_TRACE(b.scene);
+        runtime::Engine engine;
+        const std::string name = b.scene;
+        ASSERT_TRUE(engine.loadScene(name.ends_with(".json") ? scenes + name : name));
+        const auto ref = referenceOf(engine, w, h, true);
+        ASSERT_TRUE(ref) << ref.error().toString();
+        for (render::RenderPath path : kPaths) {
+            SCOPED_TRACE(int(path));
+            const auto [e, ie, flip] = errorsAgainst(engine, *ref, test::sized(w, h, path));
+            EXPECT_LT(e.relativeMse, b.relativeMse);
+            EXPECT_LT(e.meanRelativeLuminance, b.mean);
+            EXPECT_LT(e.p99RelativeLuminance, b.p99);
+            EXPECT_LT(flip, b.flip);
+            EXPECT_GT(flip, 0.5 * b.flip) << "an error far below the measured one means a renderer changed: measure again";
+        }
+    }
 }

@@ -552,3 +552,14 @@ TEST(ReferenceTest, AThinLensBlursAnEdgeIntoTheDiskOfItsCircleOfConfusion) {
     // Measured 0.0019 (a radius 20% off reads 0.0081).
     EXPECT_LT(sumError / size, 0.004) << "mean absolute error against the edge-spread function";
 }
+
+TEST(ReferenceTest, TheExpectedRelativeRmseIsTheStandardErrorAsFacetCompareWouldWeighIt) {
+    // Two sampled pixels (radiance 1 with standard error 0.1; radiance 0 with 0.01) and one another tile left
+    // unsampled: sqrt(mean(0.01 / 1.01 x 3, 1e-4 / 0.01 x 3)), the unsampled pixel not counted.
+    reference::ReferenceImage image;
+    image.radiance = {3, 1, {1, 1, 1, 1, 0, 0, 0, 1, 5, 5, 5, 0}};
+    image.standardError = {3, 1, {0.1f, 0.1f, 0.1f, 64, 0.01f, 0.01f, 0.01f, 64, 9, 9, 9, 0}};
+    const double want = std::sqrt((3.0 * 0.1f * 0.1f / 1.01 + 3.0 * 0.01f * 0.01f / 0.01) / 6.0);
+    EXPECT_NEAR(reference::expectedRelativeRmse(image), want, 1e-9);
+    EXPECT_EQ(reference::expectedRelativeRmse(reference::ReferenceImage{}), 0.0);
+}

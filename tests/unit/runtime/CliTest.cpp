@@ -358,6 +358,8 @@ TEST(CliTest, ReferenceRenderWritesRadianceAndItsStandardError) {
     const CliRun r = runFacet("render showcase --reference --spp 2 --size 32x18 --seed 3 -o " + out);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "2 samples per pixel")) << r.output;
+    EXPECT_TRUE(contains(r.output, "noise: relative RMSE")) << r.output;
+    EXPECT_TRUE(contains(r.output, "1% needs about")) << r.output;
     ASSERT_TRUE(std::filesystem::exists(out));
     ASSERT_TRUE(std::filesystem::exists(dir / "ref.stderr.exr"));
     const auto radiance = facet::content::readImageRgbaF(out);

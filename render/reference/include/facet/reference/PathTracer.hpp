@@ -65,6 +65,12 @@ struct ReferenceImage {
 core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world, const content::AssetCache& assets,
                                                const ReferenceSettings& settings, core::JobSystem* jobs = nullptr);
 
+// The relative RMSE the image is expected to have against the converged one, from its standard error: the
+// square root of the mean over sampled pixels and RGB of se^2 / (r^2 + 0.01), the relative MSE `facet compare`
+// reports (content/ImageMetrics.hpp). Noise falls as 1 / sqrt(samples), so reaching a target e takes
+// (expected / e)^2 times the samples.
+double expectedRelativeRmse(const ReferenceImage& image);
+
 // Combines pieces of one render (tiles, sample batches, or both) pixel by pixel, weighting each by its sample
 // count (the standard error's alpha) and pooling their variances. Tiles merge bit for bit into the render they
 // split. Fails naming the piece whose size differs.
