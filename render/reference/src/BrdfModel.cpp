@@ -136,7 +136,9 @@ dvec3 BrdfModel::evaluate(const dvec3& v, const dvec3& l) const {
 
 // The specular lobe's share of the samples: its Fresnel-weighted albedo against the diffuse and
 // multiple-scattering lobes', so smooth metals sample almost only specular and rough ones and dark dielectrics
-// more by the cosine; never 0 or 1 (every lobe keeps support).
+// more by the cosine; never 0 or 1 while both lobes reflect something (every lobe keeps support), but 1 when the
+// cosine lobes reflect nothing (a metal without multiple scattering): a mirror then wastes no samples on a lobe of
+// zero weight, whose 5% left the other samples weighted 1 / 0.95 and a pixel that drew none of them 5% bright.
 double BrdfModel::specularProbability(const dvec3& v) const {
     const dvec3 f = schlick(f0_, v.z);
     const double e = multiple_ ? singleScatterAlbedo(v.z, roughness_) : 1.0;
@@ -144,6 +146,7 @@ double BrdfModel::specularProbability(const dvec3& v) const {
     // Cosine sampling serves the diffuse lobe and the multiple-scattering one (about (1 - E) of F_avg's energy).
     const double ms = multiple_ ? (fms_.x + fms_.y + fms_.z) / 3.0 * kPi * (1.0 - e) * (1.0 - singleScatterAverage(roughness_)) : 0.0;
     const double d = (diffuse_.x + diffuse_.y + diffuse_.z) / 3.0 * (1.0 - s) + ms;
+    if (!(d > 0.0)) return 1.0;
     return std::clamp(s / std::max(s + d, 1e-12), 0.05, 0.95);
 }
 

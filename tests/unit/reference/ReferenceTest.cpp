@@ -563,3 +563,119 @@ TEST(ReferenceTest, TheExpectedRelativeRmseIsTheStandardErrorAsFacetCompareWould
     EXPECT_NEAR(reference::expectedRelativeRmse(image), want, 1e-9);
     EXPECT_EQ(reference::expectedRelativeRmse(reference::ReferenceImage{}), 0.0);
 }
+
+TEST(ReferenceTest, AnInfiniteDiffusePlaneUnderAUniformSkyShowsItsDirectionalAlbedo) {
+    // The unbounded SDF plane y = -1 seen from the origin, pitched down, under a uniform sky of radiance 1: the
+    // plane sees only sky above it, so at every n.v it reflects its directional albedo (the test's quadrature),
+    // out to grazing angles near the horizon; the sky above the horizon reads 1. Per pixel within its standard
+    // error (the albedo taken at the pixel's centre), over the plane within 0.5%.
+    const int w = 64, h = 48;
+    render::RenderMaterial grey;
+    grey.baseColor = vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    grey.metallic = 0.0f;
+    grey.roughness = 0.5f;
+    content::AssetCache assets;
+    render::RenderWorld world;
+    world.camera.projection = render::reversedZInfinitePerspective(1.0f, float(w) / float(h), 0.05f);
+    world.camera.view = glm::rotate(mat4(1.0f), 0.45f, vec3(1, 0, 0));  // looking down by 0.45 rad
+    addSdfPrimitive(world.sdf, 7, vec3(0.0f), glm::translate(mat4(1.0f), vec3(0, -1, 0)), grey);
+    world.environment = sky(vec3(1.0f), vec3(1.0f), vec3(1.0f));
+    reference::ReferenceSettings settings;
+    settings.width = w;
+    settings.height = h;
+    settings.samplesPerPixel = 64;
+    settings.multipleScattering = false;
+    core::JobSystem jobs(2);
+    const auto image = reference::renderReference(world, assets, settings, &jobs);
+    ASSERT_TRUE(image) << image.error().toString();
+    std::vector<dvec3> table;
+    for (int i = 0; i <= 32; ++i) table.push_back(albedo(std::max(double(i) / 32.0, 1e-3), dvec3(0.5), 0.0, 0.5));
+    const glm::dmat3 toWorld = glm::transpose(glm::dmat3(world.camera.view));
+    const double sx = 1.0 / world.camera.projection[0][0], sy = 1.0 / world.camera.projection[1][1];
+    double sumError = 0.0;
+    int plane = 0, skyPixels = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            // The pixel's centre and its corners all on the plane at n.v >= 0.1, or all on the sky.
+            double mu[5];
+            int onPlane = 0;
+            const double offsets[5][2] = {{0.5, 0.5}, {0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}};
+            for (int k = 0; k < 5; ++k) {
+                const dvec3 d = glm::normalize(toWorld * dvec3(((x + offsets[k][0]) / w * 2.0 - 1.0) * sx, (1.0 - (y + offsets[k][1]) / h * 2.0) * sy, -1.0));
+                mu[k] = -d.y;
+                onPlane += d.y < 0.0 ? 1 : 0;
+            }
+            const float* got = pixel(image->radiance, x, y);
+            if (onPlane == 0) {
+                EXPECT_NEAR(got[0], 1.0f, 1e-6f) << "sky at " << x << "," << y;
+                ++skyPixels;
+                continue;
+            }
+            if (onPlane < 5 || *std::min_element(mu, mu + 5) < 0.1) continue;
+            const double f = mu[0] * 32.0;
+            const int i = std::min(int(f), 31);
+            const double expected = glm::mix(table[std::size_t(i)], table[std::size_t(i) + 1], f - i).x;
+            EXPECT_NEAR(got[0], expected, 5.0 * pixel(image->standardError, x, y)[0] + 0.01 * expected) << x << "," << y << " at n.v " << mu[0];
+            sumError += (got[0] - expected) / expected;
+            ++plane;
+        }
+    ASSERT_GT(plane, 1000);
+    ASSERT_GT(skyPixels, 100);
+    EXPECT_LT(std::abs(sumError / plane), 0.005) << "mean signed error over the plane";  // measured +0.03%
+}
+
+TEST(ReferenceTest, AMirrorSphereShowsTheEnvironmentInTheReflectedDirection) {
+    // A white metal at roughness 0 (F = 1, the lobe clamped to alpha 0.002) under the procedural sky's gradient,
+    // mix(zenith, horizon, (1 - y)^4) above the horizon and the horizon colour below (ground = horizon): each
+    // pixel is the sky in the reflected direction, averaged over the pixel (8x8 points of the analytic sphere).
+    // The tracer's box filter takes 64 random points: each pixel agrees within its standard error, and the
+    // sphere as a whole within 0.3%.
+    const int w = 48, h = 48;
+    render::RenderMaterial mirror;
+    mirror.baseColor = vec4(1.0f);
+    mirror.metallic = 1.0f;
+    mirror.roughness = 0.0f;
+    SphereScene s(w, h, mirror, true);
+    const vec3 zenith(0.2f, 0.4f, 1.0f), horizon(1.0f, 0.9f, 0.7f);
+    s.world.environment = sky(zenith, horizon, horizon);
+    reference::ReferenceSettings settings;
+    settings.width = w;
+    settings.height = h;
+    settings.samplesPerPixel = 64;
+    settings.multipleScattering = false;
+    const auto image = reference::renderReference(s.world, s.assets, settings);
+    ASSERT_TRUE(image) << image.error().toString();
+    auto skyAt = [&](const dvec3& e) {
+        return e.y >= 0.0 ? glm::mix(dvec3(zenith), dvec3(horizon), std::pow(1.0 - e.y, 4.0)) : dvec3(horizon);
+    };
+    double ratio = 0.0;
+    int counted = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            dvec3 sum(0.0);
+            bool inside = true;
+            for (int j = 0; j < 8 && inside; ++j)
+                for (int i = 0; i < 8 && inside; ++i) {
+                    dvec3 dir;
+                    const auto hit = s.hitAt(x, y, w, h, dir, (i + 0.5) / 8.0, (j + 0.5) / 8.0);
+                    if (!hit) {
+                        inside = false;
+                        break;
+                    }
+                    const dvec3 n = glm::normalize(*hit - s.centre);
+                    if (glm::dot(n, -dir) < 0.3) inside = false;
+                    sum += skyAt(glm::reflect(dir, n));
+                }
+            if (!inside) continue;
+            const dvec3 expected = sum / 64.0;
+            const float* got = pixel(image->radiance, x, y);
+            const float* se = pixel(image->standardError, x, y);
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(got[c], expected[c], 5.0 * se[c] + 0.003 * expected[c]) << x << "," << y << " channel " << c;
+            ratio += got[2] / expected[2];
+            ++counted;
+        }
+    ASSERT_GT(counted, 400);
+    // Measured 0.9999 (0.9993 when 5% of a metal's samples went to a cosine lobe of zero weight).
+    EXPECT_NEAR(ratio / counted, 1.0, 0.003) << "mean of the pixels' ratios";
+}
