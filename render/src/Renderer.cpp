@@ -97,6 +97,7 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     }
     if (need.sky) sky.declare(graph, frame);
     if (need.blended) forward.declareTransparent(graph, frame);
+    if (need.depthOfField) depthOfField.declare(graph, frame);
     tonemap.declare(graph, frame);
 }
 
@@ -219,6 +220,7 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     need.surfaceLists = need.clustered && clusters.surfaceLists();
     // Shadow volumes and surface light lists need depth before shading: such forward frames lay it down first.
     need.prepass = !need.deferred && (settings.depthPrepass || need.shadowed || need.surfaceLists);
+    need.depthOfField = settings.depthOfField && world.camera.lensRadius > 0.0f && settings.debugView == DebugView::None;
     return need;
 }
 

@@ -14,6 +14,7 @@
 
 #include "RenderTargets.hpp"
 #include "passes/DeferredLightingPass.hpp"
+#include "passes/DepthOfFieldPass.hpp"
 #include "passes/ForwardPass.hpp"
 #include "passes/SdfPass.hpp"
 #include "passes/ShadowPass.hpp"
@@ -36,6 +37,7 @@ struct Renderer::Impl {
     ForwardPass forward;
     DeferredLightingPass deferredLighting;
     SkyPass sky;
+    DepthOfFieldPass depthOfField;
     TonemapPass tonemap;
     graph::TexturePool pool;
     graph::PassTimers timers;

@@ -25,6 +25,7 @@ struct RenderOptions {
     bool allowOutsideContentRoot = false;  // --allow-outside-content-root
     bool depthPrepass = false;
     bool specularAntiAliasing = false;
+    bool depthOfField = true;  // --dof on|off: on, the camera's depthOfField decides; off, a pinhole
     render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;

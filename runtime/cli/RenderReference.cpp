@@ -60,7 +60,8 @@ int runReferenceRender(const RenderOptions& options) {
     extract.aspect = float(options.width) / float(options.height);
     extract.ev100Override = options.ev100;
     extract.warnings = &engine.frameWarnings();
-    const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+    render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+    if (!options.depthOfField) world.camera.lensRadius = 0.0f;  // --dof off: a pinhole
     reference::ReferenceSettings settings;
     settings.width = options.width;
     settings.height = options.height;

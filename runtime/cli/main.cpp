@@ -74,6 +74,8 @@ constexpr const char* kRenderUsage =
     "                      or deferred (G-buffer + clustered lighting pass; transparent surfaces forward+)\n"
     "  --depth-prepass     forward paths: depth first, then shade each pixel once\n"
     "  --specular-aa       geometric specular anti-aliasing of normal maps and curvature (Kaplanyan-Hill)\n"
+    "  --dof on|off        depth of field of a camera with depthOfField (default on: the camera decides; off: a\n"
+    "                      pinhole frame); the reference tracer follows it too\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
     "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
@@ -208,6 +210,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.path = options->path;
     settings.depthPrepass = options->depthPrepass;
     settings.specularAntiAliasing = options->specularAntiAliasing;
+    settings.depthOfField = options->depthOfField;
     settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
     auto renderer = render::Renderer::create(settings);

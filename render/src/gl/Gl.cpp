@@ -559,6 +559,10 @@ void blitToDefault(const Framebuffer& source, int width, int height) {
     glBlitNamedFramebuffer(source.name(), 0, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+void copyTexture(const Texture2D& source, const Texture2D& destination) {
+    glCopyImageSubData(source.name(), GL_TEXTURE_2D, 0, 0, 0, 0, destination.name(), GL_TEXTURE_2D, 0, 0, 0, 0, source.width(), source.height(), 1);
+}
+
 void readDefaultFramebufferRgba8(int width, int height, std::uint8_t* out) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);

@@ -25,6 +25,7 @@ struct FrameSetup {
     bool shadowed = false;      // a shadowed light in view: stencil volumes write the shadow mask
     bool sky = false;           // an environment, drawn where nothing else is
     bool blended = false;       // alpha-blended draws
+    bool depthOfField = false;  // a thin-lens camera and depth of field on
 };
 
 struct Frame {

@@ -12,6 +12,7 @@
 #include <facet/runtime/SceneRenderer.hpp>
 
 #include "GlTestContext.hpp"
+#include "ReferenceOfEngine.hpp"
 #include "RenderScene.hpp"
 
 using namespace facet;
@@ -78,19 +79,9 @@ std::vector<std::uint8_t> interiorMask(const content::ImageRgbaF& coverage) {
     return mask;
 }
 
-// The scene after one simulated frame (as renderScene's first frame sees it) through the reference, 64 spp.
+// The scene through the reference at 64 samples per pixel.
 core::Expected<reference::ReferenceImage> referenceOf(runtime::Engine& engine, int w, int h, bool multipleScattering) {
-    engine.update(1.0 / 60.0);
-    render::ExtractSettings es;
-    es.aspect = float(w) / float(h);
-    const render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
-    reference::ReferenceSettings rs;
-    rs.width = w;
-    rs.height = h;
-    rs.samplesPerPixel = 64;
-    rs.multipleScattering = multipleScattering;
-    core::JobSystem jobs(2);
-    return reference::renderReference(world, engine.assets(), rs, &jobs);
+    return test::referenceOf(engine, w, h, 64, multipleScattering);
 }
 
 // The real-time frame under `settings` against the reference: over the whole image and inside surfaces.

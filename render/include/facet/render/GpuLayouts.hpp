@@ -59,6 +59,7 @@ namespace facet::render {
     X(SdfShadows, 14)              \
     X(IrradianceEnvironment, 15)   \
     X(TonemapInput, 0)             \
+    X(DofColor, 0)                 \
     X(SdfNormals, 9)               \
     X(SdfGBufferIds, 10)           \
     X(BakeSource, 0)               \

@@ -67,6 +67,13 @@ struct RendererSettings {
     // Diagnostics (facet bench shadows): count the fragments each light's volumes rasterise (an occlusion query
     // over a second, untested draw of them). Costs that draw; off in normal rendering.
     bool measureShadowFill = false;
+    // Depth of field from the camera's thin lens (RenderCamera::lensRadius, focusDistance; ecs::Camera's
+    // depthOfField, aperture, sensor and focus): on, the camera decides; off, a pinhole frame and no pass. The
+    // gather takes `dofSamples` points over a disk of the largest blur radius, `dofMaxRadius` of the image
+    // height (circles of confusion beyond it are clamped).
+    bool depthOfField = true;
+    int dofSamples = 64;
+    float dofMaxRadius = 0.03f;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
     core::JobSystem* jobs = nullptr;
 };

@@ -265,6 +265,8 @@ void dispatchCompute(std::uint32_t x, std::uint32_t y, std::uint32_t z);
 void storageBarrier();
 void finish();
 void blitToDefault(const Framebuffer& source, int width, int height);
+// Copies level 0 of `source` into `destination` (same size and format class).
+void copyTexture(const Texture2D& source, const Texture2D& destination);
 // Reads the default framebuffer's back buffer as RGBA8, bottom row first (window screenshots).
 void readDefaultFramebufferRgba8(int width, int height, std::uint8_t* out);
 

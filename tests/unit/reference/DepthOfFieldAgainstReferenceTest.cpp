@@ -1,0 +1,151 @@
+// The real-time depth of field (DepthOfFieldPass's gather) against the reference tracer's thin lens, which is
+// exact for the model: an out-of-focus emissive edge, whose profile is the circle of confusion's disk
+// convolved with the edge; and the frame of a pinhole camera, which the pass must leave alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <facet/content/ProceduralMesh.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/reference/PathTracer.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "ReferenceOfEngine.hpp"
+#include "RenderScene.hpp"
+
+using namespace facet;
+
+namespace {
+
+class DepthOfFieldAgainstReferenceTest : public test::GlTest {};
+
+constexpr int kWidth = 160, kHeight = 90;
+
+// An emissive half-plane (x >= 0, 1 nit) at `depth` in front of a camera at the origin (sensor 0.1 m, field of
+// view 0.5 rad, f/1: lens radius 0.098 m) focused at 2 m; no lights, no environment.
+// With `background`, a green emissive plane filling the view at that depth behind it.
+void buildEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f) {
+    auto& r = engine.registry();
+    r.create(ecs::Transform{}, ecs::Camera{0.5f, 0.05f, 1.0f, 1.0f / 60.0f, 100.0f, 0.1f, focus, depthOfField});
+    ecs::Material glow;
+    glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    glow.metallic = 0.0f;
+    glow.emissive = background > 0.0f ? vec3(1.0f, 0.0f, 0.0f) : vec3(1.0f);
+    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "test:plane");
+    r.create(ecs::Transform{vec3(2.0f, 0.0f, -depth), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(4.0f)}, ecs::MeshRenderer{plane, false}, glow);
+    if (background > 0.0f) {
+        glow.emissive = vec3(0.0f, 1.0f, 0.0f);
+        r.create(ecs::Transform{vec3(0.0f, 0.0f, -background), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(4.0f * background)},
+                 ecs::MeshRenderer{plane, false}, glow);
+    }
+}
+
+// Column profile of a channel over rows 20..69 (the edge is vertical, so every row is the same but for noise).
+std::vector<double> profile(const content::ImageRgbaF& im, int channel = 0) {
+    std::vector<double> p(std::size_t(im.width), 0.0);
+    for (int y = 20; y < 70; ++y)
+        for (int x = 0; x < im.width; ++x)
+            p[std::size_t(x)] += im.pixels[4 * (std::size_t(y) * std::size_t(im.width) + std::size_t(x)) + std::size_t(channel)] / 50.0;
+    return p;
+}
+
+// The reference render of the engine's scene at 256 samples per pixel.
+content::ImageRgbaF referenceOf(runtime::Engine& engine) {
+    auto ref = test::referenceOf(engine, kWidth, kHeight, 256);
+    EXPECT_TRUE(ref) << ref.error().toString();
+    return ref ? std::move(ref->radiance) : content::ImageRgbaF{};
+}
+
+// Mean absolute difference of two profiles over the columns 80 +- 12 (the edge and its blur).
+double edgeError(const std::vector<double>& a, const std::vector<double>& b) {
+    double e = 0.0;
+    for (std::size_t x = 68; x < 92; ++x) e += std::abs(a[x] - b[x]) / 24.0;
+    return e;
+}
+
+content::ImageRgbaF realTime(runtime::Engine& engine, render::RendererSettings settings, render::FrameStats* stats = nullptr) {
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    runtime::SceneRenderResult r = test::renderScene(engine, settings, options);
+    if (stats && !r.frames.empty()) *stats = r.frames.back();
+    return std::move(r.hdr);
+}
+
+bool hasPass(const render::FrameStats& stats, const std::string& name) {
+    for (const auto& p : stats.passes)
+        if (p.name == name) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST_F(DepthOfFieldAgainstReferenceTest, AnOutOfFocusEdgeBlursAsTheThinLensBlursIt) {
+    // At 1 m with focus at 2 m the circle of confusion's radius is 0.098 * 0.5 / tan(0.25) * 45 = 8.6 pixels.
+    runtime::Engine engine;
+    buildEdge(engine, 1.0f, true);
+    const content::ImageRgbaF ref = referenceOf(engine);
+    ASSERT_EQ(ref.width, kWidth);
+    render::RendererSettings settings = test::sized(kWidth, kHeight);
+    settings.dofMaxRadius = 0.12f;  // 10.8 pixels: the edge's 8.6 unclamped
+    render::FrameStats stats;
+    const std::vector<double> want = profile(ref), dof = profile(realTime(engine, settings, &stats));
+    EXPECT_TRUE(hasPass(stats, "dof gather"));
+    settings.depthOfField = false;
+    const std::vector<double> pinhole = profile(realTime(engine, settings));
+    double dofError = 0.0, pinholeError = 0.0, worst = 0.0;
+    for (int x = 80 - 12; x < 80 + 12; ++x) {
+        dofError += std::abs(dof[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
+        pinholeError += std::abs(pinhole[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
+        worst = std::max(worst, std::abs(dof[std::size_t(x)] - want[std::size_t(x)]));
+    }
+    // Measured: mean 0.0080, worst column 0.028 (64 gather samples over a 10.8-pixel disk); the pinhole frame's
+    // error is 0.153.
+    EXPECT_LT(dofError, 0.011);
+    EXPECT_LT(worst, 0.04);
+    EXPECT_GT(pinholeError, 0.1);
+}
+
+TEST_F(DepthOfFieldAgainstReferenceTest, APinholeCameraDeclaresNoPassAndRendersTheSameFrame) {
+    runtime::Engine lensOff, lensOn;
+    buildEdge(lensOff, 1.0f, false);
+    buildEdge(lensOn, 1.0f, true);
+    render::RendererSettings settings = test::sized(kWidth, kHeight);
+    render::FrameStats off, forcedOff;
+    const content::ImageRgbaF pinhole = realTime(lensOff, settings, &off);
+    settings.depthOfField = false;
+    const content::ImageRgbaF disabled = realTime(lensOn, settings, &forcedOff);
+    EXPECT_FALSE(hasPass(off, "dof gather"));
+    EXPECT_FALSE(hasPass(off, "dof copy"));
+    EXPECT_FALSE(hasPass(forcedOff, "dof gather"));
+    EXPECT_EQ(pinhole.pixels, disabled.pixels) << "the camera's switch and the renderer's give the same pinhole frame";
+}
+
+TEST_F(DepthOfFieldAgainstReferenceTest, ForegroundAndBackgroundKeepTheirOrder) {
+    // A red half-plane at 2 m over a green wall at 6 m. Focused on the red edge, the blurred wall must not bleed
+    // over it; focused on the wall, the blurred red edge spreads over the sharp wall (the near field). Both
+    // against the thin lens, red and green profiles; the pinhole frame's error beside them.
+    for (const float focus : {2.0f, 6.0f}) {
+        SCOPED_TRACE(focus);
+        runtime::Engine engine;
+        buildEdge(engine, 2.0f, true, focus, 6.0f);
+        const content::ImageRgbaF ref = referenceOf(engine);
+        render::RendererSettings settings = test::sized(kWidth, kHeight);
+        settings.dofMaxRadius = 0.12f;
+        const content::ImageRgbaF gl = realTime(engine, settings);
+        settings.depthOfField = false;
+        const content::ImageRgbaF pinhole = realTime(engine, settings);
+        for (int c = 0; c < 2; ++c) {
+            const double dof = edgeError(profile(gl, c), profile(ref, c)), pin = edgeError(profile(pinhole, c), profile(ref, c));
+            // Measured: focused on the red edge 0.0001 / 0.0003 (red / green: no bleed); focused on the wall
+            // 0.0079 / 0.0078 against the pinhole's 0.102 (one gather without the near field's own layer: 0.069).
+            if (focus < 3.0f) {
+                EXPECT_LT(dof, 0.002);
+            } else {
+                EXPECT_LT(dof, 0.011);
+                EXPECT_GT(pin, 0.09);
+            }
+        }
+    }
+}
