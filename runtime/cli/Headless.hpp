@@ -28,7 +28,7 @@ struct BenchRun {
     runtime::SceneRenderResult frames;
 };
 
-inline std::optional<BenchRun> benchFrames(runtime::Engine& engine, const render::RendererSettings& settings, int frames) {
+inline std::optional<BenchRun> benchFrames(runtime::Engine& engine, const render::RendererSettings& settings, int frames, bool readHdr = false) {
     auto renderer = render::Renderer::create(settings);
     if (!renderer) {
         printError(renderer.error());
@@ -36,6 +36,7 @@ inline std::optional<BenchRun> benchFrames(runtime::Engine& engine, const render
     }
     runtime::SceneRenderOptions options;
     options.frames = frames;
+    options.readHdr = readHdr;
     auto result = runtime::renderFrames(engine, **renderer, options);
     if (!result) {
         printError(result.error());

@@ -42,6 +42,7 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             .flag({"--headless"}, [&] { o.context = runtime::ContextKind::Headless; })
             .flag({"--window"}, [&] { o.context = runtime::ContextKind::Window; })
             .flag({"--reference"}, [&] { o.reference = true; })
+            .flag({"--preview"}, [&] { o.preview = true; })
             .value({"--spp"}, intoInt(o.samplesPerPixel, 1, 1 << 20))
             .value({"--bounces"}, intoInt(o.bounces, 1, 1024))
             .value({"--seed"}, intoInt(o.seed, 0, 2147483647))

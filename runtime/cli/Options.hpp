@@ -36,6 +36,7 @@ struct RenderOptions {
     int bounces = 1;           // --bounces
     int seed = 1;              // --seed
     float timeLimit = 0.0f;    // --time-limit seconds, 0: none
+    bool preview = false;      // --preview: rewrite the output after every pass of samples
     int tileIndex = 0, tileCount = 1;  // --tile I/N
     int firstSample = 0;               // --samples-from K
     bool blackmanHarris = false;       // --filter blackman-harris (else box)

@@ -74,25 +74,24 @@ int runReferenceRender(const RenderOptions& options) {
     settings.firstSample = options.firstSample;
     settings.filter = options.blackmanHarris ? reference::PixelFilter::BlackmanHarris : reference::PixelFilter::Box;
     settings.progress = true;
+    auto write = [&](const reference::ReferenceImage& image) -> core::Expected<void> {
+        if (options.hdrOutput) return writeReferenceImage(options.output, image);
+        return content::writeImage(options.output, displayImage(image.radiance, world.camera.exposure, options.tonemapper));
+    };
+    // A preview that fails to write is not fatal: the final image reports the error.
+    if (options.preview) settings.onPass = [&](const reference::ReferenceImage& image) { (void)write(image); };
     auto image = reference::renderReference(world, engine.assets(), settings, &engine.jobs());
     if (!image) {
         printError(image.error());
         return 1;
     }
     for (const std::string& w : image->warnings) std::fprintf(stderr, "facet: warning: %s\n", w.c_str());
-    if (options.hdrOutput) {
-        if (auto written = writeReferenceImage(options.output, *image); !written) {
-            printError(written.error());
-            return 1;
-        }
-        std::printf("wrote %s and %s\n", options.output.c_str(), standardErrorPath(options.output).string().c_str());
-    } else {
-        if (auto written = content::writeImage(options.output, displayImage(image->radiance, world.camera.exposure, options.tonemapper)); !written) {
-            printError(written.error());
-            return 1;
-        }
-        std::printf("wrote %s\n", options.output.c_str());
+    if (auto written = write(*image); !written) {
+        printError(written.error());
+        return 1;
     }
+    if (options.hdrOutput) std::printf("wrote %s and %s\n", options.output.c_str(), standardErrorPath(options.output).string().c_str());
+    else std::printf("wrote %s\n", options.output.c_str());
     if (options.tileCount > 1) std::printf("tile %d of %d\n", options.tileIndex, options.tileCount);
     std::printf("reference: %dx%d, %d samples per pixel, %d bounces, %.2f s, %.2f M rays/s\n", settings.width, settings.height,
                 image->samplesPerPixel, settings.maxBounces, image->seconds, double(image->rays) / std::max(image->seconds, 1e-9) * 1e-6);

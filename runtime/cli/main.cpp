@@ -26,6 +26,7 @@
 #include "BenchIbl.hpp"
 #include "BenchLights.hpp"
 #include "BenchSdf.hpp"
+#include "BenchDof.hpp"
 #include "BenchDraws.hpp"
 #include "BenchShadows.hpp"
 #include "OptionTable.hpp"
@@ -52,6 +53,7 @@ constexpr const char* kUsage =
     "  bench shadows           stencil shadow volumes: extraction per million triangles, GPU ms and fill per light\n"
     "  bench draws             draw submission: renderer CPU ms per frame against entity count, per path\n"
     "  bench sdf               SDF sphere tracing GPU time against hit and image error per step count and epsilon\n"
+    "  bench dof               depth of field GPU time against error (the reference's thin lens) per sample count\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -89,6 +91,7 @@ constexpr const char* kRenderUsage =
     "                      frame models; more: global illumination)\n"
     "  --seed N            reference: random seed (default 1); the image does not depend on the thread count\n"
     "  --time-limit S      reference: stop after the pass of samples that crosses S seconds\n"
+    "  --preview           reference: rewrite OUT after every pass of samples (1/16 of them), a progressive preview\n"
     "  --tile I/N          reference: render only tile I of N horizontal bands (combine with facet merge)\n"
     "  --samples-from K    reference: sample indices from K on (batches to combine with facet merge)\n"
     "  --filter F          reference: pixel filter, box (default) or blackman-harris (4 px wide)\n"
@@ -118,6 +121,7 @@ constexpr const char* kBenchUsage =
     "       facet bench ibl [--hdr FILE] (prefilter speed against error; see facet bench ibl --help)\n"
     "       facet bench shadows [--size WxH] [--lights N] [--grid N] [--segments N] (see facet bench shadows --help)\n"
     "       facet bench sdf [--size WxH] [--frames N] [--scene NAME|FILE] (see facet bench sdf --help)\n"
+    "       facet bench dof [--size WxH] [--frames N] [--spp N] (see facet bench dof --help)\n"
     "       facet bench draws [--size WxH] [--counts N,N] [--frames N] [--paths P,P] (see facet bench draws --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
@@ -439,9 +443,10 @@ int runBench(const std::vector<std::string>& args) {
     if (args[0] == "ibl") return cli::runBenchIbl(args);
     if (args[0] == "shadows") return cli::runBenchShadows(args);
     if (args[0] == "sdf") return cli::runBenchSdf(args);
+    if (args[0] == "dof") return cli::runBenchDof(args);
     if (args[0] == "draws") return cli::runBenchDraws(args);
     if (args[0] != "import")
-        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf or draws"}, "bench");
+        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf, draws or dof"}, "bench");
     std::string file;
     int runs = 7;
     const cli::OptionTable table = cli::OptionTable("bench import", kBenchUsage)

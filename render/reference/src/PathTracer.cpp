@@ -338,6 +338,16 @@ core::Expected<ReferenceImage> renderReference(const render::RenderWorld& world,
             std::fprintf(stderr, "\rreference: %d/%d samples per pixel, %.1f s, ETA %.1f s   ", taken, settings.samplesPerPixel, elapsed, eta);
             if (taken == settings.samplesPerPixel) std::fputc('\n', stderr);
         }
+        if (settings.onPass && taken < settings.samplesPerPixel) {
+            ReferenceImage preview;
+            preview.samplesPerPixel = taken;
+            preview.radiance = {w, h, std::vector<float>(pixels * 4, 0.0f)};
+            preview.standardError = {w, h, std::vector<float>(pixels * 4, 0.0f)};
+            resolve(sum, sumSquares, taken, tileRows(settings), preview);
+            preview.rays = rays.load();
+            preview.seconds = elapsed;
+            settings.onPass(preview);
+        }
         if (settings.timeLimitSeconds > 0.0 && elapsed >= settings.timeLimitSeconds && taken < settings.samplesPerPixel) {
             if (settings.progress) std::fputc('\n', stderr);
             out.warnings.push_back("time limit reached after " + std::to_string(taken) + " of " + std::to_string(settings.samplesPerPixel) +

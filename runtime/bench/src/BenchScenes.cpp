@@ -97,4 +97,21 @@ void buildDrawField(Engine& engine, int count, std::uint32_t seed, bool tiles) {
     }
 }
 
+void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus, float background) {
+    auto& r = engine.registry();
+    r.create(ecs::Transform{}, ecs::Camera{0.5f, 0.05f, 1.0f, 1.0f / 60.0f, 100.0f, 0.1f, focus, depthOfField});
+    ecs::Material glow;
+    glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    glow.metallic = 0.0f;
+    glow.emissive = background > 0.0f ? vec3(1.0f, 0.0f, 0.0f) : vec3(1.0f);
+    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "bench:dof-plane");
+    // The plane's +Y normal turned towards the camera, its left edge on x = 0.
+    const quat facing = glm::angleAxis(1.5707963f, vec3(1, 0, 0));
+    r.create(ecs::Transform{vec3(2.0f, 0.0f, -depth), facing, vec3(4.0f)}, ecs::MeshRenderer{plane, false}, glow);
+    if (background > 0.0f) {
+        glow.emissive = vec3(0.0f, 1.0f, 0.0f);
+        r.create(ecs::Transform{vec3(0.0f, 0.0f, -background), facing, vec3(4.0f * background)}, ecs::MeshRenderer{plane, false}, glow);
+    }
+}
+
 }  // namespace facet::bench

@@ -5,8 +5,7 @@
 
 #include <cmath>
 
-#include <facet/content/ProceduralMesh.hpp>
-#include <facet/ecs/Components.hpp>
+#include <facet/bench/BenchScenes.hpp>
 #include <facet/reference/PathTracer.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
@@ -23,24 +22,8 @@ class DepthOfFieldAgainstReferenceTest : public test::GlTest {};
 
 constexpr int kWidth = 160, kHeight = 90;
 
-// An emissive half-plane (x >= 0, 1 nit) at `depth` in front of a camera at the origin (sensor 0.1 m, field of
-// view 0.5 rad, f/1: lens radius 0.098 m) focused at 2 m; no lights, no environment.
-// With `background`, a green emissive plane filling the view at that depth behind it.
-void buildEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f) {
-    auto& r = engine.registry();
-    r.create(ecs::Transform{}, ecs::Camera{0.5f, 0.05f, 1.0f, 1.0f / 60.0f, 100.0f, 0.1f, focus, depthOfField});
-    ecs::Material glow;
-    glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    glow.metallic = 0.0f;
-    glow.emissive = background > 0.0f ? vec3(1.0f, 0.0f, 0.0f) : vec3(1.0f);
-    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "test:plane");
-    r.create(ecs::Transform{vec3(2.0f, 0.0f, -depth), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(4.0f)}, ecs::MeshRenderer{plane, false}, glow);
-    if (background > 0.0f) {
-        glow.emissive = vec3(0.0f, 1.0f, 0.0f);
-        r.create(ecs::Transform{vec3(0.0f, 0.0f, -background), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(4.0f * background)},
-                 ecs::MeshRenderer{plane, false}, glow);
-    }
-}
+// The edge scenes of facet bench dof (facet/bench/BenchScenes.hpp).
+using bench::buildDepthOfFieldEdge;
 
 // Column profile of a channel over rows 20..69 (the edge is vertical, so every row is the same but for noise).
 std::vector<double> profile(const content::ImageRgbaF& im, int channel = 0) {
@@ -84,7 +67,7 @@ bool hasPass(const render::FrameStats& stats, const std::string& name) {
 TEST_F(DepthOfFieldAgainstReferenceTest, AnOutOfFocusEdgeBlursAsTheThinLensBlursIt) {
     // At 1 m with focus at 2 m the circle of confusion's radius is 0.098 * 0.5 / tan(0.25) * 45 = 8.6 pixels.
     runtime::Engine engine;
-    buildEdge(engine, 1.0f, true);
+    buildDepthOfFieldEdge(engine, 1.0f, true);
     const content::ImageRgbaF ref = referenceOf(engine);
     ASSERT_EQ(ref.width, kWidth);
     render::RendererSettings settings = test::sized(kWidth, kHeight);
@@ -109,8 +92,8 @@ TEST_F(DepthOfFieldAgainstReferenceTest, AnOutOfFocusEdgeBlursAsTheThinLensBlurs
 
 TEST_F(DepthOfFieldAgainstReferenceTest, APinholeCameraDeclaresNoPassAndRendersTheSameFrame) {
     runtime::Engine lensOff, lensOn;
-    buildEdge(lensOff, 1.0f, false);
-    buildEdge(lensOn, 1.0f, true);
+    buildDepthOfFieldEdge(lensOff, 1.0f, false);
+    buildDepthOfFieldEdge(lensOn, 1.0f, true);
     render::RendererSettings settings = test::sized(kWidth, kHeight);
     render::FrameStats off, forcedOff;
     const content::ImageRgbaF pinhole = realTime(lensOff, settings, &off);
@@ -129,7 +112,7 @@ TEST_F(DepthOfFieldAgainstReferenceTest, ForegroundAndBackgroundKeepTheirOrder) 
     for (const float focus : {2.0f, 6.0f}) {
         SCOPED_TRACE(focus);
         runtime::Engine engine;
-        buildEdge(engine, 2.0f, true, focus, 6.0f);
+        buildDepthOfFieldEdge(engine, 2.0f, true, focus, 6.0f);
         const content::ImageRgbaF ref = referenceOf(engine);
         render::RendererSettings settings = test::sized(kWidth, kHeight);
         settings.dofMaxRadius = 0.12f;

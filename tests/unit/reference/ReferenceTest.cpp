@@ -679,3 +679,33 @@ TEST(ReferenceTest, AMirrorSphereShowsTheEnvironmentInTheReflectedDirection) {
     // Measured 0.9999 (0.9993 when 5% of a metal's samples went to a cosine lobe of zero weight).
     EXPECT_NEAR(ratio / counted, 1.0, 0.003) << "mean of the pixels' ratios";
 }
+
+TEST(ReferenceTest, APreviewFollowsEveryPassAndConvergesToTheFinalImage) {
+    // 32 samples in passes of 2: 15 previews before the final image, each with the samples taken so far; the
+    // last one within the final image's noise of it.
+    render::RenderMaterial m;
+    m.baseColor = vec4(0.8f, 0.5f, 0.3f, 1.0f);
+    m.metallic = 0.0f;
+    SphereScene s(24, 24, m);
+    s.world.environment = sky(vec3(1.0f), vec3(0.8f), vec3(0.3f));
+    reference::ReferenceSettings settings;
+    settings.width = settings.height = 24;
+    settings.samplesPerPixel = 32;
+    std::vector<int> taken;
+    content::ImageRgbaF last;
+    settings.onPass = [&](const reference::ReferenceImage& preview) {
+        taken.push_back(preview.samplesPerPixel);
+        EXPECT_EQ(preview.radiance.width, 24);
+        last = preview.radiance;
+    };
+    const auto image = reference::renderReference(s.world, s.assets, settings);
+    ASSERT_TRUE(image) << image.error().toString();
+    ASSERT_EQ(taken.size(), 15u);
+    for (std::size_t i = 0; i < taken.size(); ++i) EXPECT_EQ(taken[i], int(2 * (i + 1)));
+    double difference = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < last.pixels.size(); i += 4) {
+        difference += std::abs(last.pixels[i] - image->radiance.pixels[i]);
+        total += image->radiance.pixels[i];
+    }
+    EXPECT_LT(difference / total, 0.05) << "30 of the final 32 samples";
+}

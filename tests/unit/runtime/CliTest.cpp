@@ -299,7 +299,7 @@ TEST(CliTest, BenchImportReportsEveryPhase) {
 
 TEST(CliTest, EverySubcommandReportsABadOptionInOneStyle) {
     for (const char* command : {"render", "info", "scenes", "convert", "compare", "merge", "bench import", "bench lights",
-                                "bench ibl", "bench shadows", "bench sdf", "bench draws"}) {
+                                "bench ibl", "bench shadows", "bench sdf", "bench draws", "bench dof"}) {
         const CliRun r = runFacet(std::string(command) + " --bogus");
         EXPECT_EQ(r.exitCode, 2) << command << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "facet: error: --bogus: unknown option (see facet " + std::string(command) + " --help)"))
@@ -359,6 +359,10 @@ TEST(CliTest, ReferenceRenderWritesRadianceAndItsStandardError) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "2 samples per pixel")) << r.output;
     EXPECT_TRUE(contains(r.output, "noise: relative RMSE")) << r.output;
+    const auto preview = (dir / "preview.png").string();
+    const CliRun p = runFacet("render showcase --reference --spp 32 --size 16x9 --preview -o " + preview);
+    EXPECT_EQ(p.exitCode, 0) << p.output;
+    EXPECT_TRUE(std::filesystem::exists(preview));
     EXPECT_TRUE(contains(r.output, "1% needs about")) << r.output;
     ASSERT_TRUE(std::filesystem::exists(out));
     ASSERT_TRUE(std::filesystem::exists(dir / "ref.stderr.exr"));
@@ -409,6 +413,22 @@ TEST(CliTest, BenchDrawsSubmitsOneMeshAsOneBatchAtEveryCount) {
     }
     EXPECT_EQ(runFacet("bench draws --mesh sphere").exitCode, 2);
     EXPECT_EQ(runFacet("bench draws --counts 0").exitCode, 2);
+}
+
+TEST(CliTest, BenchDofBeatsThePinholeAgainstTheReference) {
+    const CliRun r = runFacet("bench dof --size 96x54 --frames 2 --spp 16");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto pinholes = rowsStartingWith(r.output, "pinhole");
+    ASSERT_EQ(pinholes.size(), 2u) << r.output;
+    // Rows: samples, max radius, dof ms, error [(default)]; per scene 3 radii x 6 counts.
+    const auto rows = rowsStartingWith(r.output, "64 ");
+    ASSERT_EQ(rows.size(), 6u) << r.output;
+    for (std::size_t scene = 0; scene < 2; ++scene) {
+        const double pinhole = number(pinholes[scene].at(4));
+        const auto& wide = rows[scene * 3 + 2];
+        ASSERT_EQ(wide.at(1), "12%") << r.output;
+        EXPECT_LT(number(wide.at(3)), 0.5 * pinhole) << "with the edge's blur unclamped the gather halves the pinhole's error";
+    }
 }
 
 TEST(CliTest, BenchLightsTabulatesEveryPath) {

@@ -70,10 +70,12 @@ struct RendererSettings {
     // Depth of field from the camera's thin lens (RenderCamera::lensRadius, focusDistance; ecs::Camera's
     // depthOfField, aperture, sensor and focus): on, the camera decides; off, a pinhole frame and no pass. The
     // gather takes `dofSamples` points over a disk of the largest blur radius, `dofMaxRadius` of the image
-    // height (circles of confusion beyond it are clamped).
+    // height (circles of confusion beyond it are clamped). The cost is the sample count's, not the radius's; a
+    // larger radius spreads the samples thinner over small circles (facet bench dof: 6% is at the knee of both
+    // edge scenes at 64 samples, where 3% clamps their blur and 12% starves small circles at 8-16 samples).
     bool depthOfField = true;
     int dofSamples = 64;
-    float dofMaxRadius = 0.03f;
+    float dofMaxRadius = 0.06f;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
     core::JobSystem* jobs = nullptr;
 };

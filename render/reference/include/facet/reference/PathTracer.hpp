@@ -13,6 +13,7 @@
 //
 // Not yet: SDF shapes (skipped with a warning), a thin-lens camera.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -29,6 +30,8 @@ namespace facet::reference {
 // anti-aliasing comparisons: little aliasing, little blur).
 enum class PixelFilter { Box, BlackmanHarris };
 
+struct ReferenceImage;
+
 struct ReferenceSettings {
     int width = 320;
     int height = 180;
@@ -44,6 +47,8 @@ struct ReferenceSettings {
     std::uint32_t seed = 1;
     double timeLimitSeconds = 0.0;  // > 0: stop after the pass that crosses it (fewer samples, said in the result)
     bool progress = false;          // a progress line with an ETA on stderr after each pass
+    // Called after each pass of samples with the image so far (a progressive preview), on the calling thread.
+    std::function<void(const ReferenceImage&)> onPass;
     // Pieces of one render, for spreading it over machines (mergeReferenceImages puts them together): the rows of
     // tile `tileIndex` of `tileCount` horizontal bands (the others get no samples), and sample indices from
     // `firstSample` on (batches [0, n) and [n, 2n) merge into the render of 2n samples).

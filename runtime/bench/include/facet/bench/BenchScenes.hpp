@@ -24,4 +24,10 @@ std::size_t buildShadowField(runtime::Engine& engine, int lights, int grid, int 
 // on the CPU inside the draw call, this leaves the submission cost itself to measure.
 void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed, bool tiles = false);
 
+// Depth of field edges: an emissive half-plane (x >= 0) at `depth` in front of a camera at the origin with a thin
+// lens (sensor 0.1 m, field of view 0.5 rad, f/1: lens radius 0.098 m) focused at `focus`, `depthOfField` as
+// given; white (1 nit) alone, or red over a green emissive wall filling the view at `background` metres. No
+// lights, no environment: the reference tracer's thin lens renders it exactly and fast.
+void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f);
+
 }  // namespace facet::bench
