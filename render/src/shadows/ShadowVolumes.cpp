@@ -33,6 +33,18 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
         if (!(length > 0.0f) || !std::isfinite(length)) continue;
         const vec3 n = cross / length;
         planes[t] = vec4(n, -glm::dot(n, a));
+        if (mesh.normals.size() == mesh.positions.size()) {
+            // How far the vertex normals lean from the face: sin of the largest angle, at most 30 degrees (normals
+            // further off are not a smooth surface's, and would exempt triangles that truly shadow themselves).
+            float sine = 0.0f;
+            for (int k = 0; k < 3; ++k) {
+                const vec3 vn = mesh.normals[mesh.indices[3 * t + std::size_t(k)]];
+                const float vl = glm::length(vn);
+                if (vl > 0.0f) sine = std::max(sine, glm::length(glm::cross(n, vn / vl)) * (glm::dot(n, vn) > 0.0f ? 1.0f : 0.0f));
+            }
+            if (c.terminatorSine.empty()) c.terminatorSine.assign(triangles, 0.0f);
+            c.terminatorSine[t] = std::min(sine, 0.5f);
+        }
         if (t < topology.neighbours.size()) neighbours[t] = topology.neighbours[t];
     }
     // Keep only adjacency that is symmetric and joins the edge in opposite directions (consistent winding):
@@ -71,7 +83,10 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
         }
     }
     c.nonManifoldEdges = topology.nonManifoldEdges;
-    c.closed = boundary == 0 && topology.degenerateTriangles == 0 && topology.refusedTriangles == 0 && triangles > 0;
+    // Degenerate triangles (a UV sphere's poles) bound nothing and are skipped; the mesh is closed when every edge
+    // of the others is matched, which `boundary` counts (a zero-area sliver between real triangles leaves its
+    // neighbours' edges unmatched, so it opens the mesh as it should).
+    c.closed = boundary == 0 && topology.refusedTriangles == 0 && triangles > topology.degenerateTriangles;
     if (!c.positions.empty()) {
         vec3 lo = c.positions[0], hi = c.positions[0];
         for (const vec3& p : c.positions) {
@@ -123,12 +138,14 @@ void orientTriangles(const PlacedCaster& caster, const vec4& light, std::vector<
     const std::vector<vec3>& P = caster.renderPositions;
     const bool point = light.w != 0.0f;
     const vec3 L(light);
-    // A closed mesh bounds its volume with its light-facing triangles only when the light is provably outside
-    // the solid (outside its bounding sphere); a light inside would see only back faces and shadow nothing,
-    // so then both sides count, as for open meshes (the count is then 1 or 2 wherever the mesh is in the way).
+    // A closed mesh bounds its volume with the triangles facing away from the light only when the light is
+    // provably outside the solid (outside its bounding sphere): the silhouette is the same as the light-facing
+    // half's, but the volume starts at the far side, so the mesh's own terminator triangles are on their cap,
+    // not inside (see ShadowVolumes.hpp). A light inside would see only back faces, so then both sides count,
+    // as for open meshes (the count is then 1 or 2 wherever the mesh is in the way).
     const vec3 d = L - caster.center;
     const bool lightInBounds = point && glm::dot(d, d) <= caster.radius * caster.radius * 1.0001f + 1e-12f;
-    const bool frontOnly = m.closed && !lightInBounds;
+    const bool backOnly = m.closed && !lightInBounds;
     orientation.resize(triangles + 1);
     orientation[triangles] = 0;  // the "triangle" across every boundary edge
     // A triangle whose plane passes within a millionth of the caster's extent of the light (a light lying on a
@@ -146,10 +163,10 @@ void orientTriangles(const PlacedCaster& caster, const vec4& light, std::vector<
         const float* pz = m.planeZ.data();
         const float* pd = m.planeD.data();
         std::int8_t* o = orientation.data();
-        const std::int8_t back = frontOnly ? 0 : 1;
+        const std::int8_t front = backOnly ? 0 : 1;
         for (std::size_t t = 0; t < triangles; ++t) {
             const float sd = px[t] * lx + py[t] * ly + pz[t] * lz + pd[t] * lw;
-            o[t] = std::int8_t(std::int8_t(sd > edgeOn) - std::int8_t(sd < -edgeOn) * back);
+            o[t] = std::int8_t(std::int8_t(sd > edgeOn) * front - std::int8_t(sd < -edgeOn));
         }
     }
     if (lightInBounds) {
@@ -160,6 +177,24 @@ void orientTriangles(const PlacedCaster& caster, const vec4& light, std::vector<
                 const vec3 e = P[m.triangles[t][k]] - L;
                 if (!(glm::dot(e, e) > 1e-12f)) orientation[t] = 0;
             }
+    }
+    if (backOnly && !m.terminatorSine.empty()) {
+        // Terminator triangles: facing away from the light by less than their vertex normals lean from their face
+        // normal, so smooth shading still lights part of them. They bound nothing, so the volume's silhouette
+        // moves past them and they are not shadowed by their own solid (DOOM 3 likewise skips self-shadowing at
+        // the terminator); what is lost is the shadow of that one strip of the solid, a facet wide at its edge.
+        const vec3 lightPoint = point ? vec3(objectLight) / objectLight.w : vec3(0.0f);
+        for (std::size_t t = 0; t < triangles; ++t) {
+            if (orientation[t] >= 0 || !(m.terminatorSine[t] > 0.0f)) continue;
+            const vec3 n(m.planeX[t], m.planeY[t], m.planeZ[t]);
+            vec3 toLight = vec3(objectLight);
+            if (point) {
+                const auto& tri = m.triangles[t];
+                toLight = lightPoint - (m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) / 3.0f;
+            }
+            const float length = glm::length(toLight);
+            if (length > 0.0f && glm::dot(n, toLight) / length > -m.terminatorSine[t]) orientation[t] = 0;
+        }
     }
 }
 
@@ -212,7 +247,7 @@ VolumeCounts appendShadowVolume(const PlacedCaster& caster, const vec4& light, s
     }
     // Caps. Z-fail needs both. Z-pass needs none while the volume is closed at infinity; a truncated volume ends
     // at a finite dark cap, which a view ray can enter through, so z-pass draws that one (never the light cap,
-    // which lies on the caster's own lit surface) with the sides.
+    // which lies on the caster's own surface) with the sides.
     if (caps || finite) {
         for (std::uint32_t t = 0; t < triangles; ++t) {
             if (!orientation[t]) continue;

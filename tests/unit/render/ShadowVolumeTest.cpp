@@ -150,7 +150,9 @@ TEST(ShadowVolumes, TruncatedVolumesAreClosedAndWoundOutwardInEachBatch) {
 
 TEST(ShadowVolumes, ClosedMeshesExtrudeOnlyTheirSilhouette) {
     // A cube lit along +Y from far above has exactly the 4 edges of its top face as silhouette: 8 side
-    // triangles for a point light, 4 for a directional one; and caps of the 2 top triangles (and 2 dark ones).
+    // triangles for a point light, 4 for a directional one. The caps are the 10 triangles facing away from the
+    // light (the sides, which the light at x = z = 0 sees from behind, and the bottom), each a light cap and a
+    // dark cap: the volume starts at the solid's far side.
     const content::MeshData cube = content::makeCube();
     const render::shadows::CasterMesh caster = render::shadows::buildCasterMesh(cube, content::computeTopology(cube));
     ASSERT_TRUE(caster.closed);
@@ -160,7 +162,7 @@ TEST(ShadowVolumes, ClosedMeshesExtrudeOnlyTheirSilhouette) {
     std::vector<std::int8_t> scratch;
     auto point = render::shadows::appendShadowVolume(placed, vec4(0, 10, 0, 1), volume, &caps, scratch);
     EXPECT_EQ(point.sideTriangles, 8u);
-    EXPECT_EQ(point.capTriangles, 4u);
+    EXPECT_EQ(point.capTriangles, 20u);
     auto directional = render::shadows::appendShadowVolume(placed, vec4(0, 1, 0, 0), volume, nullptr, scratch);
     EXPECT_EQ(directional.sideTriangles, 4u);
     EXPECT_EQ(directional.capTriangles, 0u);
@@ -194,7 +196,20 @@ class ShadowReferenceTest : public test::GlTest {};
 
 struct Triangle {
     vec3 a, b, c;
+    vec3 normal{0.0f};          // outward unit normal, render space
+    float terminatorSine = 0.0f;  // sin of the largest lean of its vertex normals from `normal` (at most 0.5)
+    bool closed = false;        // of a watertight caster
 };
+
+// Whether the triangle blocks light from `toLight` (unit, from the triangle towards the light) in the shadow
+// model the volumes implement (render/internal/.../shadows/ShadowVolumes.hpp): open casters block from both
+// sides; a watertight one with the light outside it only with the triangles facing away from the light, and not
+// with its terminator triangles, whose vertex normals lean further than the light is behind their plane.
+bool blocks(const Triangle& t, const vec3& toLight, bool lightOutside) {
+    if (!t.closed || !lightOutside) return true;
+    const float cosine = glm::dot(t.normal, toLight);
+    return cosine < 0.0f && !(cosine > -t.terminatorSine);
+}
 
 // Moller-Trumbore; the segment's parameter of the hit, or a negative value.
 float intersect(const vec3& origin, const vec3& dir, const Triangle& t) {
@@ -289,6 +304,7 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
         if (!world.draws.castsShadows[i]) continue;
         const content::MeshData& m = scene.engine.assets().mesh(world.draws.mesh[i])->data;
         const std::size_t first = triangles.size();
+        const bool closed = content::computeTopology(m).watertight;
         vec3 lo(1e30f), hi(-1e30f);
         for (std::size_t t = 0; t < m.triangleCount(); ++t) {
             Triangle tri;
@@ -298,6 +314,15 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
                 lo = glm::min(lo, *corners[k]);
                 hi = glm::max(hi, *corners[k]);
             }
+            const vec3 cross = glm::cross(tri.b - tri.a, tri.c - tri.a);
+            if (glm::length(cross) > 0.0f) tri.normal = glm::normalize(cross) * (world.draws.mirrored[i] ? -1.0f : 1.0f);
+            tri.closed = closed;
+            if (m.normals.size() == m.positions.size())
+                for (int k = 0; k < 3; ++k) {
+                    const vec3 vn = world.draws.normalMatrix[i] * m.normals[m.indices[3 * t + k]];
+                    if (glm::length(vn) > 0.0f && glm::dot(vn, tri.normal) > 0.0f)
+                        tri.terminatorSine = std::max(tri.terminatorSine, std::min(glm::length(glm::cross(tri.normal, glm::normalize(vn))), 0.5f));
+                }
             triangles.push_back(tri);
         }
         bounds.emplace_back((lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f + 1e-3f);
@@ -322,14 +347,34 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
         const render::RenderLight& light = world.lights[l];
         const bool directional = light.kind == render::LightKind::Directional;
         std::vector<int> reference(mask.size(), -1);  // -1 no geometry, 0 lit, 1 shadowed
+        std::vector<std::uint8_t> facesAway(mask.size(), 0);
+        // The surface point of a pixel (render space), from the depth buffer.
+        auto surfacePoint = [&](int x, int y, vec3& P) {
+            const float d = depth[std::size_t(y) * kWidth + std::size_t(x)];
+            if (d <= 0.0f) return false;
+            const float distance = world.camera.projection[3][2] / d;
+            const float ndcX = (float(x) + 0.5f) / kWidth * 2.0f - 1.0f, ndcY = 1.0f - (float(y) + 0.5f) / kHeight * 2.0f;
+            const vec3 view(ndcX * distance / world.camera.projection[0][0], ndcY * distance / world.camera.projection[1][1], -distance);
+            P = vec3(toRender * vec4(view, 1.0f));
+            return true;
+        };
         for (int y = 0; y < kHeight; ++y)
             for (int x = 0; x < kWidth; ++x) {
+                vec3 P, Px, Py;
+                if (!surfacePoint(x, y, P)) continue;
                 const float d = depth[std::size_t(y) * kWidth + std::size_t(x)];
-                if (d <= 0.0f) continue;
                 const float distance = world.camera.projection[3][2] / d;
-                const float ndcX = (float(x) + 0.5f) / kWidth * 2.0f - 1.0f, ndcY = 1.0f - (float(y) + 0.5f) / kHeight * 2.0f;
-                const vec3 view(ndcX * distance / world.camera.projection[0][0], ndcY * distance / world.camera.projection[1][1], -distance);
-                const vec3 P = vec3(toRender * vec4(view, 1.0f));
+                // Which way the surface faces the light: the normal from the neighbours' points, turned towards
+                // the camera.
+                if (x + 1 < kWidth && y + 1 < kHeight && surfacePoint(x + 1, y, Px) && surfacePoint(x, y + 1, Py)) {
+                    vec3 n = glm::cross(Px - P, Py - P);
+                    const vec3 toLightHere = light.kind == render::LightKind::Directional ? -light.direction : light.position - P;
+                    if (glm::length(n) > 0.0f && glm::length(toLightHere) > 0.0f) {
+                        n = glm::normalize(n);
+                        if (glm::dot(n, -P) < 0.0f) n = -n;  // the camera is at the render-space origin
+                        facesAway[std::size_t(y) * kWidth + std::size_t(x)] = glm::dot(n, glm::normalize(toLightHere)) < 0.05f;
+                    }
+                }
                 const vec3 toLight = directional ? -light.direction * 1e4f : light.position - P;
                 const float length = glm::length(toLight);
                 // Beyond its range a light adds nothing, and volumes are truncated there: not compared.
@@ -342,8 +387,13 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
                     const vec3 oc = P - bounds[k].first;
                     const float b = glm::dot(oc, dir), c = glm::dot(oc, oc) - bounds[k].second * bounds[k].second;
                     if (c > 0.0f && (b > 0.0f || b * b - c < 0.0f)) continue;
+                    const bool lightOutside = directional || glm::distance(light.position, bounds[k].first) > bounds[k].second;
                     for (std::size_t t = ranges[k].first; t < ranges[k].second && !hit; ++t) {
-                        const float s = intersect(P, dir, triangles[t]);
+                        const Triangle& tri = triangles[t];
+                        const vec3 centroid = (tri.a + tri.b + tri.c) / 3.0f;
+                        const vec3 toTriangleLight = directional ? -light.direction : glm::normalize(light.position - centroid);
+                        if (!blocks(tri, toTriangleLight, lightOutside)) continue;
+                        const float s = intersect(P, dir, tri);
                         hit = s > eps && s < length - eps;
                     }
                 }
@@ -362,6 +412,13 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
             for (int x = 1; x + 1 < kWidth; ++x) {
                 const std::size_t i = std::size_t(y) * kWidth + std::size_t(x);
                 if (reference[i] < 0) continue;
+                // Surfaces facing away from the light get no light whatever the mask says (and a closed caster's
+                // far side lies on its own volume's cap): not compared, nor their neighbours (the normal is
+                // reconstructed from depth, across facet edges too).
+                bool away = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) away |= facesAway[std::size_t(y + dy) * kWidth + std::size_t(x + dx)] != 0;
+                if (away) continue;
                 bool edge = false;
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
@@ -389,7 +446,7 @@ MaskComparison compareWithReference(ShadowScene& scene, render::RenderPath path,
                 "%u lights, %u volumes, %u z-fail\n",
                 what.c_str(), pathName(path), out.mismatched, out.compared,
                 100.0 * rate, out.shadowedReference, out.shadowedLights, out.volumes, out.zFailVolumes);
-    EXPECT_LE(rate, 0.0005) << what << ": measured 0, and 7 of 17,935 (0.039%) for the open meshes";
+    EXPECT_LE(rate, 0.0005) << what << ": measured 0, and 1 of 41,375 for the three-light scene";
     // Every light that casts shadows got a mask slot (none skipped, so none compared by luck) and was shadowed.
     std::uint32_t casting = 0;
     r.each<ecs::Light>([&](ecs::Entity, const ecs::Light& light) { casting += light.castsShadows; });
@@ -486,6 +543,57 @@ void normalMappedLowPoly(ShadowScene& s, bool normalMap) {
 }
 
 }  // namespace
+
+TEST_F(ShadowReferenceTest, ASmoothSpheresTerminatorIsNotShadowedByTheSphere) {
+    // The built-in UV sphere (64 x 32) under one shadow-casting point light, against the same frame without
+    // shadows: in the band where the analytic sphere's n.l is 0.02-0.2, no pixel may turn black because of the
+    // sphere's own volume. Before its terminator triangles were left out of the volume, 28 did (a stepped dark
+    // band a facet wide), where the reference tracer on the same mesh has 19 and the analytic sphere none.
+    const int size = 128;
+    auto render = [&](bool castsShadows) {
+        runtime::Engine engine;
+        auto& r = engine.registry();
+        r.create(ecs::Transform{vec3(0, 0, 3.6f)}, ecs::Camera{0.6f, 0.1f, 2.0f, 1.0f / 60.0f, 100.0f});
+        ecs::Material m;
+        m.baseColorFactor = vec4(0.8f, 0.8f, 0.8f, 1.0f);
+        m.metallic = 0.0f;
+        m.roughness = 0.6f;
+        r.create(ecs::Transform{}, ecs::MeshRenderer{*engine.assets().loadMesh("builtin:sphere", {}), true}, m);
+        ecs::Light light;
+        light.intensity = 50.0f;
+        light.castsShadows = castsShadows;
+        r.create(ecs::Transform{vec3(4.0f, 0.5f, 0.5f)}, light);
+        render::RendererSettings settings;
+        settings.width = settings.height = size;
+        auto renderer = render::Renderer::create(settings);
+        EXPECT_TRUE(renderer);
+        runtime::SceneRenderOptions options;
+        options.readHdr = true;
+        auto result = runtime::renderFrames(engine, **renderer, options);
+        EXPECT_TRUE(result);
+        return result ? result->hdr : content::ImageRgbaF{};
+    };
+    const content::ImageRgbaF shadowed = render(true), unshadowed = render(false);
+    ASSERT_EQ(shadowed.pixels.size(), std::size_t(size) * size * 4);
+    ASSERT_EQ(unshadowed.pixels.size(), shadowed.pixels.size());
+    const double t = std::tan(0.3);
+    const glm::dvec3 eye(0, 0, 3.6), lightAt(4.0, 0.5, 0.5);
+    int band = 0, darkened = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const glm::dvec3 d = glm::normalize(glm::dvec3(((x + 0.5) / size * 2 - 1) * t, (1 - (y + 0.5) / size * 2) * t, -1.0));
+            const double b = glm::dot(eye, d), c = glm::dot(eye, eye) - 1.0, disc = b * b - c;
+            if (disc < 0.0) continue;
+            const glm::dvec3 p = eye + d * (-b - std::sqrt(disc));
+            const double nl = glm::dot(glm::normalize(p), glm::normalize(lightAt - p));
+            if (nl < 0.02 || nl > 0.2) continue;
+            ++band;
+            const std::size_t i = 4 * (std::size_t(y) * size + std::size_t(x));
+            if (shadowed.pixels[i] < 0.5f * unshadowed.pixels[i]) ++darkened;
+        }
+    EXPECT_GT(band, 1000);
+    EXPECT_EQ(darkened, 0) << "of " << band << " terminator pixels";
+}
 
 TEST_F(ShadowReferenceTest, NormalMapsDoNotMoveTheShadowTerminator) {
     // The mask is the geometric shadow: with and without a strong normal map it is the same, bit for bit, and

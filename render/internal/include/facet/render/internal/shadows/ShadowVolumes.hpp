@@ -4,8 +4,12 @@
 // region the caster shadows.
 //
 // The volume is the sum of one closed volume per triangle t with an orientation o_t: o_t = +1 when t faces
-// the light, and for meshes that are not closed o_t = -1 (t flipped to face the light) when it faces away, so
-// a single-sided plane or a box missing a face still blocks light from both sides. Each triangle's volume is
+// the light, o_t = -1 (t flipped to face the light) when it faces away. Closed meshes with the light outside
+// them count only the triangles facing away (o_t = 0 for those facing the light): the volume starts at the
+// solid's far side, which lets it leave out the solid's terminator triangles (those facing away by less than
+// their vertex normals lean, so that smooth shading still lights them): the silhouette moves past them and they
+// are not shadowed black by the solid they belong to (the stencil terminator artefact). Meshes that are not closed count both sides, so a single-sided
+// plane or a box missing a face still blocks light from both sides. Each triangle's volume is
 // its light cap (t), its dark cap (t projected to infinity from the light, w = 0) and three side quads. Side
 // quads of two triangles sharing an edge cancel exactly when o_u = o_t, so per edge only |o_t - o_u| quads are
 // emitted: silhouette edges for closed meshes, silhouettes and boundary edges (and both-sided folds twice) for
@@ -32,13 +36,16 @@ struct CasterMesh {
     // Per triangle its plane (n, d), n the unit normal of (b - a) x (c - a), d = -n.a, 0 if degenerate, as
     // structure of arrays for the vectorised facing loop.
     std::vector<float> planeX, planeY, planeZ, planeD;
+    // Per triangle, the sine of the largest angle between its face normal and its vertex normals (at most 0.5;
+    // empty without normals): how far behind its plane a light may be while smooth shading still lights it.
+    std::vector<float> terminatorSine;
     // Each edge once, in the winding of `front`; `back` is the triangle across it, or triangles.size() (a slot
     // whose orientation is always 0) for boundary edges. Extraction walks this list, not the triangles.
     struct Edge {
         std::uint32_t a, b, front, back;
     };
     std::vector<Edge> edges;
-    bool closed = false;       // watertight: only light-facing triangles bound the volume
+    bool closed = false;       // watertight: only the triangles facing away from the light bound the volume
     vec3 center{0.0f};         // object-space bounding sphere
     float radius = 0.0f;
     std::size_t boundaryEdges = 0;
