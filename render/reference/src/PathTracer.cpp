@@ -184,7 +184,8 @@ public:
             v = glm::normalize(v);
             const BrdfModel brdf({m.baseColor, m.metallic, m.roughness, multipleScattering_});
             const dvec3 from = hit.position + hit.geometricNormal * eps;
-            result += throughput * directLight(brdf, hit, from, v, toLocal, rng, rays);
+            // Light arrives wherever the shading normal faces it; shadow rays leave from the shading point.
+            result += throughput * directLight(brdf, hit, hit.shadingPoint + hit.geometricNormal * eps, v, toLocal, rng, rays);
             const BrdfSample s = brdf.sample(v, rng.next(), rng.next(), rng.next());
             if (s.pdf <= 0.0 || s.l.z <= 0.0) break;
             const dvec3 next = glm::normalize(t * s.l.x + b * s.l.y + n * s.l.z);
@@ -218,7 +219,7 @@ private:
             dvec3 l;
             double distance;
             const dvec3 e = illuminance(world_.lights[i], hit.position, l, distance);
-            if (e == dvec3(0.0) || glm::dot(l, hit.geometricNormal) <= 0.0) continue;
+            if (e == dvec3(0.0)) continue;
             const dvec3 ll = toLocal(l);
             if (ll.z <= 0.0) continue;
             const bool shadowed = i < world_.lightCastsShadows.size() && world_.lightCastsShadows[i];
@@ -231,7 +232,7 @@ private:
         if (env_.present()) {
             const EnvironmentSample s = env_.sample(rng.next(), rng.next(), rng.next());
             const dvec3 ll = toLocal(s.direction);
-            if (s.pdf > 0.0 && ll.z > 0.0 && glm::dot(s.direction, hit.geometricNormal) > 0.0 && s.radiance != dvec3(0.0)) {
+            if (s.pdf > 0.0 && ll.z > 0.0 && s.radiance != dvec3(0.0)) {
                 ++rays;
                 if (!scene_.occluded(from, s.direction, std::numeric_limits<double>::infinity()))
                     sum += brdf.evaluate(v, ll) * s.radiance * (ll.z * powerHeuristic(s.pdf, brdf.pdf(v, ll)) / s.pdf);

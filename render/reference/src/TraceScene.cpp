@@ -104,6 +104,7 @@ bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double m
         hit.distance = s.distance;
         hit.position = s.position;
         hit.geometricNormal = hit.shadingNormal = s.normal;
+        hit.shadingPoint = s.position;
         hit.frontFace = s.frontFace;
         hit.extent = 1e-4;  // offsets of 1e-7 m and up off a surface found to 1e-7 of its distance from the camera
         hit.material = nullptr;
@@ -133,9 +134,20 @@ bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double m
     hit.extent = std::max({glm::length(p1 - p0), glm::length(p2 - p0), glm::length(p2 - p1)});
     hit.material = g.material;
     dvec3 ns = ng;
+    hit.shadingPoint = hit.position;
     if (!g.normals.empty()) {
         const dvec3 n = w * dvec3(g.normals[tri[0]]) + u * dvec3(g.normals[tri[1]]) + v * dvec3(g.normals[tri[2]]);
         if (glm::dot(n, n) > 1e-24) ns = glm::normalize(n);
+        if (hit.frontFace) {
+            const dvec3 corners[3] = {p0, p1, p2};
+            const double weights[3] = {w, u, v};
+            dvec3 lifted(0.0);
+            for (int k = 0; k < 3; ++k) {
+                const dvec3 nk(g.normals[tri[k]]);
+                lifted += weights[k] * (hit.position - glm::dot(hit.position - corners[k], nk) * nk);
+            }
+            if (glm::dot(lifted - hit.position, ng) > 0.0) hit.shadingPoint = lifted;
+        }
     }
     // Both normals on the side the ray came from (double-sided materials shade back faces with the flipped
     // normal, as the real-time renderer does).

@@ -25,6 +25,11 @@ struct SurfaceHit {
     dvec3 position{0.0};
     dvec3 geometricNormal{0.0, 0.0, 1.0};  // unit, on the side the ray came from
     dvec3 shadingNormal{0.0, 0.0, 1.0};    // unit, interpolated, on the same side as geometricNormal
+    // Where shadow rays start: on a smooth mesh the hit lifted towards the surface its vertex normals describe
+    // (Hanika 2021, "Hacking the shadow terminator": the hit projected onto each vertex's tangent plane, mixed
+    // by the barycentrics, kept when it lies above the facet), so that a shading normal facing a light is not
+    // shadowed by the neighbouring facets of the same smooth surface; elsewhere the hit itself.
+    dvec3 shadingPoint{0.0};
     bool frontFace = true;
     double extent = 0.0;  // size of the hit triangle, for offsetting rays that leave it
     const render::RenderMaterial* material = nullptr;  // a mesh's; null on an SDF surface (sdfMaterial holds it)

@@ -89,13 +89,13 @@ struct SphereScene {
     render::RenderWorld world;
     dvec3 centre{0.0, 0.0, -4.0};
     double radius = 1.0;
-    SphereScene(int width, int height, const render::RenderMaterial& material, bool asSdf = false) {
+    SphereScene(int width, int height, const render::RenderMaterial& material, bool asSdf = false, int segments = 256) {
         world.camera.projection = render::reversedZInfinitePerspective(0.6f, float(width) / float(height), 0.05f);
         if (asSdf) {
             addSdfPrimitive(world.sdf, 0, vec3(float(radius)), glm::translate(mat4(1.0f), vec3(centre)), material);
             return;
         }
-        const MeshHandle sphere = assets.addMesh(content::makeUvSphere(1.0f, 256, 128), "test:sphere");
+        const MeshHandle sphere = assets.addMesh(content::makeUvSphere(1.0f, segments, segments / 2), "test:sphere");
         world.materials.push_back(material);
         world.draws.push(glm::translate(mat4(1.0f), vec3(centre)), sphere, 0);
     }
@@ -708,4 +708,55 @@ TEST(ReferenceTest, APreviewFollowsEveryPassAndConvergesToTheFinalImage) {
         total += image->radiance.pixels[i];
     }
     EXPECT_LT(difference / total, 0.05) << "30 of the final 32 samples";
+}
+
+TEST(ReferenceTest, ACoarseSmoothMeshShowsTheSmoothTerminator) {
+    // The built-in sphere's tessellation (64 x 32) under a shadow-casting point light from the side: in the band
+    // where the analytic sphere's n.l is 0.02-0.2, light arrives wherever the shading normal faces it and shadow
+    // rays leave from the shading point, so no pixel goes black where the analytic (SDF) sphere is lit; the band
+    // as a whole within 2% of the analytic sphere's. Lighting only facets that face the light had left 16 of
+    // these pixels black in facet-wide steps.
+    const int size = 128;
+    render::RenderMaterial grey;
+    grey.baseColor = vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    grey.metallic = 0.0f;
+    grey.roughness = 0.6f;
+    auto render = [&](bool asSdf) {
+        SphereScene s(size, size, grey, asSdf, 64);
+        render::LightParams p;
+        p.kind = render::LightKind::Point;
+        p.position = vec3(4.0f, 0.5f, -3.5f);
+        p.intensity = 50.0f;
+        s.world.lights.push_back(render::makeLight(p));
+        s.world.lightCastsShadows.push_back(1);
+        reference::ReferenceSettings settings;
+        settings.width = settings.height = size;
+        settings.samplesPerPixel = 16;
+        core::JobSystem jobs(2);
+        auto image = reference::renderReference(s.world, s.assets, settings, &jobs);
+        EXPECT_TRUE(image);
+        return image ? image->radiance : content::ImageRgbaF{};
+    };
+    const content::ImageRgbaF mesh = render(false), smooth = render(true);
+    ASSERT_EQ(mesh.width, size);
+    ASSERT_EQ(smooth.width, size);
+    SphereScene geometry(size, size, grey);
+    int band = 0, black = 0;
+    double meshSum = 0.0, smoothSum = 0.0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            dvec3 dir;
+            const auto hit = geometry.hitAt(x, y, size, size, dir);
+            if (!hit) continue;
+            const dvec3 n = glm::normalize(*hit - geometry.centre);
+            const double nl = glm::dot(n, glm::normalize(dvec3(4.0, 0.5, -3.5) - *hit));
+            if (nl < 0.02 || nl > 0.2 || glm::dot(n, -dir) < 0.2) continue;
+            ++band;
+            black += pixel(mesh, x, y)[0] < 1e-4f ? 1 : 0;
+            meshSum += pixel(mesh, x, y)[0];
+            smoothSum += pixel(smooth, x, y)[0];
+        }
+    ASSERT_GT(band, 500);
+    EXPECT_EQ(black, 0) << "of " << band;
+    EXPECT_NEAR(meshSum / smoothSum, 1.0, 0.02);  // measured 1.008
 }
