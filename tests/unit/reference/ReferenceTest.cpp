@@ -621,6 +621,12 @@ TEST(ReferenceTest, AnInfiniteDiffusePlaneUnderAUniformSkyShowsItsDirectionalAlb
         }
     ASSERT_GT(plane, 1000);
     ASSERT_GT(skyPixels, 100);
+    // Every pixel finite, and none a firefly: the brightest plane pixel within 10% of the brightest albedo.
+    for (std::size_t i = 0; i < image->radiance.pixels.size(); ++i) ASSERT_TRUE(std::isfinite(image->radiance.pixels[i]));
+    float brightest = 0.0f;
+    for (int y = h / 2; y < h; ++y)
+        for (int x = 0; x < w; ++x) brightest = std::max(brightest, pixel(image->radiance, x, y)[0]);
+    EXPECT_LT(brightest, 1.1 * std::max(table.front().x, table.back().x)) << "fireflies";
     EXPECT_LT(std::abs(sumError / plane), 0.005) << "mean signed error over the plane";  // measured +0.03%
 }
 
