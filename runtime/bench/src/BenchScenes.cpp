@@ -97,9 +97,12 @@ void buildDrawField(Engine& engine, int count, std::uint32_t seed, bool tiles) {
     }
 }
 
-void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus, float background) {
+void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus, float background, float scale) {
     auto& r = engine.registry();
-    r.create(ecs::Transform{}, ecs::Camera{0.5f, 0.05f, 1.0f, 1.0f / 60.0f, 100.0f, 0.1f, focus, depthOfField});
+    depth *= scale;
+    focus *= scale;
+    background *= scale;
+    r.create(ecs::Transform{}, ecs::Camera{0.5f, 0.05f * scale, 1.0f, 1.0f / 60.0f, 100.0f, 0.1f, focus, depthOfField});
     ecs::Material glow;
     glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
     glow.metallic = 0.0f;
@@ -107,7 +110,7 @@ void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfFie
     const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "bench:dof-plane");
     // The plane's +Y normal turned towards the camera, its left edge on x = 0.
     const quat facing = glm::angleAxis(1.5707963f, vec3(1, 0, 0));
-    r.create(ecs::Transform{vec3(2.0f, 0.0f, -depth), facing, vec3(4.0f)}, ecs::MeshRenderer{plane, false}, glow);
+    r.create(ecs::Transform{vec3(2.0f * scale, 0.0f, -depth), facing, vec3(4.0f * scale)}, ecs::MeshRenderer{plane, false}, glow);
     if (background > 0.0f) {
         glow.emissive = vec3(0.0f, 1.0f, 0.0f);
         r.create(ecs::Transform{vec3(0.0f, 0.0f, -background), facing, vec3(4.0f * background)}, ecs::MeshRenderer{plane, false}, glow);

@@ -132,3 +132,47 @@ TEST_F(DepthOfFieldAgainstReferenceTest, ForegroundAndBackgroundKeepTheirOrder) 
         }
     }
 }
+
+TEST_F(DepthOfFieldAgainstReferenceTest, HardCasesStayFiniteAndInFocusMeansPinhole) {
+    render::RendererSettings settings = test::sized(kWidth, kHeight);
+    auto pinholeOf = [&](runtime::Engine& engine) {
+        render::RendererSettings off = settings;
+        off.depthOfField = false;
+        return realTime(engine, off);
+    };
+    auto finiteAndBounded = [](const content::ImageRgbaF& im) {
+        for (std::size_t i = 0; i < im.pixels.size(); ++i)
+            if (!std::isfinite(im.pixels[i]) || im.pixels[i] < 0.0f || im.pixels[i] > 1.001f) return false;
+        return !im.pixels.empty();
+    };
+    // In focus at every scale, 1e-3 m to 1e4 m (the lens unchanged): the circle of confusion is 0 and the frame
+    // is the pinhole's; out of focus at those scales it is finite and within the radiance's range.
+    for (const float scale : {1e-3f, 1.0f, 1e4f}) {
+        SCOPED_TRACE(scale);
+        runtime::Engine focused;
+        buildDepthOfFieldEdge(focused, 2.0f, true, 2.0f, 0.0f, scale);
+        const content::ImageRgbaF a = realTime(focused, settings), b = pinholeOf(focused);
+        ASSERT_EQ(a.pixels.size(), b.pixels.size());
+        double worst = 0.0;
+        for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, double(std::abs(a.pixels[i] - b.pixels[i])));
+        EXPECT_LT(worst, 1e-3) << "in focus";
+        EXPECT_NEAR(profile(b)[120], 1.0, 1e-3) << "the edge is in view at this scale";
+        runtime::Engine blurred;
+        buildDepthOfFieldEdge(blurred, 1.0f, true, 2.0f, 6.0f, scale);
+        EXPECT_TRUE(finiteAndBounded(realTime(blurred, settings))) << "out of focus";
+    }
+    // Focus at infinity (1e9 m): the edge at 1 m blurs to the clamp, finite. The clamp: with the largest radius at
+    // 2% of the height (1.8 pixels) the edge's 8.6-pixel blur spans no more than the clamp's disk.
+    runtime::Engine infinity;
+    buildDepthOfFieldEdge(infinity, 1.0f, true, 1e9f);
+    EXPECT_TRUE(finiteAndBounded(realTime(infinity, settings)));
+    runtime::Engine clamped;
+    buildDepthOfFieldEdge(clamped, 1.0f, true);
+    render::RendererSettings narrow = settings;
+    narrow.dofMaxRadius = 0.02f;
+    const std::vector<double> p = profile(realTime(clamped, narrow));
+    int blurredColumns = 0;
+    for (double v : p) blurredColumns += v > 0.01 && v < 0.99 ? 1 : 0;
+    EXPECT_GE(blurredColumns, 1);
+    EXPECT_LE(blurredColumns, 4) << "2 x 1.8 pixels of blur, and a pixel for rounding";
+}

@@ -27,7 +27,9 @@ void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed, bool
 // Depth of field edges: an emissive half-plane (x >= 0) at `depth` in front of a camera at the origin with a thin
 // lens (sensor 0.1 m, field of view 0.5 rad, f/1: lens radius 0.098 m) focused at `focus`, `depthOfField` as
 // given; white (1 nit) alone, or red over a green emissive wall filling the view at `background` metres. No
-// lights, no environment: the reference tracer's thin lens renders it exactly and fast.
-void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f);
+// lights, no environment: the reference tracer's thin lens renders it exactly and fast. `scale` multiplies every
+// length of the scene but the lens (depths, focus, the planes, the near plane).
+void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f,
+                           float scale = 1.0f);
 
 }  // namespace facet::bench
