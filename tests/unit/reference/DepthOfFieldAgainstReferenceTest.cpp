@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <facet/bench/BenchScenes.hpp>
+#include <facet/ecs/Components.hpp>
 #include <facet/reference/PathTracer.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
@@ -175,4 +176,70 @@ TEST_F(DepthOfFieldAgainstReferenceTest, HardCasesStayFiniteAndInFocusMeansPinho
     for (double v : p) blurredColumns += v > 0.01 && v < 0.99 ? 1 : 0;
     EXPECT_GE(blurredColumns, 1);
     EXPECT_LE(blurredColumns, 4) << "2 x 1.8 pixels of blur, and a pixel for rounding";
+}
+
+TEST_F(DepthOfFieldAgainstReferenceTest, TheGatherApproachesTheAccumulatedLensOfTheRasterisedScene) {
+    // A reference from the GL renderer itself, which separates depth of field's error from shading's: the mean of
+    // 64 pinhole frames seen from points of the aperture (an 8 x 8 stratified concentric grid), each frustum
+    // sheared so that the focus plane stays where the lens puts it, converges to the thin-lens image of the
+    // rasterised scene. The depth_of_field scene at f/0.5 (circles up to the 6% clamp), 320x180.
+    const int w = 320, h = 180;
+    runtime::Engine engine;
+    ASSERT_TRUE(engine.loadScene(std::string(FACET_SOURCE_DIR) + "/tests/scenes/depth_of_field.json"));
+    engine.registry().each<ecs::Camera>([](ecs::Entity, ecs::Camera& c) { c.aperture = 0.5f; });
+    engine.update(1.0 / 60.0);
+    render::ExtractSettings es;
+    es.aspect = float(w) / float(h);
+    const render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
+    ASSERT_GT(world.camera.lensRadius, 0.04f);
+    auto renderer = render::Renderer::create(test::sized(w, h));
+    ASSERT_TRUE(renderer) << renderer.error().toString();
+    auto frame = [&](const render::RenderWorld& wd) {
+        auto stats = (*renderer)->render(wd, engine.assets());
+        EXPECT_TRUE(stats) << stats.error().toString();
+        return (*renderer)->readHdr();
+    };
+    const content::ImageRgbaF gather = frame(world);
+    render::RenderWorld pinholeWorld = world;
+    pinholeWorld.camera.lensRadius = 0.0f;
+    const content::ImageRgbaF pinhole = frame(pinholeWorld);
+    std::vector<double> sum(gather.pixels.size(), 0.0);
+    const glm::mat3 toWorld = glm::transpose(glm::mat3(world.camera.view));
+    const int grid = 8;
+    for (int j = 0; j < grid; ++j)
+        for (int i = 0; i < grid; ++i) {
+            // Shirley and Chiu's concentric map of the cell's centre onto the unit disk.
+            const double a = 2.0 * (i + 0.5) / grid - 1.0, b = 2.0 * (j + 0.5) / grid - 1.0;
+            double r, phi;
+            if (std::abs(a) > std::abs(b)) {
+                r = a;
+                phi = 0.78539816339744830962 * (b / a);
+            } else {
+                r = b;
+                phi = 1.5707963267948966 - 0.78539816339744830962 * (a / b);
+            }
+            const vec2 lens = vec2(float(r * std::cos(phi)), float(r * std::sin(phi))) * world.camera.lensRadius;
+            // The camera moves to the lens point: in camera-relative render space, the scene moves the other way.
+            render::RenderWorld shifted = pinholeWorld;
+            const vec3 offset = toWorld * vec3(lens, 0.0f);
+            for (mat4& m : shifted.draws.model) m[3] -= vec4(offset, 0.0f);
+            for (render::RenderLight& l : shifted.lights) l.position -= offset;
+            // Shear: ndc += lens * P / focus, so that points on the focus plane keep their pixel.
+            shifted.camera.projection[2][0] -= lens.x * world.camera.projection[0][0] / world.camera.focusDistance;
+            shifted.camera.projection[2][1] -= lens.y * world.camera.projection[1][1] / world.camera.focusDistance;
+            const content::ImageRgbaF view = frame(shifted);
+            ASSERT_EQ(view.pixels.size(), sum.size());
+            for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += view.pixels[k] / double(grid * grid);
+        }
+    double gatherError = 0.0, pinholeError = 0.0, total = 0.0;
+    for (std::size_t k = 0; k < sum.size(); ++k) {
+        if (k % 4 == 3) continue;
+        gatherError += std::abs(gather.pixels[k] - sum[k]);
+        pinholeError += std::abs(pinhole.pixels[k] - sum[k]);
+        total += sum[k];
+    }
+    // Measured: mean absolute error over the mean radiance 0.077 for the gather, 0.314 for the pinhole frame (the
+    // 64-view mean itself still shows its views' steps on the widest circles, part of the 0.077).
+    EXPECT_LT(gatherError / total, 0.09);
+    EXPECT_GT(pinholeError / total, 0.25) << "the lens is wide enough to measure";
 }
