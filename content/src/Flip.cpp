@@ -12,7 +12,6 @@ namespace facet::content {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-using Rgb = std::array<float, 3>;
 
 // One channel of width x height floats; separable filtering with edges clamped (replicated).
 struct Plane {

@@ -51,7 +51,7 @@ core::Expected<ImageError> compareImages(const ImageRgbaF& test, const ImageRgba
         for (int c = 0; c < 3; ++c) {
             const double d = double(t[c]) - double(r[c]);
             squared += d * d;
-            relMse += d * d / (double(r[c]) * double(r[c]) + 0.01);
+            relMse += d * d / (double(r[c]) * double(r[c]) + kRelativeMseFloor);
         }
         relative.push_back(relativeLuminanceError(t, r, floor));
         relSum += relative.back();
@@ -83,7 +83,7 @@ std::vector<float> perPixelError(ErrorMetric metric, const ImageRgbaF& test, con
             double sum = 0.0;
             for (int c = 0; c < 3; ++c) {
                 const double d = double(t[c]) - double(r[c]);
-                sum += d * d / (double(r[c]) * double(r[c]) + 0.01);
+                sum += d * d / (double(r[c]) * double(r[c]) + kRelativeMseFloor);
             }
             out[i] = float(sum / 3.0);
         }

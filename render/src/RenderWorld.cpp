@@ -36,6 +36,14 @@ void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bo
 
 float focalLength(float sensorHeight, float verticalFov) { return 0.5f * sensorHeight / std::tan(0.5f * verticalFov); }
 
+CircleOfConfusion CircleOfConfusion::of(const RenderCamera& camera, int height) {
+    // projection[1][1] = 1 / tan(fov / 2) for the reversed-Z perspective.
+    CircleOfConfusion c;
+    c.scale = camera.lensRadius * camera.projection[1][1] * 0.5f * float(height);
+    c.inverseFocus = 1.0f / std::max(camera.focusDistance, 1e-6f);
+    return c;
+}
+
 float ev100FromCamera(float aperture, float shutterSeconds, float iso) {
     return std::log2((aperture * aperture) / shutterSeconds * 100.0f / iso);
 }

@@ -57,9 +57,7 @@ int runBenchDof(const std::vector<std::string>& args) {
         render::ExtractSettings es;
         es.aspect = float(width) / float(height);
         const render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
-        // The thin lens's blur radius in pixels at the edge (DepthOfFieldPass's circle of confusion).
-        const double radius = double(world.camera.lensRadius) * std::abs(1.0 / double(world.camera.focusDistance) - 1.0 / double(scene.depth)) *
-                              double(world.camera.projection[1][1]) * 0.5 * height;
+        const double radius = std::abs(render::CircleOfConfusion::of(world.camera, height).radius(scene.depth));
         reference::ReferenceSettings rs;
         rs.width = width;
         rs.height = height;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <utility>
 
+#include <facet/content/ImageMetrics.hpp>
 #include <facet/reference/BrdfModel.hpp>
 #include <facet/reference/PathTracer.hpp>
 
@@ -374,7 +375,7 @@ double expectedRelativeRmse(const ReferenceImage& image) {
         if (image.standardError.pixels[4 * i + 3] < 1.0f) continue;  // no samples here (another tile's rows)
         for (std::size_t c = 0; c < 3; ++c) {
             const double se = image.standardError.pixels[4 * i + c], r = image.radiance.pixels[4 * i + c];
-            sum += se * se / (r * r + 0.01);
+            sum += se * se / (r * r + content::kRelativeMseFloor);
         }
         counted += 3;
     }

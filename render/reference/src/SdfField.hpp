@@ -27,7 +27,7 @@ public:
     explicit SdfField(const render::SdfScene& scene);
     bool empty() const { return roots_.empty(); }
 
-    // Distance from render-space point p to root `root` (metres; negative inside), and its material blend.
+    // Distance from render-space point p to root `root` (metres; negative inside).
     double distance(std::size_t root, const glm::dvec3& p) const;
     // Nearest SDF surface along origin + t direction (direction unit) for t in (0, maxDistance].
     bool intersect(const glm::dvec3& origin, const glm::dvec3& direction, double maxDistance, SdfSurface& hit) const;

@@ -6,37 +6,32 @@
 
 namespace facet::render {
 
-CircleOfConfusion CircleOfConfusion::of(const RenderCamera& camera, int height) {
-    // projection[1][1] = 1 / tan(fov / 2) for the reversed-Z perspective.
-    CircleOfConfusion c;
-    c.scale = camera.lensRadius * camera.projection[1][1] * 0.5f * float(height);
-    c.inverseFocus = 1.0f / std::max(camera.focusDistance, 1e-6f);
-    return c;
-}
-
 void DepthOfFieldPass::declare(graph::FrameGraph& graph, Frame& frame) {
     // The lit frame is copied aside, then gathered from the copy back into the HDR target, which tonemapping and
     // readHdr() read as before.
-    auto copy = std::make_shared<graph::TextureId>();
+    // The handles each pass's setup makes, for its execution.
+    struct Handles {
+        graph::TextureId lit, copy, depth;
+    };
+    auto h = std::make_shared<Handles>();
     graph.addPass("dof copy",
-                  [&, copy](graph::PassBuilder& b) {
-                      const auto t = graph.blackboard().get<SceneTargets>();
-                      b.read(t.hdr);
-                      *copy = b.write(b.createTexture("dof source", {frame.ctx.targets.width, frame.ctx.targets.height, gl::Format::Rgba16F}));
+                  [&, h](graph::PassBuilder& b) {
+                      h->lit = b.read(graph.blackboard().get<SceneTargets>().hdr);
+                      h->copy = b.write(b.createTexture("dof source", {frame.ctx.targets.width, frame.ctx.targets.height, gl::Format::Rgba16F}));
                   },
-                  [&frame, copy](const graph::PassResources& r) -> core::Expected<void> {
-                      gl::copyTexture(frame.ctx.targets.hdr, r.texture(*copy));
+                  [h](const graph::PassResources& r) -> core::Expected<void> {
+                      gl::copyTexture(r.texture(h->lit), r.texture(h->copy));
                       return {};
                   });
     graph.addPass("dof gather",
-                  [&, copy](graph::PassBuilder& b) {
+                  [&, h](graph::PassBuilder& b) {
                       auto t = graph.blackboard().get<SceneTargets>();
-                      b.read(*copy);
-                      b.read(t.depth);
+                      b.read(h->copy);
+                      h->depth = b.read(t.depth);
                       t.hdr = b.writeColor(t.hdr);
                       graph.blackboard().put(t);
                   },
-                  [this, &frame, copy](const graph::PassResources& r) { return execute(frame, r.texture(*copy), frame.ctx.targets.depth); });
+                  [this, &frame, h](const graph::PassResources& r) { return execute(frame, r.texture(h->copy), r.texture(h->depth)); });
 }
 
 core::Expected<void> DepthOfFieldPass::execute(const Frame& frame, const gl::Texture2D& source, const gl::Texture2D& depth) {

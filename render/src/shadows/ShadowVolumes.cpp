@@ -42,8 +42,17 @@ CasterMesh buildCasterMesh(const content::MeshData& mesh, const content::MeshTop
                 const float vl = glm::length(vn);
                 if (vl > 0.0f) sine = std::max(sine, glm::length(glm::cross(n, vn / vl)) * (glm::dot(n, vn) > 0.0f ? 1.0f : 0.0f));
             }
-            if (c.terminatorSine.empty()) c.terminatorSine.assign(triangles, 0.0f);
-            c.terminatorSine[t] = std::min(sine, 0.5f);
+            if (c.terminatorSine2.empty()) {
+                c.terminatorSine2.assign(triangles, 0.0f);
+                c.centroidX.assign(triangles, 0.0f);
+                c.centroidY.assign(triangles, 0.0f);
+                c.centroidZ.assign(triangles, 0.0f);
+            }
+            const vec3 centroid = (a + b + cc) / 3.0f;
+            c.terminatorSine2[t] = std::min(sine, 0.5f) * std::min(sine, 0.5f);
+            c.centroidX[t] = centroid.x;
+            c.centroidY[t] = centroid.y;
+            c.centroidZ[t] = centroid.z;
         }
         if (t < topology.neighbours.size()) neighbours[t] = topology.neighbours[t];
     }
@@ -140,9 +149,9 @@ void orientTriangles(const PlacedCaster& caster, const vec4& light, std::vector<
     const vec3 L(light);
     // A closed mesh bounds its volume with the triangles facing away from the light only when the light is
     // provably outside the solid (outside its bounding sphere): the silhouette is the same as the light-facing
-    // half's, but the volume starts at the far side, so the mesh's own terminator triangles are on their cap,
-    // not inside (see ShadowVolumes.hpp). A light inside would see only back faces, so then both sides count,
-    // as for open meshes (the count is then 1 or 2 wherever the mesh is in the way).
+    // half's, but the volume starts at the far side, which lets it leave out the terminator triangles (see
+    // ShadowVolumes.hpp). A light inside would see only back faces, so then both sides count, as for open meshes
+    // (the count is then 1 or 2 wherever the mesh is in the way).
     const vec3 d = L - caster.center;
     const bool lightInBounds = point && glm::dot(d, d) <= caster.radius * caster.radius * 1.0001f + 1e-12f;
     const bool backOnly = m.closed && !lightInBounds;
@@ -163,10 +172,29 @@ void orientTriangles(const PlacedCaster& caster, const vec4& light, std::vector<
         const float* pz = m.planeZ.data();
         const float* pd = m.planeD.data();
         std::int8_t* o = orientation.data();
-        const std::int8_t front = backOnly ? 0 : 1;
-        for (std::size_t t = 0; t < triangles; ++t) {
-            const float sd = px[t] * lx + py[t] * ly + pz[t] * lz + pd[t] * lw;
-            o[t] = std::int8_t(std::int8_t(sd > edgeOn) * front - std::int8_t(sd < -edgeOn));
+        if (backOnly && !m.terminatorSine2.empty()) {
+            // Terminator triangles: facing away from the light by less than their vertex normals lean from their
+            // face normal, so smooth shading still lights part of them. They bound nothing, so the volume's
+            // silhouette moves past them and they are not shadowed by their own solid (DOOM 3 likewise skips
+            // self-shadowing at the terminator); what is lost is the shadow of that one strip of the solid, a
+            // facet wide at its edge. With q = L - c w (c the centroid; the light's direction for w = 0),
+            // sd = n.q, so the test cos(n, q) > -sin is sd^2 < sin^2 |q|^2 for a triangle facing away.
+            const float* cx = m.centroidX.data();
+            const float* cy = m.centroidY.data();
+            const float* cz = m.centroidZ.data();
+            const float* sine2 = m.terminatorSine2.data();
+            for (std::size_t t = 0; t < triangles; ++t) {
+                const float sd = px[t] * lx + py[t] * ly + pz[t] * lz + pd[t] * lw;
+                const float qx = lx - cx[t] * lw, qy = ly - cy[t] * lw, qz = lz - cz[t] * lw;
+                const bool terminator = sd * sd < sine2[t] * (qx * qx + qy * qy + qz * qz);
+                o[t] = -std::int8_t((sd < -edgeOn) & !terminator);
+            }
+        } else {
+            const std::int8_t front = backOnly ? 0 : 1;
+            for (std::size_t t = 0; t < triangles; ++t) {
+                const float sd = px[t] * lx + py[t] * ly + pz[t] * lz + pd[t] * lw;
+                o[t] = std::int8_t(std::int8_t(sd > edgeOn) * front - std::int8_t(sd < -edgeOn));
+            }
         }
     }
     if (lightInBounds) {
@@ -177,24 +205,6 @@ void orientTriangles(const PlacedCaster& caster, const vec4& light, std::vector<
                 const vec3 e = P[m.triangles[t][k]] - L;
                 if (!(glm::dot(e, e) > 1e-12f)) orientation[t] = 0;
             }
-    }
-    if (backOnly && !m.terminatorSine.empty()) {
-        // Terminator triangles: facing away from the light by less than their vertex normals lean from their face
-        // normal, so smooth shading still lights part of them. They bound nothing, so the volume's silhouette
-        // moves past them and they are not shadowed by their own solid (DOOM 3 likewise skips self-shadowing at
-        // the terminator); what is lost is the shadow of that one strip of the solid, a facet wide at its edge.
-        const vec3 lightPoint = point ? vec3(objectLight) / objectLight.w : vec3(0.0f);
-        for (std::size_t t = 0; t < triangles; ++t) {
-            if (orientation[t] >= 0 || !(m.terminatorSine[t] > 0.0f)) continue;
-            const vec3 n(m.planeX[t], m.planeY[t], m.planeZ[t]);
-            vec3 toLight = vec3(objectLight);
-            if (point) {
-                const auto& tri = m.triangles[t];
-                toLight = lightPoint - (m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) / 3.0f;
-            }
-            const float length = glm::length(toLight);
-            if (length > 0.0f && glm::dot(n, toLight) / length > -m.terminatorSine[t]) orientation[t] = 0;
-        }
     }
 }
 

@@ -87,9 +87,10 @@ core::Expected<reference::ReferenceImage> referenceOf(runtime::Engine& engine, i
 // The real-time frame under `settings` against the reference: over the whole image and inside surfaces.
 struct FrameErrors {
     content::ImageError whole, interior;
-    double flip = 0.0;  // HDR-FLIP mean over the whole image
+    double flip = -1.0;  // HDR-FLIP mean over the whole image, when asked for (one LDR-FLIP per exposure)
 };
-FrameErrors errorsAgainst(runtime::Engine& engine, const reference::ReferenceImage& ref, const render::RendererSettings& settings) {
+FrameErrors errorsAgainst(runtime::Engine& engine, const reference::ReferenceImage& ref, const render::RendererSettings& settings,
+                          bool withFlip = false) {
     runtime::SceneRenderOptions options;
     options.readHdr = true;
     const runtime::SceneRenderResult gl = test::renderScene(engine, settings, options);
@@ -97,7 +98,8 @@ FrameErrors errorsAgainst(runtime::Engine& engine, const reference::ReferenceIma
     const auto whole = content::compareImages(gl.hdr, ref.radiance, "real-time", "reference");
     const auto interior = content::compareImages(gl.hdr, ref.radiance, "real-time", "reference", &mask);
     EXPECT_TRUE(whole && interior);
-    return whole && interior ? FrameErrors{*whole, *interior, content::hdrFlip(gl.hdr, ref.radiance).mean()} : FrameErrors{};
+    if (!whole || !interior) return {};
+    return {*whole, *interior, withFlip ? content::hdrFlip(gl.hdr, ref.radiance).mean() : -1.0};
 }
 
 constexpr render::RenderPath kPaths[] = {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred};
@@ -132,7 +134,8 @@ void expectDirectLightErrorsBelow(bool sdfSpheres, double wholeMean, double inte
         SCOPED_TRACE(int(path));
         render::RendererSettings settings = test::sized(w, h, path);
         settings.multiscatterCompensation = false;
-        const auto [e, ie, flip] = errorsAgainst(engine, *ref, settings);
+        const FrameErrors errors = errorsAgainst(engine, *ref, settings);
+        const content::ImageError &e = errors.whole, &ie = errors.interior;
         EXPECT_LT(e.meanRelativeLuminance, wholeMean);
         EXPECT_LT(ie.meanRelativeLuminance, interiorMean);
         EXPECT_LT(ie.p99RelativeLuminance, interiorP99);
@@ -184,7 +187,7 @@ TEST_F(RealtimeAgainstReferenceTest, WholeScenesOnEveryPathStayWithinTheirMeasur
         ASSERT_TRUE(ref) << ref.error().toString();
         for (render::RenderPath path : kPaths) {
             SCOPED_TRACE(int(path));
-            const auto [e, ie, flip] = errorsAgainst(engine, *ref, test::sized(w, h, path));
+            const auto [e, ie, flip] = errorsAgainst(engine, *ref, test::sized(w, h, path), true);
             EXPECT_LT(e.relativeMse, b.relativeMse);
             EXPECT_LT(e.meanRelativeLuminance, b.mean);
             EXPECT_LT(e.p99RelativeLuminance, b.p99);

@@ -99,6 +99,15 @@ struct SphereScene {
         world.materials.push_back(material);
         world.draws.push(glm::translate(mat4(1.0f), vec3(centre)), sphere, 0);
     }
+    // A shadow-casting point light of `intensity` candela.
+    void addPointLight(const vec3& position, float intensity) {
+        render::LightParams p;
+        p.kind = render::LightKind::Point;
+        p.position = position;
+        p.intensity = intensity;
+        world.lights.push_back(render::makeLight(p));
+        world.lightCastsShadows.push_back(1);
+    }
     // The analytic sphere's hit for the point (ox, oy) inside pixel (x, y) (default: its centre), if any.
     std::optional<dvec3> hitAt(int x, int y, int width, int height, dvec3& dir, double ox = 0.5, double oy = 0.5) const {
         const double sx = 1.0 / world.camera.projection[0][0], sy = 1.0 / world.camera.projection[1][1];
@@ -130,12 +139,9 @@ double closedFormSphereError(bool asSdf) {
     m.metallic = 0.0f;
     m.roughness = 0.5f;
     SphereScene s(w, h, m, asSdf);
-    render::LightParams p;
-    p.kind = render::LightKind::Point;
-    p.position = vec3(2.0f, 2.5f, -1.5f);
-    p.intensity = 40.0f;
-    s.world.lights.push_back(render::makeLight(p));
-    s.world.lightCastsShadows.push_back(1);
+    const vec3 lightAt(2.0f, 2.5f, -1.5f);
+    const float intensity = 40.0f;
+    s.addPointLight(lightAt, intensity);
     reference::ReferenceSettings settings;
     settings.width = w;
     settings.height = h;
@@ -155,10 +161,10 @@ double closedFormSphereError(bool asSdf) {
                 dvec3 dir;
                 const auto hit = s.hitAt(x, y, w, h, dir, (i + 0.5) / 8.0, (j + 0.5) / 8.0);
                 if (!hit) return;
-                const dvec3 n = glm::normalize(*hit - s.centre), toLight = dvec3(p.position) - *hit;
+                const dvec3 n = glm::normalize(*hit - s.centre), toLight = dvec3(lightAt) - *hit;
                 const dvec3 l = glm::normalize(toLight);
                 if (glm::dot(n, -dir) < 0.5 || glm::dot(n, l) < 0.3) return;
-                sum += gltfBrdf(n, -dir, l, dvec3(m.baseColor), m.metallic, m.roughness) * (double(p.intensity) / glm::dot(toLight, toLight)) *
+                sum += gltfBrdf(n, -dir, l, dvec3(m.baseColor), m.metallic, m.roughness) * (double(intensity) / glm::dot(toLight, toLight)) *
                        glm::dot(n, l);
             }
         expected = sum / 64.0;
@@ -729,12 +735,7 @@ TEST(ReferenceTest, ACoarseSmoothMeshShowsTheSmoothTerminator) {
     grey.roughness = 0.6f;
     auto render = [&](bool asSdf) {
         SphereScene s(size, size, grey, asSdf, 64);
-        render::LightParams p;
-        p.kind = render::LightKind::Point;
-        p.position = vec3(4.0f, 0.5f, -3.5f);
-        p.intensity = 50.0f;
-        s.world.lights.push_back(render::makeLight(p));
-        s.world.lightCastsShadows.push_back(1);
+        s.addPointLight(vec3(4.0f, 0.5f, -3.5f), 50.0f);
         reference::ReferenceSettings settings;
         settings.width = settings.height = size;
         settings.samplesPerPixel = 16;

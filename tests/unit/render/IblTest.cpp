@@ -331,14 +331,16 @@ double sphereNoV(int x, int y, int size) {
     return glm::dot(n, -dir);
 }
 
-// (A, B) of the quadrature at n.v, linearly interpolated from 129 nodes per roughness (smooth in n.v away from
-// grazing, which the furnace's pixels stay clear of).
-class DfgOfNoV {
+// A quadrature's value at n.v, linearly interpolated from 129 nodes (smooth in n.v away from grazing, which the
+// furnace's pixels stay clear of).
+template <class T>
+class OfNoV {
 public:
-    explicit DfgOfNoV(double roughness) {
-        for (int i = 0; i <= kNodes; ++i) nodes_[std::size_t(i)] = render::reference::splitSumDfg(double(i) / kNodes, roughness, 512, 128);
+    template <class Quadrature>
+    explicit OfNoV(Quadrature quadrature) {
+        for (int i = 0; i <= kNodes; ++i) nodes_[std::size_t(i)] = quadrature(double(i) / kNodes);
     }
-    glm::dvec2 operator()(double NoV) const {
+    T operator()(double NoV) const {
         const double t = std::clamp(NoV, 0.0, 1.0) * kNodes;
         const int i = std::min(int(t), kNodes - 1);
         return glm::mix(nodes_[std::size_t(i)], nodes_[std::size_t(i + 1)], t - i);
@@ -346,24 +348,7 @@ public:
 
 private:
     static constexpr int kNodes = 128;
-    std::array<glm::dvec2, kNodes + 1> nodes_{};
-};
-
-// The diffuse Fresnel weight C(n.v) of the quadrature, interpolated likewise.
-class DiffuseWeightOfNoV {
-public:
-    DiffuseWeightOfNoV() {
-        for (int i = 0; i <= kNodes; ++i) nodes_[std::size_t(i)] = render::reference::diffuseFresnelWeight(double(i) / kNodes, 256, 128);
-    }
-    double operator()(double NoV) const {
-        const double t = std::clamp(NoV, 0.0, 1.0) * kNodes;
-        const int i = std::min(int(t), kNodes - 1);
-        return glm::mix(nodes_[std::size_t(i)], nodes_[std::size_t(i + 1)], t - i);
-    }
-
-private:
-    static constexpr int kNodes = 128;
-    std::array<double, kNodes + 1> nodes_{};
+    std::array<T, kNodes + 1> nodes_{};
 };
 }  // namespace
 
@@ -386,7 +371,8 @@ TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
                           {"white dielectric, compensation off", 0.0f, vec3(1.0f), false},
                           {"grey dielectric", 0.0f, vec3(0.5f), true}};
     const int size = 64;
-    const DiffuseWeightOfNoV diffuseWeight;
+    // The diffuse Fresnel weight C(n.v) of the quadrature.
+    const OfNoV<double> diffuseWeight([](double NoV) { return render::reference::diffuseFresnelWeight(NoV, 256, 128); });
     double worstOverall = 0.0;
     // Every roughness on forward; roughness 1 on forward+ and deferred (the same shading, deferred's from a
     // G-buffer whose 8-bit sRGB albedo adds up to 0.5% of its own).
@@ -396,7 +382,8 @@ TEST_F(IblTest, WhiteFurnacesMatchTheQuadratureAlbedoForMetalsAndDielectrics) {
         {render::RenderPath::Deferred, {1.0f}}};
     for (const auto& [path, roughnesses] : runs)
     for (float roughness : roughnesses) {
-        const DfgOfNoV dfg(roughness);
+        // (A, B) of the quadrature at this roughness.
+        const OfNoV<glm::dvec2> dfg([roughness](double NoV) { return render::reference::splitSumDfg(NoV, roughness, 512, 128); });
         for (const Case& c : cases) {
             SCOPED_TRACE(std::string(c.name) + ", roughness " + std::to_string(roughness) + ", path " + std::to_string(int(path)));
             const content::ImageRgbaF hdr = renderFurnaceSphere(roughness, c.metallic, c.baseColor, c.compensation, size, path);

@@ -11,6 +11,9 @@
 
 namespace facet::content {
 
+// The floor of relative MSE's denominator, r^2 + floor (radiance in nits): bounded on black pixels.
+inline constexpr double kRelativeMseFloor = 0.01;
+
 struct ImageError {
     // Relative mean squared error over pixels and RGB channels, (t - r)^2 / (r^2 + 0.01) (Rousselle, Knaus and
     // Zwicker 2011, "Adaptive sampling and reconstruction using greedy error minimization", sec. 6): scale-free

@@ -155,6 +155,17 @@ float exposureFromEv100(float ev100);
 // Focal length (metres) of a lens that covers `sensorHeight` with vertical field of view `verticalFov`.
 float focalLength(float sensorHeight, float verticalFov);
 
+// The circle of confusion of the camera's thin lens, as the reference tracer models it (render/reference/src/
+// CameraRays.hpp): a point at view depth z blurs into a disk of radius lensRadius |1 / focus - 1 / z| /
+// tan(fov / 2) in NDC, times height / 2 in pixels (the field of view holds at the focus distance). Signed: > 0
+// behind the focus plane, < 0 in front. `scale` is lensRadius / tan(fov / 2) * height / 2.
+struct CircleOfConfusion {
+    float scale = 0.0f;
+    float inverseFocus = 0.0f;
+    float radius(float viewDepth) const { return scale * (inverseFocus - 1.0f / viewDepth); }
+    static CircleOfConfusion of(const RenderCamera& camera, int height);
+};
+
 // Reversed-Z perspective with an infinite far plane: depth = near / -z_view (1 at the near plane, 0 at infinity).
 mat4 reversedZInfinitePerspective(float verticalFov, float aspect, float nearPlane);
 

@@ -36,9 +36,10 @@ struct CasterMesh {
     // Per triangle its plane (n, d), n the unit normal of (b - a) x (c - a), d = -n.a, 0 if degenerate, as
     // structure of arrays for the vectorised facing loop.
     std::vector<float> planeX, planeY, planeZ, planeD;
-    // Per triangle, the sine of the largest angle between its face normal and its vertex normals (at most 0.5;
-    // empty without normals): how far behind its plane a light may be while smooth shading still lights it.
-    std::vector<float> terminatorSine;
+    // Per triangle, the squared sine of the largest angle between its face normal and its vertex normals (the
+    // sine at most 0.5), and its centroid: how far behind its plane a light may be while smooth shading still
+    // lights it. Empty without normals.
+    std::vector<float> terminatorSine2, centroidX, centroidY, centroidZ;
     // Each edge once, in the winding of `front`; `back` is the triangle across it, or triangles.size() (a slot
     // whose orientation is always 0) for boundary edges. Extraction walks this list, not the triangles.
     struct Edge {
