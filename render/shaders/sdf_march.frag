@@ -2,9 +2,10 @@
 // them (nearest first wins), the hit's depth is written (reversed-Z) so that SDFs and meshes intersect by the
 // depth test, and then either the hit's material goes into the G-buffer (SDF_GBUFFER, the deferred path), or
 // the root's index + 1 and the normal into an id and a normal target (the forward paths, whose
-// sdf_shade.frag shades after the shadow passes). Pixels without a hit are discarded.
+// sdf_shade.frag shades after the shadow passes; with SSR_SURFACE also the reflection rays' start). Pixels
+// without a hit are discarded.
 #include "frame.glsl"
-#ifdef SDF_GBUFFER
+#if defined(SDF_GBUFFER) || defined(SSR_SURFACE)
 #define SDF_MATERIAL
 #endif
 #include "octahedral.glsl"
@@ -21,6 +22,9 @@ layout(location = 3) out vec4 outEmission;
 #else
 layout(location = 0) out uint outRoot;
 layout(location = 1) out vec2 outNormal;  // RG16 octahedral: shading and SDF shadow rays reuse it
+#ifdef SSR_SURFACE
+layout(location = 2) out vec4 outSurface;  // the reflection rays' start: as depth_only.frag's SSR_SURFACE
+#endif
 #endif
 
 void main() {
@@ -59,6 +63,10 @@ void main() {
     outEmission = vec4(min(m.emissive.rgb * uCameraPositionExposure.w, vec3(32256.0)), 1.0);
 #else
     outRoot = bestRoot + 1u;
-    outNormal = octEncode(sdfNormal(bestRoot, origin + dir * best, max(best * uMarch.y, 1e-5)));
+    vec3 n = sdfNormal(bestRoot, origin + dir * best, max(best * uMarch.y, 1e-5));
+    outNormal = octEncode(n);
+#ifdef SSR_SURFACE
+    outSurface = vec4(outNormal, clamp(sdfSurfaceMaterial(bestRoot, origin + dir * best).params.y, 0.0, 1.0), 1.0);
+#endif
 #endif
 }

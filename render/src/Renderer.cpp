@@ -81,6 +81,7 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     if (need.deferred) {
         forward.declareGBuffer(graph, frame);
         if (need.sdf) sdf.declareMarch(graph, frame);  // into the G-buffer, before shadows so that they receive them
+        if (need.reflections) reflections.declareTrace(graph, frame);
         if (need.surfaceLists) declareSurfaceCulling(graph, frame, clusters);  // after the SDFs: lighting shades them too
         if (need.shadowed) shadows.declare(graph, frame);
         deferredLighting.declare(graph, frame);
@@ -90,6 +91,7 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
         if (need.surfaceLists) declareSurfaceCulling(graph, frame, clusters);
         // SDFs are traced once depth holds the meshes: after the prepass, else after the opaque pass.
         if (need.sdf && need.prepass) sdf.declareMarch(graph, frame);
+        if (need.reflections) reflections.declareTrace(graph, frame);  // from the prepass's (and SDFs') surfaces
         if (need.shadowed) shadows.declare(graph, frame);
         forward.declareOpaque(graph, frame);
         if (need.sdf && !need.prepass) sdf.declareMarch(graph, frame);
@@ -97,13 +99,31 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     }
     if (need.sky) sky.declare(graph, frame);
     if (need.blended) forward.declareTransparent(graph, frame);
+    if (need.reflections) reflections.declareHistory(graph, frame);  // the complete lit frame, for the next one's rays
     if (need.depthOfField) depthOfField.declare(graph, frame);
     tonemap.declare(graph, frame);
 }
 
 core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const content::AssetCache& assets) {
-    const auto start = std::chrono::steady_clock::now();
     Impl& s = *impl_;
+    // Reflections read the previous frame. Without one (the first frame, a resize), a priming frame renders
+    // first, so that a still image has its reflections too; what it baked is reported with the frame.
+    if (ReflectionPass::wanted(world, s.settings) && s.reflections.needsHistory(s.targets.width, s.targets.height)) {
+        auto primed = s.renderFrame(world, assets);
+        if (!primed) return primed;
+        auto stats = s.renderFrame(world, assets);
+        if (stats && primed->environmentBakeMs > 0.0) {
+            stats->environmentBakeMs = primed->environmentBakeMs;
+            stats->environmentFromCache = primed->environmentFromCache;
+        }
+        return stats;
+    }
+    return s.renderFrame(world, assets);
+}
+
+core::Expected<FrameStats> Renderer::Impl::renderFrame(const RenderWorld& world, const content::AssetCache& assets) {
+    const auto start = std::chrono::steady_clock::now();
+    Impl& s = *this;
     FrameStats stats;
     // Bakes first: they use the compute bindings (storage buffer 0, image unit 0) that the frame binds below.
     if (auto baked = s.prepareEnvironment(world, assets, stats); !baked) return std::unexpected(baked.error());
@@ -221,6 +241,9 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     // Shadow volumes and surface light lists need depth before shading: such forward frames lay it down first.
     need.prepass = !need.deferred && (settings.depthPrepass || need.shadowed || need.surfaceLists);
     need.depthOfField = settings.depthOfField && world.camera.lensRadius > 0.0f && settings.debugView == DebugView::None;
+    need.reflections = ReflectionPass::wanted(world, settings);
+    if (!need.reflections) reflections.invalidate();  // its history goes stale (the pool frees it when unused)
+    need.prepass = need.prepass || (need.reflections && !need.deferred);  // the rays start from the prepass's surfaces
     return need;
 }
 
@@ -258,6 +281,7 @@ PassContext Renderer::Impl::passContext(const RenderWorld& world, const content:
         .sdfShadows = need.shadowed && need.sdf && sdf.castsShadows(),
         .irradianceCube = world.environment && environment && bool(environment->irradiance),
         .surfaceLists = need.surfaceLists,
+        .reflections = need.reflections,
     };
 }
 

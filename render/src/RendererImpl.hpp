@@ -16,6 +16,7 @@
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/DepthOfFieldPass.hpp"
 #include "passes/ForwardPass.hpp"
+#include "passes/ReflectionPass.hpp"
 #include "passes/SdfPass.hpp"
 #include "passes/ShadowPass.hpp"
 #include "passes/SkyPass.hpp"
@@ -38,6 +39,7 @@ struct Renderer::Impl {
     DeferredLightingPass deferredLighting;
     SkyPass sky;
     DepthOfFieldPass depthOfField;
+    ReflectionPass reflections;
     TonemapPass tonemap;
     graph::TexturePool pool;
     graph::PassTimers timers;
@@ -51,7 +53,8 @@ struct Renderer::Impl {
     std::vector<std::uint32_t> shadowSlots;  // per light of the last frame: 1 + mask slot, 0 unshadowed
     std::vector<GpuLight> gpuLights;         // the frame's lights as uploaded, with their shadow slots
 
-    // The steps of Renderer::render.
+    // The steps of Renderer::render: one frame (render() may run two: a priming frame for reflections).
+    core::Expected<FrameStats> renderFrame(const RenderWorld& world, const content::AssetCache& assets);
     core::Expected<void> prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats);
     core::Expected<FrameSetup> prepareFrame(const RenderWorld& world, const content::AssetCache& assets);
     void uploadFrameData(const RenderWorld& world, bool shadowed);

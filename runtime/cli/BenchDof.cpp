@@ -6,8 +6,7 @@
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 
 #include "BenchDof.hpp"
-#include "Headless.hpp"
-#include "OptionTable.hpp"
+#include "ReferenceBench.hpp"
 
 namespace facet::cli {
 namespace {
@@ -38,35 +37,22 @@ double meanAbsolute(const content::ImageRgbaF& a, const content::ImageRgbaF& b) 
 }  // namespace
 
 int runBenchDof(const std::vector<std::string>& args) {
-    int width = 320, height = 180, frames = 3, spp = 256;
-    const OptionTable table = OptionTable("bench dof", kUsage)
-                                  .value({"--size"}, intoSize(width, height))
-                                  .value({"--frames"}, intoInt(frames, 2, 1000))
-                                  .value({"--spp"}, intoInt(spp, 1, 1 << 16));
-    if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
-    const auto context = headlessContextOrReport();
-    if (!context) return 1;
+    ReferenceBench bench;
+    bench.spp = 256;
+    if (const auto exit = startReferenceBench("bench dof", kUsage, args, bench)) return *exit;
+    const int width = bench.width, height = bench.height, frames = bench.frames;
     const auto info = render::gl::queryContextInfo();
-    std::printf("facet bench dof: %dx%d, forward path, %d frames, reference %d spp, GL renderer %s\n", width, height, frames, spp,
+    std::printf("facet bench dof: %dx%d, forward path, %d frames, reference %d spp, GL renderer %s\n", width, height, frames, bench.spp,
                 info.renderer.c_str());
     const render::RendererSettings defaults;
     for (const Scene& scene : {Scene{"edge at 1 m, focus 2 m", 1.0f, 2.0f, 0.0f}, Scene{"red at 2 m over a wall at 6 m, focus 6 m", 2.0f, 6.0f, 6.0f}}) {
         runtime::Engine engine;
         bench::buildDepthOfFieldEdge(engine, scene.depth, true, scene.focus, scene.background);
-        engine.update(1.0 / 60.0);
+        const auto reference = referenceOrReport(engine, bench);
+        if (!reference) return 1;
         render::ExtractSettings es;
         es.aspect = float(width) / float(height);
-        const render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
-        const double radius = std::abs(render::CircleOfConfusion::of(world.camera, height).radius(scene.depth));
-        reference::ReferenceSettings rs;
-        rs.width = width;
-        rs.height = height;
-        rs.samplesPerPixel = spp;
-        auto reference = reference::renderReference(world, engine.assets(), rs, &engine.jobs());
-        if (!reference) {
-            printError(reference.error());
-            return 1;
-        }
+        const double radius = std::abs(render::CircleOfConfusion::of(render::extractRenderWorld(engine.registry(), es).camera, height).radius(scene.depth));
         std::printf("\n%s: the edge's circle of confusion %.1f px; reference %.1f s\n", scene.name, radius, reference->seconds);
         render::RendererSettings settings;
         settings.width = width;

@@ -35,6 +35,7 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             .value({"--path"}, into(o.path, renderPath))
             .flag({"--specular-aa"}, [&] { o.specularAntiAliasing = true; })
             .value({"--dof"}, into(o.depthOfField, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
+            .value({"--ssr"}, into(o.reflections, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
             .flag({"--depth-prepass"}, [&] { o.depthPrepass = true; })
             .flag({"--no-cache"}, [&] { o.cache = false; })
             .flag({"--allow-outside-content-root"}, [&] { o.allowOutsideContentRoot = true; })

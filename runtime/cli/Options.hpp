@@ -26,6 +26,7 @@ struct RenderOptions {
     bool depthPrepass = false;
     bool specularAntiAliasing = false;
     bool depthOfField = true;  // --dof on|off: on, the camera's depthOfField decides; off, a pinhole
+    bool reflections = true;   // --ssr on|off: on, the camera's screenSpaceReflections decides; off, none
     render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;

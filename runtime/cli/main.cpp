@@ -27,6 +27,7 @@
 #include "BenchLights.hpp"
 #include "BenchSdf.hpp"
 #include "BenchDof.hpp"
+#include "BenchSsr.hpp"
 #include "BenchDraws.hpp"
 #include "BenchShadows.hpp"
 #include "OptionTable.hpp"
@@ -54,6 +55,8 @@ constexpr const char* kUsage =
     "  bench draws             draw submission: renderer CPU ms per frame against entity count, per path\n"
     "  bench sdf               SDF sphere tracing GPU time against hit and image error per step count and epsilon\n"
     "  bench dof               depth of field GPU time against error (the reference's thin lens) per sample count\n"
+    "  bench ssr               screen-space reflections' GPU time against error (the reference's one-bounce\n"
+    "                          specular) per max steps, pyramid levels and roughness cutoff\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -78,6 +81,8 @@ constexpr const char* kRenderUsage =
     "  --specular-aa       geometric specular anti-aliasing of normal maps and curvature (Kaplanyan-Hill)\n"
     "  --dof on|off        depth of field of a camera with depthOfField (default on: the camera decides; off: a\n"
     "                      pinhole frame); the reference tracer follows it too\n"
+    "  --ssr on|off        screen-space reflections of a camera with screenSpaceReflections (default on: the\n"
+    "                      camera decides; off: none, the environment's specular light alone)\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
     "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
@@ -122,6 +127,7 @@ constexpr const char* kBenchUsage =
     "       facet bench shadows [--size WxH] [--lights N] [--grid N] [--segments N] (see facet bench shadows --help)\n"
     "       facet bench sdf [--size WxH] [--frames N] [--scene NAME|FILE] (see facet bench sdf --help)\n"
     "       facet bench dof [--size WxH] [--frames N] [--spp N] (see facet bench dof --help)\n"
+    "       facet bench ssr [--size WxH] [--frames N] [--spp N] (see facet bench ssr --help)\n"
     "       facet bench draws [--size WxH] [--counts N,N] [--frames N] [--paths P,P] (see facet bench draws --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
@@ -215,6 +221,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.depthPrepass = options->depthPrepass;
     settings.specularAntiAliasing = options->specularAntiAliasing;
     settings.depthOfField = options->depthOfField;
+    settings.reflections.enabled = options->reflections;
     settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
     auto renderer = render::Renderer::create(settings);
@@ -444,9 +451,10 @@ int runBench(const std::vector<std::string>& args) {
     if (args[0] == "shadows") return cli::runBenchShadows(args);
     if (args[0] == "sdf") return cli::runBenchSdf(args);
     if (args[0] == "dof") return cli::runBenchDof(args);
+    if (args[0] == "ssr") return cli::runBenchSsr(args);
     if (args[0] == "draws") return cli::runBenchDraws(args);
     if (args[0] != "import")
-        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf, draws or dof"}, "bench");
+        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf, draws, dof or ssr"}, "bench");
     std::string file;
     int runs = 7;
     const cli::OptionTable table = cli::OptionTable("bench import", kBenchUsage)

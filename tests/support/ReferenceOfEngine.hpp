@@ -9,7 +9,7 @@
 namespace facet::test {
 
 inline core::Expected<reference::ReferenceImage> referenceOf(runtime::Engine& engine, int width, int height, int samplesPerPixel,
-                                                             bool multipleScattering = true) {
+                                                             bool multipleScattering = true, int maxBounces = 1) {
     engine.update(1.0 / 60.0);
     render::ExtractSettings es;
     es.aspect = float(width) / float(height);
@@ -19,6 +19,7 @@ inline core::Expected<reference::ReferenceImage> referenceOf(runtime::Engine& en
     rs.height = height;
     rs.samplesPerPixel = samplesPerPixel;
     rs.multipleScattering = multipleScattering;
+    rs.maxBounces = maxBounces;
     core::JobSystem jobs(2);
     return reference::renderReference(world, engine.assets(), rs, &jobs);
 }

@@ -209,7 +209,8 @@ struct Writer {
                 {"facetIso", tinygltf::Value(double(c->iso))},
                 {"facetSensorHeight", tinygltf::Value(double(c->sensorHeight))},
                 {"facetFocusDistance", tinygltf::Value(double(c->focusDistance))},
-                {"facetDepthOfField", tinygltf::Value(c->depthOfField)}});
+                {"facetDepthOfField", tinygltf::Value(c->depthOfField)},
+                {"facetScreenSpaceReflections", tinygltf::Value(c->screenSpaceReflections)}});
             model.cameras.push_back(cam);
             n.camera = int(model.cameras.size() - 1);
         }

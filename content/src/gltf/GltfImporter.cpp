@@ -600,6 +600,8 @@ struct Importer {
                 extra("facetFocusDistance", cam.focusDistance, 1e-3f, 1e9f);
                 if (c.extras.IsObject() && c.extras.Has("facetDepthOfField") && c.extras.Get("facetDepthOfField").IsBool())
                     cam.depthOfField = c.extras.Get("facetDepthOfField").Get<bool>();
+                if (c.extras.IsObject() && c.extras.Has("facetScreenSpaceReflections") && c.extras.Get("facetScreenSpaceReflections").IsBool())
+                    cam.screenSpaceReflections = c.extras.Get("facetScreenSpaceReflections").Get<bool>();
                 reg.emplace<ecs::Camera>(e, cam);
                 ++result.cameras;
             }

@@ -4,9 +4,14 @@
 // DFG table (Fdez-Aguera 2019, "A Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting";
 // Kulla and Conty 2017), for punctual and image-based light alike. DEBUG_LAMBERT returns only the Lambert term
 // E * albedo / pi of the punctual lights (falloff tests). Needs frame.glsl, brdf.glsl, lighting.glsl, and
-// environment.glsl / clusters.glsl / shadows.glsl (HAS_SHADOW_MASK: stencil-shadowed lights) for their variants.
+// environment.glsl / clusters.glsl / shadows.glsl (HAS_SHADOW_MASK: stencil-shadowed lights) for their variants;
+// HAS_SSR (opaque surfaces of a frame with screen-space reflections) blends the reflections into the IBL.
 // (A, B) of the split sum and the diffuse Fresnel weight C at (n.v, perceptual roughness)
 layout(binding = UNIT_DFG) uniform sampler2D uDfg;
+#ifdef HAS_SSR
+// Screen-space reflections of this frame's opaque pixels (ssr/trace.frag): pre-exposed radiance, confidence.
+layout(binding = UNIT_REFLECTIONS) uniform sampler2D uReflections;
+#endif
 
 // The DFG table's texel i holds n.v or roughness i / (size - 1), both ends included (dfg.comp).
 vec3 sampleDfg(float NoV, float roughness) {
@@ -86,8 +91,22 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     // as the punctual lights evaluate it per direction: weighting by 1 - E_spec instead (energy-conserving,
     // Fdez-Aguera 2019) made dielectrics 2-4% brighter at roughness 1 and 2% darker at 0.3 than the glTF BRDF
     // the reference tracer integrates (IblAgainstReferenceTest).
+#ifdef HAS_SSR
+    // Screen-space reflections replace the environment's specular light by their confidence a (ssr/trace.frag):
+    // IBL (1 - a) + SSR a, inside the same split sum (the directional albedo and its multiscatter compensation
+    // weigh both), so a miss degrades to the IBL smoothly. The SSR radiance already holds its occlusion.
+    vec4 ssr = texelFetch(uReflections, ivec2(fragCoord), 0);
+    vec3 specularLight = mix(prefiltered * (occlusion * uEnvironmentParams.x), ssr.rgb / uCameraPositionExposure.w, ssr.a);
+    radiance += diffuseColor * irradiance * (1.0 / PI) * (vec3(1.0) - f0) * dfg.z * (occlusion * uEnvironmentParams.x) +
+                specularLight * specularAlbedo;
+#else
     vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (vec3(1.0) - f0) * dfg.z + prefiltered * specularAlbedo;
     radiance += ibl * occlusion * uEnvironmentParams.x;
+#endif
+#elif defined(HAS_SSR) && !defined(DEBUG_LAMBERT)
+    // No environment: the reflections alone (a miss reflects black, as the IBL-less frame does).
+    vec4 ssr = texelFetch(uReflections, ivec2(fragCoord), 0);
+    radiance += ssr.rgb / uCameraPositionExposure.w * ssr.a * (f0 * dfg.x + dfg.y) * energyCompensation;
 #endif
     return radiance;
 }

@@ -175,6 +175,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     world.camera.ev100 = settings.ev100Override ? *settings.ev100Override : ev100FromCamera(cam.aperture, cam.shutter, cam.iso);
     world.camera.exposure = exposureFromEv100(world.camera.ev100);
     world.camera.focusDistance = cam.focusDistance;
+    world.camera.reflections = cam.screenSpaceReflections;
     world.camera.lensRadius = cam.depthOfField ? focalLength(cam.sensorHeight, cam.verticalFov) / (2.0f * cam.aperture) : 0.0f;
 
     if (skipped)

@@ -31,6 +31,7 @@ GLenum internalFormat(Format f) {
         case Format::Depth32FStencil8: return GL_DEPTH32F_STENCIL8;
         case Format::R32UI: return GL_R32UI;
         case Format::R8: return GL_R8;
+        case Format::R32F: return GL_R32F;
     }
     return GL_RGBA8;
 }
@@ -68,6 +69,7 @@ Texture2D Texture2D::create(int width, int height, Format format, int levels, Sa
     t.width_ = width;
     t.height_ = height;
     t.format_ = format;
+    t.levels_ = std::max(levels, 1);
     glTextureStorage2D(name, std::max(levels, 1), internalFormat(format), width, height);
     const GLint minFilter = sampler.mipmapped ? (sampler.linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_NEAREST)
                                               : (sampler.linear ? GL_LINEAR : GL_NEAREST);

@@ -12,18 +12,24 @@ std::size_t bytesOf(const TextureDesc& d) {
         case gl::Format::Srgb8Alpha8:
         case gl::Format::Rg16:
         case gl::Format::Depth32F:
+        case gl::Format::R32F:
         case gl::Format::R32UI: texel = 4; break;
         case gl::Format::Rgba16:
         case gl::Format::Rgba16F:
         case gl::Format::Depth32FStencil8: texel = 8; break;
         case gl::Format::Rgba32F: texel = 16; break;
     }
-    return std::size_t(d.width) * std::size_t(d.height) * texel;
+    std::size_t texels = 0;
+    for (int level = 0, w = d.width, h = d.height; level < std::max(d.levels, 1); ++level, w = std::max(w / 2, 1), h = std::max(h / 2, 1))
+        texels += std::size_t(w) * std::size_t(h);
+    return texels * texel;
 }
 
 namespace {
 std::unique_ptr<gl::Texture2D> makeTexture(const TextureDesc& desc) {
-    return std::make_unique<gl::Texture2D>(gl::Texture2D::create(desc.width, desc.height, desc.format, 1, {false, false, false, 1.0f}));
+    const bool chain = desc.levels > 1;
+    return std::make_unique<gl::Texture2D>(
+        gl::Texture2D::create(desc.width, desc.height, desc.format, std::max(desc.levels, 1), {chain, chain, false, 1.0f}));
 }
 }  // namespace
 

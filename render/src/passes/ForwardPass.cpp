@@ -25,6 +25,8 @@ enum VariantBit : std::uint32_t {
     kSdfShadows = 1u << 14,
     kIrradianceCube = 1u << 15,
     kSurfaceLists = 1u << 16,
+    kReflections = 1u << 17,    // HAS_SSR: opaque shading reads the screen-space reflections
+    kSsrSurface = 1u << 18,     // the depth prepass writes the reflection rays' start
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
@@ -53,7 +55,8 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kIbl, "HAS_IBL"},                     {kOcclusionMap, "HAS_OCCLUSION_MAP"},
         {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"},
         {kShadowMask, "HAS_SHADOW_MASK"}, {kSdfShadows, "HAS_SDF_SHADOWS"},
-        {kIrradianceCube, "HAS_IRRADIANCE_CUBE"}, {kSurfaceLists, "SURFACE_LISTS"}};
+        {kIrradianceCube, "HAS_IRRADIANCE_CUBE"}, {kSurfaceLists, "SURFACE_LISTS"},
+        {kReflections, "HAS_SSR"},        {kSsrSurface, "SSR_SURFACE"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -96,6 +99,10 @@ void ForwardPass::declareDepthPrepass(graph::FrameGraph& graph, Frame& frame) {
     graph.addPass("depth prepass",
                   [&](graph::PassBuilder& b) {
                       auto t = graph.blackboard().get<SceneTargets>();
+                      if (frame.setup.reflections) {
+                          const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
+                          graph.blackboard().put(ReflectionSurfaces{b.writeColor(b.createTexture("ssr surface", {w, h, gl::Format::Rgba16}))});
+                      }
                       t.depth = b.writeDepth(t.depth);
                       graph.blackboard().put(t);
                   },
@@ -115,11 +122,14 @@ void ForwardPass::declareOpaque(graph::FrameGraph& graph, Frame& frame) {
                           b.read(l->froxels);
                           if (l->surfaces) b.read(l->surfaces);
                       }
+                      if (const auto* reflections = graph.blackboard().find<Reflections>()) b.read(reflections->texture);
                       t.hdr = b.writeColor(t.hdr);
                       t.depth = b.writeDepth(t.depth);
                       graph.blackboard().put(t);
                   },
-                  [this, &frame](const graph::PassResources& r) -> core::Expected<void> {
+                  [this, &frame, &graph](const graph::PassResources& r) -> core::Expected<void> {
+                      if (const auto* reflections = graph.blackboard().find<Reflections>())
+                          gl::bindTexture(unit::Reflections, r.texture(reflections->texture));
                       drawOpaque(frame.world, frame.ctx, *r.framebuffer(), frame.setup.prepass);
                       return {};
                   });
@@ -210,13 +220,21 @@ void fillKeys(const RenderWorld& world, PassContext& ctx, std::span<const std::s
 void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, const gl::Framebuffer& target) {
     const auto start = std::chrono::steady_clock::now();
     gl::clearDepth(target, 0.0f);
+    if (ctx.reflections) gl::clearColor(target, 0, vec4(0.0f));  // alpha 0: no surface to start a reflection ray from
     // Masked materials discard by their base colour's alpha, so their variant samples it; others write depth with
-    // an empty fragment shader, and batch regardless of their material.
+    // an empty fragment shader, and batch regardless of their material. With reflections every material writes
+    // its shading normal and roughness, so it samples the maps those come from.
     fillKeys(world, ctx, opaque_, keys_, [&](const RenderMaterial& m, BatchKey& key) {
         const bool masked = m.alphaMode == RenderAlphaMode::Mask;
         key.textures.baseColor = masked ? ctx.gpu.texture(m.baseColorTexture, ctx.assets) : nullptr;
         key.variant = masked ? (kAlphaMask | (key.textures.baseColor ? kBaseColorMap : 0u)) : 0u;
-        key.uvTransforms = key.textures.baseColor ? &m.uvTransforms : nullptr;
+        if (ctx.reflections) {
+            key.textures.metallicRoughness = ctx.gpu.texture(m.metallicRoughnessTexture, ctx.assets);
+            key.textures.normal = ctx.gpu.texture(m.normalTexture, ctx.assets);
+            key.variant |= kSsrSurface | (key.textures.metallicRoughness ? kMetallicRoughnessMap : 0u) |
+                           (key.textures.normal ? kNormalMap : 0u) | (ctx.specularAntiAliasing ? kSpecularAa : 0u);
+        }
+        key.uvTransforms = key.textures.any() ? &m.uvTransforms : nullptr;
     });
     batches_.bind();
     static constexpr std::string_view kFiles[] = {"forward.vert", "depth_only.frag"};
@@ -229,6 +247,8 @@ void ForwardPass::drawDepthOnly(const RenderWorld& world, PassContext& ctx, cons
         }
         if (!cached->second) continue;
         if (batch.key.textures.baseColor) gl::bindTexture(unit::BaseColorMap, *batch.key.textures.baseColor);
+        if (batch.key.textures.metallicRoughness) gl::bindTexture(unit::MetallicRoughnessMap, *batch.key.textures.metallicRoughness);
+        if (batch.key.textures.normal) gl::bindTexture(unit::NormalMap, *batch.key.textures.normal);
         submit(*cached->second, batch, {gl::DepthTest::Greater, true, batch.key.doubleSided ? gl::Cull::None : gl::Cull::Back,
                                         gl::Blend::Off, batch.key.mirrored});
     }
@@ -267,7 +287,8 @@ std::uint32_t ForwardPass::shadedVariant(const RenderMaterial& m, const Material
     const bool opaque = shading == Shading::Opaque;
     return material | lightBits_ | (ctx.environment && ctx.irradianceCube ? kIrradianceCube : 0u) |
            (ctx.clustered ? kClustered : 0u) | aa | (ctx.shadowMask && opaque ? kShadowMask : 0u) |
-           (ctx.clustered && ctx.surfaceLists && opaque ? kSurfaceLists : 0u) | (ctx.sdfShadows && opaque ? kSdfShadows : 0u);
+           (ctx.clustered && ctx.surfaceLists && opaque ? kSurfaceLists : 0u) | (ctx.sdfShadows && opaque ? kSdfShadows : 0u) |
+           (ctx.reflections && opaque ? kReflections : 0u);
 }
 
 void ForwardPass::drawShaded(const RenderWorld& world, PassContext& ctx, std::span<const std::size_t> order, Shading shading,

@@ -26,6 +26,7 @@ struct FrameSetup {
     bool sky = false;           // an environment, drawn where nothing else is
     bool blended = false;       // alpha-blended draws
     bool depthOfField = false;  // a thin-lens camera and depth of field on
+    bool reflections = false;   // screen-space reflections (a camera with them, opaque surfaces to start from)
 };
 
 struct Frame {
@@ -60,6 +61,15 @@ struct SdfShadowCasting {
 };
 struct ShadowMask {
     graph::TextureId mask;
+};
+// The forward paths' thin target reflection rays start from (depth prepass and SDF march with SSR_SURFACE):
+// octahedral normal, roughness, 1 on surfaces. The deferred path's rays start from the G-buffer instead.
+struct ReflectionSurfaces {
+    graph::TextureId surface;
+};
+// What the opaque shading passes blend into their IBL specular (HAS_SSR): pre-exposed radiance, confidence.
+struct Reflections {
+    graph::TextureId texture;
 };
 
 }  // namespace facet::render

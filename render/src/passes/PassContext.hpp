@@ -23,6 +23,8 @@ struct PassContext {
     bool sdfShadows = false;            // and the SDF shadow visibility (HAS_SDF_SHADOWS)
     bool irradianceCube = false;        // with environment: diffuse IBL from the irradiance cube (HAS_IRRADIANCE_CUBE)
     bool surfaceLists = false;          // with clustered: opaque shading reads the surface light lists (SURFACE_LISTS)
+    bool reflections = false;           // opaque shading blends the screen-space reflections in (HAS_SSR); forward
+                                        // paths' prepass and SDF march write the rays' start (SSR_SURFACE)
 };
 
 }  // namespace facet::render

@@ -93,6 +93,9 @@ void SdfPass::declareMarch(graph::FrameGraph& graph, Frame& frame) {
                           const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
                           surfaces.ids = b.writeColor(b.createTexture("sdf ids", {w, h, gl::Format::R32UI}));
                           surfaces.normals = b.writeColor(b.createTexture("sdf normals", {w, h, gl::Format::Rg16}));
+                          // The reflection rays start from SDF surfaces too (after the prepass wrote the meshes').
+                          if (const auto* start = board.find<ReflectionSurfaces>())
+                              board.put(ReflectionSurfaces{b.writeColor(b.read(start->surface))});
                       }
                       t.depth = b.writeDepth(b.read(t.depth));
                       board.put(t);
@@ -101,7 +104,7 @@ void SdfPass::declareMarch(graph::FrameGraph& graph, Frame& frame) {
                           board.put(SdfShadowCasting{defines(false), marchUniform(frame.world, frame.settings.sdf, frame.ctx.targets.height)});
                   },
                   [this, &frame, gbuffer](const graph::PassResources& r) {
-                      return march(frame.ctx, frame.world, frame.settings.sdf, gbuffer, *r.framebuffer());
+                      return march(frame.ctx, frame.world, frame.settings.sdf, gbuffer, frame.ctx.reflections && !gbuffer, *r.framebuffer());
                   });
 }
 
@@ -116,19 +119,24 @@ void SdfPass::declareShading(graph::FrameGraph& graph, Frame& frame) {
                       b.read(t.depth);
                       if (const auto* m = board.find<ShadowMask>()) b.read(m->mask);
                       if (const auto* l = board.find<LightLists>()) b.read(l->froxels);
+                      if (const auto* reflections = board.find<Reflections>()) b.read(reflections->texture);
                       t.hdr = b.writeColor(b.read(t.hdr));
                       board.put(t);
                   },
-                  [this, &frame, surfaces](const graph::PassResources& r) {
+                  [this, &frame, &graph, surfaces](const graph::PassResources& r) {
+                      if (const auto* reflections = graph.blackboard().find<Reflections>())
+                          gl::bindTexture(unit::Reflections, r.texture(reflections->texture));
                       return shade(frame.ctx, frame.world, frame.settings.sdf, frame.ctx.targets.depth, r.texture(surfaces.ids),
                                    r.texture(surfaces.normals), frame.lightBits);
                   });
 }
 
 core::Expected<void> SdfPass::march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer,
-                                    const gl::Framebuffer& target) {
+                                    bool reflectionSurfaces, const gl::Framebuffer& target) {
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "sdf_march.frag"};
-    auto program = ctx.shaders.program(kFiles, defines(gbuffer));
+    std::vector<std::string> d = defines(gbuffer);
+    if (reflectionSurfaces) d.emplace_back("SSR_SURFACE");
+    auto program = ctx.shaders.program(kFiles, d);
     if (!program) return std::unexpected(program.error());
     if (!gbuffer) gl::clearColorUint(target, 0, 0u);
     if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
@@ -155,6 +163,7 @@ core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, 
     if (ctx.shadowMask) d.emplace_back("HAS_SHADOW_MASK");
     if (ctx.sdfShadows) d.emplace_back("HAS_SDF_SHADOWS");
     if (ctx.debugView == DebugView::Lambert) d.emplace_back("DEBUG_LAMBERT");
+    if (ctx.reflections) d.emplace_back("HAS_SSR");
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "sdf_shade.frag"};
     auto program = ctx.shaders.program(kFiles, d);
     if (!program) return std::unexpected(program.error());

@@ -24,7 +24,7 @@ public:
     void declareShading(graph::FrameGraph& graph, Frame& frame);
     // Into `target` (bound by the frame graph): the G-buffer attachments + HDR + depth when `gbuffer`, else the
     // id target (cleared here) + the normal target + depth.
-    core::Expected<void> march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer,
+    core::Expected<void> march(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings, bool gbuffer, bool reflectionSurfaces,
                                const gl::Framebuffer& target);
     core::Expected<void> shade(PassContext& ctx, const RenderWorld& world, const SdfSettings& settings,
                                const gl::Texture2D& depth, const gl::Texture2D& ids, const gl::Texture2D& normals,

@@ -117,4 +117,81 @@ void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfFie
     }
 }
 
+namespace {
+// The reflection scene's camera and spheres (buildReflectionScene, reflectionSceneFloorPixel).
+constexpr float kReflectionFov = 0.8f, kReflectionPitch = -0.22f;
+const vec3 kReflectionCamera(0.0f, 1.3f, 5.0f);
+struct Ball {
+    vec3 centre;
+    float radius;
+    vec3 colour;
+};
+const Ball kBalls[] = {{vec3(-1.2f, 0.5f, 0.0f), 0.5f, vec3(0.8f, 0.1f, 0.08f)},
+                       {vec3(0.35f, 0.35f, 1.0f), 0.35f, vec3(0.8f, 0.8f, 0.8f)},
+                       {vec3(1.4f, 0.45f, -0.8f), 0.45f, vec3(0.1f, 0.7f, 0.15f)}};
+}  // namespace
+
+bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int width, int height) {
+    const float tanHalf = std::tan(kReflectionFov * 0.5f), aspect = float(width) / float(height);
+    const vec3 view((2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * tanHalf * aspect,
+                    (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * tanHalf, -1.0f);
+    const vec3 d = glm::normalize(glm::angleAxis(kReflectionPitch, vec3(1, 0, 0)) * view);
+    const vec3 o = kReflectionCamera * scene.scale;
+    if (d.y >= 0.0f) return false;
+    const float tFloor = -o.y / d.y;
+    for (const Ball& b : kBalls) {
+        const vec3 oc = o - b.centre * scene.scale;
+        const float r = b.radius * scene.scale;
+        const float half = glm::dot(oc, d), c = glm::dot(oc, oc) - r * r;
+        if (half * half - c >= 0.0f && -half - std::sqrt(half * half - c) < tFloor) return false;
+    }
+    return tFloor < 20.0f * scene.scale;  // the mesh floor's half extent along the view
+}
+
+void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene) {
+    auto& r = engine.registry();
+    const float k = scene.scale;
+    ecs::Camera camera{kReflectionFov, 0.05f * k, 4.0f, 0.01f, 100.0f};
+    camera.screenSpaceReflections = true;
+    r.create(ecs::Name{"Camera"}, ecs::Transform{kReflectionCamera * k, glm::angleAxis(kReflectionPitch, vec3(1, 0, 0))}, camera);
+    const MeshHandle sphere = *engine.assets().loadMesh("builtin:sphere", {});
+    if (!scene.mirrored) {
+        ecs::Material floor;
+        floor.baseColorFactor = vec4(0.95f, 0.95f, 0.95f, 1.0f);
+        floor.metallic = 1.0f;
+        floor.roughness = scene.roughness;
+        if (scene.sdfFloor) {
+            ecs::SdfShape plane;
+            plane.primitive = ecs::SdfPrimitive::Plane;
+            r.create(ecs::Name{"Floor"}, ecs::Transform{}, plane, floor);
+        } else {
+            r.create(ecs::Name{"Floor"}, ecs::Transform{vec3(0.0f), quat(1, 0, 0, 0), vec3(40.0f * k, 1.0f, 40.0f * k)},
+                     ecs::MeshRenderer{*engine.assets().loadMesh("builtin:plane", {})}, floor);
+        }
+    }
+    const vec3 glow[] = {vec3(1.0f, 0.0f, 0.0f), vec3(0.0f, 1.0f, 0.0f), vec3(0.0f, 0.0f, 1.0f)};
+    for (int i = 0; i < 3; ++i) {
+        ecs::Material m;
+        m.metallic = 0.0f;
+        m.roughness = 0.5f;
+        m.baseColorFactor = scene.lit ? vec4(kBalls[i].colour, 1.0f) : vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        if (!scene.lit) {
+            m.emissive = glow[i];
+            m.emissiveStrength = 1000.0f;
+        }
+        vec3 centre = kBalls[i].centre;
+        if (scene.mirrored) centre.y = -centre.y;
+        r.create(ecs::Transform{centre * k, quat(1, 0, 0, 0), vec3(kBalls[i].radius * k)}, ecs::MeshRenderer{sphere}, m);
+    }
+    if (scene.lit) {
+        ecs::Light sun;
+        sun.type = ecs::LightType::Directional;
+        sun.intensity = 4000.0f;
+        r.create(ecs::Name{"Sun"}, ecs::Transform{vec3(0.0f), glm::normalize(quat(0.85f, -0.42f, 0.3f, 0.1f))}, sun);
+        ecs::Environment sky;
+        sky.intensity = 1500.0f;
+        r.create(ecs::Name{"Sky"}, sky);
+    }
+}
+
 }  // namespace facet::bench

@@ -31,7 +31,7 @@ void writeTinyPng(const std::filesystem::path& path, std::uint8_t value) {
 // Every serialised field of every component set away from its default, with floats that do not print exactly.
 struct Everything {
     ecs::Transform transform{vec3(0.1f, -1e30f, 1e-30f), glm::normalize(quat(0.3f, -0.4f, 0.5f, 0.7f)), vec3(1.0f / 3.0f, 2.5f, 7.0f)};
-    ecs::Camera camera{0.9f, 0.013f, 5.6f, 1.0f / 250.0f, 3200.0f, 0.036f, 3.25f, true};
+    ecs::Camera camera{0.9f, 0.013f, 5.6f, 1.0f / 250.0f, 3200.0f, 0.036f, 3.25f, true, true};
     ecs::Light light{ecs::LightType::Spot, vec3(0.25f, 0.5f, 1.0f / 7.0f), 1234.567f, 42.0f, 0.1f, 0.6f, false,
                      ecs::LightFalloff::ConstantLinearQuadratic, vec3(1.5f, 0.25f, 0.125f)};
     ecs::Material material;
@@ -277,6 +277,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "/entities/0/components/Camera/focusDistance", "is outside ["},
         BadScene{"depth of field as a number", scene(R"({"components": {"Camera": {"depthOfField": 1}}})"),
                  "/entities/0/components/Camera/depthOfField", ""},
+        BadScene{"screen-space reflections as a string", scene(R"({"components": {"Camera": {"screenSpaceReflections": "on"}}})"),
+                 "/entities/0/components/Camera/screenSpaceReflections", ""},
         BadScene{"shutter past an hour", scene(R"({"components": {"Camera": {"shutter": 3601}}})"),
                  "/entities/0/components/Camera/shutter", "is outside ["},
         BadScene{"shutter under 1e-6 s", scene(R"({"components": {"Camera": {"shutter": 9e-7}}})"),

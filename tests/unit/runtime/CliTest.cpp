@@ -431,6 +431,21 @@ TEST(CliTest, BenchDofBeatsThePinholeAgainstTheReference) {
     }
 }
 
+TEST(CliTest, BenchSsrBeatsTheEnvironmentAloneOnTheMirror) {
+    const CliRun r = runFacet("bench ssr --size 96x54 --frames 2 --spp 16");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto off = rowsStartingWith(r.output, "reflections off");
+    ASSERT_EQ(off.size(), 3u) << r.output;
+    // Rows: steps, levels, cutoff, ssr ms, error [(default)]; per floor 5 step counts, 2 level counts, 2 cutoffs.
+    std::vector<std::vector<std::string>> defaults;
+    for (const auto& row : rowsStartingWith(r.output, "32 "))
+        if (row.size() >= 5 && row[1] == "7" && row[2] == "0.6") defaults.push_back(row);
+    ASSERT_EQ(defaults.size(), 3u) << r.output;
+    // Measured: 0.0727 against 0.1083 (0.67x).
+    EXPECT_LT(number(defaults[0].at(4)), 0.75 * number(off[0].back())) << "the mirror floor's reflections cut the IBL's error";
+    for (const auto& row : defaults) EXPECT_GE(number(row.at(3)), 0.0);
+}
+
 TEST(CliTest, BenchLightsTabulatesEveryPath) {
     const CliRun r = runFacet("bench lights --size 64x36 --lights 32 --frames 2");
     ASSERT_EQ(r.exitCode, 0) << r.output;

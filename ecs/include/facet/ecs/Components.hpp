@@ -50,6 +50,7 @@ struct WorldTransform {
 // Exposure follows the physical camera: EV100 = log2(N^2 / t * 100 / S) (Lagarde & de Rousiers 2014, sec. 5.1).
 // The lens is a thin lens: focal length f = (sensorHeight / 2) / tan(verticalFov / 2), aperture diameter f / N,
 // focused at focusDistance; depthOfField turns its blur on (off: a pinhole, everything sharp).
+// screenSpaceReflections adds the reflections of what the camera sees to the environment's specular light.
 struct Camera {
     float verticalFov = 0.8726646f;  // radians (50 degrees)
     float nearPlane = 0.05f;         // metres, > 0
@@ -59,6 +60,7 @@ struct Camera {
     float sensorHeight = 0.024f;     // metres (24 mm: full frame)
     float focusDistance = 10.0f;     // metres from the lens to the plane in focus
     bool depthOfField = false;
+    bool screenSpaceReflections = false;
     friend bool operator==(const Camera&, const Camera&) = default;
 };
 

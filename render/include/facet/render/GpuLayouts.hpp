@@ -58,8 +58,14 @@ namespace facet::render {
     X(SdfIds, 13)                  \
     X(SdfShadows, 14)              \
     X(IrradianceEnvironment, 15)   \
+    X(Reflections, 16)             \
     X(TonemapInput, 0)             \
     X(DofColor, 0)                 \
+    X(SsrHiZ, 0)                   \
+    X(SsrSurface, 1)               \
+    X(SsrHistory, 2)               \
+    X(PyramidFiner, 0)             \
+    X(PyramidOutput, 1)            \
     X(SdfNormals, 9)               \
     X(SdfGBufferIds, 10)           \
     X(BakeSource, 0)               \

@@ -24,6 +24,7 @@ struct RenderCamera {
     // sensor height and the field of view; the field of view holds at the focus distance (no focus breathing).
     float lensRadius = 0.0f;      // metres
     float focusDistance = 10.0f;  // metres
+    bool reflections = false;     // screen-space reflections (ecs::Camera::screenSpaceReflections)
 };
 
 // A light of the render world, in render space, as the renderer's CPU side reads it; the GPU sees it only as

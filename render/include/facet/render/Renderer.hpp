@@ -15,6 +15,7 @@
 #include <facet/core/JobSystem.hpp>
 #include <facet/render/ClusterSettings.hpp>
 #include <facet/render/IblSettings.hpp>
+#include <facet/render/ReflectionSettings.hpp>
 #include <facet/render/RenderWorld.hpp>
 #include <facet/render/SdfSettings.hpp>
 #include <facet/render/ShaderLibrary.hpp>
@@ -76,6 +77,8 @@ struct RendererSettings {
     bool depthOfField = true;
     int dofSamples = 64;
     float dofMaxRadius = 0.06f;
+    // Screen-space reflections of a camera with screenSpaceReflections (off: none, and no SSR work at all).
+    ReflectionSettings reflections;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
     core::JobSystem* jobs = nullptr;
 };

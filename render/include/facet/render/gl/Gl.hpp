@@ -23,7 +23,7 @@ void deleteProgram(std::uint32_t);
 void deleteQuery(std::uint32_t);
 }  // namespace detail
 
-enum class Format { Rgba8, Srgb8Alpha8, Rg16, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8, R32UI, R8 };
+enum class Format { Rgba8, Srgb8Alpha8, Rg16, Rgba16, Rgba16F, Rgba32F, Depth32F, Depth32FStencil8, R32UI, R8, R32F };
 
 class Buffer {
 public:
@@ -71,13 +71,14 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     int layers() const { return layers_; }  // 0: not an array texture
+    int levels() const { return levels_; }
     Format format() const { return format_; }
     std::uint32_t name() const { return name_.get(); }
     explicit operator bool() const { return bool(name_); }
 
 private:
     GlName<detail::deleteTexture> name_;
-    int width_ = 0, height_ = 0, layers_ = 0;
+    int width_ = 0, height_ = 0, layers_ = 0, levels_ = 1;
     Format format_ = Format::Rgba8;
 };
 

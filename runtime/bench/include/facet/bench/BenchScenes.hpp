@@ -32,4 +32,23 @@ void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed, bool
 void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f,
                            float scale = 1.0f);
 
+// Screen-space reflection scenes: three spheres (radii 0.5, 0.35, 0.45 m) standing on a 40 m floor (a metal of
+// base colour 0.95 and `roughness`), the camera 1.3 m up and 5 m back looking 0.22 rad down, with
+// screenSpaceReflections. Lit: diffuse red, white and green spheres under a low sun (4000 lux) and the procedural
+// sky (1500 nits); else emissive red, green and blue spheres (1000 nits) in the dark, so the floor shows only
+// what it reflects. Mirrored: no floor, the spheres mirrored below it, which is exactly what a perfect mirror
+// shows (the exact ray trace the reflections are measured against). `scale` multiplies every length. With
+// `sdfFloor` the floor is an SDF plane (unbounded) instead of the mesh.
+struct ReflectionScene {
+    float roughness = 0.0f;
+    bool lit = true;
+    bool mirrored = false;
+    float scale = 1.0f;
+    bool sdfFloor = false;
+};
+void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene);
+// Whether pixel (x, y) (top row 0) of a width x height frame of that scene sees the floor (within its 40 m)
+// before any sphere: the pixels its reflections are measured over, from the scene's geometry alone.
+bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int width, int height);
+
 }  // namespace facet::bench

@@ -18,6 +18,8 @@ struct TextureDesc {
     int width = 0;
     int height = 0;
     gl::Format format = gl::Format::Rgba16F;
+    // More than one: a mip chain, sampled trilinearly (the SSR colour pyramid); one level is point sampled.
+    int levels = 1;
     auto operator<=>(const TextureDesc&) const = default;
 };
 

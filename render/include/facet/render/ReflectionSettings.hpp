@@ -1,0 +1,27 @@
+#pragma once
+// Screen-space reflections (render/src/passes/ReflectionPass.cpp, shaders/ssr_trace.frag): rays from the opaque
+// surfaces' mirror-to-dominant direction traced through a hierarchical-Z pyramid of the frame's depth, shaded
+// from a pre-filtered pyramid of the previous frame's HDR colour at the level the GGX lobe's cone covers, and
+// blended into the image-based specular light as IBL (1 - a) + SSR a. Defaults from `facet bench ssr`
+// (docs/architecture.md, "Screen-space reflections").
+namespace facet::render {
+
+struct ReflectionSettings {
+    // On: a camera with screenSpaceReflections gets them; off: no SSR pass, target or shader variant at all.
+    bool enabled = true;
+    // Hierarchical-Z iterations per ray (a ray that runs out is a miss). facet bench ssr: the error stops falling
+    // at 32 on its floors (16 leaves 16% more on the mirror), and 64 or 128 cost no more there.
+    int maxSteps = 32;
+    // A ray point behind the depth buffer counts as a hit while it is within this fraction of the surface's
+    // distance behind it (relative, so the test is the same at every scene scale); farther, the ray passed behind.
+    float thickness = 0.05f;
+    // Perceptual roughness above which the IBL alone carries the reflection; SSR fades out over the last 20%.
+    // Measured against the reference tracer (ReflectionsAgainstReferenceTest): without a cutoff, SSR's error on
+    // a glossy floor meets the IBL's at 0.6 and exceeds it above (a single cone-filtered sample of a wide lobe).
+    float roughnessCutoff = 0.6f;
+    float maxDistance = 1.0e4f;    // metres a reflection ray is traced (fades out over its last 20%)
+    float edgeFade = 0.05f;        // fraction of the screen over which hits near its border fade out
+    int pyramidLevels = 7;         // levels of the colour pyramid (and the hierarchical-Z pyramid)
+};
+
+}  // namespace facet::render

@@ -1,0 +1,155 @@
+#include <algorithm>
+#include <cmath>
+
+#include <facet/render/GpuLayouts.hpp>
+#include "ReflectionPass.hpp"
+
+namespace facet::render {
+
+namespace {
+// The hierarchical-Z pyramid's top cells are 2^6 = 64 pixels wide: a ray in empty space crosses a 320-pixel
+// screen in a handful of steps, and more levels would pad the base further for little gain.
+constexpr int kMaxHiZLevels = 7;
+
+std::uint32_t groups(int size) { return std::uint32_t((size + 7) / 8); }
+}  // namespace
+
+int pyramidLevelCount(int width, int height, int wanted) {
+    const int full = int(std::floor(std::log2(float(std::max({width, height, 1}))))) + 1;
+    return std::clamp(wanted, 1, full);
+}
+
+bool ReflectionPass::wanted(const RenderWorld& world, const RendererSettings& settings) {
+    return settings.reflections.enabled && world.camera.reflections && settings.debugView == DebugView::None &&
+           (world.draws.size() > 0 || !world.sdf.empty());
+}
+
+void ReflectionPass::declareTrace(graph::FrameGraph& graph, Frame& frame) {
+    const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
+    const int hizLevels = pyramidLevelCount(w, h, kMaxHiZLevels);
+    const int pad = 1 << (hizLevels - 1);  // level 0 padded so that every level halves exactly (hiz.comp)
+    const int colourLevels = pyramidLevelCount(w, h, frame.settings.reflections.pyramidLevels);
+    historyId_ = graph.persistentTexture("ssr history", {w, h, gl::Format::Rgba16F, colourLevels});
+    struct Handles {
+        graph::TextureId depth, hiz, surface, history;
+    };
+    auto handles = std::make_shared<Handles>();
+    graph.addPass("ssr hi-z",
+                  [&, handles](graph::PassBuilder& b) {
+                      handles->depth = b.read(graph.blackboard().get<SceneTargets>().depth);
+                      handles->hiz = b.write(b.createTexture("ssr hi-z", {(w + pad - 1) / pad * pad, (h + pad - 1) / pad * pad,
+                                                                          gl::Format::R32F, hizLevels}));
+                  },
+                  [this, &frame, handles](const graph::PassResources& r) {
+                      return buildHiZ(frame, r.texture(handles->depth), r.texture(handles->hiz));
+                  });
+    graph.addPass("ssr trace",
+                  [&, handles](graph::PassBuilder& b) {
+                      graph::Blackboard& board = graph.blackboard();
+                      b.read(handles->hiz);
+                      if (frame.setup.deferred) {
+                          const GBuffer& g = board.get<GBuffer>();
+                          b.read(g.normal);
+                          handles->surface = b.read(g.material);
+                      } else {
+                          handles->surface = b.read(board.get<ReflectionSurfaces>().surface);
+                      }
+                      handles->history = b.read(historyId_);
+                      board.put(Reflections{b.writeColor(b.createTexture("ssr reflections", {w, h, gl::Format::Rgba16F}))});
+                  },
+                  [this, &frame, &graph, handles](const graph::PassResources& r) {
+                      if (frame.setup.deferred) gl::bindTexture(unit::GBufferNormal, r.texture(graph.blackboard().get<GBuffer>().normal));
+                      return trace(frame, r, handles->hiz, handles->surface, handles->history);
+                  });
+}
+
+void ReflectionPass::declareHistory(graph::FrameGraph& graph, Frame& frame) {
+    struct Handles {
+        graph::TextureId hdr, history;
+    };
+    auto handles = std::make_shared<Handles>();
+    graph.addPass("ssr history",
+                  [&, handles](graph::PassBuilder& b) {
+                      handles->hdr = b.read(graph.blackboard().get<SceneTargets>().hdr);
+                      handles->history = b.write(historyId_);
+                  },
+                  [this, &frame, handles](const graph::PassResources& r) {
+                      return capture(frame, r.texture(handles->hdr), r.texture(handles->history));
+                  });
+    graph.markOutput(handles->history);  // read by the next frame
+}
+
+core::Expected<void> ReflectionPass::buildHiZ(const Frame& frame, const gl::Texture2D& depth, const gl::Texture2D& hiz) {
+    static constexpr std::string_view kFiles[] = {"ssr/hiz.comp"};
+    static const std::vector<std::string> kFromDepth = {"HIZ_FROM_DEPTH"};
+    auto fromDepth = frame.ctx.shaders.program(kFiles, kFromDepth);
+    if (!fromDepth) return std::unexpected(fromDepth.error());
+    auto reduce = frame.ctx.shaders.program(kFiles, {});
+    if (!reduce) return std::unexpected(reduce.error());
+    (*fromDepth)->use();
+    gl::bindTexture(unit::SceneDepth, depth);
+    gl::bindImage(unit::PyramidOutput, hiz, 0, gl::ImageAccess::Write);
+    gl::dispatchCompute(groups(hiz.width()), groups(hiz.height()), 1);
+    gl::imageBarrier();
+    (*reduce)->use();
+    for (int level = 1, w = hiz.width() / 2, h = hiz.height() / 2; level < hiz.levels(); ++level, w /= 2, h /= 2) {
+        gl::bindImage(unit::PyramidFiner, hiz, level - 1, gl::ImageAccess::Read);
+        gl::bindImage(unit::PyramidOutput, hiz, level, gl::ImageAccess::Write);
+        gl::dispatchCompute(groups(w), groups(h), 1);
+        gl::imageBarrier();
+    }
+    return {};
+}
+
+core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::PassResources& r, graph::TextureId hiz, graph::TextureId surface,
+                                           graph::TextureId history) {
+    static constexpr std::string_view kFiles[] = {"fullscreen.vert", "ssr/trace.frag"};
+    std::vector<std::string> defines;
+    if (frame.setup.deferred) defines.emplace_back("SSR_GBUFFER");
+    auto program = frame.ctx.shaders.program(kFiles, defines);
+    if (!program) return std::unexpected(program.error());
+    const ReflectionSettings& s = frame.settings.reflections;
+    const RenderCamera& camera = frame.world.camera;
+    const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
+    const gl::Texture2D& historyTexture = r.texture(history);
+    const bool valid = history_.valid && !r.isNew(history) && !needsHistory(w, h);
+    // Current render space -> the previous frame's clip space: back to world by this frame's origin, into the
+    // previous render space by its own.
+    const mat4 reproject = history_.viewProjection * glm::translate(mat4(1.0f), frame.world.origin - history_.origin);
+    gl::applyState({});
+    const gl::Program& p = **program;
+    p.use();
+    p.set(0, reproject);
+    p.set(1, vec4(float(std::clamp(s.maxSteps, 1, 4096)), std::max(s.thickness, 0.0f), std::clamp(s.roughnessCutoff, 0.0f, 1.0f),
+                  std::max(s.maxDistance, 0.0f)));
+    p.set(2, vec4(std::clamp(s.edgeFade, 0.0f, 0.5f), float(historyTexture.levels() - 1),
+                  history_.exposure > 0.0f ? camera.exposure / history_.exposure : 0.0f, valid ? 1.0f : 0.0f));
+    p.set(3, vec4(float(w), float(h), float(r.texture(hiz).levels() - 1), 0.0f));
+    gl::bindTexture(unit::SsrHiZ, r.texture(hiz));
+    gl::bindTexture(frame.setup.deferred ? unit::GBufferMaterial : unit::SsrSurface, r.texture(surface));
+    gl::bindTexture(unit::SsrHistory, historyTexture);
+    if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
+    empty_.bind();
+    gl::drawFullscreenTriangle();
+    return {};
+}
+
+core::Expected<void> ReflectionPass::capture(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& history) {
+    static constexpr std::string_view kFiles[] = {"ssr/pyramid.comp"};
+    auto program = frame.ctx.shaders.program(kFiles, {});
+    if (!program) return std::unexpected(program.error());
+    gl::copyTexture(hdr, history);
+    (*program)->use();
+    for (int level = 1, w = history.width() / 2, h = history.height() / 2; level < history.levels();
+         ++level, w = std::max(w / 2, 1), h = std::max(h / 2, 1)) {
+        gl::bindImage(unit::PyramidFiner, history, level - 1, gl::ImageAccess::Read);
+        gl::bindImage(unit::PyramidOutput, history, level, gl::ImageAccess::Write);
+        gl::dispatchCompute(groups(w), groups(h), 1);
+        gl::imageBarrier();
+    }
+    const RenderCamera& camera = frame.world.camera;
+    history_ = {true, history.width(), history.height(), camera.projection * camera.view, frame.world.origin, camera.exposure};
+    return {};
+}
+
+}  // namespace facet::render

@@ -1,0 +1,98 @@
+#include <cmath>
+#include <cstdio>
+
+#include <facet/bench/BenchScenes.hpp>
+
+#include "BenchSsr.hpp"
+#include "ReferenceBench.hpp"
+
+namespace facet::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: facet bench ssr [--size WxH] [--frames N] [--spp N]\n"
+    "Renders the reflection scene (bench::buildReflectionScene: three lit spheres on a metal floor under a sun and\n"
+    "the sky) on the forward path with floors of roughness 0, 0.3 and 0.5. For max steps 8 ... 128, colour pyramid\n"
+    "levels 1, 4 and 7, and roughness cutoffs 0.3, 0.6 and 1, it prints the GPU ms of the reflection passes (mean\n"
+    "of frames 2..N, timer queries) and the relative mean absolute error over the floor's pixels (linear radiance,\n"
+    "RGB) against the reference tracer with two bounces (the floor's one-bounce specular) at N samples per pixel,\n"
+    "with the error of the frame without reflections (the IBL alone) beside. Defaults: --size 320x180 --frames 3\n"
+    "--spp 64.\n";
+
+// Relative mean absolute RGB difference over the floor pixels.
+double floorError(const bench::ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference) {
+    if (image.pixels.size() != reference.pixels.size() || image.pixels.empty()) return -1.0;
+    double error = 0.0, total = 0.0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            if (!bench::reflectionSceneFloorPixel(scene, x, y, image.width, image.height)) continue;
+            const std::size_t i = 4 * (std::size_t(y) * std::size_t(image.width) + std::size_t(x));
+            for (std::size_t c = 0; c < 3; ++c) {
+                error += std::abs(double(image.pixels[i + c]) - double(reference.pixels[i + c]));
+                total += double(reference.pixels[i + c]);
+            }
+        }
+    return total > 0.0 ? error / total : -1.0;
+}
+
+double reflectionMs(const runtime::SceneRenderResult& frames) {
+    double ms = 0.0;
+    int counted = 0;
+    for (std::size_t f = 1; f < frames.frames.size(); ++f) {
+        for (const render::PassTiming& p : frames.frames[f].passes)
+            if (p.name.starts_with("ssr") && p.gpuMs >= 0.0) ms += p.gpuMs;
+        ++counted;
+    }
+    return counted ? ms / counted : -1.0;
+}
+
+}  // namespace
+
+int runBenchSsr(const std::vector<std::string>& args) {
+    ReferenceBench bench;
+    if (const auto exit = startReferenceBench("bench ssr", kUsage, args, bench)) return *exit;
+    const int width = bench.width, height = bench.height, frames = bench.frames;
+    const auto info = render::gl::queryContextInfo();
+    std::printf("facet bench ssr: %dx%d, forward path, %d frames, reference %d spp (2 bounces), GL renderer %s\n", width, height, frames,
+                bench.spp, info.renderer.c_str());
+    const render::ReflectionSettings defaults;
+    for (const float roughness : {0.0f, 0.3f, 0.5f}) {
+        const bench::ReflectionScene scene{roughness, true, false};
+        runtime::Engine engine;
+        bench::buildReflectionScene(engine, scene);
+        const auto reference = referenceOrReport(engine, bench, 2);
+        if (!reference) return 1;
+        std::printf("\nfloor roughness %.1f: reference %.1f s\n", double(roughness), reference->seconds);
+        render::RendererSettings settings;
+        settings.width = width;
+        settings.height = height;
+        settings.reflections.enabled = false;
+        const auto off = benchFrames(engine, settings, 2, true);
+        if (!off) return 1;
+        std::printf("  reflections off (the IBL alone)                      error %.4f\n", floorError(scene, off->frames.hdr, reference->radiance));
+        std::printf("  %6s %7s %7s %9s %8s\n", "steps", "levels", "cutoff", "ssr ms", "error");
+        settings.reflections.enabled = true;
+        auto row = [&](int steps, int levels, float cutoff) -> bool {
+            settings.reflections = defaults;
+            settings.reflections.maxSteps = steps;
+            settings.reflections.pyramidLevels = levels;
+            settings.reflections.roughnessCutoff = cutoff;
+            const auto run = benchFrames(engine, settings, frames, true);
+            if (!run) return false;
+            const bool isDefault = steps == defaults.maxSteps && levels == defaults.pyramidLevels && cutoff == defaults.roughnessCutoff;
+            std::printf("  %6d %7d %7.1f %9.3f %8.4f %s\n", steps, levels, double(cutoff), reflectionMs(run->frames),
+                        floorError(scene, run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
+            std::fflush(stdout);
+            return true;
+        };
+        for (int steps : {8, 16, 32, 64, 128})
+            if (!row(steps, defaults.pyramidLevels, defaults.roughnessCutoff)) return 1;
+        for (int levels : {1, 4})
+            if (!row(defaults.maxSteps, levels, defaults.roughnessCutoff)) return 1;
+        for (float cutoff : {0.3f, 1.0f})
+            if (!row(defaults.maxSteps, defaults.pyramidLevels, cutoff)) return 1;
+    }
+    return 0;
+}
+
+}  // namespace facet::cli

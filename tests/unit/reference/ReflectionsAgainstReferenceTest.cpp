@@ -1,0 +1,289 @@
+// Screen-space reflections (ReflectionPass, ssr/trace.frag) against independent answers: a perfect mirror against
+// the rasterised mirror image of the scene (what an exact ray trace of a planar mirror shows), the glossy floors
+// of a roughness sweep against the reference path tracer with the IBL-only frame's error beside them, and the
+// switches that must leave the frame exactly as it was without reflections.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <facet/bench/BenchScenes.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "ReferenceOfEngine.hpp"
+#include "RenderScene.hpp"
+
+using namespace facet;
+
+namespace {
+
+class ReflectionsAgainstReferenceTest : public test::GlTest {};
+
+constexpr int kWidth = 160, kHeight = 90;
+
+struct Frame {
+    content::ImageRgbaF hdr;
+    render::FrameStats stats;
+};
+
+Frame realTime(const bench::ReflectionScene& scene, render::RendererSettings settings) {
+    runtime::Engine engine;
+    bench::buildReflectionScene(engine, scene);
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    runtime::SceneRenderResult r = test::renderScene(engine, settings, options);
+    return {std::move(r.hdr), r.frames.empty() ? render::FrameStats{} : r.frames.back()};
+}
+
+bool hasPass(const render::FrameStats& stats, const std::string& name) {
+    for (const auto& p : stats.passes)
+        if (p.name == name) return true;
+    return false;
+}
+
+float channel(const content::ImageRgbaF& im, int x, int y, int c) {
+    return im.pixels[4 * (std::size_t(y) * std::size_t(im.width) + std::size_t(x)) + std::size_t(c)];
+}
+
+// A floor pixel of the reflection scene at `scale` (from its geometry, not from the renderer being measured).
+bool floorPixel(int x, int y, float scale = 1.0f) {
+    bench::ReflectionScene scene;
+    scene.scale = scale;
+    return bench::reflectionSceneFloorPixel(scene, x, y, kWidth, kHeight);
+}
+
+// Which sphere (0 red, 1 green, 2 blue; -1 none) a pixel of the emissive scenes shows: its brightest channel,
+// where that channel holds more than half the sphere's radiance.
+int sphereAt(const content::ImageRgbaF& im, int x, int y) {
+    int best = -1;
+    float brightest = 500.0f;
+    for (int c = 0; c < 3; ++c)
+        if (channel(im, x, y, c) > brightest) brightest = channel(im, x, y, c), best = c;
+    return best;
+}
+
+}  // namespace
+
+TEST_F(ReflectionsAgainstReferenceTest, AMirrorFloorReflectsWhereTheMirrorImageIs) {
+    // The emissive spheres over a roughness-0 metal floor, against the same camera looking at the spheres
+    // mirrored below the floor with no floor at all: for a planar mirror that is the exact reflection. Over the
+    // floor pixels, each reflected sphere's pixels must lie within 1 px of the mirror image's and its centroid
+    // across the image within half a pixel; with the floor a mesh and an SDF plane (SDF reflectors).
+    for (const auto& [path, sdfFloor] : {std::pair{render::RenderPath::Forward, false}, std::pair{render::RenderPath::Deferred, false},
+                                        std::pair{render::RenderPath::Forward, true}, std::pair{render::RenderPath::Deferred, true}}) {
+        SCOPED_TRACE(std::to_string(int(path)) + (sdfFloor ? " SDF floor" : " mesh floor"));
+        const Frame mirror = realTime({0.0f, false, false, 1.0f, sdfFloor}, test::sized(kWidth, kHeight, path));
+        const Frame exact = realTime({0.0f, false, true}, test::sized(kWidth, kHeight, path));
+        ASSERT_EQ(mirror.hdr.width, kWidth);
+        EXPECT_TRUE(hasPass(mirror.stats, "ssr trace"));
+        int outside = 0, missing = 0, pixels = 0;
+        for (int s = 0; s < 3; ++s) {
+            double sx[2] = {0, 0}, sy[2] = {0, 0}, n[2] = {0, 0};
+            for (int y = 1; y < kHeight - 1; ++y)
+                for (int x = 1; x < kWidth - 1; ++x) {
+                    if (!floorPixel(x, y)) continue;
+                    const bool got = sphereAt(mirror.hdr, x, y) == s, want = sphereAt(exact.hdr, x, y) == s;
+                    if (got) sx[0] += x, sy[0] += y, n[0] += 1;
+                    if (want) sx[1] += x, sy[1] += y, n[1] += 1;
+                    // Within 1 px: a pixel of one image has a pixel of the other among its 3x3 neighbours.
+                    auto near = [&](const content::ImageRgbaF& other) {
+                        for (int dy = -1; dy <= 1; ++dy)
+                            for (int dx = -1; dx <= 1; ++dx)
+                                if (sphereAt(other, x + dx, y + dy) == s) return true;
+                        return false;
+                    };
+                    if (got && !near(exact.hdr)) ++outside;
+                    if (want && !near(mirror.hdr)) ++missing;
+                    pixels += want;
+                }
+            ASSERT_GT(n[1], 40.0) << "sphere " << s << " is reflected in the floor";
+            ASSERT_GT(n[0], 0.5 * n[1]) << "sphere " << s;
+            // Across: measured 0.21, 0.11 and 0.32 px (the same with the SDF floor). (Down the image the reflection lacks the rows next to the
+            // contact, whose rays need the spheres' undersides, which the camera does not see: a screen-space
+            // limit, not a misplacement; those rows fade to the IBL and move the vertical centroid 0.8-1.5 px.)
+            EXPECT_LT(std::abs(sx[0] / n[0] - sx[1] / n[1]), 0.45) << "sphere " << s;
+        }
+        // Measured: no reflected pixel farther than 1 px from the mirror image (forward and deferred), and 13 of
+        // the image's 782 pixels (1.7%) without a reflected one within 1 px (the undersides above).
+        EXPECT_EQ(outside, 0);
+        EXPECT_LT(double(missing) / pixels, 0.025);
+    }
+}
+
+TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterThanTheEnvironmentAlone) {
+    // The lit spheres over metal floors of roughness 0 to 0.5, against the reference tracer with two bounces
+    // (camera, floor, what the floor reflects lit directly: the one-bounce specular that SSR models), over the
+    // floor pixels. Beside it the error of the frame without reflections (the IBL alone, which reflects the sky
+    // where the spheres are). Relative mean absolute error, rgb, forward path.
+    const float roughnesses[] = {0.0f, 0.25f, 0.5f};
+    // Measured (64 reference samples): SSR 0.046 / 0.065 / 0.104 against the IBL alone's 0.086 / 0.092 / 0.109.
+    // Without the cutoff the two meet at roughness 0.6 (0.108 / 0.108) and SSR is worse above it (0.095 against
+    // 0.093 at 0.75, 0.064 against 0.062 at 0.9): ReflectionSettings::roughnessCutoff's 0.6.
+    const double bounds[] = {0.05, 0.07, 0.11};
+    for (int i = 0; i < 3; ++i) {
+        SCOPED_TRACE(roughnesses[i]);
+        const bench::ReflectionScene scene{roughnesses[i], true, false};
+        runtime::Engine engine;
+        bench::buildReflectionScene(engine, scene);
+        auto ref = test::referenceOf(engine, kWidth, kHeight, 64, true, 2);
+        ASSERT_TRUE(ref) << ref.error().toString();
+        render::RendererSettings settings = test::sized(kWidth, kHeight);
+        const Frame ssr = realTime(scene, settings);
+        settings.reflections.enabled = false;
+        const Frame ibl = realTime(scene, settings);
+        double ssrError = 0.0, iblError = 0.0, total = 0.0;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x) {
+                if (!floorPixel(x, y)) continue;
+                for (int c = 0; c < 3; ++c) {
+                    const double want = channel(ref->radiance, x, y, c);
+                    ssrError += std::abs(channel(ssr.hdr, x, y, c) - want);
+                    iblError += std::abs(channel(ibl.hdr, x, y, c) - want);
+                    total += want;
+                }
+            }
+        EXPECT_LT(ssrError / total, bounds[i]);
+        EXPECT_LT(ssrError, iblError);
+    }
+}
+
+namespace {
+
+bool finite(const content::ImageRgbaF& im) {
+    for (float v : im.pixels)
+        if (!std::isfinite(v)) return false;
+    return !im.pixels.empty();
+}
+
+// Relative mean absolute difference of two frames over the floor pixels (rgb).
+double floorDifference(const content::ImageRgbaF& a, const content::ImageRgbaF& b) {
+    double d = 0.0, total = 0.0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x)
+            if (floorPixel(x, y))
+                for (int c = 0; c < 3; ++c) {
+                    d += std::abs(channel(a, x, y, c) - channel(b, x, y, c));
+                    total += channel(b, x, y, c);
+                }
+    return d / total;
+}
+
+}  // namespace
+
+TEST_F(ReflectionsAgainstReferenceTest, SwitchingReflectionsOffLeavesTheFrameAsItWas) {
+    // The camera's switch and the renderer's each give the frame of a scene without reflections, bit for bit,
+    // with no reflection pass declared; on every path.
+    for (const auto path : {render::RenderPath::Forward, render::RenderPath::ForwardPlus, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        render::RendererSettings settings = test::sized(kWidth, kHeight, path);
+        runtime::Engine cameraOff;
+        bench::buildReflectionScene(cameraOff, {0.1f, true, false});
+        cameraOff.registry().each<ecs::Camera>([](ecs::Entity, ecs::Camera& camera) { camera.screenSpaceReflections = false; });
+        runtime::SceneRenderOptions options;
+        options.readHdr = true;
+        const runtime::SceneRenderResult off = test::renderScene(cameraOff, settings, options);
+        const Frame on = realTime({0.1f, true, false}, settings);
+        settings.reflections.enabled = false;
+        const Frame disabled = realTime({0.1f, true, false}, settings);
+        ASSERT_FALSE(off.frames.empty());
+        for (const auto* stats : {&off.frames.back(), &disabled.stats})
+            for (const auto& p : stats->passes) EXPECT_FALSE(p.name.starts_with("ssr")) << p.name;
+        EXPECT_TRUE(hasPass(on.stats, "ssr trace") && hasPass(on.stats, "ssr hi-z") && hasPass(on.stats, "ssr history"));
+        EXPECT_EQ(off.hdr.pixels, disabled.hdr.pixels);
+        EXPECT_GT(floorDifference(on.hdr, disabled.hdr), 0.02) << "the reflections change the floor";
+    }
+}
+
+TEST_F(ReflectionsAgainstReferenceTest, ReflectionsHoldAtEveryScaleAndStayFinite) {
+    // The mirror scene at 1 mm and at 10 km (scaled by 1e-3 and 1e4) renders as at 1 m (the thickness is
+    // relative, the march in screen space), finite on every path; and a camera inside a mirrored box, which every ray hits from inside, and a
+    // camera 1 cm over a glossy floor (grazing rays) stay finite.
+    for (const auto path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        const render::RendererSettings settings = test::sized(kWidth, kHeight, path);
+        const Frame unit = realTime({0.0f, true, false, 1.0f}, settings);
+        for (const float scale : {1e-3f, 1e4f}) {
+            SCOPED_TRACE(scale);
+            render::RendererSettings scaledSettings = settings;
+            scaledSettings.reflections.maxDistance *= scale;  // the only length in the settings
+            const Frame scaled = realTime({0.0f, true, false, scale}, scaledSettings);
+            EXPECT_TRUE(finite(scaled.hdr));
+            // Measured: 2e-7 at 1 mm, 3e-7 at 10 km (with the 1e4 m default ray length instead, 0.031: the
+            // reflections 1e4-4e5 m away fade out as they should).
+            EXPECT_LT(floorDifference(scaled.hdr, unit.hdr), 1e-6);
+        }
+        runtime::Engine box;
+        ecs::Camera camera{1.2f, 0.05f};
+        camera.screenSpaceReflections = true;
+        box.registry().create(ecs::Transform{vec3(0.0f, 0.0f, 0.0f), glm::angleAxis(0.4f, vec3(0, 1, 0))}, camera);
+        ecs::Material mirror;
+        mirror.roughness = 0.05f;
+        mirror.doubleSided = true;
+        box.registry().create(ecs::Transform{vec3(0.0f), quat(1, 0, 0, 0), vec3(6.0f)},
+                              ecs::MeshRenderer{*box.assets().loadMesh("builtin:cube", {})}, mirror);
+        ecs::Material white;
+        white.metallic = 0.0f;
+        box.registry().create(ecs::Transform{vec3(0.5f, -0.5f, -1.5f), quat(1, 0, 0, 0), vec3(0.4f)},
+                              ecs::MeshRenderer{*box.assets().loadMesh("builtin:sphere", {})}, white);
+        ecs::Light lamp;
+        lamp.intensity = 50.0f;
+        box.registry().create(ecs::Transform{vec3(0.0f, 2.0f, 0.0f)}, lamp);
+        runtime::SceneRenderOptions options;
+        options.readHdr = true;
+        const runtime::SceneRenderResult inside = test::renderScene(box, settings, options);
+        EXPECT_TRUE(finite(inside.hdr));
+        runtime::Engine grazing;
+        bench::buildReflectionScene(grazing, {0.2f, true, false});
+        std::vector<ecs::Entity> cameras;
+        grazing.registry().query<ecs::Transform>().with<ecs::Camera>().each([&](ecs::Entity e, ecs::Transform&) { cameras.push_back(e); });
+        for (const ecs::Entity e : cameras)
+            grazing.registry().patch<ecs::Transform>(e, [](ecs::Transform& t) { t = ecs::Transform{vec3(0.0f, 0.01f, 5.0f), quat(1, 0, 0, 0)}; });
+        const runtime::SceneRenderResult low = test::renderScene(grazing, settings, options);
+        EXPECT_TRUE(finite(low.hdr));
+    }
+}
+
+TEST_F(ReflectionsAgainstReferenceTest, AMovingCameraReflectsThePreviousFrameReprojected) {
+    // The colour source is the previous frame, reprojected with the camera's motion: a frame after the camera
+    // moved 40 cm sideways and turned 0.08 rad (about 10 px) reflects as a still frame at the new place does,
+    // but for what the previous frame did not see.
+    const auto frameAt = [](render::Renderer& renderer, runtime::Engine& engine, const vec3& position, float yaw) {
+        std::vector<ecs::Entity> cameras;
+        engine.registry().query<ecs::Transform>().with<ecs::Camera>().each([&](ecs::Entity e, ecs::Transform&) { cameras.push_back(e); });
+        for (const ecs::Entity e : cameras)
+            engine.registry().patch<ecs::Transform>(e, [&](ecs::Transform& t) {
+                t.translation = position;
+                t.rotation = glm::angleAxis(yaw, vec3(0, 1, 0)) * glm::angleAxis(-0.22f, vec3(1, 0, 0));
+            });
+        engine.update(1.0 / 60.0);
+        render::ExtractSettings es;
+        es.aspect = float(kWidth) / float(kHeight);
+        const auto stats = renderer.render(render::extractRenderWorld(engine.registry(), es), engine.assets());
+        EXPECT_TRUE(stats) << stats.error().toString();
+        return renderer.readHdr();
+    };
+    const render::RendererSettings settings = test::sized(kWidth, kHeight);
+    const vec3 start(0.0f, 1.3f, 5.0f), moved(0.4f, 1.3f, 5.0f);
+    runtime::Engine engine;
+    bench::buildReflectionScene(engine, {0.0f, true, false});
+    auto renderer = render::Renderer::create(settings);
+    ASSERT_TRUE(renderer);
+    (void)frameAt(**renderer, engine, start, 0.0f);
+    const content::ImageRgbaF afterMotion = frameAt(**renderer, engine, moved, 0.08f);
+    auto still = render::Renderer::create(settings);
+    ASSERT_TRUE(still);
+    (void)frameAt(**still, engine, moved, 0.08f);  // as many frames before it as the moving camera had
+    const content::ImageRgbaF atRest = frameAt(**still, engine, moved, 0.08f);
+    render::RendererSettings off = settings;
+    off.reflections.enabled = false;
+    auto without = render::Renderer::create(off);
+    ASSERT_TRUE(without);
+    const content::ImageRgbaF noReflections = frameAt(**without, engine, moved, 0.08f);
+    ASSERT_TRUE(finite(afterMotion));
+    const double motion = floorDifference(afterMotion, atRest), reflections = floorDifference(noReflections, atRest);
+    // Measured: 0.0041 of the floor's radiance, against the 0.054 that the reflections add; reading the history
+    // at the hit's place in this frame instead (no reprojection) made it 0.0105.
+    EXPECT_LT(motion, 0.005);
+    EXPECT_GT(reflections, 0.04);
+}
