@@ -18,7 +18,8 @@ constexpr const char* kUsage =
     "sharp background). For gather sample counts 8 ... 256 and largest blur radii of 3%, 6% and 12% of the image\n"
     "height it prints the GPU ms of the depth-of-field passes (mean of frames 2..N, timer queries) and the mean\n"
     "absolute error (linear radiance, RGB, every pixel) against the reference tracer's thin lens at N samples per\n"
-    "pixel, with the pinhole frame's error beside. Defaults: --size 320x180 --frames 3 --spp 256.\n";
+    "pixel, with the pinhole frame's error beside, and the fast mode's (a blur pyramid) at each radius.\n"
+    "Defaults: --size 320x180 --frames 3 --spp 256.\n";
 
 struct Scene {
     const char* name;
@@ -63,22 +64,30 @@ int runBenchDof(const std::vector<std::string>& args) {
         std::printf("  pinhole (no pass)                              error %.5f\n", meanAbsolute(pinhole->frames.hdr, reference->radiance));
         std::printf("  %8s %12s %10s %10s\n", "samples", "max radius", "dof ms", "error");
         settings.depthOfField = true;
+        auto dofMs = [](const runtime::SceneRenderResult& result) {  // per frame, frames 2..N
+            double ms = 0.0;
+            for (std::size_t f = 1; f < result.frames.size(); ++f)
+                for (const render::PassTiming& p : result.frames[f].passes)
+                    if (p.name.starts_with("dof") && p.gpuMs >= 0.0) ms += p.gpuMs;
+            return result.frames.size() > 1 ? ms / double(result.frames.size() - 1) : -1.0;
+        };
+        settings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
+        for (float maxRadius : {0.03f, 0.06f, 0.12f}) {
+            settings.dofMaxRadius = maxRadius;
+            const auto run = benchFrames(engine, settings, frames, true);
+            if (!run) return 1;
+            std::printf("  %8s %11.0f%% %10.3f %10.5f %s\n", "fast", 100.0 * double(maxRadius), dofMs(run->frames),
+                        meanAbsolute(run->frames.hdr, reference->radiance), maxRadius == defaults.dofMaxRadius ? "(fast mode)" : "");
+        }
+        settings.dofMode = render::RendererSettings::DepthOfFieldMode::Gather;
         for (float maxRadius : {0.03f, 0.06f, 0.12f})
             for (int samples : {8, 16, 32, 64, 128, 256}) {
                 settings.dofSamples = samples;
                 settings.dofMaxRadius = maxRadius;
                 const auto run = benchFrames(engine, settings, frames, true);
                 if (!run) return 1;
-                double ms = 0.0;
-                int measured = 0;
-                for (std::size_t f = 1; f < run->frames.frames.size(); ++f)
-                    for (const render::PassTiming& p : run->frames.frames[f].passes)
-                        if (p.name.starts_with("dof") && p.gpuMs >= 0.0) {
-                            ms += p.gpuMs;
-                            ++measured;
-                        }
                 const bool isDefault = samples == defaults.dofSamples && maxRadius == defaults.dofMaxRadius;
-                std::printf("  %8d %11.0f%% %10.3f %10.5f %s\n", samples, 100.0 * double(maxRadius), measured ? ms / (measured / 2.0) : -1.0,
+                std::printf("  %8d %11.0f%% %10.3f %10.5f %s\n", samples, 100.0 * double(maxRadius), dofMs(run->frames),
                             meanAbsolute(run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
                 std::fflush(stdout);
             }

@@ -34,7 +34,14 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
                                        }))
             .value({"--path"}, into(o.path, renderPath))
             .flag({"--specular-aa"}, [&] { o.specularAntiAliasing = true; })
-            .value({"--dof"}, into(o.depthOfField, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
+            .value({"--dof"},
+                   [&](const std::string& v) -> core::Expected<void> {
+                       auto mode = oneOf<int>(v, {{"on", 1}, {"off", 0}, {"fast", 2}});
+                       if (!mode) return std::unexpected(mode.error());
+                       o.depthOfField = *mode != 0;
+                       o.fastDepthOfField = *mode == 2;
+                       return {};
+                   })
             .value({"--ssr"}, into(o.reflections, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
             .flag({"--depth-prepass"}, [&] { o.depthPrepass = true; })
             .flag({"--no-cache"}, [&] { o.cache = false; })

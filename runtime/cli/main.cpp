@@ -79,8 +79,9 @@ constexpr const char* kRenderUsage =
     "                      or deferred (G-buffer + clustered lighting pass; transparent surfaces forward+)\n"
     "  --depth-prepass     forward paths: depth first, then shade each pixel once\n"
     "  --specular-aa       geometric specular anti-aliasing of normal maps and curvature (Kaplanyan-Hill)\n"
-    "  --dof on|off        depth of field of a camera with depthOfField (default on: the camera decides; off: a\n"
-    "                      pinhole frame); the reference tracer follows it too\n"
+    "  --dof on|off|fast   depth of field of a camera with depthOfField (default on: the camera decides, by\n"
+    "                      gathering; fast: from a blur pyramid; off: a pinhole frame); the reference tracer\n"
+    "                      follows on and off\n"
     "  --ssr on|off        screen-space reflections of a camera with screenSpaceReflections (default on: the\n"
     "                      camera decides; off: none, the environment's specular light alone)\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
@@ -221,6 +222,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.depthPrepass = options->depthPrepass;
     settings.specularAntiAliasing = options->specularAntiAliasing;
     settings.depthOfField = options->depthOfField;
+    if (options->fastDepthOfField) settings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
     settings.reflections.enabled = options->reflections;
     settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();

@@ -1,5 +1,6 @@
 #pragma once
-// DepthOfFieldPass: the thin lens's blur on the lit HDR frame, by gathering. Declared only for a camera with a
+// DepthOfFieldPass: the thin lens's blur on the lit HDR frame, by gathering (or, in the fast mode, from a blur
+// pyramid). Declared only for a camera with a
 // lens (RenderCamera::lensRadius > 0) and depth of field on; a pinhole frame has no such pass and is unchanged.
 #include "Frame.hpp"
 
@@ -11,6 +12,7 @@ public:
     void declare(graph::FrameGraph& graph, Frame& frame);
 
 private:
+    void declarePyramid(graph::FrameGraph& graph, Frame& frame);  // RendererSettings::DepthOfFieldMode::Pyramid
     core::Expected<void> execute(const Frame& frame, const gl::Texture2D& source, const gl::Texture2D& depth);
     gl::VertexArray empty_;
 };

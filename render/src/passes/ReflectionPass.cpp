@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include <facet/render/GpuLayouts.hpp>
+#include "BlurPyramid.hpp"
 #include "ReflectionPass.hpp"
 
 namespace facet::render {
@@ -13,11 +14,6 @@ constexpr int kMaxHiZLevels = 7;
 
 std::uint32_t groups(int size) { return std::uint32_t((size + 7) / 8); }
 }  // namespace
-
-int pyramidLevelCount(int width, int height, int wanted) {
-    const int full = int(std::floor(std::log2(float(std::max({width, height, 1}))))) + 1;
-    return std::clamp(wanted, 1, full);
-}
 
 bool ReflectionPass::wanted(const RenderWorld& world, const RendererSettings& settings) {
     return settings.reflections.enabled && world.camera.reflections && settings.debugView == DebugView::None &&
@@ -135,18 +131,8 @@ core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::Pass
 }
 
 core::Expected<void> ReflectionPass::capture(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& history) {
-    static constexpr std::string_view kFiles[] = {"ssr/pyramid.comp"};
-    auto program = frame.ctx.shaders.program(kFiles, {});
-    if (!program) return std::unexpected(program.error());
     gl::copyTexture(hdr, history);
-    (*program)->use();
-    for (int level = 1, w = history.width() / 2, h = history.height() / 2; level < history.levels();
-         ++level, w = std::max(w / 2, 1), h = std::max(h / 2, 1)) {
-        gl::bindImage(unit::PyramidFiner, history, level - 1, gl::ImageAccess::Read);
-        gl::bindImage(unit::PyramidOutput, history, level, gl::ImageAccess::Write);
-        gl::dispatchCompute(groups(w), groups(h), 1);
-        gl::imageBarrier();
-    }
+    if (auto blurred = buildBlurPyramid(frame.ctx.shaders, history); !blurred) return blurred;
     const RenderCamera& camera = frame.world.camera;
     history_ = {true, history.width(), history.height(), camera.projection * camera.view, frame.world.origin, camera.exposure};
     return {};

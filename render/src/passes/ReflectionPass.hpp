@@ -41,7 +41,4 @@ private:
     gl::VertexArray empty_;
 };
 
-// Levels of a pyramid over a width x height target: at most `wanted`, down to a 1-texel-wide level.
-int pyramidLevelCount(int width, int height, int wanted);
-
 }  // namespace facet::render

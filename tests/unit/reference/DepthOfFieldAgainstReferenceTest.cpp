@@ -76,19 +76,26 @@ TEST_F(DepthOfFieldAgainstReferenceTest, AnOutOfFocusEdgeBlursAsTheThinLensBlurs
     render::FrameStats stats;
     const std::vector<double> want = profile(ref), dof = profile(realTime(engine, settings, &stats));
     EXPECT_TRUE(hasPass(stats, "dof gather"));
+    render::RendererSettings fastSettings = settings;
+    fastSettings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
+    render::FrameStats fastStats;
+    const std::vector<double> fast = profile(realTime(engine, fastSettings, &fastStats));
+    EXPECT_TRUE(hasPass(fastStats, "dof pyramid") && hasPass(fastStats, "dof blend") && !hasPass(fastStats, "dof gather"));
     settings.depthOfField = false;
     const std::vector<double> pinhole = profile(realTime(engine, settings));
-    double dofError = 0.0, pinholeError = 0.0, worst = 0.0;
+    double dofError = 0.0, pinholeError = 0.0, fastError = 0.0, worst = 0.0;
     for (int x = 80 - 12; x < 80 + 12; ++x) {
         dofError += std::abs(dof[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
         pinholeError += std::abs(pinhole[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
+        fastError += std::abs(fast[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
         worst = std::max(worst, std::abs(dof[std::size_t(x)] - want[std::size_t(x)]));
     }
     // Measured: mean 0.0080, worst column 0.028 (64 gather samples over a 10.8-pixel disk); the pinhole frame's
-    // error is 0.153.
+    // error is 0.153; the fast mode's 0.0358 (a Gaussian's profile where the disk's is a straight ramp).
     EXPECT_LT(dofError, 0.011);
     EXPECT_LT(worst, 0.04);
     EXPECT_GT(pinholeError, 0.1);
+    EXPECT_LT(fastError, 0.04);
 }
 
 TEST_F(DepthOfFieldAgainstReferenceTest, APinholeCameraDeclaresNoPassAndRendersTheSameFrame) {
@@ -147,7 +154,8 @@ TEST_F(DepthOfFieldAgainstReferenceTest, HardCasesStayFiniteAndInFocusMeansPinho
         return !im.pixels.empty();
     };
     // In focus at every scale, 1e-3 m to 1e4 m (the lens unchanged): the circle of confusion is 0 and the frame
-    // is the pinhole's; out of focus at those scales it is finite and within the radiance's range.
+    // is the pinhole's (the fast mode's exactly); out of focus at those scales it is finite and within the
+    // radiance's range, in both modes.
     for (const float scale : {1e-3f, 1.0f, 1e4f}) {
         SCOPED_TRACE(scale);
         runtime::Engine focused;
@@ -158,9 +166,22 @@ TEST_F(DepthOfFieldAgainstReferenceTest, HardCasesStayFiniteAndInFocusMeansPinho
         for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, double(std::abs(a.pixels[i] - b.pixels[i])));
         EXPECT_LT(worst, 1e-3) << "in focus";
         EXPECT_NEAR(profile(b)[120], 1.0, 1e-3) << "the edge is in view at this scale";
+        render::RendererSettings fast = settings;
+        fast.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
+        // The fast mode has no far-field rule: the out-of-focus sky behind the sharp edge is blurred with it, so
+        // next to the edge it bleeds (measured up to 0.43 at 1e-3 m and 1 m, nothing at 1e4 m where the sky's
+        // circle is small), and the Gaussian's tail reaches past the disk's radius (5.4 px): beyond twice that,
+        // measured 0.0044 of the edge's 1 (0 at 1e4 m).
+        const content::ImageRgbaF f = realTime(focused, fast);
+        ASSERT_EQ(f.pixels.size(), b.pixels.size());
+        double fastWorst = 0.0;
+        for (std::size_t i = 0; i < f.pixels.size(); ++i)
+            if (std::abs(int(i / 4 % std::size_t(kWidth)) - 80) > 11) fastWorst = std::max(fastWorst, double(std::abs(f.pixels[i] - b.pixels[i])));
+        EXPECT_LT(fastWorst, 0.005) << "the fast mode away from the edge";
         runtime::Engine blurred;
         buildDepthOfFieldEdge(blurred, 1.0f, true, 2.0f, 6.0f, scale);
         EXPECT_TRUE(finiteAndBounded(realTime(blurred, settings))) << "out of focus";
+        EXPECT_TRUE(finiteAndBounded(realTime(blurred, fast))) << "out of focus, fast mode";
     }
     // Focus at infinity (1e9 m): the edge at 1 m blurs to the clamp, finite. The clamp: with the largest radius at
     // 2% of the height (1.8 pixels) the edge's 8.6-pixel blur spans no more than the clamp's disk.
@@ -182,7 +203,8 @@ TEST_F(DepthOfFieldAgainstReferenceTest, TheGatherApproachesTheAccumulatedLensOf
     // A reference from the GL renderer itself, which separates depth of field's error from shading's: the mean of
     // 64 pinhole frames seen from points of the aperture (an 8 x 8 stratified concentric grid), each frustum
     // sheared so that the focus plane stays where the lens puts it, converges to the thin-lens image of the
-    // rasterised scene. The depth_of_field scene at f/0.5 (circles up to the 6% clamp), 320x180.
+    // rasterised scene. The depth_of_field scene at f/0.5 (circles up to the 6% clamp), 320x180; the gather and
+    // the fast mode against it.
     const int w = 320, h = 180;
     runtime::Engine engine;
     ASSERT_TRUE(engine.loadScene(std::string(FACET_SOURCE_DIR) + "/tests/scenes/depth_of_field.json"));
@@ -203,6 +225,12 @@ TEST_F(DepthOfFieldAgainstReferenceTest, TheGatherApproachesTheAccumulatedLensOf
     render::RenderWorld pinholeWorld = world;
     pinholeWorld.camera.lensRadius = 0.0f;
     const content::ImageRgbaF pinhole = frame(pinholeWorld);
+    render::RendererSettings fastSettings = test::sized(w, h);
+    fastSettings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
+    auto fastRenderer = render::Renderer::create(fastSettings);
+    ASSERT_TRUE(fastRenderer) << fastRenderer.error().toString();
+    ASSERT_TRUE((*fastRenderer)->render(world, engine.assets()));
+    const content::ImageRgbaF fast = (*fastRenderer)->readHdr();
     std::vector<double> sum(gather.pixels.size(), 0.0);
     const glm::mat3 toWorld = glm::transpose(glm::mat3(world.camera.view));
     const int grid = 8;
@@ -231,15 +259,20 @@ TEST_F(DepthOfFieldAgainstReferenceTest, TheGatherApproachesTheAccumulatedLensOf
             ASSERT_EQ(view.pixels.size(), sum.size());
             for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += view.pixels[k] / double(grid * grid);
         }
-    double gatherError = 0.0, pinholeError = 0.0, total = 0.0;
+    double gatherError = 0.0, pinholeError = 0.0, fastError = 0.0, total = 0.0;
     for (std::size_t k = 0; k < sum.size(); ++k) {
         if (k % 4 == 3) continue;
         gatherError += std::abs(gather.pixels[k] - sum[k]);
         pinholeError += std::abs(pinhole.pixels[k] - sum[k]);
+        fastError += std::abs(fast.pixels[k] - sum[k]);
         total += sum[k];
     }
     // Measured: mean absolute error over the mean radiance 0.077 for the gather, 0.314 for the pinhole frame (the
     // 64-view mean itself still shows its views' steps on the widest circles, part of the 0.077).
     EXPECT_LT(gatherError / total, 0.09);
     EXPECT_GT(pinholeError / total, 0.25) << "the lens is wide enough to measure";
+    // The fast mode (a blur pyramid read at each pixel's circle): measured 0.167, what its speed gives up (no near
+    // and far fields, a Gaussian for the disk); it must stay well below the pinhole's error and above the gather's.
+    EXPECT_LT(fastError / total, 0.18);
+    EXPECT_GT(fastError, gatherError);
 }

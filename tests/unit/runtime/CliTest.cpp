@@ -115,6 +115,27 @@ TEST(CliTest, RendersPngOfTheRequestedSizeAndPrintsTimings) {
     EXPECT_EQ(in->spec().height, 36);
 }
 
+TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
+    // --dof on|fast|off picks the gather, the blur pyramid or no pass; --ssr on|off the reflection passes or none.
+    facet::test::TempDir dir;
+    const std::string out = (dir / "x.png").string(), scenes = std::string(FACET_SOURCE_DIR) + "/tests/scenes/";
+    struct Case {
+        std::string scene, option;
+        std::vector<std::string> present, absent;
+    };
+    for (const Case& c : {Case{"depth_of_field.json", "--dof on", {"dof gather"}, {"dof pyramid"}},
+                          Case{"depth_of_field.json", "--dof fast", {"dof pyramid", "dof blend"}, {"dof gather"}},
+                          Case{"depth_of_field.json", "--dof off", {}, {"dof "}},
+                          Case{"reflections.json", "--ssr on", {"ssr hi-z", "ssr trace", "ssr history"}, {}},
+                          Case{"reflections.json", "--ssr off", {}, {"ssr "}}}) {
+        SCOPED_TRACE(c.scene + " " + c.option);
+        const CliRun r = runFacet("render " + scenes + c.scene + " -o " + out + " --size 64x36 --stats --headless " + c.option);
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        for (const std::string& pass : c.present) EXPECT_TRUE(contains(r.output, pass)) << pass << ": " << r.output;
+        for (const std::string& pass : c.absent) EXPECT_FALSE(contains(r.output, pass)) << pass << ": " << r.output;
+    }
+}
+
 TEST(CliTest, RendersTheShowcaseGoldenFrame) {
     // What a user gets from `facet render` is the frame the capture test checks: the same golden, the same
     // tolerance, on every path.
@@ -210,6 +231,8 @@ TEST(CliTest, BadOptionsAreUsageErrorsNamingTheOption) {
                           Case{"render -o " + out + " --exposure nan", "--exposure"},
                           Case{"render -o " + out + " --tonemap filmic", "--tonemap"},
                           Case{"render -o " + out + " --path deferred_maybe", "--path"},
+                          Case{"render -o " + out + " --dof blurry", "--dof"},
+                          Case{"render -o " + out + " --ssr maybe", "--ssr"},
                           Case{"render -o " + out + " --bogus", "--bogus"}, Case{"render", "--output"},
                           Case{"render -o /nonexistent/dir/x.png", "--output"}}) {
         const CliRun r = runFacet(c.args);

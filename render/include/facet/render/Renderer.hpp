@@ -77,6 +77,9 @@ struct RendererSettings {
     bool depthOfField = true;
     int dofSamples = 64;
     float dofMaxRadius = 0.06f;
+    // Gather: the near and far fields above. Pyramid: the fast mode, a blur pyramid of the frame read at each
+    // pixel's circle of confusion (no fields; facet bench dof measures what it gives up).
+    enum class DepthOfFieldMode { Gather, Pyramid } dofMode = DepthOfFieldMode::Gather;
     // Screen-space reflections of a camera with screenSpaceReflections (off: none, and no SSR work at all).
     ReflectionSettings reflections;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.

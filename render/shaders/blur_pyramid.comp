@@ -1,8 +1,8 @@
-// One level of the reflections' colour pyramid from the level above: a 2x downsample with the binomial weights
-// (1 3 3 1) / 8 per axis over the 4x4 texels around the 2x2 block (a separable Gaussian of sigma ~ 0.87 texels
-// of the finer level, so level k is close to a Gaussian of level 0 with sigma ~ 2^k / 2 px: "progressively
-// blurred", not box-filtered). Reads clamp at the borders. Non-finite texels (none should exist; the HDR target
-// is clamped below fp16's ceiling) would spread, so they read as black.
+// One level of a blur pyramid (render/src/passes/BlurPyramid.hpp) from the level above: a 2x downsample with
+// the binomial weights (1 3 3 1) / 8 per axis over the 4x4 texels around the 2x2 block (a separable Gaussian of
+// sigma ~ 0.87 texels of the finer level, so level k is close to a Gaussian of level 0 with sigma ~ 2^(k-1) px:
+// "progressively blurred", not box-filtered). Reads clamp at the borders. Non-finite texels (none should exist;
+// the HDR target is clamped below fp16's ceiling) would spread, so they read as black.
 #include "layouts.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
