@@ -13,11 +13,11 @@ constexpr const char* kUsage =
     "usage: facet bench ssr [--size WxH] [--frames N] [--spp N]\n"
     "Renders the reflection scene (bench::buildReflectionScene: three lit spheres on a metal floor under a sun and\n"
     "the sky) on the forward path with floors of roughness 0, 0.3 and 0.5. For max steps 8 ... 128, colour pyramid\n"
-    "levels 1, 4 and 7, and roughness cutoffs 0.3, 0.6 and 1, it prints the GPU ms of the reflection passes (mean\n"
-    "of frames 2..N, timer queries) and the relative mean absolute error over the floor's pixels (linear radiance,\n"
-    "RGB) against the reference tracer with two bounces (the floor's one-bounce specular) at N samples per pixel,\n"
-    "with the error of the frame without reflections (the IBL alone) beside. Defaults: --size 320x180 --frames 3\n"
-    "--spp 64.\n";
+    "levels 1, 4 and 7, roughness cutoffs 0.3, 0.6 and 1, and half resolution (16 and 32 steps), it prints the GPU\n"
+    "ms of the reflection passes (mean of frames 2..N, timer queries) and the relative mean absolute error over the\n"
+    "floor's pixels (linear radiance, RGB) against the reference tracer with two bounces (the floor's one-bounce\n"
+    "specular) at N samples per pixel, with the error of the frame without reflections (the IBL alone) beside.\n"
+    "Defaults: --size 320x180 --frames 3 --spp 64.\n";
 
 // Relative mean absolute RGB difference over the floor pixels.
 double floorError(const bench::ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference) {
@@ -70,18 +70,20 @@ int runBenchSsr(const std::vector<std::string>& args) {
         const auto off = benchFrames(engine, settings, 2, true);
         if (!off) return 1;
         std::printf("  reflections off (the IBL alone)                      error %.4f\n", floorError(scene, off->frames.hdr, reference->radiance));
-        std::printf("  %6s %7s %7s %9s %8s\n", "steps", "levels", "cutoff", "ssr ms", "error");
+        std::printf("  %6s %7s %7s %5s %9s %8s\n", "steps", "levels", "cutoff", "res", "ssr ms", "error");
         settings.reflections.enabled = true;
-        auto row = [&](int steps, int levels, float cutoff) -> bool {
+        auto row = [&](int steps, int levels, float cutoff, bool half = false) -> bool {
             settings.reflections = defaults;
             settings.reflections.maxSteps = steps;
             settings.reflections.pyramidLevels = levels;
             settings.reflections.roughnessCutoff = cutoff;
+            settings.reflections.halfResolution = half;
             const auto run = benchFrames(engine, settings, frames, true);
             if (!run) return false;
-            const bool isDefault = steps == defaults.maxSteps && levels == defaults.pyramidLevels && cutoff == defaults.roughnessCutoff;
-            std::printf("  %6d %7d %7.1f %9.3f %8.4f %s\n", steps, levels, double(cutoff), reflectionMs(run->frames),
-                        floorError(scene, run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
+            const bool isDefault = steps == defaults.maxSteps && levels == defaults.pyramidLevels && cutoff == defaults.roughnessCutoff &&
+                                   half == defaults.halfResolution;
+            std::printf("  %6d %7d %7.1f %5s %9.3f %8.4f %s\n", steps, levels, double(cutoff), half ? "half" : "full",
+                        reflectionMs(run->frames), floorError(scene, run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
             std::fflush(stdout);
             return true;
         };
@@ -91,6 +93,8 @@ int runBenchSsr(const std::vector<std::string>& args) {
             if (!row(defaults.maxSteps, levels, defaults.roughnessCutoff)) return 1;
         for (float cutoff : {0.3f, 1.0f})
             if (!row(defaults.maxSteps, defaults.pyramidLevels, cutoff)) return 1;
+        for (int steps : {16, 32})
+            if (!row(steps, defaults.pyramidLevels, defaults.roughnessCutoff, true)) return 1;
     }
     return 0;
 }

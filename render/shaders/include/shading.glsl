@@ -95,7 +95,7 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     // Screen-space reflections replace the environment's specular light by their confidence a (ssr/trace.frag):
     // IBL (1 - a) + SSR a, inside the same split sum (the directional albedo and its multiscatter compensation
     // weigh both), so a miss degrades to the IBL smoothly. The SSR radiance already holds its occlusion.
-    vec4 ssr = texelFetch(uReflections, ivec2(fragCoord), 0);
+    vec4 ssr = texelFetch(uReflections, ivec2(fragCoord) >> int(uCounts.z), 0);
     vec3 specularLight = mix(prefiltered * (occlusion * uEnvironmentParams.x), ssr.rgb / uCameraPositionExposure.w, ssr.a);
     radiance += diffuseColor * irradiance * (1.0 / PI) * (vec3(1.0) - f0) * dfg.z * (occlusion * uEnvironmentParams.x) +
                 specularLight * specularAlbedo;
@@ -105,7 +105,7 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
 #endif
 #elif defined(HAS_SSR) && !defined(DEBUG_LAMBERT)
     // No environment: the reflections alone (a miss reflects black, as the IBL-less frame does).
-    vec4 ssr = texelFetch(uReflections, ivec2(fragCoord), 0);
+    vec4 ssr = texelFetch(uReflections, ivec2(fragCoord) >> int(uCounts.z), 0);
     radiance += ssr.rgb / uCameraPositionExposure.w * ssr.a * (f0 * dfg.x + dfg.y) * energyCompensation;
 #endif
     return radiance;

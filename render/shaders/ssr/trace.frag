@@ -70,7 +70,7 @@ float edgeFactor(vec2 uv) {
 
 void main() {
     outReflection = vec4(0.0);
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    ivec2 pixel = ivec2(gl_FragCoord.xy) << int(uCounts.z);  // half resolution: the block's lower-left pixel
     float depth = texelFetch(uHiZ, pixel, 0).r;
     vec3 nWorld;
     float roughness;

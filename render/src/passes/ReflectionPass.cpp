@@ -51,7 +51,9 @@ void ReflectionPass::declareTrace(graph::FrameGraph& graph, Frame& frame) {
                           handles->surface = b.read(board.get<ReflectionSurfaces>().surface);
                       }
                       handles->history = b.read(historyId_);
-                      board.put(Reflections{b.writeColor(b.createTexture("ssr reflections", {w, h, gl::Format::Rgba16F}))});
+                      const int shift = frame.settings.reflections.halfResolution ? 1 : 0;
+                      board.put(Reflections{b.writeColor(b.createTexture(
+                          "ssr reflections", {(w + shift) >> shift, (h + shift) >> shift, gl::Format::Rgba16F}))});
                   },
                   [this, &frame, &graph, handles](const graph::PassResources& r) {
                       if (frame.setup.deferred) gl::bindTexture(unit::GBufferNormal, r.texture(graph.blackboard().get<GBuffer>().normal));

@@ -69,11 +69,21 @@ TEST_F(ReflectionsAgainstReferenceTest, AMirrorFloorReflectsWhereTheMirrorImageI
     // The emissive spheres over a roughness-0 metal floor, against the same camera looking at the spheres
     // mirrored below the floor with no floor at all: for a planar mirror that is the exact reflection. Over the
     // floor pixels, each reflected sphere's pixels must lie within 1 px of the mirror image's and its centroid
-    // across the image within half a pixel; with the floor a mesh and an SDF plane (SDF reflectors).
-    for (const auto& [path, sdfFloor] : {std::pair{render::RenderPath::Forward, false}, std::pair{render::RenderPath::Deferred, false},
-                                        std::pair{render::RenderPath::Forward, true}, std::pair{render::RenderPath::Deferred, true}}) {
-        SCOPED_TRACE(std::to_string(int(path)) + (sdfFloor ? " SDF floor" : " mesh floor"));
-        const Frame mirror = realTime({0.0f, false, false, 1.0f, sdfFloor}, test::sized(kWidth, kHeight, path));
+    // across the image within half a pixel; with the floor a mesh and an SDF plane (SDF reflectors). At half
+    // resolution (a ray per 2x2 pixels from the lower-left one) the edges stay within 1 px and the centroids
+    // move by up to 0.83 px (that bias is why it is not the default).
+    struct Case {
+        render::RenderPath path;
+        bool sdfFloor, half;
+    };
+    for (const Case& c : {Case{render::RenderPath::Forward, false, false}, Case{render::RenderPath::Deferred, false, false},
+                          Case{render::RenderPath::Forward, true, false}, Case{render::RenderPath::Deferred, true, false},
+                          Case{render::RenderPath::Forward, false, true}}) {
+        const render::RenderPath path = c.path;
+        SCOPED_TRACE(std::to_string(int(path)) + (c.sdfFloor ? " SDF floor" : " mesh floor") + (c.half ? ", half resolution" : ""));
+        render::RendererSettings settings = test::sized(kWidth, kHeight, path);
+        settings.reflections.halfResolution = c.half;
+        const Frame mirror = realTime({0.0f, false, false, 1.0f, c.sdfFloor}, settings);
         const Frame exact = realTime({0.0f, false, true}, test::sized(kWidth, kHeight, path));
         ASSERT_EQ(mirror.hdr.width, kWidth);
         EXPECT_TRUE(hasPass(mirror.stats, "ssr trace"));
@@ -102,12 +112,12 @@ TEST_F(ReflectionsAgainstReferenceTest, AMirrorFloorReflectsWhereTheMirrorImageI
             // Across: measured 0.21, 0.11 and 0.32 px (the same with the SDF floor). (Down the image the reflection lacks the rows next to the
             // contact, whose rays need the spheres' undersides, which the camera does not see: a screen-space
             // limit, not a misplacement; those rows fade to the IBL and move the vertical centroid 0.8-1.5 px.)
-            EXPECT_LT(std::abs(sx[0] / n[0] - sx[1] / n[1]), 0.45) << "sphere " << s;
+            EXPECT_LT(std::abs(sx[0] / n[0] - sx[1] / n[1]), c.half ? 0.9 : 0.45) << "sphere " << s;
         }
         // Measured: no reflected pixel farther than 1 px from the mirror image (forward and deferred), and 13 of
         // the image's 782 pixels (1.7%) without a reflected one within 1 px (the undersides above).
         EXPECT_EQ(outside, 0);
-        EXPECT_LT(double(missing) / pixels, 0.025);
+        EXPECT_LT(double(missing) / pixels, 0.025);  // half resolution: 17 of 782
     }
 }
 
@@ -115,11 +125,12 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
     // The lit spheres over metal floors of roughness 0 to 0.5, against the reference tracer with two bounces
     // (camera, floor, what the floor reflects lit directly: the one-bounce specular that SSR models), over the
     // floor pixels. Beside it the error of the frame without reflections (the IBL alone, which reflects the sky
-    // where the spheres are). Relative mean absolute error, rgb, forward path.
+    // where the spheres are). Relative mean absolute error, rgb, forward path, full and half resolution.
     const float roughnesses[] = {0.0f, 0.25f, 0.5f};
     // Measured (64 reference samples): SSR 0.046 / 0.065 / 0.104 against the IBL alone's 0.086 / 0.092 / 0.109.
     // Without the cutoff the two meet at roughness 0.6 (0.108 / 0.108) and SSR is worse above it (0.095 against
-    // 0.093 at 0.75, 0.064 against 0.062 at 0.9): ReflectionSettings::roughnessCutoff's 0.6.
+    // 0.093 at 0.75, 0.064 against 0.062 at 0.9): ReflectionSettings::roughnessCutoff's 0.6. Half resolution
+    // (a ray per 2x2 pixels) measured 0.045 / 0.065 / 0.105: on these floors the error is the full frame's.
     const double bounds[] = {0.05, 0.07, 0.11};
     for (int i = 0; i < 3; ++i) {
         SCOPED_TRACE(roughnesses[i]);
@@ -130,20 +141,24 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
         ASSERT_TRUE(ref) << ref.error().toString();
         render::RendererSettings settings = test::sized(kWidth, kHeight);
         const Frame ssr = realTime(scene, settings);
+        settings.reflections.halfResolution = true;
+        const Frame half = realTime(scene, settings);
         settings.reflections.enabled = false;
         const Frame ibl = realTime(scene, settings);
-        double ssrError = 0.0, iblError = 0.0, total = 0.0;
+        double ssrError = 0.0, halfError = 0.0, iblError = 0.0, total = 0.0;
         for (int y = 0; y < kHeight; ++y)
             for (int x = 0; x < kWidth; ++x) {
                 if (!floorPixel(x, y)) continue;
                 for (int c = 0; c < 3; ++c) {
                     const double want = channel(ref->radiance, x, y, c);
                     ssrError += std::abs(channel(ssr.hdr, x, y, c) - want);
+                    halfError += std::abs(channel(half.hdr, x, y, c) - want);
                     iblError += std::abs(channel(ibl.hdr, x, y, c) - want);
                     total += want;
                 }
             }
         EXPECT_LT(ssrError / total, bounds[i]);
+        EXPECT_LT(halfError / total, bounds[i]) << "half resolution";
         EXPECT_LT(ssrError, iblError);
     }
 }

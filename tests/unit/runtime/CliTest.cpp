@@ -459,14 +459,15 @@ TEST(CliTest, BenchSsrBeatsTheEnvironmentAloneOnTheMirror) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const auto off = rowsStartingWith(r.output, "reflections off");
     ASSERT_EQ(off.size(), 3u) << r.output;
-    // Rows: steps, levels, cutoff, ssr ms, error [(default)]; per floor 5 step counts, 2 level counts, 2 cutoffs.
+    // Rows: steps, levels, cutoff, resolution, ssr ms, error [(default)]; per floor 5 step counts, 2 level counts,
+    // 2 cutoffs, 2 half-resolution rows.
     std::vector<std::vector<std::string>> defaults;
     for (const auto& row : rowsStartingWith(r.output, "32 "))
-        if (row.size() >= 5 && row[1] == "7" && row[2] == "0.6") defaults.push_back(row);
+        if (row.size() >= 6 && row[1] == "7" && row[2] == "0.6" && row[3] == "full") defaults.push_back(row);
     ASSERT_EQ(defaults.size(), 3u) << r.output;
     // Measured: 0.0727 against 0.1083 (0.67x).
-    EXPECT_LT(number(defaults[0].at(4)), 0.75 * number(off[0].back())) << "the mirror floor's reflections cut the IBL's error";
-    for (const auto& row : defaults) EXPECT_GE(number(row.at(3)), 0.0);
+    EXPECT_LT(number(defaults[0].at(5)), 0.75 * number(off[0].back())) << "the mirror floor's reflections cut the IBL's error";
+    for (const auto& row : defaults) EXPECT_GE(number(row.at(4)), 0.0);
 }
 
 TEST(CliTest, BenchLightsTabulatesEveryPath) {

@@ -168,7 +168,8 @@ inline const vec4 kUnitMetallicRoughness{1.0f, 1.0f, 0.0f, 0.0f};
 // Uniform blocks (std140), declared in GLSL with members named u + the field's name capitalised
 // (FrameUniforms::viewProjection is uViewProjection).
 // Frame: the camera (view is a rotation: render space is camera-relative); camera position (render space) and
-// exposure (1 / (1.2 * 2^EV100)); x: light count, y: shading flags (SHADING_*).
+// exposure (1 / (1.2 * 2^EV100)); x: light count, y: shading flags (SHADING_*), z: the screen-space reflections'
+// resolution shift (0 full, 1 half: shading reads texel fragCoord >> z).
 #define FACET_FRAME_UNIFORMS(F)         \
     F(mat4, view, , )                     \
     F(mat4, projection, , )               \

@@ -21,7 +21,11 @@ struct ReflectionSettings {
     float roughnessCutoff = 0.6f;
     float maxDistance = 1.0e4f;    // metres a reflection ray is traced (fades out over its last 20%)
     float edgeFade = 0.05f;        // fraction of the screen over which hits near its border fade out
-    int pyramidLevels = 7;         // levels of the colour pyramid (and the hierarchical-Z pyramid)
+    int pyramidLevels = 7;         // levels of the colour pyramid
+    // Trace one ray per 2x2 pixels (from the block's lower-left pixel) into a half-size target that shading reads
+    // nearest. facet bench ssr: half the GPU time at the same error over its floors; off by default because a
+    // mirror's reflected edges move by up to 0.8 px with it (still within 1 px; ReflectionsAgainstReferenceTest).
+    bool halfResolution = false;
 };
 
 }  // namespace facet::render
