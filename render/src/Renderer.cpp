@@ -101,6 +101,7 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     if (need.blended) forward.declareTransparent(graph, frame);
     if (need.reflections) reflections.declareHistory(graph, frame);  // the complete lit frame, for the next one's rays
     if (need.depthOfField) depthOfField.declare(graph, frame);
+    if (need.bloom) bloom.declare(graph, frame);  // the lens's glare, of the defocused image
     tonemap.declare(graph, frame);
 }
 
@@ -242,6 +243,7 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     need.prepass = !need.deferred && (settings.depthPrepass || need.shadowed || need.surfaceLists);
     need.depthOfField = settings.depthOfField && world.camera.lensRadius > 0.0f && settings.debugView == DebugView::None;
     need.reflections = ReflectionPass::wanted(world, settings);
+    need.bloom = BloomPass::wanted(world, settings);
     if (!need.reflections) reflections.invalidate();  // its history goes stale (the pool frees it when unused)
     need.prepass = need.prepass || (need.reflections && !need.deferred);  // the rays start from the prepass's surfaces
     return need;

@@ -13,6 +13,7 @@
 #include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 
 #include "RenderTargets.hpp"
+#include "passes/BloomPass.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/DepthOfFieldPass.hpp"
 #include "passes/ForwardPass.hpp"
@@ -40,6 +41,7 @@ struct Renderer::Impl {
     SkyPass sky;
     DepthOfFieldPass depthOfField;
     ReflectionPass reflections;
+    BloomPass bloom;
     TonemapPass tonemap;
     graph::TexturePool pool;
     graph::PassTimers timers;

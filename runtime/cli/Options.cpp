@@ -43,6 +43,7 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
                        return {};
                    })
             .value({"--ssr"}, into(o.reflections, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
+            .value({"--bloom"}, into(o.bloom, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
             .flag({"--depth-prepass"}, [&] { o.depthPrepass = true; })
             .flag({"--no-cache"}, [&] { o.cache = false; })
             .flag({"--allow-outside-content-root"}, [&] { o.allowOutsideContentRoot = true; })

@@ -28,6 +28,7 @@ struct RenderOptions {
     bool depthOfField = true;  // --dof on|off|fast: on, the camera's depthOfField decides; off, a pinhole
     bool fastDepthOfField = false;  // --dof fast: as on, with the blur pyramid (RendererSettings::dofMode)
     bool reflections = true;   // --ssr on|off: on, the camera's screenSpaceReflections decides; off, none
+    bool bloom = true;         // --bloom on|off: on, the camera's bloom decides; off, none
     render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;

@@ -210,7 +210,8 @@ struct Writer {
                 {"facetSensorHeight", tinygltf::Value(double(c->sensorHeight))},
                 {"facetFocusDistance", tinygltf::Value(double(c->focusDistance))},
                 {"facetDepthOfField", tinygltf::Value(c->depthOfField)},
-                {"facetScreenSpaceReflections", tinygltf::Value(c->screenSpaceReflections)}});
+                {"facetScreenSpaceReflections", tinygltf::Value(c->screenSpaceReflections)},
+                {"facetBloom", tinygltf::Value(double(c->bloom))}});
             model.cameras.push_back(cam);
             n.camera = int(model.cameras.size() - 1);
         }

@@ -598,6 +598,7 @@ struct Importer {
                 extra("facetIso", cam.iso, 1.0f, 1e6f);
                 extra("facetSensorHeight", cam.sensorHeight, 1e-4f, 1.0f);
                 extra("facetFocusDistance", cam.focusDistance, 1e-3f, 1e9f);
+                extra("facetBloom", cam.bloom, 0.0f, 1.0f);
                 if (c.extras.IsObject() && c.extras.Has("facetDepthOfField") && c.extras.Get("facetDepthOfField").IsBool())
                     cam.depthOfField = c.extras.Get("facetDepthOfField").Get<bool>();
                 if (c.extras.IsObject() && c.extras.Has("facetScreenSpaceReflections") && c.extras.Get("facetScreenSpaceReflections").IsBool())

@@ -27,6 +27,7 @@ struct FrameSetup {
     bool blended = false;       // alpha-blended draws
     bool depthOfField = false;  // a thin-lens camera and depth of field on
     bool reflections = false;   // screen-space reflections (a camera with them, opaque surfaces to start from)
+    bool bloom = false;         // a camera with bloom
 };
 
 struct Frame {

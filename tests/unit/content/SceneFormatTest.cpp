@@ -18,7 +18,7 @@ namespace {
 
 // Adding a field to a component changes its size: extend makeEverything() and the scene format, then update these.
 static_assert(sizeof(ecs::Transform) == 40);
-static_assert(sizeof(ecs::Camera) == 32);
+static_assert(sizeof(ecs::Camera) == 36);
 static_assert(sizeof(ecs::Light) == 52);
 static_assert(sizeof(ecs::Material) == 220);
 static_assert(sizeof(ecs::MeshRenderer) == 12);
@@ -31,7 +31,7 @@ void writeTinyPng(const std::filesystem::path& path, std::uint8_t value) {
 // Every serialised field of every component set away from its default, with floats that do not print exactly.
 struct Everything {
     ecs::Transform transform{vec3(0.1f, -1e30f, 1e-30f), glm::normalize(quat(0.3f, -0.4f, 0.5f, 0.7f)), vec3(1.0f / 3.0f, 2.5f, 7.0f)};
-    ecs::Camera camera{0.9f, 0.013f, 5.6f, 1.0f / 250.0f, 3200.0f, 0.036f, 3.25f, true, true};
+    ecs::Camera camera{0.9f, 0.013f, 5.6f, 1.0f / 250.0f, 3200.0f, 0.036f, 3.25f, true, true, 0.0625f};
     ecs::Light light{ecs::LightType::Spot, vec3(0.25f, 0.5f, 1.0f / 7.0f), 1234.567f, 42.0f, 0.1f, 0.6f, false,
                      ecs::LightFalloff::ConstantLinearQuadratic, vec3(1.5f, 0.25f, 0.125f)};
     ecs::Material material;
@@ -195,7 +195,7 @@ TEST(SceneFormatRangeTest, RangeEndsThemselvesLoad) {
     const auto file = dir / "ends.json";
     test::writeText(file, scene(R"({"components": {"Transform": {"rotation": [0, 0, 0, 1.0009]},
         "Camera": {"verticalFov": 3.124, "nearPlane": 1e6, "aperture": 128, "shutter": 3600, "iso": 1e6, "sensorHeight": 1,
-                   "focusDistance": 1e9}}},
+                   "focusDistance": 1e9, "bloom": 1}}},
         {"components": {"Camera": {"verticalFov": 0.000175, "nearPlane": 1e-6, "aperture": 0.5, "shutter": 1e-6, "iso": 1,
                                    "sensorHeight": 1e-4, "focusDistance": 1e-3}}},
         {"components": {"SdfShape": {"size": [1e5, 1e-5, 1], "repeatX": 1024}}},
@@ -277,6 +277,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "/entities/0/components/Camera/focusDistance", "is outside ["},
         BadScene{"depth of field as a number", scene(R"({"components": {"Camera": {"depthOfField": 1}}})"),
                  "/entities/0/components/Camera/depthOfField", ""},
+        BadScene{"bloom above 1", scene(R"({"components": {"Camera": {"bloom": 1.5}}})"), "/entities/0/components/Camera/bloom",
+                 "is outside ["},
         BadScene{"screen-space reflections as a string", scene(R"({"components": {"Camera": {"screenSpaceReflections": "on"}}})"),
                  "/entities/0/components/Camera/screenSpaceReflections", ""},
         BadScene{"shutter past an hour", scene(R"({"components": {"Camera": {"shutter": 3601}}})"),

@@ -116,7 +116,7 @@ TEST(CliTest, RendersPngOfTheRequestedSizeAndPrintsTimings) {
 }
 
 TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
-    // --dof on|fast|off picks the gather, the blur pyramid or no pass; --ssr on|off the reflection passes or none.
+    // --dof on|fast|off picks the gather, the blur pyramid or no pass; --ssr and --bloom on|off their passes or none.
     facet::test::TempDir dir;
     const std::string out = (dir / "x.png").string(), scenes = std::string(FACET_SOURCE_DIR) + "/tests/scenes/";
     struct Case {
@@ -127,7 +127,9 @@ TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
                           Case{"depth_of_field.json", "--dof fast", {"dof pyramid", "dof blend"}, {"dof gather"}},
                           Case{"depth_of_field.json", "--dof off", {}, {"dof "}},
                           Case{"reflections.json", "--ssr on", {"ssr hi-z", "ssr trace", "ssr history"}, {}},
-                          Case{"reflections.json", "--ssr off", {}, {"ssr "}}}) {
+                          Case{"reflections.json", "--ssr off", {}, {"ssr "}},
+                          Case{"bloom.json", "--bloom on", {"bloom chain", "bloom composite"}, {}},
+                          Case{"bloom.json", "--bloom off", {}, {"bloom "}}}) {
         SCOPED_TRACE(c.scene + " " + c.option);
         const CliRun r = runFacet("render " + scenes + c.scene + " -o " + out + " --size 64x36 --stats --headless " + c.option);
         ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -233,6 +235,7 @@ TEST(CliTest, BadOptionsAreUsageErrorsNamingTheOption) {
                           Case{"render -o " + out + " --path deferred_maybe", "--path"},
                           Case{"render -o " + out + " --dof blurry", "--dof"},
                           Case{"render -o " + out + " --ssr maybe", "--ssr"},
+                          Case{"render -o " + out + " --bloom 0.5", "--bloom"},
                           Case{"render -o " + out + " --bogus", "--bogus"}, Case{"render", "--output"},
                           Case{"render -o /nonexistent/dir/x.png", "--output"}}) {
         const CliRun r = runFacet(c.args);

@@ -61,6 +61,9 @@ struct Camera {
     float focusDistance = 10.0f;     // metres from the lens to the plane in focus
     bool depthOfField = false;
     bool screenSpaceReflections = false;
+    // The lens's glare: the share of the frame's radiance spread into bloom, in [0, 1] (0: none). A clean lens
+    // scatters a few percent; 0.04 is a physically plausible choice (Jimenez 2014's composite weight).
+    float bloom = 0.0f;
     friend bool operator==(const Camera&, const Camera&) = default;
 };
 

@@ -65,6 +65,8 @@ namespace facet::render {
     X(SsrSurface, 1)               \
     X(SsrHistory, 2)               \
     X(PyramidFiner, 0)             \
+    X(BloomSource, 0)              \
+    X(BloomCoarser, 1)             \
     X(PyramidOutput, 1)            \
     X(SdfNormals, 9)               \
     X(SdfGBufferIds, 10)           \

@@ -25,6 +25,7 @@ struct RenderCamera {
     float lensRadius = 0.0f;      // metres
     float focusDistance = 10.0f;  // metres
     bool reflections = false;     // screen-space reflections (ecs::Camera::screenSpaceReflections)
+    float bloom = 0.0f;           // bloom strength (ecs::Camera::bloom)
 };
 
 // A light of the render world, in render space, as the renderer's CPU side reads it; the GPU sees it only as

@@ -13,6 +13,7 @@
 #include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
 #include <facet/core/JobSystem.hpp>
+#include <facet/render/BloomSettings.hpp>
 #include <facet/render/ClusterSettings.hpp>
 #include <facet/render/IblSettings.hpp>
 #include <facet/render/ReflectionSettings.hpp>
@@ -82,6 +83,8 @@ struct RendererSettings {
     enum class DepthOfFieldMode { Gather, Pyramid } dofMode = DepthOfFieldMode::Gather;
     // Screen-space reflections of a camera with screenSpaceReflections (off: none, and no SSR work at all).
     ReflectionSettings reflections;
+    // Bloom of a camera with bloom > 0 (off: none, and no bloom work at all).
+    BloomSettings bloom;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
     core::JobSystem* jobs = nullptr;
 };

@@ -1,0 +1,22 @@
+#pragma once
+// BloomPass: the glare of bright light, energy-conserving (shaders/bloom/): a chain of 13-tap downsamples of the
+// lit HDR frame from half resolution down (a Karis average on the first against fireflies), summed back up with
+// tent filters, and blended onto the frame as frame (1 - s) + bloom s with the camera's bloom strength s. Declared
+// only for a camera with bloom > 0 and RendererSettings::bloom.enabled; otherwise the frame is unchanged and
+// nothing is allocated.
+#include "Frame.hpp"
+
+namespace facet::render {
+
+class BloomPass {
+public:
+    static bool wanted(const RenderWorld& world, const RendererSettings& settings);
+    void declare(graph::FrameGraph& graph, Frame& frame);
+
+private:
+    core::Expected<void> downAndUp(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& down, const gl::Texture2D& up);
+    core::Expected<void> composite(const Frame& frame, const gl::Texture2D& up);
+    gl::VertexArray empty_;
+};
+
+}  // namespace facet::render
