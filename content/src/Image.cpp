@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include <facet/content/Image.hpp>
+#include <facet/core/Log.hpp>
 
 namespace facet::content {
 namespace {
@@ -63,6 +64,20 @@ core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRg
 }
 
 core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgbaF& image, bool fullFloat) {
+    if (!fullFloat) {
+        // Half floats end at 65504: a brighter value (a sun, its mirror reflection, in nits) would be written as
+        // Inf, which every reader then refuses. Clamped to the largest half instead, and said once.
+        constexpr float kHalfMax = 65504.0f;
+        std::size_t beyond = 0;
+        for (float v : image.pixels) beyond += std::abs(v) > kHalfMax ? 1u : 0u;
+        if (beyond) {
+            std::vector<float> clamped(image.pixels);
+            for (float& v : clamped) v = std::clamp(v, -kHalfMax, kHalfMax);
+            core::logWarning(path.string() + ": " + std::to_string(beyond) +
+                             " values beyond the half-float range (65504) were clamped to it; write 32-bit floats to keep them");
+            return writePixels(path, image.width, image.height, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::HALF, clamped.data());
+        }
+    }
     return writePixels(path, image.width, image.height, OIIO::TypeDesc::FLOAT,
                        fullFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF, image.pixels.data());
 }

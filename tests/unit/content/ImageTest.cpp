@@ -41,6 +41,17 @@ TEST(ImageTest, FloatRoundTripThroughExrKeepsValuesAndRefusesNaN) {
     EXPECT_EQ(bad.error().field, "texel 1,0");
 }
 
+TEST(ImageTest, HalfFloatExrClampsWhatHalvesCannotHoldInsteadOfWritingInf) {
+    // A sun's radiance in nits passes fp16's 65504; the half-float file keeps the largest half, not Inf.
+    test::TempDir dir;
+    content::ImageRgbaF img{2, 1, {1e6f, -2e5f, 65504.0f, 1.0f, 0.25f, 100.0f, 70000.0f, 1.0f}};
+    ASSERT_TRUE(content::writeImage(dir / "half.exr", img));
+    auto back = content::readImageRgbaF(dir / "half.exr");
+    ASSERT_TRUE(back) << back.error().toString();
+    const std::vector<float> want{65504.0f, -65504.0f, 65504.0f, 1.0f, 0.25f, 100.0f, 65504.0f, 1.0f};
+    EXPECT_EQ(back->pixels, want);
+}
+
 TEST(ImageTest, PlaceholderIsAVisibleChecker) {
     const auto p = content::placeholderImage();
     ASSERT_EQ(p.width, 8);

@@ -37,7 +37,8 @@ inline constexpr std::size_t kMaxDecodedImageBytes = std::size_t(1) << 31;
 
 // Writes by extension: .png (8-bit), .jpg, .tga; atomic (never leaves a partial file at `path`).
 core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgba8& image);
-// Writes by extension: .exr (half by default, float when `fullFloat`), .hdr; atomic.
+// Writes by extension: .exr (half by default, float when `fullFloat`), .hdr; atomic. Half floats hold at most
+// 65504: larger magnitudes are clamped to it, with a warning naming the file (never written as Inf).
 core::Expected<void> writeImage(const std::filesystem::path& path, const ImageRgbaF& image, bool fullFloat = false);
 
 // Reads any format OpenImageIO knows, converted to 8-bit RGBA (missing channels: grey -> RGB, alpha = 255).
