@@ -11,6 +11,6 @@ target_include_directories(facet_bench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/bench
 target_link_libraries(facet_bench PUBLIC facet::runtime)
 facet_warnings(facet_bench)
 
-add_executable(facet cli/main.cpp cli/Options.cpp cli/OptionTable.cpp cli/BenchLights.cpp cli/BenchIbl.cpp cli/BenchShadows.cpp cli/BenchSdf.cpp cli/BenchDraws.cpp cli/BenchDof.cpp cli/BenchSsr.cpp cli/RenderReference.cpp)
+add_executable(facet cli/main.cpp cli/Options.cpp cli/OptionTable.cpp cli/BenchLights.cpp cli/BenchIbl.cpp cli/BenchShadows.cpp cli/BenchSdf.cpp cli/BenchDraws.cpp cli/BenchDof.cpp cli/BenchSsr.cpp cli/BenchBloom.cpp cli/RenderReference.cpp)
 target_link_libraries(facet PRIVATE facet::runtime facet::bench facet::reference)
 facet_warnings(facet)

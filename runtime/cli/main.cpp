@@ -28,6 +28,7 @@
 #include "BenchSdf.hpp"
 #include "BenchDof.hpp"
 #include "BenchSsr.hpp"
+#include "BenchBloom.hpp"
 #include "BenchDraws.hpp"
 #include "BenchShadows.hpp"
 #include "OptionTable.hpp"
@@ -57,6 +58,7 @@ constexpr const char* kUsage =
     "  bench dof               depth of field GPU time against error (the reference's thin lens) per sample count\n"
     "  bench ssr               screen-space reflections' GPU time against error (the reference's one-bounce\n"
     "                          specular) per max steps, pyramid levels and roughness cutoff\n"
+    "  bench bloom             bloom's GPU time, the radiance it keeps and its reach per chain length\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -130,6 +132,7 @@ constexpr const char* kBenchUsage =
     "       facet bench sdf [--size WxH] [--frames N] [--scene NAME|FILE] (see facet bench sdf --help)\n"
     "       facet bench dof [--size WxH] [--frames N] [--spp N] (see facet bench dof --help)\n"
     "       facet bench ssr [--size WxH] [--frames N] [--spp N] (see facet bench ssr --help)\n"
+    "       facet bench bloom [--size WxH] [--frames N] (see facet bench bloom --help)\n"
     "       facet bench draws [--size WxH] [--counts N,N] [--frames N] [--paths P,P] (see facet bench draws --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
@@ -456,9 +459,10 @@ int runBench(const std::vector<std::string>& args) {
     if (args[0] == "sdf") return cli::runBenchSdf(args);
     if (args[0] == "dof") return cli::runBenchDof(args);
     if (args[0] == "ssr") return cli::runBenchSsr(args);
+    if (args[0] == "bloom") return cli::runBenchBloom(args);
     if (args[0] == "draws") return cli::runBenchDraws(args);
     if (args[0] != "import")
-        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf, draws, dof or ssr"}, "bench");
+        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf, draws, dof, ssr or bloom"}, "bench");
     std::string file;
     int runs = 7;
     const cli::OptionTable table = cli::OptionTable("bench import", kBenchUsage)

@@ -473,6 +473,27 @@ TEST(CliTest, BenchSsrBeatsTheEnvironmentAloneOnTheMirror) {
     for (const auto& row : defaults) EXPECT_GE(number(row.at(4)), 0.0);
 }
 
+TEST(CliTest, BenchBloomKeepsTheRadianceWhileTheGlareSpreads) {
+    const CliRun r = runFacet("bench bloom --size 96x54 --frames 2");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    // Rows: levels, karis, bloom ms, radiance kept, reach px [(default)]; 8 chain lengths, Karis off and on.
+    std::vector<std::vector<std::string>> rows;
+    for (int levels = 1; levels <= 8; ++levels)
+        for (const auto& row : rowsStartingWith(r.output, std::to_string(levels) + " "))
+            if (row.size() >= 5 && (row[1] == "on" || row[1] == "off")) rows.push_back(row);
+    ASSERT_EQ(rows.size(), 16u) << r.output;
+    int widest = 0;
+    for (const auto& row : rows) {
+        SCOPED_TRACE(row[0] + " " + row[1]);
+        EXPECT_GE(number(row[2]), 0.0);
+        // Measured at 160x90: 0.9992-1.0000 while the glare stays on screen, up to 1.0215 at 7-8 levels (the
+        // plane continues past the right border and glows back in).
+        EXPECT_NEAR(number(row[3]), 1.0, 0.03);
+        widest = std::max(widest, int(number(row[4])));
+    }
+    EXPECT_GT(widest, int(number(rows[0][4]))) << "longer chains reach farther";
+}
+
 TEST(CliTest, BenchLightsTabulatesEveryPath) {
     const CliRun r = runFacet("bench lights --size 64x36 --lights 32 --frames 2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
