@@ -21,7 +21,8 @@ void registerEngineComponents() {
         .field("focusDistance", &Camera::focusDistance, {.min = 1e-3f, .max = 1e9f, .unit = "m"})
         .field("depthOfField", &Camera::depthOfField)
         .field("screenSpaceReflections", &Camera::screenSpaceReflections)
-        .field("bloom", &Camera::bloom, {.min = 0.0f, .max = 1.0f, .unit = "share of radiance"});
+        .field("bloom", &Camera::bloom, {.min = 0.0f, .max = 1.0f, .unit = "share of radiance"})
+        .field("antiAliasing", &Camera::antiAliasing, {"none", "fxaa"});
     reflect<Light>("Light", "Punctual light shining down local -Z (KHR_lights_punctual units)")
         .field("type", &Light::type, {"point", "spot", "directional"})
         .field("color", &Light::color, {.min = 0.0f, .color = true})

@@ -103,6 +103,7 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     if (need.depthOfField) depthOfField.declare(graph, frame);
     if (need.bloom) bloom.declare(graph, frame);  // the lens's glare, of the defocused image
     tonemap.declare(graph, frame);
+    if (need.fxaa) tonemap.declareFxaa(graph, frame);
 }
 
 core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const content::AssetCache& assets) {
@@ -244,6 +245,8 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     need.depthOfField = settings.depthOfField && world.camera.lensRadius > 0.0f && settings.debugView == DebugView::None;
     need.reflections = ReflectionPass::wanted(world, settings);
     need.bloom = BloomPass::wanted(world, settings);
+    need.fxaa = settings.antiAliasing == RendererSettings::AntiAliasing::Fxaa ||
+                (settings.antiAliasing == RendererSettings::AntiAliasing::Camera && world.camera.fxaa);
     if (!need.reflections) reflections.invalidate();  // its history goes stale (the pool frees it when unused)
     need.prepass = need.prepass || (need.reflections && !need.deferred);  // the rays start from the prepass's surfaces
     return need;

@@ -43,6 +43,11 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
                        return {};
                    })
             .value({"--ssr"}, into(o.reflections, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
+            .value({"--aa"}, into(o.antiAliasing,
+                                  [](const std::string& v) {
+                                      using AA = render::RendererSettings::AntiAliasing;
+                                      return oneOf<AA>(v, {{"none", AA::None}, {"fxaa", AA::Fxaa}});
+                                  }))
             .value({"--bloom"}, into(o.bloom, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
             .flag({"--depth-prepass"}, [&] { o.depthPrepass = true; })
             .flag({"--no-cache"}, [&] { o.cache = false; })

@@ -29,6 +29,7 @@ struct RenderOptions {
     bool fastDepthOfField = false;  // --dof fast: as on, with the blur pyramid (RendererSettings::dofMode)
     bool reflections = true;   // --ssr on|off: on, the camera's screenSpaceReflections decides; off, none
     bool bloom = true;         // --bloom on|off: on, the camera's bloom decides; off, none
+    render::RendererSettings::AntiAliasing antiAliasing = render::RendererSettings::AntiAliasing::Camera;  // --aa none|fxaa
     render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;
     render::Tonemapper tonemapper = render::Tonemapper::AcesFitted;

@@ -87,6 +87,7 @@ constexpr const char* kRenderUsage =
     "  --ssr on|off        screen-space reflections of a camera with screenSpaceReflections (default on: the\n"
     "                      camera decides; off: none, the environment's specular light alone)\n"
     "  --bloom on|off      bloom of a camera with bloom > 0 (default on: the camera decides; off: none)\n"
+    "  --aa none|fxaa      edge anti-aliasing instead of the camera's antiAliasing (default: the camera's)\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
     "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
@@ -229,6 +230,7 @@ int runRender(const std::vector<std::string>& args) {
     if (options->fastDepthOfField) settings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
     settings.reflections.enabled = options->reflections;
     settings.bloom.enabled = options->bloom;
+    settings.antiAliasing = options->antiAliasing;
     settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
     auto renderer = render::Renderer::create(settings);

@@ -211,7 +211,8 @@ struct Writer {
                 {"facetFocusDistance", tinygltf::Value(double(c->focusDistance))},
                 {"facetDepthOfField", tinygltf::Value(c->depthOfField)},
                 {"facetScreenSpaceReflections", tinygltf::Value(c->screenSpaceReflections)},
-                {"facetBloom", tinygltf::Value(double(c->bloom))}});
+                {"facetBloom", tinygltf::Value(double(c->bloom))},
+                {"facetAntiAliasing", tinygltf::Value(std::string(c->antiAliasing == ecs::AntiAliasing::Fxaa ? "fxaa" : "none"))}});
             model.cameras.push_back(cam);
             n.camera = int(model.cameras.size() - 1);
         }

@@ -177,6 +177,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     world.camera.exposure = exposureFromEv100(world.camera.ev100);
     world.camera.focusDistance = cam.focusDistance;
     world.camera.reflections = cam.screenSpaceReflections;
+    world.camera.fxaa = cam.antiAliasing == ecs::AntiAliasing::Fxaa;
     world.camera.bloom = std::isfinite(cam.bloom) ? std::clamp(cam.bloom, 0.0f, 1.0f) : 0.0f;
     world.camera.lensRadius = cam.depthOfField ? focalLength(cam.sensorHeight, cam.verticalFov) / (2.0f * cam.aperture) : 0.0f;
 

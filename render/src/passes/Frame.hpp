@@ -28,6 +28,7 @@ struct FrameSetup {
     bool depthOfField = false;  // a thin-lens camera and depth of field on
     bool reflections = false;   // screen-space reflections (a camera with them, opaque surfaces to start from)
     bool bloom = false;         // a camera with bloom
+    bool fxaa = false;          // FXAA after tonemapping (tonemapping then writes a transient target)
 };
 
 struct Frame {

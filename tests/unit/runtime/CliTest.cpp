@@ -129,7 +129,9 @@ TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
                           Case{"reflections.json", "--ssr on", {"ssr hi-z", "ssr trace", "ssr history"}, {}},
                           Case{"reflections.json", "--ssr off", {}, {"ssr "}},
                           Case{"bloom.json", "--bloom on", {"bloom chain", "bloom composite"}, {}},
-                          Case{"bloom.json", "--bloom off", {}, {"bloom "}}}) {
+                          Case{"bloom.json", "--bloom off", {}, {"bloom "}},
+                          Case{"bloom.json", "--aa fxaa", {"fxaa"}, {}},
+                          Case{"bloom.json", "--aa none", {}, {"fxaa"}}}) {
         SCOPED_TRACE(c.scene + " " + c.option);
         const CliRun r = runFacet("render " + scenes + c.scene + " -o " + out + " --size 64x36 --stats --headless " + c.option);
         ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -236,6 +238,7 @@ TEST(CliTest, BadOptionsAreUsageErrorsNamingTheOption) {
                           Case{"render -o " + out + " --dof blurry", "--dof"},
                           Case{"render -o " + out + " --ssr maybe", "--ssr"},
                           Case{"render -o " + out + " --bloom 0.5", "--bloom"},
+                          Case{"render -o " + out + " --aa msaa", "--aa"},
                           Case{"render -o " + out + " --bogus", "--bogus"}, Case{"render", "--output"},
                           Case{"render -o /nonexistent/dir/x.png", "--output"}}) {
         const CliRun r = runFacet(c.args);

@@ -46,6 +46,9 @@ struct WorldTransform {
     friend bool operator==(const WorldTransform&, const WorldTransform&) = default;
 };
 
+// Edge anti-aliasing of a camera's frame: none, or FXAA on the tonemapped image (render/shaders/fxaa.frag).
+enum class AntiAliasing { None, Fxaa };
+
 // Perspective camera looking down its local -Z with an infinite far plane (reversed-Z depth).
 // Exposure follows the physical camera: EV100 = log2(N^2 / t * 100 / S) (Lagarde & de Rousiers 2014, sec. 5.1).
 // The lens is a thin lens: focal length f = (sensorHeight / 2) / tan(verticalFov / 2), aperture diameter f / N,
@@ -64,6 +67,7 @@ struct Camera {
     // The lens's glare: the share of the frame's radiance spread into bloom, in [0, 1] (0: none). A clean lens
     // scatters a few percent; 0.04 is a physically plausible choice (Jimenez 2014's composite weight).
     float bloom = 0.0f;
+    AntiAliasing antiAliasing = AntiAliasing::None;
     friend bool operator==(const Camera&, const Camera&) = default;
 };
 

@@ -26,6 +26,7 @@ struct RenderCamera {
     float focusDistance = 10.0f;  // metres
     bool reflections = false;     // screen-space reflections (ecs::Camera::screenSpaceReflections)
     float bloom = 0.0f;           // bloom strength (ecs::Camera::bloom)
+    bool fxaa = false;            // FXAA on the tonemapped frame (ecs::Camera::antiAliasing)
 };
 
 // A light of the render world, in render space, as the renderer's CPU side reads it; the GPU sees it only as

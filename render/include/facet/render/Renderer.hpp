@@ -85,6 +85,8 @@ struct RendererSettings {
     ReflectionSettings reflections;
     // Bloom of a camera with bloom > 0 (off: none, and no bloom work at all).
     BloomSettings bloom;
+    // Edge anti-aliasing: the camera's antiAliasing, or forced off or to FXAA (facet render --aa none|fxaa).
+    enum class AntiAliasing { Camera, None, Fxaa } antiAliasing = AntiAliasing::Camera;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
     core::JobSystem* jobs = nullptr;
 };
