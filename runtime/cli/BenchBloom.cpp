@@ -64,11 +64,7 @@ int runBenchBloom(const std::vector<std::string>& args) {
             settings.bloom.fireflyAverage = karis;
             const auto run = benchFrames(engine, settings, frames, true);
             if (!run) return 1;
-            double ms = 0.0;
-            for (std::size_t f = 1; f < run->frames.frames.size(); ++f)
-                for (const render::PassTiming& p : run->frames.frames[f].passes)
-                    if (p.name.starts_with("bloom") && p.gpuMs >= 0.0) ms += p.gpuMs;
-            ms /= double(run->frames.frames.size() - 1);
+            const double ms = passGpuMs(run->frames, "bloom");
             const bool isDefault = levels == defaults.levels && karis == defaults.fireflyAverage;
             std::printf("  %6d %6s %9.3f %10.4f %9d %s\n", levels, karis ? "on" : "off", ms, total(run->frames.hdr) / total(without->frames.hdr),
                         reach(run->frames.hdr), isDefault ? "(default)" : "");

@@ -64,19 +64,12 @@ int runBenchDof(const std::vector<std::string>& args) {
         std::printf("  pinhole (no pass)                              error %.5f\n", meanAbsolute(pinhole->frames.hdr, reference->radiance));
         std::printf("  %8s %12s %10s %10s\n", "samples", "max radius", "dof ms", "error");
         settings.depthOfField = true;
-        auto dofMs = [](const runtime::SceneRenderResult& result) {  // per frame, frames 2..N
-            double ms = 0.0;
-            for (std::size_t f = 1; f < result.frames.size(); ++f)
-                for (const render::PassTiming& p : result.frames[f].passes)
-                    if (p.name.starts_with("dof") && p.gpuMs >= 0.0) ms += p.gpuMs;
-            return result.frames.size() > 1 ? ms / double(result.frames.size() - 1) : -1.0;
-        };
         settings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
         for (float maxRadius : {0.03f, 0.06f, 0.12f}) {
             settings.dofMaxRadius = maxRadius;
             const auto run = benchFrames(engine, settings, frames, true);
             if (!run) return 1;
-            std::printf("  %8s %11.0f%% %10.3f %10.5f %s\n", "fast", 100.0 * double(maxRadius), dofMs(run->frames),
+            std::printf("  %8s %11.0f%% %10.3f %10.5f %s\n", "fast", 100.0 * double(maxRadius), passGpuMs(run->frames, "dof"),
                         meanAbsolute(run->frames.hdr, reference->radiance), maxRadius == defaults.dofMaxRadius ? "(fast mode)" : "");
         }
         settings.dofMode = render::RendererSettings::DepthOfFieldMode::Gather;
@@ -87,7 +80,7 @@ int runBenchDof(const std::vector<std::string>& args) {
                 const auto run = benchFrames(engine, settings, frames, true);
                 if (!run) return 1;
                 const bool isDefault = samples == defaults.dofSamples && maxRadius == defaults.dofMaxRadius;
-                std::printf("  %8d %11.0f%% %10.3f %10.5f %s\n", samples, 100.0 * double(maxRadius), dofMs(run->frames),
+                std::printf("  %8d %11.0f%% %10.3f %10.5f %s\n", samples, 100.0 * double(maxRadius), passGpuMs(run->frames, "dof"),
                             meanAbsolute(run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
                 std::fflush(stdout);
             }

@@ -19,33 +19,6 @@ constexpr const char* kUsage =
     "specular) at N samples per pixel, with the error of the frame without reflections (the IBL alone) beside.\n"
     "Defaults: --size 320x180 --frames 3 --spp 64.\n";
 
-// Relative mean absolute RGB difference over the floor pixels.
-double floorError(const bench::ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference) {
-    if (image.pixels.size() != reference.pixels.size() || image.pixels.empty()) return -1.0;
-    double error = 0.0, total = 0.0;
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) {
-            if (!bench::reflectionSceneFloorPixel(scene, x, y, image.width, image.height)) continue;
-            const std::size_t i = 4 * (std::size_t(y) * std::size_t(image.width) + std::size_t(x));
-            for (std::size_t c = 0; c < 3; ++c) {
-                error += std::abs(double(image.pixels[i + c]) - double(reference.pixels[i + c]));
-                total += double(reference.pixels[i + c]);
-            }
-        }
-    return total > 0.0 ? error / total : -1.0;
-}
-
-double reflectionMs(const runtime::SceneRenderResult& frames) {
-    double ms = 0.0;
-    int counted = 0;
-    for (std::size_t f = 1; f < frames.frames.size(); ++f) {
-        for (const render::PassTiming& p : frames.frames[f].passes)
-            if (p.name.starts_with("ssr") && p.gpuMs >= 0.0) ms += p.gpuMs;
-        ++counted;
-    }
-    return counted ? ms / counted : -1.0;
-}
-
 }  // namespace
 
 int runBenchSsr(const std::vector<std::string>& args) {
@@ -69,7 +42,7 @@ int runBenchSsr(const std::vector<std::string>& args) {
         settings.reflections.enabled = false;
         const auto off = benchFrames(engine, settings, 2, true);
         if (!off) return 1;
-        std::printf("  reflections off (the IBL alone)                      error %.4f\n", floorError(scene, off->frames.hdr, reference->radiance));
+        std::printf("  reflections off (the IBL alone)                      error %.4f\n", bench::reflectionSceneFloorError(scene, off->frames.hdr, reference->radiance));
         std::printf("  %6s %7s %7s %5s %9s %8s\n", "steps", "levels", "cutoff", "res", "ssr ms", "error");
         settings.reflections.enabled = true;
         auto row = [&](int steps, int levels, float cutoff, bool half = false) -> bool {
@@ -83,7 +56,7 @@ int runBenchSsr(const std::vector<std::string>& args) {
             const bool isDefault = steps == defaults.maxSteps && levels == defaults.pyramidLevels && cutoff == defaults.roughnessCutoff &&
                                    half == defaults.halfResolution;
             std::printf("  %6d %7d %7.1f %5s %9.3f %8.4f %s\n", steps, levels, double(cutoff), half ? "half" : "full",
-                        reflectionMs(run->frames), floorError(scene, run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
+                        passGpuMs(run->frames, "ssr"), bench::reflectionSceneFloorError(scene, run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
             std::fflush(stdout);
             return true;
         };

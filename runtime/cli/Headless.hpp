@@ -3,6 +3,7 @@
 // fresh renderer. Both print the reason and return nothing when they fail.
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include <facet/runtime/GlContext.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
@@ -43,6 +44,17 @@ inline std::optional<BenchRun> benchFrames(runtime::Engine& engine, const render
         return std::nullopt;
     }
     return BenchRun{std::move(*renderer), std::move(*result)};
+}
+
+// GPU ms per frame of the passes whose names start with `prefix` (one feature's passes), the mean over frames
+// 2..N (the first compiles shaders); -1 with fewer than two frames.
+inline double passGpuMs(const runtime::SceneRenderResult& result, std::string_view prefix) {
+    if (result.frames.size() < 2) return -1.0;
+    double ms = 0.0;
+    for (std::size_t f = 1; f < result.frames.size(); ++f)
+        for (const render::PassTiming& p : result.frames[f].passes)
+            if (p.name.starts_with(prefix) && p.gpuMs >= 0.0) ms += p.gpuMs;
+    return ms / double(result.frames.size() - 1);
 }
 
 }  // namespace facet::cli

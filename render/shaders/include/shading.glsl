@@ -91,17 +91,16 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     // as the punctual lights evaluate it per direction: weighting by 1 - E_spec instead (energy-conserving,
     // Fdez-Aguera 2019) made dielectrics 2-4% brighter at roughness 1 and 2% darker at 0.3 than the glTF BRDF
     // the reference tracer integrates (IblAgainstReferenceTest).
+    vec3 diffuseLight = diffuseColor * irradiance * (1.0 / PI) * (vec3(1.0) - f0) * dfg.z;
 #ifdef HAS_SSR
     // Screen-space reflections replace the environment's specular light by their confidence a (ssr/trace.frag):
     // IBL (1 - a) + SSR a, inside the same split sum (the directional albedo and its multiscatter compensation
     // weigh both), so a miss degrades to the IBL smoothly. The SSR radiance already holds its occlusion.
     vec4 ssr = texelFetch(uReflections, ivec2(fragCoord) >> int(uCounts.z), 0);
     vec3 specularLight = mix(prefiltered * (occlusion * uEnvironmentParams.x), ssr.rgb / uCameraPositionExposure.w, ssr.a);
-    radiance += diffuseColor * irradiance * (1.0 / PI) * (vec3(1.0) - f0) * dfg.z * (occlusion * uEnvironmentParams.x) +
-                specularLight * specularAlbedo;
+    radiance += diffuseLight * (occlusion * uEnvironmentParams.x) + specularLight * specularAlbedo;
 #else
-    vec3 ibl = diffuseColor * irradiance * (1.0 / PI) * (vec3(1.0) - f0) * dfg.z + prefiltered * specularAlbedo;
-    radiance += ibl * occlusion * uEnvironmentParams.x;
+    radiance += (diffuseLight + prefiltered * specularAlbedo) * occlusion * uEnvironmentParams.x;
 #endif
 #elif defined(HAS_SSR) && !defined(DEBUG_LAMBERT)
     // No environment: the reflections alone (a miss reflects black, as the IBL-less frame does).

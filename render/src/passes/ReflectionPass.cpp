@@ -110,7 +110,7 @@ core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::Pass
     const RenderCamera& camera = frame.world.camera;
     const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
     const gl::Texture2D& historyTexture = r.texture(history);
-    const bool valid = history_.valid && !r.isNew(history) && !needsHistory(w, h);
+    const bool valid = !r.isNew(history) && !needsHistory(w, h);
     // Current render space -> the previous frame's clip space: back to world by this frame's origin, into the
     // previous render space by its own.
     const mat4 reproject = history_.viewProjection * glm::translate(mat4(1.0f), frame.world.origin - history_.origin);

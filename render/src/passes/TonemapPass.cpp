@@ -15,12 +15,10 @@ void TonemapPass::declare(graph::FrameGraph& graph, Frame& frame) {
                       graph.blackboard().put(t);
                   },
                   [this, &frame](const graph::PassResources&) -> core::Expected<void> {
-                      if (frame.setup.fxaa) {
-                          gl::applyState({});
-                          return execute(frame.ctx);  // into the pass's framebuffer, bound by the graph
+                      if (!frame.setup.fxaa) {  // with FXAA: into the transient target the graph has bound
+                          frame.ctx.targets.displayFramebuffer.bind();
+                          gl::setViewport(0, 0, frame.ctx.targets.width, frame.ctx.targets.height);
                       }
-                      frame.ctx.targets.displayFramebuffer.bind();
-                      gl::setViewport(0, 0, frame.ctx.targets.width, frame.ctx.targets.height);
                       return execute(frame.ctx);
                   });
 }

@@ -148,6 +148,21 @@ bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int w
     return tFloor < 20.0f * scene.scale;  // the mesh floor's half extent along the view
 }
 
+double reflectionSceneFloorError(const ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference) {
+    if (image.pixels.size() != reference.pixels.size() || image.pixels.empty()) return -1.0;
+    double error = 0.0, total = 0.0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            if (!reflectionSceneFloorPixel(scene, x, y, image.width, image.height)) continue;
+            const std::size_t i = 4 * (std::size_t(y) * std::size_t(image.width) + std::size_t(x));
+            for (std::size_t c = 0; c < 3; ++c) {
+                error += std::abs(double(image.pixels[i + c]) - double(reference.pixels[i + c]));
+                total += double(reference.pixels[i + c]);
+            }
+        }
+    return total > 0.0 ? error / total : -1.0;
+}
+
 void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene) {
     auto& r = engine.registry();
     const float k = scene.scale;

@@ -145,20 +145,12 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
         const Frame half = realTime(scene, settings);
         settings.reflections.enabled = false;
         const Frame ibl = realTime(scene, settings);
-        double ssrError = 0.0, halfError = 0.0, iblError = 0.0, total = 0.0;
-        for (int y = 0; y < kHeight; ++y)
-            for (int x = 0; x < kWidth; ++x) {
-                if (!floorPixel(x, y)) continue;
-                for (int c = 0; c < 3; ++c) {
-                    const double want = channel(ref->radiance, x, y, c);
-                    ssrError += std::abs(channel(ssr.hdr, x, y, c) - want);
-                    halfError += std::abs(channel(half.hdr, x, y, c) - want);
-                    iblError += std::abs(channel(ibl.hdr, x, y, c) - want);
-                    total += want;
-                }
-            }
-        EXPECT_LT(ssrError / total, bounds[i]);
-        EXPECT_LT(halfError / total, bounds[i]) << "half resolution";
+        const double ssrError = bench::reflectionSceneFloorError(scene, ssr.hdr, ref->radiance);
+        const double halfError = bench::reflectionSceneFloorError(scene, half.hdr, ref->radiance);
+        const double iblError = bench::reflectionSceneFloorError(scene, ibl.hdr, ref->radiance);
+        EXPECT_GE(ssrError, 0.0);
+        EXPECT_LT(ssrError, bounds[i]);
+        EXPECT_LT(halfError, bounds[i]) << "half resolution";
         EXPECT_LT(ssrError, iblError);
     }
 }
@@ -171,17 +163,9 @@ bool finite(const content::ImageRgbaF& im) {
     return !im.pixels.empty();
 }
 
-// Relative mean absolute difference of two frames over the floor pixels (rgb).
+// Relative mean absolute difference of two frames of the reflection scene over its floor pixels (rgb).
 double floorDifference(const content::ImageRgbaF& a, const content::ImageRgbaF& b) {
-    double d = 0.0, total = 0.0;
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x)
-            if (floorPixel(x, y))
-                for (int c = 0; c < 3; ++c) {
-                    d += std::abs(channel(a, x, y, c) - channel(b, x, y, c));
-                    total += channel(b, x, y, c);
-                }
-    return d / total;
+    return bench::reflectionSceneFloorError(bench::ReflectionScene{}, a, b);
 }
 
 }  // namespace

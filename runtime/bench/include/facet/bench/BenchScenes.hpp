@@ -3,6 +3,7 @@
 // link it; the runtime library a game links does not contain it).
 #include <cstdint>
 
+#include <facet/content/Image.hpp>
 #include <facet/runtime/Engine.hpp>
 
 namespace facet::bench {
@@ -50,5 +51,8 @@ void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene)
 // Whether pixel (x, y) (top row 0) of a width x height frame of that scene sees the floor (within its 40 m)
 // before any sphere: the pixels its reflections are measured over, from the scene's geometry alone.
 bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int width, int height);
+// The relative mean absolute difference of `image` from `reference` over those pixels (rgb: sum |i - r| / sum r);
+// -1 for images of different sizes or an empty or black reference.
+double reflectionSceneFloorError(const ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference);
 
 }  // namespace facet::bench
