@@ -9,6 +9,7 @@
 //   what is behind it and turns translucent at its own edge. Where no far sample reaches a pixel (behind a
 //   blurred foreground), the far field is the mean of the far samples around it: what the foreground hides is
 //   not in the frame, and the nearest visible background stands in for it.
+// At half resolution the colour and depth are dof_downsample.frag's and the radii are in half-resolution pixels.
 // Radii as DepthOfFieldPass's CircleOfConfusion (the reference tracer's thin lens); depth is reversed-Z with
 // an infinite far plane.
 #include "layouts.glsl"
@@ -17,7 +18,13 @@ layout(binding = UNIT_DOF_COLOR) uniform sampler2D uColor;
 layout(binding = UNIT_SCENE_DEPTH) uniform sampler2D uDepth;
 layout(location = 0) uniform vec4 uLens;  // radius scale (pixels), 1 / focus distance, near plane, max radius (pixels)
 layout(location = 1) uniform int uSamples;
+#ifdef DOF_HALF
+// Half resolution (DepthOfFieldPass): the fields stay apart for dof_upsample.frag to blend over the sharp frame.
+layout(location = 0) out vec4 outNear;  // rgb near colour times its coverage, a the coverage
+layout(location = 1) out vec4 outFar;
+#else
 layout(location = 0) out vec4 outColor;
+#endif
 
 const float PI = 3.14159265358979;
 const float GOLDEN_ANGLE = 2.39996322972865;
@@ -72,5 +79,11 @@ void main() {
     }
     vec3 near = nearWeight > 0.0 ? nearSum / nearWeight : vec3(0.0);
     vec3 far = farWeight > 1e-4 ? farSum / farWeight : (farCount > 0.0 ? farAny / farCount : near);
-    outColor = vec4(mix(far, near, clamp(nearWeight, 0.0, 1.0)), 1.0);
+    float coverage = clamp(nearWeight, 0.0, 1.0);
+#ifdef DOF_HALF
+    outNear = vec4(near * coverage, coverage);
+    outFar = vec4(far, 1.0);
+#else
+    outColor = vec4(mix(far, near, coverage), 1.0);
+#endif
 }

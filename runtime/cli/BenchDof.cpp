@@ -18,7 +18,8 @@ constexpr const char* kUsage =
     "sharp background). For gather sample counts 8 ... 256 and largest blur radii of 3%, 6% and 12% of the image\n"
     "height it prints the GPU ms of the depth-of-field passes (mean of frames 2..N, timer queries) and the mean\n"
     "absolute error (linear radiance, RGB, every pixel) against the reference tracer's thin lens at N samples per\n"
-    "pixel, with the pinhole frame's error beside, and the fast mode's (a blur pyramid) at each radius.\n"
+    "pixel, with the pinhole frame's error beside, the fast mode's (a blur pyramid) at each radius, and the gather's\n"
+    "at half resolution (rows N/2) at the default radius.\n"
     "Defaults: --size 320x180 --frames 3 --spp 256.\n";
 
 struct Scene {
@@ -84,6 +85,17 @@ int runBenchDof(const std::vector<std::string>& args) {
                             meanAbsolute(run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
                 std::fflush(stdout);
             }
+        settings.dofHalfResolution = true;
+        settings.dofMaxRadius = defaults.dofMaxRadius;
+        for (int samples : {16, 32, 64, 128}) {
+            settings.dofSamples = samples;
+            const auto run = benchFrames(engine, settings, frames, true);
+            if (!run) return 1;
+            std::printf("  %6d/2 %11.0f%% %10.3f %10.5f %s\n", samples, 100.0 * double(settings.dofMaxRadius), passGpuMs(run->frames, "dof"),
+                        meanAbsolute(run->frames.hdr, reference->radiance), "(half resolution)");
+            std::fflush(stdout);
+        }
+        settings.dofHalfResolution = false;
     }
     return 0;
 }

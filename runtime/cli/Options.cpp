@@ -36,10 +36,12 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             .flag({"--specular-aa"}, [&] { o.specularAntiAliasing = true; })
             .value({"--dof"},
                    [&](const std::string& v) -> core::Expected<void> {
-                       auto mode = oneOf<int>(v, {{"on", 1}, {"off", 0}, {"fast", 2}});
+                       auto mode = oneOf<int>(v, {{"on", 1}, {"off", 0}, {"fast", 2}, {"half", 3}, {"accumulate", 4}});
                        if (!mode) return std::unexpected(mode.error());
                        o.depthOfField = *mode != 0;
                        o.fastDepthOfField = *mode == 2;
+                       o.halfDepthOfField = *mode == 3;
+                       o.accumulateDepthOfField = *mode == 4;
                        return {};
                    })
             .value({"--ssr"}, into(o.reflections, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
@@ -58,6 +60,7 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             .flag({"--reference"}, [&] { o.reference = true; })
             .flag({"--preview"}, [&] { o.preview = true; })
             .value({"--spp"}, intoInt(o.samplesPerPixel, 1, 1 << 20))
+            .value({"--lens-grid"}, intoInt(o.lensGrid, 1, 64))
             .value({"--bounces"}, intoInt(o.bounces, 1, 1024))
             .value({"--seed"}, intoInt(o.seed, 0, 2147483647))
             .value({"--time-limit"}, into(o.timeLimit, [](const std::string& v) { return finiteNumber(v, 0.0f, 1e7f); }))

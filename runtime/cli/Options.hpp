@@ -27,6 +27,10 @@ struct RenderOptions {
     bool specularAntiAliasing = false;
     bool depthOfField = true;  // --dof on|off|fast: on, the camera's depthOfField decides; off, a pinhole
     bool fastDepthOfField = false;  // --dof fast: as on, with the blur pyramid (RendererSettings::dofMode)
+    bool halfDepthOfField = false;  // --dof half: as on, gathered at half resolution (RendererSettings::dofHalfResolution)
+    // --dof accumulate: the mean of lens-grid^2 pinhole frames over the aperture (render/LensAccumulation.hpp)
+    bool accumulateDepthOfField = false;
+    int lensGrid = 8;  // --lens-grid
     bool reflections = true;   // --ssr on|off: on, the camera's screenSpaceReflections decides; off, none
     bool bloom = true;         // --bloom on|off: on, the camera's bloom decides; off, none
     render::RendererSettings::AntiAliasing antiAliasing = render::RendererSettings::AntiAliasing::Camera;  // --aa none|fxaa

@@ -20,7 +20,8 @@ double encodeSrgb(double linear) {
     return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
 
-// What the GL tonemap pass does to the pre-exposed HDR target, on the CPU curves (render/TonemapReference.hpp).
+}  // namespace
+
 content::ImageRgba8 displayImage(const content::ImageRgbaF& radiance, double exposure, render::Tonemapper curve) {
     content::ImageRgba8 out{radiance.width, radiance.height, std::vector<std::uint8_t>(radiance.pixels.size(), 255)};
     for (std::size_t i = 0; i < radiance.pixels.size(); i += 4) {
@@ -32,8 +33,6 @@ content::ImageRgba8 displayImage(const content::ImageRgbaF& radiance, double exp
     }
     return out;
 }
-
-}  // namespace
 
 std::filesystem::path standardErrorPath(const std::filesystem::path& radiance) {
     std::filesystem::path p = radiance;

@@ -5,7 +5,9 @@
 // pixel's sample count, so pieces rendered with --tile or --samples-from can be merged: `facet merge`).
 #include <filesystem>
 
+#include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
+#include <facet/render/Renderer.hpp>
 #include <facet/reference/PathTracer.hpp>
 
 #include "Options.hpp"
@@ -13,6 +15,9 @@
 namespace facet::cli {
 
 int runReferenceRender(const RenderOptions& options);
+// What the GL tonemap pass does to the pre-exposed HDR target, on the CPU curves (render/TonemapReference.hpp):
+// `radiance` in nits times `exposure`, tonemapped and sRGB-encoded.
+content::ImageRgba8 displayImage(const content::ImageRgbaF& radiance, double exposure, render::Tonemapper curve);
 // OUT.exr -> OUT.stderr.exr.
 std::filesystem::path standardErrorPath(const std::filesystem::path& radiance);
 // Radiance and standard error (alpha: sample counts), both full float, atomically.

@@ -19,6 +19,8 @@
 #include <facet/core/File.hpp>
 #include <facet/core/Log.hpp>
 #include <facet/ecs/Components.hpp>
+#include <facet/render/LensAccumulation.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/Engine.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
@@ -81,9 +83,11 @@ constexpr const char* kRenderUsage =
     "                      or deferred (G-buffer + clustered lighting pass; transparent surfaces forward+)\n"
     "  --depth-prepass     forward paths: depth first, then shade each pixel once\n"
     "  --specular-aa       geometric specular anti-aliasing of normal maps and curvature (Kaplanyan-Hill)\n"
-    "  --dof on|off|fast   depth of field of a camera with depthOfField (default on: the camera decides, by\n"
-    "                      gathering; fast: from a blur pyramid; off: a pinhole frame); the reference tracer\n"
-    "                      follows on and off\n"
+    "  --dof on|off|fast|half|accumulate  depth of field of a camera with depthOfField (default on: the camera\n"
+    "                      decides, by gathering; half: gathering at half resolution; fast: from a blur pyramid;\n"
+    "                      accumulate: the mean of --lens-grid N (default 8) squared pinhole frames from points\n"
+    "                      of the aperture, the rasterised scene's exact thin lens, meshes only; off: a pinhole\n"
+    "                      frame); the reference tracer follows on and off\n"
     "  --ssr on|off        screen-space reflections of a camera with screenSpaceReflections (default on: the\n"
     "                      camera decides; off: none, the environment's specular light alone)\n"
     "  --bloom on|off      bloom of a camera with bloom > 0 (default on: the camera decides; off: none)\n"
@@ -226,8 +230,9 @@ int runRender(const std::vector<std::string>& args) {
     settings.path = options->path;
     settings.depthPrepass = options->depthPrepass;
     settings.specularAntiAliasing = options->specularAntiAliasing;
-    settings.depthOfField = options->depthOfField;
+    settings.depthOfField = options->depthOfField && !options->accumulateDepthOfField;  // accumulate: pinhole views
     if (options->fastDepthOfField) settings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
+    if (options->halfDepthOfField) settings.dofHalfResolution = true;
     settings.reflections.enabled = options->reflections;
     settings.bloom.enabled = options->bloom;
     settings.antiAliasing = options->antiAliasing;
@@ -255,6 +260,21 @@ int runRender(const std::vector<std::string>& args) {
         return 1;
     }
 
+    if (options->accumulateDepthOfField) {
+        // The last frame's world, seen from every point of the lens grid; tonemapped on the CPU as the
+        // reference's images are.
+        render::ExtractSettings extract;
+        extract.aspect = float(options->width) / float(options->height);
+        extract.ev100Override = options->ev100;
+        const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+        auto mean = render::accumulateThinLens(**renderer, world, engine.assets(), options->lensGrid);
+        if (!mean) {
+            printError(mean.error());
+            return 1;
+        }
+        result->hdr = std::move(*mean);
+        result->color = cli::displayImage(result->hdr, world.camera.exposure, options->tonemapper);
+    }
     auto written = hdr ? content::writeImage(options->output, result->hdr, options->hdrBits == 32)
                        : content::writeImage(options->output, result->color);
     if (!written) {

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <facet/render/ConcentricDisk.hpp>
 #include <facet/render/RenderWorld.hpp>
 
 namespace facet::reference {
@@ -33,29 +34,13 @@ public:
             direction = glm::normalize(toWorld_ * pinhole);
             return;
         }
-        const glm::dvec2 lens = concentricDisk(u1, u2) * lensRadius_;
+        const glm::dvec2 lens = render::concentricDisk(u1, u2) * lensRadius_;
         const glm::dvec3 onLens(lens, 0.0), focus = pinhole * focusDistance_;
         origin = eye_ + toWorld_ * onLens;
         direction = glm::normalize(toWorld_ * (focus - onLens));
     }
 
 private:
-    // Shirley and Chiu 1997, "A low distortion map between disk and square": uniform over the unit disk.
-    static glm::dvec2 concentricDisk(double u1, double u2) {
-        constexpr double kQuarterPi = 0.78539816339744830962;
-        const double a = 2.0 * u1 - 1.0, b = 2.0 * u2 - 1.0;
-        if (a == 0.0 && b == 0.0) return glm::dvec2(0.0);
-        double r, phi;
-        if (std::abs(a) > std::abs(b)) {
-            r = a;
-            phi = kQuarterPi * (b / a);
-        } else {
-            r = b;
-            phi = 2.0 * kQuarterPi - kQuarterPi * (a / b);
-        }
-        return glm::dvec2(r * std::cos(phi), r * std::sin(phi));
-    }
-
     glm::dmat3 toWorld_;
     glm::dvec3 eye_;
     double sx_, sy_, lensRadius_, focusDistance_;

@@ -8,6 +8,7 @@
 #include <facet/bench/BenchScenes.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/reference/PathTracer.hpp>
+#include <facet/render/LensAccumulation.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
@@ -81,11 +82,17 @@ TEST_F(DepthOfFieldAgainstReferenceTest, AnOutOfFocusEdgeBlursAsTheThinLensBlurs
     render::FrameStats fastStats;
     const std::vector<double> fast = profile(realTime(engine, fastSettings, &fastStats));
     EXPECT_TRUE(hasPass(fastStats, "dof pyramid") && hasPass(fastStats, "dof blend") && !hasPass(fastStats, "dof gather"));
+    render::RendererSettings halfSettings = settings;
+    halfSettings.dofHalfResolution = true;
+    render::FrameStats halfStats;
+    const std::vector<double> half = profile(realTime(engine, halfSettings, &halfStats));
+    EXPECT_TRUE(hasPass(halfStats, "dof downsample") && hasPass(halfStats, "dof upsample") && !hasPass(halfStats, "dof copy"));
     settings.depthOfField = false;
     const std::vector<double> pinhole = profile(realTime(engine, settings));
-    double dofError = 0.0, pinholeError = 0.0, fastError = 0.0, worst = 0.0;
+    double dofError = 0.0, pinholeError = 0.0, fastError = 0.0, halfError = 0.0, worst = 0.0;
     for (int x = 80 - 12; x < 80 + 12; ++x) {
         dofError += std::abs(dof[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
+        halfError += std::abs(half[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
         pinholeError += std::abs(pinhole[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
         fastError += std::abs(fast[std::size_t(x)] - want[std::size_t(x)]) / 24.0;
         worst = std::max(worst, std::abs(dof[std::size_t(x)] - want[std::size_t(x)]));
@@ -96,6 +103,8 @@ TEST_F(DepthOfFieldAgainstReferenceTest, AnOutOfFocusEdgeBlursAsTheThinLensBlurs
     EXPECT_LT(worst, 0.04);
     EXPECT_GT(pinholeError, 0.1);
     EXPECT_LT(fastError, 0.04);
+    // Half resolution (the gather on 2x2 means, blended over the sharp frame): measured 0.0124.
+    EXPECT_LT(halfError, 0.014);
 }
 
 TEST_F(DepthOfFieldAgainstReferenceTest, APinholeCameraDeclaresNoPassAndRendersTheSameFrame) {
@@ -125,16 +134,23 @@ TEST_F(DepthOfFieldAgainstReferenceTest, ForegroundAndBackgroundKeepTheirOrder) 
         render::RendererSettings settings = test::sized(kWidth, kHeight);
         settings.dofMaxRadius = 0.12f;
         const content::ImageRgbaF gl = realTime(engine, settings);
+        render::RendererSettings halfSettings = settings;
+        halfSettings.dofHalfResolution = true;
+        const content::ImageRgbaF half = realTime(engine, halfSettings);
         settings.depthOfField = false;
         const content::ImageRgbaF pinhole = realTime(engine, settings);
         for (int c = 0; c < 2; ++c) {
             const double dof = edgeError(profile(gl, c), profile(ref, c)), pin = edgeError(profile(pinhole, c), profile(ref, c));
+            const double halfDof = edgeError(profile(half, c), profile(ref, c));
             // Measured: focused on the red edge 0.0001 / 0.0003 (red / green: no bleed); focused on the wall
             // 0.0079 / 0.0078 against the pinhole's 0.102 (one gather without the near field's own layer: 0.069).
+            // At half resolution 0.0003 / 0.0006 and 0.0140 / 0.0141.
             if (focus < 3.0f) {
                 EXPECT_LT(dof, 0.002);
+                EXPECT_LT(halfDof, 0.002);
             } else {
                 EXPECT_LT(dof, 0.011);
+                EXPECT_LT(halfDof, 0.016);
                 EXPECT_GT(pin, 0.09);
             }
         }
@@ -155,7 +171,7 @@ TEST_F(DepthOfFieldAgainstReferenceTest, HardCasesStayFiniteAndInFocusMeansPinho
     };
     // In focus at every scale, 1e-3 m to 1e4 m (the lens unchanged): the circle of confusion is 0 and the frame
     // is the pinhole's (the fast mode's exactly); out of focus at those scales it is finite and within the
-    // radiance's range, in both modes.
+    // radiance's range, in every mode.
     for (const float scale : {1e-3f, 1.0f, 1e4f}) {
         SCOPED_TRACE(scale);
         runtime::Engine focused;
@@ -178,10 +194,20 @@ TEST_F(DepthOfFieldAgainstReferenceTest, HardCasesStayFiniteAndInFocusMeansPinho
         for (std::size_t i = 0; i < f.pixels.size(); ++i)
             if (std::abs(int(i / 4 % std::size_t(kWidth)) - 80) > 11) fastWorst = std::max(fastWorst, double(std::abs(f.pixels[i] - b.pixels[i])));
         EXPECT_LT(fastWorst, 0.005) << "the fast mode away from the edge";
+        // At half resolution an in-focus pixel keeps its own full-resolution colour; the out-of-focus sky beside
+        // the edge takes the half-resolution far field, whose depth weights leave 1% to a texel holding the edge
+        // (measured up to 0.0033 of the edge's 1 at 1e-3 m and 1 m, 0 at 1e4 m).
+        render::RendererSettings half = settings;
+        half.dofHalfResolution = true;
+        const content::ImageRgbaF hr = realTime(focused, half);
+        double halfWorst = 0.0;
+        for (std::size_t i = 0; i < hr.pixels.size(); ++i) halfWorst = std::max(halfWorst, double(std::abs(hr.pixels[i] - b.pixels[i])));
+        EXPECT_LT(halfWorst, 0.004) << "in focus, half resolution";
         runtime::Engine blurred;
         buildDepthOfFieldEdge(blurred, 1.0f, true, 2.0f, 6.0f, scale);
         EXPECT_TRUE(finiteAndBounded(realTime(blurred, settings))) << "out of focus";
         EXPECT_TRUE(finiteAndBounded(realTime(blurred, fast))) << "out of focus, fast mode";
+        EXPECT_TRUE(finiteAndBounded(realTime(blurred, half))) << "out of focus, half resolution";
     }
     // Focus at infinity (1e9 m): the edge at 1 m blurs to the clamp, finite. The clamp: with the largest radius at
     // 2% of the height (1.8 pixels) the edge's 8.6-pixel blur spans no more than the clamp's disk.
@@ -231,38 +257,21 @@ TEST_F(DepthOfFieldAgainstReferenceTest, TheGatherApproachesTheAccumulatedLensOf
     ASSERT_TRUE(fastRenderer) << fastRenderer.error().toString();
     ASSERT_TRUE((*fastRenderer)->render(world, engine.assets()));
     const content::ImageRgbaF fast = (*fastRenderer)->readHdr();
-    std::vector<double> sum(gather.pixels.size(), 0.0);
-    const glm::mat3 toWorld = glm::transpose(glm::mat3(world.camera.view));
-    const int grid = 8;
-    for (int j = 0; j < grid; ++j)
-        for (int i = 0; i < grid; ++i) {
-            // Shirley and Chiu's concentric map of the cell's centre onto the unit disk.
-            const double a = 2.0 * (i + 0.5) / grid - 1.0, b = 2.0 * (j + 0.5) / grid - 1.0;
-            double r, phi;
-            if (std::abs(a) > std::abs(b)) {
-                r = a;
-                phi = 0.78539816339744830962 * (b / a);
-            } else {
-                r = b;
-                phi = 1.5707963267948966 - 0.78539816339744830962 * (a / b);
-            }
-            const vec2 lens = vec2(float(r * std::cos(phi)), float(r * std::sin(phi))) * world.camera.lensRadius;
-            // The camera moves to the lens point: in camera-relative render space, the scene moves the other way.
-            render::RenderWorld shifted = pinholeWorld;
-            const vec3 offset = toWorld * vec3(lens, 0.0f);
-            for (mat4& m : shifted.draws.model) m[3] -= vec4(offset, 0.0f);
-            for (render::RenderLight& l : shifted.lights) l.position -= offset;
-            // Shear: ndc += lens * P / focus, so that points on the focus plane keep their pixel.
-            shifted.camera.projection[2][0] -= lens.x * world.camera.projection[0][0] / world.camera.focusDistance;
-            shifted.camera.projection[2][1] -= lens.y * world.camera.projection[1][1] / world.camera.focusDistance;
-            const content::ImageRgbaF view = frame(shifted);
-            ASSERT_EQ(view.pixels.size(), sum.size());
-            for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += view.pixels[k] / double(grid * grid);
-        }
-    double gatherError = 0.0, pinholeError = 0.0, fastError = 0.0, total = 0.0;
+    render::RendererSettings halfSettings = test::sized(w, h);
+    halfSettings.dofHalfResolution = true;
+    auto halfRenderer = render::Renderer::create(halfSettings);
+    ASSERT_TRUE(halfRenderer) << halfRenderer.error().toString();
+    ASSERT_TRUE((*halfRenderer)->render(world, engine.assets()));
+    const content::ImageRgbaF half = (*halfRenderer)->readHdr();
+    auto accumulated = render::accumulateThinLens(**renderer, world, engine.assets(), 8);
+    ASSERT_TRUE(accumulated) << accumulated.error().toString();
+    ASSERT_EQ(accumulated->pixels.size(), gather.pixels.size());
+    const std::vector<float>& sum = accumulated->pixels;
+    double gatherError = 0.0, pinholeError = 0.0, fastError = 0.0, halfError = 0.0, total = 0.0;
     for (std::size_t k = 0; k < sum.size(); ++k) {
         if (k % 4 == 3) continue;
         gatherError += std::abs(gather.pixels[k] - sum[k]);
+        halfError += std::abs(half.pixels[k] - sum[k]);
         pinholeError += std::abs(pinhole.pixels[k] - sum[k]);
         fastError += std::abs(fast.pixels[k] - sum[k]);
         total += sum[k];
@@ -275,4 +284,6 @@ TEST_F(DepthOfFieldAgainstReferenceTest, TheGatherApproachesTheAccumulatedLensOf
     // and far fields, a Gaussian for the disk); it must stay well below the pinhole's error and above the gather's.
     EXPECT_LT(fastError / total, 0.18);
     EXPECT_GT(fastError, gatherError);
+    // The gather at half resolution: measured 0.0712 (its 64 samples cover each circle four times as densely).
+    EXPECT_LT(halfError / total, 0.08);
 }

@@ -116,14 +116,15 @@ TEST(CliTest, RendersPngOfTheRequestedSizeAndPrintsTimings) {
 }
 
 TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
-    // --dof on|fast|off picks the gather, the blur pyramid or no pass; --ssr and --bloom on|off their passes or none.
+    // --dof on|half|fast|off picks the gather, the half-resolution gather, the blur pyramid or no pass; --ssr and --bloom on|off their passes or none.
     facet::test::TempDir dir;
     const std::string out = (dir / "x.png").string(), scenes = std::string(FACET_SOURCE_DIR) + "/tests/scenes/";
     struct Case {
         std::string scene, option;
         std::vector<std::string> present, absent;
     };
-    for (const Case& c : {Case{"depth_of_field.json", "--dof on", {"dof gather"}, {"dof pyramid"}},
+    for (const Case& c : {Case{"depth_of_field.json", "--dof on", {"dof gather"}, {"dof pyramid", "dof downsample"}},
+                          Case{"depth_of_field.json", "--dof half", {"dof downsample", "dof gather", "dof upsample"}, {"dof copy"}},
                           Case{"depth_of_field.json", "--dof fast", {"dof pyramid", "dof blend"}, {"dof gather"}},
                           Case{"depth_of_field.json", "--dof off", {}, {"dof "}},
                           Case{"reflections.json", "--ssr on", {"ssr hi-z", "ssr trace", "ssr history"}, {}},
@@ -138,6 +139,27 @@ TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
         for (const std::string& pass : c.present) EXPECT_TRUE(contains(r.output, pass)) << pass << ": " << r.output;
         for (const std::string& pass : c.absent) EXPECT_FALSE(contains(r.output, pass)) << pass << ": " << r.output;
     }
+}
+
+TEST(CliTest, DofAccumulateWritesTheLensMeanAndRefusesSdfScenes) {
+    // --dof accumulate: the mean of the lens grid's pinhole frames, which blurs what the pinhole frame keeps sharp;
+    // a scene with SDF shapes (the cages) is refused with a message rather than rendered wrong.
+    facet::test::TempDir dir;
+    const std::string scene = std::string(FACET_SOURCE_DIR) + "/tests/scenes/depth_of_field.json";
+    const std::string lens = (dir / "lens.png").string(), pinhole = (dir / "pinhole.png").string();
+    const CliRun a = runFacet("render " + scene + " -o " + lens + " --size 64x36 --headless --dof accumulate --lens-grid 4");
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    const CliRun b = runFacet("render " + scene + " -o " + pinhole + " --size 64x36 --headless --dof off");
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    auto lensImage = facet::content::readImageRgba8(lens), pinholeImage = facet::content::readImageRgba8(pinhole);
+    ASSERT_TRUE(lensImage && pinholeImage);
+    ASSERT_EQ(lensImage->pixels.size(), pinholeImage->pixels.size());
+    int differing = 0;
+    for (std::size_t i = 0; i < lensImage->pixels.size(); ++i) differing += std::abs(int(lensImage->pixels[i]) - int(pinholeImage->pixels[i])) > 8;
+    EXPECT_GT(differing, 40) << "the near sphere and glow blur";
+    const CliRun sdf = runFacet("render cages -o " + (dir / "c.png").string() + " --size 64x36 --headless --dof accumulate");
+    EXPECT_NE(sdf.exitCode, 0);
+    EXPECT_TRUE(contains(sdf.output, "SDF shapes")) << sdf.output;
 }
 
 TEST(CliTest, RendersTheShowcaseGoldenFrame) {

@@ -61,6 +61,9 @@ namespace facet::render {
     X(Reflections, 16)             \
     X(TonemapInput, 0)             \
     X(DofColor, 0)                 \
+    X(DofNear, 1)                  \
+    X(DofFar, 2)                   \
+    X(DofHalfDepth, 3)             \
     X(SsrHiZ, 0)                   \
     X(SsrSurface, 1)               \
     X(SsrHistory, 2)               \

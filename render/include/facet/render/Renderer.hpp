@@ -81,6 +81,11 @@ struct RendererSettings {
     // Gather: the near and far fields above. Pyramid: the fast mode, a blur pyramid of the frame read at each
     // pixel's circle of confusion (no fields; facet bench dof measures what it gives up).
     enum class DepthOfFieldMode { Gather, Pyramid } dofMode = DepthOfFieldMode::Gather;
+    // The gather at half resolution (colour averaged, depth the nearest of each 2x2), its near and far fields
+    // blended over the sharp full-resolution frame by each pixel's own circle. facet bench dof: at 32 samples the
+    // whole frame's error of the 64-sample full gather for a quarter of its time; off by default because edge
+    // profiles, where the blur is seen, have 1.5-1.8x the error (DepthOfFieldAgainstReferenceTest).
+    bool dofHalfResolution = false;
     // Screen-space reflections of a camera with screenSpaceReflections (off: none, and no SSR work at all).
     ReflectionSettings reflections;
     // Bloom of a camera with bloom > 0 (off: none, and no bloom work at all).
