@@ -33,4 +33,7 @@ void main() {
     vec3 radiance = shadeSurface(P, n, baseColor, material.r, material.g, material.b, gl_FragCoord.xy);
     // Added onto the emission (itself clamped to 32256): each half of the fp16 ceiling, so the sum is never Inf.
     outColor = vec4(min(radiance * uCameraPositionExposure.w, vec3(32256.0)), 0.0);
+#ifdef SSR_SPLIT
+    writeSsrSplit();
+#endif
 }

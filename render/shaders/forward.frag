@@ -26,4 +26,7 @@ void main() {
     radiance += s.emissive;
 #endif
     outColor = vec4(preExpose(radiance), s.baseColor.a);
+#ifdef SSR_SPLIT
+    writeSsrSplit();
+#endif
 }

@@ -41,4 +41,7 @@ void main() {
     radiance += m.emissive.rgb;
 #endif
     outColor = vec4(preExpose(radiance), 1.0);
+#ifdef SSR_SPLIT
+    writeSsrSplit();
+#endif
 }

@@ -81,25 +81,29 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     if (need.deferred) {
         forward.declareGBuffer(graph, frame);
         if (need.sdf) sdf.declareMarch(graph, frame);  // into the G-buffer, before shadows so that they receive them
-        if (need.reflections) reflections.declareTrace(graph, frame);
+        if (need.reflections && !need.reflectionsThisFrame) reflections.declareTrace(graph, frame);
         if (need.surfaceLists) declareSurfaceCulling(graph, frame, clusters);  // after the SDFs: lighting shades them too
         if (need.shadowed) shadows.declare(graph, frame);
         deferredLighting.declare(graph, frame);
+        if (need.reflectionsThisFrame) reflections.declareThisFrame(graph, frame);
     } else {
         if (need.prepass) forward.declareDepthPrepass(graph, frame);
         // Surface lists hold the meshes' points only (SDF shading and transparent surfaces use the froxel lists).
         if (need.surfaceLists) declareSurfaceCulling(graph, frame, clusters);
         // SDFs are traced once depth holds the meshes: after the prepass, else after the opaque pass.
         if (need.sdf && need.prepass) sdf.declareMarch(graph, frame);
-        if (need.reflections) reflections.declareTrace(graph, frame);  // from the prepass's (and SDFs') surfaces
+        // From the prepass's (and SDFs') surfaces.
+        if (need.reflections && !need.reflectionsThisFrame) reflections.declareTrace(graph, frame);
         if (need.shadowed) shadows.declare(graph, frame);
         forward.declareOpaque(graph, frame);
         if (need.sdf && !need.prepass) sdf.declareMarch(graph, frame);
         if (need.sdf) sdf.declareShading(graph, frame);
+        if (need.reflectionsThisFrame) reflections.declareThisFrame(graph, frame);
     }
     if (need.sky) sky.declare(graph, frame);
     if (need.blended) forward.declareTransparent(graph, frame);
-    if (need.reflections) reflections.declareHistory(graph, frame);  // the complete lit frame, for the next one's rays
+    // The complete lit frame, for the next one's rays.
+    if (need.reflections && !need.reflectionsThisFrame) reflections.declareHistory(graph, frame);
     if (need.depthOfField) depthOfField.declare(graph, frame);
     if (need.bloom) bloom.declare(graph, frame);  // the lens's glare, of the defocused image
     tonemap.declare(graph, frame);
@@ -110,7 +114,8 @@ core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const cont
     Impl& s = *impl_;
     // Reflections read the previous frame. Without one (the first frame, a resize), a priming frame renders
     // first, so that a still image has its reflections too; what it baked is reported with the frame.
-    if (ReflectionPass::wanted(world, s.settings) && s.reflections.needsHistory(s.targets.width, s.targets.height)) {
+    if (ReflectionPass::wanted(world, s.settings) && s.settings.reflections.source == ReflectionSettings::Source::PreviousFrame &&
+        s.reflections.needsHistory(s.targets.width, s.targets.height)) {
         auto primed = s.renderFrame(world, assets);
         if (!primed) return primed;
         auto stats = s.renderFrame(world, assets);
@@ -247,7 +252,9 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     need.bloom = BloomPass::wanted(world, settings);
     need.fxaa = settings.antiAliasing == RendererSettings::AntiAliasing::Fxaa ||
                 (settings.antiAliasing == RendererSettings::AntiAliasing::Camera && world.camera.fxaa);
-    if (!need.reflections) reflections.invalidate();  // its history goes stale (the pool frees it when unused)
+    need.reflectionsThisFrame = need.reflections && settings.reflections.source == ReflectionSettings::Source::ThisFrame;
+    // Without reflections from the previous frame their history goes stale (the pool frees it when unused).
+    if (!need.reflections || need.reflectionsThisFrame) reflections.invalidate();
     need.prepass = need.prepass || (need.reflections && !need.deferred);  // the rays start from the prepass's surfaces
     return need;
 }
@@ -288,6 +295,7 @@ PassContext Renderer::Impl::passContext(const RenderWorld& world, const content:
         .irradianceCube = world.environment && environment && bool(environment->irradiance),
         .surfaceLists = need.surfaceLists,
         .reflections = need.reflections,
+        .reflectionsThisFrame = need.reflectionsThisFrame,
     };
 }
 

@@ -13,8 +13,10 @@ constexpr const char* kUsage =
     "usage: facet bench ssr [--size WxH] [--frames N] [--spp N]\n"
     "Renders the reflection scene (bench::buildReflectionScene: three lit spheres on a metal floor under a sun and\n"
     "the sky) on the forward path with floors of roughness 0, 0.3 and 0.5. For max steps 8 ... 128, colour pyramid\n"
-    "levels 1, 4 and 7, roughness cutoffs 0.3, 0.6 and 1, and half resolution (16 and 32 steps), it prints the GPU\n"
-    "ms of the reflection passes (mean of frames 2..N, timer queries) and the relative mean absolute error over the\n"
+    "levels 1, 4 and 7, roughness cutoffs 0.3, 0.6 and 1, half resolution (16 and 32 steps), and this frame's lit\n"
+    "colour as the source instead of the previous frame's (full and half resolution), it prints the GPU ms of the\n"
+    "reflection passes and of the whole frame (mean of frames 2..N, timer queries; the this-frame source also\n"
+    "costs shading two more targets) and the relative mean absolute error over the\n"
     "floor's pixels (linear radiance, RGB) against the reference tracer with two bounces (the floor's one-bounce\n"
     "specular) at N samples per pixel, with the error of the frame without reflections (the IBL alone) beside.\n"
     "Defaults: --size 320x180 --frames 3 --spp 64.\n";
@@ -43,20 +45,22 @@ int runBenchSsr(const std::vector<std::string>& args) {
         const auto off = benchFrames(engine, settings, 2, true);
         if (!off) return 1;
         std::printf("  reflections off (the IBL alone)                      error %.4f\n", bench::reflectionSceneFloorError(scene, off->frames.hdr, reference->radiance));
-        std::printf("  %6s %7s %7s %5s %9s %8s\n", "steps", "levels", "cutoff", "res", "ssr ms", "error");
+        std::printf("  %6s %7s %7s %5s %9s %9s %9s %8s\n", "steps", "levels", "cutoff", "res", "source", "ssr ms", "frame ms", "error");
         settings.reflections.enabled = true;
-        auto row = [&](int steps, int levels, float cutoff, bool half = false) -> bool {
+        using Source = render::ReflectionSettings::Source;
+        auto row = [&](int steps, int levels, float cutoff, bool half = false, Source source = Source::PreviousFrame) -> bool {
             settings.reflections = defaults;
             settings.reflections.maxSteps = steps;
             settings.reflections.pyramidLevels = levels;
             settings.reflections.roughnessCutoff = cutoff;
             settings.reflections.halfResolution = half;
+            settings.reflections.source = source;
             const auto run = benchFrames(engine, settings, frames, true);
             if (!run) return false;
             const bool isDefault = steps == defaults.maxSteps && levels == defaults.pyramidLevels && cutoff == defaults.roughnessCutoff &&
-                                   half == defaults.halfResolution;
-            std::printf("  %6d %7d %7.1f %5s %9.3f %8.4f %s\n", steps, levels, double(cutoff), half ? "half" : "full",
-                        passGpuMs(run->frames, "ssr"), bench::reflectionSceneFloorError(scene, run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
+                                   half == defaults.halfResolution && source == defaults.source;
+            std::printf("  %6d %7d %7.1f %5s %9s %9.3f %9.3f %8.4f %s\n", steps, levels, double(cutoff), half ? "half" : "full",
+                        source == Source::ThisFrame ? "this" : "previous", passGpuMs(run->frames, "ssr"), passGpuMs(run->frames, ""), bench::reflectionSceneFloorError(scene, run->frames.hdr, reference->radiance), isDefault ? "(default)" : "");
             std::fflush(stdout);
             return true;
         };
@@ -68,6 +72,8 @@ int runBenchSsr(const std::vector<std::string>& args) {
             if (!row(defaults.maxSteps, defaults.pyramidLevels, cutoff)) return 1;
         for (int steps : {16, 32})
             if (!row(steps, defaults.pyramidLevels, defaults.roughnessCutoff, true)) return 1;
+        for (bool half : {false, true})
+            if (!row(defaults.maxSteps, defaults.pyramidLevels, defaults.roughnessCutoff, half, Source::ThisFrame)) return 1;
     }
     return 0;
 }

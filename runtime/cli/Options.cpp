@@ -44,7 +44,14 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
                        o.accumulateDepthOfField = *mode == 4;
                        return {};
                    })
-            .value({"--ssr"}, into(o.reflections, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
+            .value({"--ssr"},
+                   [&](const std::string& v) -> core::Expected<void> {
+                       auto mode = oneOf<int>(v, {{"on", 1}, {"off", 0}, {"this-frame", 2}});
+                       if (!mode) return std::unexpected(mode.error());
+                       o.reflections = *mode != 0;
+                       o.reflectionsThisFrame = *mode == 2;
+                       return {};
+                   })
             .value({"--aa"}, into(o.antiAliasing,
                                   [](const std::string& v) {
                                       using AA = render::RendererSettings::AntiAliasing;

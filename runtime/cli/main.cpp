@@ -88,8 +88,9 @@ constexpr const char* kRenderUsage =
     "                      accumulate: the mean of --lens-grid N (default 8) squared pinhole frames from points\n"
     "                      of the aperture, the rasterised scene's exact thin lens, meshes only; off: a pinhole\n"
     "                      frame); the reference tracer follows on and off\n"
-    "  --ssr on|off        screen-space reflections of a camera with screenSpaceReflections (default on: the\n"
-    "                      camera decides; off: none, the environment's specular light alone)\n"
+    "  --ssr on|off|this-frame  screen-space reflections of a camera with screenSpaceReflections (default on:\n"
+    "                      the camera decides, from the previous frame's colour; this-frame: from this frame's\n"
+    "                      lit colour, composited after shading; off: none, the environment's specular light)\n"
     "  --bloom on|off      bloom of a camera with bloom > 0 (default on: the camera decides; off: none)\n"
     "  --aa none|fxaa      edge anti-aliasing instead of the camera's antiAliasing (default: the camera's)\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
@@ -234,6 +235,7 @@ int runRender(const std::vector<std::string>& args) {
     if (options->fastDepthOfField) settings.dofMode = render::RendererSettings::DepthOfFieldMode::Pyramid;
     if (options->halfDepthOfField) settings.dofHalfResolution = true;
     settings.reflections.enabled = options->reflections;
+    if (options->reflectionsThisFrame) settings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
     settings.bloom.enabled = options->bloom;
     settings.antiAliasing = options->antiAliasing;
     settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer

@@ -5,12 +5,21 @@
 // Kulla and Conty 2017), for punctual and image-based light alike. DEBUG_LAMBERT returns only the Lambert term
 // E * albedo / pi of the punctual lights (falloff tests). Needs frame.glsl, brdf.glsl, lighting.glsl, and
 // environment.glsl / clusters.glsl / shadows.glsl (HAS_SHADOW_MASK: stencil-shadowed lights) for their variants;
-// HAS_SSR (opaque surfaces of a frame with screen-space reflections) blends the reflections into the IBL.
+// HAS_SSR (opaque surfaces of a frame with screen-space reflections) blends the reflections into the IBL;
+// SSR_SPLIT (the same, when the reflections are traced from this frame's lit colour, after shading) shades with
+// the IBL alone and leaves what the later composite needs in ssrSpecularAlbedo and ssrEnvironmentSpecular.
 // (A, B) of the split sum and the diffuse Fresnel weight C at (n.v, perceptual roughness)
 layout(binding = UNIT_DFG) uniform sampler2D uDfg;
 #ifdef HAS_SSR
 // Screen-space reflections of this frame's opaque pixels (ssr/trace.frag): pre-exposed radiance, confidence.
 layout(binding = UNIT_REFLECTIONS) uniform sampler2D uReflections;
+#endif
+#ifdef SSR_SPLIT
+// For ssr/composite.frag, which adds a (specularAlbedo SSR - environmentSpecular) once the reflections exist:
+// the same IBL (1 - a) + SSR a inside the split sum as HAS_SSR, after the fact. Written by the shading passes
+// to their SSR_SPLIT targets (ssrSplitOutputs).
+vec3 ssrSpecularAlbedo = vec3(0.0);
+vec3 ssrEnvironmentSpecular = vec3(0.0);
 #endif
 
 // The DFG table's texel i holds n.v or roughness i / (size - 1), both ends included (dfg.comp).
@@ -101,7 +110,13 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
     radiance += diffuseLight * (occlusion * uEnvironmentParams.x) + specularLight * specularAlbedo;
 #else
     radiance += (diffuseLight + prefiltered * specularAlbedo) * occlusion * uEnvironmentParams.x;
+#ifdef SSR_SPLIT
+    ssrSpecularAlbedo = specularAlbedo;
+    ssrEnvironmentSpecular = prefiltered * specularAlbedo * (occlusion * uEnvironmentParams.x);
 #endif
+#endif
+#elif defined(SSR_SPLIT) && !defined(DEBUG_LAMBERT)
+    ssrSpecularAlbedo = (f0 * dfg.x + dfg.y) * energyCompensation;  // no environment: a miss reflects black
 #elif defined(HAS_SSR) && !defined(DEBUG_LAMBERT)
     // No environment: the reflections alone (a miss reflects black, as the IBL-less frame does).
     vec4 ssr = texelFetch(uReflections, ivec2(fragCoord) >> int(uCounts.z), 0);
@@ -113,3 +128,12 @@ vec3 shadeSurface(vec3 P, vec3 n, vec3 baseColor, float metallic, float roughnes
 const float MAX_PRE_EXPOSED = 64512.0;  // largest fp16 below 65504 that rounding cannot push to Inf
 
 vec3 preExpose(vec3 radiance) { return min(radiance * uCameraPositionExposure.w, vec3(MAX_PRE_EXPOSED)); }
+
+#ifdef SSR_SPLIT
+layout(location = 1) out vec4 outSsrSpecularAlbedo;
+layout(location = 2) out vec4 outSsrEnvironmentSpecular;  // pre-exposed
+void writeSsrSplit() {
+    outSsrSpecularAlbedo = vec4(ssrSpecularAlbedo, 0.0);
+    outSsrEnvironmentSpecular = vec4(preExpose(ssrEnvironmentSpecular), 0.0);
+}
+#endif

@@ -22,10 +22,14 @@ void DeferredLightingPass::declare(graph::FrameGraph& graph, Frame& frame) {
                       if (const auto* reflections = board.find<Reflections>()) b.read(reflections->texture);
                       t.hdr = b.writeColor(b.read(t.hdr));
                       board.put(t);
+                      if (frame.ctx.reflectionsThisFrame)
+                          writeReflectionSplit(graph, b, frame.ctx.targets.width, frame.ctx.targets.height, true);
                   },
                   [this, &frame, &graph, g](const graph::PassResources& r) {
                       if (const auto* reflections = graph.blackboard().find<Reflections>())
                           gl::bindTexture(unit::Reflections, r.texture(reflections->texture));
+                      if (frame.ctx.reflectionsThisFrame)  // lighting adds onto them (its blending is additive)
+                          for (int attachment : {1, 2}) gl::clearColor(*r.framebuffer(), attachment, vec4(0.0f));
                       const GBufferTextures textures{&r.texture(g.baseColor), &r.texture(g.normal), &r.texture(g.material), &frame.ctx.targets.depth};
                       return execute(frame.ctx, textures, frame.lightBits);
                   });
@@ -34,11 +38,11 @@ void DeferredLightingPass::declare(graph::FrameGraph& graph, Frame& frame) {
 core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBufferTextures& g, std::uint32_t lightBits) {
     constexpr std::uint32_t kIblBit = 1u << 0, kLambertBit = 1u << 1, kShadowBit = 1u << 2, kSdfShadowBit = 1u << 3,
                             kIrradianceCubeBit = 1u << 4, kSurfaceListsBit = 1u << 5,
-                            kReflectionsBit = 1u << 6;
+                            kReflectionsBit = 1u << 6, kReflectionSplitBit = 1u << 7;
     const std::uint32_t key = lightBits | (ctx.environment ? kIblBit : 0u) | (ctx.debugView == DebugView::Lambert ? kLambertBit : 0u) |
                               (ctx.shadowMask ? kShadowBit : 0u) | (ctx.sdfShadows ? kSdfShadowBit : 0u) |
                               (ctx.environment && ctx.irradianceCube ? kIrradianceCubeBit : 0u) |
-                              (ctx.surfaceLists ? kSurfaceListsBit : 0u) | (ctx.reflections ? kReflectionsBit : 0u);
+                              (ctx.surfaceLists ? kSurfaceListsBit : 0u) | (ctx.reflections ? (ctx.reflectionsThisFrame ? kReflectionSplitBit : kReflectionsBit) : 0u);
     auto cached = programs_.find(key);
     if (cached == programs_.end()) {
         std::vector<std::string> defines;
@@ -50,6 +54,7 @@ core::Expected<void> DeferredLightingPass::execute(PassContext& ctx, const GBuff
         if (key & kIrradianceCubeBit) defines.emplace_back("HAS_IRRADIANCE_CUBE");
         if (key & kSurfaceListsBit) defines.emplace_back("SURFACE_LISTS");
         if (key & kReflectionsBit) defines.emplace_back("HAS_SSR");
+        if (key & kReflectionSplitBit) defines.emplace_back("SSR_SPLIT");
         defines.emplace_back("CLUSTERED");
         static constexpr std::string_view kFiles[] = {"fullscreen.vert", "deferred_lighting.frag"};
         auto program = ctx.shaders.program(kFiles, defines);

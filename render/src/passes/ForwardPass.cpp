@@ -27,6 +27,7 @@ enum VariantBit : std::uint32_t {
     kSurfaceLists = 1u << 16,
     kReflections = 1u << 17,    // HAS_SSR: opaque shading reads the screen-space reflections
     kSsrSurface = 1u << 18,     // the depth prepass writes the reflection rays' start
+    kReflectionSplit = 1u << 19,  // SSR_SPLIT: opaque shading writes the this-frame reflections' composite inputs
     kGBufferVariant = 1u << 20,  // cache key only: the G-buffer program
 };
 
@@ -56,7 +57,8 @@ std::vector<std::string> variantDefines(std::uint32_t bits) {
         {kClustered, "CLUSTERED"},             {kSpecularAa, "SPECULAR_AA"},
         {kShadowMask, "HAS_SHADOW_MASK"}, {kSdfShadows, "HAS_SDF_SHADOWS"},
         {kIrradianceCube, "HAS_IRRADIANCE_CUBE"}, {kSurfaceLists, "SURFACE_LISTS"},
-        {kReflections, "HAS_SSR"},        {kSsrSurface, "SSR_SURFACE"}};
+        {kReflections, "HAS_SSR"},        {kSsrSurface, "SSR_SURFACE"},
+        {kReflectionSplit, "SSR_SPLIT"}};
     std::vector<std::string> d;
     for (const auto& [bit, name] : kNames)
         if (bits & bit) d.emplace_back(name);
@@ -126,10 +128,14 @@ void ForwardPass::declareOpaque(graph::FrameGraph& graph, Frame& frame) {
                       t.hdr = b.writeColor(t.hdr);
                       t.depth = b.writeDepth(t.depth);
                       graph.blackboard().put(t);
+                      if (frame.ctx.reflectionsThisFrame)
+                          writeReflectionSplit(graph, b, frame.ctx.targets.width, frame.ctx.targets.height, true);
                   },
                   [this, &frame, &graph](const graph::PassResources& r) -> core::Expected<void> {
                       if (const auto* reflections = graph.blackboard().find<Reflections>())
                           gl::bindTexture(unit::Reflections, r.texture(reflections->texture));
+                      if (frame.ctx.reflectionsThisFrame)
+                          for (int attachment : {1, 2}) gl::clearColor(*r.framebuffer(), attachment, vec4(0.0f));
                       drawOpaque(frame.world, frame.ctx, *r.framebuffer(), frame.setup.prepass);
                       return {};
                   });
@@ -288,7 +294,7 @@ std::uint32_t ForwardPass::shadedVariant(const RenderMaterial& m, const Material
     return material | lightBits_ | (ctx.environment && ctx.irradianceCube ? kIrradianceCube : 0u) |
            (ctx.clustered ? kClustered : 0u) | aa | (ctx.shadowMask && opaque ? kShadowMask : 0u) |
            (ctx.clustered && ctx.surfaceLists && opaque ? kSurfaceLists : 0u) | (ctx.sdfShadows && opaque ? kSdfShadows : 0u) |
-           (ctx.reflections && opaque ? kReflections : 0u);
+           (ctx.reflections && opaque ? (ctx.reflectionsThisFrame ? kReflectionSplit : kReflections) : 0u);
 }
 
 void ForwardPass::drawShaded(const RenderWorld& world, PassContext& ctx, std::span<const std::size_t> order, Shading shading,

@@ -27,6 +27,7 @@ struct FrameSetup {
     bool blended = false;       // alpha-blended draws
     bool depthOfField = false;  // a thin-lens camera and depth of field on
     bool reflections = false;   // screen-space reflections (a camera with them, opaque surfaces to start from)
+    bool reflectionsThisFrame = false;  // with reflections: from this frame's lit colour (ReflectionSettings::Source)
     bool bloom = false;         // a camera with bloom
     bool fxaa = false;          // FXAA after tonemapping (tonemapping then writes a transient target)
 };
@@ -73,5 +74,13 @@ struct ReflectionSurfaces {
 struct Reflections {
     graph::TextureId texture;
 };
+// Reflections from this frame's colour: what opaque shading (SSR_SPLIT) leaves for the composite after it, per
+// pixel the specular directional albedo and the environment's specular light it was shaded with (pre-exposed),
+// RGBA16F each, zero where no opaque surface is. Colour attachments 1 and 2 after the HDR target.
+struct ReflectionSplit {
+    graph::TextureId specularAlbedo, environmentSpecular;
+};
+// Declares a shading pass's writes of the ReflectionSplit targets (creating them when `create`) and puts them.
+void writeReflectionSplit(graph::FrameGraph& graph, graph::PassBuilder& b, int width, int height, bool create);
 
 }  // namespace facet::render

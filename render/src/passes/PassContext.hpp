@@ -25,6 +25,8 @@ struct PassContext {
     bool surfaceLists = false;          // with clustered: opaque shading reads the surface light lists (SURFACE_LISTS)
     bool reflections = false;           // opaque shading blends the screen-space reflections in (HAS_SSR); forward
                                         // paths' prepass and SDF march write the rays' start (SSR_SURFACE)
+    bool reflectionsThisFrame = false;  // with reflections: traced after shading from this frame's colour, so
+                                        // shading writes the composite's inputs instead (SSR_SPLIT, ReflectionSplit)
 };
 
 }  // namespace facet::render

@@ -20,12 +20,83 @@ bool ReflectionPass::wanted(const RenderWorld& world, const RendererSettings& se
            (world.draws.size() > 0 || !world.sdf.empty());
 }
 
+void writeReflectionSplit(graph::FrameGraph& graph, graph::PassBuilder& b, int width, int height, bool create) {
+    graph::Blackboard& board = graph.blackboard();
+    ReflectionSplit split;
+    if (create) {
+        split.specularAlbedo = b.createTexture("ssr specular albedo", {width, height, gl::Format::Rgba16F});
+        split.environmentSpecular = b.createTexture("ssr environment specular", {width, height, gl::Format::Rgba16F});
+    } else {
+        split = board.get<ReflectionSplit>();
+        b.read(split.specularAlbedo);
+        b.read(split.environmentSpecular);
+    }
+    split.specularAlbedo = b.writeColor(split.specularAlbedo);
+    split.environmentSpecular = b.writeColor(split.environmentSpecular);
+    board.put(split);
+}
+
 void ReflectionPass::declareTrace(graph::FrameGraph& graph, Frame& frame) {
+    const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
+    const int colourLevels = pyramidLevelCount(w, h, frame.settings.reflections.pyramidLevels);
+    historyId_ = graph.persistentTexture("ssr history", {w, h, gl::Format::Rgba16F, colourLevels});
+    declareHiZAndTrace(graph, frame, historyId_, false);
+}
+
+void ReflectionPass::declareThisFrame(graph::FrameGraph& graph, Frame& frame) {
+    // This frame's lit opaque colour (before the sky and transparent surfaces) into a transient pyramid, the rays
+    // read from it unreprojected, and the composite swaps each pixel's environment specular light for them.
+    const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
+    const int colourLevels = pyramidLevelCount(w, h, frame.settings.reflections.pyramidLevels);
+    struct Colour {
+        graph::TextureId hdr, pyramid;
+    };
+    auto colour = std::make_shared<Colour>();
+    graph.addPass("ssr colour",
+                  [&, colour](graph::PassBuilder& b) {
+                      colour->hdr = b.read(graph.blackboard().get<SceneTargets>().hdr);
+                      colour->pyramid = b.write(b.createTexture("ssr colour", {w, h, gl::Format::Rgba16F, colourLevels}));
+                  },
+                  [&frame, colour](const graph::PassResources& r) -> core::Expected<void> {
+                      gl::copyTexture(r.texture(colour->hdr), r.texture(colour->pyramid));
+                      return buildBlurPyramid(frame.ctx.shaders, r.texture(colour->pyramid));
+                  });
+    declareHiZAndTrace(graph, frame, colour->pyramid, true);
+    struct Handles {
+        graph::TextureId reflections, specularAlbedo, environmentSpecular;
+    };
+    auto handles = std::make_shared<Handles>();
+    graph.addPass("ssr composite",
+                  [&, handles](graph::PassBuilder& b) {
+                      graph::Blackboard& board = graph.blackboard();
+                      const ReflectionSplit& split = board.get<ReflectionSplit>();
+                      handles->reflections = b.read(board.get<Reflections>().texture);
+                      handles->specularAlbedo = b.read(split.specularAlbedo);
+                      handles->environmentSpecular = b.read(split.environmentSpecular);
+                      auto t = board.get<SceneTargets>();
+                      t.hdr = b.writeColor(b.read(t.hdr));
+                      board.put(t);
+                  },
+                  [this, &frame, handles](const graph::PassResources& r) -> core::Expected<void> {
+                      static constexpr std::string_view kFiles[] = {"fullscreen.vert", "ssr/composite.frag"};
+                      auto program = frame.ctx.shaders.program(kFiles, {});
+                      if (!program) return std::unexpected(program.error());
+                      gl::applyState({.blend = gl::Blend::Additive});
+                      (*program)->use();
+                      gl::bindTexture(unit::Reflections, r.texture(handles->reflections));
+                      gl::bindTexture(unit::SsrSpecularAlbedo, r.texture(handles->specularAlbedo));
+                      gl::bindTexture(unit::SsrEnvironmentSpecular, r.texture(handles->environmentSpecular));
+                      if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
+                      empty_.bind();
+                      gl::drawFullscreenTriangle();
+                      return {};
+                  });
+}
+
+void ReflectionPass::declareHiZAndTrace(graph::FrameGraph& graph, Frame& frame, graph::TextureId colour, bool thisFrame) {
     const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
     const int hizLevels = pyramidLevelCount(w, h, kMaxHiZLevels);
     const int pad = 1 << (hizLevels - 1);  // level 0 padded so that every level halves exactly (hiz.comp)
-    const int colourLevels = pyramidLevelCount(w, h, frame.settings.reflections.pyramidLevels);
-    historyId_ = graph.persistentTexture("ssr history", {w, h, gl::Format::Rgba16F, colourLevels});
     struct Handles {
         graph::TextureId depth, hiz, surface, history;
     };
@@ -50,14 +121,14 @@ void ReflectionPass::declareTrace(graph::FrameGraph& graph, Frame& frame) {
                       } else {
                           handles->surface = b.read(board.get<ReflectionSurfaces>().surface);
                       }
-                      handles->history = b.read(historyId_);
+                      handles->history = b.read(colour);
                       const int shift = frame.settings.reflections.halfResolution ? 1 : 0;
                       board.put(Reflections{b.writeColor(b.createTexture(
                           "ssr reflections", {(w + shift) >> shift, (h + shift) >> shift, gl::Format::Rgba16F}))});
                   },
-                  [this, &frame, &graph, handles](const graph::PassResources& r) {
+                  [this, &frame, &graph, handles, thisFrame](const graph::PassResources& r) {
                       if (frame.setup.deferred) gl::bindTexture(unit::GBufferNormal, r.texture(graph.blackboard().get<GBuffer>().normal));
-                      return trace(frame, r, handles->hiz, handles->surface, handles->history);
+                      return trace(frame, r, handles->hiz, handles->surface, handles->history, thisFrame);
                   });
 }
 
@@ -100,7 +171,7 @@ core::Expected<void> ReflectionPass::buildHiZ(const Frame& frame, const gl::Text
 }
 
 core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::PassResources& r, graph::TextureId hiz, graph::TextureId surface,
-                                           graph::TextureId history) {
+                                           graph::TextureId history, bool thisFrame) {
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "ssr/trace.frag"};
     std::vector<std::string> defines;
     if (frame.setup.deferred) defines.emplace_back("SSR_GBUFFER");
@@ -110,18 +181,19 @@ core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::Pass
     const RenderCamera& camera = frame.world.camera;
     const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
     const gl::Texture2D& historyTexture = r.texture(history);
-    const bool valid = !r.isNew(history) && !needsHistory(w, h);
-    // Current render space -> the previous frame's clip space: back to world by this frame's origin, into the
-    // previous render space by its own.
-    const mat4 reproject = history_.viewProjection * glm::translate(mat4(1.0f), frame.world.origin - history_.origin);
+    // Current render space -> the colour source's clip space (the previous frame's: back to world by this
+    // frame's origin, into the previous render space by its own; this frame's: its own view-projection).
+    const bool valid = thisFrame || (!r.isNew(history) && !needsHistory(w, h));
+    const mat4 reproject = thisFrame ? camera.projection * camera.view
+                                     : history_.viewProjection * glm::translate(mat4(1.0f), frame.world.origin - history_.origin);
+    const float exposureRatio = thisFrame ? 1.0f : history_.exposure > 0.0f ? camera.exposure / history_.exposure : 0.0f;
     gl::applyState({});
     const gl::Program& p = **program;
     p.use();
     p.set(0, reproject);
     p.set(1, vec4(float(std::clamp(s.maxSteps, 1, 4096)), std::max(s.thickness, 0.0f), std::clamp(s.roughnessCutoff, 0.0f, 1.0f),
                   std::max(s.maxDistance, 0.0f)));
-    p.set(2, vec4(std::clamp(s.edgeFade, 0.0f, 0.5f), float(historyTexture.levels() - 1),
-                  history_.exposure > 0.0f ? camera.exposure / history_.exposure : 0.0f, valid ? 1.0f : 0.0f));
+    p.set(2, vec4(std::clamp(s.edgeFade, 0.0f, 0.5f), float(historyTexture.levels() - 1), exposureRatio, valid ? 1.0f : 0.0f));
     p.set(3, vec4(float(w), float(h), float(r.texture(hiz).levels() - 1), 0.0f));
     gl::bindTexture(unit::SsrHiZ, r.texture(hiz));
     gl::bindTexture(frame.setup.deferred ? unit::GBufferMaterial : unit::SsrSurface, r.texture(surface));

@@ -8,9 +8,10 @@
 //   declareHistory, once the lit HDR frame is complete (before depth of field and tonemapping): the frame's
 //     colour copied into a persistent texture and pre-filtered into its pyramid, which the next frame's rays
 //     read, reprojected with the camera's motion.
-// The colour source is the previous frame because shading needs the reflections while it runs (they replace
-// part of the IBL inside the split sum); a frame with no usable history (the first, a resize, the first after
-// frames without reflections) reflects nothing, so the renderer renders a priming frame first (needsHistory).
+// The default colour source is the previous frame because shading needs the reflections while it runs (they
+// replace part of the IBL inside the split sum); a frame with no usable history (the first, a resize, the first
+// after frames without reflections) reflects nothing, so the renderer renders a priming frame first
+// (needsHistory). With ReflectionSettings::Source::ThisFrame, declareThisFrame replaces both halves.
 #include "Frame.hpp"
 
 namespace facet::render {
@@ -23,6 +24,9 @@ public:
     void invalidate() { history_.valid = false; }
     void declareTrace(graph::FrameGraph& graph, Frame& frame);
     void declareHistory(graph::FrameGraph& graph, Frame& frame);
+    // ReflectionSettings::Source::ThisFrame, once opaque shading (SSR_SPLIT) is done and before the sky and
+    // transparent surfaces: this frame's colour pre-filtered, the pyramid, the rays, and the composite.
+    void declareThisFrame(graph::FrameGraph& graph, Frame& frame);
 
 private:
     struct History {
@@ -33,8 +37,11 @@ private:
         float exposure = 1.0f;      // its pre-exposure
     };
     core::Expected<void> buildHiZ(const Frame& frame, const gl::Texture2D& depth, const gl::Texture2D& hiz);
+    // The hierarchical-Z pyramid and the rays, reading reflected radiance from `colour` (the history, or this
+    // frame's pyramid when `thisFrame`).
+    void declareHiZAndTrace(graph::FrameGraph& graph, Frame& frame, graph::TextureId colour, bool thisFrame);
     core::Expected<void> trace(const Frame& frame, const graph::PassResources& r, graph::TextureId hiz, graph::TextureId surface,
-                               graph::TextureId history);
+                               graph::TextureId history, bool thisFrame);
     core::Expected<void> capture(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& history);
     History history_;
     graph::TextureId historyId_;  // this frame's persistent history (version 0: the previous frame)

@@ -122,6 +122,8 @@ void SdfPass::declareShading(graph::FrameGraph& graph, Frame& frame) {
                       if (const auto* reflections = board.find<Reflections>()) b.read(reflections->texture);
                       t.hdr = b.writeColor(b.read(t.hdr));
                       board.put(t);
+                      if (frame.ctx.reflectionsThisFrame)
+                          writeReflectionSplit(graph, b, frame.ctx.targets.width, frame.ctx.targets.height, false);
                   },
                   [this, &frame, &graph, surfaces](const graph::PassResources& r) {
                       if (const auto* reflections = graph.blackboard().find<Reflections>())
@@ -163,7 +165,7 @@ core::Expected<void> SdfPass::shade(PassContext& ctx, const RenderWorld& world, 
     if (ctx.shadowMask) d.emplace_back("HAS_SHADOW_MASK");
     if (ctx.sdfShadows) d.emplace_back("HAS_SDF_SHADOWS");
     if (ctx.debugView == DebugView::Lambert) d.emplace_back("DEBUG_LAMBERT");
-    if (ctx.reflections) d.emplace_back("HAS_SSR");
+    if (ctx.reflections) d.emplace_back(ctx.reflectionsThisFrame ? "SSR_SPLIT" : "HAS_SSR");
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "sdf_shade.frag"};
     auto program = ctx.shaders.program(kFiles, d);
     if (!program) return std::unexpected(program.error());

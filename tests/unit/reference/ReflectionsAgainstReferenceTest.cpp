@@ -69,20 +69,24 @@ TEST_F(ReflectionsAgainstReferenceTest, AMirrorFloorReflectsWhereTheMirrorImageI
     // The emissive spheres over a roughness-0 metal floor, against the same camera looking at the spheres
     // mirrored below the floor with no floor at all: for a planar mirror that is the exact reflection. Over the
     // floor pixels, each reflected sphere's pixels must lie within 1 px of the mirror image's and its centroid
-    // across the image within half a pixel; with the floor a mesh and an SDF plane (SDF reflectors). At half
+    // across the image within half a pixel; with the floor a mesh and an SDF plane (SDF reflectors), from the
+    // previous frame's colour and from this frame's (measured the same: 0.21, 0.11, 0.32 px; 13 missing). At half
     // resolution (a ray per 2x2 pixels from the lower-left one) the edges stay within 1 px and the centroids
     // move by up to 0.83 px (that bias is why it is not the default).
     struct Case {
         render::RenderPath path;
-        bool sdfFloor, half;
+        bool sdfFloor, half, thisFrame = false;
     };
     for (const Case& c : {Case{render::RenderPath::Forward, false, false}, Case{render::RenderPath::Deferred, false, false},
                           Case{render::RenderPath::Forward, true, false}, Case{render::RenderPath::Deferred, true, false},
-                          Case{render::RenderPath::Forward, false, true}}) {
+                          Case{render::RenderPath::Forward, false, true}, Case{render::RenderPath::Forward, false, false, true},
+                          Case{render::RenderPath::Deferred, false, false, true}, Case{render::RenderPath::Forward, true, false, true}}) {
         const render::RenderPath path = c.path;
-        SCOPED_TRACE(std::to_string(int(path)) + (c.sdfFloor ? " SDF floor" : " mesh floor") + (c.half ? ", half resolution" : ""));
+        SCOPED_TRACE(std::to_string(int(path)) + (c.sdfFloor ? " SDF floor" : " mesh floor") + (c.half ? ", half resolution" : "") +
+                     (c.thisFrame ? ", this frame's colour" : ""));
         render::RendererSettings settings = test::sized(kWidth, kHeight, path);
         settings.reflections.halfResolution = c.half;
+        if (c.thisFrame) settings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
         const Frame mirror = realTime({0.0f, false, false, 1.0f, c.sdfFloor}, settings);
         const Frame exact = realTime({0.0f, false, true}, test::sized(kWidth, kHeight, path));
         ASSERT_EQ(mirror.hdr.width, kWidth);
@@ -131,6 +135,7 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
     // Without the cutoff the two meet at roughness 0.6 (0.108 / 0.108) and SSR is worse above it (0.095 against
     // 0.093 at 0.75, 0.064 against 0.062 at 0.9): ReflectionSettings::roughnessCutoff's 0.6. Half resolution
     // (a ray per 2x2 pixels) measured 0.045 / 0.065 / 0.105: on these floors the error is the full frame's.
+    // This frame's lit colour as the source (ReflectionSettings::Source::ThisFrame): 0.046 / 0.065 / 0.104.
     const double bounds[] = {0.05, 0.07, 0.11};
     for (int i = 0; i < 3; ++i) {
         SCOPED_TRACE(roughnesses[i]);
@@ -143,6 +148,9 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
         const Frame ssr = realTime(scene, settings);
         settings.reflections.halfResolution = true;
         const Frame half = realTime(scene, settings);
+        settings.reflections.halfResolution = false;
+        settings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
+        const Frame thisFrame = realTime(scene, settings);
         settings.reflections.enabled = false;
         const Frame ibl = realTime(scene, settings);
         const double ssrError = bench::reflectionSceneFloorError(scene, ssr.hdr, ref->radiance);
@@ -152,6 +160,7 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
         EXPECT_LT(ssrError, bounds[i]);
         EXPECT_LT(halfError, bounds[i]) << "half resolution";
         EXPECT_LT(ssrError, iblError);
+        EXPECT_LT(bench::reflectionSceneFloorError(scene, thisFrame.hdr, ref->radiance), bounds[i]) << "this frame's colour";
     }
 }
 
@@ -183,6 +192,10 @@ TEST_F(ReflectionsAgainstReferenceTest, SwitchingReflectionsOffLeavesTheFrameAsI
         options.readHdr = true;
         const runtime::SceneRenderResult off = test::renderScene(cameraOff, settings, options);
         const Frame on = realTime({0.1f, true, false}, settings);
+        render::RendererSettings thisFrameSettings = settings;
+        thisFrameSettings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
+        const Frame thisFrame = realTime({0.1f, true, false}, thisFrameSettings);
+        const runtime::SceneRenderResult thisFrameOff = test::renderScene(cameraOff, thisFrameSettings, options);
         settings.reflections.enabled = false;
         const Frame disabled = realTime({0.1f, true, false}, settings);
         ASSERT_FALSE(off.frames.empty());
@@ -190,7 +203,11 @@ TEST_F(ReflectionsAgainstReferenceTest, SwitchingReflectionsOffLeavesTheFrameAsI
             for (const auto& p : stats->passes) EXPECT_FALSE(p.name.starts_with("ssr")) << p.name;
         EXPECT_TRUE(hasPass(on.stats, "ssr trace") && hasPass(on.stats, "ssr hi-z") && hasPass(on.stats, "ssr history"));
         EXPECT_EQ(off.hdr.pixels, disabled.hdr.pixels);
+        EXPECT_EQ(thisFrameOff.hdr.pixels, disabled.hdr.pixels) << "this frame's source, the camera's switch off";
         EXPECT_GT(floorDifference(on.hdr, disabled.hdr), 0.02) << "the reflections change the floor";
+        EXPECT_TRUE(hasPass(thisFrame.stats, "ssr colour") && hasPass(thisFrame.stats, "ssr trace") &&
+                    hasPass(thisFrame.stats, "ssr composite") && !hasPass(thisFrame.stats, "ssr history"));
+        EXPECT_GT(floorDifference(thisFrame.hdr, disabled.hdr), 0.02) << "this frame's source";
     }
 }
 
@@ -244,9 +261,9 @@ TEST_F(ReflectionsAgainstReferenceTest, ReflectionsHoldAtEveryScaleAndStayFinite
 }
 
 TEST_F(ReflectionsAgainstReferenceTest, AMovingCameraReflectsThePreviousFrameReprojected) {
-    // The colour source is the previous frame, reprojected with the camera's motion: a frame after the camera
-    // moved 40 cm sideways and turned 0.08 rad (about 10 px) reflects as a still frame at the new place does,
-    // but for what the previous frame did not see.
+    // The default colour source is the previous frame, reprojected with the camera's motion: a frame after the
+    // camera moved 40 cm sideways and turned 0.08 rad (about 10 px) reflects as a still frame at the new place
+    // does, but for what the previous frame did not see. From this frame's colour the motion changes nothing.
     const auto frameAt = [](render::Renderer& renderer, runtime::Engine& engine, const vec3& position, float yaw) {
         std::vector<ecs::Entity> cameras;
         engine.registry().query<ecs::Transform>().with<ecs::Camera>().each([&](ecs::Entity e, ecs::Transform&) { cameras.push_back(e); });
@@ -285,4 +302,17 @@ TEST_F(ReflectionsAgainstReferenceTest, AMovingCameraReflectsThePreviousFrameRep
     // at the hit's place in this frame instead (no reprojection) made it 0.0105.
     EXPECT_LT(motion, 0.005);
     EXPECT_GT(reflections, 0.04);
+    // From this frame's colour there is nothing to reproject: after the motion the frame is the still one's.
+    render::RendererSettings thisFrame = settings;
+    thisFrame.reflections.source = render::ReflectionSettings::Source::ThisFrame;
+    auto moving = render::Renderer::create(thisFrame), resting = render::Renderer::create(thisFrame);
+    ASSERT_TRUE(moving && resting);
+    (void)frameAt(**moving, engine, start, 0.0f);
+    const content::ImageRgbaF thisAfterMotion = frameAt(**moving, engine, moved, 0.08f);
+    const content::ImageRgbaF thisAtRest = frameAt(**resting, engine, moved, 0.08f);
+    ASSERT_TRUE(finite(thisAfterMotion));
+    EXPECT_LT(floorDifference(thisAfterMotion, thisAtRest), 1e-6);
+    // At rest the two sources differ by the reflections that the previous frame's colour holds and this frame's
+    // lit colour does not yet (the spheres' own reflections of the floor): measured 0.0013 of the floor's radiance.
+    EXPECT_LT(floorDifference(thisAtRest, atRest), 0.002);
 }

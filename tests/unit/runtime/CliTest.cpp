@@ -129,6 +129,7 @@ TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
                           Case{"depth_of_field.json", "--dof off", {}, {"dof "}},
                           Case{"reflections.json", "--ssr on", {"ssr hi-z", "ssr trace", "ssr history"}, {}},
                           Case{"reflections.json", "--ssr off", {}, {"ssr "}},
+                          Case{"reflections.json", "--ssr this-frame", {"ssr colour", "ssr trace", "ssr composite"}, {"ssr history"}},
                           Case{"bloom.json", "--bloom on", {"bloom chain", "bloom composite"}, {}},
                           Case{"bloom.json", "--bloom off", {}, {"bloom "}},
                           Case{"bloom.json", "--aa fxaa", {"fxaa"}, {}},

@@ -67,6 +67,8 @@ namespace facet::render {
     X(SsrHiZ, 0)                   \
     X(SsrSurface, 1)               \
     X(SsrHistory, 2)               \
+    X(SsrSpecularAlbedo, 0)        \
+    X(SsrEnvironmentSpecular, 1)   \
     X(PyramidFiner, 0)             \
     X(BloomSource, 0)              \
     X(BloomCoarser, 1)             \

@@ -26,6 +26,17 @@ struct ReflectionSettings {
     // nearest. facet bench ssr: half the GPU time at the same error over its floors; off by default because a
     // mirror's reflected edges move by up to 0.8 px with it (still within 1 px; ReflectionsAgainstReferenceTest).
     bool halfResolution = false;
+    // Where reflected radiance is read. PreviousFrame: the last frame's final HDR colour, reprojected with the
+    // camera's motion, so that shading blends the reflections in as it runs (a priming frame when there is no
+    // history). ThisFrame: this frame's lit opaque colour; shading runs with the IBL alone and writes its specular
+    // albedo and environment light to two more targets, and a composite after it swaps the environment for the
+    // reflections by their confidence (the same blend, after the fact). Measured (facet bench ssr,
+    // ReflectionsAgainstReferenceTest): the same error against the reference on every floor (0.046 / 0.065 /
+    // 0.104 and 0.046 / 0.065 / 0.104) and the same mirror geometry; this frame's is exact under camera motion
+    // (the previous frame's: within 0.0041 of the floor's radiance after a 10 px move) and needs no priming
+    // frame, but costs two RGBA16F targets (16 bytes a pixel) and 1-8 ms more of llvmpipe's ~30 ms frame, and
+    // reflects one bounce where the previous frame's colour accumulates more. Hence the previous frame.
+    enum class Source { PreviousFrame, ThisFrame } source = Source::PreviousFrame;
 };
 
 }  // namespace facet::render
