@@ -269,7 +269,7 @@ void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
     frame.viewProjection = world.camera.projection * world.camera.view;
     frame.cameraPositionExposure = vec4(world.camera.position, world.camera.exposure);
     frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), settings.multiscatterCompensation ? 0u : gpu::ShadingNoMultiscatter,
-                              settings.reflections.halfResolution ? 1u : 0u, 0);
+                              settings.reflections.halfResolution && !settings.reflections.resolve ? 1u : 0u, 0);
     frameUniforms.update(0, sizeof frame, &frame);
     const std::size_t lightBytes = std::max<std::size_t>(world.lights.size(), 1) * sizeof(GpuLight);
     if (lights.size() < lightBytes) lights = gl::Buffer::create(lightBytes * 2, nullptr, true);

@@ -12,6 +12,7 @@
 #include "frame.glsl"
 #include "brdf.glsl"
 #include "octahedral.glsl"
+#include "ssr_start.glsl"
 
 layout(binding = UNIT_SSR_HI_Z) uniform sampler2D uHiZ;
 #ifdef SSR_GBUFFER
@@ -26,6 +27,8 @@ layout(location = 0) uniform mat4 uReproject;  // render space -> the previous f
 layout(location = 1) uniform vec4 uTrace;      // max iterations, relative thickness, roughness cutoff, max distance (m)
 layout(location = 2) uniform vec4 uFade;       // edge fade (fraction of the screen), history max lod, exposure ratio, history valid
 layout(location = 3) uniform vec4 uTarget;     // width, height, top hierarchical-Z level, -
+layout(location = 4) uniform int uStartShift;  // resolution shift and jitter of the rays' start (ssr_start.glsl)
+layout(location = 5) uniform int uStartJitter;
 
 layout(location = 0) out vec4 outReflection;
 
@@ -70,7 +73,8 @@ float edgeFactor(vec2 uv) {
 
 void main() {
     outReflection = vec4(0.0);
-    ivec2 pixel = ivec2(gl_FragCoord.xy) << int(uCounts.z);  // half resolution: the block's lower-left pixel
+    ivec2 pixel = ssrStartPixel(ivec2(gl_FragCoord.xy), uStartShift, uStartJitter);  // half resolution: one pixel of the block
+    if (any(greaterThanEqual(pixel, ivec2(uTarget.xy)))) pixel = min(pixel, ivec2(uTarget.xy) - 1);  // an odd size's edge
     float depth = texelFetch(uHiZ, pixel, 0).r;
     vec3 nWorld;
     float roughness;

@@ -130,6 +130,38 @@ void ReflectionPass::declareHiZAndTrace(graph::FrameGraph& graph, Frame& frame, 
                       if (frame.setup.deferred) gl::bindTexture(unit::GBufferNormal, r.texture(graph.blackboard().get<GBuffer>().normal));
                       return trace(frame, r, handles->hiz, handles->surface, handles->history, thisFrame);
                   });
+    if (!frame.settings.reflections.resolve) return;
+    auto traced = std::make_shared<graph::TextureId>();
+    graph.addPass("ssr resolve",
+                  [&, handles, traced](graph::PassBuilder& b) {
+                      graph::Blackboard& board = graph.blackboard();
+                      b.read(handles->hiz);
+                      b.read(handles->surface);
+                      if (frame.setup.deferred) b.read(board.get<GBuffer>().normal);
+                      *traced = b.read(board.get<Reflections>().texture);
+                      board.put(Reflections{b.writeColor(b.createTexture("ssr resolved", {w, h, gl::Format::Rgba16F}))});
+                  },
+                  [this, &frame, &graph, handles, traced](const graph::PassResources& r) -> core::Expected<void> {
+                      static constexpr std::string_view kFiles[] = {"fullscreen.vert", "ssr/resolve.frag"};
+                      std::vector<std::string> defines;
+                      if (frame.setup.deferred) defines.emplace_back("SSR_GBUFFER");
+                      auto program = frame.ctx.shaders.program(kFiles, defines);
+                      if (!program) return std::unexpected(program.error());
+                      const ReflectionSettings& s = frame.settings.reflections;
+                      gl::applyState({});
+                      (*program)->use();
+                      (*program)->set(0, vec4(float(frame.ctx.targets.width), float(frame.ctx.targets.height), 0.0f, 0.0f));
+                      (*program)->set(4, s.halfResolution ? 1 : 0);
+                      (*program)->set(5, s.jitter ? 1 : 0);
+                      gl::bindTexture(unit::SsrHiZ, r.texture(handles->hiz));
+                      if (frame.setup.deferred) gl::bindTexture(unit::GBufferNormal, r.texture(graph.blackboard().get<GBuffer>().normal));
+                      gl::bindTexture(frame.setup.deferred ? unit::GBufferMaterial : unit::SsrSurface, r.texture(handles->surface));
+                      gl::bindTexture(unit::SsrTraced, r.texture(*traced));
+                      if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
+                      empty_.bind();
+                      gl::drawFullscreenTriangle();
+                      return {};
+                  });
 }
 
 void ReflectionPass::declareHistory(graph::FrameGraph& graph, Frame& frame) {
@@ -195,6 +227,8 @@ core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::Pass
                   std::max(s.maxDistance, 0.0f)));
     p.set(2, vec4(std::clamp(s.edgeFade, 0.0f, 0.5f), float(historyTexture.levels() - 1), exposureRatio, valid ? 1.0f : 0.0f));
     p.set(3, vec4(float(w), float(h), float(r.texture(hiz).levels() - 1), 0.0f));
+    p.set(4, s.halfResolution ? 1 : 0);
+    p.set(5, s.jitter ? 1 : 0);
     gl::bindTexture(unit::SsrHiZ, r.texture(hiz));
     gl::bindTexture(frame.setup.deferred ? unit::GBufferMaterial : unit::SsrSurface, r.texture(surface));
     gl::bindTexture(unit::SsrHistory, historyTexture);

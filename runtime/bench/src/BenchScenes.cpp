@@ -1,4 +1,6 @@
 #include <cmath>
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include <facet/content/ProceduralMesh.hpp>
@@ -131,29 +133,50 @@ const Ball kBalls[] = {{vec3(-1.2f, 0.5f, 0.0f), 0.5f, vec3(0.8f, 0.1f, 0.08f)},
                        {vec3(1.4f, 0.45f, -0.8f), 0.45f, vec3(0.1f, 0.7f, 0.15f)}};
 }  // namespace
 
-bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int width, int height) {
+// The camera ray through pixel (x, y)'s centre (world space, unit direction).
+vec3 reflectionSceneRay(int x, int y, int width, int height) {
     const float tanHalf = std::tan(kReflectionFov * 0.5f), aspect = float(width) / float(height);
     const vec3 view((2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * tanHalf * aspect,
                     (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * tanHalf, -1.0f);
-    const vec3 d = glm::normalize(glm::angleAxis(kReflectionPitch, vec3(1, 0, 0)) * view);
-    const vec3 o = kReflectionCamera * scene.scale;
-    if (d.y >= 0.0f) return false;
-    const float tFloor = -o.y / d.y;
+    return glm::normalize(glm::angleAxis(kReflectionPitch, vec3(1, 0, 0)) * view);
+}
+
+// The nearest distance along the ray o + t d at which it meets a sphere, or infinity.
+float nearestBall(const ReflectionScene& scene, const vec3& o, const vec3& d) {
+    float nearest = std::numeric_limits<float>::infinity();
     for (const Ball& b : kBalls) {
         const vec3 oc = o - b.centre * scene.scale;
         const float r = b.radius * scene.scale;
         const float half = glm::dot(oc, d), c = glm::dot(oc, oc) - r * r;
-        if (half * half - c >= 0.0f && -half - std::sqrt(half * half - c) < tFloor) return false;
+        if (half * half - c >= 0.0f && -half - std::sqrt(half * half - c) > 0.0f) nearest = std::min(nearest, -half - std::sqrt(half * half - c));
     }
+    return nearest;
+}
+
+bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int width, int height) {
+    const vec3 d = reflectionSceneRay(x, y, width, height);
+    const vec3 o = kReflectionCamera * scene.scale;
+    if (d.y >= 0.0f) return false;
+    const float tFloor = -o.y / d.y;
+    if (nearestBall(scene, o, d) < tFloor) return false;
     return tFloor < 20.0f * scene.scale;  // the mesh floor's half extent along the view
 }
 
-double reflectionSceneFloorError(const ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference) {
+bool reflectionSceneMirrorHit(const ReflectionScene& scene, int x, int y, int width, int height) {
+    if (!reflectionSceneFloorPixel(scene, x, y, width, height)) return false;
+    const vec3 d = reflectionSceneRay(x, y, width, height);
+    const vec3 o = kReflectionCamera * scene.scale;
+    const vec3 onFloor = o + d * (-o.y / d.y);
+    return std::isfinite(nearestBall(scene, onFloor, vec3(d.x, -d.y, d.z)));
+}
+
+double reflectionSceneFloorError(const ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference,
+                                 const std::function<bool(int x, int y)>& include) {
     if (image.pixels.size() != reference.pixels.size() || image.pixels.empty()) return -1.0;
     double error = 0.0, total = 0.0;
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
-            if (!reflectionSceneFloorPixel(scene, x, y, image.width, image.height)) continue;
+            if (!reflectionSceneFloorPixel(scene, x, y, image.width, image.height) || (include && !include(x, y))) continue;
             const std::size_t i = 4 * (std::size_t(y) * std::size_t(image.width) + std::size_t(x));
             for (std::size_t c = 0; c < 3; ++c) {
                 error += std::abs(double(image.pixels[i + c]) - double(reference.pixels[i + c]));

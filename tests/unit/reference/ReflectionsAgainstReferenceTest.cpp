@@ -4,6 +4,7 @@
 // switches that must leave the frame exactly as it was without reflections.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <facet/bench/BenchScenes.hpp>
@@ -72,21 +73,33 @@ TEST_F(ReflectionsAgainstReferenceTest, AMirrorFloorReflectsWhereTheMirrorImageI
     // across the image within half a pixel; with the floor a mesh and an SDF plane (SDF reflectors), from the
     // previous frame's colour and from this frame's (measured the same: 0.21, 0.11, 0.32 px; 13 missing). At half
     // resolution (a ray per 2x2 pixels from the lower-left one) the edges stay within 1 px and the centroids
-    // move by up to 0.83 px (that bias is why it is not the default).
+    // move by up to 0.83 px (that bias is why it is not the default). The resolve (a joint bilateral over the
+    // rays around each pixel) brings half resolution's centroids to 0.21 / 0.06 / 0.39 px, with 1 of 782 pixels
+    // past 1 px (its edge is soft over about a pixel: 58% of a sphere's radiance where the mirror image has
+    // none); at full resolution it changes nothing measurable (0.21 / 0.13 / 0.32). Jittered half-resolution
+    // starts with the resolve measured 0.46 / 0.08 / 0.45 px and 2 pixels past 1 px: a 3x3 spatial filter does
+    // not average a per-block choice away (that needs accumulation over frames), so jitter is off by default.
     struct Case {
         render::RenderPath path;
-        bool sdfFloor, half, thisFrame = false;
+        bool sdfFloor, half, thisFrame = false, jitter = false, resolve = false;
+        double centroid = 0.45;  // px, across
+        int maxOutside = 0;      // reflected pixels farther than 1 px from the mirror image's
     };
     for (const Case& c : {Case{render::RenderPath::Forward, false, false}, Case{render::RenderPath::Deferred, false, false},
                           Case{render::RenderPath::Forward, true, false}, Case{render::RenderPath::Deferred, true, false},
                           Case{render::RenderPath::Forward, false, true}, Case{render::RenderPath::Forward, false, false, true},
-                          Case{render::RenderPath::Deferred, false, false, true}, Case{render::RenderPath::Forward, true, false, true}}) {
+                          Case{render::RenderPath::Deferred, false, false, true}, Case{render::RenderPath::Forward, true, false, true},
+                          Case{render::RenderPath::Forward, false, false, false, false, true},
+                          Case{render::RenderPath::Forward, false, true, false, false, true, 0.45, 1},
+                          Case{render::RenderPath::Deferred, false, true, false, true, true, 0.5, 2}}) {
         const render::RenderPath path = c.path;
         SCOPED_TRACE(std::to_string(int(path)) + (c.sdfFloor ? " SDF floor" : " mesh floor") + (c.half ? ", half resolution" : "") +
                      (c.thisFrame ? ", this frame's colour" : ""));
         render::RendererSettings settings = test::sized(kWidth, kHeight, path);
         settings.reflections.halfResolution = c.half;
         if (c.thisFrame) settings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
+        settings.reflections.jitter = c.jitter;
+        settings.reflections.resolve = c.resolve;
         const Frame mirror = realTime({0.0f, false, false, 1.0f, c.sdfFloor}, settings);
         const Frame exact = realTime({0.0f, false, true}, test::sized(kWidth, kHeight, path));
         ASSERT_EQ(mirror.hdr.width, kWidth);
@@ -116,11 +129,11 @@ TEST_F(ReflectionsAgainstReferenceTest, AMirrorFloorReflectsWhereTheMirrorImageI
             // Across: measured 0.21, 0.11 and 0.32 px (the same with the SDF floor). (Down the image the reflection lacks the rows next to the
             // contact, whose rays need the spheres' undersides, which the camera does not see: a screen-space
             // limit, not a misplacement; those rows fade to the IBL and move the vertical centroid 0.8-1.5 px.)
-            EXPECT_LT(std::abs(sx[0] / n[0] - sx[1] / n[1]), c.half ? 0.9 : 0.45) << "sphere " << s;
+            EXPECT_LT(std::abs(sx[0] / n[0] - sx[1] / n[1]), c.half && !c.resolve ? 0.9 : c.centroid) << "sphere " << s;
         }
         // Measured: no reflected pixel farther than 1 px from the mirror image (forward and deferred), and 13 of
         // the image's 782 pixels (1.7%) without a reflected one within 1 px (the undersides above).
-        EXPECT_EQ(outside, 0);
+        EXPECT_LE(outside, c.maxOutside);
         EXPECT_LT(double(missing) / pixels, 0.025);  // half resolution: 17 of 782
     }
 }
@@ -136,6 +149,8 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
     // 0.093 at 0.75, 0.064 against 0.062 at 0.9): ReflectionSettings::roughnessCutoff's 0.6. Half resolution
     // (a ray per 2x2 pixels) measured 0.045 / 0.065 / 0.105: on these floors the error is the full frame's.
     // This frame's lit colour as the source (ReflectionSettings::Source::ThisFrame): 0.046 / 0.065 / 0.104.
+    // Resolved (ssr/resolve.frag): 0.046 / 0.064 / 0.104; at half resolution 0.047 / 0.064 / 0.104, jittered
+    // 0.048 / 0.064 / 0.104.
     const double bounds[] = {0.05, 0.07, 0.11};
     for (int i = 0; i < 3; ++i) {
         SCOPED_TRACE(roughnesses[i]);
@@ -151,6 +166,16 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
         settings.reflections.halfResolution = false;
         settings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
         const Frame thisFrame = realTime(scene, settings);
+        settings.reflections.source = render::ReflectionSettings::Source::PreviousFrame;
+        settings.reflections.resolve = true;
+        const Frame resolved = realTime(scene, settings);
+        settings.reflections.halfResolution = true;
+        const Frame halfResolved = realTime(scene, settings);
+        settings.reflections.jitter = true;
+        const Frame halfJittered = realTime(scene, settings);
+        EXPECT_LT(bench::reflectionSceneFloorError(scene, resolved.hdr, ref->radiance), bounds[i]) << "resolved";
+        EXPECT_LT(bench::reflectionSceneFloorError(scene, halfResolved.hdr, ref->radiance), bounds[i]) << "half resolution, resolved";
+        EXPECT_LT(bench::reflectionSceneFloorError(scene, halfJittered.hdr, ref->radiance), bounds[i]) << "half resolution, jittered, resolved";
         settings.reflections.enabled = false;
         const Frame ibl = realTime(scene, settings);
         const double ssrError = bench::reflectionSceneFloorError(scene, ssr.hdr, ref->radiance);
@@ -161,6 +186,29 @@ TEST_F(ReflectionsAgainstReferenceTest, GlossyFloorsAgreeWithTheReferenceBetterT
         EXPECT_LT(halfError, bounds[i]) << "half resolution";
         EXPECT_LT(ssrError, iblError);
         EXPECT_LT(bench::reflectionSceneFloorError(scene, thisFrame.hdr, ref->radiance), bounds[i]) << "this frame's colour";
+        // Halos: the blurred levels of the colour pyramid mix a sphere's silhouette with what lies beside it on
+        // screen, so on a rough floor a reflected edge carries a halo about the cone's footprint wide. Measured
+        // where it lives: over the floor pixels within 2 px of where a perfect mirror's image of a sphere begins
+        // or ends (from the geometry), beside the same band's error with the IBL alone and SSR's over the rest.
+        if (roughnesses[i] > 0.0f) {
+            auto hit = [&](int x, int y) { return bench::reflectionSceneMirrorHit(scene, x, y, kWidth, kHeight); };
+            auto band = [&](int x, int y) {
+                const bool own = hit(x, y);
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx)
+                        if (hit(std::clamp(x + dx, 0, kWidth - 1), std::clamp(y + dy, 0, kHeight - 1)) != own) return true;
+                return false;
+            };
+            const double ssrBand = bench::reflectionSceneFloorError(scene, ssr.hdr, ref->radiance, band);
+            const double iblBand = bench::reflectionSceneFloorError(scene, ibl.hdr, ref->radiance, band);
+            const double ssrRest = bench::reflectionSceneFloorError(scene, ssr.hdr, ref->radiance, [&](int x, int y) { return !band(x, y); });
+            // Measured: in the band 0.281 / 0.139 (roughness 0.25 / 0.5), 5.6x / 1.4x the rest of the floor's 0.050
+            // / 0.102, and below the IBL alone's 0.415 / 0.169 there: the halo is what remains, but it never makes a
+            // silhouette worse than no reflections.
+            EXPECT_LT(ssrBand, roughnesses[i] < 0.3f ? 0.30 : 0.15);
+            EXPECT_LT(ssrBand, iblBand);
+            EXPECT_LT(ssrRest, ssrBand);
+        }
     }
 }
 

@@ -488,15 +488,19 @@ TEST(CliTest, BenchSsrBeatsTheEnvironmentAloneOnTheMirror) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const auto off = rowsStartingWith(r.output, "reflections off");
     ASSERT_EQ(off.size(), 3u) << r.output;
-    // Rows: steps, levels, cutoff, resolution, ssr ms, error [(default)]; per floor 5 step counts, 2 level counts,
-    // 2 cutoffs, 2 half-resolution rows.
-    std::vector<std::vector<std::string>> defaults;
-    for (const auto& row : rowsStartingWith(r.output, "32 "))
-        if (row.size() >= 6 && row[1] == "7" && row[2] == "0.6" && row[3] == "full") defaults.push_back(row);
+    // Rows: steps, levels, cutoff, resolution, filter, source, ssr ms, frame ms, error [(default)]; per floor 5
+    // step counts, 2 level counts, 2 cutoffs, 2 half-resolution rows, 2 this-frame rows, 3 resolved rows.
+    std::vector<std::vector<std::string>> defaults, thisFrame;
+    for (const auto& row : rowsStartingWith(r.output, "32 ")) {
+        if (row.size() < 9 || row[1] != "7" || row[2] != "0.6" || row[3] != "full" || row[4] != "-") continue;
+        (row[5] == "previous" ? defaults : thisFrame).push_back(row);
+    }
     ASSERT_EQ(defaults.size(), 3u) << r.output;
-    // Measured: 0.0727 against 0.1083 (0.67x).
-    EXPECT_LT(number(defaults[0].at(5)), 0.75 * number(off[0].back())) << "the mirror floor's reflections cut the IBL's error";
-    for (const auto& row : defaults) EXPECT_GE(number(row.at(4)), 0.0);
+    ASSERT_EQ(thisFrame.size(), 3u) << r.output;
+    // Measured: 0.0727 against 0.1083 (0.67x); this frame's colour the same.
+    EXPECT_LT(number(defaults[0].at(8)), 0.75 * number(off[0].back())) << "the mirror floor's reflections cut the IBL's error";
+    EXPECT_LT(number(thisFrame[0].at(8)), 0.75 * number(off[0].back())) << "from this frame's colour";
+    for (const auto& row : defaults) EXPECT_GE(number(row.at(6)), 0.0);
 }
 
 TEST(CliTest, BenchBloomKeepsTheRadianceWhileTheGlareSpreads) {

@@ -67,6 +67,7 @@ namespace facet::render {
     X(SsrHiZ, 0)                   \
     X(SsrSurface, 1)               \
     X(SsrHistory, 2)               \
+    X(SsrTraced, 2)                \
     X(SsrSpecularAlbedo, 0)        \
     X(SsrEnvironmentSpecular, 1)   \
     X(PyramidFiner, 0)             \

@@ -26,6 +26,18 @@ struct ReflectionSettings {
     // nearest. facet bench ssr: half the GPU time at the same error over its floors; off by default because a
     // mirror's reflected edges move by up to 0.8 px with it (still within 1 px; ReflectionsAgainstReferenceTest).
     bool halfResolution = false;
+    // At half resolution, start each block's ray from a pixel of the block picked by a hash instead of its
+    // lower-left one (include/ssr_start.glsl), turning that corner's bias into noise for the resolve to remove.
+    // Measured (ReflectionsAgainstReferenceTest's mirror, with the resolve): reflected edges' centroids within 0.46
+    // px against 0.39 without the jitter, 2 pixels past 1 px against 1: a spatial filter does not average a
+    // per-block choice away (accumulation over frames would), so it is off.
+    bool jitter = false;
+    // Filter the traced reflections into a full-resolution target before shading reads them (ssr/resolve.frag: a
+    // joint bilateral over the rays started around each pixel, by distance, depth and normal). Measured: at half
+    // resolution the mirror's centroids move by 0.39 px at most instead of 0.83 (1 of 782 pixels past 1 px, its
+    // edge softened); at full resolution nothing on the mirror and 1% less error on the glossy floors (facet
+    // bench ssr: 0.0705 / 0.1034 against 0.0712 / 0.1037) for ~5 ms more of llvmpipe's frame, so it is off.
+    bool resolve = false;
     // Where reflected radiance is read. PreviousFrame: the last frame's final HDR colour, reprojected with the
     // camera's motion, so that shading blends the reflections in as it runs (a priming frame when there is no
     // history). ThisFrame: this frame's lit opaque colour; shading runs with the IBL alone and writes its specular

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 // Generated scenes for benchmarks and tests (the facet_bench target: the `facet bench` commands and Facet's tests
 // link it; the runtime library a game links does not contain it).
 #include <cstdint>
@@ -51,8 +52,12 @@ void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene)
 // Whether pixel (x, y) (top row 0) of a width x height frame of that scene sees the floor (within its 40 m)
 // before any sphere: the pixels its reflections are measured over, from the scene's geometry alone.
 bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int width, int height);
-// The relative mean absolute difference of `image` from `reference` over those pixels (rgb: sum |i - r| / sum r);
-// -1 for images of different sizes or an empty or black reference.
-double reflectionSceneFloorError(const ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference);
+// Whether that floor pixel's mirror ray (the view ray reflected at the floor) meets a sphere: where a perfect
+// mirror shows one, from the geometry alone.
+bool reflectionSceneMirrorHit(const ReflectionScene& scene, int x, int y, int width, int height);
+// The relative mean absolute difference of `image` from `reference` over those pixels (rgb: sum |i - r| / sum r),
+// or over those of them `include` accepts; -1 for images of different sizes or an empty or black reference.
+double reflectionSceneFloorError(const ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference,
+                                 const std::function<bool(int x, int y)>& include = {});
 
 }  // namespace facet::bench
