@@ -22,7 +22,14 @@ void registerEngineComponents() {
         .field("depthOfField", &Camera::depthOfField)
         .field("screenSpaceReflections", &Camera::screenSpaceReflections)
         .field("bloom", &Camera::bloom, {.min = 0.0f, .max = 1.0f, .unit = "share of radiance"})
-        .field("antiAliasing", &Camera::antiAliasing, {"none", "fxaa"});
+        .field("antiAliasing", &Camera::antiAliasing, {"none", "fxaa"})
+        .field("autoExposure", &Camera::autoExposure)
+        .field("exposureCompensation", &Camera::exposureCompensation, {.min = -20.0f, .max = 20.0f, .unit = "EV"})
+        .field("adaptationToBright", &Camera::adaptationToBright, {.min = 0.0f, .max = 100.0f, .unit = "EV/s"})
+        .field("adaptationToDark", &Camera::adaptationToDark, {.min = 0.0f, .max = 100.0f, .unit = "EV/s"})
+        .field("meteringLow", &Camera::meteringLow, {.min = 0.0f, .max = 1.0f, .unit = "fraction of pixels"})
+        .field("meteringHigh", &Camera::meteringHigh, {.min = 0.0f, .max = 1.0f, .unit = "fraction of pixels"})
+        .field("centreWeighted", &Camera::centreWeighted);
     reflect<Light>("Light", "Punctual light shining down local -Z (KHR_lights_punctual units)")
         .field("type", &Light::type, {"point", "spot", "directional"})
         .field("color", &Light::color, {.min = 0.0f, .color = true})

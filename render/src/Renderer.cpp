@@ -106,12 +106,28 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     if (need.reflections && !need.reflectionsThisFrame) reflections.declareHistory(graph, frame);
     if (need.depthOfField) depthOfField.declare(graph, frame);
     if (need.bloom) bloom.declare(graph, frame);  // the lens's glare, of the defocused image
+    if (need.autoExposure) autoExposure.declare(graph, frame);  // metering what the viewer sees
     tonemap.declare(graph, frame);
     if (need.fxaa) tonemap.declareFxaa(graph, frame);
 }
 
 core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const content::AssetCache& assets) {
     Impl& s = *impl_;
+    // Automatic exposure meters the frame it shades. Without a metering yet, priming frames set the exposure
+    // until it settles (a scene 1e6x brighter than the camera expects first clips at the HDR target's ceiling,
+    // one far darker underflows: each frame gets closer), at most 6.
+    if (AutoExposurePass::wanted(world, s.settings) && !s.autoExposure.metered()) {
+        s.primingExposure = true;
+        for (int i = 0; i < 6; ++i) {
+            auto primed = s.renderFrame(world, assets);
+            if (!primed) {
+                s.primingExposure = false;
+                return primed;
+            }
+            if (i > 0 && std::abs(s.exposureChange) < 0.01f) break;
+        }
+        s.primingExposure = false;
+    }
     // Reflections read the previous frame. Without one (the first frame, a resize), a priming frame renders
     // first, so that a still image has its reflections too; what it baked is reported with the frame.
     if (ReflectionPass::wanted(world, s.settings) && s.settings.reflections.source == ReflectionSettings::Source::PreviousFrame &&
@@ -137,7 +153,7 @@ core::Expected<FrameStats> Renderer::Impl::renderFrame(const RenderWorld& world,
     auto setup = s.prepareFrame(world, assets);
     if (!setup) return std::unexpected(setup.error());
     PassContext ctx = s.passContext(world, assets, *setup);
-    Frame frame{world, s.settings, ctx, *setup, s.forward.lightBits()};
+    Frame frame{world, s.settings, ctx, *setup, s.forward.lightBits(), s.frameExposure};
 
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
     s.timers.setEnabled(timed);
@@ -159,6 +175,8 @@ core::Expected<FrameStats> Renderer::Impl::renderFrame(const RenderWorld& world,
         s.reportedSkips = true;
     }
     s.recordPasses(*records, timed, stats);
+    if (setup->autoExposure) s.exposureChange = s.autoExposure.update(world, s.settings, s.primingExposure);
+    stats.exposure = s.frameExposure;
     ++s.frameIndex;
     if (setup->clustered) s.recordClusters(stats);
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -240,7 +258,10 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     need.clustered = settings.path == RenderPath::ForwardPlus || need.deferred;  // deferred lighting is clustered
     need.sdf = sdf.active();
     need.sky = world.environment && settings.debugView == DebugView::None;
-    uploadFrameData(world, need.shadowed);
+    need.autoExposure = AutoExposurePass::wanted(world, settings);
+    if (!need.autoExposure) autoExposure.invalidate();  // re-enabled, it meters afresh
+    frameExposure = autoExposure.frameExposure(world, settings);
+    uploadFrameData(world, need.shadowed, frameExposure);
     forward.prepare(world);
     need.blended = forward.hasBlended();
     if (need.clustered) clusters.prepare(world, targets.width, targets.height, settings.clusters);
@@ -259,7 +280,7 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     return need;
 }
 
-void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
+void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed, float exposure) {
     // The lights' GPU records, with their shadow mask slots.
     gpuLights.resize(world.lights.size());
     for (std::size_t i = 0; i < world.lights.size(); ++i) gpuLights[i] = packLight(world.lights[i], shadowed ? shadowSlots[i] : 0u);
@@ -267,7 +288,7 @@ void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
     frame.view = world.camera.view;
     frame.projection = world.camera.projection;
     frame.viewProjection = world.camera.projection * world.camera.view;
-    frame.cameraPositionExposure = vec4(world.camera.position, world.camera.exposure);
+    frame.cameraPositionExposure = vec4(world.camera.position, exposure);
     frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), settings.multiscatterCompensation ? 0u : gpu::ShadingNoMultiscatter,
                               settings.reflections.halfResolution && !settings.reflections.resolve ? 1u : 0u, 0);
     frameUniforms.update(0, sizeof frame, &frame);
@@ -276,7 +297,7 @@ void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed) {
     lights.update(0, gpuLights.size() * sizeof(GpuLight), gpuLights.data());
     gl::bindUniformBuffer(ubo::Frame, frameUniforms);
     gl::bindStorageBuffer(ssbo::Lights, lights);
-    lastExposure = world.camera.exposure;
+    lastExposure = exposure;
 }
 
 PassContext Renderer::Impl::passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need) {

@@ -72,4 +72,10 @@ const std::vector<std::uint32_t>& shadowSlots(const Renderer& renderer) { return
 
 ShaderLibrary& shaders(Renderer& renderer) { return RendererDiagnosticsAccess::impl(renderer).shaders; }
 
+const LuminanceHistogram& lastLuminanceHistogram(const Renderer& renderer) {
+    return RendererDiagnosticsAccess::impl(renderer).autoExposure.histogram();
+}
+
+float meteredEv100(const Renderer& renderer) { return RendererDiagnosticsAccess::impl(renderer).autoExposure.ev100(); }
+
 }  // namespace facet::render::diagnostics

@@ -13,6 +13,7 @@
 #include <facet/render/internal/ibl/EnvironmentLighting.hpp>
 
 #include "RenderTargets.hpp"
+#include "passes/AutoExposurePass.hpp"
 #include "passes/BloomPass.hpp"
 #include "passes/DeferredLightingPass.hpp"
 #include "passes/DepthOfFieldPass.hpp"
@@ -42,6 +43,10 @@ struct Renderer::Impl {
     DepthOfFieldPass depthOfField;
     ReflectionPass reflections;
     BloomPass bloom;
+    AutoExposurePass autoExposure;
+    float frameExposure = 1.0f;       // this frame's pre-exposure (AutoExposurePass::frameExposure)
+    bool primingExposure = false;     // render()'s metering frames: set the exposure rather than adapt it
+    float exposureChange = 0.0f;      // EV100 change of the last metering
     TonemapPass tonemap;
     graph::TexturePool pool;
     graph::PassTimers timers;
@@ -59,7 +64,7 @@ struct Renderer::Impl {
     core::Expected<FrameStats> renderFrame(const RenderWorld& world, const content::AssetCache& assets);
     core::Expected<void> prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats);
     core::Expected<FrameSetup> prepareFrame(const RenderWorld& world, const content::AssetCache& assets);
-    void uploadFrameData(const RenderWorld& world, bool shadowed);
+    void uploadFrameData(const RenderWorld& world, bool shadowed, float exposure);
     PassContext passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need);
     void composeFrame(graph::FrameGraph& graph, Frame& frame);
     void recordPasses(const std::vector<graph::PassRecord>& records, bool timed, FrameStats& stats);

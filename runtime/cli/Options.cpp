@@ -52,6 +52,7 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
                        o.reflectionsThisFrame = *mode == 2;
                        return {};
                    })
+            .value({"--auto-exposure"}, into(o.autoExposure, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
             .value({"--aa"}, into(o.antiAliasing,
                                   [](const std::string& v) {
                                       using AA = render::RendererSettings::AntiAliasing;

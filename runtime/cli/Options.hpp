@@ -32,6 +32,7 @@ struct RenderOptions {
     bool accumulateDepthOfField = false;
     int lensGrid = 8;  // --lens-grid
     bool reflections = true;   // --ssr on|off: on, the camera's screenSpaceReflections decides; off, none
+    bool autoExposure = true;  // --auto-exposure on|off: on, the camera's autoExposure decides; off, physical exposure
     bool reflectionsThisFrame = false;  // --ssr this-frame: as on, from this frame's lit colour (ReflectionSettings::source)
     bool bloom = true;         // --bloom on|off: on, the camera's bloom decides; off, none
     render::RendererSettings::AntiAliasing antiAliasing = render::RendererSettings::AntiAliasing::Camera;  // --aa none|fxaa

@@ -93,6 +93,8 @@ constexpr const char* kRenderUsage =
     "                      lit colour, composited after shading; off: none, the environment's specular light)\n"
     "  --bloom on|off      bloom of a camera with bloom > 0 (default on: the camera decides; off: none)\n"
     "  --aa none|fxaa      edge anti-aliasing instead of the camera's antiAliasing (default: the camera's)\n"
+    "  --auto-exposure on|off  automatic exposure of a camera with autoExposure (default on: the camera\n"
+    "                      decides; off: its physical exposure); --exposure EV turns it off\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
     "                      else $XDG_CACHE_HOME/facet/ibl or ~/.cache/facet/ibl), and do not store it\n"
     "  --stats             per-pass GPU and CPU times, culled passes, CPU stages and GPU memory\n"
@@ -237,6 +239,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.reflections.enabled = options->reflections;
     if (options->reflectionsThisFrame) settings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
     settings.bloom.enabled = options->bloom;
+    settings.autoExposure.enabled = options->autoExposure;
     settings.antiAliasing = options->antiAliasing;
     settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();

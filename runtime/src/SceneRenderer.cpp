@@ -23,7 +23,8 @@ core::Expected<SceneRenderResult> renderFrames(Engine& engine, render::Renderer&
         extract.aspect = float(renderer.width()) / float(renderer.height());
         extract.ev100Override = options.ev100Override;
         extract.warnings = &engine.frameWarnings();
-        const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+        render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+        world.deltaSeconds = float(options.frameSeconds);
         result.updateMs.push_back(ms(t0, t1));
         result.extractMs.push_back(ms(t1, Clock::now()));
         auto stats = renderer.render(world, engine.assets());

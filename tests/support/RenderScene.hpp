@@ -3,6 +3,8 @@
 // renderer or to render fails the calling test.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <facet/runtime/SceneRenderer.hpp>
 
 namespace facet::test {
@@ -24,6 +26,13 @@ inline render::RendererSettings sized(int width, int height, render::RenderPath 
     s.height = height;
     s.path = path;
     return s;
+}
+
+// Whether a frame ran the pass of that name.
+inline bool hasPass(const render::FrameStats& stats, const std::string& name) {
+    for (const auto& p : stats.passes)
+        if (p.name == name) return true;
+    return false;
 }
 
 }  // namespace facet::test

@@ -212,6 +212,13 @@ struct Writer {
                 {"facetDepthOfField", tinygltf::Value(c->depthOfField)},
                 {"facetScreenSpaceReflections", tinygltf::Value(c->screenSpaceReflections)},
                 {"facetBloom", tinygltf::Value(double(c->bloom))},
+                {"facetAutoExposure", tinygltf::Value(c->autoExposure)},
+                {"facetExposureCompensation", tinygltf::Value(double(c->exposureCompensation))},
+                {"facetAdaptationToBright", tinygltf::Value(double(c->adaptationToBright))},
+                {"facetAdaptationToDark", tinygltf::Value(double(c->adaptationToDark))},
+                {"facetMeteringLow", tinygltf::Value(double(c->meteringLow))},
+                {"facetMeteringHigh", tinygltf::Value(double(c->meteringHigh))},
+                {"facetCentreWeighted", tinygltf::Value(c->centreWeighted)},
                 {"facetAntiAliasing", tinygltf::Value(std::string(c->antiAliasing == ecs::AntiAliasing::Fxaa ? "fxaa" : "none"))}});
             model.cameras.push_back(cam);
             n.camera = int(model.cameras.size() - 1);

@@ -599,6 +599,13 @@ struct Importer {
                 extra("facetSensorHeight", cam.sensorHeight, 1e-4f, 1.0f);
                 extra("facetFocusDistance", cam.focusDistance, 1e-3f, 1e9f);
                 extra("facetBloom", cam.bloom, 0.0f, 1.0f);
+                extra("facetExposureCompensation", cam.exposureCompensation, -20.0f, 20.0f);
+                extra("facetAdaptationToBright", cam.adaptationToBright, 0.0f, 100.0f);
+                extra("facetAdaptationToDark", cam.adaptationToDark, 0.0f, 100.0f);
+                extra("facetMeteringLow", cam.meteringLow, 0.0f, 1.0f);
+                extra("facetMeteringHigh", cam.meteringHigh, 0.0f, 1.0f);
+                for (auto [key, flag] : {std::pair{"facetAutoExposure", &cam.autoExposure}, std::pair{"facetCentreWeighted", &cam.centreWeighted}})
+                    if (c.extras.IsObject() && c.extras.Has(key) && c.extras.Get(key).IsBool()) *flag = c.extras.Get(key).Get<bool>();
                 if (c.extras.IsObject() && c.extras.Has("facetDepthOfField") && c.extras.Get("facetDepthOfField").IsBool())
                     cam.depthOfField = c.extras.Get("facetDepthOfField").Get<bool>();
                 if (c.extras.IsObject() && c.extras.Has("facetAntiAliasing") && c.extras.Get("facetAntiAliasing").IsString())

@@ -174,7 +174,15 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     world.camera.verticalFov = cam.verticalFov;
     world.camera.projection = reversedZInfinitePerspective(cam.verticalFov, settings.aspect, cam.nearPlane);
     world.camera.ev100 = settings.ev100Override ? *settings.ev100Override : ev100FromCamera(cam.aperture, cam.shutter, cam.iso);
-    world.camera.exposure = exposureFromEv100(world.camera.ev100);
+    auto finiteIn = [](float v, float lo, float hi, float fallback) { return std::isfinite(v) ? std::clamp(v, lo, hi) : fallback; };
+    world.camera.exposureCompensation = finiteIn(cam.exposureCompensation, -20.0f, 20.0f, 0.0f);
+    world.camera.exposure = exposureFromEv100(world.camera.ev100 - world.camera.exposureCompensation);
+    world.camera.autoExposure = cam.autoExposure && !settings.ev100Override;  // an explicit EV100 wins
+    world.camera.adaptationToBright = finiteIn(cam.adaptationToBright, 0.0f, 1e30f, 0.0f);
+    world.camera.adaptationToDark = finiteIn(cam.adaptationToDark, 0.0f, 1e30f, 0.0f);
+    world.camera.meteringLow = finiteIn(cam.meteringLow, 0.0f, 1.0f, 0.1f);
+    world.camera.meteringHigh = std::max(finiteIn(cam.meteringHigh, 0.0f, 1.0f, 0.9f), world.camera.meteringLow);
+    world.camera.centreWeighted = cam.centreWeighted;
     world.camera.focusDistance = cam.focusDistance;
     world.camera.reflections = cam.screenSpaceReflections;
     world.camera.fxaa = cam.antiAliasing == ecs::AntiAliasing::Fxaa;

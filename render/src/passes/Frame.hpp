@@ -30,6 +30,7 @@ struct FrameSetup {
     bool reflectionsThisFrame = false;  // with reflections: from this frame's lit colour (ReflectionSettings::Source)
     bool bloom = false;         // a camera with bloom
     bool fxaa = false;          // FXAA after tonemapping (tonemapping then writes a transient target)
+    bool autoExposure = false;  // a camera with autoExposure: the frame's luminance histogram is metered
 };
 
 struct Frame {
@@ -38,6 +39,7 @@ struct Frame {
     PassContext& ctx;
     FrameSetup setup;
     std::uint32_t lightBits = 0;  // ForwardPass's light-kind variant bits of this frame
+    float exposure = 1.0f;        // the pre-exposure shading multiplies radiance by (camera's, or automatic)
 };
 
 // Blackboard entries.

@@ -218,7 +218,7 @@ core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::Pass
     const bool valid = thisFrame || (!r.isNew(history) && !needsHistory(w, h));
     const mat4 reproject = thisFrame ? camera.projection * camera.view
                                      : history_.viewProjection * glm::translate(mat4(1.0f), frame.world.origin - history_.origin);
-    const float exposureRatio = thisFrame ? 1.0f : history_.exposure > 0.0f ? camera.exposure / history_.exposure : 0.0f;
+    const float exposureRatio = thisFrame ? 1.0f : history_.exposure > 0.0f ? frame.exposure / history_.exposure : 0.0f;
     gl::applyState({});
     const gl::Program& p = **program;
     p.use();
@@ -242,7 +242,7 @@ core::Expected<void> ReflectionPass::capture(const Frame& frame, const gl::Textu
     gl::copyTexture(hdr, history);
     if (auto blurred = buildBlurPyramid(frame.ctx.shaders, history); !blurred) return blurred;
     const RenderCamera& camera = frame.world.camera;
-    history_ = {true, history.width(), history.height(), camera.projection * camera.view, frame.world.origin, camera.exposure};
+    history_ = {true, history.width(), history.height(), camera.projection * camera.view, frame.world.origin, frame.exposure};
     return {};
 }
 

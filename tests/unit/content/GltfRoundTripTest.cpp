@@ -180,7 +180,8 @@ TEST(GltfRoundTripTest, APhysicalCameraKeepsEveryFieldThroughItsExtras) {
     ecs::Registry ra;
     content::AssetCache aa;
     const ecs::Entity e = ra.create(ecs::Transform{vec3(1, 2, 3)});
-    ra.emplace<ecs::Camera>(e, ecs::Camera{0.61f, 0.02f, 1.8f, 1.0f / 125.0f, 400.0f, 0.036f, 4.5f, true, true, 0.04f, ecs::AntiAliasing::Fxaa});
+    ra.emplace<ecs::Camera>(e, ecs::Camera{0.61f, 0.02f, 1.8f, 1.0f / 125.0f, 400.0f, 0.036f, 4.5f, true, true, 0.04f,
+                                                 ecs::AntiAliasing::Fxaa, true, 1.5f, 6.0f, 0.5f, 0.2f, 0.8f, true});
     ecs::updateWorldTransforms(ra);
     ASSERT_TRUE(content::exportGltf(dir / "camera.gltf", ra, aa));
     ecs::Registry rb;

@@ -18,7 +18,7 @@ namespace {
 
 // Adding a field to a component changes its size: extend makeEverything() and the scene format, then update these.
 static_assert(sizeof(ecs::Transform) == 40);
-static_assert(sizeof(ecs::Camera) == 40);
+static_assert(sizeof(ecs::Camera) == 68);
 static_assert(sizeof(ecs::Light) == 52);
 static_assert(sizeof(ecs::Material) == 220);
 static_assert(sizeof(ecs::MeshRenderer) == 12);
@@ -31,7 +31,8 @@ void writeTinyPng(const std::filesystem::path& path, std::uint8_t value) {
 // Every serialised field of every component set away from its default, with floats that do not print exactly.
 struct Everything {
     ecs::Transform transform{vec3(0.1f, -1e30f, 1e-30f), glm::normalize(quat(0.3f, -0.4f, 0.5f, 0.7f)), vec3(1.0f / 3.0f, 2.5f, 7.0f)};
-    ecs::Camera camera{0.9f, 0.013f, 5.6f, 1.0f / 250.0f, 3200.0f, 0.036f, 3.25f, true, true, 0.0625f, ecs::AntiAliasing::Fxaa};
+    ecs::Camera camera{0.9f, 0.013f, 5.6f, 1.0f / 250.0f, 3200.0f, 0.036f, 3.25f, true, true, 0.0625f, ecs::AntiAliasing::Fxaa,
+                       true, -1.0f / 3.0f, 5.5f, 0.375f, 0.05f, 0.975f, true};
     ecs::Light light{ecs::LightType::Spot, vec3(0.25f, 0.5f, 1.0f / 7.0f), 1234.567f, 42.0f, 0.1f, 0.6f, false,
                      ecs::LightFalloff::ConstantLinearQuadratic, vec3(1.5f, 0.25f, 0.125f)};
     ecs::Material material;
@@ -279,6 +280,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "/entities/0/components/Camera/depthOfField", ""},
         BadScene{"unknown anti-aliasing", scene(R"({"components": {"Camera": {"antiAliasing": "taa"}}})"),
                  "/entities/0/components/Camera/antiAliasing", ""},
+        BadScene{"metering above 1", scene(R"({"components": {"Camera": {"meteringHigh": 1.5}}})"),
+                 "/entities/0/components/Camera/meteringHigh", ""},
+        BadScene{"negative adaptation", scene(R"({"components": {"Camera": {"adaptationToDark": -1}}})"),
+                 "/entities/0/components/Camera/adaptationToDark", ""},
         BadScene{"bloom above 1", scene(R"({"components": {"Camera": {"bloom": 1.5}}})"), "/entities/0/components/Camera/bloom",
                  "is outside ["},
         BadScene{"screen-space reflections as a string", scene(R"({"components": {"Camera": {"screenSpaceReflections": "on"}}})"),

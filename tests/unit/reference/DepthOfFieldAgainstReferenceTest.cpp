@@ -20,6 +20,8 @@ using namespace facet;
 
 namespace {
 
+using test::hasPass;
+
 class DepthOfFieldAgainstReferenceTest : public test::GlTest {};
 
 constexpr int kWidth = 160, kHeight = 90;
@@ -56,12 +58,6 @@ content::ImageRgbaF realTime(runtime::Engine& engine, render::RendererSettings s
     runtime::SceneRenderResult r = test::renderScene(engine, settings, options);
     if (stats && !r.frames.empty()) *stats = r.frames.back();
     return std::move(r.hdr);
-}
-
-bool hasPass(const render::FrameStats& stats, const std::string& name) {
-    for (const auto& p : stats.passes)
-        if (p.name == name) return true;
-    return false;
 }
 
 }  // namespace

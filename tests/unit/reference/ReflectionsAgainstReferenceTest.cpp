@@ -19,6 +19,8 @@ using namespace facet;
 
 namespace {
 
+using test::hasPass;
+
 class ReflectionsAgainstReferenceTest : public test::GlTest {};
 
 constexpr int kWidth = 160, kHeight = 90;
@@ -35,12 +37,6 @@ Frame realTime(const bench::ReflectionScene& scene, render::RendererSettings set
     options.readHdr = true;
     runtime::SceneRenderResult r = test::renderScene(engine, settings, options);
     return {std::move(r.hdr), r.frames.empty() ? render::FrameStats{} : r.frames.back()};
-}
-
-bool hasPass(const render::FrameStats& stats, const std::string& name) {
-    for (const auto& p : stats.passes)
-        if (p.name == name) return true;
-    return false;
 }
 
 float channel(const content::ImageRgbaF& im, int x, int y, int c) {

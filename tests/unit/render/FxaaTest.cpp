@@ -16,6 +16,8 @@ using namespace facet;
 
 namespace {
 
+using test::hasPass;
+
 class FxaaTest : public test::GlTest {};
 
 constexpr int kWidth = 160, kHeight = 90;
@@ -77,12 +79,6 @@ double edgeError(const content::ImageRgba8& image, const std::vector<double>& re
         count += 3;
     }
     return count ? sum / count : 1.0;
-}
-
-bool hasPass(const render::FrameStats& stats, const std::string& name) {
-    for (const auto& p : stats.passes)
-        if (p.name == name) return true;
-    return false;
 }
 
 }  // namespace

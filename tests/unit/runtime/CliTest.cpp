@@ -133,7 +133,10 @@ TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
                           Case{"bloom.json", "--bloom on", {"bloom chain", "bloom composite"}, {}},
                           Case{"bloom.json", "--bloom off", {}, {"bloom "}},
                           Case{"bloom.json", "--aa fxaa", {"fxaa"}, {}},
-                          Case{"bloom.json", "--aa none", {}, {"fxaa"}}}) {
+                          Case{"bloom.json", "--aa none", {}, {"fxaa"}},
+                          Case{"auto_exposure.json", "--auto-exposure on", {"exposure histogram"}, {}},
+                          Case{"auto_exposure.json", "--auto-exposure off", {}, {"exposure histogram"}},
+                          Case{"auto_exposure.json", "--exposure 12", {}, {"exposure histogram"}}}) {
         SCOPED_TRACE(c.scene + " " + c.option);
         const CliRun r = runFacet("render " + scenes + c.scene + " -o " + out + " --size 64x36 --stats --headless " + c.option);
         ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -261,6 +264,8 @@ TEST(CliTest, BadOptionsAreUsageErrorsNamingTheOption) {
                           Case{"render -o " + out + " --dof blurry", "--dof"},
                           Case{"render -o " + out + " --ssr maybe", "--ssr"},
                           Case{"render -o " + out + " --bloom 0.5", "--bloom"},
+                          Case{"render -o " + out + " --auto-exposure yes", "--auto-exposure"},
+                          Case{"render -o " + out + " --ssr previous", "--ssr"},
                           Case{"render -o " + out + " --aa msaa", "--aa"},
                           Case{"render -o " + out + " --bogus", "--bogus"}, Case{"render", "--output"},
                           Case{"render -o /nonexistent/dir/x.png", "--output"}}) {

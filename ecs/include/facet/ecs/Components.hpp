@@ -68,6 +68,18 @@ struct Camera {
     // scatters a few percent; 0.04 is a physically plausible choice (Jimenez 2014's composite weight).
     float bloom = 0.0f;
     AntiAliasing antiAliasing = AntiAliasing::None;
+    // Automatic exposure (render/AutoExposure.hpp): meter the frame's luminance histogram instead of using
+    // aperture, shutter and ISO for the exposure (they still set the depth of field). The exposure compensation
+    // (EV, + brighter) shifts either exposure. Adaptation: EV per second towards a brighter scene and towards a
+    // darker one (the eye adapts to light faster than to dark; 0: at once). Metering ignores the darkest meteringLow and the
+    // brightest 1 - meteringHigh of the pixels; centreWeighted counts the middle of the frame 4x, a ring 2x.
+    bool autoExposure = false;
+    float exposureCompensation = 0.0f;
+    float adaptationToBright = 3.0f;
+    float adaptationToDark = 1.0f;
+    float meteringLow = 0.1f;
+    float meteringHigh = 0.9f;
+    bool centreWeighted = false;
     friend bool operator==(const Camera&, const Camera&) = default;
 };
 

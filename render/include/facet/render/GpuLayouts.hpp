@@ -38,6 +38,7 @@ namespace facet::render {
     X(Draws, 13)                 \
     X(DrawOrder, 14)             \
     X(Materials, 15)             \
+    X(ExposureHistogram, 16)     \
     X(ComputeInput, 0)           \
     X(ComputeOutput, 1)
 
@@ -76,6 +77,7 @@ namespace facet::render {
     X(PyramidOutput, 1)            \
     X(SdfNormals, 9)               \
     X(SdfGBufferIds, 10)           \
+    X(ExposureHdr, 0)              \
     X(BakeSource, 0)               \
     X(BakeOutput, 0)
 

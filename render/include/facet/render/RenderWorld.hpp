@@ -27,6 +27,13 @@ struct RenderCamera {
     bool reflections = false;     // screen-space reflections (ecs::Camera::screenSpaceReflections)
     float bloom = 0.0f;           // bloom strength (ecs::Camera::bloom)
     bool fxaa = false;            // FXAA on the tonemapped frame (ecs::Camera::antiAliasing)
+    // Automatic exposure (ecs::Camera's fields, render/AutoExposure.hpp); `exposure` above is the physical one,
+    // with the compensation applied, which the renderer uses when autoExposure is off.
+    bool autoExposure = false;
+    float exposureCompensation = 0.0f;  // EV
+    float adaptationToBright = 3.0f, adaptationToDark = 1.0f;  // EV per second
+    float meteringLow = 0.1f, meteringHigh = 0.9f;
+    bool centreWeighted = false;
 };
 
 // A light of the render world, in render space, as the renderer's CPU side reads it; the GPU sees it only as
@@ -137,6 +144,7 @@ struct SdfScene {
 // (a float at 1e5 m has 8 mm steps; view-space maths on such values would jitter by that much).
 struct RenderWorld {
     vec3 origin{0.0f};  // world position of render space's origin (the camera)
+    float deltaSeconds = 1.0f / 60.0f;  // simulated time since the previous frame (automatic exposure adapts by it)
     RenderCamera camera;
     std::optional<RenderEnvironment> environment;
     std::vector<RenderLight> lights;

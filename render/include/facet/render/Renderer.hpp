@@ -13,6 +13,7 @@
 #include <facet/content/Image.hpp>
 #include <facet/core/Error.hpp>
 #include <facet/core/JobSystem.hpp>
+#include <facet/render/AutoExposure.hpp>
 #include <facet/render/BloomSettings.hpp>
 #include <facet/render/ClusterSettings.hpp>
 #include <facet/render/IblSettings.hpp>
@@ -90,6 +91,8 @@ struct RendererSettings {
     ReflectionSettings reflections;
     // Bloom of a camera with bloom > 0 (off: none, and no bloom work at all).
     BloomSettings bloom;
+    // Automatic exposure of a camera with autoExposure (off: every camera keeps its physical exposure).
+    AutoExposureSettings autoExposure;
     // Edge anti-aliasing: the camera's antiAliasing, or forced off or to FXAA (facet render --aa none|fxaa).
     enum class AntiAliasing { Camera, None, Fxaa } antiAliasing = AntiAliasing::Camera;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
@@ -142,6 +145,7 @@ struct FrameStats {
     double meshSubmitMs = 0.0, meshDrawCallMs = 0.0;
     std::size_t drawBatches = 0;  // mesh draw calls (instanced batches) over the passes that draw meshes: prepass, opaque or G-buffer, blended
     std::size_t lightCount = 0;
+    float exposure = 1.0f;  // the pre-exposure the frame was shaded with (the camera's, or automatic exposure's)
     std::size_t shaderVariants = 0;  // compiled so far
     double environmentBakeMs = 0.0;  // > 0 on frames that (re)baked image-based lighting (or loaded it)
     bool environmentFromCache = false;  // that frame loaded the bake from the disk cache
