@@ -5,12 +5,12 @@ if(FACET_GL_DEBUG)
 endif()
 
 # Generated benchmark scenes: the bench commands and the tests link them; the runtime library does not hold them.
-add_library(facet_bench STATIC bench/src/BenchScenes.cpp)
+add_library(facet_bench STATIC bench/src/BenchScenes.cpp bench/src/AntiAliasingMeasure.cpp)
 add_library(facet::bench ALIAS facet_bench)
 target_include_directories(facet_bench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/bench/include")
 target_link_libraries(facet_bench PUBLIC facet::runtime)
 facet_warnings(facet_bench)
 
-add_executable(facet cli/main.cpp cli/Options.cpp cli/OptionTable.cpp cli/BenchLights.cpp cli/BenchIbl.cpp cli/BenchShadows.cpp cli/BenchSdf.cpp cli/BenchDraws.cpp cli/BenchDof.cpp cli/BenchSsr.cpp cli/BenchBloom.cpp cli/RenderReference.cpp)
+add_executable(facet cli/main.cpp cli/Options.cpp cli/OptionTable.cpp cli/BenchLights.cpp cli/BenchIbl.cpp cli/BenchShadows.cpp cli/BenchSdf.cpp cli/BenchDraws.cpp cli/BenchDof.cpp cli/BenchSsr.cpp cli/BenchBloom.cpp cli/BenchAa.cpp cli/RenderReference.cpp)
 target_link_libraries(facet PRIVATE facet::runtime facet::bench facet::reference)
 facet_warnings(facet)

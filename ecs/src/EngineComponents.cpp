@@ -22,7 +22,7 @@ void registerEngineComponents() {
         .field("depthOfField", &Camera::depthOfField)
         .field("screenSpaceReflections", &Camera::screenSpaceReflections)
         .field("bloom", &Camera::bloom, {.min = 0.0f, .max = 1.0f, .unit = "share of radiance"})
-        .field("antiAliasing", &Camera::antiAliasing, {"none", "fxaa"})
+        .field("antiAliasing", &Camera::antiAliasing, {"none", "fxaa", "taa"})
         .field("autoExposure", &Camera::autoExposure)
         .field("exposureCompensation", &Camera::exposureCompensation, {.min = -20.0f, .max = 20.0f, .unit = "EV"})
         .field("adaptationToBright", &Camera::adaptationToBright, {.min = 0.0f, .max = 100.0f, .unit = "EV/s"})

@@ -16,7 +16,8 @@ layout(std430, binding = SSBO_CLUSTER_STATS) buffer CullStats { uint stats[4]; }
 layout(location = 0) uniform vec2 uTargetSize;  // pixels
 
 vec3 viewPoint(float ndcX, float ndcY, float d) {
-    return vec3(ndcX * d / uProjection[0][0], ndcY * d / uProjection[1][1], -d);
+    // + an off-centre projection's shift (TAA's jitter), as frame.glsl's surfacePoint.
+    return vec3((ndcX + uProjection[2][0]) * d / uProjection[0][0], (ndcY + uProjection[2][1]) * d / uProjection[1][1], -d);
 }
 
 bool mayTouch(GpuLight l, vec3 boxMin, vec3 boxMax) {

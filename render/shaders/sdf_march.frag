@@ -28,7 +28,8 @@ layout(location = 2) out vec4 outSurface;  // the reflection rays' start: as dep
 #endif
 
 void main() {
-    vec2 ndc = gl_FragCoord.xy / uTarget.xy * 2.0 - 1.0;
+    // + an off-centre projection's shift: TAA's jitter moves the marched rays as it moves the rasterised ones.
+    vec2 ndc = gl_FragCoord.xy / uTarget.xy * 2.0 - 1.0 + vec2(uProjection[2][0], uProjection[2][1]);
     vec3 viewRay = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0);
     vec3 viewDir = normalize(viewRay);
     vec3 dir = transpose(mat3(uView)) * viewDir;  // the view is a rotation (camera-relative rendering)

@@ -10,7 +10,7 @@ const float MAX_PRE_EXPOSED = 64512.0;
 
 void main() {
     // View-space ray through the pixel from the projection's focal lengths (infinite reversed-Z perspective).
-    vec2 ndc = vUv * 2.0 - 1.0;
+    vec2 ndc = vUv * 2.0 - 1.0 + vec2(uProjection[2][0], uProjection[2][1]);  // + an off-centre projection's shift (TAA jitter)
     vec3 viewRay = vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0);
     vec3 worldRay = normalize(transpose(mat3(uView)) * viewRay);
     vec3 radiance = textureLod(uSourceEnvironment, toEnvironment(worldRay), 0.0).rgb * uEnvironmentParams.x;

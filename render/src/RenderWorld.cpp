@@ -13,6 +13,7 @@ void DrawList::clear() {
     mesh.clear();
     material.clear();
     castsShadows.clear();
+    entity.clear();
 }
 
 mat3 normalMatrixOf(const mat4& model) {
@@ -25,8 +26,9 @@ mat3 normalMatrixOf(const mat4& model) {
     return glm::dot(c0, glm::cross(c1, c2)) < 0.0f ? -cofactor : cofactor;
 }
 
-void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bool casts) {
+void DrawList::push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bool casts, std::uint64_t drawnEntity) {
     castsShadows.push_back(casts ? 1 : 0);
+    entity.push_back(drawnEntity);
     model.push_back(m);
     normalMatrix.push_back(normalMatrixOf(m));
     mirrored.push_back(glm::determinant(mat3(m)) < 0.0f);

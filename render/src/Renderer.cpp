@@ -102,6 +102,7 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
     }
     if (need.sky) sky.declare(graph, frame);
     if (need.blended) forward.declareTransparent(graph, frame);
+    if (need.taa) taa.declare(graph, frame);  // the complete lit frame, accumulated
     // The complete lit frame, for the next one's rays.
     if (need.reflections && !need.reflectionsThisFrame) reflections.declareHistory(graph, frame);
     if (need.depthOfField) depthOfField.declare(graph, frame);
@@ -113,35 +114,50 @@ void Renderer::Impl::composeFrame(graph::FrameGraph& graph, Frame& frame) {
 
 core::Expected<FrameStats> Renderer::render(const RenderWorld& world, const content::AssetCache& assets) {
     Impl& s = *impl_;
+    s.cutPending = world.cameraCut;
     // Automatic exposure meters the frame it shades. Without a metering yet, priming frames set the exposure
     // until it settles (a scene 1e6x brighter than the camera expects first clips at the HDR target's ceiling,
     // one far darker underflows: each frame gets closer), at most 6.
+    // What a priming frame baked is reported with the frame render() returns.
+    double bakeMs = 0.0;
+    bool bakeFromCache = false;
+    auto prime = [&]() -> core::Expected<void> {
+        auto primed = s.renderFrame(world, assets);
+        if (!primed) return std::unexpected(primed.error());
+        if (primed->environmentBakeMs > 0.0) {
+            bakeMs = primed->environmentBakeMs;
+            bakeFromCache = primed->environmentFromCache;
+        }
+        return {};
+    };
     if (AutoExposurePass::wanted(world, s.settings) && !s.autoExposure.metered()) {
         s.primingExposure = true;
         for (int i = 0; i < 6; ++i) {
-            auto primed = s.renderFrame(world, assets);
-            if (!primed) {
+            if (auto primed = prime(); !primed) {
                 s.primingExposure = false;
-                return primed;
+                return std::unexpected(primed.error());
             }
             if (i > 0 && std::abs(s.exposureChange) < 0.01f) break;
         }
         s.primingExposure = false;
     }
-    // Reflections read the previous frame. Without one (the first frame, a resize), a priming frame renders
-    // first, so that a still image has its reflections too; what it baked is reported with the frame.
+    // Reflections read the previous frame: without one (the first frame, a resize) a priming frame renders first,
+    // so that a still image has its reflections too. Temporal anti-aliasing without a history (or after a cut)
+    // accumulates TaaSettings::warmupFrames of the same world, which prime the reflections as well.
+    int extra = 0;
+    if (TemporalPass::wanted(world, s.settings) && s.taa.needsWarmup(world, s.targets.width, s.targets.height))
+        extra = std::max(s.settings.taa.warmupFrames, 1) - 1;
     if (ReflectionPass::wanted(world, s.settings) && s.settings.reflections.source == ReflectionSettings::Source::PreviousFrame &&
-        s.reflections.needsHistory(s.targets.width, s.targets.height)) {
-        auto primed = s.renderFrame(world, assets);
-        if (!primed) return primed;
-        auto stats = s.renderFrame(world, assets);
-        if (stats && primed->environmentBakeMs > 0.0) {
-            stats->environmentBakeMs = primed->environmentBakeMs;
-            stats->environmentFromCache = primed->environmentFromCache;
-        }
-        return stats;
+        s.reflections.needsHistory(s.targets.width, s.targets.height))
+        extra = std::max(extra, 1);
+    for (int i = 0; i < extra; ++i)
+        if (auto primed = prime(); !primed) return std::unexpected(primed.error());
+    auto stats = s.renderFrame(world, assets);
+    if (stats && bakeMs > 0.0) {
+        stats->environmentBakeMs = bakeMs;
+        stats->environmentFromCache = bakeFromCache;
     }
-    return s.renderFrame(world, assets);
+    return stats;
 }
 
 core::Expected<FrameStats> Renderer::Impl::renderFrame(const RenderWorld& world, const content::AssetCache& assets) {
@@ -153,7 +169,7 @@ core::Expected<FrameStats> Renderer::Impl::renderFrame(const RenderWorld& world,
     auto setup = s.prepareFrame(world, assets);
     if (!setup) return std::unexpected(setup.error());
     PassContext ctx = s.passContext(world, assets, *setup);
-    Frame frame{world, s.settings, ctx, *setup, s.forward.lightBits(), s.frameExposure};
+    Frame frame{world, s.settings, ctx, *setup, s.forward.lightBits(), s.frameExposure, s.frameProjection};
 
     const bool timed = s.settings.gpuTimings != RendererSettings::GpuTimings::Off;
     s.timers.setEnabled(timed);
@@ -261,7 +277,11 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     need.autoExposure = AutoExposurePass::wanted(world, settings);
     if (!need.autoExposure) autoExposure.invalidate();  // re-enabled, it meters afresh
     frameExposure = autoExposure.frameExposure(world, settings);
-    uploadFrameData(world, need.shadowed, frameExposure);
+    need.taa = TemporalPass::wanted(world, settings);
+    if (!need.taa) taa.invalidate();
+    frameProjection = need.taa ? taa.beginFrame(world, settings, targets.width, targets.height, cutPending) : world.camera.projection;
+    cutPending = false;
+    uploadFrameData(world, need.shadowed, frameExposure, frameProjection);
     forward.prepare(world);
     need.blended = forward.hasBlended();
     if (need.clustered) clusters.prepare(world, targets.width, targets.height, settings.clusters);
@@ -280,14 +300,14 @@ core::Expected<FrameSetup> Renderer::Impl::prepareFrame(const RenderWorld& world
     return need;
 }
 
-void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed, float exposure) {
+void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed, float exposure, const mat4& projection) {
     // The lights' GPU records, with their shadow mask slots.
     gpuLights.resize(world.lights.size());
     for (std::size_t i = 0; i < world.lights.size(); ++i) gpuLights[i] = packLight(world.lights[i], shadowed ? shadowSlots[i] : 0u);
     FrameUniforms frame{};
     frame.view = world.camera.view;
-    frame.projection = world.camera.projection;
-    frame.viewProjection = world.camera.projection * world.camera.view;
+    frame.projection = projection;
+    frame.viewProjection = projection * world.camera.view;
     frame.cameraPositionExposure = vec4(world.camera.position, exposure);
     frame.counts = glm::uvec4(static_cast<std::uint32_t>(world.lights.size()), settings.multiscatterCompensation ? 0u : gpu::ShadingNoMultiscatter,
                               settings.reflections.halfResolution && !settings.reflections.resolve ? 1u : 0u, 0);

@@ -22,6 +22,7 @@
 #include "passes/SdfPass.hpp"
 #include "passes/ShadowPass.hpp"
 #include "passes/SkyPass.hpp"
+#include "passes/TemporalPass.hpp"
 #include "passes/TonemapPass.hpp"
 
 namespace facet::render {
@@ -44,6 +45,9 @@ struct Renderer::Impl {
     ReflectionPass reflections;
     BloomPass bloom;
     AutoExposurePass autoExposure;
+    TemporalPass taa;
+    mat4 frameProjection{1.0f};       // this frame's projection (jittered with TAA)
+    bool cutPending = false;          // the world's cameraCut, for the first frame render() renders
     float frameExposure = 1.0f;       // this frame's pre-exposure (AutoExposurePass::frameExposure)
     bool primingExposure = false;     // render()'s metering frames: set the exposure rather than adapt it
     float exposureChange = 0.0f;      // EV100 change of the last metering
@@ -64,7 +68,7 @@ struct Renderer::Impl {
     core::Expected<FrameStats> renderFrame(const RenderWorld& world, const content::AssetCache& assets);
     core::Expected<void> prepareEnvironment(const RenderWorld& world, const content::AssetCache& assets, FrameStats& stats);
     core::Expected<FrameSetup> prepareFrame(const RenderWorld& world, const content::AssetCache& assets);
-    void uploadFrameData(const RenderWorld& world, bool shadowed, float exposure);
+    void uploadFrameData(const RenderWorld& world, bool shadowed, float exposure, const mat4& projection);
     PassContext passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need);
     void composeFrame(graph::FrameGraph& graph, Frame& frame);
     void recordPasses(const std::vector<graph::PassRecord>& records, bool timed, FrameStats& stats);

@@ -56,7 +56,7 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
             .value({"--aa"}, into(o.antiAliasing,
                                   [](const std::string& v) {
                                       using AA = render::RendererSettings::AntiAliasing;
-                                      return oneOf<AA>(v, {{"none", AA::None}, {"fxaa", AA::Fxaa}});
+                                      return oneOf<AA>(v, {{"none", AA::None}, {"fxaa", AA::Fxaa}, {"taa", AA::Taa}});
                                   }))
             .value({"--bloom"}, into(o.bloom, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
             .flag({"--depth-prepass"}, [&] { o.depthPrepass = true; })

@@ -30,6 +30,7 @@
 #include "BenchSdf.hpp"
 #include "BenchDof.hpp"
 #include "BenchSsr.hpp"
+#include "BenchAa.hpp"
 #include "BenchBloom.hpp"
 #include "BenchDraws.hpp"
 #include "BenchShadows.hpp"
@@ -61,6 +62,7 @@ constexpr const char* kUsage =
     "  bench ssr               screen-space reflections' GPU time against error (the reference's one-bounce\n"
     "                          specular) per max steps, pyramid levels and roughness cutoff\n"
     "  bench bloom             bloom's GPU time, the radiance it keeps and its reach per chain length\n"
+    "  bench aa                anti-aliasing's error against 16x supersampling at rest and in motion, GPU ms\n"
     "\n"
     "Run 'facet <command> --help' for a command's options.\n";
 
@@ -92,7 +94,7 @@ constexpr const char* kRenderUsage =
     "                      the camera decides, from the previous frame's colour; this-frame: from this frame's\n"
     "                      lit colour, composited after shading; off: none, the environment's specular light)\n"
     "  --bloom on|off      bloom of a camera with bloom > 0 (default on: the camera decides; off: none)\n"
-    "  --aa none|fxaa      edge anti-aliasing instead of the camera's antiAliasing (default: the camera's)\n"
+    "  --aa none|fxaa|taa  anti-aliasing instead of the camera's antiAliasing (default: the camera's)\n"
     "  --auto-exposure on|off  automatic exposure of a camera with autoExposure (default on: the camera\n"
     "                      decides; off: its physical exposure); --exposure EV turns it off\n"
     "  --no-cache          bake image-based lighting even when a cached bake exists ($FACET_CACHE_DIR,\n"
@@ -141,6 +143,7 @@ constexpr const char* kBenchUsage =
     "       facet bench dof [--size WxH] [--frames N] [--spp N] (see facet bench dof --help)\n"
     "       facet bench ssr [--size WxH] [--frames N] [--spp N] (see facet bench ssr --help)\n"
     "       facet bench bloom [--size WxH] [--frames N] (see facet bench bloom --help)\n"
+    "       facet bench aa [--size WxH] [--frames N] (see facet bench aa --help)\n"
     "       facet bench draws [--size WxH] [--counts N,N] [--frames N] [--paths P,P] (see facet bench draws --help)\n"
     "Imports a .gltf/.glb N times (default 7) and prints the median of each phase: parse, image decode, mesh\n"
     "processing (primitives, normals, tangents), scene building, mesh topology (welding + adjacency), the GPU's\n"
@@ -485,11 +488,12 @@ int runBench(const std::vector<std::string>& args) {
     if (args[0] == "shadows") return cli::runBenchShadows(args);
     if (args[0] == "sdf") return cli::runBenchSdf(args);
     if (args[0] == "dof") return cli::runBenchDof(args);
+    if (args[0] == "aa") return cli::runBenchAa(args);
     if (args[0] == "ssr") return cli::runBenchSsr(args);
     if (args[0] == "bloom") return cli::runBenchBloom(args);
     if (args[0] == "draws") return cli::runBenchDraws(args);
     if (args[0] != "import")
-        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf, draws, dof, ssr or bloom"}, "bench");
+        return cli::reportUsageError({"", args[0], "unknown bench; expected import, lights, ibl, shadows, sdf, draws, dof, ssr, bloom or aa"}, "bench");
     std::string file;
     int runs = 7;
     const cli::OptionTable table = cli::OptionTable("bench import", kBenchUsage)

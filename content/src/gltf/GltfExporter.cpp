@@ -219,7 +219,9 @@ struct Writer {
                 {"facetMeteringLow", tinygltf::Value(double(c->meteringLow))},
                 {"facetMeteringHigh", tinygltf::Value(double(c->meteringHigh))},
                 {"facetCentreWeighted", tinygltf::Value(c->centreWeighted)},
-                {"facetAntiAliasing", tinygltf::Value(std::string(c->antiAliasing == ecs::AntiAliasing::Fxaa ? "fxaa" : "none"))}});
+                {"facetAntiAliasing", tinygltf::Value(std::string(c->antiAliasing == ecs::AntiAliasing::Fxaa  ? "fxaa"
+                                                                   : c->antiAliasing == ecs::AntiAliasing::Taa ? "taa"
+                                                                                                               : "none"))}});
             model.cameras.push_back(cam);
             n.camera = int(model.cameras.size() - 1);
         }

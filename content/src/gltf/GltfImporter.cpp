@@ -609,7 +609,10 @@ struct Importer {
                 if (c.extras.IsObject() && c.extras.Has("facetDepthOfField") && c.extras.Get("facetDepthOfField").IsBool())
                     cam.depthOfField = c.extras.Get("facetDepthOfField").Get<bool>();
                 if (c.extras.IsObject() && c.extras.Has("facetAntiAliasing") && c.extras.Get("facetAntiAliasing").IsString())
-                    cam.antiAliasing = c.extras.Get("facetAntiAliasing").Get<std::string>() == "fxaa" ? ecs::AntiAliasing::Fxaa : ecs::AntiAliasing::None;
+                {
+                    const std::string aa = c.extras.Get("facetAntiAliasing").Get<std::string>();
+                    cam.antiAliasing = aa == "fxaa" ? ecs::AntiAliasing::Fxaa : aa == "taa" ? ecs::AntiAliasing::Taa : ecs::AntiAliasing::None;
+                }
                 if (c.extras.IsObject() && c.extras.Has("facetScreenSpaceReflections") && c.extras.Get("facetScreenSpaceReflections").IsBool())
                     cam.screenSpaceReflections = c.extras.Get("facetScreenSpaceReflections").Get<bool>();
                 reg.emplace<ecs::Camera>(e, cam);

@@ -54,7 +54,7 @@ vec3 toScreen(vec3 viewPosition) {
 }
 
 vec3 toView(vec3 screen) {
-    vec2 ndc = screen.xy / uTarget.xy * 2.0 - 1.0;
+    vec2 ndc = screen.xy / uTarget.xy * 2.0 - 1.0 + vec2(uProjection[2][0], uProjection[2][1]);
     return vec3(ndc.x / uProjection[0][0], ndc.y / uProjection[1][1], -1.0) * (uProjection[3][2] / screen.z);
 }
 

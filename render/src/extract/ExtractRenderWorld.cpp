@@ -61,7 +61,7 @@ std::size_t extractDraws(const ecs::Registry& registry, RenderWorld& world) {
             }
             const ecs::Material* m = registry.tryGet<ecs::Material>(e);
             world.materials.push_back(m ? toRenderMaterial(*m) : toRenderMaterial(ecs::Material{}));
-            world.draws.push(wt.matrix, mr.mesh, static_cast<std::uint32_t>(world.materials.size() - 1), mr.castsShadows);
+            world.draws.push(wt.matrix, mr.mesh, static_cast<std::uint32_t>(world.materials.size() - 1), mr.castsShadows, e.packed());
         });
     return skipped;
 }
@@ -186,6 +186,7 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     world.camera.focusDistance = cam.focusDistance;
     world.camera.reflections = cam.screenSpaceReflections;
     world.camera.fxaa = cam.antiAliasing == ecs::AntiAliasing::Fxaa;
+    world.camera.taa = cam.antiAliasing == ecs::AntiAliasing::Taa;
     world.camera.bloom = std::isfinite(cam.bloom) ? std::clamp(cam.bloom, 0.0f, 1.0f) : 0.0f;
     world.camera.lensRadius = cam.depthOfField ? focalLength(cam.sensorHeight, cam.verticalFov) / (2.0f * cam.aperture) : 0.0f;
 

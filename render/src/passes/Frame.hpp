@@ -31,6 +31,7 @@ struct FrameSetup {
     bool bloom = false;         // a camera with bloom
     bool fxaa = false;          // FXAA after tonemapping (tonemapping then writes a transient target)
     bool autoExposure = false;  // a camera with autoExposure: the frame's luminance histogram is metered
+    bool taa = false;           // temporal anti-aliasing: a jittered projection resolved into a history
 };
 
 struct Frame {
@@ -40,6 +41,7 @@ struct Frame {
     FrameSetup setup;
     std::uint32_t lightBits = 0;  // ForwardPass's light-kind variant bits of this frame
     float exposure = 1.0f;        // the pre-exposure shading multiplies radiance by (camera's, or automatic)
+    mat4 projection{1.0f};        // the projection the frame rasterises with (the camera's, jittered with TAA)
 };
 
 // Blackboard entries.

@@ -216,7 +216,7 @@ core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::Pass
     // Current render space -> the colour source's clip space (the previous frame's: back to world by this
     // frame's origin, into the previous render space by its own; this frame's: its own view-projection).
     const bool valid = thisFrame || (!r.isNew(history) && !needsHistory(w, h));
-    const mat4 reproject = thisFrame ? camera.projection * camera.view
+    const mat4 reproject = thisFrame ? frame.projection * camera.view
                                      : history_.viewProjection * glm::translate(mat4(1.0f), frame.world.origin - history_.origin);
     const float exposureRatio = thisFrame ? 1.0f : history_.exposure > 0.0f ? frame.exposure / history_.exposure : 0.0f;
     gl::applyState({});

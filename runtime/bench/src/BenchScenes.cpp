@@ -4,6 +4,7 @@
 #include <random>
 
 #include <facet/content/ProceduralMesh.hpp>
+#include <facet/render/TonemapReference.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/bench/BenchScenes.hpp>
 
@@ -230,6 +231,65 @@ void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene)
         sky.intensity = 1500.0f;
         r.create(ecs::Name{"Sky"}, sky);
     }
+}
+
+ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing antiAliasing, float squareX, bool bars) {
+    auto& r = engine.registry();
+    ecs::Camera camera{0.8f};
+    camera.antiAliasing = antiAliasing;
+    r.create(ecs::Transform{}, camera);
+    ecs::Material glow;
+    glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    glow.metallic = 0.0f;
+    glow.emissive = vec3(1.0f);
+    glow.emissiveStrength = 40.0f;
+    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "bench:aa-plane");
+    const quat facing = glm::angleAxis(1.5707963f, vec3(1, 0, 0));
+    // The bars: 1 cm x 3 m, 12 cm apart, tilted 0.1 rad so that they cross pixel rows too.
+    ecs::Material bar = glow;
+    bar.emissiveStrength = 20.0f;
+    for (int i = -12; bars && i <= 12; ++i)
+        r.create(ecs::Transform{vec3(0.12f * float(i), 0.0f, -4.0f), glm::angleAxis(0.1f, vec3(0, 0, 1)) * facing, vec3(0.01f, 1.0f, 3.0f)},
+                 ecs::MeshRenderer{plane, false}, bar);
+    return r.create(ecs::Transform{vec3(squareX, 0.0f, -2.0f), glm::angleAxis(0.3f, vec3(0, 0, 1)) * facing, vec3(0.9f)},
+                    ecs::MeshRenderer{plane, false}, glow);
+}
+
+std::vector<double> boxFilterDisplay(const content::ImageRgba8& big, int factor) {
+    const int w = big.width / factor, h = big.height / factor;
+    std::vector<double> out(std::size_t(w) * std::size_t(h) * 3, 0.0);
+    for (int y = 0; y < h * factor; ++y)
+        for (int x = 0; x < w * factor; ++x)
+            for (int c = 0; c < 3; ++c)
+                out[3 * (std::size_t(y / factor) * std::size_t(w) + std::size_t(x / factor)) + std::size_t(c)] +=
+                    big.pixels[4 * (std::size_t(y) * std::size_t(big.width) + std::size_t(x)) + std::size_t(c)] / (255.0 * factor * factor);
+    return out;
+}
+
+std::vector<double> boxFilterRadianceToDisplay(const content::ImageRgbaF& big, int factor, float exposure) {
+    const int w = big.width / factor, h = big.height / factor;
+    std::vector<double> linear(std::size_t(w) * std::size_t(h) * 3, 0.0);
+    for (int y = 0; y < h * factor; ++y)
+        for (int x = 0; x < w * factor; ++x)
+            for (int c = 0; c < 3; ++c)
+                linear[3 * (std::size_t(y / factor) * std::size_t(w) + std::size_t(x / factor)) + std::size_t(c)] +=
+                    double(big.pixels[4 * (std::size_t(y) * std::size_t(big.width) + std::size_t(x)) + std::size_t(c)]) / double(factor * factor);
+    for (std::size_t p = 0; p < linear.size() / 3; ++p) {
+        const glm::dvec3 t = render::reference::tonemapAcesFitted(glm::dvec3(linear[3 * p], linear[3 * p + 1], linear[3 * p + 2]) * double(exposure));
+        for (int c = 0; c < 3; ++c) {
+            const double v = std::clamp(t[c], 0.0, 1.0);
+            linear[3 * p + std::size_t(c)] = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;  // IEC 61966-2-1
+        }
+    }
+    return linear;
+}
+
+double meanDisplayError(const content::ImageRgba8& image, const std::vector<double>& reference) {
+    if (image.pixels.size() / 4 * 3 != reference.size() || reference.empty()) return -1.0;
+    double sum = 0.0;
+    for (std::size_t p = 0; p < reference.size() / 3; ++p)
+        for (std::size_t c = 0; c < 3; ++c) sum += std::abs(image.pixels[4 * p + c] / 255.0 - reference[3 * p + c]);
+    return sum / double(reference.size());
 }
 
 }  // namespace facet::bench

@@ -278,7 +278,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "/entities/0/components/Camera/focusDistance", "is outside ["},
         BadScene{"depth of field as a number", scene(R"({"components": {"Camera": {"depthOfField": 1}}})"),
                  "/entities/0/components/Camera/depthOfField", ""},
-        BadScene{"unknown anti-aliasing", scene(R"({"components": {"Camera": {"antiAliasing": "taa"}}})"),
+        BadScene{"unknown anti-aliasing", scene(R"({"components": {"Camera": {"antiAliasing": "msaa"}}})"),
                  "/entities/0/components/Camera/antiAliasing", ""},
         BadScene{"metering above 1", scene(R"({"components": {"Camera": {"meteringHigh": 1.5}}})"),
                  "/entities/0/components/Camera/meteringHigh", ""},

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include <facet/content/ProceduralMesh.hpp>
+#include <facet/bench/BenchScenes.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
 
@@ -23,21 +23,8 @@ class FxaaTest : public test::GlTest {};
 constexpr int kWidth = 160, kHeight = 90;
 
 // A camera at the origin with `antiAliasing`, looking at a bright emissive square at 2 m turned 0.3 rad about the
-// view axis (edges at every slope the stair-steps show), on black.
-void buildTiltedSquare(runtime::Engine& engine, ecs::AntiAliasing antiAliasing) {
-    auto& r = engine.registry();
-    ecs::Camera camera{0.8f};
-    camera.antiAliasing = antiAliasing;
-    r.create(ecs::Transform{}, camera);
-    ecs::Material glow;
-    glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    glow.metallic = 0.0f;
-    glow.emissive = vec3(1.0f);
-    glow.emissiveStrength = 40.0f;
-    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "test:fxaa-plane");
-    const quat facing = glm::angleAxis(0.3f, vec3(0, 0, 1)) * glm::angleAxis(1.5707963f, vec3(1, 0, 0));
-    r.create(ecs::Transform{vec3(0.0f, 0.0f, -2.0f), facing, vec3(0.9f)}, ecs::MeshRenderer{plane, false}, glow);
-}
+// view axis (edges at every slope the stair-steps show), on black: facet bench aa's scene without its bars.
+void buildTiltedSquare(runtime::Engine& engine, ecs::AntiAliasing antiAliasing) { bench::buildAntiAliasingScene(engine, antiAliasing, 0.0f, false); }
 
 struct Frame {
     content::ImageRgba8 color;
@@ -51,18 +38,6 @@ Frame renderSquare(ecs::AntiAliasing aa, int width, int height, render::Renderer
     settings.antiAliasing = choice;
     runtime::SceneRenderResult r = test::renderScene(engine, settings);
     return {std::move(r.color), r.frames.empty() ? render::FrameStats{} : r.frames.back()};
-}
-
-// The supersampled frame's display values box-filtered down by `factor`, as floats in [0, 1].
-std::vector<double> boxDown(const content::ImageRgba8& big, int factor) {
-    const int w = big.width / factor, h = big.height / factor;
-    std::vector<double> out(std::size_t(w) * std::size_t(h) * 3, 0.0);
-    for (int y = 0; y < big.height; ++y)
-        for (int x = 0; x < big.width; ++x)
-            for (int c = 0; c < 3; ++c)
-                out[3 * (std::size_t(y / factor) * std::size_t(w) + std::size_t(x / factor)) + std::size_t(c)] +=
-                    big.pixels[4 * (std::size_t(y) * std::size_t(big.width) + std::size_t(x)) + std::size_t(c)] / (255.0 * factor * factor);
-    return out;
 }
 
 // Mean absolute difference over the pixels the reference has partly covered (its edges: between 5% and 95% of
@@ -84,7 +59,7 @@ double edgeError(const content::ImageRgba8& image, const std::vector<double>& re
 }  // namespace
 
 TEST_F(FxaaTest, SmoothsEdgesTowardsTheSupersampledFrame) {
-    const std::vector<double> reference = boxDown(renderSquare(ecs::AntiAliasing::None, 4 * kWidth, 4 * kHeight).color, 4);
+    const std::vector<double> reference = bench::boxFilterDisplay(renderSquare(ecs::AntiAliasing::None, 4 * kWidth, 4 * kHeight).color, 4);
     const Frame none = renderSquare(ecs::AntiAliasing::None, kWidth, kHeight);
     const Frame fxaa = renderSquare(ecs::AntiAliasing::Fxaa, kWidth, kHeight);
     EXPECT_TRUE(hasPass(fxaa.stats, "fxaa"));

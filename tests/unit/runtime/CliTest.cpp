@@ -134,6 +134,8 @@ TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
                           Case{"bloom.json", "--bloom off", {}, {"bloom "}},
                           Case{"bloom.json", "--aa fxaa", {"fxaa"}, {}},
                           Case{"bloom.json", "--aa none", {}, {"fxaa"}},
+                          Case{"taa.json", "--aa taa", {"taa resolve", "taa output"}, {"fxaa"}},
+                          Case{"taa.json", "--aa none", {}, {"taa "}},
                           Case{"auto_exposure.json", "--auto-exposure on", {"exposure histogram"}, {}},
                           Case{"auto_exposure.json", "--auto-exposure off", {}, {"exposure histogram"}},
                           Case{"auto_exposure.json", "--exposure 12", {}, {"exposure histogram"}}}) {
@@ -506,6 +508,22 @@ TEST(CliTest, BenchSsrBeatsTheEnvironmentAloneOnTheMirror) {
     EXPECT_LT(number(defaults[0].at(8)), 0.75 * number(off[0].back())) << "the mirror floor's reflections cut the IBL's error";
     EXPECT_LT(number(thisFrame[0].at(8)), 0.75 * number(off[0].back())) << "from this frame's colour";
     for (const auto& row : defaults) EXPECT_GE(number(row.at(6)), 0.0);
+}
+
+TEST(CliTest, BenchAaPutsTaaBelowNoneAndFxaa) {
+    const CliRun r = runFacet("bench aa --size 96x54 --frames 4");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    // Rows: name words, then errors after 1, 4, 8, 16 frames, motion, worst, aa ms [(default)].
+    auto errorAfter16 = [&](const std::string& name) {
+        for (const auto& row : rowsStartingWith(r.output, name))
+            if (row.size() >= 7) return number(row[row.size() - (row.back() == "(default)" ? 4 : 3) - 1]);
+        return -1.0;
+    };
+    const double none = errorAfter16("none "), fxaa = errorAfter16("fxaa "), taa = errorAfter16("taa 16, floor 0.1 ");
+    ASSERT_GT(none, 0.0) << r.output;
+    ASSERT_GT(taa, 0.0) << r.output;
+    EXPECT_LT(fxaa, none);
+    EXPECT_LT(taa, fxaa) << r.output;
 }
 
 TEST(CliTest, BenchBloomKeepsTheRadianceWhileTheGlareSpreads) {

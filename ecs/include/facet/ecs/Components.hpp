@@ -46,8 +46,9 @@ struct WorldTransform {
     friend bool operator==(const WorldTransform&, const WorldTransform&) = default;
 };
 
-// Edge anti-aliasing of a camera's frame: none, or FXAA on the tonemapped image (render/shaders/fxaa.frag).
-enum class AntiAliasing { None, Fxaa };
+// Anti-aliasing of a camera's frame: none, FXAA on the tonemapped image (render/shaders/fxaa.frag), or TAA
+// (temporal: a jittered projection accumulated over frames, render/shaders/taa/).
+enum class AntiAliasing { None, Fxaa, Taa };
 
 // Perspective camera looking down its local -Z with an infinite far plane (reversed-Z depth).
 // Exposure follows the physical camera: EV100 = log2(N^2 / t * 100 / S) (Lagarde & de Rousiers 2014, sec. 5.1).

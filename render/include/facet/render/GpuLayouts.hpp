@@ -78,6 +78,10 @@ namespace facet::render {
     X(SdfNormals, 9)               \
     X(SdfGBufferIds, 10)           \
     X(ExposureHdr, 0)              \
+    X(TaaCurrent, 0)               \
+    X(TaaMotion, 1)                \
+    X(TaaHistory, 2)               \
+    X(TaaHistoryDepth, 3)          \
     X(BakeSource, 0)               \
     X(BakeOutput, 0)
 

@@ -27,6 +27,7 @@ struct RenderCamera {
     bool reflections = false;     // screen-space reflections (ecs::Camera::screenSpaceReflections)
     float bloom = 0.0f;           // bloom strength (ecs::Camera::bloom)
     bool fxaa = false;            // FXAA on the tonemapped frame (ecs::Camera::antiAliasing)
+    bool taa = false;             // temporal anti-aliasing (ecs::Camera::antiAliasing)
     // Automatic exposure (ecs::Camera's fields, render/AutoExposure.hpp); `exposure` above is the physical one,
     // with the compensation applied, which the renderer uses when autoExposure is off.
     bool autoExposure = false;
@@ -94,9 +95,12 @@ struct DrawList {
     std::vector<MeshHandle> mesh;     //  8 B
     std::vector<std::uint32_t> material;  // 4 B: index into RenderWorld::materials
     std::vector<std::uint8_t> castsShadows;  // 1 B: draws stencil shadow volumes (ecs::MeshRenderer::castsShadows)
+    // 8 B: the drawn entity (ecs::Entity::packed; 0: none), by which the renderer finds its previous frame's
+    // matrix for motion vectors (temporal anti-aliasing).
+    std::vector<std::uint64_t> entity;
     std::size_t size() const { return mesh.size(); }
     void clear();
-    void push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bool castsShadows = true);
+    void push(const mat4& m, MeshHandle h, std::uint32_t materialIndex, bool castsShadows = true, std::uint64_t entity = 0);
 };
 
 // The scene's distant light (ecs::Environment), with the sky parameters that the bake depends on. Intensity and
@@ -145,6 +149,8 @@ struct SdfScene {
 struct RenderWorld {
     vec3 origin{0.0f};  // world position of render space's origin (the camera)
     float deltaSeconds = 1.0f / 60.0f;  // simulated time since the previous frame (automatic exposure adapts by it)
+    // The view does not continue the previous frame's (a cut, a scene load): temporal history is dropped.
+    bool cameraCut = false;
     RenderCamera camera;
     std::optional<RenderEnvironment> environment;
     std::vector<RenderLight> lights;

@@ -20,6 +20,7 @@
 #include <facet/render/ReflectionSettings.hpp>
 #include <facet/render/RenderWorld.hpp>
 #include <facet/render/SdfSettings.hpp>
+#include <facet/render/TaaSettings.hpp>
 #include <facet/render/ShaderLibrary.hpp>
 
 namespace facet::render {
@@ -93,8 +94,9 @@ struct RendererSettings {
     BloomSettings bloom;
     // Automatic exposure of a camera with autoExposure (off: every camera keeps its physical exposure).
     AutoExposureSettings autoExposure;
-    // Edge anti-aliasing: the camera's antiAliasing, or forced off or to FXAA (facet render --aa none|fxaa).
-    enum class AntiAliasing { Camera, None, Fxaa } antiAliasing = AntiAliasing::Camera;
+    // Anti-aliasing: the camera's antiAliasing, or forced off, to FXAA or to TAA (facet render --aa none|fxaa|taa).
+    enum class AntiAliasing { Camera, None, Fxaa, Taa } antiAliasing = AntiAliasing::Camera;
+    TaaSettings taa;
     // Worker threads for CPU work that splits (shadow volume extraction); not owned; null: the calling thread.
     core::JobSystem* jobs = nullptr;
 };

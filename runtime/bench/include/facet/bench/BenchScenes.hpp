@@ -3,8 +3,10 @@
 // Generated scenes for benchmarks and tests (the facet_bench target: the `facet bench` commands and Facet's tests
 // link it; the runtime library a game links does not contain it).
 #include <cstdint>
+#include <vector>
 
 #include <facet/content/Image.hpp>
+#include <facet/ecs/Components.hpp>
 #include <facet/runtime/Engine.hpp>
 
 namespace facet::bench {
@@ -59,5 +61,19 @@ bool reflectionSceneMirrorHit(const ReflectionScene& scene, int x, int y, int wi
 // or over those of them `include` accepts; -1 for images of different sizes or an empty or black reference.
 double reflectionSceneFloorError(const ReflectionScene& scene, const content::ImageRgbaF& image, const content::ImageRgbaF& reference,
                                  const std::function<bool(int x, int y)>& include = {});
+
+// Anti-aliasing (facet bench aa, TaaTest): a bright emissive square turned 0.3 rad about the view axis at 2 m
+// (edges at every slope), `squareX` metres right of the view axis, before a wall of thin emissive bars at 4 m
+// (1 cm wide: about a fifth of a pixel at 160x90, so they alias into broken lines), on black; the camera at the
+// origin with `antiAliasing`; without `bars`, the square alone. Returns the square's entity, for moving it.
+ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing antiAliasing, float squareX = 0.0f, bool bars = true);
+// A display image rendered at `factor` x the size box-filtered down (the resolve of `factor`^2 samples a pixel
+// after tonemapping): rgb in [0, 1], row-major.
+std::vector<double> boxFilterDisplay(const content::ImageRgba8& big, int factor);
+// Linear radiance rendered at `factor` x the size box-filtered down (the pixel filter a sensor applies), then
+// exposed, tonemapped (ACES fitted, as the renderer's default) and sRGB-encoded: rgb display values in [0, 1].
+std::vector<double> boxFilterRadianceToDisplay(const content::ImageRgbaF& big, int factor, float exposure);
+// The mean absolute difference of a display image from such a reference (rgb, every pixel).
+double meanDisplayError(const content::ImageRgba8& image, const std::vector<double>& reference);
 
 }  // namespace facet::bench

@@ -1,0 +1,31 @@
+#pragma once
+// Anti-aliasing measured against a 16x supersampled render of the same frame (facet bench aa, TaaTest): the
+// anti-aliasing scene (buildAntiAliasingScene) rendered through one renderer frame after frame, at rest and
+// then with its square moving, each frame's display image against the supersampled one of that frame.
+#include <vector>
+
+#include <facet/ecs/Components.hpp>
+#include <facet/render/Renderer.hpp>
+
+namespace facet::bench {
+
+struct AntiAliasingRun {
+    std::vector<double> atRest;    // mean display error after each of the frames at rest (1, 2, ...)
+    std::vector<double> inMotion;  // each frame's while the square moves
+    double gpuMs = -1.0;           // GPU ms of the anti-aliasing passes (fxaa, taa*), mean over frames 2.. at rest
+};
+
+// The supersampled references: one at rest, one per frame of motion (square at step, 2 step, ...).
+struct AntiAliasingReferences {
+    std::vector<double> atRest;
+    std::vector<std::vector<double>> inMotion;
+};
+// Rendered at 4x the width and height without anti-aliasing, box-filtered 4x4 after tonemapping.
+AntiAliasingReferences antiAliasingReferences(int width, int height, int motionFrames, float step);
+
+// `settings` sized and with its anti-aliasing choice (antiAliasing, taa); warm-up frames are not counted (a
+// renderer's first frame is frame 1 here: TaaSettings::warmupFrames should be 1 to see the history grow).
+AntiAliasingRun measureAntiAliasing(const render::RendererSettings& settings, ecs::AntiAliasing cameraAntiAliasing,
+                                    const AntiAliasingReferences& references, int restFrames, float step);
+
+}  // namespace facet::bench

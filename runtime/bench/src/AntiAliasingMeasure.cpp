@@ -1,0 +1,63 @@
+#include <facet/bench/AntiAliasingMeasure.hpp>
+#include <facet/bench/BenchScenes.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+namespace facet::bench {
+
+AntiAliasingReferences antiAliasingReferences(int width, int height, int motionFrames, float step) {
+    auto supersampled = [&](float x) -> std::vector<double> {
+        runtime::Engine engine;
+        buildAntiAliasingScene(engine, ecs::AntiAliasing::None, x);
+        render::RendererSettings s;
+        s.width = 4 * width;
+        s.height = 4 * height;
+        auto renderer = render::Renderer::create(s);
+        if (!renderer) return {};
+        auto r = runtime::renderFrames(engine, **renderer, {});
+        return r ? boxFilterDisplay(r->color, 4) : std::vector<double>{};
+    };
+    AntiAliasingReferences refs;
+    refs.atRest = supersampled(0.0f);
+    for (int f = 1; f <= motionFrames; ++f) refs.inMotion.push_back(supersampled(step * float(f)));
+    return refs;
+}
+
+AntiAliasingRun measureAntiAliasing(const render::RendererSettings& settings, ecs::AntiAliasing cameraAntiAliasing,
+                                    const AntiAliasingReferences& references, int restFrames, float step) {
+    AntiAliasingRun run;
+    runtime::Engine engine;
+    const ecs::Entity square = buildAntiAliasingScene(engine, cameraAntiAliasing);
+    auto renderer = render::Renderer::create(settings);
+    if (!renderer) return run;
+    auto frame = [&](render::FrameStats* stats) -> content::ImageRgba8 {
+        engine.update(1.0 / 60.0);
+        render::ExtractSettings es;
+        es.aspect = float(settings.width) / float(settings.height);
+        const auto s = (*renderer)->render(render::extractRenderWorld(engine.registry(), es), engine.assets());
+        if (!s) return {};
+        if (stats) *stats = *s;
+        return (*renderer)->readColor();
+    };
+    double ms = 0.0;
+    int timed = 0;
+    for (int f = 1; f <= restFrames; ++f) {
+        render::FrameStats stats;
+        run.atRest.push_back(meanDisplayError(frame(&stats), references.atRest));
+        if (f < 2) continue;
+        double frameMs = 0.0;
+        bool any = false;
+        for (const auto& p : stats.passes)
+            if ((p.name == "fxaa" || p.name.starts_with("taa")) && p.gpuMs >= 0.0) frameMs += p.gpuMs, any = true;
+        if (any) ms += frameMs, ++timed;
+    }
+    run.gpuMs = timed ? ms / timed : (cameraAntiAliasing == ecs::AntiAliasing::None ? 0.0 : -1.0);
+    for (std::size_t f = 0; f < references.inMotion.size(); ++f) {
+        const float x = step * float(f + 1);
+        engine.registry().patch<ecs::Transform>(square, [&](ecs::Transform& t) { t.translation.x = x; });
+        run.inMotion.push_back(meanDisplayError(frame(nullptr), references.inMotion[f]));
+    }
+    return run;
+}
+
+}  // namespace facet::bench

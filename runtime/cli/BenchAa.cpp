@@ -1,0 +1,73 @@
+#include <algorithm>
+#include <cstdio>
+
+#include <facet/bench/AntiAliasingMeasure.hpp>
+
+#include "BenchAa.hpp"
+#include "Headless.hpp"
+#include "OptionTable.hpp"
+
+namespace facet::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: facet bench aa [--size WxH] [--frames N]\n"
+    "Renders bench::buildAntiAliasingScene (a bright square turned 0.3 rad before a wall of 1 cm emissive bars, on\n"
+    "black) on the forward path with no anti-aliasing, FXAA, and TAA over jitter sequence lengths and clip floors,\n"
+    "and prints the mean absolute display error against the same frame rendered at 4x the width and height and\n"
+    "box-filtered 4x4 after tonemapping (16 samples a pixel): after 1, 4, 8 and 16 frames at rest (TAA without\n"
+    "warm-up frames, so its history grows), then the mean and the worst over N frames with the square moving\n"
+    "2 cm (about a pixel at 160x90) a frame, and the GPU ms of the anti-aliasing passes (mean of frames 2..16).\n"
+    "Defaults: --size 160x90 --frames 16.\n";
+
+}  // namespace
+
+int runBenchAa(const std::vector<std::string>& args) {
+    int width = 160, height = 90, frames = 16;
+    const OptionTable table = OptionTable("bench aa", kUsage).value({"--size"}, intoSize(width, height)).value({"--frames"}, intoInt(frames, 1, 1000));
+    if (const auto exit = table.run(std::span(args).subspan(1))) return *exit;
+    const auto context = headlessContextOrReport();
+    if (!context) return 1;
+    const auto info = render::gl::queryContextInfo();
+    constexpr float kStep = 0.02f;
+    std::printf("facet bench aa: %dx%d, forward path, GL renderer %s; error against 16x supersampling\n", width, height, info.renderer.c_str());
+    const bench::AntiAliasingReferences refs = bench::antiAliasingReferences(width, height, frames, kStep);
+    if (refs.atRest.empty()) {
+        std::fprintf(stderr, "facet bench aa: the supersampled reference could not be rendered\n");
+        return 1;
+    }
+    std::printf("  %-26s %8s %8s %8s %8s %10s %10s %8s\n", "", "1 frame", "4", "8", "16", "motion", "worst", "aa ms");
+    struct Row {
+        const char* name;
+        ecs::AntiAliasing aa;
+        int sequence = 8;
+        float clipFloor = 0.0f;
+        float gamma = 1.0f;
+    };
+    const render::TaaSettings defaults;
+    for (const Row& row : {Row{"none", ecs::AntiAliasing::None}, Row{"fxaa", ecs::AntiAliasing::Fxaa},
+                           Row{"taa 8, floor 0", ecs::AntiAliasing::Taa, 8, 0.0f}, Row{"taa 8, floor 0.03", ecs::AntiAliasing::Taa, 8, 0.03f},
+                           Row{"taa 8, floor 0.1", ecs::AntiAliasing::Taa, 8, 0.1f}, Row{"taa 16, floor 0.1", ecs::AntiAliasing::Taa, 16, 0.1f},
+                           Row{"taa 8, floor 0.1, gamma 2", ecs::AntiAliasing::Taa, 8, 0.1f, 2.0f},
+                           Row{"taa 4, floor 0.1", ecs::AntiAliasing::Taa, 4, 0.1f}}) {
+        render::RendererSettings settings;
+        settings.width = width;
+        settings.height = height;
+        settings.taa.warmupFrames = 1;
+        settings.taa.sequenceLength = row.sequence;
+        settings.taa.clipFloor = row.clipFloor;
+        settings.taa.varianceGamma = row.gamma;
+        const bench::AntiAliasingRun run = bench::measureAntiAliasing(settings, row.aa, refs, 16, kStep);
+        if (run.atRest.size() < 16 || run.inMotion.empty()) return 1;
+        double motion = 0.0, worst = 0.0;
+        for (double e : run.inMotion) motion += e / double(run.inMotion.size()), worst = std::max(worst, e);
+        const bool isDefault = row.aa == ecs::AntiAliasing::Taa && row.sequence == defaults.sequenceLength && row.clipFloor == defaults.clipFloor &&
+                               row.gamma == defaults.varianceGamma;
+        std::printf("  %-26s %8.5f %8.5f %8.5f %8.5f %10.5f %10.5f %8.3f %s\n", row.name, run.atRest[0], run.atRest[3], run.atRest[7], run.atRest[15],
+                    motion, worst, run.gpuMs, isDefault ? "(default)" : "");
+        std::fflush(stdout);
+    }
+    return 0;
+}
+
+}  // namespace facet::cli

@@ -1,0 +1,120 @@
+// Temporal anti-aliasing (passes/TemporalPass.cpp, shaders/taa/) against a 16x supersampled render of the same
+// frame (rendered at 4x the width and height without anti-aliasing and box-filtered 4x4 after tonemapping), in
+// facet bench aa's scene and measurement (bench::buildAntiAliasingScene, bench::measureAntiAliasing): at rest over
+// 1, 4, 8 and 16 frames, in motion (a square moving about a pixel a frame over thin bars: ghosting), beside none
+// and FXAA; a camera cut; the switch; a still image's warm-up is deterministic.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <facet/bench/AntiAliasingMeasure.hpp>
+#include <facet/bench/BenchScenes.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "RenderScene.hpp"
+
+using namespace facet;
+
+namespace {
+
+using test::hasPass;
+
+class TaaTest : public test::GlTest {};
+
+constexpr int kWidth = 160, kHeight = 90;
+constexpr float kStep = 0.02f;  // metres a frame at 2 m: about a pixel
+
+render::RendererSettings measured(int sequence = 16, float clipFloor = 0.1f) {
+    render::RendererSettings settings = test::sized(kWidth, kHeight);
+    settings.taa.warmupFrames = 1;  // frame 1 is the first of the history
+    settings.taa.sequenceLength = sequence;
+    settings.taa.clipFloor = clipFloor;
+    return settings;
+}
+
+double mean(const std::vector<double>& v) {
+    double s = 0.0;
+    for (double e : v) s += e / double(v.size());
+    return s;
+}
+
+// One frame of `engine` through `renderer` (the world extracted after a 1/60 s step), its display image.
+content::ImageRgba8 frame(render::Renderer& renderer, runtime::Engine& engine, render::FrameStats* stats = nullptr, bool cut = false) {
+    engine.update(1.0 / 60.0);
+    render::ExtractSettings es;
+    es.aspect = float(kWidth) / float(kHeight);
+    render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
+    world.cameraCut = cut;
+    auto s = renderer.render(world, engine.assets());
+    EXPECT_TRUE(s) << s.error().toString();
+    if (s && stats) *stats = *s;
+    return renderer.readColor();
+}
+
+}  // namespace
+
+TEST_F(TaaTest, ConvergesTowardsTheSupersampledFrameAndGhostsLessThanNoneInMotion) {
+    const bench::AntiAliasingReferences refs = bench::antiAliasingReferences(kWidth, kHeight, 16, kStep);
+    ASSERT_FALSE(refs.atRest.empty());
+    const auto none = bench::measureAntiAliasing(measured(), ecs::AntiAliasing::None, refs, 16, kStep);
+    const auto fxaa = bench::measureAntiAliasing(measured(), ecs::AntiAliasing::Fxaa, refs, 16, kStep);
+    const auto taa = bench::measureAntiAliasing(measured(), ecs::AntiAliasing::Taa, refs, 16, kStep);
+    const auto noFloor = bench::measureAntiAliasing(measured(16, 0.0f), ecs::AntiAliasing::Taa, refs, 16, kStep);
+    ASSERT_EQ(taa.atRest.size(), 16u);
+    ASSERT_EQ(taa.inMotion.size(), 16u);
+    // Measured (facet bench aa's table): none 0.0189 at rest and in motion, FXAA 0.0117; TAA's first frame is
+    // the jittered frame alone (0.0189), then 0.0065 / 0.0045 / 0.0038 after 4 / 8 / 16 frames; in motion 0.0071
+    // (worst frame 0.0087); without the clip floor the bars are lost: 0.0101 at rest, 0.0113 in motion.
+    EXPECT_NEAR(taa.atRest[0], none.atRest[0], 0.002) << "one frame is one sample";
+    EXPECT_LT(taa.atRest[3], 0.0075);
+    EXPECT_LT(taa.atRest[7], 0.0052);
+    EXPECT_LT(taa.atRest[15], 0.0045);
+    EXPECT_LT(taa.atRest[15], 0.4 * fxaa.atRest[15]);
+    EXPECT_LT(mean(taa.inMotion), 0.0080);
+    EXPECT_LT(*std::max_element(taa.inMotion.begin(), taa.inMotion.end()), 0.0100);
+    EXPECT_LT(mean(taa.inMotion), 0.7 * mean(fxaa.inMotion));
+    EXPECT_GT(noFloor.atRest[15], 1.8 * taa.atRest[15]) << "the floor keeps the sub-pixel bars";
+}
+
+TEST_F(TaaTest, MovingMeshesGetMotionVectorsAndACutStartsAfresh) {
+    runtime::Engine moving, fresh;
+    const ecs::Entity square = bench::buildAntiAliasingScene(moving, ecs::AntiAliasing::Taa);
+    auto renderer = render::Renderer::create(measured());
+    ASSERT_TRUE(renderer) << renderer.error().toString();
+    render::FrameStats stats;
+    for (int f = 0; f < 4; ++f) (void)frame(**renderer, moving, &stats);
+    EXPECT_TRUE(hasPass(stats, "taa resolve") && hasPass(stats, "taa output"));
+    EXPECT_FALSE(hasPass(stats, "taa motion")) << "nothing moved";
+    moving.registry().patch<ecs::Transform>(square, [](ecs::Transform& t) { t.translation.x = 0.3f; });
+    (void)frame(**renderer, moving, &stats);
+    EXPECT_TRUE(hasPass(stats, "taa motion")) << "the square's own motion vectors";
+    // After a cut the frame is the one a fresh renderer gives: no history survives it.
+    const content::ImageRgba8 afterCut = frame(**renderer, moving, nullptr, true);
+    const ecs::Entity other = bench::buildAntiAliasingScene(fresh, ecs::AntiAliasing::Taa);
+    fresh.registry().patch<ecs::Transform>(other, [](ecs::Transform& t) { t.translation.x = 0.3f; });
+    auto second = render::Renderer::create(measured());
+    ASSERT_TRUE(second);
+    EXPECT_EQ(afterCut.pixels, frame(**second, fresh).pixels);
+}
+
+TEST_F(TaaTest, OffIsTheFrameAsItWasAndAStillImageIsDeterministic) {
+    runtime::Engine none, taa;
+    bench::buildAntiAliasingScene(none, ecs::AntiAliasing::None);
+    bench::buildAntiAliasingScene(taa, ecs::AntiAliasing::Taa);
+    const render::RendererSettings settings = test::sized(kWidth, kHeight);  // 16 warm-up frames
+    render::RendererSettings off = settings;
+    off.antiAliasing = render::RendererSettings::AntiAliasing::None;
+    const runtime::SceneRenderResult plain = test::renderScene(none, settings), forcedOff = test::renderScene(taa, off);
+    ASSERT_FALSE(plain.frames.empty() || forcedOff.frames.empty());
+    for (const auto& p : forcedOff.frames.back().passes) EXPECT_FALSE(p.name.starts_with("taa")) << p.name;
+    EXPECT_EQ(plain.color.pixels, forcedOff.color.pixels);
+    runtime::Engine again;
+    bench::buildAntiAliasingScene(again, ecs::AntiAliasing::Taa);
+    const runtime::SceneRenderResult a = test::renderScene(taa, settings), b = test::renderScene(again, settings);
+    EXPECT_EQ(a.color.pixels, b.color.pixels) << "the same warm-up gives the same image";
+    EXPECT_NE(a.color.pixels, plain.color.pixels);
+}
