@@ -135,16 +135,31 @@ const Ball kBalls[] = {{vec3(-1.2f, 0.5f, 0.0f), 0.5f, vec3(0.8f, 0.1f, 0.08f)},
 }  // namespace
 
 // The camera ray through pixel (x, y)'s centre (world space, unit direction).
-vec3 reflectionSceneRay(int x, int y, int width, int height) {
+vec3 reflectionSceneRay(const ReflectionScene& scene, int x, int y, int width, int height) {
     const float tanHalf = std::tan(kReflectionFov * 0.5f), aspect = float(width) / float(height);
     const vec3 view((2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * tanHalf * aspect,
                     (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * tanHalf, -1.0f);
-    return glm::normalize(glm::angleAxis(kReflectionPitch, vec3(1, 0, 0)) * view);
+    return glm::normalize(glm::angleAxis(scene.yaw, vec3(0, 1, 0)) * glm::angleAxis(kReflectionPitch, vec3(1, 0, 0)) * view);
 }
 
-// The nearest distance along the ray o + t d at which it meets a sphere, or infinity.
+// The nearest distance along the ray o + t d at which it meets a sphere (or the pole), or infinity.
 float nearestBall(const ReflectionScene& scene, const vec3& o, const vec3& d) {
     float nearest = std::numeric_limits<float>::infinity();
+    if (scene.pole) {  // the slab test against the pole's box, 0.17 .. 0.23 x 0 .. 1.2 x 0.47 .. 0.53
+        const vec3 lo = vec3(0.17f, 0.0f, 0.47f) * scene.scale, hi = vec3(0.23f, 1.2f, 0.53f) * scene.scale;
+        float t0 = 0.0f, t1 = std::numeric_limits<float>::infinity();
+        for (int a = 0; a < 3; ++a) {
+            if (std::abs(d[a]) < 1e-12f) {
+                if (o[a] < lo[a] || o[a] > hi[a]) return nearest;
+                continue;
+            }
+            float ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta);
+            t1 = std::min(t1, tb);
+        }
+        return t0 <= t1 && t0 > 0.0f ? t0 : nearest;
+    }
     for (const Ball& b : kBalls) {
         const vec3 oc = o - b.centre * scene.scale;
         const float r = b.radius * scene.scale;
@@ -155,7 +170,7 @@ float nearestBall(const ReflectionScene& scene, const vec3& o, const vec3& d) {
 }
 
 bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int width, int height) {
-    const vec3 d = reflectionSceneRay(x, y, width, height);
+    const vec3 d = reflectionSceneRay(scene, x, y, width, height);
     const vec3 o = kReflectionCamera * scene.scale;
     if (d.y >= 0.0f) return false;
     const float tFloor = -o.y / d.y;
@@ -165,7 +180,7 @@ bool reflectionSceneFloorPixel(const ReflectionScene& scene, int x, int y, int w
 
 bool reflectionSceneMirrorHit(const ReflectionScene& scene, int x, int y, int width, int height) {
     if (!reflectionSceneFloorPixel(scene, x, y, width, height)) return false;
-    const vec3 d = reflectionSceneRay(x, y, width, height);
+    const vec3 d = reflectionSceneRay(scene, x, y, width, height);
     const vec3 o = kReflectionCamera * scene.scale;
     const vec3 onFloor = o + d * (-o.y / d.y);
     return std::isfinite(nearestBall(scene, onFloor, vec3(d.x, -d.y, d.z)));
@@ -192,7 +207,8 @@ void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene)
     const float k = scene.scale;
     ecs::Camera camera{kReflectionFov, 0.05f * k, 4.0f, 0.01f, 100.0f};
     camera.screenSpaceReflections = true;
-    r.create(ecs::Name{"Camera"}, ecs::Transform{kReflectionCamera * k, glm::angleAxis(kReflectionPitch, vec3(1, 0, 0))}, camera);
+    r.create(ecs::Name{"Camera"},
+             ecs::Transform{kReflectionCamera * k, glm::angleAxis(scene.yaw, vec3(0, 1, 0)) * glm::angleAxis(kReflectionPitch, vec3(1, 0, 0))}, camera);
     const MeshHandle sphere = *engine.assets().loadMesh("builtin:sphere", {});
     if (!scene.mirrored) {
         ecs::Material floor;
@@ -209,7 +225,16 @@ void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene)
         }
     }
     const vec3 glow[] = {vec3(1.0f, 0.0f, 0.0f), vec3(0.0f, 1.0f, 0.0f), vec3(0.0f, 0.0f, 1.0f)};
-    for (int i = 0; i < 3; ++i) {
+    if (scene.pole) {
+        ecs::Material m;
+        m.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        m.emissive = glow[1];
+        m.emissiveStrength = 1000.0f;
+        const float y = scene.mirrored ? -0.6f : 0.6f;
+        r.create(ecs::Transform{vec3(0.2f, y, 0.5f) * k, quat(1, 0, 0, 0), vec3(0.06f, 1.2f, 0.06f) * k},
+                 ecs::MeshRenderer{*engine.assets().loadMesh("builtin:cube", {})}, m);
+    }
+    for (int i = 0; i < 3 && !scene.pole; ++i) {
         ecs::Material m;
         m.metallic = 0.0f;
         m.roughness = 0.5f;
@@ -220,7 +245,14 @@ void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene)
         }
         vec3 centre = kBalls[i].centre;
         if (scene.mirrored) centre.y = -centre.y;
-        r.create(ecs::Transform{centre * k, quat(1, 0, 0, 0), vec3(kBalls[i].radius * k)}, ecs::MeshRenderer{sphere}, m);
+        if (scene.sdfSpheres) {
+            ecs::SdfShape ball;
+            ball.primitive = ecs::SdfPrimitive::Sphere;
+            ball.size = vec3(kBalls[i].radius * k);
+            r.create(ecs::Transform{centre * k}, ball, m);
+        } else {
+            r.create(ecs::Transform{centre * k, quat(1, 0, 0, 0), vec3(kBalls[i].radius * k)}, ecs::MeshRenderer{sphere}, m);
+        }
     }
     if (scene.lit) {
         ecs::Light sun;

@@ -43,13 +43,6 @@ float channel(const content::ImageRgbaF& im, int x, int y, int c) {
     return im.pixels[4 * (std::size_t(y) * std::size_t(im.width) + std::size_t(x)) + std::size_t(c)];
 }
 
-// A floor pixel of the reflection scene at `scale` (from its geometry, not from the renderer being measured).
-bool floorPixel(int x, int y, float scale = 1.0f) {
-    bench::ReflectionScene scene;
-    scene.scale = scale;
-    return bench::reflectionSceneFloorPixel(scene, x, y, kWidth, kHeight);
-}
-
 // Which sphere (0 red, 1 green, 2 blue; -1 none) a pixel of the emissive scenes shows: its brightest channel,
 // where that channel holds more than half the sphere's radiance.
 int sphereAt(const content::ImageRgbaF& im, int x, int y) {
@@ -58,6 +51,44 @@ int sphereAt(const content::ImageRgbaF& im, int x, int y) {
     for (int c = 0; c < 3; ++c)
         if (channel(im, x, y, c) > brightest) brightest = channel(im, x, y, c), best = c;
     return best;
+}
+
+// A reflection frame of an emissive reflection scene against its exact mirror image (the scene mirrored below a
+// missing floor), over the floor pixels of `scene`: per sphere (0 red, 1 green, 2 blue; `spheres` of them) the
+// pixels each image shows it in, how far apart their centroids lie across the image; reflected pixels with no
+// pixel of the mirror image within 1 px (outside), and the mirror image's with no reflected one (missing).
+struct MirrorComparison {
+    int outside = 0, missing = 0, pixels = 0;
+    int got[3] = {0, 0, 0}, wanted[3] = {0, 0, 0};
+    double centroidAcross[3] = {0, 0, 0};
+};
+MirrorComparison compareWithMirrorImage(const content::ImageRgbaF& mirror, const content::ImageRgbaF& exact, const bench::ReflectionScene& scene,
+                                        int spheres) {
+    MirrorComparison m;
+    for (int s = 0; s < spheres; ++s) {
+        double sx[2] = {0, 0}, n[2] = {0, 0};
+        for (int y = 1; y < kHeight - 1; ++y)
+            for (int x = 1; x < kWidth - 1; ++x) {
+                if (!bench::reflectionSceneFloorPixel(scene, x, y, kWidth, kHeight)) continue;
+                const bool got = sphereAt(mirror, x, y) == s, want = sphereAt(exact, x, y) == s;
+                if (got) sx[0] += x, n[0] += 1;
+                if (want) sx[1] += x, n[1] += 1;
+                // Within 1 px: a pixel of one image has a pixel of the other among its 3x3 neighbours.
+                auto near = [&](const content::ImageRgbaF& other) {
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx)
+                            if (sphereAt(other, x + dx, y + dy) == s) return true;
+                    return false;
+                };
+                if (got && !near(exact)) ++m.outside;
+                if (want && !near(mirror)) ++m.missing;
+                m.pixels += want;
+            }
+        m.got[s] = int(n[0]);
+        m.wanted[s] = int(n[1]);
+        m.centroidAcross[s] = n[0] > 0 && n[1] > 0 ? std::abs(sx[0] / n[0] - sx[1] / n[1]) : 1e9;
+    }
+    return m;
 }
 
 }  // namespace
@@ -100,37 +131,82 @@ TEST_F(ReflectionsAgainstReferenceTest, AMirrorFloorReflectsWhereTheMirrorImageI
         const Frame exact = realTime({0.0f, false, true}, test::sized(kWidth, kHeight, path));
         ASSERT_EQ(mirror.hdr.width, kWidth);
         EXPECT_TRUE(hasPass(mirror.stats, "ssr trace"));
-        int outside = 0, missing = 0, pixels = 0;
-        for (int s = 0; s < 3; ++s) {
-            double sx[2] = {0, 0}, sy[2] = {0, 0}, n[2] = {0, 0};
-            for (int y = 1; y < kHeight - 1; ++y)
-                for (int x = 1; x < kWidth - 1; ++x) {
-                    if (!floorPixel(x, y)) continue;
-                    const bool got = sphereAt(mirror.hdr, x, y) == s, want = sphereAt(exact.hdr, x, y) == s;
-                    if (got) sx[0] += x, sy[0] += y, n[0] += 1;
-                    if (want) sx[1] += x, sy[1] += y, n[1] += 1;
-                    // Within 1 px: a pixel of one image has a pixel of the other among its 3x3 neighbours.
-                    auto near = [&](const content::ImageRgbaF& other) {
-                        for (int dy = -1; dy <= 1; ++dy)
-                            for (int dx = -1; dx <= 1; ++dx)
-                                if (sphereAt(other, x + dx, y + dy) == s) return true;
-                        return false;
-                    };
-                    if (got && !near(exact.hdr)) ++outside;
-                    if (want && !near(mirror.hdr)) ++missing;
-                    pixels += want;
-                }
-            ASSERT_GT(n[1], 40.0) << "sphere " << s << " is reflected in the floor";
-            ASSERT_GT(n[0], 0.5 * n[1]) << "sphere " << s;
+        const MirrorComparison m = compareWithMirrorImage(mirror.hdr, exact.hdr, {}, 3);
+        for (int sphere = 0; sphere < 3; ++sphere) {
+            ASSERT_GT(m.wanted[sphere], 40) << "sphere " << sphere << " is reflected in the floor";
+            ASSERT_GT(m.got[sphere], m.wanted[sphere] / 2) << "sphere " << sphere;
             // Across: measured 0.21, 0.11 and 0.32 px (the same with the SDF floor). (Down the image the reflection lacks the rows next to the
             // contact, whose rays need the spheres' undersides, which the camera does not see: a screen-space
             // limit, not a misplacement; those rows fade to the IBL and move the vertical centroid 0.8-1.5 px.)
-            EXPECT_LT(std::abs(sx[0] / n[0] - sx[1] / n[1]), c.half && !c.resolve ? 0.9 : c.centroid) << "sphere " << s;
+            EXPECT_LT(m.centroidAcross[sphere], c.half && !c.resolve ? 0.9 : c.centroid) << "sphere " << sphere;
         }
+        const int outside = m.outside, missing = m.missing, pixels = m.pixels;
         // Measured: no reflected pixel farther than 1 px from the mirror image (forward and deferred), and 13 of
         // the image's 782 pixels (1.7%) without a reflected one within 1 px (the undersides above).
         EXPECT_LE(outside, c.maxOutside);
         EXPECT_LT(double(missing) / pixels, 0.025);  // half resolution: 17 of 782
+    }
+}
+
+TEST_F(ReflectionsAgainstReferenceTest, SdfReflectedObjectsThinPolesAndTheScreenEdge) {
+    // Hard cases on the mirror floor, each against its exact mirror image (forward and deferred): the spheres as
+    // SDF shapes (reflected SDF surfaces, the mirror image of SDF spheres); a 6 cm pole, about a pixel wide (a
+    // thin object: rays that pass behind it must not count as hits, so its reflection is no wider than its
+    // mirror image); and the camera
+    // turned 0.41 rad so the red sphere's reflection runs off the screen's left edge, where confidence fades over
+    // the last 5% of the width (8 px): its reflected radiance next to the edge is a fraction of the mirror
+    // image's, and the frame is finite.
+    for (const auto path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        const render::RendererSettings settings = test::sized(kWidth, kHeight, path);
+        bench::ReflectionScene sdf{0.0f, false, false};
+        sdf.sdfSpheres = true;
+        bench::ReflectionScene sdfExact = sdf;
+        sdfExact.mirrored = true;
+        const Frame sdfMirror = realTime(sdf, settings), sdfMirrorExact = realTime(sdfExact, settings);
+        const MirrorComparison spheres = compareWithMirrorImage(sdfMirror.hdr, sdfMirrorExact.hdr, sdf, 3);
+        for (int s = 0; s < 3; ++s) {
+            EXPECT_GT(spheres.wanted[s], 40) << "SDF sphere " << s;
+            EXPECT_LT(spheres.centroidAcross[s], 0.45) << "SDF sphere " << s;
+        }
+        // Measured: centroids 0.01 / 0.20 / 0.12 px; 30 of 820 reflected pixels past 1 px (3.7%), streaks in the
+        // rows next to the contact: there the rays need the spheres' undersides, which mesh spheres leave as
+        // misses (fading to the IBL) and the SDF march's depth lets some rays hit; 3 missing.
+        EXPECT_LE(spheres.outside, 40);
+        EXPECT_LT(double(spheres.missing) / spheres.pixels, 0.025);
+
+        bench::ReflectionScene pole{0.0f, false, false};
+        pole.pole = true;
+        bench::ReflectionScene poleExact = pole;
+        poleExact.mirrored = true;
+        const MirrorComparison thin = compareWithMirrorImage(realTime(pole, settings).hdr, realTime(poleExact, settings).hdr, pole, 2);
+        // Measured: the mirror image's 25 pixels, 14 reflected, none past 1 px (no streak), 8 missing (a
+        // one-pixel-wide pole is where the walk's level-0 steps miss a crossing), centroid 0.00 px.
+        EXPECT_GT(thin.wanted[1], 20) << "the pole is reflected";
+        EXPECT_GE(thin.got[1], 12);
+        EXPECT_EQ(thin.outside, 0) << "no streak beside or below the pole's reflection";
+        EXPECT_LE(thin.missing, 10);
+        EXPECT_LT(thin.centroidAcross[1], 0.45);
+
+        bench::ReflectionScene turned{0.0f, false, false};
+        turned.yaw = -0.41f;
+        bench::ReflectionScene turnedExact = turned;
+        turnedExact.mirrored = true;
+        const Frame reflected = realTime(turned, settings), exact = realTime(turnedExact, settings);
+        ASSERT_TRUE(std::all_of(reflected.hdr.pixels.begin(), reflected.hdr.pixels.end(), [](float v) { return std::isfinite(v); }));
+        double nearEdge = 0.0, nearEdgeExact = 0.0, inside = 0.0, insideExact = 0.0;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < 24; ++x) {
+                if (!bench::reflectionSceneFloorPixel(turned, x, y, kWidth, kHeight)) continue;
+                const double got = channel(reflected.hdr, x, y, 0), want = channel(exact.hdr, x, y, 0);
+                if (x < 2) nearEdge += got, nearEdgeExact += want;
+                if (x >= 10) inside += got, insideExact += want;
+            }
+        // Measured: 1.2% of the mirror image's radiance in the two columns at the edge, 88% from column 10 on.
+        ASSERT_GT(nearEdgeExact, 0.0) << "the red sphere's mirror image reaches the edge";
+        ASSERT_GT(insideExact, 0.0);
+        EXPECT_LT(nearEdge, 0.3 * nearEdgeExact) << "faded at the edge";
+        EXPECT_GT(inside, 0.6 * insideExact) << "whole a few pixels in";
     }
 }
 

@@ -49,6 +49,9 @@ struct ReflectionScene {
     bool mirrored = false;
     float scale = 1.0f;
     bool sdfFloor = false;
+    bool sdfSpheres = false;  // the spheres as SDF shapes (reflected SDF surfaces)
+    bool pole = false;        // a thin emissive green pole (6 cm, about a pixel at 160x90; 1.2 m tall) instead of the spheres
+    float yaw = 0.0f;         // the camera turned about +Y (radians): a sphere's reflection reaching the screen edge
 };
 void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene);
 // Whether pixel (x, y) (top row 0) of a width x height frame of that scene sees the floor (within its 40 m)
