@@ -187,7 +187,11 @@ TEST_F(RealtimeAgainstReferenceTest, WholeScenesOnEveryPathStayWithinTheirMeasur
         ASSERT_TRUE(ref) << ref.error().toString();
         for (render::RenderPath path : kPaths) {
             SCOPED_TRACE(int(path));
-            const auto [e, ie, flip] = errorsAgainst(engine, *ref, test::sized(w, h, path), true);
+            // Bloom off: the reference models no lens glare (the showcase's camera has 0.04); its anti-aliasing
+            // stays (TAA approaches the reference's box-filtered pixels).
+            render::RendererSettings settings = test::sized(w, h, path);
+            settings.bloom.enabled = false;
+            const auto [e, ie, flip] = errorsAgainst(engine, *ref, settings, true);
             EXPECT_LT(e.relativeMse, b.relativeMse);
             EXPECT_LT(e.meanRelativeLuminance, b.mean);
             EXPECT_LT(e.p99RelativeLuminance, b.p99);
