@@ -317,7 +317,6 @@ void Renderer::Impl::uploadFrameData(const RenderWorld& world, bool shadowed, fl
     lights.update(0, gpuLights.size() * sizeof(GpuLight), gpuLights.data());
     gl::bindUniformBuffer(ubo::Frame, frameUniforms);
     gl::bindStorageBuffer(ssbo::Lights, lights);
-    lastExposure = exposure;
 }
 
 PassContext Renderer::Impl::passContext(const RenderWorld& world, const content::AssetCache& assets, const FrameSetup& need) {
@@ -406,7 +405,7 @@ content::ImageRgbaF Renderer::readHdr() const {
     std::vector<float> bottomUp(image.pixels.size());
     t.hdrFramebuffer.readRgbaF(0, t.width, t.height, bottomUp.data());
     const std::size_t row = std::size_t(t.width) * 4;
-    const float unexpose = 1.0f / impl_->lastExposure;
+    const float unexpose = 1.0f / impl_->frameExposure;
     for (int y = 0; y < t.height; ++y) {
         const float* src = &bottomUp[std::size_t(t.height - 1 - y) * row];
         float* dst = &image.pixels[std::size_t(y) * row];

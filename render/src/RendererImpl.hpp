@@ -55,7 +55,6 @@ struct Renderer::Impl {
     graph::TexturePool pool;
     graph::PassTimers timers;
     std::uint64_t frameIndex = 0;
-    float lastExposure = 1.0f;
     bool reportedSkips = false;
     bool reportedOverflow = false;
     clusters::ClusterCulling clusters;

@@ -86,9 +86,7 @@ void ReflectionPass::declareThisFrame(graph::FrameGraph& graph, Frame& frame) {
                       gl::bindTexture(unit::Reflections, r.texture(handles->reflections));
                       gl::bindTexture(unit::SsrSpecularAlbedo, r.texture(handles->specularAlbedo));
                       gl::bindTexture(unit::SsrEnvironmentSpecular, r.texture(handles->environmentSpecular));
-                      if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
-                      empty_.bind();
-                      gl::drawFullscreenTriangle();
+                      drawFullscreen();
                       return {};
                   });
 }
@@ -157,9 +155,7 @@ void ReflectionPass::declareHiZAndTrace(graph::FrameGraph& graph, Frame& frame, 
                       if (frame.setup.deferred) gl::bindTexture(unit::GBufferNormal, r.texture(graph.blackboard().get<GBuffer>().normal));
                       gl::bindTexture(frame.setup.deferred ? unit::GBufferMaterial : unit::SsrSurface, r.texture(handles->surface));
                       gl::bindTexture(unit::SsrTraced, r.texture(*traced));
-                      if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
-                      empty_.bind();
-                      gl::drawFullscreenTriangle();
+                      drawFullscreen();
                       return {};
                   });
 }
@@ -232,10 +228,14 @@ core::Expected<void> ReflectionPass::trace(const Frame& frame, const graph::Pass
     gl::bindTexture(unit::SsrHiZ, r.texture(hiz));
     gl::bindTexture(frame.setup.deferred ? unit::GBufferMaterial : unit::SsrSurface, r.texture(surface));
     gl::bindTexture(unit::SsrHistory, historyTexture);
+    drawFullscreen();
+    return {};
+}
+
+void ReflectionPass::drawFullscreen() {
     if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
     empty_.bind();
     gl::drawFullscreenTriangle();
-    return {};
 }
 
 core::Expected<void> ReflectionPass::capture(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& history) {

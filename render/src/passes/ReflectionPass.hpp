@@ -42,6 +42,7 @@ private:
     void declareHiZAndTrace(graph::FrameGraph& graph, Frame& frame, graph::TextureId colour, bool thisFrame);
     core::Expected<void> trace(const Frame& frame, const graph::PassResources& r, graph::TextureId hiz, graph::TextureId surface,
                                graph::TextureId history, bool thisFrame);
+    void drawFullscreen();
     core::Expected<void> capture(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& history);
     History history_;
     graph::TextureId historyId_;  // this frame's persistent history (version 0: the previous frame)

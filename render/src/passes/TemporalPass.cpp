@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <cstdio>
 
 #include <facet/render/GpuLayouts.hpp>
 #include <facet/render/internal/GpuAssets.hpp>
@@ -13,9 +12,11 @@ float radicalInverse(std::uint32_t i, std::uint32_t base) {
     for (; i > 0; i /= base, f *= inverse) result += f * float(i % base);
     return result;
 }
+
+// The Halton (2, 3) point i of the sequence (i >= 1), each coordinate in [0, 1).
+vec2 halton(std::uint32_t i) { return vec2(radicalInverse(i, 2), radicalInverse(i, 3)); }
 }  // namespace
 
-vec2 TemporalPass::halton(std::uint32_t i) { return vec2(radicalInverse(i, 2), radicalInverse(i, 3)); }
 
 bool TemporalPass::wanted(const RenderWorld& world, const RendererSettings& settings) {
     using AA = RendererSettings::AntiAliasing;
@@ -36,13 +37,13 @@ mat4 TemporalPass::beginFrame(const RenderWorld& world, const RendererSettings& 
     height_ = height;
     const std::uint32_t length = std::uint32_t(std::clamp(settings.taa.sequenceLength, 1, 1 << 16));
     // Halton points from index 1 (index 0 is the pixel's corner), centred on the pixel.
-    jitter_ = length == 1 ? vec2(0.0f) : halton(sequenceIndex_ % length + 1) - 0.5f;
+    const vec2 jitter = length == 1 ? vec2(0.0f) : halton(sequenceIndex_ % length + 1) - 0.5f;
     ++sequenceIndex_;
 
     // An off-centre projection: ndc.x = -P00 x / z - P20, so P20 -= 2 jx / width moves the image by jx pixels.
     mat4 p = world.camera.projection;
-    p[2][0] -= 2.0f * jitter_.x / float(width);
-    p[2][1] -= 2.0f * jitter_.y / float(height);
+    p[2][0] -= 2.0f * jitter.x / float(width);
+    p[2][1] -= 2.0f * jitter.y / float(height);
     return p;
 }
 
@@ -51,12 +52,14 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
     const int w = frame.ctx.targets.width, h = frame.ctx.targets.height;
     // This frame's render space -> the previous frame's (unjittered) clip space.
     const mat4 reproject = previousViewProjection_ * glm::translate(mat4(1.0f), world.origin - previousOrigin_);
+    // The history is pre-exposed with the previous frame's exposure (taken now: the state moves on below).
+    const float exposureRatio = previousExposure_ > 0.0f ? frame.exposure / previousExposure_ : 1.0f;
     // Meshes whose matrix changed since the previous frame, by entity.
     moving_.clear();
     models_.clear();
     const mat4 toRender = glm::translate(mat4(1.0f), -world.origin);
     for (std::size_t i = 0; i < world.draws.size(); ++i) {
-        const std::uint64_t entity = i < world.draws.entity.size() ? world.draws.entity[i] : 0;
+        const std::uint64_t entity = world.draws.entity[i];
         if (entity == 0) continue;
         mat4 worldMatrix = world.draws.model[i];
         worldMatrix[3] += vec4(world.origin, 0.0f);
@@ -99,8 +102,9 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
                       graph.markOutput(handles->resolved);
                       graph.markOutput(b.writeColor(nextDepth));
                   },
-                  [this, &frame, handles, history, historyDepth, reproject](const graph::PassResources& r) {
-                      return resolve(frame, r, handles->current, handles->depth, handles->motion, history, historyDepth, reproject);
+                  [this, &frame, handles, history, historyDepth, reproject, exposureRatio](const graph::PassResources& r) {
+                      return resolve(frame, r, handles->current, handles->depth, handles->motion, history, historyDepth, reproject,
+                                     exposureRatio);
                   });
     graph.addPass("taa output",
                   [&, handles](graph::PassBuilder& b) {
@@ -144,7 +148,7 @@ core::Expected<void> TemporalPass::drawMotion(const Frame& frame, const mat4& re
 
 core::Expected<void> TemporalPass::resolve(const Frame& frame, const graph::PassResources& r, graph::TextureId current, graph::TextureId depth,
                                            graph::TextureId motion, graph::TextureId history, graph::TextureId historyDepth,
-                                           const mat4& reproject) {
+                                           const mat4& reproject, float exposureRatio) {
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "taa/resolve.frag"};
     auto program = frame.ctx.shaders.program(kFiles, {});
     if (!program) return std::unexpected(program.error());
@@ -154,8 +158,7 @@ core::Expected<void> TemporalPass::resolve(const Frame& frame, const graph::Pass
     const gl::Program& p = **program;
     p.use();
     p.set(0, reproject);
-    p.set(1, vec4(std::clamp(s.blend, 0.0f, 1.0f), previousExposure_ > 0.0f ? frame.exposure / previousExposure_ : 1.0f,
-                  historyValid ? 1.0f : 0.0f, std::max(s.varianceGamma, 0.0f)));
+    p.set(1, vec4(std::clamp(s.blend, 0.0f, 1.0f), exposureRatio, historyValid ? 1.0f : 0.0f, std::max(s.varianceGamma, 0.0f)));
     p.set(2, vec4(float(historyValid ? accumulated_ : 0u), motion ? 1.0f : 0.0f, std::max(s.disocclusionThreshold, 0.0f), std::max(s.clipFloor, 0.0f)));
     p.set(3, frame.world.camera.projection * frame.world.camera.view);
     gl::bindTexture(unit::TaaCurrent, r.texture(current));

@@ -29,9 +29,6 @@ public:
     // `cut`: drop the history first (the world's cameraCut, once per Renderer::render).
     mat4 beginFrame(const RenderWorld& world, const RendererSettings& settings, int width, int height, bool cut);
     void declare(graph::FrameGraph& graph, Frame& frame);
-    vec2 jitter() const { return jitter_; }
-    // The Halton (2, 3) point i of a sequence (i >= 1), each coordinate in [0, 1).
-    static vec2 halton(std::uint32_t i);
 
 private:
     struct Moving {
@@ -40,13 +37,13 @@ private:
     };
     core::Expected<void> drawMotion(const Frame& frame, const mat4& reproject);
     core::Expected<void> resolve(const Frame& frame, const graph::PassResources& r, graph::TextureId current, graph::TextureId depth,
-                                 graph::TextureId motion, graph::TextureId history, graph::TextureId historyDepth, const mat4& reproject);
+                                 graph::TextureId motion, graph::TextureId history, graph::TextureId historyDepth, const mat4& reproject,
+                                 float exposureRatio);
     bool valid_ = false;
     int width_ = 0, height_ = 0;
     std::uint32_t sequenceIndex_ = 0;  // frames since the TAA was last set up (jitter index)
     std::uint32_t accumulated_ = 0;    // frames in the history
     std::uint32_t parity_ = 0;         // which of the two persistent histories this frame writes
-    vec2 jitter_{0.0f};
     mat4 previousViewProjection_{1.0f};  // unjittered, of the previous frame's render space
     vec3 previousOrigin_{0.0f};
     float previousExposure_ = 1.0f;
