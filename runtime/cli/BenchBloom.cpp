@@ -3,6 +3,7 @@
 
 #include <facet/bench/BenchScenes.hpp>
 #include <facet/ecs/Components.hpp>
+#include <facet/render/GlareSpread.hpp>
 
 #include "BenchBloom.hpp"
 #include "Headless.hpp"
@@ -15,9 +16,12 @@ constexpr const char* kUsage =
     "usage: facet bench bloom [--size WxH] [--frames N]\n"
     "Renders the white emissive half-plane of bench::buildDepthOfFieldEdge (its edge down the middle of the frame,\n"
     "black to its left, a pinhole camera) with bloom strength 0.5 on the forward path, for chains of 1 ... 8\n"
-    "levels with and without the Karis average, and prints the GPU ms of the bloom passes (mean of frames 2..N,\n"
-    "timer queries), the share of the frame's radiance kept (1: energy-conserving; less: spread off-screen or\n"
-    "taken by the Karis average) and how far left of the edge the glare reaches 1e-3 of the plane's radiance.\n"
+    "levels with the eye's spread (with and without the Karis average) and the flat one, and prints the GPU ms\n"
+    "of the bloom passes (mean of frames 2..N, timer queries), the share of the frame's radiance kept (1:\n"
+    "energy-conserving; less: spread off-screen or taken by the Karis average), how far left of the edge the\n"
+    "glare reaches 1e-3 of the plane's radiance; and for bench::buildGlareSources (emitters over black, strength\n"
+    "0.2) the glare's error against the bloom-less frame convolved with the eye's glare spread over the chain's\n"
+    "reach (render/GlareSpread.hpp: the summed absolute difference over the reference's glare).\n"
     "Defaults: --size 320x180 --frames 3.\n";
 
 double total(const content::ImageRgbaF& im) {
@@ -35,6 +39,17 @@ int reach(const content::ImageRgbaF& im) {
     int columns = 0;
     for (int x = edge - 1; x >= 0 && im.pixels[4 * (row + std::size_t(x))] > 1e-3f * plane; --x) ++columns;
     return columns;
+}
+
+// The glare's error: summed |facet - reference| over the reference's glare (its difference from `without`).
+double glareError(const content::ImageRgbaF& facet, const content::ImageRgbaF& ref, const content::ImageRgbaF& without) {
+    double error = 0.0, glare = 0.0;
+    for (std::size_t i = 0; i < ref.pixels.size(); ++i) {
+        if (i % 4 == 3) continue;
+        error += std::abs(double(facet.pixels[i]) - double(ref.pixels[i]));
+        glare += std::abs(double(ref.pixels[i]) - double(without.pixels[i]));
+    }
+    return glare > 0.0 ? error / glare : 0.0;
 }
 
 }  // namespace
@@ -56,18 +71,36 @@ int runBenchBloom(const std::vector<std::string>& args) {
     if (!without) return 1;
     engine.registry().each<ecs::Camera>([](ecs::Entity, ecs::Camera& c) { c.bloom = 0.5f; });
     const render::BloomSettings defaults;
-    std::printf("  %6s %6s %9s %10s %9s\n", "levels", "karis", "bloom ms", "radiance", "reach px");
-    for (const bool karis : {false, true})
+    runtime::Engine glareEngine;
+    bench::buildGlareSources(glareEngine, 0.0f);
+    const auto glareWithout = benchFrames(glareEngine, settings, 1, true);
+    if (!glareWithout) return 1;
+    glareEngine.registry().each<ecs::Camera>([](ecs::Entity, ecs::Camera& c) { c.bloom = 0.2f; });
+    std::vector<content::ImageRgbaF> references;
+    for (int levels = 1; levels <= 8; ++levels)
+        references.push_back(render::glareReference(glareWithout->frames.hdr, render::radiansPerPixel(bench::kGlareFov, height), 0.2f,
+                                                    render::bloomLevelInnerRadius(levels)));
+    std::printf("  %6s %6s %6s %9s %10s %9s %9s\n", "spread", "levels", "karis", "bloom ms", "radiance", "reach px", "error");
+    struct Row {
+        render::BloomSpread spread;
+        bool karis;
+    };
+    for (const Row row : {Row{render::BloomSpread::Eye, false}, Row{render::BloomSpread::Eye, true}, Row{render::BloomSpread::Flat, false}})
         for (int levels = 1; levels <= 8; ++levels) {
+            const bool karis = row.karis;
             settings.bloom = defaults;
             settings.bloom.levels = levels;
             settings.bloom.fireflyAverage = karis;
+            settings.bloom.spread = row.spread;
             const auto run = benchFrames(engine, settings, frames, true);
             if (!run) return 1;
             const double ms = passGpuMs(run->frames, "bloom");
-            const bool isDefault = levels == defaults.levels && karis == defaults.fireflyAverage;
-            std::printf("  %6d %6s %9.3f %10.4f %9d %s\n", levels, karis ? "on" : "off", ms, total(run->frames.hdr) / total(without->frames.hdr),
-                        reach(run->frames.hdr), isDefault ? "(default)" : "");
+            const auto glare = benchFrames(glareEngine, settings, 1, true);
+            if (!glare) return 1;
+            const bool isDefault = levels == defaults.levels && karis == defaults.fireflyAverage && row.spread == defaults.spread;
+            std::printf("  %6s %6d %6s %9.3f %10.4f %9d %9.4f %s\n", row.spread == render::BloomSpread::Eye ? "eye" : "flat", levels,
+                        karis ? "on" : "off", ms, total(run->frames.hdr) / total(without->frames.hdr), reach(run->frames.hdr),
+                        glareError(glare->frames.hdr, references[std::size_t(levels - 1)], glareWithout->frames.hdr), isDefault ? "(default)" : "");
             std::fflush(stdout);
         }
     return 0;

@@ -58,7 +58,15 @@ core::Expected<RenderOptions> parseRenderOptions(const std::vector<std::string>&
                                       using AA = render::RendererSettings::AntiAliasing;
                                       return oneOf<AA>(v, {{"none", AA::None}, {"fxaa", AA::Fxaa}, {"taa", AA::Taa}});
                                   }))
-            .value({"--bloom"}, into(o.bloom, [](const std::string& v) { return oneOf<bool>(v, {{"on", true}, {"off", false}}); }))
+            .value({"--bloom"},
+                   [&](const std::string& v) -> core::Expected<void> {
+                       auto mode = oneOf<int>(v, {{"on", 1}, {"off", 0}, {"flat", 2}, {"reference", 3}});
+                       if (!mode) return std::unexpected(mode.error());
+                       o.bloom = *mode == 1 || *mode == 2;
+                       o.flatBloom = *mode == 2;
+                       o.referenceBloom = *mode == 3;
+                       return {};
+                   })
             .flag({"--depth-prepass"}, [&] { o.depthPrepass = true; })
             .flag({"--no-cache"}, [&] { o.cache = false; })
             .flag({"--allow-outside-content-root"}, [&] { o.allowOutsideContentRoot = true; })

@@ -35,6 +35,9 @@ struct RenderOptions {
     bool autoExposure = true;  // --auto-exposure on|off: on, the camera's autoExposure decides; off, physical exposure
     bool reflectionsThisFrame = false;  // --ssr this-frame: as on, from this frame's lit colour (ReflectionSettings::source)
     bool bloom = true;         // --bloom on|off: on, the camera's bloom decides; off, none
+    bool flatBloom = false;    // --bloom flat: every chain level weighted the same (BloomSpread::Flat)
+    // --bloom reference: the bloom-less frame convolved on the CPU with the eye's glare spread (glareReference)
+    bool referenceBloom = false;
     render::RendererSettings::AntiAliasing antiAliasing = render::RendererSettings::AntiAliasing::Camera;  // --aa none|fxaa
     render::RenderPath path = render::RenderPath::Forward;  // --stats: per-pass GPU/CPU times, culled passes, CPU stages, GPU memory
     render::DebugView debugView = render::DebugView::None;

@@ -19,6 +19,7 @@
 #include <facet/core/File.hpp>
 #include <facet/core/Log.hpp>
 #include <facet/ecs/Components.hpp>
+#include <facet/render/GlareSpread.hpp>
 #include <facet/render/LensAccumulation.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 #include <facet/render/gl/Gl.hpp>
@@ -93,7 +94,9 @@ constexpr const char* kRenderUsage =
     "  --ssr on|off|this-frame  screen-space reflections of a camera with screenSpaceReflections (default on:\n"
     "                      the camera decides, from the previous frame's colour; this-frame: from this frame's\n"
     "                      lit colour, composited after shading; off: none, the environment's specular light)\n"
-    "  --bloom on|off      bloom of a camera with bloom > 0 (default on: the camera decides; off: none)\n"
+    "  --bloom on|off|flat|reference  bloom of a camera with bloom > 0 (default on: the camera decides, the\n"
+    "                      levels weighted to the eye's glare spread; off: none; flat: every level the same;\n"
+    "                      reference: the frame without bloom convolved on the CPU with the eye's glare spread)\n"
     "  --aa none|fxaa|taa  anti-aliasing instead of the camera's antiAliasing (default: the camera's)\n"
     "  --auto-exposure on|off  automatic exposure of a camera with autoExposure (default on: the camera\n"
     "                      decides; off: its physical exposure); --exposure EV turns it off\n"
@@ -242,6 +245,7 @@ int runRender(const std::vector<std::string>& args) {
     settings.reflections.enabled = options->reflections;
     if (options->reflectionsThisFrame) settings.reflections.source = render::ReflectionSettings::Source::ThisFrame;
     settings.bloom.enabled = options->bloom;
+    if (options->flatBloom) settings.bloom.spread = render::BloomSpread::Flat;
     settings.autoExposure.enabled = options->autoExposure;
     settings.antiAliasing = options->antiAliasing;
     settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
@@ -255,7 +259,7 @@ int runRender(const std::vector<std::string>& args) {
     runtime::SceneRenderOptions ro;
     ro.frames = options->frames;
     ro.ev100Override = options->ev100;
-    ro.readHdr = hdr;
+    ro.readHdr = hdr || options->referenceBloom;
     ro.presentTo = (*context)->isWindow() ? context->get() : nullptr;
     auto result = runtime::renderFrames(engine, **renderer, ro);
     if (!result) {
@@ -281,6 +285,17 @@ int runRender(const std::vector<std::string>& args) {
             return 1;
         }
         result->hdr = std::move(*mean);
+        result->color = cli::displayImage(result->hdr, world.camera.exposure, options->tonemapper);
+    }
+    if (options->referenceBloom) {
+        // The last frame without bloom, glared on the CPU with the camera's strength over the reach of the
+        // chain the renderer would have used; tonemapped on the CPU as the reference's images are.
+        render::ExtractSettings extract;
+        extract.aspect = float(options->width) / float(options->height);
+        extract.ev100Override = options->ev100;
+        const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+        result->hdr = render::glareReference(result->hdr, render::radiansPerPixel(world.camera.verticalFov, options->height),
+                                             world.camera.bloom, render::bloomLevelInnerRadius(settings.bloom.levels));
         result->color = cli::displayImage(result->hdr, world.camera.exposure, options->tonemapper);
     }
     auto written = hdr ? content::writeImage(options->output, result->hdr, options->hdrBits == 32)

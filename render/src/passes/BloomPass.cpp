@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include <facet/render/GlareSpread.hpp>
 #include <facet/render/GpuLayouts.hpp>
 #include "BlurPyramid.hpp"
 #include "BloomPass.hpp"
@@ -24,29 +25,37 @@ void BloomPass::declare(graph::FrameGraph& graph, Frame& frame) {
     const int pad = 1 << (levels - 1);
     const int w = (halfW + pad - 1) / pad * pad, h = (halfH + pad - 1) / pad * pad;
     struct Handles {
-        graph::TextureId hdr, down, up;
+        graph::TextureId hdr, down, up, nearField;
     };
     auto handles = std::make_shared<Handles>();
+    const bool eye = frame.settings.bloom.spread == BloomSpread::Eye;
+    const int width = frame.ctx.targets.width, height = frame.ctx.targets.height;
     graph.addPass("bloom chain",
                   [&, handles](graph::PassBuilder& b) {
                       handles->hdr = b.read(graph.blackboard().get<SceneTargets>().hdr);
                       handles->down = b.write(b.createTexture("bloom down", {w, h, gl::Format::Rgba16F, levels}));
                       handles->up = b.write(b.createTexture("bloom up", {w, h, gl::Format::Rgba16F, levels}));
+                      if (eye) handles->nearField = b.write(b.createTexture("bloom near", {width, height, gl::Format::Rgba16F, 1}));
                   },
-                  [this, &frame, handles](const graph::PassResources& r) {
-                      return downAndUp(frame, r.texture(handles->hdr), r.texture(handles->down), r.texture(handles->up));
+                  [this, &frame, handles, eye](const graph::PassResources& r) {
+                      const gl::Texture2D* nearField = eye ? &r.texture(handles->nearField) : nullptr;
+                      return downAndUp(frame, r.texture(handles->hdr), r.texture(handles->down), r.texture(handles->up), nearField);
                   });
     graph.addPass("bloom composite",
                   [&, handles](graph::PassBuilder& b) {
                       auto t = graph.blackboard().get<SceneTargets>();
                       b.read(handles->up);
+                      if (eye) b.read(handles->nearField);
                       t.hdr = b.writeColor(t.hdr);
                       graph.blackboard().put(t);
                   },
-                  [this, &frame, handles](const graph::PassResources& r) { return composite(frame, r.texture(handles->up)); });
+                  [this, &frame, handles, eye](const graph::PassResources& r) {
+                      return composite(frame, r.texture(handles->up), eye ? &r.texture(handles->nearField) : nullptr);
+                  });
 }
 
-core::Expected<void> BloomPass::downAndUp(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& down, const gl::Texture2D& up) {
+core::Expected<void> BloomPass::downAndUp(const Frame& frame, const gl::Texture2D& hdr, const gl::Texture2D& down, const gl::Texture2D& up,
+                                          const gl::Texture2D* nearField) {
     static constexpr std::string_view kDown[] = {"bloom/down.comp"};
     static constexpr std::string_view kUp[] = {"bloom/up.comp"};
     const BloomSettings& s = frame.settings.bloom;
@@ -74,12 +83,30 @@ core::Expected<void> BloomPass::downAndUp(const Frame& frame, const gl::Texture2
         gl::dispatchCompute(groups(levelSize(down.width(), level)), groups(levelSize(down.height(), level)), 1);
         gl::imageBarrier();
     }
+    // Each level's weight in the sum: the eye's glare share of its band of pixels (the pixel angle at the
+    // frame's centre) with the near field taking the eight neighbours' share, or the same for all levels; they
+    // sum to 1, so the composite's blend keeps the radiance.
+    std::vector<float> weights(std::size_t(up.levels()), 1.0f / float(up.levels()));
+    if (nearField) {
+        const EyeGlareWeights eye = eyeGlareWeights(radiansPerPixel(frame.world.camera.verticalFov, frame.ctx.targets.height), up.levels());
+        weights = eye.levels;
+        static constexpr std::string_view kNear[] = {"bloom/near.comp"};
+        auto nearProgram = frame.ctx.shaders.program(kNear, {});
+        if (!nearProgram) return std::unexpected(nearProgram.error());
+        (*nearProgram)->use();
+        (*nearProgram)->set(0, vec2(eye.edge, eye.corner));
+        gl::bindTexture(unit::BloomSource, hdr);
+        gl::bindImage(unit::PyramidOutput, *nearField, 0, gl::ImageAccess::Write);
+        gl::dispatchCompute(groups(nearField->width()), groups(nearField->height()), 1);
+        gl::imageBarrier();
+    }
     gl::bindTexture(unit::BloomSource, down);
     gl::bindTexture(unit::BloomCoarser, up);
     for (int level = up.levels() - 1; level >= 0; --level) {
         const gl::Program& p = **(level == up.levels() - 1 ? upLast : upNext);
         p.use();
         p.set(0, float(level));
+        p.set(1, weights[std::size_t(level)]);
         gl::bindImage(unit::PyramidOutput, up, level, gl::ImageAccess::Write);
         gl::dispatchCompute(groups(levelSize(up.width(), level)), groups(levelSize(up.height(), level)), 1);
         gl::imageBarrier();
@@ -87,15 +114,17 @@ core::Expected<void> BloomPass::downAndUp(const Frame& frame, const gl::Texture2
     return {};
 }
 
-core::Expected<void> BloomPass::composite(const Frame& frame, const gl::Texture2D& up) {
+core::Expected<void> BloomPass::composite(const Frame& frame, const gl::Texture2D& up, const gl::Texture2D* nearField) {
     static constexpr std::string_view kFiles[] = {"fullscreen.vert", "bloom/composite.frag"};
-    auto program = frame.ctx.shaders.program(kFiles, {});
+    static const std::vector<std::string> kNear{"NEAR"};
+    auto program = frame.ctx.shaders.program(kFiles, nearField ? kNear : std::vector<std::string>{});
     if (!program) return std::unexpected(program.error());
     if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
     gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Alpha, false});
     (*program)->use();
-    (*program)->set(0, vec4(std::clamp(frame.world.camera.bloom, 0.0f, 1.0f), 1.0f / float(up.levels()), 0.0f, 0.0f));
+    (*program)->set(0, vec4(std::clamp(frame.world.camera.bloom, 0.0f, 1.0f), 0.0f, 0.0f, 0.0f));
     gl::bindTexture(unit::BloomSource, up);
+    if (nearField) gl::bindTexture(unit::BloomCoarser, *nearField);
     empty_.bind();
     gl::drawFullscreenTriangle();
     return {};

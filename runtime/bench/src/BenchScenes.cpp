@@ -120,6 +120,25 @@ void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfFie
     }
 }
 
+void buildGlareSources(runtime::Engine& engine, float bloom) {
+    auto& r = engine.registry();
+    ecs::Camera camera{kGlareFov};
+    camera.bloom = bloom;
+    r.create(ecs::Transform{}, camera);
+    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "bench:glare-plane");
+    struct Source {
+        vec2 centre;
+        float size, nits;
+    };
+    for (const Source& s : {Source{vec2(-0.5f, 0.2f), 0.016f, 1e5f}, Source{vec2(0.4f, -0.1f), 0.1f, 1000.0f}, Source{vec2(0.0f), 0.4f, 20.0f}}) {
+        ecs::Material glow;
+        glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        glow.emissive = vec3(1.0f, 0.8f, 0.6f);
+        glow.emissiveStrength = s.nits;
+        r.create(ecs::Transform{vec3(s.centre, -2.0f), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(s.size)}, ecs::MeshRenderer{plane, false}, glow);
+    }
+}
+
 namespace {
 // The reflection scene's camera and spheres (buildReflectionScene, reflectionSceneFloorPixel).
 constexpr float kReflectionFov = 0.8f, kReflectionPitch = -0.22f;

@@ -116,7 +116,7 @@ TEST(CliTest, RendersPngOfTheRequestedSizeAndPrintsTimings) {
 }
 
 TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
-    // --dof on|half|fast|off picks the gather, the half-resolution gather, the blur pyramid or no pass; --ssr and --bloom on|off their passes or none.
+    // --dof on|half|fast|off picks the gather, the half-resolution gather, the blur pyramid or no pass; --ssr and --bloom on|off|flat their passes or none (--bloom reference: none, the glare is the CPU's).
     facet::test::TempDir dir;
     const std::string out = (dir / "x.png").string(), scenes = std::string(FACET_SOURCE_DIR) + "/tests/scenes/";
     struct Case {
@@ -132,6 +132,8 @@ TEST(CliTest, EffectSwitchesDecideWhichPassesRun) {
                           Case{"reflections.json", "--ssr this-frame", {"ssr colour", "ssr trace", "ssr composite"}, {"ssr history"}},
                           Case{"bloom.json", "--bloom on", {"bloom chain", "bloom composite"}, {}},
                           Case{"bloom.json", "--bloom off", {}, {"bloom "}},
+                          Case{"bloom.json", "--bloom flat", {"bloom chain", "bloom composite"}, {}},
+                          Case{"bloom.json", "--bloom reference", {}, {"bloom "}},
                           Case{"bloom.json", "--aa fxaa", {"fxaa"}, {}},
                           Case{"bloom.json", "--aa none", {}, {"fxaa"}},
                           Case{"taa.json", "--aa taa", {"taa resolve", "taa output"}, {"fxaa"}},
@@ -529,22 +531,30 @@ TEST(CliTest, BenchAaPutsTaaBelowNoneAndFxaa) {
 TEST(CliTest, BenchBloomKeepsTheRadianceWhileTheGlareSpreads) {
     const CliRun r = runFacet("bench bloom --size 96x54 --frames 2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    // Rows: levels, karis, bloom ms, radiance kept, reach px [(default)]; 8 chain lengths, Karis off and on.
-    std::vector<std::vector<std::string>> rows;
-    for (int levels = 1; levels <= 8; ++levels)
-        for (const auto& row : rowsStartingWith(r.output, std::to_string(levels) + " "))
-            if (row.size() >= 5 && (row[1] == "on" || row[1] == "off")) rows.push_back(row);
-    ASSERT_EQ(rows.size(), 16u) << r.output;
+    // Rows: spread, levels, karis, bloom ms, radiance kept, reach px, glare error [(default)]; 8 chain lengths for
+    // the eye's spread with the Karis average off and on, and for the flat one.
+    std::vector<std::vector<std::string>> eye, flat;
+    for (const auto& row : rowsStartingWith(r.output, "eye "))
+        if (row.size() >= 7 && row[2] == "off") eye.push_back(row);
+    for (const auto& row : rowsStartingWith(r.output, "flat "))
+        if (row.size() >= 7) flat.push_back(row);
+    ASSERT_EQ(eye.size(), 8u) << r.output;
+    ASSERT_EQ(flat.size(), 8u) << r.output;
+    ASSERT_EQ(rowsStartingWith(r.output, "eye ").size(), 16u) << r.output;
     int widest = 0;
-    for (const auto& row : rows) {
-        SCOPED_TRACE(row[0] + " " + row[1]);
-        EXPECT_GE(number(row[2]), 0.0);
-        // Measured at 160x90: 0.9992-1.0000 while the glare stays on screen, up to 1.0215 at 7-8 levels (the
-        // plane continues past the right border and glows back in).
-        EXPECT_NEAR(number(row[3]), 1.0, 0.03);
-        widest = std::max(widest, int(number(row[4])));
+    for (std::size_t i = 0; i < eye.size(); ++i) {
+        SCOPED_TRACE(eye[i][1]);
+        EXPECT_GE(number(eye[i][3]), 0.0);
+        // Measured at 96x54: 0.9994-1.0093 (eye), up to 1.0155 flat (the plane continues past the right border
+        // and glows back in).
+        EXPECT_NEAR(number(eye[i][4]), 1.0, 0.03);
+        EXPECT_NEAR(number(flat[i][4]), 1.0, 0.03);
+        widest = std::max(widest, int(number(eye[i][5])));
+        // Measured: the eye's spread 0.11-0.20 of the reference's glare, flat 0.38-0.50.
+        EXPECT_LT(number(eye[i][6]), 0.22);
+        EXPECT_GT(number(flat[i][6]), 0.35);
     }
-    EXPECT_GT(widest, int(number(rows[0][4]))) << "longer chains reach farther";
+    EXPECT_GT(widest, int(number(eye[0][5]))) << "longer chains reach farther";
 }
 
 TEST(CliTest, BenchLightsTabulatesEveryPath) {

@@ -36,6 +36,12 @@ void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed, bool
 void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f,
                            float scale = 1.0f);
 
+// Glare sources over black (bloom against the eye's glare): a pinhole camera at the origin (field of view
+// kGlareFov) with `bloom`, and emissive squares 2 m ahead: a 1e5-nit point (1.6 cm, about one pixel at 160x90),
+// a 1000-nit 10-cm square and a 20-nit 40-cm panel, all well inside the frame, so the border plays no part.
+inline constexpr float kGlareFov = 0.8f;
+void buildGlareSources(runtime::Engine& engine, float bloom);
+
 // Screen-space reflection scenes: three spheres (radii 0.5, 0.35, 0.45 m) standing on a 40 m floor (a metal of
 // base colour 0.95 and `roughness`), the camera 1.3 m up and 5 m back looking 0.22 rad down, with
 // screenSpaceReflections. Lit: diffuse red, white and green spheres under a low sun (4000 lux) and the procedural

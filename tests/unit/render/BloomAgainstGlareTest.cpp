@@ -1,0 +1,171 @@
+// Bloom against the eye's glare (BloomSettings::spread, render/GlareSpread.hpp): the mip chain's weighted sum
+// of blurs is compared with a direct convolution of the bloom-less frame with the CIE 146:2002 glare spread
+// (glareReference: a different algorithm on the CPU, the spread integrated pixel by pixel), on emitters over
+// black so that the frame's border plays no part. The flat weighting is measured beside it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <facet/bench/BenchScenes.hpp>
+#include <facet/content/ProceduralMesh.hpp>
+#include <facet/ecs/Components.hpp>
+#include <facet/render/GlareSpread.hpp>
+#include <facet/runtime/SceneRenderer.hpp>
+
+#include "GlTestContext.hpp"
+#include "RenderScene.hpp"
+
+using namespace facet;
+
+namespace {
+
+class BloomAgainstGlareTest : public test::GlTest {};
+
+constexpr int kWidth = 160, kHeight = 90;
+constexpr float kFov = bench::kGlareFov, kStrength = 0.2f;
+
+struct Emitter {
+    vec2 centre;  // metres on the plane 2 m ahead
+    float size;   // metres
+    float nits;
+};
+
+content::ImageRgbaF renderEmitters(const std::vector<Emitter>& emitters, float bloom, render::BloomSpread spread, int width = kWidth, int height = kHeight) {
+    runtime::Engine engine;
+    auto& r = engine.registry();
+    ecs::Camera camera{kFov};
+    camera.bloom = bloom;
+    r.create(ecs::Transform{}, camera);
+    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "test:glare-plane");
+    for (const Emitter& e : emitters) {
+        ecs::Material glow;
+        glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        glow.emissive = vec3(1.0f, 0.8f, 0.6f);
+        glow.emissiveStrength = e.nits;
+        r.create(ecs::Transform{vec3(e.centre, -2.0f), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(e.size)}, ecs::MeshRenderer{plane, false}, glow);
+    }
+    render::RendererSettings settings = test::sized(width, height);
+    settings.bloom.spread = spread;
+    runtime::SceneRenderOptions options;
+    options.readHdr = true;
+    return test::renderScene(engine, settings, options).hdr;
+}
+
+content::ImageRgbaF reference(const content::ImageRgbaF& without) {
+    const render::BloomSettings defaults;
+    return render::glareReference(without, render::radiansPerPixel(kFov, without.height), kStrength,
+                                  render::bloomLevelInnerRadius(defaults.levels));
+}
+
+// The glare's error: the summed absolute difference of two frames over the glare the reference adds (its
+// difference from the bloom-less frame), red, green and blue.
+double glareError(const content::ImageRgbaF& facet, const content::ImageRgbaF& ref, const content::ImageRgbaF& without) {
+    double error = 0.0, glare = 0.0;
+    for (std::size_t i = 0; i < ref.pixels.size(); ++i) {
+        if (i % 4 == 3) continue;
+        error += std::abs(double(facet.pixels[i]) - ref.pixels[i]);
+        glare += std::abs(double(ref.pixels[i]) - without.pixels[i]);
+    }
+    return error / glare;
+}
+
+// The red radiance of `im` in the ring [r0, r1) px around pixel centre (cx, cy), summed.
+double ring(const content::ImageRgbaF& im, double cx, double cy, double r0, double r1) {
+    double sum = 0.0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x) {
+            const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
+            if (d >= r0 && d < r1) sum += im.pixels[4 * (std::size_t(y) * std::size_t(im.width) + std::size_t(x))];
+        }
+    return sum;
+}
+
+}  // namespace
+
+TEST(GlareSpreadTest, TheCieEquationAndItsIntegral) {
+    // At 1 degree: 10 + (5 + 0.05) (1 + (25 / 62.5)^4) + 0.00125 = 15.181; at 10 degrees 0.01 + 0.0555 ... .
+    EXPECT_NEAR(render::cieGlareSpread(1.0), 15.1806, 1e-3);
+    EXPECT_NEAR(render::cieGlareSpread(10.0), 0.01 + (0.05 + 0.005) * 1.0256 + 0.00125, 1e-6);
+    EXPECT_EQ(render::cieGlareSpread(0.09), 0.0) << "below the equation's domain: the source's image, not glare";
+    EXPECT_EQ(render::cieGlareSpread(120.0), 0.0);
+    // The scatter over the whole domain, 0.1 .. 100 degrees: 0.2741 by a 4000-step integration in Python;
+    // the 10 / t^3 term alone has the closed form 20 pi (pi / 180)^2 (1 / 0.1 - 1 / 100) = 0.1911 (small angles).
+    EXPECT_NEAR(render::glareShare(0.1, 100.0), 0.2741, 5e-4);
+    EXPECT_NEAR(render::glareShare(0.1, 1.0) + render::glareShare(1.0, 100.0), render::glareShare(0.1, 100.0), 1e-4);
+    EXPECT_GT(render::glareShare(0.1, 1.0), 0.7 * render::glareShare(0.1, 100.0)) << "the core holds most of the glare";
+    // The weights sum to 1, the near field and the levels beyond level 0 fall outwards (the spread's share per
+    // octave of pixels falls with the angle); their share is the spread over the pixels they cover.
+    const double rpp = render::radiansPerPixel(kFov, 720);
+    const render::EyeGlareWeights w = render::eyeGlareWeights(rpp, 6);
+    double sum = 4.0 * (w.edge + w.corner);
+    // At 160x90 (0.54 degrees a pixel) the edge neighbours get more than the corners; at 1280x720 (0.064) an
+    // edge neighbour lies almost wholly within 0.1 degrees, the source's own image, and gets little.
+    const render::EyeGlareWeights coarse = render::eyeGlareWeights(render::radiansPerPixel(kFov, kHeight), 6);
+    EXPECT_GT(coarse.edge, coarse.corner);
+    EXPECT_LT(w.edge, 0.25f * w.corner);
+    for (std::size_t k = 0; k < w.levels.size(); ++k) {
+        sum += w.levels[k];
+        if (k > 0) {
+            EXPECT_LT(w.levels[k], w.levels[k - 1]) << k;
+        }
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-6);
+    const double near = 4.0 * (render::glarePixelShare(1, 0, rpp) + render::glarePixelShare(1, 1, rpp));
+    EXPECT_NEAR(w.share, near + render::glareShare(2.0 * rpp * 57.29578, 128.0 * rpp * 57.29578), 1e-5);
+    EXPECT_NEAR(double(w.edge), render::glarePixelShare(1, 0, rpp) / w.share, 1e-6);
+}
+
+TEST_F(BloomAgainstGlareTest, ThePointSpreadFollowsTheEyesBandByBand) {
+    // A 1e5-nit square of 1.6 cm at 2 m, centred on pixel (80, 45) (a pixel there is 1.88 cm): one pixel, a point
+    // to the glare. The glare per band of pixels around it (the band each chain level stands for), Facet over the
+    // reference.
+    const float pixel = 2.0f * 2.0f * std::tan(0.5f * kFov) / float(kHeight);
+    const std::vector<Emitter> point{{vec2(0.5f * pixel, -0.5f * pixel), 0.016f, 1e5f}};
+    const auto without = renderEmitters(point, 0.0f, render::BloomSpread::Eye);
+    const auto ref = reference(without);
+    const auto eye = renderEmitters(point, kStrength, render::BloomSpread::Eye);
+    const auto flat = renderEmitters(point, kStrength, render::BloomSpread::Flat);
+    const double cx = kWidth / 2.0 + 0.5, cy = kHeight / 2.0 + 0.5;
+    double worstEye = 0.0, worstFlat = 0.0;
+    for (int k = -1; k < 6; ++k) {
+        const double r0 = k < 0 ? 0.5 : render::bloomLevelInnerRadius(k), r1 = render::bloomLevelInnerRadius(k + 1);
+        const double want = ring(ref, cx, cy, r0, r1);
+        const double e = ring(eye, cx, cy, r0, r1) / want, f = ring(flat, cx, cy, r0, r1) / want;
+        std::printf("band %2.0f..%2.0f px: eye %.3f flat %.3f of the reference\n", r0, r1, e, f);
+        worstEye = std::max(worstEye, std::abs(std::log(e)));
+        worstFlat = std::max(worstFlat, std::abs(std::log(f)));
+    }
+    // Measured: eye 1.19 0.63 0.77 1.06 1.17 1.32 1.45 of the reference in the bands 0.5-2 (the near field and
+    // level 0's inner spill), 2-4, ... 64-128 px (worst 1.58x: each level spreads over three bands, and the
+    // diagonal weights leave the inner bands short and the outer ones long); flat 0.17 .. 2.56 (worst 5.74x).
+    // The glare's absolute error over the reference's glare: eye 0.110, flat 0.387.
+    EXPECT_LT(std::exp(worstEye), 1.65);
+    EXPECT_GT(std::exp(worstFlat), 5.0);
+    const double eyeError = glareError(eye, ref, without), flatError = glareError(flat, ref, without);
+    std::printf("glare error: eye %.4f flat %.4f\n", eyeError, flatError);
+    EXPECT_LT(eyeError, 0.12);
+    EXPECT_GT(flatError, 0.35);
+}
+
+TEST_F(BloomAgainstGlareTest, AFrameOfSourcesAgainstTheDirectConvolution) {
+    // bench::buildGlareSources: a point, a 1000-nit 10-cm square and a dim 40-cm panel, over black (the scene
+    // `facet bench bloom` measures the same error on).
+    const auto frame = [](float bloom, render::BloomSpread spread) {
+        runtime::Engine engine;
+        bench::buildGlareSources(engine, bloom);
+        render::RendererSettings settings = test::sized(kWidth, kHeight);
+        settings.bloom.spread = spread;
+        runtime::SceneRenderOptions options;
+        options.readHdr = true;
+        return test::renderScene(engine, settings, options).hdr;
+    };
+    const auto without = frame(0.0f, render::BloomSpread::Eye);
+    const auto ref = reference(without);
+    const auto eye = frame(kStrength, render::BloomSpread::Eye);
+    const auto flat = frame(kStrength, render::BloomSpread::Flat);
+    const double eyeError = glareError(eye, ref, without), flatError = glareError(flat, ref, without);
+    std::printf("glare error: eye %.4f flat %.4f\n", eyeError, flatError);
+    // Measured: eye 0.110, flat 0.415.
+    EXPECT_LT(eyeError, 0.12);
+    EXPECT_GT(flatError, 0.38);
+}
