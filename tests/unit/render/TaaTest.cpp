@@ -2,7 +2,7 @@
 // frame (rendered at 4x the width and height without anti-aliasing and box-filtered 4x4 after tonemapping), in
 // facet bench aa's scene and measurement (bench::buildAntiAliasingScene, bench::measureAntiAliasing): at rest over
 // 1, 4, 8 and 16 frames, in motion (a square moving about a pixel a frame over thin bars: ghosting), beside none
-// and FXAA; a camera cut; the switch; a still image's warm-up is deterministic.
+// and FXAA; a camera cut; an exposure change; the switch; a still image's warm-up is deterministic.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -117,4 +117,45 @@ TEST_F(TaaTest, OffIsTheFrameAsItWasAndAStillImageIsDeterministic) {
     const runtime::SceneRenderResult a = test::renderScene(taa, settings), b = test::renderScene(again, settings);
     EXPECT_EQ(a.color.pixels, b.color.pixels) << "the same warm-up gives the same image";
     EXPECT_NE(a.color.pixels, plain.color.pixels);
+}
+
+TEST_F(TaaTest, AnExposureChangeRescalesTheHistory) {
+    // The camera's exposure drops by 2 EV (to a quarter) between two frames, as a manual change does and
+    // automatic exposure's adaptation does a little each frame. The history is stored pre-exposed, so the
+    // resolve scales it by the exposures' ratio: the first frame after the change is then the frame of a renderer
+    // that had the new exposure all along. Unscaled, the history is 4x the new frame and only the variance clip
+    // pulls it back.
+    const auto render = [](render::Renderer& renderer, runtime::Engine& engine, float ev100) {
+        engine.update(1.0 / 60.0);
+        render::ExtractSettings es;
+        es.aspect = float(kWidth) / float(kHeight);
+        es.ev100Override = ev100;
+        auto s = renderer.render(render::extractRenderWorld(engine.registry(), es), engine.assets());
+        EXPECT_TRUE(s) << s.error().toString();
+        return renderer.readColor();
+    };
+    runtime::Engine changing, steady;
+    bench::buildAntiAliasingScene(changing, ecs::AntiAliasing::Taa);
+    bench::buildAntiAliasingScene(steady, ecs::AntiAliasing::Taa);
+    auto a = render::Renderer::create(measured()), b = render::Renderer::create(measured());
+    ASSERT_TRUE(a && b);
+    constexpr float kBefore = 6.0f, kAfter = 8.0f;
+    for (int f = 0; f < 8; ++f) {
+        (void)render(**a, changing, kBefore);
+        (void)render(**b, steady, kAfter);
+    }
+    const content::ImageRgba8 changed = render(**a, changing, kAfter), reference = render(**b, steady, kAfter);
+    ASSERT_EQ(changed.pixels.size(), reference.pixels.size());
+    double error = 0.0;
+    int worst = 0;
+    for (std::size_t i = 0; i < changed.pixels.size(); ++i) {
+        if (i % 4 == 3) continue;
+        const int d = std::abs(int(changed.pixels[i]) - int(reference.pixels[i]));
+        error += d / 255.0 / double(changed.pixels.size() * 3 / 4);
+        worst = std::max(worst, d);
+    }
+    // Measured: mean 0.00087, worst 20 / 255 (jitter phases differ between the two renderers' histories: the
+    // steady one never had a brighter frame); with the history unscaled (the bug 15dc137 fixed) 0.0354 and 71.
+    EXPECT_LT(error, 0.002);
+    EXPECT_LT(worst, 32);
 }
