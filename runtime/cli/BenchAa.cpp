@@ -18,6 +18,9 @@ constexpr const char* kUsage =
     "box-filtered 4x4 after tonemapping (16 samples a pixel): after 1, 4, 8 and 16 frames at rest (TAA without\n"
     "warm-up frames, so its history grows), then the mean and the worst over N frames with the square moving\n"
     "2 cm (about a pixel at 160x90) a frame, and the GPU ms of the anti-aliasing passes (mean of frames 2..16).\n"
+    "Then none, FXAA and the default TAA again for the hard cases: the camera panning (0.01 rad a frame: the same\n"
+    "pixels a frame, everything moving) and the wall of bars replaced by sub-pixel lights (2 cm, 2000 nits: half a\n"
+    "pixel), with the square moving and with the camera panning.\n"
     "Defaults: --size 160x90 --frames 16.\n";
 
 }  // namespace
@@ -31,11 +34,6 @@ int runBenchAa(const std::vector<std::string>& args) {
     const auto info = render::gl::queryContextInfo();
     constexpr float kStep = 0.02f;
     std::printf("facet bench aa: %dx%d, forward path, GL renderer %s; error against 16x supersampling\n", width, height, info.renderer.c_str());
-    const bench::AntiAliasingReferences refs = bench::antiAliasingReferences(width, height, frames, kStep);
-    if (refs.atRest.empty()) {
-        std::fprintf(stderr, "facet bench aa: the supersampled reference could not be rendered\n");
-        return 1;
-    }
     std::printf("  %-26s %8s %8s %8s %8s %10s %10s %8s\n", "", "1 frame", "4", "8", "16", "motion", "worst", "aa ms");
     struct Row {
         const char* name;
@@ -45,27 +43,46 @@ int runBenchAa(const std::vector<std::string>& args) {
         float gamma = 1.0f;
     };
     const render::TaaSettings defaults;
-    for (const Row& row : {Row{"none", ecs::AntiAliasing::None}, Row{"fxaa", ecs::AntiAliasing::Fxaa},
-                           Row{"taa 8, floor 0", ecs::AntiAliasing::Taa, 8, 0.0f}, Row{"taa 8, floor 0.03", ecs::AntiAliasing::Taa, 8, 0.03f},
-                           Row{"taa 8, floor 0.1", ecs::AntiAliasing::Taa, 8, 0.1f}, Row{"taa 16, floor 0.1", ecs::AntiAliasing::Taa, 16, 0.1f},
-                           Row{"taa 8, floor 0.1, gamma 2", ecs::AntiAliasing::Taa, 8, 0.1f, 2.0f},
-                           Row{"taa 4, floor 0.1", ecs::AntiAliasing::Taa, 4, 0.1f}}) {
-        render::RendererSettings settings;
-        settings.width = width;
-        settings.height = height;
-        settings.taa.warmupFrames = 1;
-        settings.taa.sequenceLength = row.sequence;
-        settings.taa.clipFloor = row.clipFloor;
-        settings.taa.varianceGamma = row.gamma;
-        const bench::AntiAliasingRun run = bench::measureAntiAliasing(settings, row.aa, refs, 16, kStep);
-        if (run.atRest.size() < 16 || run.inMotion.empty()) return 1;
-        double motion = 0.0, worst = 0.0;
-        for (double e : run.inMotion) motion += e / double(run.inMotion.size()), worst = std::max(worst, e);
-        const bool isDefault = row.aa == ecs::AntiAliasing::Taa && row.sequence == defaults.sequenceLength && row.clipFloor == defaults.clipFloor &&
-                               row.gamma == defaults.varianceGamma;
-        std::printf("  %-26s %8.5f %8.5f %8.5f %8.5f %10.5f %10.5f %8.3f %s\n", row.name, run.atRest[0], run.atRest[3], run.atRest[7], run.atRest[15],
-                    motion, worst, run.gpuMs, isDefault ? "(default)" : "");
-        std::fflush(stdout);
+    const Row none{"none", ecs::AntiAliasing::None}, fxaa{"fxaa", ecs::AntiAliasing::Fxaa};
+    const Row taa{"taa 16, floor 0.1", ecs::AntiAliasing::Taa, 16, 0.1f};
+    struct Case {
+        const char* name;
+        bench::AntiAliasingCase which;
+        std::vector<Row> rows;
+    };
+    const std::vector<Case> cases{
+        {"bars, square moving", {}, {none, fxaa, Row{"taa 8, floor 0", ecs::AntiAliasing::Taa, 8, 0.0f}, Row{"taa 8, floor 0.03", ecs::AntiAliasing::Taa, 8, 0.03f},
+                                     Row{"taa 8, floor 0.1", ecs::AntiAliasing::Taa, 8, 0.1f}, taa, Row{"taa 8, floor 0.1, gamma 2", ecs::AntiAliasing::Taa, 8, 0.1f, 2.0f},
+                                     Row{"taa 4, floor 0.1", ecs::AntiAliasing::Taa, 4, 0.1f}}},
+        {"bars, camera panning", {false, true}, {none, fxaa, taa}},
+        {"sub-pixel lights, square moving", {true, false}, {none, fxaa, taa}},
+        {"sub-pixel lights, camera panning", {true, true}, {none, fxaa, taa}},
+    };
+    for (const Case& c : cases) {
+        const bench::AntiAliasingReferences refs = bench::antiAliasingReferences(width, height, frames, kStep, c.which);
+        if (refs.atRest.empty()) {
+            std::fprintf(stderr, "facet bench aa: the supersampled reference could not be rendered\n");
+            return 1;
+        }
+        std::printf("  %s:\n", c.name);
+        for (const Row& row : c.rows) {
+            render::RendererSettings settings;
+            settings.width = width;
+            settings.height = height;
+            settings.taa.warmupFrames = 1;
+            settings.taa.sequenceLength = row.sequence;
+            settings.taa.clipFloor = row.clipFloor;
+            settings.taa.varianceGamma = row.gamma;
+            const bench::AntiAliasingRun run = bench::measureAntiAliasing(settings, row.aa, refs, 16, kStep, c.which);
+            if (run.atRest.size() < 16 || run.inMotion.empty()) return 1;
+            double motion = 0.0, worst = 0.0;
+            for (double e : run.inMotion) motion += e / double(run.inMotion.size()), worst = std::max(worst, e);
+            const bool isDefault = row.aa == ecs::AntiAliasing::Taa && row.sequence == defaults.sequenceLength && row.clipFloor == defaults.clipFloor &&
+                                   row.gamma == defaults.varianceGamma;
+            std::printf("  %-26s %8.5f %8.5f %8.5f %8.5f %10.5f %10.5f %8.3f %s\n", row.name, run.atRest[0], run.atRest[3], run.atRest[7], run.atRest[15],
+                        motion, worst, run.gpuMs, isDefault ? "(default)" : "");
+            std::fflush(stdout);
+        }
     }
     return 0;
 }

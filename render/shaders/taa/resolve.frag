@@ -14,7 +14,11 @@
 // - the blend runs on Karis's tonemapped c / (1 + luma) (luminance-weighted, so a bright sample does not
 //   dominate its pixel's average), with the current frame's weight max(blend, 1 / (frames + 1)): a running mean
 //   while the history is young.
-// Outputs the new history (pre-exposed with this frame's exposure) and this frame's depth for the next.
+// - where the previous frame saw a moving mesh and this pixel is not on one (what it leaves behind), the clip's
+//   floor is dropped: over a flat background the floor would keep a ghost of the mesh at its level for the
+//   ~20 frames the blend takes to fade it (measured: the sub-pixel lights case of facet bench aa).
+// Outputs the new history (pre-exposed with this frame's exposure) and this frame's depth for the next, negated
+// where a moving mesh covers the pixel (reversed-Z depth is never negative).
 #include "frame.glsl"
 
 layout(binding = UNIT_TAA_CURRENT) uniform sampler2D uCurrent;
@@ -68,7 +72,8 @@ void main() {
     ivec2 size = textureSize(uCurrent, 0);
     vec3 current = texelFetch(uCurrent, pixel, 0).rgb;
     float depth = texelFetch(uDepth, pixel, 0).r;
-    outDepth = depth;
+    bool movingHere = uFlags.y > 0.5 && texelFetch(uMotion, pixel, 0).a > 0.5;
+    outDepth = movingHere ? -max(depth, 1e-30) : depth;
 
     // The neighbourhood's moments in tonemapped YCoCg, and its nearest depth.
     vec3 m1 = vec3(0.0), m2 = vec3(0.0);
@@ -125,7 +130,7 @@ void main() {
         disoccluded = true;
         for (int j = -1; j <= 1 && disoccluded; ++j)
             for (int i = -1; i <= 1; ++i) {
-                float stored = texelFetch(uHistoryDepth, clamp(at + ivec2(i, j), ivec2(0), size - 1), 0).r;
+                float stored = abs(texelFetch(uHistoryDepth, clamp(at + ivec2(i, j), ivec2(0), size - 1), 0).r);
                 if (stored <= expectedDepth * (1.0 + uFlags.z)) {
                     disoccluded = false;
                     break;
@@ -139,7 +144,9 @@ void main() {
     vec3 history = tonemap(sampleHistory(previousUv, size) * uBlend.y);
     // The box's half extent never below the floor: a flat neighbourhood (every sample missed a sub-pixel bar this
     // frame) would otherwise collapse the box onto its mean and erase what the history accumulated of the bar.
-    history = fromYCoCg(clipToBox(toYCoCg(history), m1, max(uBlend.w * sigma, vec3(uFlags.w))));
+    bool wasMoving = texelFetch(uHistoryDepth, clamp(ivec2(previousUv * vec2(size)), ivec2(0), size - 1), 0).r < 0.0;
+    float clipFloor = wasMoving && !movingHere ? 0.0 : uFlags.w;
+    history = fromYCoCg(clipToBox(toYCoCg(history), m1, max(uBlend.w * sigma, vec3(clipFloor))));
     vec3 blended = mix(history, currentMapped, alpha);
     outHistory = vec4(min(untonemap(blended), vec3(64512.0)), 1.0);
 }

@@ -5,10 +5,23 @@
 
 namespace facet::bench {
 
-AntiAliasingReferences antiAliasingReferences(int width, int height, int motionFrames, float step) {
-    auto supersampled = [&](float x) -> std::vector<double> {
+namespace {
+// The scene of motion frame `f` (0: at rest).
+AntiAliasingScene sceneAt(const AntiAliasingCase& which, int f, float step) {
+    AntiAliasingScene scene;
+    scene.subpixelLights = which.subpixelLights;
+    if (which.panCamera)
+        scene.cameraYaw = 0.5f * step * float(f);
+    else
+        scene.squareX = step * float(f);
+    return scene;
+}
+}  // namespace
+
+AntiAliasingReferences antiAliasingReferences(int width, int height, int motionFrames, float step, const AntiAliasingCase& which) {
+    auto supersampled = [&](int f) -> std::vector<double> {
         runtime::Engine engine;
-        buildAntiAliasingScene(engine, ecs::AntiAliasing::None, x);
+        buildAntiAliasingScene(engine, ecs::AntiAliasing::None, sceneAt(which, f, step));
         render::RendererSettings s;
         s.width = 4 * width;
         s.height = 4 * height;
@@ -18,16 +31,18 @@ AntiAliasingReferences antiAliasingReferences(int width, int height, int motionF
         return r ? boxFilterDisplay(r->color, 4) : std::vector<double>{};
     };
     AntiAliasingReferences refs;
-    refs.atRest = supersampled(0.0f);
-    for (int f = 1; f <= motionFrames; ++f) refs.inMotion.push_back(supersampled(step * float(f)));
+    refs.atRest = supersampled(0);
+    for (int f = 1; f <= motionFrames; ++f) refs.inMotion.push_back(supersampled(f));
     return refs;
 }
 
 AntiAliasingRun measureAntiAliasing(const render::RendererSettings& settings, ecs::AntiAliasing cameraAntiAliasing,
-                                    const AntiAliasingReferences& references, int restFrames, float step) {
+                                    const AntiAliasingReferences& references, int restFrames, float step, const AntiAliasingCase& which) {
     AntiAliasingRun run;
     runtime::Engine engine;
-    const ecs::Entity square = buildAntiAliasingScene(engine, cameraAntiAliasing);
+    const ecs::Entity square = buildAntiAliasingScene(engine, cameraAntiAliasing, sceneAt(which, 0, step));
+    ecs::Entity camera{};
+    engine.registry().each<ecs::Camera>([&](ecs::Entity e, ecs::Camera&) { camera = e; });
     auto renderer = render::Renderer::create(settings);
     if (!renderer) return run;
     auto frame = [&](render::FrameStats* stats) -> content::ImageRgba8 {
@@ -53,8 +68,9 @@ AntiAliasingRun measureAntiAliasing(const render::RendererSettings& settings, ec
     }
     run.gpuMs = timed ? ms / timed : (cameraAntiAliasing == ecs::AntiAliasing::None ? 0.0 : -1.0);
     for (std::size_t f = 0; f < references.inMotion.size(); ++f) {
-        const float x = step * float(f + 1);
-        engine.registry().patch<ecs::Transform>(square, [&](ecs::Transform& t) { t.translation.x = x; });
+        const AntiAliasingScene scene = sceneAt(which, int(f) + 1, step);
+        engine.registry().patch<ecs::Transform>(square, [&](ecs::Transform& t) { t.translation.x = scene.squareX; });
+        engine.registry().patch<ecs::Transform>(camera, [&](ecs::Transform& t) { t.rotation = glm::angleAxis(scene.cameraYaw, vec3(0, 1, 0)); });
         run.inMotion.push_back(meanDisplayError(frame(nullptr), references.inMotion[f]));
     }
     return run;

@@ -284,11 +284,11 @@ void buildReflectionScene(runtime::Engine& engine, const ReflectionScene& scene)
     }
 }
 
-ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing antiAliasing, float squareX, bool bars) {
+ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing antiAliasing, const AntiAliasingScene& scene) {
     auto& r = engine.registry();
     ecs::Camera camera{0.8f};
     camera.antiAliasing = antiAliasing;
-    r.create(ecs::Transform{}, camera);
+    r.create(ecs::Transform{vec3(0.0f), glm::angleAxis(scene.cameraYaw, vec3(0, 1, 0))}, camera);
     ecs::Material glow;
     glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
     glow.metallic = 0.0f;
@@ -296,13 +296,24 @@ ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing an
     glow.emissiveStrength = 40.0f;
     const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "bench:aa-plane");
     const quat facing = glm::angleAxis(1.5707963f, vec3(1, 0, 0));
-    // The bars: 1 cm x 3 m, 12 cm apart, tilted 0.1 rad so that they cross pixel rows too.
-    ecs::Material bar = glow;
-    bar.emissiveStrength = 20.0f;
-    for (int i = -12; bars && i <= 12; ++i)
-        r.create(ecs::Transform{vec3(0.12f * float(i), 0.0f, -4.0f), glm::angleAxis(0.1f, vec3(0, 0, 1)) * facing, vec3(0.01f, 1.0f, 3.0f)},
-                 ecs::MeshRenderer{plane, false}, bar);
-    return r.create(ecs::Transform{vec3(squareX, 0.0f, -2.0f), glm::angleAxis(0.3f, vec3(0, 0, 1)) * facing, vec3(0.9f)},
+    if (scene.subpixelLights) {
+        // 13 x 7 lights 42 cm apart over the whole view (most of them beside the square), each row and column
+        // shifted a little so that they sit at every sub-pixel position.
+        ecs::Material light = glow;
+        light.emissiveStrength = 2000.0f;
+        for (int j = -3; j <= 3; ++j)
+            for (int i = -6; i <= 6; ++i)
+                r.create(ecs::Transform{vec3(0.42f * float(i) + 0.031f * float(j), 0.42f * float(j) + 0.017f * float(i), -4.0f), facing, vec3(0.02f)},
+                         ecs::MeshRenderer{plane, false}, light);
+    } else if (scene.bars) {
+        // The bars: 1 cm x 3 m, 12 cm apart, tilted 0.1 rad so that they cross pixel rows too.
+        ecs::Material bar = glow;
+        bar.emissiveStrength = 20.0f;
+        for (int i = -12; i <= 12; ++i)
+            r.create(ecs::Transform{vec3(0.12f * float(i), 0.0f, -4.0f), glm::angleAxis(0.1f, vec3(0, 0, 1)) * facing, vec3(0.01f, 1.0f, 3.0f)},
+                     ecs::MeshRenderer{plane, false}, bar);
+    }
+    return r.create(ecs::Transform{vec3(scene.squareX, 0.0f, -2.0f), glm::angleAxis(0.3f, vec3(0, 0, 1)) * facing, vec3(0.9f)},
                     ecs::MeshRenderer{plane, false}, glow);
 }
 

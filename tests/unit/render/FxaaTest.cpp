@@ -24,7 +24,7 @@ constexpr int kWidth = 160, kHeight = 90;
 
 // A camera at the origin with `antiAliasing`, looking at a bright emissive square at 2 m turned 0.3 rad about the
 // view axis (edges at every slope the stair-steps show), on black: facet bench aa's scene without its bars.
-void buildTiltedSquare(runtime::Engine& engine, ecs::AntiAliasing antiAliasing) { bench::buildAntiAliasingScene(engine, antiAliasing, 0.0f, false); }
+void buildTiltedSquare(runtime::Engine& engine, ecs::AntiAliasing antiAliasing) { bench::buildAntiAliasingScene(engine, antiAliasing, {.bars = false}); }
 
 struct Frame {
     content::ImageRgba8 color;

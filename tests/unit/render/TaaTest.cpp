@@ -67,15 +67,15 @@ TEST_F(TaaTest, ConvergesTowardsTheSupersampledFrameAndGhostsLessThanNoneInMotio
     ASSERT_EQ(taa.atRest.size(), 16u);
     ASSERT_EQ(taa.inMotion.size(), 16u);
     // Measured (facet bench aa's table): none 0.0189 at rest and in motion, FXAA 0.0117; TAA's first frame is
-    // the jittered frame alone (0.0189), then 0.0065 / 0.0045 / 0.0038 after 4 / 8 / 16 frames; in motion 0.0071
-    // (worst frame 0.0087); without the clip floor the bars are lost: 0.0101 at rest, 0.0113 in motion.
+    // the jittered frame alone (0.0189), then 0.0065 / 0.0045 / 0.0038 after 4 / 8 / 16 frames; in motion 0.0067
+    // (worst frame 0.0081); without the clip floor the bars are lost: 0.0101 at rest, 0.0113 in motion.
     EXPECT_NEAR(taa.atRest[0], none.atRest[0], 0.002) << "one frame is one sample";
     EXPECT_LT(taa.atRest[3], 0.0075);
     EXPECT_LT(taa.atRest[7], 0.0052);
     EXPECT_LT(taa.atRest[15], 0.0045);
     EXPECT_LT(taa.atRest[15], 0.4 * fxaa.atRest[15]);
-    EXPECT_LT(mean(taa.inMotion), 0.0080);
-    EXPECT_LT(*std::max_element(taa.inMotion.begin(), taa.inMotion.end()), 0.0100);
+    EXPECT_LT(mean(taa.inMotion), 0.0074);
+    EXPECT_LT(*std::max_element(taa.inMotion.begin(), taa.inMotion.end()), 0.0090);
     EXPECT_LT(mean(taa.inMotion), 0.7 * mean(fxaa.inMotion));
     EXPECT_GT(noFloor.atRest[15], 1.8 * taa.atRest[15]) << "the floor keeps the sub-pixel bars";
 }
@@ -158,4 +158,38 @@ TEST_F(TaaTest, AnExposureChangeRescalesTheHistory) {
     // steady one never had a brighter frame); with the history unscaled (the bug 15dc137 fixed) 0.0354 and 71.
     EXPECT_LT(error, 0.002);
     EXPECT_LT(worst, 32);
+}
+
+TEST_F(TaaTest, HardCasesACameraPanAndSubpixelLights) {
+    // facet bench aa's hard cases: the camera panning a pixel a frame over the bars (every pixel reprojected by
+    // its depth), and sub-pixel lights (2 cm, 2000 nits, half a pixel) with the square moving over them and with
+    // the camera panning. Each against none and FXAA, at rest after 16 frames and over 16 frames of motion.
+    struct Case {
+        const char* name;
+        bench::AntiAliasingCase which;
+    };
+    for (const Case& c : {Case{"bars, camera panning", {false, true}}, Case{"lights, square moving", {true, false}},
+                          Case{"lights, camera panning", {true, true}}}) {
+        SCOPED_TRACE(c.name);
+        const bench::AntiAliasingReferences refs = bench::antiAliasingReferences(kWidth, kHeight, 16, kStep, c.which);
+        ASSERT_FALSE(refs.atRest.empty());
+        const auto none = bench::measureAntiAliasing(measured(), ecs::AntiAliasing::None, refs, 16, kStep, c.which);
+        const auto fxaa = bench::measureAntiAliasing(measured(), ecs::AntiAliasing::Fxaa, refs, 16, kStep, c.which);
+        const auto taa = bench::measureAntiAliasing(measured(), ecs::AntiAliasing::Taa, refs, 16, kStep, c.which);
+        ASSERT_EQ(taa.inMotion.size(), 16u);
+        // Measured (one run of facet bench aa): bars panning: none 0.0188, FXAA 0.0118, TAA 0.0110 (worst 0.0125);
+        // lights: at rest none 0.0042, FXAA 0.0021, TAA 0.0015; square moving TAA 0.0030 (worst 0.0044; 0.0038
+        // before the floor was dropped behind moving meshes: the square's ghost over black); panning TAA 0.0034
+        // (worst 0.0042): a light's accumulated history is clipped to the floor whenever the frame's sample misses
+        // it, so in motion FXAA (0.0020) beats TAA on sub-pixel lights. TAA always beats none.
+        EXPECT_LT(mean(taa.inMotion), 0.9 * mean(none.inMotion));
+        if (c.which.subpixelLights) {
+            EXPECT_LT(taa.atRest[15], 0.0017);
+            EXPECT_LT(taa.atRest[15], 0.8 * fxaa.atRest[15]);
+            EXPECT_LT(mean(taa.inMotion), c.which.panCamera ? 0.0037 : 0.0033);
+        } else {
+            EXPECT_LT(mean(taa.inMotion), 0.0120);
+            EXPECT_LT(mean(taa.inMotion), mean(fxaa.inMotion));
+        }
+    }
 }

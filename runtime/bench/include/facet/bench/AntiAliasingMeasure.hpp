@@ -1,7 +1,8 @@
 #pragma once
 // Anti-aliasing measured against a 16x supersampled render of the same frame (facet bench aa, TaaTest): the
 // anti-aliasing scene (buildAntiAliasingScene) rendered through one renderer frame after frame, at rest and
-// then with its square moving, each frame's display image against the supersampled one of that frame.
+// then with its square moving or its camera panning, each frame's display image against the supersampled one of
+// that frame.
 #include <vector>
 
 #include <facet/ecs/Components.hpp>
@@ -15,17 +16,24 @@ struct AntiAliasingRun {
     double gpuMs = -1.0;           // GPU ms of the anti-aliasing passes (fxaa, taa*), mean over frames 2.. at rest
 };
 
+// Which scene and which motion: the bars or the sub-pixel lights; the square moving `step` metres a frame at
+// 2 m, or the camera turning step / 2 radians a frame (the same pixels a frame, everything moving).
+struct AntiAliasingCase {
+    bool subpixelLights = false;
+    bool panCamera = false;
+};
+
 // The supersampled references: one at rest, one per frame of motion (square at step, 2 step, ...).
 struct AntiAliasingReferences {
     std::vector<double> atRest;
     std::vector<std::vector<double>> inMotion;
 };
 // Rendered at 4x the width and height without anti-aliasing, box-filtered 4x4 after tonemapping.
-AntiAliasingReferences antiAliasingReferences(int width, int height, int motionFrames, float step);
+AntiAliasingReferences antiAliasingReferences(int width, int height, int motionFrames, float step, const AntiAliasingCase& which = {});
 
 // `settings` sized and with its anti-aliasing choice (antiAliasing, taa); warm-up frames are not counted (a
 // renderer's first frame is frame 1 here: TaaSettings::warmupFrames should be 1 to see the history grow).
 AntiAliasingRun measureAntiAliasing(const render::RendererSettings& settings, ecs::AntiAliasing cameraAntiAliasing,
-                                    const AntiAliasingReferences& references, int restFrames, float step);
+                                    const AntiAliasingReferences& references, int restFrames, float step, const AntiAliasingCase& which = {});
 
 }  // namespace facet::bench

@@ -73,9 +73,18 @@ double reflectionSceneFloorError(const ReflectionScene& scene, const content::Im
 
 // Anti-aliasing (facet bench aa, TaaTest): a bright emissive square turned 0.3 rad about the view axis at 2 m
 // (edges at every slope), `squareX` metres right of the view axis, before a wall of thin emissive bars at 4 m
-// (1 cm wide: about a fifth of a pixel at 160x90, so they alias into broken lines), on black; the camera at the
-// origin with `antiAliasing`; without `bars`, the square alone. Returns the square's entity, for moving it.
-ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing antiAliasing, float squareX = 0.0f, bool bars = true);
+// (1 cm wide: about a fifth of a pixel at 160x90, so they alias into broken lines) or, with `subpixelLights`, a
+// grid of small bright lights over the whole view instead (2 cm squares of 2000 nits: half a pixel at 160x90, so a pixel
+// centre finds some and misses others, and they flicker as anything moves), on black; the camera at the origin
+// with `antiAliasing`, turned `cameraYaw` radians to the left; without `bars`, the square alone. Returns the
+// square's entity, for moving it.
+struct AntiAliasingScene {
+    float squareX = 0.0f;
+    float cameraYaw = 0.0f;
+    bool bars = true;
+    bool subpixelLights = false;
+};
+ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing antiAliasing, const AntiAliasingScene& scene = {});
 // A display image rendered at `factor` x the size box-filtered down (the resolve of `factor`^2 samples a pixel
 // after tonemapping): rgb in [0, 1], row-major.
 std::vector<double> boxFilterDisplay(const content::ImageRgba8& big, int factor);
