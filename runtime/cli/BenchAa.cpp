@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 
 #include <facet/bench/AntiAliasingMeasure.hpp>
+#include <facet/bench/BenchScenes.hpp>
 
 #include "BenchAa.hpp"
 #include "Headless.hpp"
@@ -20,7 +22,10 @@ constexpr const char* kUsage =
     "2 cm (about a pixel at 160x90) a frame, and the GPU ms of the anti-aliasing passes (mean of frames 2..16).\n"
     "Then none, FXAA and the default TAA again for the hard cases: the camera panning (0.01 rad a frame: the same\n"
     "pixels a frame, everything moving) and the wall of bars replaced by sub-pixel lights (2 cm, 2000 nits: half a\n"
-    "pixel), with the square moving and with the camera panning.\n"
+    "pixel), with the square moving and with the camera panning; and the square made an SDF box, moving. Last,\n"
+    "still frames (16 warm-up frames for TAA) against their own 16x supersampled frame: the cages scene (thin SDF\n"
+    "bars and frames) and a polished floor with a high-frequency normal map (bench::buildNormalMappedFloor), each\n"
+    "also with specular anti-aliasing.\n"
     "Defaults: --size 160x90 --frames 16.\n";
 
 }  // namespace
@@ -55,6 +60,7 @@ int runBenchAa(const std::vector<std::string>& args) {
                                      Row{"taa 8, floor 0.1", ecs::AntiAliasing::Taa, 8, 0.1f}, taa, Row{"taa 8, floor 0.1, gamma 2", ecs::AntiAliasing::Taa, 8, 0.1f, 2.0f},
                                      Row{"taa 4, floor 0.1", ecs::AntiAliasing::Taa, 4, 0.1f}}},
         {"bars, camera panning", {false, true}, {none, fxaa, taa}},
+        {"bars, SDF square moving", {false, false, true}, {none, fxaa, taa}},
         {"sub-pixel lights, square moving", {true, false}, {none, fxaa, taa}},
         {"sub-pixel lights, camera panning", {true, true}, {none, fxaa, taa}},
     };
@@ -83,6 +89,39 @@ int runBenchAa(const std::vector<std::string>& args) {
                         motion, worst, run.gpuMs, isDefault ? "(default)" : "");
             std::fflush(stdout);
         }
+    }
+    // Still frames of harder content: one error per choice after the renderer's warm-up.
+    struct Still {
+        const char* name;
+        std::function<bool(runtime::Engine&)> load;
+    };
+    const std::vector<Still> stills{{"cages", [](runtime::Engine& e) { return bool(e.loadScene("cages")); }},
+                                    {"normal-mapped floor", [](runtime::Engine& e) {
+                                         bench::buildNormalMappedFloor(e, ecs::AntiAliasing::None);
+                                         return true;
+                                     }}};
+    using AA = render::RendererSettings::AntiAliasing;
+    std::printf("  %-26s %8s %8s %8s %12s %12s\n", "still frame", "none", "fxaa", "taa", "none spec-aa", "taa spec-aa");
+    for (const Still& still : stills) {
+        render::RendererSettings settings;
+        settings.width = width;
+        settings.height = height;
+        const std::vector<double> reference = bench::supersampledStill(still.load, settings);
+        if (reference.empty()) {
+            std::fprintf(stderr, "facet bench aa: the supersampled %s could not be rendered\n", still.name);
+            return 1;
+        }
+        double errors[5];
+        int i = 0;
+        for (const auto& [aa, specular] : {std::pair{AA::None, false}, std::pair{AA::Fxaa, false}, std::pair{AA::Taa, false},
+                                           std::pair{AA::None, true}, std::pair{AA::Taa, true}}) {
+            render::RendererSettings s = settings;
+            s.antiAliasing = aa;
+            s.specularAntiAliasing = specular;
+            errors[i++] = bench::stillFrameError(still.load, s, reference);
+        }
+        std::printf("  %-26s %8.5f %8.5f %8.5f %12.5f %12.5f\n", still.name, errors[0], errors[1], errors[2], errors[3], errors[4]);
+        std::fflush(stdout);
     }
     return 0;
 }

@@ -78,6 +78,9 @@ public:
         root.program = glm::uvec4(std::uint32_t(start.program), std::uint32_t(out_.program.size() - start.program),
                                   casts ? 1u : 0u, 0u);
         out_.roots.push_back(root);
+        const ecs::WorldTransform* wt = r_.tryGet<ecs::WorldTransform>(e);
+        out_.rootEntities.push_back(e.packed());
+        out_.rootWorld.push_back(wt && r_.has<ecs::Transform>(e) ? wt->matrix : mat4(1.0f));
         out_.maxStackDepth = std::max(out_.maxStackDepth, maxDepth_);
     }
 

@@ -60,6 +60,7 @@ struct GBuffer {
 struct SdfSurfaces {
     graph::TextureId ids, normals;
     bool inGBuffer = false;
+    std::vector<std::string> defines;  // what every SDF shader of the frame needs (SdfPass::defines(false))
 };
 // What the shadow volumes need to add the SDF casters' shadows (only when a shadow-casting SDF root exists).
 struct SdfShadowCasting {

@@ -79,6 +79,7 @@ void SdfPass::declareMarch(graph::FrameGraph& graph, Frame& frame) {
                       auto t = board.get<SceneTargets>();
                       SdfSurfaces surfaces;
                       surfaces.inGBuffer = gbuffer;
+                      surfaces.defines = defines(false);
                       if (gbuffer) {
                           // Into the same G-buffer and depth as the meshes, before shadows so that they receive them.
                           auto g = board.get<GBuffer>();

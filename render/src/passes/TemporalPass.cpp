@@ -29,6 +29,7 @@ void TemporalPass::invalidate() {
     accumulated_ = 0;
     sequenceIndex_ = 0;
     previousModels_.clear();
+    previousRoots_.clear();
 }
 
 mat4 TemporalPass::beginFrame(const RenderWorld& world, const RendererSettings& settings, int width, int height, bool cut) {
@@ -68,6 +69,22 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
         const auto previous = previousModels_.find(entity);
         if (previous != previousModels_.end() && previous->second != worldMatrix) moving_.push_back({i, toRender * previous->second});
     }
+    // SDF roots whose matrix changed, by entity: this frame's render space -> world -> the root's local space ->
+    // the previous frame's placement -> this frame's render space.
+    movingRoots_.clear();
+    roots_.clear();
+    const mat4 fromRender = glm::translate(mat4(1.0f), world.origin);
+    for (std::size_t i = 0; i < world.sdf.rootEntities.size() && i < world.sdf.rootWorld.size(); ++i) {
+        const std::uint64_t entity = world.sdf.rootEntities[i];
+        roots_[entity] = world.sdf.rootWorld[i];
+        if (!valid_) continue;
+        const auto previous = previousRoots_.find(entity);
+        if (previous != previousRoots_.end() && previous->second != world.sdf.rootWorld[i])
+            movingRoots_.push_back({std::uint32_t(i), toRender * previous->second * glm::inverse(world.sdf.rootWorld[i]) * fromRender});
+    }
+    const SdfSurfaces* sdfSurfaces = graph.blackboard().find<SdfSurfaces>();
+    if (!sdfSurfaces) movingRoots_.clear();
+    const std::vector<std::string> sdfDefines = sdfSurfaces ? sdfSurfaces->defines : std::vector<std::string>{};
     const std::string write = std::to_string(parity_), read = std::to_string(parity_ ^ 1u);
     const graph::TextureId history = graph.persistentTexture("taa history " + read, {w, h, gl::Format::Rgba16F});
     const graph::TextureId historyDepth = graph.persistentTexture("taa depth " + read, {w, h, gl::Format::R32F});
@@ -75,6 +92,7 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
     const graph::TextureId nextDepth = graph.persistentTexture("taa depth " + write, {w, h, gl::Format::R32F});
     struct Handles {
         graph::TextureId motion, current, depth, resolved, output;
+        bool clearMotion = false;
     };
     auto handles = std::make_shared<Handles>();
     if (!moving_.empty()) {
@@ -88,6 +106,21 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
                       [this, &frame, reproject](const graph::PassResources& r) -> core::Expected<void> {
                           gl::clearColor(*r.framebuffer(), 0, vec4(0.0f));  // alpha 0: the camera's motion
                           return drawMotion(frame, reproject);
+                      });
+    }
+    if (!movingRoots_.empty()) {
+        // The SDF surfaces' motion, over the meshes' (or a cleared target): the depth is read, not attached.
+        graph.addPass("taa sdf motion",
+                      [&, handles](graph::PassBuilder& b) {
+                          const auto& t = graph.blackboard().get<SceneTargets>();
+                          handles->depth = b.read(t.depth);
+                          const bool first = !handles->motion;
+                          handles->motion = b.writeColor(first ? b.createTexture("taa motion", {w, h, gl::Format::Rgba16F}) : b.read(handles->motion));
+                          handles->clearMotion = first;
+                      },
+                      [this, &frame, reproject, handles, sdfDefines](const graph::PassResources& r) -> core::Expected<void> {
+                          if (handles->clearMotion) gl::clearColor(*r.framebuffer(), 0, vec4(0.0f));
+                          return drawSdfMotion(frame, reproject, sdfDefines, r.texture(handles->depth));
                       });
     }
     graph.addPass("taa resolve",
@@ -123,6 +156,7 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
     previousOrigin_ = world.origin;
     previousExposure_ = frame.exposure;
     std::swap(previousModels_, models_);
+    std::swap(previousRoots_, roots_);
     parity_ ^= 1u;
 }
 
@@ -142,6 +176,29 @@ core::Expected<void> TemporalPass::drawMotion(const Frame& frame, const mat4& re
         p.set(1, m.previous);
         mesh->vertexArray.bind();
         gl::drawIndexed(mesh->indexCount);
+    }
+    return {};
+}
+
+core::Expected<void> TemporalPass::drawSdfMotion(const Frame& frame, const mat4& reproject, const std::vector<std::string>& defines,
+                                                const gl::Texture2D& depth) {
+    static constexpr std::string_view kFiles[] = {"fullscreen.vert", "taa/sdf_motion.frag"};
+    auto program = frame.ctx.shaders.program(kFiles, defines);
+    if (!program) return std::unexpected(program.error());
+    if (!empty_.name()) empty_ = gl::VertexArray::createEmpty();
+    gl::applyState({gl::DepthTest::Off, false, gl::Cull::None, gl::Blend::Off, false});
+    const gl::Program& p = **program;
+    p.use();
+    p.set(0, reproject);
+    p.set(1, frame.world.camera.projection * frame.world.camera.view);
+    // Half a pixel's angle at the image centre: how far off the surface a depth-reconstructed point may lie.
+    p.set(4, vec4(1.0f / (frame.world.camera.projection[1][1] * float(frame.ctx.targets.height)), 0.0f, 0.0f, 0.0f));
+    gl::bindTexture(unit::SceneDepth, depth);
+    empty_.bind();
+    for (const MovingRoot& m : movingRoots_) {
+        p.set(2, m.toPrevious);
+        p.set(3, float(m.root));
+        gl::drawFullscreenTriangle();
     }
     return {};
 }

@@ -5,7 +5,8 @@
 //     every rasterised and marched pass then uses (frame.glsl's surfacePoint, the sky and the SDF march follow
 //     it); a cut or a size change drops the history;
 //   declare, once the lit frame is complete (after transparent surfaces): `taa motion` (only when meshes moved:
-//     their previous frame's screen positions), `taa resolve` (history in, history out, ping-pong between two
+//     their previous frame's screen positions), `taa sdf motion` (only when SDF roots moved: their surface
+//     pixels, found from the depth by the root's distance, moved with the root), `taa resolve` (history in, history out, ping-pong between two
 //     persistent targets with the depth beside) and `taa output` (the resolved frame into the HDR target).
 // The history holds resolved, unjittered frames: later passes (SSR's history, depth of field, bloom, metering)
 // read it as the frame.
@@ -35,7 +36,15 @@ private:
         std::size_t draw;
         mat4 previous;  // the previous frame's matrix in this frame's render space
     };
+    // An SDF root that moved: its index and this frame's render space -> the same points where the previous
+    // frame's matrix had them, still in this frame's render space.
+    struct MovingRoot {
+        std::uint32_t root;
+        mat4 toPrevious;
+    };
     core::Expected<void> drawMotion(const Frame& frame, const mat4& reproject);
+    core::Expected<void> drawSdfMotion(const Frame& frame, const mat4& reproject, const std::vector<std::string>& defines,
+                                       const gl::Texture2D& depth);
     core::Expected<void> resolve(const Frame& frame, const graph::PassResources& r, graph::TextureId current, graph::TextureId depth,
                                  graph::TextureId motion, graph::TextureId history, graph::TextureId historyDepth, const mat4& reproject,
                                  float exposureRatio);
@@ -48,7 +57,9 @@ private:
     vec3 previousOrigin_{0.0f};
     float previousExposure_ = 1.0f;
     std::unordered_map<std::uint64_t, mat4> previousModels_, models_;  // world space, by entity
+    std::unordered_map<std::uint64_t, mat4> previousRoots_, roots_;    // SDF roots' world matrices, by entity
     std::vector<Moving> moving_;
+    std::vector<MovingRoot> movingRoots_;
     gl::VertexArray empty_;
 };
 

@@ -10,6 +10,7 @@ namespace {
 AntiAliasingScene sceneAt(const AntiAliasingCase& which, int f, float step) {
     AntiAliasingScene scene;
     scene.subpixelLights = which.subpixelLights;
+    scene.sdfSquare = which.sdfSquare;
     if (which.panCamera)
         scene.cameraYaw = 0.5f * step * float(f);
     else
@@ -74,6 +75,29 @@ AntiAliasingRun measureAntiAliasing(const render::RendererSettings& settings, ec
         run.inMotion.push_back(meanDisplayError(frame(nullptr), references.inMotion[f]));
     }
     return run;
+}
+
+std::vector<double> supersampledStill(const std::function<bool(runtime::Engine&)>& load, const render::RendererSettings& settings) {
+    runtime::Engine engine;
+    if (!load(engine)) return {};
+    render::RendererSettings big = settings;
+    big.width = 4 * settings.width;
+    big.height = 4 * settings.height;
+    big.antiAliasing = render::RendererSettings::AntiAliasing::None;
+    auto renderer = render::Renderer::create(big);
+    if (!renderer) return {};
+    auto r = runtime::renderFrames(engine, **renderer, {});
+    return r ? boxFilterDisplay(r->color, 4) : std::vector<double>{};
+}
+
+double stillFrameError(const std::function<bool(runtime::Engine&)>& load, const render::RendererSettings& settings,
+                       const std::vector<double>& reference) {
+    runtime::Engine engine;
+    if (!load(engine) || reference.empty()) return -1.0;
+    auto renderer = render::Renderer::create(settings);
+    if (!renderer) return -1.0;
+    auto r = runtime::renderFrames(engine, **renderer, {});
+    return r ? meanDisplayError(r->color, reference) : -1.0;
 }
 
 }  // namespace facet::bench

@@ -4,6 +4,7 @@
 #include <random>
 
 #include <facet/content/ProceduralMesh.hpp>
+#include <facet/content/ProceduralTexture.hpp>
 #include <facet/render/TonemapReference.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/bench/BenchScenes.hpp>
@@ -118,6 +119,34 @@ void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfFie
         glow.emissive = vec3(0.0f, 1.0f, 0.0f);
         r.create(ecs::Transform{vec3(0.0f, 0.0f, -background), facing, vec3(4.0f * background)}, ecs::MeshRenderer{plane, false}, glow);
     }
+}
+
+void buildNormalMappedFloor(runtime::Engine& engine, ecs::AntiAliasing antiAliasing) {
+    auto& r = engine.registry();
+    ecs::Camera camera{0.8f};
+    camera.antiAliasing = antiAliasing;
+    camera.shutter = 1.0f / 30.0f;
+    r.create(ecs::Transform{vec3(0.0f, 1.2f, 0.0f), glm::angleAxis(-0.5f, vec3(1, 0, 0))}, camera);
+    content::ProceduralTexture bumps;
+    bumps.pattern = content::ProceduralTexture::Pattern::Noise;
+    bumps.resolution = 1024;
+    bumps.scale = 128.0f;
+    bumps.low = vec4(0.35f, 0.5f, 1.0f, 1.0f);  // tangent-space normals (2 c - 1): x from -0.3 to 0.3, z up
+    bumps.high = vec4(0.65f, 0.5f, 1.0f, 1.0f);
+    ecs::Material metal;
+    metal.baseColorFactor = vec4(0.95f, 0.93f, 0.88f, 1.0f);
+    metal.metallic = 1.0f;
+    metal.roughness = 0.15f;
+    if (auto normal = engine.assets().proceduralTexture(bumps, content::ColorSpace::Linear, "bench:aa-bumps")) metal.normalTexture = *normal;
+    const MeshHandle plane = engine.assets().addMesh(content::makePlane(2.0f, 1), "bench:aa-floor");
+    r.create(ecs::Transform{vec3(0.0f, 0.0f, -2.5f)}, ecs::MeshRenderer{plane, false}, metal);
+    ecs::Light light;
+    light.intensity = 400.0f;
+    light.castsShadows = false;
+    r.create(ecs::Transform{vec3(0.0f, 1.0f, -5.0f)}, light);
+    ecs::Environment sky;
+    sky.intensity = 0.5f;
+    r.create(sky);
 }
 
 void buildGlareSources(runtime::Engine& engine, float bloom) {
@@ -312,6 +341,14 @@ ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing an
         for (int i = -12; i <= 12; ++i)
             r.create(ecs::Transform{vec3(0.12f * float(i), 0.0f, -4.0f), glm::angleAxis(0.1f, vec3(0, 0, 1)) * facing, vec3(0.01f, 1.0f, 3.0f)},
                      ecs::MeshRenderer{plane, false}, bar);
+    }
+    if (scene.sdfSquare) {
+        ecs::SdfShape box;
+        box.primitive = ecs::SdfPrimitive::Box;
+        box.size = vec3(0.45f, 0.45f, 0.005f);
+        box.rounding = 0.0f;
+        box.castsShadows = false;
+        return r.create(ecs::Transform{vec3(scene.squareX, 0.0f, -2.0f), glm::angleAxis(0.3f, vec3(0, 0, 1))}, box, glow);
     }
     return r.create(ecs::Transform{vec3(scene.squareX, 0.0f, -2.0f), glm::angleAxis(0.3f, vec3(0, 0, 1)) * facing, vec3(0.9f)},
                     ecs::MeshRenderer{plane, false}, glow);

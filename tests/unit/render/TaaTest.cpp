@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <facet/bench/AntiAliasingMeasure.hpp>
 #include <facet/bench/BenchScenes.hpp>
@@ -192,4 +193,76 @@ TEST_F(TaaTest, HardCasesACameraPanAndSubpixelLights) {
             EXPECT_LT(mean(taa.inMotion), mean(fxaa.inMotion));
         }
     }
+}
+
+TEST_F(TaaTest, StillFramesOfTheCagesAndANormalMappedFloor) {
+    // facet bench aa's still frames, each against its own 16x supersampled frame: the cages scene's thin SDF bars
+    // and frames (at 96x54 to keep the test short), and a polished floor under a high-frequency normal map, with
+    // and without specular anti-aliasing.
+    using AA = render::RendererSettings::AntiAliasing;
+    const auto errors = [](const std::function<bool(runtime::Engine&)>& load, int w, int h) {
+        const render::RendererSettings base = test::sized(w, h);
+        const std::vector<double> reference = bench::supersampledStill(load, base);
+        std::vector<double> e;
+        for (const auto& [aa, specular] : {std::pair{AA::None, false}, std::pair{AA::Fxaa, false}, std::pair{AA::Taa, false}, std::pair{AA::None, true}}) {
+            render::RendererSettings s = base;
+            s.antiAliasing = aa;
+            s.specularAntiAliasing = specular;
+            e.push_back(bench::stillFrameError(load, s, reference));
+        }
+        return e;
+    };
+    const auto cages = errors([](runtime::Engine& e) { return bool(e.loadScene("cages")); }, 96, 54);
+    const auto floor = errors(
+        [](runtime::Engine& e) {
+            bench::buildNormalMappedFloor(e, ecs::AntiAliasing::None);
+            return true;
+        },
+        kWidth, kHeight);
+    // Measured: cages none 0.0185, FXAA 0.0156, TAA 0.0117 (specular AA changes nothing: the SDF march has none).
+    EXPECT_LT(cages[2], 0.0125);
+    EXPECT_LT(cages[2], 0.7 * cages[0]);
+    EXPECT_LT(cages[1], cages[0]);
+    // Measured: floor none 0.0052, FXAA 0.0056, TAA 0.0055: what differs from the supersampled frame is not
+    // aliasing but the highlight's shape (the mip chain averages the bumps flat, so the highlight is tighter than
+    // the supersampled one, in every frame alike), which no resolve can fix. Geometric specular AA makes it
+    // worse, 0.0191: the screen-space derivatives of the mapped normal change from pixel to pixel and sparkle.
+    // A known limit (docs/architecture.md, "Temporal anti-aliasing"); the bound guards against it growing.
+    EXPECT_LT(floor[0], 0.0058);
+    EXPECT_LT(floor[2], 0.0060);
+    EXPECT_LT(floor[3], 0.021);
+}
+
+TEST_F(TaaTest, MovingSdfShapesGetMotionVectors) {
+    // The square made an SDF box, moving a pixel a frame over the bars: `taa sdf motion` writes its surface
+    // pixels' motion (found from the depth by the root's distance), so the history follows it as a mesh's does.
+    const bench::AntiAliasingCase sdf{false, false, true};
+    const bench::AntiAliasingReferences refs = bench::antiAliasingReferences(kWidth, kHeight, 8, kStep, sdf);  // 8 frames: marched at 4x
+    ASSERT_FALSE(refs.atRest.empty());
+    const auto fxaa = bench::measureAntiAliasing(measured(), ecs::AntiAliasing::Fxaa, refs, 16, kStep, sdf);
+    for (const auto path : {render::RenderPath::Forward, render::RenderPath::Deferred}) {
+        SCOPED_TRACE(int(path));
+        render::RendererSettings settings = measured();
+        settings.path = path;
+        const auto taa = bench::measureAntiAliasing(settings, ecs::AntiAliasing::Taa, refs, 16, kStep, sdf);
+        ASSERT_EQ(taa.inMotion.size(), 8u);
+        // Measured over 8 frames, both paths: 0.0073 in motion, worst 0.0081 (FXAA 0.0124); without the SDF motion
+        // vectors (the history reprojected by the camera alone and left to the clip) 0.0132, worst 0.0177. facet bench aa's
+        // 16 frames: 0.0080 against 0.0158 without; a mesh square 0.0067.
+        EXPECT_LT(mean(taa.inMotion), 0.0080);
+        EXPECT_LT(*std::max_element(taa.inMotion.begin(), taa.inMotion.end()), 0.0090);
+        EXPECT_LT(mean(taa.inMotion), 0.7 * mean(fxaa.inMotion));
+    }
+    // The pass runs only while a root moves.
+    runtime::Engine engine;
+    const ecs::Entity box = bench::buildAntiAliasingScene(engine, ecs::AntiAliasing::Taa, {.sdfSquare = true});
+    auto renderer = render::Renderer::create(measured());
+    ASSERT_TRUE(renderer);
+    render::FrameStats stats;
+    for (int f = 0; f < 3; ++f) (void)frame(**renderer, engine, &stats);
+    EXPECT_FALSE(hasPass(stats, "taa sdf motion"));
+    engine.registry().patch<ecs::Transform>(box, [](ecs::Transform& t) { t.translation.x = 0.05f; });
+    (void)frame(**renderer, engine, &stats);
+    EXPECT_TRUE(hasPass(stats, "taa sdf motion"));
+    EXPECT_FALSE(hasPass(stats, "taa motion")) << "no mesh moved";
 }

@@ -139,6 +139,10 @@ struct SdfScene {
     std::vector<GpuSdfRoot> roots;
     std::vector<GpuSdfMaterial> materials;
     std::size_t maxStackDepth = 0;    // distances on the stack at once, over all roots
+    // Per root, CPU only: its entity (ecs::Entity::packed) and world matrix, by which TAA finds the roots that
+    // moved since the previous frame (their children move with them; a child moving alone is not seen).
+    std::vector<std::uint64_t> rootEntities;
+    std::vector<mat4> rootWorld;
     bool empty() const { return roots.empty(); }
 };
 

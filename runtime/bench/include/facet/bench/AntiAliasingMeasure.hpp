@@ -3,10 +3,12 @@
 // anti-aliasing scene (buildAntiAliasingScene) rendered through one renderer frame after frame, at rest and
 // then with its square moving or its camera panning, each frame's display image against the supersampled one of
 // that frame.
+#include <functional>
 #include <vector>
 
 #include <facet/ecs/Components.hpp>
 #include <facet/render/Renderer.hpp>
+#include <facet/runtime/Engine.hpp>
 
 namespace facet::bench {
 
@@ -16,11 +18,12 @@ struct AntiAliasingRun {
     double gpuMs = -1.0;           // GPU ms of the anti-aliasing passes (fxaa, taa*), mean over frames 2.. at rest
 };
 
-// Which scene and which motion: the bars or the sub-pixel lights; the square moving `step` metres a frame at
+// Which scene and which motion: the bars or the sub-pixel lights, a mesh or an SDF square; the square moving `step` metres a frame at
 // 2 m, or the camera turning step / 2 radians a frame (the same pixels a frame, everything moving).
 struct AntiAliasingCase {
     bool subpixelLights = false;
     bool panCamera = false;
+    bool sdfSquare = false;  // the square an SDF box (its motion vectors from TemporalPass's SDF motion)
 };
 
 // The supersampled references: one at rest, one per frame of motion (square at step, 2 step, ...).
@@ -35,5 +38,13 @@ AntiAliasingReferences antiAliasingReferences(int width, int height, int motionF
 // renderer's first frame is frame 1 here: TaaSettings::warmupFrames should be 1 to see the history grow).
 AntiAliasingRun measureAntiAliasing(const render::RendererSettings& settings, ecs::AntiAliasing cameraAntiAliasing,
                                     const AntiAliasingReferences& references, int restFrames, float step, const AntiAliasingCase& which = {});
+
+// Still frames of any scene (the cages, the normal-mapped floor): `load` fills an engine; the reference is the
+// frame rendered at 4x `settings`' width and height without anti-aliasing and box-filtered 4x4 after tonemapping
+// (`settings`' other choices kept); the error is a frame's mean absolute display error against it, the frame
+// rendered with `settings` (its antiAliasing choice and, for TAA, its warm-up frames). Empty / -1 on failure.
+std::vector<double> supersampledStill(const std::function<bool(runtime::Engine&)>& load, const render::RendererSettings& settings);
+double stillFrameError(const std::function<bool(runtime::Engine&)>& load, const render::RendererSettings& settings,
+                       const std::vector<double>& reference);
 
 }  // namespace facet::bench

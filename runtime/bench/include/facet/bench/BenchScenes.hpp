@@ -36,6 +36,12 @@ void buildDrawField(runtime::Engine& engine, int count, std::uint32_t seed, bool
 void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfField, float focus = 2.0f, float background = 0.0f,
                            float scale = 1.0f);
 
+// A high-frequency normal map (facet bench aa, TaaTest): a 4 m polished metal floor (roughness 0.15) whose
+// procedural noise normal map (1024 texels, 128 cells across: about 1.5 px a cell at 2 m and 160x90) tilts the
+// normal by up to 0.3 about one axis, lit by a point light beyond it so that its highlight sparkles across the
+// bumps, under a dim procedural sky; the camera 1.2 m above it looking 0.5 rad down, with `antiAliasing`.
+void buildNormalMappedFloor(runtime::Engine& engine, ecs::AntiAliasing antiAliasing);
+
 // Glare sources over black (bloom against the eye's glare): a pinhole camera at the origin (field of view
 // kGlareFov) with `bloom`, and emissive squares 2 m ahead: a 1e5-nit point (1.6 cm, about one pixel at 160x90),
 // a 1000-nit 10-cm square and a 20-nit 40-cm panel, all well inside the frame, so the border plays no part.
@@ -76,13 +82,14 @@ double reflectionSceneFloorError(const ReflectionScene& scene, const content::Im
 // (1 cm wide: about a fifth of a pixel at 160x90, so they alias into broken lines) or, with `subpixelLights`, a
 // grid of small bright lights over the whole view instead (2 cm squares of 2000 nits: half a pixel at 160x90, so a pixel
 // centre finds some and misses others, and they flicker as anything moves), on black; the camera at the origin
-// with `antiAliasing`, turned `cameraYaw` radians to the left; without `bars`, the square alone. Returns the
-// square's entity, for moving it.
+// with `antiAliasing`, turned `cameraYaw` radians to the left; without `bars`, the square alone; with
+// `sdfSquare`, the square is an SDF box 1 cm thick instead of a mesh. Returns the square's entity, for moving it.
 struct AntiAliasingScene {
     float squareX = 0.0f;
     float cameraYaw = 0.0f;
     bool bars = true;
     bool subpixelLights = false;
+    bool sdfSquare = false;
 };
 ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing antiAliasing, const AntiAliasingScene& scene = {});
 // A display image rendered at `factor` x the size box-filtered down (the resolve of `factor`^2 samples a pixel
