@@ -37,27 +37,35 @@ core::Expected<void> AutoExposurePass::execute(const Frame& frame, const gl::Tex
     const AutoExposureSettings& s = frame.settings.autoExposure;
     const int bins = binCount(frame.settings);
     constexpr std::size_t kBytes = 2 * kMaxBins * sizeof(std::uint32_t);
-    if (!buffer_.name()) buffer_ = gl::Buffer::create(kBytes, nullptr, true);
+    Slot& slot = slots_[current_];
+    if (!slot.buffer.name()) slot.buffer = gl::Buffer::create(kBytes, nullptr, true);
     static const std::vector<std::uint32_t> kZeros(2 * kMaxBins, 0u);
-    buffer_.update(0, kBytes, kZeros.data());
+    slot.buffer.update(0, kBytes, kZeros.data());
     const float range = std::max(s.maxLog2Luminance - s.minLog2Luminance, 1e-3f);
-    shadedExposure_ = frame.exposure;
+    slot.shadedExposure = frame.exposure;
+    slot.pending = true;
     (*program)->use();
     (*program)->set(0, vec4(s.minLog2Luminance, float(bins) / range, float(bins), 1.0f / frame.exposure));
     (*program)->set(1, frame.world.camera.centreWeighted ? 1 : 0);
     gl::bindTexture(unit::ExposureHdr, hdr);
-    gl::bindStorageBuffer(ssbo::ExposureHistogram, buffer_);
+    gl::bindStorageBuffer(ssbo::ExposureHistogram, slot.buffer);
     gl::dispatchCompute(std::uint32_t((hdr.width() + 15) / 16), std::uint32_t((hdr.height() + 15) / 16), 1);
     gl::storageBarrier();
     return {};
 }
 
 float AutoExposurePass::update(const RenderWorld& world, const RendererSettings& settings, bool prime) {
-    if (!buffer_.name()) return 0.0f;
     const AutoExposureSettings& s = settings.autoExposure;
+    // This frame's histogram (priming, or no latency: the read waits for the frame), or the previous frame's,
+    // which the GPU finished while this one was submitted. The next frame bins into the other buffer.
+    const bool own = prime || s.readBackLatency <= 0;
+    Slot& slot = slots_[own ? current_ : current_ ^ 1u];
+    current_ ^= 1u;
+    if (!slot.pending || !slot.buffer.name()) return 0.0f;  // nothing binned there yet: the exposure holds
+    slot.pending = false;
     const int bins = binCount(settings);
     std::vector<std::uint32_t> data(2 * kMaxBins);
-    buffer_.read(0, data.size() * sizeof(std::uint32_t), data.data());  // waits for the frame: see architecture.md
+    slot.buffer.read(0, data.size() * sizeof(std::uint32_t), data.data());
     histogram_.minLog2 = s.minLog2Luminance;
     histogram_.maxLog2 = s.maxLog2Luminance;
     histogram_.counts.assign(data.begin(), data.begin() + bins);
@@ -70,7 +78,7 @@ float AutoExposurePass::update(const RenderWorld& world, const RendererSettings&
         target = ev100FromLog2Luminance(*metered);
     } else {
         // Nothing lit in view: keep the exposure, or when priming look 16 EV darker (brighter exposure).
-        const float shadedEv100 = std::log2(1.0f / (1.2f * shadedExposure_)) + c.exposureCompensation;
+        const float shadedEv100 = std::log2(1.0f / (1.2f * slot.shadedExposure)) + c.exposureCompensation;
         target = prime ? shadedEv100 - 16.0f : before;
     }
     target = std::clamp(target, s.minEv100, s.maxEv100);

@@ -115,7 +115,10 @@ TEST_F(AutoExposureTest, TheGpuHistogramIsTheCpuHistogramOfTheReadBackFrame) {
         SCOPED_TRACE(centre);
         runtime::Engine engine;
         buildScene(engine, 1.0f, true, 0.0f, centre);
-        const render::RendererSettings settings = test::sized(kWidth, kHeight);
+        // No read-back latency: the frame's own histogram is metered after it (with the default, the previous
+        // frame's: the same binning, a frame later).
+        render::RendererSettings settings = test::sized(kWidth, kHeight);
+        settings.autoExposure.readBackLatency = 0;
         auto renderer = render::Renderer::create(settings);
         ASSERT_TRUE(renderer) << renderer.error().toString();
         engine.update(1.0 / 60.0);
@@ -175,29 +178,37 @@ TEST_F(AutoExposureTest, TheSameSceneLitAMillionTimesBrighterOrDarkerGivesTheSam
 TEST_F(AutoExposureTest, AdaptationFollowsTheConfiguredSpeeds) {
     // Metered at 1x, then the light steps 16x up (4 EV): with 3 EV/s towards brighter scenes and frames of 0.1 s
     // the EV100 climbs 0.3 a frame until it meets the new metering; back at 1x it falls 0.1 a frame (1 EV/s).
-    runtime::Engine bright, dim;
-    buildScene(dim, 1.0f);
-    buildScene(bright, 16.0f);
-    auto renderer = render::Renderer::create(test::sized(kWidth, kHeight));
-    ASSERT_TRUE(renderer) << renderer.error().toString();
-    auto frame = [&](runtime::Engine& engine) {
-        engine.update(0.1);
-        render::ExtractSettings es;
-        es.aspect = float(kWidth) / float(kHeight);
-        render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
-        world.deltaSeconds = 0.1f;
-        const auto stats = (*renderer)->render(world, engine.assets());
-        EXPECT_TRUE(stats) << stats.error().toString();
-        return render::diagnostics::meteredEv100(**renderer);
-    };
-    const float start = frame(dim);
-    std::vector<float> up, down;
-    for (int i = 0; i < 16; ++i) up.push_back(frame(bright));
-    const float top = up.back();
-    EXPECT_NEAR(top - start, 4.0f, 0.02f) << "settles on the brighter scene's metering";
-    for (int i = 0; i < 13; ++i) EXPECT_NEAR(up[std::size_t(i)] - start, 0.3f * float(i + 1), 1e-3f) << "frame " << i;
-    for (int i = 0; i < 10; ++i) down.push_back(frame(dim));
-    for (int i = 0; i < 10; ++i) EXPECT_NEAR(top - down[std::size_t(i)], 0.1f * float(i + 1), 1e-3f) << "frame " << i;
+    // With the default read-back latency each frame meters the previous one, so the climb starts a frame later;
+    // without it, at once.
+    for (const int latency : {1, 0}) {
+        SCOPED_TRACE(latency);
+        runtime::Engine bright, dim;
+        buildScene(dim, 1.0f);
+        buildScene(bright, 16.0f);
+        render::RendererSettings settings = test::sized(kWidth, kHeight);
+        settings.autoExposure.readBackLatency = latency;
+        auto renderer = render::Renderer::create(settings);
+        ASSERT_TRUE(renderer) << renderer.error().toString();
+        auto frame = [&](runtime::Engine& engine) {
+            engine.update(0.1);
+            render::ExtractSettings es;
+            es.aspect = float(kWidth) / float(kHeight);
+            render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
+            world.deltaSeconds = 0.1f;
+            const auto stats = (*renderer)->render(world, engine.assets());
+            EXPECT_TRUE(stats) << stats.error().toString();
+            return render::diagnostics::meteredEv100(**renderer);
+        };
+        const float start = frame(dim);
+        std::vector<float> up, down;
+        for (int i = 0; i < 16; ++i) up.push_back(frame(bright));
+        const float top = up.back();
+        const float late = float(latency);
+        EXPECT_NEAR(top - start, 4.0f, 0.02f) << "settles on the brighter scene's metering";
+        for (int i = 0; i < 13; ++i) EXPECT_NEAR(up[std::size_t(i)] - start, 0.3f * std::max(float(i + 1) - late, 0.0f), 1e-3f) << "frame " << i;
+        for (int i = 0; i < 10; ++i) down.push_back(frame(dim));
+        for (int i = 0; i < 10; ++i) EXPECT_NEAR(top - down[std::size_t(i)], 0.1f * std::max(float(i + 1) - late, 0.0f), 1e-3f) << "frame " << i;
+    }
 }
 
 TEST_F(AutoExposureTest, CompensationShiftsBothExposuresAndOffMeansNoPass) {

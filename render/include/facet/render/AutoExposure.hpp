@@ -29,6 +29,10 @@ struct AutoExposureSettings {
     // The range the metered EV100 is clamped to.
     float minEv100 = -20.0f;
     float maxEv100 = 40.0f;
+    // Frames between binning a histogram and metering it: 1 reads the previous frame's (two buffers in turn, so
+    // the read-back never waits for the frame just submitted); 0 reads this frame's at its end, waiting for the
+    // GPU. Priming frames always read their own.
+    int readBackLatency = 1;
 };
 
 // The histogram of a frame's log2 luminance: per bin the (weighted) pixel count and the sum of each pixel's

@@ -29,8 +29,8 @@ std::vector<float> readSdfShadowVisibility(const Renderer& renderer, int slot);
 const std::vector<std::uint32_t>& shadowSlots(const Renderer& renderer);
 // The renderer's shader library (which variants a frame compiled).
 ShaderLibrary& shaders(Renderer& renderer);
-// Automatic exposure: the luminance histogram last read back from the GPU, and the metered (adapted) EV100
-// before the camera's compensation.
+// Automatic exposure: the luminance histogram last read back from the GPU (the previous frame's, with the default
+// read-back latency), and the metered (adapted) EV100 before the camera's compensation.
 const LuminanceHistogram& lastLuminanceHistogram(const Renderer& renderer);
 float meteredEv100(const Renderer& renderer);
 
