@@ -65,8 +65,10 @@ struct Camera {
     float focusDistance = 10.0f;     // metres from the lens to the plane in focus
     bool depthOfField = false;
     bool screenSpaceReflections = false;
-    // The lens's glare: the share of the frame's radiance spread into bloom, in [0, 1] (0: none). A clean lens
-    // scatters a few percent; 0.04 is a physically plausible choice (Jimenez 2014's composite weight).
+    // The lens's glare: the share of the frame's radiance spread into bloom, in [0, 1] (0: none), shaped as the
+    // eye's glare spread (render::BloomSettings::spread). A clean lens scatters a few percent; 0.04 is a
+    // physically plausible choice (Jimenez 2014's composite weight); the eye itself scatters 0.2 over a 1280x720,
+    // 50-degree frame (render::eyeGlareWeights' share).
     float bloom = 0.0f;
     AntiAliasing antiAliasing = AntiAliasing::None;
     // Automatic exposure (render/AutoExposure.hpp): meter the frame's luminance histogram instead of using
