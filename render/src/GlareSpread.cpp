@@ -48,21 +48,72 @@ double glarePixelShare(int dx, int dy, double radiansPerPixel, const EyeGlare& e
 
 double bloomLevelInnerRadius(int level) { return std::ldexp(1.0, level + 1); }
 
+namespace {
+// How chain level k spreads what it is given over the bands of pixels (measured one level at a time, a point
+// source at 160x90, the other weights 0): level 0 puts 0.378 into the near field's band (0.5-2 px), 0.579 into
+// its own (2-4 px) and 0.043 into the next; a level k >= 1 puts 0.013, 0.057, 0.201 into the three bands inside
+// its own (2^(k+1)..2^(k+2) px), 0.467 into its own and 0.260 into the next (levels 2 and 3 agreed within 0.01).
+// Band 0 is the near field's, band k + 1 level k's.
+double levelSpread(int level, int band) {
+    if (level == 0) return band == 0 ? 0.378 : band == 1 ? 0.579 : band == 2 ? 0.043 : 0.0;
+    static constexpr double kSpread[] = {0.013, 0.057, 0.201, 0.467, 0.260};  // bands level - 2 .. level + 2
+    double s = 0.0;
+    for (int o = 0; o < 5; ++o)
+        if (std::max(level + 1 + o - 3, 0) == band) s += kSpread[o];  // what falls inside the near band stays there
+    return s;
+}
+}  // namespace
+
 EyeGlareWeights eyeGlareWeights(double radiansPerPixel, int levels, const EyeGlare& eye) {
     const double degreesPerPixel = radiansPerPixel * kDegrees;
     const double edge = glarePixelShare(1, 0, radiansPerPixel, eye), corner = glarePixelShare(1, 1, radiansPerPixel, eye);
-    std::vector<double> shares(std::size_t(std::max(levels, 0)), 0.0);
-    double sum = 4.0 * (edge + corner);
+    levels = std::max(levels, 0);
+    // The eye's share per band: the near field's eight pixels, then each level's band.
+    std::vector<double> target(std::size_t(levels) + 1, 0.0);
+    target[0] = 4.0 * (edge + corner);
+    double share = target[0];
     for (int k = 0; k < levels; ++k) {
-        shares[std::size_t(k)] = glareShare(bloomLevelInnerRadius(k) * degreesPerPixel, bloomLevelInnerRadius(k + 1) * degreesPerPixel, eye);
-        sum += shares[std::size_t(k)];
+        target[std::size_t(k) + 1] = glareShare(bloomLevelInnerRadius(k) * degreesPerPixel, bloomLevelInnerRadius(k + 1) * degreesPerPixel, eye);
+        share += target[std::size_t(k) + 1];
     }
-    EyeGlareWeights w;
-    w.share = sum;
-    w.edge = float(edge / sum);
-    w.corner = float(corner / sum);
-    for (double share : shares) w.levels.push_back(float(share / sum));
-    return w;
+    // Weights w (near field first) such that the spread matrix S (levelSpread; the near field stays in band 0)
+    // gives back the target, w S = target: each level spills into its neighbours' bands, so the target itself
+    // as weights leaves the inner bands short and the outer long. Solved by Richardson-Lucy's multiplicative
+    // iteration (Richardson 1972, Lucy 1974), which keeps every weight positive; 3 iterations from the target:
+    // deconvolution's usual ringing grows with more (at 160x90 the error over the reference's glare measured
+    // 0.110 diagonal, 0.073 after 3, 0.069 after 5 and 0.071 after 10, the worst band 1.58x, 1.49x, 1.49x,
+    // 1.56x, the weights alternating by 10 iterations).
+    // The band past the chain's reach is in the problem with a target of 0: what the last levels spill there
+    // is error (the reference reaches no farther), which keeps the iteration from inflating them.
+    const std::size_t n = target.size(), bands = n + 1;
+    target.push_back(0.0);
+    auto spread = [&](std::size_t source, std::size_t band) { return source == 0 ? (band == 0 ? 1.0 : 0.0) : levelSpread(int(source) - 1, int(band)); };
+    std::vector<double> w(target.begin(), target.begin() + std::ptrdiff_t(n)), predicted(bands);
+    for (int iteration = 0; iteration < 3; ++iteration) {
+        for (std::size_t j = 0; j < bands; ++j) {
+            predicted[j] = 0.0;
+            for (std::size_t k = 0; k < n; ++k) predicted[j] += w[k] * spread(k, j);
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            double ratio = 0.0, mass = 0.0;
+            for (std::size_t j = 0; j < bands; ++j) {
+                const double s = spread(k, j);
+                if (s <= 0.0) continue;
+                mass += s;
+                if (predicted[j] > 0.0) ratio += s * target[j] / predicted[j];
+            }
+            if (mass > 0.0) w[k] *= ratio / mass;
+        }
+    }
+    double sum = 0.0;
+    for (double v : w) sum += v;
+    EyeGlareWeights out;
+    out.share = share;
+    const double nearScale = target[0] > 0.0 ? w[0] / target[0] : 0.0;  // the near field keeps its edge : corner
+    out.edge = float(edge * nearScale / sum);
+    out.corner = float(corner * nearScale / sum);
+    for (std::size_t k = 1; k < n; ++k) out.levels.push_back(float(w[k] / sum));
+    return out;
 }
 
 content::ImageRgbaF glareReference(const content::ImageRgbaF& frame, double radiansPerPixel, float strength, double reachPixels,

@@ -93,8 +93,8 @@ TEST(GlareSpreadTest, TheCieEquationAndItsIntegral) {
     EXPECT_NEAR(render::glareShare(0.1, 100.0), 0.2741, 5e-4);
     EXPECT_NEAR(render::glareShare(0.1, 1.0) + render::glareShare(1.0, 100.0), render::glareShare(0.1, 100.0), 1e-4);
     EXPECT_GT(render::glareShare(0.1, 1.0), 0.7 * render::glareShare(0.1, 100.0)) << "the core holds most of the glare";
-    // The weights sum to 1, the near field and the levels beyond level 0 fall outwards (the spread's share per
-    // octave of pixels falls with the angle); their share is the spread over the pixels they cover.
+    // The weights sum to 1 and fall outwards at 1280x720 (the spread's share per octave of pixels falls with the
+    // angle); their share is the spread over the pixels they cover.
     const double rpp = render::radiansPerPixel(kFov, 720);
     const render::EyeGlareWeights w = render::eyeGlareWeights(rpp, 6);
     double sum = 4.0 * (w.edge + w.corner);
@@ -106,13 +106,15 @@ TEST(GlareSpreadTest, TheCieEquationAndItsIntegral) {
     for (std::size_t k = 0; k < w.levels.size(); ++k) {
         sum += w.levels[k];
         if (k > 0) {
-            EXPECT_LT(w.levels[k], w.levels[k - 1]) << k;
+            EXPECT_LE(w.levels[k], w.levels[k - 1]) << k;
         }
     }
     EXPECT_NEAR(sum, 1.0, 1e-6);
     const double near = 4.0 * (render::glarePixelShare(1, 0, rpp) + render::glarePixelShare(1, 1, rpp));
     EXPECT_NEAR(w.share, near + render::glareShare(2.0 * rpp * 57.29578, 128.0 * rpp * 57.29578), 1e-5);
-    EXPECT_NEAR(double(w.edge), render::glarePixelShare(1, 0, rpp) / w.share, 1e-6);
+    EXPECT_NEAR(double(coarse.edge) / double(coarse.corner),
+                render::glarePixelShare(1, 0, render::radiansPerPixel(kFov, kHeight)) / render::glarePixelShare(1, 1, render::radiansPerPixel(kFov, kHeight)), 1e-4)
+        << "the near field keeps the spread's edge-to-corner ratio";
 }
 
 TEST_F(BloomAgainstGlareTest, ThePointSpreadFollowsTheEyesBandByBand) {
@@ -135,15 +137,15 @@ TEST_F(BloomAgainstGlareTest, ThePointSpreadFollowsTheEyesBandByBand) {
         worstEye = std::max(worstEye, std::abs(std::log(e)));
         worstFlat = std::max(worstFlat, std::abs(std::log(f)));
     }
-    // Measured: eye 1.19 0.63 0.77 1.06 1.17 1.32 1.45 of the reference in the bands 0.5-2 (the near field and
-    // level 0's inner spill), 2-4, ... 64-128 px (worst 1.58x: each level spreads over three bands, and the
-    // diagonal weights leave the inner bands short and the outer ones long); flat 0.17 .. 2.56 (worst 5.74x).
-    // The glare's absolute error over the reference's glare: eye 0.110, flat 0.387.
-    EXPECT_LT(std::exp(worstEye), 1.65);
+    // Measured: eye 1.06 0.80 0.94 1.13 1.17 1.42 1.49 of the reference in the bands 0.5-2 (the near field and
+    // level 0's inner spill), 2-4, ... 64-128 px (worst 1.49x; with each level weighted by its own band's share
+    // 1.19 0.63 0.77 1.06 1.17 1.32 1.45, worst 1.58x); flat 0.17 .. 2.56 (worst 5.74x). The glare's absolute
+    // error over the reference's glare: eye 0.073 (0.110 weighted by own band), flat 0.387.
+    EXPECT_LT(std::exp(worstEye), 1.55);
     EXPECT_GT(std::exp(worstFlat), 5.0);
     const double eyeError = glareError(eye, ref, without), flatError = glareError(flat, ref, without);
     std::printf("glare error: eye %.4f flat %.4f\n", eyeError, flatError);
-    EXPECT_LT(eyeError, 0.12);
+    EXPECT_LT(eyeError, 0.08);
     EXPECT_GT(flatError, 0.35);
 }
 
@@ -165,7 +167,7 @@ TEST_F(BloomAgainstGlareTest, AFrameOfSourcesAgainstTheDirectConvolution) {
     const auto flat = frame(kStrength, render::BloomSpread::Flat);
     const double eyeError = glareError(eye, ref, without), flatError = glareError(flat, ref, without);
     std::printf("glare error: eye %.4f flat %.4f\n", eyeError, flatError);
-    // Measured: eye 0.110, flat 0.415.
-    EXPECT_LT(eyeError, 0.12);
+    // Measured: eye 0.074 (0.110 with each level weighted by its own band's share), flat 0.415.
+    EXPECT_LT(eyeError, 0.08);
     EXPECT_GT(flatError, 0.38);
 }

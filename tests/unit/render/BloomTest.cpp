@@ -90,15 +90,15 @@ TEST_F(BloomTest, ItMovesRadianceWithoutMakingOrLosingAny) {
         near.bloom.fireflyAverage = true;
         const Frame karis = renderEmitter(0.5f, vec2(0.0f), 0.1f, 1000.0f, near);
         const double whole = total(without.hdr);
-        // Measured with the eye's spread (the default): 0.9993 with 3 levels; 0.969 with 6 (the widest levels reach
-        // past the frame's 45-px half height); the Karis average (3 levels) 0.919: it takes from the chain, not
+        // Measured with the eye's spread (the default): 0.9993 with 3 levels; 0.970 with 6 (the widest levels reach
+        // past the frame's 45-px half height); the Karis average (3 levels) 0.900: it takes from the chain, not
         // from the full-resolution near field.
         EXPECT_NEAR(total(onScreen.hdr) / whole, 1.0, 2e-3);
         EXPECT_GT(total(with.hdr) / whole, 0.96);
         EXPECT_LT(total(with.hdr) / whole, 1.0);
-        EXPECT_NEAR(total(karis.hdr) / whole, 0.92, 0.02);
+        EXPECT_NEAR(total(karis.hdr) / whole, 0.90, 0.02);
         EXPECT_EQ(red(without.hdr, 60, 45), 0.0f);
-        // Measured: 20 px away the glare is 0.00087 of the square's radiance (the eye's spread falls as t^-2 .. t^-3).
+        // Measured: 20 px away the glare is 0.00086 of the square's radiance (the eye's spread falls as t^-2 .. t^-3).
         EXPECT_GT(red(with.hdr, 60, 45), 5e-4f * red(without.hdr, 80, 45)) << "the glare reaches 20 px from the square";
         EXPECT_LT(red(with.hdr, 80, 45), red(without.hdr, 80, 45)) << "the square gives away what the glare spreads";
     }
@@ -123,7 +123,7 @@ TEST_F(BloomTest, AnExtremePixelAndTheScreensEdgeStayFinite) {
     EXPECT_TRUE(finite(extreme.hdr));
     const Frame edgeWithout = renderEmitter(0.0f, vec2(1.45f, 0.0f), 0.1f, 1000.0f), edge = renderEmitter(0.5f, vec2(1.45f, 0.0f), 0.1f, 1000.0f);
     EXPECT_TRUE(finite(edge.hdr));
-    // Measured: 1.28 of the frame's radiance at strength 0.5 with the eye's spread, 1.52 flat (documented in
+    // Measured: 1.29 of the frame's radiance at strength 0.5 with the eye's spread, 1.52 flat (documented in
     // docs/architecture.md, "Bloom").
     EXPECT_GT(total(edge.hdr) / total(edgeWithout.hdr), 1.0);
     EXPECT_LT(total(edge.hdr) / total(edgeWithout.hdr), 1.35);

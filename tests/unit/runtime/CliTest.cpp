@@ -550,7 +550,7 @@ TEST(CliTest, BenchBloomKeepsTheRadianceWhileTheGlareSpreads) {
         EXPECT_NEAR(number(eye[i][4]), 1.0, 0.03);
         EXPECT_NEAR(number(flat[i][4]), 1.0, 0.03);
         widest = std::max(widest, int(number(eye[i][5])));
-        // Measured: the eye's spread 0.11-0.20 of the reference's glare, flat 0.38-0.50.
+        // Measured: the eye's spread 0.06-0.18 of the reference's glare, flat 0.38-0.50.
         EXPECT_LT(number(eye[i][6]), 0.22);
         EXPECT_GT(number(flat[i][6]), 0.35);
     }

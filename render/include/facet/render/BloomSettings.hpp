@@ -18,8 +18,8 @@ struct BloomSettings {
     // eye's spread: GlareSpread.hpp), so the glare reaches about 2^(levels + 1) px.
     int levels = 6;
     // The first downsample's luma-weighted (Karis) average: a single firefly pixel cannot flash into a glare
-    // block, but every small bright source loses part of its glare: a 1000-nit square kept 0.92 of the frame's
-    // radiance at strength 0.5 with 3 levels, 16% of its glare gone (BloomTest; the near field is not averaged). Off by default, so that bloom only moves
+    // block, but every small bright source loses part of its glare: a 1000-nit square kept 0.90 of the frame's
+    // radiance at strength 0.5 with 3 levels, 20% of its glare gone (BloomTest; the near field is not averaged). Off by default, so that bloom only moves
     // radiance; on for frames whose fireflies flicker.
     bool fireflyAverage = false;
     // A stylised look: only radiance above `threshold` (nits; 0: off) blooms, with a soft knee of `knee` times the

@@ -38,16 +38,17 @@ double glareShare(double theta0Degrees, double theta1Degrees, const EyeGlare& ey
 double glarePixelShare(int dx, int dy, double radiansPerPixel, const EyeGlare& eye = {});
 
 // The radial band of the frame (pixels from the source) bloom's chain level k stands for: [2^(k+1), 2^(k+2)) px.
-// Level k's texels are 2^(k+1) px; its blur puts most of what it spreads that far out (measured band by band,
-// BloomAgainstGlareTest). Level 0 (half resolution) cannot hold the glare of the eight pixels around a source
-// (the eye's sharp core, most of its glare): the near field does, at full resolution, and level 0 is only the
-// chain's first step (weight 0).
+// Level k's texels are 2^(k+1) px; its blur puts about half of what it spreads there and the rest in the
+// neighbouring bands (measured one level at a time: GlareSpread.cpp's levelSpread). Half resolution cannot hold
+// the glare of the eight pixels around a source (the eye's sharp core, at coarse pixel angles most of its
+// glare): the near field does, at full resolution.
 double bloomLevelInnerRadius(int level);
 
 // How bloom spreads the eye's glare: the near field's weights (each of the four edge and four corner neighbours
 // of a pixel, at full resolution) and each chain level's (the finest first), all summing to 1 so that bloom
-// stays energy-conserving; `share` is how much of the light the eye scatters over all of them (the physical
-// bloom strength at this pixel angle and chain length).
+// stays energy-conserving, solved so that the levels' measured spread over the bands gives each band the eye's
+// share; `share` is how much of the light the eye scatters over all of them (the physical bloom strength at
+// this pixel angle and chain length).
 struct EyeGlareWeights {
     float edge = 0.0f, corner = 0.0f;
     std::vector<float> levels;
