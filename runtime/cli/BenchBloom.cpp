@@ -41,17 +41,6 @@ int reach(const content::ImageRgbaF& im) {
     return columns;
 }
 
-// The glare's error: summed |facet - reference| over the reference's glare (its difference from `without`).
-double glareError(const content::ImageRgbaF& facet, const content::ImageRgbaF& ref, const content::ImageRgbaF& without) {
-    double error = 0.0, glare = 0.0;
-    for (std::size_t i = 0; i < ref.pixels.size(); ++i) {
-        if (i % 4 == 3) continue;
-        error += std::abs(double(facet.pixels[i]) - double(ref.pixels[i]));
-        glare += std::abs(double(ref.pixels[i]) - double(without.pixels[i]));
-    }
-    return glare > 0.0 ? error / glare : 0.0;
-}
-
 }  // namespace
 
 int runBenchBloom(const std::vector<std::string>& args) {
@@ -100,7 +89,7 @@ int runBenchBloom(const std::vector<std::string>& args) {
             const bool isDefault = levels == defaults.levels && karis == defaults.fireflyAverage && row.spread == defaults.spread;
             std::printf("  %6s %6d %6s %9.3f %10.4f %9d %9.4f %s\n", row.spread == render::BloomSpread::Eye ? "eye" : "flat", levels,
                         karis ? "on" : "off", ms, total(run->frames.hdr) / total(without->frames.hdr), reach(run->frames.hdr),
-                        glareError(glare->frames.hdr, references[std::size_t(levels - 1)], glareWithout->frames.hdr), isDefault ? "(default)" : "");
+                        bench::glareError(glare->frames.hdr, references[std::size_t(levels - 1)], glareWithout->frames.hdr), isDefault ? "(default)" : "");
             std::fflush(stdout);
         }
     return 0;

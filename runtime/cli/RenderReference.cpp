@@ -12,15 +12,6 @@
 #include "RenderReference.hpp"
 
 namespace facet::cli {
-namespace {
-
-// IEC 61966-2-1 sRGB encoding of a linear value in [0, 1].
-double encodeSrgb(double linear) {
-    const double c = std::clamp(linear, 0.0, 1.0);
-    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-
-}  // namespace
 
 content::ImageRgba8 displayImage(const content::ImageRgbaF& radiance, double exposure, render::Tonemapper curve) {
     content::ImageRgba8 out{radiance.width, radiance.height, std::vector<std::uint8_t>(radiance.pixels.size(), 255)};
@@ -29,7 +20,7 @@ content::ImageRgba8 displayImage(const content::ImageRgbaF& radiance, double exp
         const glm::dvec3 t = curve == render::Tonemapper::PbrNeutral ? render::reference::tonemapPbrNeutral(c)
                              : curve == render::Tonemapper::AgX      ? render::reference::tonemapAgx(c)
                                                                      : render::reference::tonemapAcesFitted(c);
-        for (std::size_t k = 0; k < 3; ++k) out.pixels[i + k] = std::uint8_t(std::lround(255.0 * encodeSrgb(t[int(k)])));
+        for (std::size_t k = 0; k < 3; ++k) out.pixels[i + k] = std::uint8_t(std::lround(255.0 * content::linearToSrgb(std::clamp(t[int(k)], 0.0, 1.0))));
     }
     return out;
 }

@@ -272,13 +272,16 @@ int runRender(const std::vector<std::string>& args) {
         return 1;
     }
 
-    if (options->accumulateDepthOfField) {
-        // The last frame's world, seen from every point of the lens grid; tonemapped on the CPU as the
-        // reference's images are.
+    // The last frame's world, for the CPU-side references below (tonemapped on the CPU as the reference's images are).
+    const auto lastWorld = [&] {
         render::ExtractSettings extract;
         extract.aspect = float(options->width) / float(options->height);
         extract.ev100Override = options->ev100;
-        const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+        return render::extractRenderWorld(engine.registry(), extract);
+    };
+    if (options->accumulateDepthOfField) {
+        // The last frame's world, seen from every point of the lens grid.
+        const render::RenderWorld world = lastWorld();
         auto mean = render::accumulateThinLens(**renderer, world, engine.assets(), options->lensGrid);
         if (!mean) {
             printError(mean.error());
@@ -289,11 +292,8 @@ int runRender(const std::vector<std::string>& args) {
     }
     if (options->referenceBloom) {
         // The last frame without bloom, glared on the CPU with the camera's strength over the reach of the
-        // chain the renderer would have used; tonemapped on the CPU as the reference's images are.
-        render::ExtractSettings extract;
-        extract.aspect = float(options->width) / float(options->height);
-        extract.ev100Override = options->ev100;
-        const render::RenderWorld world = render::extractRenderWorld(engine.registry(), extract);
+        // chain the renderer would have used.
+        const render::RenderWorld world = lastWorld();
         result->hdr = render::glareReference(result->hdr, render::radiansPerPixel(world.camera.verticalFov, options->height),
                                              world.camera.bloom, render::bloomLevelInnerRadius(settings.bloom.levels));
         result->color = cli::displayImage(result->hdr, world.camera.exposure, options->tonemapper);

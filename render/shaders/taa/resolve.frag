@@ -119,6 +119,7 @@ void main() {
         expectedDepth = nearestDepth > 0.0 ? previous.z / previous.w : 0.0;
     }
     bool onScreen = all(greaterThanEqual(previousUv, vec2(0.0))) && all(lessThanEqual(previousUv, vec2(1.0)));
+    ivec2 at = clamp(ivec2(previousUv * vec2(size)), ivec2(0), size - 1);  // the history pixel there
     bool disoccluded = false;
     if (onScreen && !moving && depth > 0.0) {
         // Disoccluded when every depth the previous frame had around that place (3x3: its samples were jittered
@@ -126,7 +127,6 @@ void main() {
         // something covered it. Farther depths are no disocclusion: a thin or newly sampled surface now in front
         // of what was there (the clip handles its colour). Reversed-Z depth is near / distance, so the threshold
         // is a relative difference of 1 / z.
-        ivec2 at = clamp(ivec2(previousUv * vec2(size)), ivec2(0), size - 1);
         disoccluded = true;
         for (int j = -1; j <= 1 && disoccluded; ++j)
             for (int i = -1; i <= 1; ++i) {
@@ -144,7 +144,7 @@ void main() {
     vec3 history = tonemap(sampleHistory(previousUv, size) * uBlend.y);
     // The box's half extent never below the floor: a flat neighbourhood (every sample missed a sub-pixel bar this
     // frame) would otherwise collapse the box onto its mean and erase what the history accumulated of the bar.
-    bool wasMoving = texelFetch(uHistoryDepth, clamp(ivec2(previousUv * vec2(size)), ivec2(0), size - 1), 0).r < 0.0;
+    bool wasMoving = texelFetch(uHistoryDepth, at, 0).r < 0.0;
     float clipFloor = wasMoving && !movingHere ? 0.0 : uFlags.w;
     history = fromYCoCg(clipToBox(toYCoCg(history), m1, max(uBlend.w * sigma, vec3(clipFloor))));
     vec3 blended = mix(history, currentMapped, alpha);

@@ -1,6 +1,5 @@
 #include <algorithm>
 
-#include <facet/render/GlareSpread.hpp>
 #include <facet/render/GpuLayouts.hpp>
 #include "BlurPyramid.hpp"
 #include "BloomPass.hpp"
@@ -83,18 +82,22 @@ core::Expected<void> BloomPass::downAndUp(const Frame& frame, const gl::Texture2
         gl::dispatchCompute(groups(levelSize(down.width(), level)), groups(levelSize(down.height(), level)), 1);
         gl::imageBarrier();
     }
-    // Each level's weight in the sum: the eye's glare share of its band of pixels (the pixel angle at the
-    // frame's centre) with the near field taking the eight neighbours' share, or the same for all levels; they
-    // sum to 1, so the composite's blend keeps the radiance.
+    // Each level's weight in the sum: the eye's (eyeGlareWeights at the pixel angle of the frame's centre, the
+    // near field taking the eight neighbours' share), or the same for all levels; they sum to 1, so the
+    // composite's blend keeps the radiance. The eye's are solved once per pixel angle and chain length.
     std::vector<float> weights(std::size_t(up.levels()), 1.0f / float(up.levels()));
     if (nearField) {
-        const EyeGlareWeights eye = eyeGlareWeights(radiansPerPixel(frame.world.camera.verticalFov, frame.ctx.targets.height), up.levels());
-        weights = eye.levels;
+        const double angle = radiansPerPixel(frame.world.camera.verticalFov, frame.ctx.targets.height);
+        if (angle != eyeAngle_ || int(eye_.levels.size()) != up.levels()) {
+            eye_ = eyeGlareWeights(angle, up.levels());
+            eyeAngle_ = angle;
+        }
+        weights = eye_.levels;
         static constexpr std::string_view kNear[] = {"bloom/near.comp"};
         auto nearProgram = frame.ctx.shaders.program(kNear, {});
         if (!nearProgram) return std::unexpected(nearProgram.error());
         (*nearProgram)->use();
-        (*nearProgram)->set(0, vec2(eye.edge, eye.corner));
+        (*nearProgram)->set(0, vec2(eye_.edge, eye_.corner));
         gl::bindTexture(unit::BloomSource, hdr);
         gl::bindImage(unit::PyramidOutput, *nearField, 0, gl::ImageAccess::Write);
         gl::dispatchCompute(groups(nearField->width()), groups(nearField->height()), 1);

@@ -5,6 +5,8 @@
 // for the eight pixels around each), and blended onto the frame as frame (1 - s) + bloom s with the camera's bloom strength s. Declared
 // only for a camera with bloom > 0 and RendererSettings::bloom.enabled; otherwise the frame is unchanged and
 // nothing is allocated.
+#include <facet/render/GlareSpread.hpp>
+
 #include "Frame.hpp"
 
 namespace facet::render {
@@ -20,6 +22,8 @@ private:
                                    const gl::Texture2D* nearField);
     core::Expected<void> composite(const Frame& frame, const gl::Texture2D& up, const gl::Texture2D* nearField);
     gl::VertexArray empty_;
+    EyeGlareWeights eye_;    // the eye's weights for eyeAngle_ (radians a pixel) and eye_.levels.size() levels
+    double eyeAngle_ = -1.0;
 };
 
 }  // namespace facet::render

@@ -15,8 +15,15 @@ float radicalInverse(std::uint32_t i, std::uint32_t base) {
 
 // The Halton (2, 3) point i of the sequence (i >= 1), each coordinate in [0, 1).
 vec2 halton(std::uint32_t i) { return vec2(radicalInverse(i, 2), radicalInverse(i, 3)); }
-}  // namespace
 
+// Records `matrix` as `entity`'s world matrix this frame; the previous frame's when it differed, else null.
+using Matrices = std::unordered_map<std::uint64_t, mat4>;
+const mat4* recordMatrix(Matrices& now, const Matrices& previous, std::uint64_t entity, const mat4& matrix) {
+    now[entity] = matrix;
+    const auto it = previous.find(entity);
+    return it != previous.end() && it->second != matrix ? &it->second : nullptr;
+}
+}  // namespace
 
 bool TemporalPass::wanted(const RenderWorld& world, const RendererSettings& settings) {
     using AA = RendererSettings::AntiAliasing;
@@ -64,10 +71,8 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
         if (entity == 0) continue;
         mat4 worldMatrix = world.draws.model[i];
         worldMatrix[3] += vec4(world.origin, 0.0f);
-        models_[entity] = worldMatrix;
-        if (!valid_) continue;
-        const auto previous = previousModels_.find(entity);
-        if (previous != previousModels_.end() && previous->second != worldMatrix) moving_.push_back({i, toRender * previous->second});
+        const mat4* previous = recordMatrix(models_, previousModels_, entity, worldMatrix);
+        if (valid_ && previous) moving_.push_back({i, toRender * *previous});
     }
     // SDF roots whose matrix changed, by entity: this frame's render space -> world -> the root's local space ->
     // the previous frame's placement -> this frame's render space.
@@ -75,12 +80,8 @@ void TemporalPass::declare(graph::FrameGraph& graph, Frame& frame) {
     roots_.clear();
     const mat4 fromRender = glm::translate(mat4(1.0f), world.origin);
     for (std::size_t i = 0; i < world.sdf.rootEntities.size() && i < world.sdf.rootWorld.size(); ++i) {
-        const std::uint64_t entity = world.sdf.rootEntities[i];
-        roots_[entity] = world.sdf.rootWorld[i];
-        if (!valid_) continue;
-        const auto previous = previousRoots_.find(entity);
-        if (previous != previousRoots_.end() && previous->second != world.sdf.rootWorld[i])
-            movingRoots_.push_back({std::uint32_t(i), toRender * previous->second * glm::inverse(world.sdf.rootWorld[i]) * fromRender});
+        const mat4* previous = recordMatrix(roots_, previousRoots_, world.sdf.rootEntities[i], world.sdf.rootWorld[i]);
+        if (valid_ && previous) movingRoots_.push_back({std::uint32_t(i), toRender * *previous * glm::inverse(world.sdf.rootWorld[i]) * fromRender});
     }
     const SdfSurfaces* sdfSurfaces = graph.blackboard().find<SdfSurfaces>();
     if (!sdfSurfaces) movingRoots_.clear();

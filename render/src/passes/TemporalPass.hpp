@@ -6,8 +6,9 @@
 //     it); a cut or a size change drops the history;
 //   declare, once the lit frame is complete (after transparent surfaces): `taa motion` (only when meshes moved:
 //     their previous frame's screen positions), `taa sdf motion` (only when SDF roots moved: their surface
-//     pixels, found from the depth by the root's distance, moved with the root), `taa resolve` (history in, history out, ping-pong between two
-//     persistent targets with the depth beside) and `taa output` (the resolved frame into the HDR target).
+//     pixels, found from the depth by the root's distance, moved with the root), `taa resolve` (history in,
+//     history out, ping-pong between two persistent targets with the depth beside) and `taa output` (the
+//     resolved frame into the HDR target).
 // The history holds resolved, unjittered frames: later passes (SSR's history, depth of field, bloom, metering)
 // read it as the frame.
 #include <cstdint>

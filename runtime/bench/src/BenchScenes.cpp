@@ -149,23 +149,29 @@ void buildNormalMappedFloor(runtime::Engine& engine, ecs::AntiAliasing antiAlias
     r.create(sky);
 }
 
-void buildGlareSources(runtime::Engine& engine, float bloom) {
+void buildGlareSources(runtime::Engine& engine, float bloom, std::span<const GlareSource> sources) {
     auto& r = engine.registry();
     ecs::Camera camera{kGlareFov};
     camera.bloom = bloom;
     r.create(ecs::Transform{}, camera);
     const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "bench:glare-plane");
-    struct Source {
-        vec2 centre;
-        float size, nits;
-    };
-    for (const Source& s : {Source{vec2(-0.5f, 0.2f), 0.016f, 1e5f}, Source{vec2(0.4f, -0.1f), 0.1f, 1000.0f}, Source{vec2(0.0f), 0.4f, 20.0f}}) {
+    for (const GlareSource& s : sources) {
         ecs::Material glow;
         glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
         glow.emissive = vec3(1.0f, 0.8f, 0.6f);
         glow.emissiveStrength = s.nits;
         r.create(ecs::Transform{vec3(s.centre, -2.0f), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(s.size)}, ecs::MeshRenderer{plane, false}, glow);
     }
+}
+
+double glareError(const content::ImageRgbaF& image, const content::ImageRgbaF& reference, const content::ImageRgbaF& without) {
+    double error = 0.0, glare = 0.0;
+    for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
+        if (i % 4 == 3) continue;
+        error += std::abs(double(image.pixels[i]) - double(reference.pixels[i]));
+        glare += std::abs(double(reference.pixels[i]) - double(without.pixels[i]));
+    }
+    return glare > 0.0 ? error / glare : std::numeric_limits<double>::quiet_NaN();
 }
 
 namespace {
@@ -354,30 +360,30 @@ ecs::Entity buildAntiAliasingScene(runtime::Engine& engine, ecs::AntiAliasing an
                     ecs::MeshRenderer{plane, false}, glow);
 }
 
-std::vector<double> boxFilterDisplay(const content::ImageRgba8& big, int factor) {
+namespace {
+// The mean RGB of each factor x factor block of `big` (RGBA pixels, row-major), each value times `scale`.
+template <class Image>
+std::vector<double> blockMeans(const Image& big, int factor, double scale) {
     const int w = big.width / factor, h = big.height / factor;
     std::vector<double> out(std::size_t(w) * std::size_t(h) * 3, 0.0);
+    const double weight = scale / double(factor * factor);
     for (int y = 0; y < h * factor; ++y)
         for (int x = 0; x < w * factor; ++x)
             for (int c = 0; c < 3; ++c)
                 out[3 * (std::size_t(y / factor) * std::size_t(w) + std::size_t(x / factor)) + std::size_t(c)] +=
-                    big.pixels[4 * (std::size_t(y) * std::size_t(big.width) + std::size_t(x)) + std::size_t(c)] / (255.0 * factor * factor);
+                    double(big.pixels[4 * (std::size_t(y) * std::size_t(big.width) + std::size_t(x)) + std::size_t(c)]) * weight;
     return out;
 }
+}  // namespace
+
+std::vector<double> boxFilterDisplay(const content::ImageRgba8& big, int factor) { return blockMeans(big, factor, 1.0 / 255.0); }
 
 std::vector<double> boxFilterRadianceToDisplay(const content::ImageRgbaF& big, int factor, float exposure) {
-    const int w = big.width / factor, h = big.height / factor;
-    std::vector<double> linear(std::size_t(w) * std::size_t(h) * 3, 0.0);
-    for (int y = 0; y < h * factor; ++y)
-        for (int x = 0; x < w * factor; ++x)
-            for (int c = 0; c < 3; ++c)
-                linear[3 * (std::size_t(y / factor) * std::size_t(w) + std::size_t(x / factor)) + std::size_t(c)] +=
-                    double(big.pixels[4 * (std::size_t(y) * std::size_t(big.width) + std::size_t(x)) + std::size_t(c)]) / double(factor * factor);
+    std::vector<double> linear = blockMeans(big, factor, 1.0);
     for (std::size_t p = 0; p < linear.size() / 3; ++p) {
         const glm::dvec3 t = render::reference::tonemapAcesFitted(glm::dvec3(linear[3 * p], linear[3 * p + 1], linear[3 * p + 2]) * double(exposure));
         for (int c = 0; c < 3; ++c) {
-            const double v = std::clamp(t[c], 0.0, 1.0);
-            linear[3 * p + std::size_t(c)] = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;  // IEC 61966-2-1
+            linear[3 * p + std::size_t(c)] = content::linearToSrgb(std::clamp(t[c], 0.0, 1.0));
         }
     }
     return linear;

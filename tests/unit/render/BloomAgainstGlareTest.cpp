@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include <facet/bench/BenchScenes.hpp>
-#include <facet/content/ProceduralMesh.hpp>
 #include <facet/ecs/Components.hpp>
 #include <facet/render/GlareSpread.hpp>
 #include <facet/runtime/SceneRenderer.hpp>
@@ -24,27 +23,11 @@ class BloomAgainstGlareTest : public test::GlTest {};
 constexpr int kWidth = 160, kHeight = 90;
 constexpr float kFov = bench::kGlareFov, kStrength = 0.2f;
 
-struct Emitter {
-    vec2 centre;  // metres on the plane 2 m ahead
-    float size;   // metres
-    float nits;
-};
-
-content::ImageRgbaF renderEmitters(const std::vector<Emitter>& emitters, float bloom, render::BloomSpread spread, int width = kWidth, int height = kHeight) {
+// The HDR frame of bench::buildGlareSources with `sources`, `bloom` and `spread` at 160x90.
+content::ImageRgbaF renderGlare(float bloom, render::BloomSpread spread, std::span<const bench::GlareSource> sources = bench::kGlareSources) {
     runtime::Engine engine;
-    auto& r = engine.registry();
-    ecs::Camera camera{kFov};
-    camera.bloom = bloom;
-    r.create(ecs::Transform{}, camera);
-    const MeshHandle plane = engine.assets().addMesh(content::makePlane(0.5f, 1), "test:glare-plane");
-    for (const Emitter& e : emitters) {
-        ecs::Material glow;
-        glow.baseColorFactor = vec4(0.0f, 0.0f, 0.0f, 1.0f);
-        glow.emissive = vec3(1.0f, 0.8f, 0.6f);
-        glow.emissiveStrength = e.nits;
-        r.create(ecs::Transform{vec3(e.centre, -2.0f), glm::angleAxis(1.5707963f, vec3(1, 0, 0)), vec3(e.size)}, ecs::MeshRenderer{plane, false}, glow);
-    }
-    render::RendererSettings settings = test::sized(width, height);
+    bench::buildGlareSources(engine, bloom, sources);
+    render::RendererSettings settings = test::sized(kWidth, kHeight);
     settings.bloom.spread = spread;
     runtime::SceneRenderOptions options;
     options.readHdr = true;
@@ -55,18 +38,6 @@ content::ImageRgbaF reference(const content::ImageRgbaF& without) {
     const render::BloomSettings defaults;
     return render::glareReference(without, render::radiansPerPixel(kFov, without.height), kStrength,
                                   render::bloomLevelInnerRadius(defaults.levels));
-}
-
-// The glare's error: the summed absolute difference of two frames over the glare the reference adds (its
-// difference from the bloom-less frame), red, green and blue.
-double glareError(const content::ImageRgbaF& facet, const content::ImageRgbaF& ref, const content::ImageRgbaF& without) {
-    double error = 0.0, glare = 0.0;
-    for (std::size_t i = 0; i < ref.pixels.size(); ++i) {
-        if (i % 4 == 3) continue;
-        error += std::abs(double(facet.pixels[i]) - ref.pixels[i]);
-        glare += std::abs(double(ref.pixels[i]) - without.pixels[i]);
-    }
-    return error / glare;
 }
 
 // The red radiance of `im` in the ring [r0, r1) px around pixel centre (cx, cy), summed.
@@ -122,11 +93,11 @@ TEST_F(BloomAgainstGlareTest, ThePointSpreadFollowsTheEyesBandByBand) {
     // to the glare. The glare per band of pixels around it (the band each chain level stands for), Facet over the
     // reference.
     const float pixel = 2.0f * 2.0f * std::tan(0.5f * kFov) / float(kHeight);
-    const std::vector<Emitter> point{{vec2(0.5f * pixel, -0.5f * pixel), 0.016f, 1e5f}};
-    const auto without = renderEmitters(point, 0.0f, render::BloomSpread::Eye);
+    const bench::GlareSource point[] = {{vec2(0.5f * pixel, -0.5f * pixel), 0.016f, 1e5f}};
+    const auto without = renderGlare(0.0f, render::BloomSpread::Eye, point);
     const auto ref = reference(without);
-    const auto eye = renderEmitters(point, kStrength, render::BloomSpread::Eye);
-    const auto flat = renderEmitters(point, kStrength, render::BloomSpread::Flat);
+    const auto eye = renderGlare(kStrength, render::BloomSpread::Eye, point);
+    const auto flat = renderGlare(kStrength, render::BloomSpread::Flat, point);
     const double cx = kWidth / 2.0 + 0.5, cy = kHeight / 2.0 + 0.5;
     double worstEye = 0.0, worstFlat = 0.0;
     for (int k = -1; k < 6; ++k) {
@@ -143,7 +114,7 @@ TEST_F(BloomAgainstGlareTest, ThePointSpreadFollowsTheEyesBandByBand) {
     // error over the reference's glare: eye 0.073 (0.110 weighted by own band), flat 0.387.
     EXPECT_LT(std::exp(worstEye), 1.55);
     EXPECT_GT(std::exp(worstFlat), 5.0);
-    const double eyeError = glareError(eye, ref, without), flatError = glareError(flat, ref, without);
+    const double eyeError = bench::glareError(eye, ref, without), flatError = bench::glareError(flat, ref, without);
     std::printf("glare error: eye %.4f flat %.4f\n", eyeError, flatError);
     EXPECT_LT(eyeError, 0.08);
     EXPECT_GT(flatError, 0.35);
@@ -152,20 +123,11 @@ TEST_F(BloomAgainstGlareTest, ThePointSpreadFollowsTheEyesBandByBand) {
 TEST_F(BloomAgainstGlareTest, AFrameOfSourcesAgainstTheDirectConvolution) {
     // bench::buildGlareSources: a point, a 1000-nit 10-cm square and a dim 40-cm panel, over black (the scene
     // `facet bench bloom` measures the same error on).
-    const auto frame = [](float bloom, render::BloomSpread spread) {
-        runtime::Engine engine;
-        bench::buildGlareSources(engine, bloom);
-        render::RendererSettings settings = test::sized(kWidth, kHeight);
-        settings.bloom.spread = spread;
-        runtime::SceneRenderOptions options;
-        options.readHdr = true;
-        return test::renderScene(engine, settings, options).hdr;
-    };
-    const auto without = frame(0.0f, render::BloomSpread::Eye);
+    const auto without = renderGlare(0.0f, render::BloomSpread::Eye);
     const auto ref = reference(without);
-    const auto eye = frame(kStrength, render::BloomSpread::Eye);
-    const auto flat = frame(kStrength, render::BloomSpread::Flat);
-    const double eyeError = glareError(eye, ref, without), flatError = glareError(flat, ref, without);
+    const auto eye = renderGlare(kStrength, render::BloomSpread::Eye);
+    const auto flat = renderGlare(kStrength, render::BloomSpread::Flat);
+    const double eyeError = bench::glareError(eye, ref, without), flatError = bench::glareError(flat, ref, without);
     std::printf("glare error: eye %.4f flat %.4f\n", eyeError, flatError);
     // Measured: eye 0.074 (0.110 with each level weighted by its own band's share), flat 0.415.
     EXPECT_LT(eyeError, 0.08);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include <facet/bench/AntiAliasingMeasure.hpp>
 #include <facet/bench/BenchScenes.hpp>
@@ -43,11 +44,14 @@ double mean(const std::vector<double>& v) {
     return s;
 }
 
-// One frame of `engine` through `renderer` (the world extracted after a 1/60 s step), its display image.
-content::ImageRgba8 frame(render::Renderer& renderer, runtime::Engine& engine, render::FrameStats* stats = nullptr, bool cut = false) {
+// One frame of `engine` through `renderer` (the world extracted after a 1/60 s step, exposed at `ev100` when
+// given), its display image.
+content::ImageRgba8 frame(render::Renderer& renderer, runtime::Engine& engine, render::FrameStats* stats = nullptr, bool cut = false,
+                          std::optional<float> ev100 = std::nullopt) {
     engine.update(1.0 / 60.0);
     render::ExtractSettings es;
     es.aspect = float(kWidth) / float(kHeight);
+    es.ev100Override = ev100;
     render::RenderWorld world = render::extractRenderWorld(engine.registry(), es);
     world.cameraCut = cut;
     auto s = renderer.render(world, engine.assets());
@@ -126,15 +130,6 @@ TEST_F(TaaTest, AnExposureChangeRescalesTheHistory) {
     // resolve scales it by the exposures' ratio: the first frame after the change is then the frame of a renderer
     // that had the new exposure all along. Unscaled, the history is 4x the new frame and only the variance clip
     // pulls it back.
-    const auto render = [](render::Renderer& renderer, runtime::Engine& engine, float ev100) {
-        engine.update(1.0 / 60.0);
-        render::ExtractSettings es;
-        es.aspect = float(kWidth) / float(kHeight);
-        es.ev100Override = ev100;
-        auto s = renderer.render(render::extractRenderWorld(engine.registry(), es), engine.assets());
-        EXPECT_TRUE(s) << s.error().toString();
-        return renderer.readColor();
-    };
     runtime::Engine changing, steady;
     bench::buildAntiAliasingScene(changing, ecs::AntiAliasing::Taa);
     bench::buildAntiAliasingScene(steady, ecs::AntiAliasing::Taa);
@@ -142,10 +137,10 @@ TEST_F(TaaTest, AnExposureChangeRescalesTheHistory) {
     ASSERT_TRUE(a && b);
     constexpr float kBefore = 6.0f, kAfter = 8.0f;
     for (int f = 0; f < 8; ++f) {
-        (void)render(**a, changing, kBefore);
-        (void)render(**b, steady, kAfter);
+        (void)frame(**a, changing, nullptr, false, kBefore);
+        (void)frame(**b, steady, nullptr, false, kAfter);
     }
-    const content::ImageRgba8 changed = render(**a, changing, kAfter), reference = render(**b, steady, kAfter);
+    const content::ImageRgba8 changed = frame(**a, changing, nullptr, false, kAfter), reference = frame(**b, steady, nullptr, false, kAfter);
     ASSERT_EQ(changed.pixels.size(), reference.pixels.size());
     double error = 0.0;
     int worst = 0;

@@ -27,6 +27,10 @@ struct ImageRgbaF {
 inline float srgbToLinear(float encoded) {
     return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
+// IEC 61966-2-1 sRGB encoding of one linear value in [0, 1].
+inline double linearToSrgb(double linear) {
+    return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+}
 
 // Largest width or height accepted from a file or a request (keeps absurd sizes from allocating gigabytes).
 inline constexpr int kMaxImageDimension = 16384;

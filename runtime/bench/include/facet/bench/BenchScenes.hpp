@@ -3,6 +3,7 @@
 // Generated scenes for benchmarks and tests (the facet_bench target: the `facet bench` commands and Facet's tests
 // link it; the runtime library a game links does not contain it).
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <facet/content/Image.hpp>
@@ -43,10 +44,21 @@ void buildDepthOfFieldEdge(runtime::Engine& engine, float depth, bool depthOfFie
 void buildNormalMappedFloor(runtime::Engine& engine, ecs::AntiAliasing antiAliasing);
 
 // Glare sources over black (bloom against the eye's glare): a pinhole camera at the origin (field of view
-// kGlareFov) with `bloom`, and emissive squares 2 m ahead: a 1e5-nit point (1.6 cm, about one pixel at 160x90),
-// a 1000-nit 10-cm square and a 20-nit 40-cm panel, all well inside the frame, so the border plays no part.
+// kGlareFov) with `bloom`, and emissive squares 2 m ahead (warm white, facing the camera): by default
+// kGlareSources, a 1e5-nit point (1.6 cm, about one pixel at 160x90), a 1000-nit 10-cm square and a 20-nit 40-cm
+// panel, all well inside the frame, so the border plays no part.
 inline constexpr float kGlareFov = 0.8f;
-void buildGlareSources(runtime::Engine& engine, float bloom);
+struct GlareSource {
+    vec2 centre;  // metres on the plane 2 m ahead
+    float size;   // metres
+    float nits;
+};
+inline constexpr GlareSource kGlareSources[] = {{vec2(-0.5f, 0.2f), 0.016f, 1e5f}, {vec2(0.4f, -0.1f), 0.1f, 1000.0f}, {vec2(0.0f), 0.4f, 20.0f}};
+void buildGlareSources(runtime::Engine& engine, float bloom, std::span<const GlareSource> sources = kGlareSources);
+// The glare's error (facet bench bloom, BloomAgainstGlareTest): the summed absolute difference of `image` from
+// `reference` over the glare the reference adds to `without` (its summed difference from it), red, green and
+// blue; NaN when the reference adds none (nothing to measure, so no bound holds).
+double glareError(const content::ImageRgbaF& image, const content::ImageRgbaF& reference, const content::ImageRgbaF& without);
 
 // Screen-space reflection scenes: three spheres (radii 0.5, 0.35, 0.45 m) standing on a 40 m floor (a metal of
 // base colour 0.95 and `roughness`), the camera 1.3 m up and 5 m back looking 0.22 rad down, with
