@@ -83,6 +83,10 @@ TEST(GlareSpreadTest, TheCieEquationAndItsIntegral) {
     EXPECT_NEAR(sum, 1.0, 1e-6);
     const double near = 4.0 * (render::glarePixelShare(1, 0, rpp) + render::glarePixelShare(1, 1, rpp));
     EXPECT_NEAR(w.share, near + render::glareShare(2.0 * rpp * 57.29578, 128.0 * rpp * 57.29578), 1e-5);
+    // The eye's own bloom strength (docs/architecture.md, "Bloom"): 0.205 over a 1280x720 frame 50 degrees
+    // high, 0.121 over 160x90 at 46 degrees (the same sums in Python: 0.205, 0.121).
+    EXPECT_NEAR(render::eyeGlareWeights(render::radiansPerPixel(0.872665, 720), 6).share, 0.205, 0.002);
+    EXPECT_NEAR(coarse.share, 0.121, 0.002);
     EXPECT_NEAR(double(coarse.edge) / double(coarse.corner),
                 render::glarePixelShare(1, 0, render::radiansPerPixel(kFov, kHeight)) / render::glarePixelShare(1, 1, render::radiansPerPixel(kFov, kHeight)), 1e-4)
         << "the near field keeps the spread's edge-to-corner ratio";
