@@ -33,20 +33,7 @@ if(NOT FACET_OIIO_ICONVERT AND EXISTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cm
   facet_missing("OpenImageIO's command-line tools, which Debian's OpenImageIO CMake config requires" "openimageio-tools")
 endif()
 facet_require(OpenImageIO "OpenImageIO" "libopenimageio-dev openimageio-tools")
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 (from an optional plugin) among its include
-# directories; CMake rejects the target when that directory is absent, so keep only directories that exist.
-foreach(oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-  get_target_property(oiio_dirs ${oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
-  if(oiio_dirs)
-    set(oiio_existing "")
-    foreach(dir IN LISTS oiio_dirs)
-      if(EXISTS "${dir}")
-        list(APPEND oiio_existing "${dir}")
-      endif()
-    endforeach()
-    set_target_properties(${oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_existing}")
-  endif()
-endforeach()
+include(FacetOpenImageIOIncludes)  # installed with the package: a game's find_package(Facet) needs it too
 facet_require(glfw3 "GLFW 3" "libglfw3-dev" 3.3)
 # facet_require_pkg(<prefix> <pkg-config module> <what> <apt packages>): the same through pkg-config, giving
 # the imported target PkgConfig::<prefix>.
@@ -60,6 +47,10 @@ endmacro()
 facet_require_pkg(EPOXY epoxy "libepoxy (OpenGL loader)" "libepoxy-dev")
 # EGL itself is loaded by libepoxy at run time; the check makes sure headless rendering will work.
 facet_require_pkg(EGL egl "EGL" "libegl-dev libegl-mesa0 libgl1-mesa-dri")
+if(FACET_BUILD_TOOLS)
+  # The reference path tracer's ray queries (render/reference).
+  facet_require(embree "Embree 3" "libembree-dev" 3)
+endif()
 if(FACET_BUILD_EDITOR)
   facet_require_pkg(IMGUI imgui "Dear ImGui" "libimgui-dev")
 endif()

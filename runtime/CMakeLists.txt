@@ -1,9 +1,12 @@
 facet_module(NAME runtime DEPS facet::core facet::ecs facet::content facet::render
-             PRIVATE_DEPS glfw PkgConfig::EPOXY)
+             PRIVATE_DEPS glfw PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 if(FACET_GL_DEBUG)
   target_compile_definitions(facet_runtime PUBLIC FACET_GL_DEBUG=1)
 endif()
 
+if(NOT FACET_BUILD_TOOLS)
+  return()
+endif()
 # Generated benchmark scenes: the bench commands and the tests link them; the runtime library does not hold them.
 add_library(facet_bench STATIC bench/src/BenchScenes.cpp bench/src/AntiAliasingMeasure.cpp)
 add_library(facet::bench ALIAS facet_bench)

@@ -17,6 +17,10 @@ add_test(NAME repo.bindings_declared_once
   COMMAND sh -c "! grep -rnE 'binding *= *[0-9]' render/shaders && ! grep -rnE 'bind(Texture|Image|StorageBuffer|UniformBuffer)\\([0-9]' render/src core runtime editor"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(repo.bindings_declared_once PROPERTIES LABELS "unit")
+# docs/game.md's code is examples/hello/, quoted verbatim: the guide shows what the tests build and run.
+add_test(NAME docs.game_guide_quotes_examples
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/package/docs-quote-examples.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(docs.game_guide_quotes_examples PROPERTIES LABELS "unit")
 
 add_library(facet_test_support STATIC support/GlTestContext.cpp support/GoldenSpec.cpp support/ImageCompare.cpp
             support/TempDir.cpp)
@@ -78,6 +82,8 @@ if(FACET_GPU_TESTS)
   file(GLOB reference_tests CONFIGURE_DEPENDS unit/reference/*.cpp)
   facet_test(facet_reference_tests SOURCES ${reference_tests} LABELS "unit;gpu")
   target_link_libraries(facet_reference_tests PRIVATE facet::reference)
+  # The application layer (runtime::App) in-process: headless contexts of its own, hot reload, scripted runs.
+  facet_test(facet_app_tests SOURCES unit/app/AppTest.cpp LABELS "unit;gpu")
   facet_test(facet_capture_tests SOURCES capture/CaptureTest.cpp LABELS "capture;gpu" OWN_MAIN)
   # 10,000 frames of loading, rendering and unloading: outside the default run (ctest --preset soak).
   facet_test(facet_soak_tests SOURCES soak/SoakTest.cpp LABELS "soak;gpu")
@@ -87,11 +93,35 @@ if(FACET_GPU_TESTS)
 
   # Goldens are only ever rewritten on request: `cmake --build --preset ci --target update-goldens`. Only this
   # target passes --update-goldens; under ctest the capture tests can only compare.
+  # The sample game's golden (tests/golden/examples/) is its own scripted run's last frame, rewritten here too.
   add_custom_target(update-goldens
     COMMAND $<TARGET_FILE:facet_capture_tests> --update-goldens
-    DEPENDS facet_capture_tests
+    COMMAND $<TARGET_FILE:lantern> --headless --size 320x180 --script $<TARGET_FILE_DIR:lantern>/lantern-data/win.json
+            --capture "${CMAKE_CURRENT_SOURCE_DIR}/golden/examples/lantern_win_320x180.png"
+    DEPENDS facet_capture_tests lantern
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
     COMMENT "Re-rendering every golden image in tests/golden/ (review the diff before committing)")
+
+  # The sample game (examples/) as a game project builds it. examples.lantern plays the in-tree build to its
+  # win; package.find_package installs this build to a temporary prefix and builds examples/ against it with
+  # find_package(Facet), then plays that. (The add_subdirectory consumer, at -O3, is tools/test-consumers.sh:
+  # it rebuilds the engine, so CI runs it, not ctest.) They render in a subprocess, headless; not under the
+  # sanitizers, whose flags a separately configured consumer would not have.
+  add_executable(facet_golden_compare support/GoldenCompareMain.cpp)
+  target_link_libraries(facet_golden_compare PRIVATE facet_test_support)
+  facet_warnings(facet_golden_compare)
+  set(lantern_golden "${CMAKE_CURRENT_SOURCE_DIR}/golden/examples/lantern_win_320x180.json")
+  add_test(NAME examples.lantern
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/package/play-lantern.sh" $<TARGET_FILE:lantern> $<TARGET_FILE:facet>
+            $<TARGET_FILE:facet_golden_compare> "${PROJECT_BINARY_DIR}/test-output/examples" "${lantern_golden}")
+  set_tests_properties(examples.lantern PROPERTIES LABELS "examples;gpu" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  add_test(NAME examples.hello
+    COMMAND sh -c "$<TARGET_FILE:hello> '${PROJECT_SOURCE_DIR}/examples/hello/scene.json' --headless --frames 30 | grep -qx 'hello: 30 frames'")
+  set_tests_properties(examples.hello PROPERTIES LABELS "examples;gpu" TIMEOUT 120)
+  add_test(NAME package.find_package
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/package/find-package-consumer.sh" "${PROJECT_BINARY_DIR}"
+            "${PROJECT_BINARY_DIR}/package-consumer" "${PROJECT_SOURCE_DIR}" $<TARGET_FILE:facet_golden_compare>)
+  set_tests_properties(package.find_package PROPERTIES LABELS "package;gpu" TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
 # The editor end to end in a real (virtual) X window: opens the showcase, draws three frames with its UI and

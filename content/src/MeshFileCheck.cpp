@@ -87,8 +87,14 @@ core::Expected<void> checkObj(std::string_view bytes, const std::string& file) {
         // past the elements OpenMesh made. So each one must read as numbers, all of them.
         const std::size_t needed = w[0] == "v" || w[0] == "vn" ? 3 : w[0] == "vt" ? 2 : 0;
         if (needed) {
-            if (!numbers(w, 1, w.size() - 1) || w.size() - 1 < needed)
-                return core::fail(file, lineField(lines.line()), "'" + std::string(w[0]) + "' needs " + std::to_string(needed) + " or more numbers");
+            if (!numbers(w, 1, w.size() - 1) || w.size() - 1 < needed) {
+                // Appended to a named string: "'" + std::string(...) trips GCC 12's false -Wrestrict at -O3
+                // (GCC bug 105329).
+                std::string message = "'";
+                message += w[0];
+                message += "' needs " + std::to_string(needed) + " or more numbers";
+                return core::fail(file, lineField(lines.line()), message);
+            }
             ++counts[w[0] == "v" ? 0 : w[0] == "vt" ? 1 : 2];
         }
         if (w[0] != "f") continue;

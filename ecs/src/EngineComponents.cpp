@@ -96,6 +96,8 @@ void registerEngineComponents() {
     reflect<Name>("Name", "Entity name (the scene format stores it as the entity's name)")
         .field("value", &Name::value)
         .runtimeOnly();
+    reflect<InterpolateTransform>("InterpolateTransform",
+                                  "Draws the entity between its last two fixed-step poses (smooth motion when frames outrun steps)");
 }
 
 }  // namespace facet::ecs

@@ -17,41 +17,36 @@
 namespace facet::editor {
 
 core::Expected<std::unique_ptr<EditorApp>> EditorApp::create(const EditorOptions& options) {
-    std::unique_ptr<EditorApp> app(new EditorApp());
-    app->options_ = options;
-    app->engine_ = std::make_unique<runtime::Engine>();
-    if (auto loaded = app->engine_->loadScene(options.scene); !loaded) return std::unexpected(loaded.error());
-    app->sceneName_ = options.scene;
-    app->engine_->registry().each<ecs::Name>([&](ecs::Entity e, const ecs::Name& n) {
-        if (n.value == options.select) app->selected_ = e;
+    std::unique_ptr<EditorApp> editor(new EditorApp());
+    editor->options_ = options;
+    runtime::AppSettings settings;
+    settings.context.kind = runtime::ContextKind::Window;
+    settings.context.width = 1280;
+    settings.context.height = 720;
+    settings.context.title = "Facet editor";
+    settings.scene = options.scene;
+    settings.frames = options.frames;
+    settings.hotReload = false;  // the editor saves the file it shows: reloading it would drop the selection
+    settings.renderer.gpuTimings = render::RendererSettings::GpuTimings::Pipelined;  // never stall the interactive loop
+    auto app = runtime::App::create(settings);
+    if (!app) return std::unexpected(app.error());
+    editor->app_ = std::move(*app);
+    editor->sceneName_ = options.scene;
+    editor->app_->engine().registry().each<ecs::Name>([&](ecs::Entity e, const ecs::Name& n) {
+        if (n.value == options.select) editor->selected_ = e;
     });
-    std::strncpy(app->pathBuffer_, options.scene.c_str(), sizeof app->pathBuffer_ - 1);
-
-    runtime::ContextOptions ctx;
-    ctx.kind = runtime::ContextKind::Window;
-    ctx.width = 1280;
-    ctx.height = 720;
-    ctx.title = "Facet editor";
-    auto context = runtime::createGlContext(ctx);
-    if (!context) return std::unexpected(context.error());
-    app->context_ = std::move(*context);
-    int w = 0, h = 0;
-    app->context_->framebufferSize(w, h);
-    render::RendererSettings settings;
-    settings.width = w;
-    settings.height = h;
-    settings.gpuTimings = render::RendererSettings::GpuTimings::Pipelined;  // never stall the interactive loop
-    auto renderer = render::Renderer::create(settings);
-    if (!renderer) return std::unexpected(renderer.error());
-    app->renderer_ = std::move(*renderer);
+    std::strncpy(editor->pathBuffer_, options.scene.c_str(), sizeof editor->pathBuffer_ - 1);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini littering the working directory
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(app->context_->nativeWindow()), true);
+    // After the App's own GLFW callbacks: ImGui's back end chains to them, so the engine's Input still sees input.
+    ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(editor->app_->context().nativeWindow()), true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
-    return app;
+    EditorApp* self = editor.get();
+    editor->app_->setOverlay([self] { self->drawOverlay(); });
+    return editor;
 }
 
 EditorApp::~EditorApp() {
@@ -63,25 +58,23 @@ EditorApp::~EditorApp() {
 }
 
 void EditorApp::loadScene(const std::string& path) {
-    // Load into a fresh engine first: the current scene is replaced only when the new one loads cleanly.
-    auto fresh = std::make_unique<runtime::Engine>();
-    if (auto loaded = fresh->loadScene(path); !loaded) {
+    // replaceScene loads into a scratch engine first: the current scene is replaced only when the new one loads.
+    if (auto loaded = app_->engine().replaceScene(path); !loaded) {
         status_ = "load failed: " + loaded.error().toString();
         return;
     }
-    engine_ = std::move(fresh);
     sceneName_ = path;
     selected_ = ecs::kNullEntity;
     status_ = "loaded " + path;
 }
 
 void EditorApp::saveScene(const std::string& path) {
-    auto saved = content::saveScene(path, engine_->registry(), engine_->assets());
+    auto saved = content::saveScene(path, app_->engine().registry(), app_->engine().assets());
     status_ = saved ? "saved " + path : "save failed: " + saved.error().toString();
 }
 
 void EditorApp::drawUi() {
-    ecs::Registry& registry = engine_->registry();
+    ecs::Registry& registry = app_->engine().registry();
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(300, 420), ImGuiCond_FirstUseEver);
     ImGui::Begin("Scene");
@@ -114,7 +107,7 @@ void EditorApp::drawUi() {
     ImGui::SetNextWindowSize(ImVec2(300, 600), ImGuiCond_FirstUseEver);
     ImGui::Begin("Inspector");
     if (registry.valid(selected_)) {
-        inspectEntity(registry, selected_, engine_->assets());
+        inspectEntity(registry, selected_, app_->engine().assets());
     } else {
         ImGui::TextUnformatted("Select an entity in the Scene panel.");
     }
@@ -133,51 +126,43 @@ void EditorApp::drawUi() {
     ImGui::End();
 }
 
-int EditorApp::run() {
-    auto last = std::chrono::steady_clock::now();
-    for (int frame = 0; !context_->shouldClose(); ++frame) {
-        if (options_.frames > 0 && frame >= options_.frames) break;
-        context_->pollEvents();
-        const auto now = std::chrono::steady_clock::now();
-        engine_->update(std::chrono::duration<double>(now - last).count());
-        last = now;
+void EditorApp::drawOverlay() {
+    const render::FrameStats& stats = app_->lastFrame().stats;
+    lastStats_ = stats;
+    for (const auto& p : stats.passes)
+        if (p.gpuMs >= 0.0) lastGpuMs_[p.name] = p.gpuMs;  // pipelined results arrive a few frames late
+    render::gl::bindDefaultFramebuffer();  // the UI draws over the presented frame
+    render::gl::invalidateStateCache();    // ImGui's back end changes GL state behind the cache
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    drawUi();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    render::gl::invalidateStateCache();
+
+    if (!options_.screenshot.empty() && options_.frames > 0 && app_->frameCount() == std::uint64_t(options_.frames)) {
         int w = 0, h = 0;
-        context_->framebufferSize(w, h);
-        if (w > 0 && h > 0) (void)renderer_->resize(w, h);
-        render::ExtractSettings extract;
-        extract.aspect = float(renderer_->width()) / float(std::max(renderer_->height(), 1));
-        extract.warnings = &engine_->frameWarnings();
-        auto stats = renderer_->render(render::extractRenderWorld(engine_->registry(), extract), engine_->assets());
-        if (stats) {
-            lastStats_ = *stats;
-            for (const auto& p : stats->passes)
-                if (p.gpuMs >= 0.0) lastGpuMs_[p.name] = p.gpuMs;  // pipelined results arrive a few frames late
-        }
-        render::gl::bindDefaultFramebuffer();
-        renderer_->presentToDefaultFramebuffer();
-        render::gl::invalidateStateCache();  // ImGui's back end changes GL state behind the cache
+        app_->context().framebufferSize(w, h);
+        content::ImageRgba8 shot{w, h, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 4)};
+        std::vector<std::uint8_t> bottomUp(shot.pixels.size());
+        render::gl::readDefaultFramebufferRgba8(w, h, bottomUp.data());
+        const std::size_t row = std::size_t(w) * 4;
+        for (int y = 0; y < h; ++y)
+            std::copy_n(&bottomUp[std::size_t(h - 1 - y) * row], row, &shot.pixels[std::size_t(y) * row]);
+        if (auto ok = content::writeImage(options_.screenshot, shot); !ok) screenshotError_ = ok.error().toString();
+    }
+}
 
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-        ImGui::NewFrame();
-        drawUi();
-        ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        render::gl::invalidateStateCache();
-
-        if (!options_.screenshot.empty() && options_.frames > 0 && frame == options_.frames - 1) {
-            content::ImageRgba8 shot{w, h, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 4)};
-            std::vector<std::uint8_t> bottomUp(shot.pixels.size());
-            render::gl::readDefaultFramebufferRgba8(w, h, bottomUp.data());
-            const std::size_t row = std::size_t(w) * 4;
-            for (int y = 0; y < h; ++y)
-                std::copy_n(&bottomUp[std::size_t(h - 1 - y) * row], row, &shot.pixels[std::size_t(y) * row]);
-            if (auto ok = content::writeImage(options_.screenshot, shot); !ok) {
-                std::fprintf(stderr, "facet-editor: error: %s\n", ok.error().toString().c_str());
-                return 1;
-            }
-        }
-        context_->swapBuffers();
+int EditorApp::run() {
+    auto ran = app_->run();
+    if (!ran) {
+        std::fprintf(stderr, "facet-editor: error: %s\n", ran.error().toString().c_str());
+        return 1;
+    }
+    if (!screenshotError_.empty()) {
+        std::fprintf(stderr, "facet-editor: error: %s\n", screenshotError_.c_str());
+        return 1;
     }
     return render::gl::takeErrorCount() == 0 ? 0 : 1;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The editor: a GLFW window showing the scene through the runtime's renderer, with Dear ImGui panels to pick an
+// The editor: a runtime::App window showing the scene through the runtime's renderer, with Dear ImGui panels to pick an
 // entity, edit its components, and load or save scenes. Loading replaces the current scene only when the new
 // file loads cleanly; saving is atomic (the old file survives a failed save).
 #include <map>
@@ -8,8 +8,7 @@
 #include <string>
 
 #include <facet/render/Renderer.hpp>
-#include <facet/runtime/Engine.hpp>
-#include <facet/runtime/GlContext.hpp>
+#include <facet/runtime/App.hpp>
 
 namespace facet::editor {
 
@@ -30,14 +29,14 @@ public:
 private:
     EditorApp() = default;
     void drawUi();
+    void drawOverlay();  // the UI over the presented frame (App::setOverlay), and the screenshot
     void loadScene(const std::string& path);
     void saveScene(const std::string& path);
 
     EditorOptions options_;
-    std::unique_ptr<runtime::GlContext> context_;
-    std::unique_ptr<runtime::Engine> engine_;
-    std::unique_ptr<render::Renderer> renderer_;
+    std::unique_ptr<runtime::App> app_;  // the window, the engine, the renderer and the loop
     std::string sceneName_;
+    std::string screenshotError_;
     std::string status_;
     char pathBuffer_[512] = {};
     ecs::Entity selected_;

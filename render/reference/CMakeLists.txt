@@ -2,7 +2,6 @@
 # real-time techniques are measured against. It reads the render world and the asset cache only, never the GL
 # renderer. Triangle meshes are traced with Embree (Debian's libembree-dev 3.13: a well-kept BVH instead of a
 # hand-written one).
-find_package(embree 3 REQUIRED CONFIG)
 facet_module(NAME reference DEPS facet::render facet::content facet::core PRIVATE_DEPS embree)
 # The tracer works in double from the render world's floats throughout: the promotions are the point.
 target_compile_options(facet_reference PRIVATE -Wno-double-promotion)

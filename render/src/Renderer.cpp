@@ -49,6 +49,7 @@ core::Expected<std::unique_ptr<Renderer>> Renderer::create(const RendererSetting
     impl->targets = std::move(*targets);
     impl->frameUniforms = gl::Buffer::create(sizeof(FrameUniforms), nullptr, true);
     impl->environmentUniforms = gl::Buffer::create(sizeof(EnvironmentUniforms), nullptr, true);
+    impl->shaders.setSourceDirectory(settings.shaderDirectory);
     auto dfg = ibl::bakeDfgLut(impl->shaders);
     if (!dfg) return std::unexpected(dfg.error());
     impl->dfg = std::move(*dfg);
@@ -413,6 +414,8 @@ content::ImageRgbaF Renderer::readHdr() const {
     }
     return image;
 }
+
+core::Expected<std::size_t> Renderer::reloadShaders() { return impl_->shaders.reload(); }
 
 void Renderer::presentToDefaultFramebuffer() const {
     gl::blitToDefault(impl_->targets.displayFramebuffer, impl_->targets.width, impl_->targets.height);

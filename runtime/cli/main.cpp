@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <facet/core/Version.hpp>
+#include <facet/runtime/App.hpp>
 #include <facet/content/BuiltinScenes.hpp>
 #include <facet/content/FileFormat.hpp>
 #include <facet/content/Flip.hpp>
@@ -45,6 +47,7 @@ using namespace facet;
 
 constexpr const char* kUsage =
     "usage: facet <command> [options]\n"
+    "       facet --version\n"
     "\n"
     "commands:\n"
     "  render [SCENE] -o OUT   render a built-in scene or a scene file to an image\n"
@@ -210,30 +213,20 @@ int runRender(const std::vector<std::string>& args) {
         return 0;
     }
     if (options->reference) return cli::runReferenceRender(*options);
-    runtime::Engine engine;
-    engine.assets().setAllowOutsideContentRoot(options->allowOutsideContentRoot);
-    if (auto loaded = engine.loadScene(options->scene); !loaded) {
-        printError(loaded.error());
-        return 1;
-    }
-    runtime::ContextOptions ctxOptions;
-    ctxOptions.kind = options->context;
-    ctxOptions.width = options->width;
-    ctxOptions.height = options->height;
-    ctxOptions.debug = isDebugGl();
-    ctxOptions.title = "Facet - " + options->scene;
-    auto context = runtime::createGlContext(ctxOptions);
-    if (!context) {
-        printError(context.error());
-        return 1;
-    }
-    const auto info = render::gl::queryContextInfo();
-    std::printf("GL renderer: %s | %s | %s (platform %s)\n", info.renderer.c_str(), info.version.c_str(),
-                info.vendor.c_str(), (*context)->platform().c_str());
-
-    render::RendererSettings settings;
-    settings.width = options->width;
-    settings.height = options->height;
+    // The same App a game runs on: headless frames advance a fixed 1/60 s, so renders are repeatable; a window
+    // (--window) shows them as they come, in real time.
+    runtime::AppSettings app;
+    app.context.kind = options->context;
+    app.context.width = options->width;
+    app.context.height = options->height;
+    app.context.debug = isDebugGl();
+    app.context.title = "Facet - " + options->scene;
+    app.scene = options->scene;
+    app.frames = std::max(options->frames, 1);
+    app.hotReload = false;
+    app.ev100Override = options->ev100;
+    app.configureEngine = [&](runtime::Engine& e) { e.assets().setAllowOutsideContentRoot(options->allowOutsideContentRoot); };
+    render::RendererSettings& settings = app.renderer;
     settings.debugView = options->debugView;
     settings.tonemapper = options->tonemapper;
     settings.path = options->path;
@@ -248,23 +241,38 @@ int runRender(const std::vector<std::string>& args) {
     if (options->flatBloom) settings.bloom.spread = render::BloomSpread::Flat;
     settings.autoExposure.enabled = options->autoExposure;
     settings.antiAliasing = options->antiAliasing;
-    settings.jobs = &engine.jobs();  // shadow volume extraction; the engine outlives the renderer
     if (options->cache) settings.ibl.cacheDirectory = defaultCacheDirectory();
-    auto renderer = render::Renderer::create(settings);
-    if (!renderer) {
-        printError(renderer.error());
+    auto created = runtime::App::create(app);
+    if (!created) {
+        printError(created.error());
         return 1;
     }
+    runtime::App& application = **created;
+    runtime::Engine& engine = application.engine();
+    render::Renderer& renderer = application.renderer();
+    const auto info = render::gl::queryContextInfo();
+    std::printf("GL renderer: %s | %s | %s (platform %s)\n", info.renderer.c_str(), info.version.c_str(),
+                info.vendor.c_str(), application.context().platform().c_str());
+
     const bool hdr = options->hdrOutput;
-    runtime::SceneRenderOptions ro;
-    ro.frames = options->frames;
-    ro.ev100Override = options->ev100;
-    ro.readHdr = hdr || options->referenceBloom;
-    ro.presentTo = (*context)->isWindow() ? context->get() : nullptr;
-    auto result = runtime::renderFrames(engine, **renderer, ro);
-    if (!result) {
-        printError(result.error());
-        return 1;
+    runtime::SceneRenderResult frameResults;
+    auto* result = &frameResults;
+    for (;;) {
+        auto more = application.frame();
+        if (!more) {
+            printError(more.error());
+            return 1;
+        }
+        if (application.lastFrame().rendered && application.frameCount() > result->frames.size()) {
+            result->frames.push_back(application.lastFrame().stats);
+            result->updateMs.push_back(application.lastFrame().updateMs);
+            result->extractMs.push_back(application.lastFrame().extractMs);
+        }
+        if (!*more) break;
+    }
+    if (!result->frames.empty()) {
+        result->color = renderer.readColor();
+        if (hdr || options->referenceBloom) result->hdr = renderer.readHdr();
     }
     if (int rc = checkGlErrors()) return rc;
     if (result->frames.empty()) {  // the window was closed before the first frame: nothing was rendered
@@ -282,7 +290,7 @@ int runRender(const std::vector<std::string>& args) {
     if (options->accumulateDepthOfField) {
         // The last frame's world, seen from every point of the lens grid.
         const render::RenderWorld world = lastWorld();
-        auto mean = render::accumulateThinLens(**renderer, world, engine.assets(), options->lensGrid);
+        auto mean = render::accumulateThinLens(renderer, world, engine.assets(), options->lensGrid);
         if (!mean) {
             printError(mean.error());
             return 1;
@@ -713,6 +721,10 @@ int main(int argc, char** argv) {
     if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
         std::fputs(kUsage, args.empty() ? stderr : stdout);
         return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "--version" || args[0] == "version") {
+        std::printf("facet %s\n", facet::kVersionString);
+        return 0;
     }
     const std::string command = args[0];
     args.erase(args.begin());

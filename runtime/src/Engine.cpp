@@ -12,6 +12,9 @@
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 #include <facet/runtime/Engine.hpp>
+#include <facet/runtime/Input.hpp>
+
+#include "TransformInterpolation.hpp"
 
 namespace facet::runtime {
 
@@ -31,17 +34,31 @@ void Engine::addFrameSystem(std::string name, System system) { frameSystems_.pus
 void Engine::update(double frameSeconds) {
     if (!std::isfinite(frameSeconds) || frameSeconds < 0.0) frameSeconds = 0.0;
     accumulator_ += frameSeconds;
+    Input& input = registry_.context<Input>();
+    Time& time = registry_.context<Time>();
+    time.frameSeconds = frameSeconds;
+    time.fixedTimestep = settings_.fixedTimestep;
+    ++time.frame;
+    restoreSteppedPoses(registry_);
     int steps = 0;
     while (accumulator_ >= settings_.fixedTimestep && steps < settings_.maxFixedStepsPerFrame) {
+        recordPoseBeforeStep(registry_);
+        time.elapsed = simulatedSeconds();
+        input.beginFixedStep();
         if (scheduler_.size()) {
             scheduler_.run(registry_, jobs());
         }
+        input.endFixedStep();
         registry_.advanceTick();
         accumulator_ -= settings_.fixedTimestep;
         ++fixedSteps_;
         ++steps;
     }
+    time.elapsed = simulatedSeconds();
     if (steps == settings_.maxFixedStepsPerFrame) accumulator_ = std::min(accumulator_, settings_.fixedTimestep);
+    time.alpha = interpolationAlpha();
+    time.stepsThisFrame = steps;
+    showBlendedPoses(registry_, float(time.alpha));
     for (auto& s : frameSystems_) s.run(registry_, frameSeconds);
     ecs::updateWorldTransforms(registry_);
 }
@@ -126,6 +143,18 @@ core::Expected<void> Engine::loadScene(std::string_view sceneOrFile) {
     if (!loaded) return std::unexpected(loaded.error());
     ecs::updateWorldTransforms(registry_);
     return {};
+}
+
+core::Expected<void> Engine::replaceScene(std::string_view sceneOrFile) {
+    {
+        Engine scratch(settings_);
+        if (auto checked = scratch.loadScene(sceneOrFile); !checked) return checked;
+    }
+    registry_.clear();
+    assets_ = content::AssetCache();  // a new cache id: the renderer drops the old scene's GPU copies
+    // The file was read twice; should it have changed in between and no longer load, the scene is empty until
+    // the next good save (which reloads again), and the error says why.
+    return loadScene(sceneOrFile);
 }
 
 core::JobSystem& Engine::jobs() {

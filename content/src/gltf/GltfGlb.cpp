@@ -19,8 +19,11 @@ std::uint32_t u32(std::string_view bytes, std::size_t at) {
 }
 
 void put32(std::vector<unsigned char>& out, std::uint32_t v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&v);
-    out.insert(out.end(), p, p + 4);
+    // resize + memcpy rather than insert(end, p, p + 4): GCC 12 at -O3 reports a false -Wstringop-overflow for
+    // the insert into a vector reserved beforehand.
+    const std::size_t at = out.size();
+    out.resize(at + 4);
+    std::memcpy(out.data() + at, &v, 4);
 }
 
 std::string hex(std::uint32_t v) {

@@ -14,10 +14,15 @@ namespace {
 std::atomic<int> gErrors{0}, gWarnings{0};
 std::atomic<std::int64_t> gLiveObjects{0};
 
-void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
-                               const void*) {
+void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                               const GLchar* message, const void*) {
     const std::string text = "GL [" + std::to_string(id) + "] " + std::string(message, std::size_t(length));
-    if (type == GL_DEBUG_TYPE_ERROR) {
+    // A shader that does not compile is an error by value already (Program::create returns the driver's log,
+    // and the caller decides: a hot reload keeps the last good program). Mesa repeats the log as a KHR_debug
+    // error; counted, it would fail a GL-debug run for a failure that was handled.
+    if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
+        core::logDebug(text);
+    } else if (type == GL_DEBUG_TYPE_ERROR) {
         ++gErrors;
         core::logError(text);
     } else if (severity == GL_DEBUG_SEVERITY_HIGH || severity == GL_DEBUG_SEVERITY_MEDIUM) {

@@ -1,8 +1,19 @@
+#include <string_view>
 #include <vector>
 
 #include "SdfCodegen.hpp"
 
 namespace facet::render::sdf {
+
+namespace {
+// "d" + std::to_string(n) through operator+(const char*, string&&) trips GCC 12's false -Wrestrict positive at
+// -O3 (GCC bug 105329); appending to a named string does not.
+std::string numbered(std::string_view prefix, std::size_t n) {
+    std::string name(prefix);
+    name += std::to_string(n);
+    return name;
+}
+}  // namespace
 
 std::string generateDistanceFunction(const SdfScene& scene) {
     std::string out;
@@ -16,7 +27,7 @@ std::string generateDistanceFunction(const SdfScene& scene) {
             const glm::uvec2 ins = scene.program[i];
             const GpuSdfNode& n = scene.nodes[ins.y];
             const std::string node = "sdfNodes[" + std::to_string(ins.y) + "]";
-            const std::string p = "p" + std::to_string(points.back());
+            const std::string p = numbered("p", std::size_t(points.back()));
             if (ins.x == kSdfLeaf) {
                 const int d = distances++;
                 std::string local = "(" + node + ".toLocal * vec4(" + p + ", 1.0)).xyz";
@@ -27,7 +38,7 @@ std::string generateDistanceFunction(const SdfScene& scene) {
             } else if (ins.x == kSdfCombine) {
                 const int b = stack.back();
                 stack.pop_back();
-                const std::string a = "d" + std::to_string(stack.back());
+                const std::string a = numbered("d", std::size_t(stack.back()));
                 out += a + " = sdfCombine(" + std::to_string(n.info.x - kSdfOperationBase) + "u, " + a + ", d" + std::to_string(b) +
                        ", " + node + ".params.x, w); ";
             } else if (ins.x == kSdfPushPoint) {
@@ -38,7 +49,7 @@ std::string generateDistanceFunction(const SdfScene& scene) {
                 points.pop_back();
             }
         }
-        out += "return " + (stack.empty() ? std::string("3.0e38") : "d" + std::to_string(stack.front())) + "; } ";
+        out += "return " + (stack.empty() ? std::string("3.0e38") : numbered("d", std::size_t(stack.front()))) + "; } ";
     }
     out += "float sdfDistance(uint r, vec3 p) { ";
     for (std::size_t r = 0; r < scene.roots.size(); ++r)

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -13,6 +15,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <facet/content/Image.hpp>
+#include <facet/core/Version.hpp>
 
 #include "GlTestContext.hpp"
 #include "GoldenSpec.hpp"
@@ -87,6 +90,23 @@ TEST(CliTest, HelpForEverySubcommand) {
     }
     EXPECT_EQ(runFacet("").exitCode, 2);
     EXPECT_EQ(runFacet("frobnicate").exitCode, 2);
+}
+
+// The version has one home, project(VERSION) in the top-level CMakeLists.txt: the header and the command line
+// both say what it says.
+TEST(CliTest, VersionComesFromTheProjectVersion) {
+    std::ifstream lists(std::string(FACET_SOURCE_DIR) + "/CMakeLists.txt");
+    const std::string text((std::istreambuf_iterator<char>(lists)), std::istreambuf_iterator<char>());
+    const std::size_t at = text.find("project(Facet VERSION ");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t begin = at + std::strlen("project(Facet VERSION ");
+    const std::string projectVersion = text.substr(begin, text.find(' ', begin) - begin);
+    EXPECT_EQ(projectVersion, facet::kVersionString);
+    EXPECT_EQ(projectVersion, std::to_string(facet::kVersionMajor) + "." + std::to_string(facet::kVersionMinor) + "." +
+                                  std::to_string(facet::kVersionPatch));
+    const CliRun r = runFacet("--version");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.output, "facet " + projectVersion + "\n");
 }
 
 TEST(CliTest, ScenesListsTheShowcase) {

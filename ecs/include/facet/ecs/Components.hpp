@@ -29,6 +29,18 @@ struct Transform {
     friend bool operator==(const Transform&, const Transform&) = default;
 };
 
+// Renders the entity between its last two fixed-step poses instead of at the last one: with fixed steps at
+// 60 Hz and frames at 144 Hz a moving entity would otherwise stand still for one frame in two or three. The
+// engine keeps the fields (runtime/src/TransformInterpolation.cpp); a scene only adds the component. Frame
+// systems see the shown (blended) pose; a frame system that writes Transform moves the entity there without
+// a blend (a teleport), so movement belongs in fixed systems.
+struct InterpolateTransform {
+    Transform previous, current, shown;  // the two fixed-step poses, and the blend written into Transform
+    bool primed = false;                 // previous/current hold poses (false: the entity is new)
+    bool blended = false;                // Transform holds `shown`, to be put back before the next step
+    friend bool operator==(const InterpolateTransform&, const InterpolateTransform&) = default;
+};
+
 // Hierarchy links, maintained by the functions in Hierarchy.hpp (setParent, destroyRecursive): do not edit
 // the fields directly. Children form a doubly linked sibling list, so reparenting is O(1).
 struct Hierarchy {

@@ -5,6 +5,7 @@
 // an RGBA16F HDR target with a 32-bit float reversed-Z depth buffer (with stencil when lights cast shadows),
 // then tonemapping into an RGBA8 target holding sRGB-encoded display values (docs/architecture.md, "The frame
 // as features").
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,9 @@ enum class Tonemapper {
 struct RendererSettings {
     int width = 1280;
     int height = 720;
+    // Hot reload: shader files are read from this directory (a checkout's render/shaders/) instead of the copies
+    // embedded at build time, and reloadShaders() rebuilds them. Empty: the embedded copies only.
+    std::filesystem::path shaderDirectory;
     DebugView debugView = DebugView::None;
     Tonemapper tonemapper = Tonemapper::AcesFitted;
     RenderPath path = RenderPath::Forward;
@@ -203,6 +207,10 @@ public:
 
     // Copies the last frame's display image to the default framebuffer (window presentation).
     void presentToDefaultFramebuffer() const;
+
+    // Rebuilds every shader variant compiled so far from RendererSettings::shaderDirectory (ShaderLibrary.hpp):
+    // how many were rebuilt, or the first compile error, those that failed keeping their last good program.
+    core::Expected<std::size_t> reloadShaders();
 
     // Tests' and benchmarks' read-backs of internal state: RendererDiagnostics.hpp.
 private:

@@ -2,7 +2,10 @@
 // The engine loop: a fixed-timestep simulation with a variable-rate render (Fiedler, "Fix Your Timestep!").
 // update(frameSeconds) accumulates real time, runs the fixed systems once per whole timestep (at most
 // maxFixedStepsPerFrame, dropping the rest so a stall cannot spiral), then the per-frame systems, then
-// transform propagation, so that render extraction sees current world matrices.
+// transform propagation, so that render extraction sees current world matrices. Each fixed step sees the input
+// edges collected since the previous one (Input.hpp), and entities with ecs::InterpolateTransform are shown
+// blended between their last two stepped poses by interpolationAlpha() (TransformInterpolation.hpp).
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -25,6 +28,17 @@ struct EngineSettings {
     unsigned threads = 0;  // job system size for parallel systems; 0: one per hardware thread
 };
 
+// The engine's clock as an ECS resource: registry.context<Time>(), written by Engine::update before any system
+// runs (alpha and steps once the frame's fixed steps are done).
+struct Time {
+    double frameSeconds = 0.0;            // this frame's time (real, clamped, or the App's fixed frame time)
+    double fixedTimestep = 1.0 / 60.0;    // seconds per fixed step
+    double elapsed = 0.0;                 // simulated seconds: at the step's start in a fixed system, else after the frame's steps
+    double alpha = 0.0;                   // interpolation alpha (Engine::interpolationAlpha) after this frame's steps
+    std::uint64_t frame = 0;              // updates so far, this one included
+    int stepsThisFrame = 0;
+};
+
 class Engine {
 public:
     using System = std::function<void(ecs::Registry&, double dtSeconds)>;
@@ -44,6 +58,10 @@ public:
 
     // Loads a built-in scene by name, or a scene file, adding its entities to the registry.
     core::Expected<void> loadScene(std::string_view sceneOrFile);
+    // Replaces the scene (hot reload, level restart): the new one is loaded into a scratch engine first, and
+    // only when that succeeds are the entities and assets replaced. Systems and registry resources (Input, the
+    // game's own) stay. On failure the current scene is untouched.
+    core::Expected<void> replaceScene(std::string_view sceneOrFile);
 
     ecs::Registry& registry() { return registry_; }
     const ecs::Registry& registry() const { return registry_; }
@@ -57,7 +75,9 @@ public:
     core::OnceLog& frameWarnings() { return frameWarnings_; }
     std::uint64_t fixedStepCount() const { return fixedSteps_; }
     double simulatedSeconds() const { return double(fixedSteps_) * settings_.fixedTimestep; }
-    double interpolationAlpha() const { return accumulator_ / settings_.fixedTimestep; }
+    // How far real time has run past the last fixed step, in steps: 0..1 (1 only after a dropped backlog).
+    double interpolationAlpha() const { return std::min(accumulator_ / settings_.fixedTimestep, 1.0); }
+    const EngineSettings& settings() const { return settings_; }
 
 private:
     struct NamedSystem {

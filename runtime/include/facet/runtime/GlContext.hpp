@@ -1,10 +1,12 @@
 #pragma once
 // An OpenGL 4.5 core context owned by the runtime: headless through EGL, or a GLFW window. render/ is handed a
 // current context and never creates one.
+#include <functional>
 #include <memory>
 #include <string>
 
 #include <facet/core/Error.hpp>
+#include <facet/runtime/Input.hpp>
 
 namespace facet::runtime {
 
@@ -23,6 +25,13 @@ struct ContextOptions {
     bool visible = true;   // windows only
 };
 
+// What a window reports to the App: input events (keys, mouse buttons, cursor in framebuffer pixels, wheel;
+// gamepads are polled in pollEvents and their changes reported the same way) and the loss of focus.
+struct WindowEvents {
+    std::function<void(const InputEvent&)> input;
+    std::function<void()> focusLost;
+};
+
 class GlContext {
 public:
     virtual ~GlContext() = default;
@@ -33,6 +42,11 @@ public:
     virtual void pollEvents() {}
     virtual void swapBuffers() {}
     virtual void framebufferSize(int& width, int& height) const = 0;
+    // Windows only; headless contexts ignore these.
+    virtual void setWindowEvents(WindowEvents) {}
+    virtual void setVsync(bool) {}
+    virtual void setCursorCaptured(bool) {}
+    virtual void waitEvents(double /*seconds*/) {}  // sleeps until an event or the timeout (minimised windows)
     // The GLFWwindow* of a window context (for UI back ends such as Dear ImGui's); null when headless.
     virtual void* nativeWindow() const { return nullptr; }
 };

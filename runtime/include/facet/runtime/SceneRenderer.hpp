@@ -26,6 +26,15 @@ struct SceneRenderResult {
     std::vector<double> updateMs, extractMs;  // per frame: engine update (simulation), render extraction
 };
 
+// One frame of the engine's current state, without an update: extract the render world and render it.
+// `frameSeconds` is the time since the previous frame (automatic exposure adapts by it).
+struct FrameTimings {
+    render::FrameStats stats;
+    double extractMs = 0.0;
+};
+core::Expected<FrameTimings> renderScene(Engine& engine, render::Renderer& renderer, double frameSeconds,
+                                         std::optional<float> ev100Override = std::nullopt);
+
 core::Expected<SceneRenderResult> renderFrames(Engine& engine, render::Renderer& renderer,
                                                const SceneRenderOptions& options);
 
