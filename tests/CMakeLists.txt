@@ -136,6 +136,11 @@ if(FACET_BUILD_EDITOR AND FACET_GPU_TESTS)
     COMMAND sh -c "rm -f editor-smoke.png && ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:facet-editor> showcase --select 'Spot light' --frames 3 --screenshot editor-smoke.png && test -s editor-smoke.png"
     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
   set_tests_properties(editor.smoke PROPERTIES LABELS "editor;gpu" TIMEOUT 120)
+  # The App's window path (GLFW context, input callbacks, real-time frames, present): Lantern for 20 frames in
+  # a virtual X window, no input, so the run ends unwon (exit status 3) and without a GL error.
+  add_test(NAME examples.lantern.window
+    COMMAND sh -c "${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:lantern> --frames 20; test $? -eq 3")
+  set_tests_properties(examples.lantern.window PROPERTIES LABELS "examples;gpu" TIMEOUT 120)
 endif()
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never timed in ctest.

@@ -3,7 +3,7 @@
 # their seed corpora are listed in tests/fuzz/targets.txt).
 #
 #   tools/fuzz.sh TARGET SECONDS [libFuzzer options...]   fuzz one target, e.g. tools/fuzz.sh gltf 600
-#   tools/fuzz.sh --all SECONDS                           every target in turn, SECONDS each (CI: 30)
+#   tools/fuzz.sh --all SECONDS                           every target in turn, SECONDS each (CI: 20)
 #   tools/fuzz.sh --list                                  the targets
 #
 # The build is build/fuzz (clang, AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer's coverage; only

@@ -1,5 +1,6 @@
 // Registry internals: entity slots, archetype lookup and row moves, sparse sets, observers, change lists.
 #include <algorithm>
+#include <cstring>
 
 #include <facet/ecs/Registry.hpp>
 
@@ -52,6 +53,8 @@ Archetype& Registry::archetypeFor(const ComponentMask& mask) {
     a->columnOf.assign(kMaxComponentTypes, -1);
     a->addEdge.assign(kMaxComponentTypes, kNone);
     a->removeEdge.assign(kMaxComponentTypes, kNone);
+    a->addPlan.assign(kMaxComponentTypes, kNone);
+    a->removePlan.assign(kMaxComponentTypes, kNone);
     mask.forEach([&](ComponentId id) {
         a->columnOf[id] = static_cast<std::int16_t>(a->ids.size());
         a->ids.push_back(id);
@@ -96,25 +99,70 @@ void Registry::fillHole(Archetype& a, std::uint32_t row) {
     a.entities.pop_back();
 }
 
-std::uint32_t Registry::moveRow(Entity e, std::uint32_t toIndex) {
+const detail::TransferPlan& Registry::makePlan(Archetype& from, std::uint32_t to, ComponentId added) {
+    const Archetype& dst = *archetypes_[to];
+    detail::TransferPlan plan;
+    plan.to = to;
+    for (std::size_t c = 0; c < from.columns.size(); ++c) {
+        const int d = dst.columnOf[from.ids[c]];
+        if (d >= 0)
+            plan.moves.emplace_back(std::uint16_t(c), std::uint16_t(d));
+        else
+            plan.drops.push_back(std::uint16_t(c));
+    }
+    plan.added = added < kMaxComponentTypes ? dst.columnOf[added] : std::int16_t(-1);
+    from.plans.push_back(std::move(plan));
+    return from.plans.back();
+}
+
+const detail::TransferPlan& Registry::addPlan(Archetype& from, ComponentId id) {
+    if (from.addPlan[id] == kNone) {
+        const std::uint32_t to = addEdge(from, id);
+        makePlan(from, to, id);
+        from.addPlan[id] = static_cast<std::uint32_t>(from.plans.size() - 1);
+    }
+    return from.plans[from.addPlan[id]];
+}
+
+const detail::TransferPlan& Registry::removePlan(Archetype& from, ComponentId id) {
+    if (from.removePlan[id] == kNone) {
+        const std::uint32_t to = removeEdge(from, id);
+        makePlan(from, to, kMaxComponentTypes);
+        from.removePlan[id] = static_cast<std::uint32_t>(from.plans.size() - 1);
+    }
+    return from.plans[from.removePlan[id]];
+}
+
+std::uint32_t Registry::moveRow(Entity e, const detail::TransferPlan& plan) {
     Record& rec = records_[e.index];
     Archetype& src = *archetypes_[rec.archetype];
-    Archetype& dst = *archetypes_[toIndex];
+    Archetype& dst = *archetypes_[plan.to];
     const std::uint32_t row = rec.row;
     const std::uint32_t newRow = dst.pushRow(e);
-    // Relocate the components both tables share; destroy the ones the destination lacks.
-    for (std::size_t c = 0; c < src.columns.size(); ++c) {
-        ComponentColumn& from = src.columns[c];
-        const int d = dst.columnOf[src.ids[c]];
-        if (d >= 0)
-            from.relocateTo(row, dst.columns[std::size_t(d)], newRow);
-        else
-            from.destroyAt(row);
-    }
+    for (const auto& [s, d] : plan.moves) src.columns[s].relocateTo(row, dst.columns[d], newRow);
+    for (std::uint16_t s : plan.drops) src.columns[s].destroyAt(row);
     fillHole(src, row);
-    rec.archetype = toIndex;
+    rec.archetype = plan.to;
     rec.row = newRow;
     return newRow;
+}
+
+std::uint32_t Registry::moveAllRows(Archetype& src, const detail::TransferPlan& plan) {
+    Archetype& dst = *archetypes_[plan.to];
+    const std::size_t n = src.size();
+    const auto base = static_cast<std::uint32_t>(dst.size());
+    dst.reserveRows(n);
+    for (const auto& [s, d] : plan.moves) src.columns[s].relocateRange(0, n, dst.columns[d], base);
+    for (std::uint16_t s : plan.drops)
+        for (std::size_t row = 0; row < n; ++row) src.columns[s].destroyAt(row);
+    dst.entities.append(src.entities.data(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Record& rec = records_[src.entities[i].index];
+        rec.archetype = plan.to;
+        rec.row = base + static_cast<std::uint32_t>(i);
+    }
+    src.entities.clear();
+    return base;
 }
 
 detail::SparseSet& Registry::sparse(ComponentId id) {
@@ -137,10 +185,9 @@ void* Registry::getUnchecked(Entity e, ComponentId id) {
 
 void* Registry::insertUninitialised(Entity e, ComponentId id) {
     if (componentType(id).storage == Storage::Sparse) return sparse(id).insert(e, tick_);
-    Record& rec = records_[e.index];
-    const std::uint32_t to = addEdge(*archetypes_[rec.archetype], id);
-    const std::uint32_t row = moveRow(e, to);
-    ComponentColumn& col = *archetypes_[to]->column(id);
+    const detail::TransferPlan& plan = addPlan(*archetypes_[records_[e.index].archetype], id);
+    const std::uint32_t row = moveRow(e, plan);
+    ComponentColumn& col = archetypes_[plan.to]->columns[std::size_t(plan.added)];
     col.changed[row] = tick_;
     return col.at(row);
 }
@@ -171,8 +218,115 @@ bool Registry::removeRaw(Entity e, ComponentId id) {
     assertNotIterating();
     if (observed_.test(id)) notify(observers_[id].removed, e);
     if (sparseStorage) return sparse_[id]->erase(e);
-    moveRow(e, removeEdge(*archetypes_[records_[e.index].archetype], id));
+    moveRow(e, removePlan(*archetypes_[records_[e.index].archetype], id));
     return true;
+}
+
+// The bulk toggles. Entities are counted by archetype (each once, so duplicates cannot fake a full table); an
+// archetype the list covers entirely moves with block copies, the rest row by row. Observers and change lists
+// see each changed entity once, as emplace/remove would (whole tables first, then the rest in list order).
+std::vector<std::uint32_t> Registry::countDistinctByArchetype(std::span<const Entity> entities, ComponentId id,
+                                                               bool having) {
+    // A stamp per entity slot marks the first listing of each entity in this call, so duplicates count once.
+    if (batchMarks_.size() < records_.size()) batchMarks_.resize(records_.size(), 0);
+    if (++batchStamp_ == 0) {  // wrapped: old marks could collide
+        std::fill(batchMarks_.begin(), batchMarks_.end(), 0u);
+        batchStamp_ = 1;
+    }
+    std::vector<std::uint32_t> distinct(archetypes_.size(), 0);
+    for (Entity e : entities) {
+        if (!valid(e) || batchMarks_[e.index] == batchStamp_) continue;
+        const Record& rec = records_[e.index];
+        if ((archetypes_[rec.archetype]->columnOf[id] >= 0) != having) continue;
+        batchMarks_[e.index] = batchStamp_;
+        ++distinct[rec.archetype];
+    }
+    return distinct;
+}
+
+std::size_t Registry::emplaceAllRaw(std::span<const Entity> entities, ComponentId id, const void* value) {
+    const ComponentType& type = componentType(id);
+    FACET_ASSERT(type.copy != nullptr);
+    assertNotIterating();
+    std::size_t added = 0;
+    if (type.storage == Storage::Sparse) {
+        for (Entity e : entities) {
+            if (!valid(e) || hasUnchecked(e, id)) continue;
+            type.copy(sparse(id).insert(e, tick_), value);
+            afterAdd(e, id);
+            ++added;
+        }
+        return added;
+    }
+    // Tables listed in full (at least 64 rows) move as blocks; the rest row by row.
+    const std::vector<std::uint32_t> distinct = countDistinctByArchetype(entities, id, false);
+    std::size_t pending = 0;
+    for (std::uint32_t n : distinct) pending += n;
+    std::vector<Entity> moved;
+    for (std::uint32_t a = 0; a < distinct.size(); ++a) {
+        Archetype& src = *archetypes_[a];
+        if (distinct[a] < 64 || distinct[a] != src.size()) continue;
+        const std::size_t n = src.size();
+        moved.insert(moved.end(), src.entities.begin(), src.entities.end());
+        const detail::TransferPlan& plan = addPlan(src, id);
+        const std::uint32_t first = moveAllRows(src, plan);
+        ComponentColumn& col = archetypes_[plan.to]->columns[std::size_t(plan.added)];
+        if (type.trivial && type.size > 0) {
+            // One value, then doubling block copies of what is already written.
+            std::memcpy(col.at(first), value, type.size);
+            for (std::size_t done = 1; done < n;) {
+                const std::size_t chunk = std::min(done, n - done);
+                std::memcpy(col.at(first + done), col.at(first), chunk * type.size);
+                done += chunk;
+            }
+        } else {
+            for (std::size_t i = 0; i < n; ++i) type.copy(col.at(first + i), value);
+        }
+        std::fill_n(col.changed + first, n, tick_);
+        added += n;
+        pending -= n;
+    }
+    for (Entity e : entities) {
+        if (pending == 0) break;  // everything listed moved with its whole table
+        if (!valid(e) || archetypes_[records_[e.index].archetype]->columnOf[id] >= 0) continue;
+        type.copy(insertUninitialised(e, id), value);
+        moved.push_back(e);
+        ++added;
+        --pending;
+    }
+    if (tracked_.test(id) || observed_.test(id))
+        for (Entity e : moved) afterAdd(e, id);
+    return added;
+}
+
+std::size_t Registry::removeAllRaw(std::span<const Entity> entities, ComponentId id) {
+    assertNotIterating();
+    std::size_t removed = 0;
+    if (componentType(id).storage == Storage::Sparse) {
+        for (Entity e : entities) removed += removeRaw(e, id) ? 1 : 0;
+        return removed;
+    }
+    const std::vector<std::uint32_t> distinct = countDistinctByArchetype(entities, id, true);
+    std::size_t pending = 0;
+    for (std::uint32_t n : distinct) pending += n;
+    for (std::uint32_t a = 0; a < distinct.size(); ++a) {
+        Archetype& src = *archetypes_[a];
+        if (distinct[a] < 64 || distinct[a] != src.size()) continue;
+        const std::size_t n = src.size();
+        if (observed_.test(id))
+            for (std::size_t row = 0; row < n; ++row) notify(observers_[id].removed, src.entities[row]);
+        moveAllRows(src, removePlan(src, id));
+        removed += n;
+        pending -= n;
+    }
+    for (Entity e : entities) {
+        if (pending == 0) break;  // everything listed moved with its whole table
+        if (removeRaw(e, id)) {
+            ++removed;
+            --pending;
+        }
+    }
+    return removed;
 }
 
 void Registry::markChanged(Entity e, ComponentId id) {

@@ -1,7 +1,8 @@
 // ECS benchmarks (issue 3's table): ns per entity for N = 10k and 1M, single thread, -O2.
 //   a. create N entities with Position and Velocity      b. iterate (Position, Velocity): pos += vel * dt
 //   c. iterate (Position, Velocity, Mass), half have Mass (per matched entity)
-//   d. add then remove Mass on every entity              e. destroy all entities
+//   d. add then remove Mass on every entity (one at a time; and as bulk toggles, emplaceAll / removeAll)
+//   e. destroy all entities
 //   floor: the same loop as (b) over a plain array of structs.
 // Plus transform propagation over a 100k-entity hierarchy when 1% of it moved, against a full update.
 // Run: build/release/tests/facet_ecs_bench --benchmark_counters_tabular=true
@@ -129,6 +130,24 @@ void addRemoveMass(benchmark::State& state) {
     perEntity(state, state.range(0));
 }
 void BM_D_AddRemoveMass(benchmark::State& state) { addRemoveMass<Mass>(state); }
+
+// (d) as bulk toggles: emplaceAll / removeAll over every entity (the whole table moves as block copies), and
+// over every other entity (a partial batch, moved row by row).
+void addRemoveBatch(benchmark::State& state, std::size_t stride) {
+    ecs::Registry r;
+    std::vector<Entity> entities;
+    for (std::int64_t i = 0; i < state.range(0); ++i) {
+        const Entity e = r.create(Position{}, Velocity{});
+        if (std::size_t(i) % stride == 0) entities.push_back(e);
+    }
+    for (auto _ : state) {
+        r.emplaceAll<Mass>(entities, Mass{3});
+        r.removeAll<Mass>(entities);
+    }
+    perEntity(state, std::int64_t(entities.size()));
+}
+void BM_D_Batch_AddRemoveMass(benchmark::State& state) { addRemoveBatch(state, 1); }
+void BM_D_BatchHalf_AddRemoveMass(benchmark::State& state) { addRemoveBatch(state, 2); }
 void BM_D_Sparse_AddRemoveMass(benchmark::State& state) { addRemoveMass<SparseMass>(state); }
 
 void BM_E_Destroy(benchmark::State& state) {
@@ -210,6 +229,8 @@ BENCHMARK(BM_A_Create)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_B_Iterate)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_C_IterateHalfWithMass)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_D_AddRemoveMass)->Arg(10'000)->Arg(1'000'000);
+BENCHMARK(BM_D_Batch_AddRemoveMass)->Arg(10'000)->Arg(1'000'000);
+BENCHMARK(BM_D_BatchHalf_AddRemoveMass)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_E_Destroy)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_C_Sparse_IterateHalfWithMass)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_D_Sparse_AddRemoveMass)->Arg(10'000)->Arg(1'000'000);

@@ -28,6 +28,18 @@ foreach(line IN LISTS facet_fuzz_lines)
     set_tests_properties(fuzz.replay.${name} PROPERTIES LABELS "unit;fuzz" TIMEOUT 300
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
   endif()
+  if(harness STREQUAL "FuzzInputFiles.cpp")
+    # The input readers live in the runtime, which the fuzz build does not make (it needs GL): their sources
+    # are compiled into the target, with what they need (core, nlohmann-json).
+    target_sources(${target} PRIVATE "${PROJECT_SOURCE_DIR}/runtime/src/input/Input.cpp"
+                                     "${PROJECT_SOURCE_DIR}/runtime/src/input/InputMap.cpp"
+                                     "${PROJECT_SOURCE_DIR}/runtime/src/input/InputScript.cpp")
+    target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/runtime/include")
+    target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+    if(name STREQUAL "input_script")
+      target_compile_definitions(${target} PRIVATE FACET_FUZZ_INPUT_SCRIPT=1)
+    endif()
+  endif()
   target_link_libraries(${target} PRIVATE facet::content)
   if(NOT extension STREQUAL "-")
     target_compile_definitions(${target} PRIVATE FACET_FUZZ_EXTENSION="${extension}")

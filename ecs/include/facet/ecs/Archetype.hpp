@@ -14,7 +14,9 @@
 // Both keep one change tick per value: the tick at which it was last added or changed.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <facet/ecs/ComponentMask.hpp>
@@ -62,6 +64,17 @@ public:
         }
         dst.changed[to] = changed[from];
     }
+    // Relocates values [from, from + count) into the uninitialised slots [to, to + count) of `dst` (another
+    // column): one block copy for trivially copyable values and their ticks.
+    void relocateRange(std::size_t from, std::size_t count, ComponentColumn& dst, std::size_t to) {
+        if (count == 0) return;
+        if (trivial_) {
+            if (stride_) std::memcpy(dst.at(to), at(from), count * stride_);
+        } else {
+            for (std::size_t i = 0; i < count; ++i) type_->relocate(dst.at(to + i), at(from + i));
+        }
+        std::memcpy(dst.changed + to, changed + from, count * sizeof(std::uint32_t));
+    }
     void destroyAt(std::size_t i) {
         if (!trivial_) type_->destroy(at(i));
     }
@@ -76,6 +89,16 @@ private:
     std::size_t capacity_ = 0;
 };
 
+// A row move along one edge between two archetypes, worked out once: which source column goes to which
+// destination column, and which source columns are destroyed (the removed component's). Cached per archetype
+// and component id, so a move reads no per-column lookup tables.
+struct TransferPlan {
+    std::uint32_t to = kNone;
+    std::vector<std::pair<std::uint16_t, std::uint16_t>> moves;  // (source column, destination column)
+    std::vector<std::uint16_t> drops;                            // source columns the destination lacks
+    std::int16_t added = -1;                                     // destination column of the added component
+};
+
 struct Archetype {
     std::uint32_t index = 0;
     ComponentMask mask;
@@ -85,11 +108,21 @@ struct Archetype {
     PodVector<Entity> entities;            // row -> entity
     std::vector<std::uint32_t> addEdge;    // component id -> archetype with it added (kNone: not computed yet)
     std::vector<std::uint32_t> removeEdge;
+    std::vector<std::uint32_t> addPlan;     // component id -> index in plans (kNone: not computed yet)
+    std::vector<std::uint32_t> removePlan;
+    std::vector<TransferPlan> plans;
 
     std::size_t size() const { return entities.size(); }
     ComponentColumn* column(ComponentId id) {
         const int c = columnOf[id];
         return c >= 0 ? &columns[std::size_t(c)] : nullptr;
+    }
+    // Makes room for `n` more rows (their slots uninitialised until written).
+    void reserveRows(std::size_t n) {
+        const std::size_t rows = entities.size();
+        if (!columns.empty() && rows + n > columns.front().capacity())
+            for (auto& c : columns) c.reserve(rows + n, rows);
+        entities.reserve(rows + n);
     }
     // Appends a row for `e` with every column slot uninitialised; returns the row.
     std::uint32_t pushRow(Entity e) {

@@ -1,6 +1,7 @@
 #pragma once
 // PodVector<T>: a vector for trivially copyable T that grows with realloc, which for large arrays remaps pages
 // instead of copying them. Used for the entity records and archetype entity lists, which grow to millions.
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -46,6 +47,11 @@ public:
         if (!grown) throw std::bad_alloc();
         data_ = static_cast<T*>(grown);
         capacity_ = n;
+    }
+    void append(const T* values, std::size_t n) {
+        if (size_ + n > capacity_) reserve(std::max(size_ + n, capacity_ * 2));
+        if (n) std::memcpy(static_cast<void*>(data_ + size_), values, n * sizeof(T));
+        size_ += n;
     }
     void push_back(const T& v) {
         if (size_ == capacity_) reserve(capacity_ ? capacity_ * 2 : 16);

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <tuple>
 #include <unordered_map>
 #include <vector>
@@ -72,6 +73,23 @@ public:
     T& emplace(Entity e, Args&&... args);
     template <class T>
     bool remove(Entity e);
+    // Bulk toggles (states, tags, requests): adds T, a copy of `value` each, to every listed entity that is valid
+    // and lacks it / removes T from every listed entity that has it; returns how many changed. Equivalent to
+    // calling emplace / remove per entity (observers and change lists see each changed entity once; entities of
+    // whole tables come first, the rest in list order), but for Table components a table the list covers
+    // entirely (64 rows or more) moves as block copies of its columns; the rest moves row by row (docs/ecs.md
+    // measures both).
+    template <class T>
+    std::size_t emplaceAll(std::span<const Entity> entities, const T& value = T{}) {
+        return emplaceAllRaw(entities, componentId<T>(), &value);
+    }
+    template <class T>
+    std::size_t removeAll(std::span<const Entity> entities) {
+        return removeAllRaw(entities, componentId<T>());
+    }
+    std::size_t emplaceAllRaw(std::span<const Entity> entities, ComponentId id, const void* value);
+    std::size_t removeAllRaw(std::span<const Entity> entities, ComponentId id);
+
     template <class T>
     bool has(Entity e) const { return valid(e) && hasUnchecked(e, componentId<T>()); }
     template <class T>
@@ -183,9 +201,19 @@ private:
     detail::Archetype& archetypeFor(const ComponentMask& mask);
     std::uint32_t addEdge(detail::Archetype& from, ComponentId id);
     std::uint32_t removeEdge(detail::Archetype& from, ComponentId id);
-    // Moves e's row from its archetype to `to`: shared columns relocate, dropped ones are destroyed, new ones are
-    // left uninitialised. Returns the new row.
-    std::uint32_t moveRow(Entity e, std::uint32_t to);
+    // The cached row move from `from` along the add (remove) edge of `id`. The reference is valid until the next
+    // plan is made for the same archetype.
+    const detail::TransferPlan& addPlan(detail::Archetype& from, ComponentId id);
+    const detail::TransferPlan& removePlan(detail::Archetype& from, ComponentId id);
+    const detail::TransferPlan& makePlan(detail::Archetype& from, std::uint32_t to, ComponentId added);
+    // Moves e's row along `plan`: shared columns relocate, dropped ones are destroyed, new ones are left
+    // uninitialised. Returns the new row.
+    std::uint32_t moveRow(Entity e, const detail::TransferPlan& plan);
+    // The bulk toggles' first pass: per archetype, the distinct listed valid entities that have (having) or lack
+    // `id`.
+    std::vector<std::uint32_t> countDistinctByArchetype(std::span<const Entity> entities, ComponentId id, bool having);
+    // Moves every row of `from` along `plan` as block copies (the bulk toggles); returns the first new row.
+    std::uint32_t moveAllRows(detail::Archetype& from, const detail::TransferPlan& plan);
     void fillHole(detail::Archetype& a, std::uint32_t row);
     detail::SparseSet& sparse(ComponentId id);
     bool hasUnchecked(Entity e, ComponentId id) const;
@@ -210,6 +238,8 @@ private:
     std::vector<std::shared_ptr<void>> contexts_;           // by type id
     std::uint32_t tick_ = 1;
     std::atomic<int> iterating_{0};
+    std::vector<std::uint32_t> batchMarks_;  // by entity slot: the bulk toggle call that last listed it
+    std::uint32_t batchStamp_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------- templates
@@ -218,21 +248,52 @@ template <class T, class... Args>
 T& Registry::emplace(Entity e, Args&&... args) {
     FACET_ASSERT(valid(e));
     const ComponentId id = componentId<T>();
-    if (void* existing = getUnchecked(e, id)) {
-        T& c = *static_cast<T*>(existing);
-        c = T{std::forward<Args>(args)...};
-        markChanged(e, id);
-        return c;
+    if constexpr (detail::storageOf<T>() == Storage::Table) {
+        // The common case inline: one cached plan, one row move, the new value constructed in its column.
+        const Record& rec = records_[e.index];
+        detail::Archetype& a = *archetypes_[rec.archetype];
+        if (const int column = a.columnOf[id]; column >= 0) {
+            T& c = *static_cast<T*>(a.columns[std::size_t(column)].at(rec.row));
+            c = T{std::forward<Args>(args)...};
+            markChanged(e, id);
+            return c;
+        }
+        assertNotIterating();
+        const detail::TransferPlan& plan = addPlan(a, id);
+        const std::uint32_t row = moveRow(e, plan);
+        detail::ComponentColumn& col = archetypes_[plan.to]->columns[std::size_t(plan.added)];
+        col.changed[row] = tick_;
+        T* c = ::new (col.at(row)) T{std::forward<Args>(args)...};
+        if (tracked_.test(id) || observed_.test(id)) afterAdd(e, id);
+        return *c;
+    } else {
+        if (void* existing = getUnchecked(e, id)) {
+            T& c = *static_cast<T*>(existing);
+            c = T{std::forward<Args>(args)...};
+            markChanged(e, id);
+            return c;
+        }
+        assertNotIterating();
+        T* c = ::new (insertUninitialised(e, id)) T{std::forward<Args>(args)...};
+        afterAdd(e, id);
+        return *c;
     }
-    assertNotIterating();
-    T* c = ::new (insertUninitialised(e, id)) T{std::forward<Args>(args)...};
-    afterAdd(e, id);
-    return *c;
 }
 
 template <class T>
 bool Registry::remove(Entity e) {
-    return valid(e) && removeRaw(e, componentId<T>());
+    if constexpr (detail::storageOf<T>() == Storage::Table) {
+        if (!valid(e)) return false;
+        const ComponentId id = componentId<T>();
+        detail::Archetype& a = *archetypes_[records_[e.index].archetype];
+        if (a.columnOf[id] < 0) return false;
+        assertNotIterating();
+        if (observed_.test(id)) notify(observers_[id].removed, e);
+        moveRow(e, removePlan(a, id));
+        return true;
+    } else {
+        return valid(e) && removeRaw(e, componentId<T>());
+    }
 }
 
 template <class... Ts>
