@@ -6,7 +6,7 @@
 # run the whole suite green. On failure it prints the failing command's last lines and exits non-zero; the mounts
 # are undone and the scratch folder removed on every exit (--keep leaves the folder for a look inside).
 #
-# It takes about twelve minutes and 4 GiB of scratch space on two cores (debootstrap, the packages, two builds,
+# It takes about twenty-one minutes and 4.5 GiB of scratch space on two cores (debootstrap, the packages, two builds,
 # the suite), so it is not part of .ci/run; run it before saying that a change to the dependencies or the build
 # is done.
 #
