@@ -99,38 +99,25 @@ void Registry::fillHole(Archetype& a, std::uint32_t row) {
     a.entities.pop_back();
 }
 
-const detail::TransferPlan& Registry::makePlan(Archetype& from, std::uint32_t to, ComponentId added) {
-    const Archetype& dst = *archetypes_[to];
-    detail::TransferPlan plan;
-    plan.to = to;
-    for (std::size_t c = 0; c < from.columns.size(); ++c) {
-        const int d = dst.columnOf[from.ids[c]];
-        if (d >= 0)
-            plan.moves.emplace_back(std::uint16_t(c), std::uint16_t(d));
-        else
-            plan.drops.push_back(std::uint16_t(c));
+const detail::TransferPlan& Registry::plan(Archetype& from, ComponentId id, bool add) {
+    std::uint32_t& cached = (add ? from.addPlan : from.removePlan)[id];
+    if (cached == kNone) {
+        const std::uint32_t to = add ? addEdge(from, id) : removeEdge(from, id);
+        const Archetype& dst = *archetypes_[to];
+        detail::TransferPlan p;
+        p.to = to;
+        for (std::size_t c = 0; c < from.columns.size(); ++c) {
+            const int d = dst.columnOf[from.ids[c]];
+            if (d >= 0)
+                p.moves.emplace_back(std::uint16_t(c), std::uint16_t(d));
+            else
+                p.drops.push_back(std::uint16_t(c));
+        }
+        p.added = add ? dst.columnOf[id] : std::int16_t(-1);
+        from.plans.push_back(std::move(p));
+        cached = static_cast<std::uint32_t>(from.plans.size() - 1);
     }
-    plan.added = added < kMaxComponentTypes ? dst.columnOf[added] : std::int16_t(-1);
-    from.plans.push_back(std::move(plan));
-    return from.plans.back();
-}
-
-const detail::TransferPlan& Registry::addPlan(Archetype& from, ComponentId id) {
-    if (from.addPlan[id] == kNone) {
-        const std::uint32_t to = addEdge(from, id);
-        makePlan(from, to, id);
-        from.addPlan[id] = static_cast<std::uint32_t>(from.plans.size() - 1);
-    }
-    return from.plans[from.addPlan[id]];
-}
-
-const detail::TransferPlan& Registry::removePlan(Archetype& from, ComponentId id) {
-    if (from.removePlan[id] == kNone) {
-        const std::uint32_t to = removeEdge(from, id);
-        makePlan(from, to, kMaxComponentTypes);
-        from.removePlan[id] = static_cast<std::uint32_t>(from.plans.size() - 1);
-    }
-    return from.plans[from.removePlan[id]];
+    return from.plans[cached];
 }
 
 std::uint32_t Registry::moveRow(Entity e, const detail::TransferPlan& plan) {

@@ -3,7 +3,6 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include <chrono>
 #include <cstring>
 
 #include <facet/content/SceneFormat.hpp>

@@ -255,27 +255,27 @@ int runRender(const std::vector<std::string>& args) {
                 info.vendor.c_str(), application.context().platform().c_str());
 
     const bool hdr = options->hdrOutput;
-    runtime::SceneRenderResult frameResults;
-    auto* result = &frameResults;
-    for (;;) {
-        auto more = application.frame();
-        if (!more) {
-            printError(more.error());
+    runtime::SceneRenderResult result;
+    for (bool more = true; more;) {
+        const std::uint64_t before = application.frameCount();
+        auto next = application.frame();
+        if (!next) {
+            printError(next.error());
             return 1;
         }
-        if (application.lastFrame().rendered && application.frameCount() > result->frames.size()) {
-            result->frames.push_back(application.lastFrame().stats);
-            result->updateMs.push_back(application.lastFrame().updateMs);
-            result->extractMs.push_back(application.lastFrame().extractMs);
-        }
-        if (!*more) break;
+        more = *next;
+        const runtime::AppFrame& frame = application.lastFrame();
+        if (application.frameCount() == before || !frame.rendered) continue;  // closed, or minimised
+        result.frames.push_back(frame.stats);
+        result.updateMs.push_back(frame.updateMs);
+        result.extractMs.push_back(frame.extractMs);
     }
-    if (!result->frames.empty()) {
-        result->color = renderer.readColor();
-        if (hdr || options->referenceBloom) result->hdr = renderer.readHdr();
+    if (!result.frames.empty()) {  // read back before the GL error check, which then covers the read-back too
+        result.color = renderer.readColor();
+        if (hdr || options->referenceBloom) result.hdr = renderer.readHdr();
     }
     if (int rc = checkGlErrors()) return rc;
-    if (result->frames.empty()) {  // the window was closed before the first frame: nothing was rendered
+    if (result.frames.empty()) {  // the window was closed before the first frame: nothing was rendered
         std::fprintf(stderr, "facet: the window was closed before the first frame; %s not written\n", options->output.c_str());
         return 1;
     }
@@ -295,24 +295,24 @@ int runRender(const std::vector<std::string>& args) {
             printError(mean.error());
             return 1;
         }
-        result->hdr = std::move(*mean);
-        result->color = cli::displayImage(result->hdr, world.camera.exposure, options->tonemapper);
+        result.hdr = std::move(*mean);
+        result.color = cli::displayImage(result.hdr, world.camera.exposure, options->tonemapper);
     }
     if (options->referenceBloom) {
         // The last frame without bloom, glared on the CPU with the camera's strength over the reach of the
         // chain the renderer would have used.
         const render::RenderWorld world = lastWorld();
-        result->hdr = render::glareReference(result->hdr, render::radiansPerPixel(world.camera.verticalFov, options->height),
+        result.hdr = render::glareReference(result.hdr, render::radiansPerPixel(world.camera.verticalFov, options->height),
                                              world.camera.bloom, render::bloomLevelInnerRadius(settings.bloom.levels));
-        result->color = cli::displayImage(result->hdr, world.camera.exposure, options->tonemapper);
+        result.color = cli::displayImage(result.hdr, world.camera.exposure, options->tonemapper);
     }
-    auto written = hdr ? content::writeImage(options->output, result->hdr, options->hdrBits == 32)
-                       : content::writeImage(options->output, result->color);
+    auto written = hdr ? content::writeImage(options->output, result.hdr, options->hdrBits == 32)
+                       : content::writeImage(options->output, result.color);
     if (!written) {
         printError(written.error());
         return 1;
     }
-    const auto& frames = result->frames;
+    const auto& frames = result.frames;
     const auto& last = frames.back();
     std::printf("frames: %zu at %dx%d | draws %zu | lights %zu | shader variants %zu\n", frames.size(),
                 options->width, options->height, last.drawCount, last.lightCount, last.shaderVariants);
@@ -333,8 +333,8 @@ int runRender(const std::vector<std::string>& args) {
         bake += frames[f].environmentBakeMs;
         if (f < first) continue;
         cpu += frames[f].cpuMs;
-        update += result->updateMs[f];
-        extract += result->extractMs[f];
+        update += result.updateMs[f];
+        extract += result.extractMs[f];
         for (const render::PassTiming& p : frames[f].passes) {
             auto it = std::find_if(passes.begin(), passes.end(), [&](const PassMean& m) { return m.name == p.name; });
             if (it == passes.end()) it = passes.insert(passes.end(), PassMean{p.name});

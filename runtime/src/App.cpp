@@ -118,49 +118,41 @@ void App::watch() {
 
 void App::checkForChanges() {
     Watched& w = *watched_;
-    auto report = [&](const core::Error& e) {
-        lastReloadError_ = e.toString();
-        std::fprintf(stderr, "facet: reload failed, keeping the last good state: %s\n", lastReloadError_.c_str());
+    // Each watched file reloads on its own; a failure keeps that file's last good state.
+    auto settle = [&](const core::Expected<void>& result, const std::string& done) {
+        if (!result) {
+            lastReloadError_ = result.error().toString();
+            std::fprintf(stderr, "facet: reload failed, keeping the last good state: %s\n", lastReloadError_.c_str());
+            return;
+        }
+        lastReloadError_.clear();
+        ++reloads_;
+        std::fprintf(stderr, "facet: %s\n", done.c_str());
     };
-    if (!w.scene.empty()) {
-        const auto t = modified(w.scene);
-        if (t && t != w.sceneTime) {
-            w.sceneTime = t;
-            if (auto r = engine_->replaceScene(w.scene.string()); !r) {
-                report(r.error());
-            } else {
-                lastReloadError_.clear();
-                ++reloads_;
-                std::fprintf(stderr, "facet: reloaded %s\n", w.scene.string().c_str());
-                if (onSceneLoaded_) onSceneLoaded_(*engine_);
-            }
-        }
+    auto changed = [](const std::filesystem::path& file, std::optional<std::filesystem::file_time_type>& seen) {
+        if (file.empty()) return false;
+        const auto t = modified(file);
+        if (!t || t == seen) return false;
+        seen = t;
+        return true;
+    };
+    if (changed(w.scene, w.sceneTime)) {
+        auto replaced = engine_->replaceScene(w.scene.string());
+        settle(replaced, "reloaded " + w.scene.string());
+        if (replaced && onSceneLoaded_) onSceneLoaded_(*engine_);
     }
-    if (!w.inputMap.empty()) {
-        const auto t = modified(w.inputMap);
-        if (t && t != w.inputMapTime) {
-            w.inputMapTime = t;
-            if (auto map = loadInputMap(w.inputMap.string()); !map) {
-                report(map.error());
-            } else {
-                input().setMap(std::move(*map));
-                lastReloadError_.clear();
-                ++reloads_;
-                std::fprintf(stderr, "facet: reloaded %s\n", w.inputMap.string().c_str());
-            }
-        }
+    if (changed(w.inputMap, w.inputMapTime)) {
+        auto map = loadInputMap(w.inputMap.string());
+        if (map) input().setMap(std::move(*map));
+        settle(map ? core::Expected<void>{} : std::unexpected(map.error()), "reloaded " + w.inputMap.string());
     }
     if (!w.shaders.empty()) {
         auto times = w.scanShaders();
         if (times != w.shaderTimes) {
             w.shaderTimes = std::move(times);
-            if (auto rebuilt = renderer_->reloadShaders(); !rebuilt) {
-                report(rebuilt.error());
-            } else {
-                lastReloadError_.clear();
-                ++reloads_;
-                std::fprintf(stderr, "facet: rebuilt %zu shader variants from %s\n", *rebuilt, w.shaders.string().c_str());
-            }
+            auto rebuilt = renderer_->reloadShaders();
+            settle(rebuilt ? core::Expected<void>{} : std::unexpected(rebuilt.error()),
+                   "rebuilt " + std::to_string(rebuilt.value_or(0)) + " shader variants from " + w.shaders.string());
         }
     }
 }

@@ -126,35 +126,48 @@ void addViewingRig(ecs::Registry& r, const content::AssetCache& assets) {
 
 bool isModelFile(std::string_view path) { return content::isModel(content::fileFormatOf(std::filesystem::path(path))); }
 
+// Adds a built-in scene, a scene file or a model (with its viewing rig) to `registry`, its assets to `assets`.
+core::Expected<void> loadInto(std::string_view sceneOrFile, ecs::Registry& registry, content::AssetCache& assets) {
+    if (isModelFile(sceneOrFile)) {
+        auto imported = content::importGltf(std::string(sceneOrFile), registry, assets);
+        if (!imported) return std::unexpected(imported.error());
+        ecs::updateWorldTransforms(registry);
+        addViewingRig(registry, assets);
+        ecs::updateWorldTransforms(registry);
+        return {};
+    }
+    auto loaded = content::isBuiltinScene(sceneOrFile) ? content::loadBuiltinScene(sceneOrFile, registry, assets)
+                                                       : content::loadScene(std::string(sceneOrFile), registry, assets);
+    if (!loaded) return std::unexpected(loaded.error());
+    ecs::updateWorldTransforms(registry);
+    return {};
+}
+
 }  // namespace
 
 core::Expected<void> Engine::loadScene(std::string_view sceneOrFile) {
     frameWarnings_.reset();
-    if (isModelFile(sceneOrFile)) {
-        auto imported = content::importGltf(std::string(sceneOrFile), registry_, assets_);
-        if (!imported) return std::unexpected(imported.error());
-        ecs::updateWorldTransforms(registry_);
-        addViewingRig(registry_, assets_);
-        ecs::updateWorldTransforms(registry_);
-        return {};
-    }
-    auto loaded = content::isBuiltinScene(sceneOrFile) ? content::loadBuiltinScene(sceneOrFile, registry_, assets_)
-                                                       : content::loadScene(std::string(sceneOrFile), registry_, assets_);
-    if (!loaded) return std::unexpected(loaded.error());
-    ecs::updateWorldTransforms(registry_);
-    return {};
+    return loadInto(sceneOrFile, registry_, assets_);
 }
 
 core::Expected<void> Engine::replaceScene(std::string_view sceneOrFile) {
+    // The scene is loaded into a scratch registry first, with a fresh asset cache under the same policy: a
+    // failure leaves the current scene as it was. The second load, into this registry, finds every mesh and
+    // texture in that cache already, so nothing is decoded twice; the new cache's id makes the renderer drop
+    // the old scene's GPU copies.
+    content::AssetCache fresh;
+    fresh.setAllowOutsideContentRoot(assets_.allowsOutsideContentRoot());
     {
-        Engine scratch(settings_);
-        if (auto checked = scratch.loadScene(sceneOrFile); !checked) return checked;
+        ecs::Registry scratch;
+        if (auto checked = loadInto(sceneOrFile, scratch, fresh); !checked) return checked;
     }
     registry_.clear();
-    assets_ = content::AssetCache();  // a new cache id: the renderer drops the old scene's GPU copies
+    frameWarnings_.reset();
+    auto loaded = loadInto(sceneOrFile, registry_, fresh);
+    assets_ = std::move(fresh);
     // The file was read twice; should it have changed in between and no longer load, the scene is empty until
     // the next good save (which reloads again), and the error says why.
-    return loadScene(sceneOrFile);
+    return loaded;
 }
 
 core::JobSystem& Engine::jobs() {

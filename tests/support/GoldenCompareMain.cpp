@@ -8,11 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include <facet/content/Image.hpp>
-#include <facet/core/File.hpp>
 
+#include "GoldenSpec.hpp"
 #include "ImageCompare.hpp"
 
 int main(int argc, char** argv) {
@@ -21,38 +19,26 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: facet_golden_compare ACTUAL.png GOLDEN.json\n");
         return 2;
     }
-    const std::filesystem::path actualPath = argv[1], specPath = argv[2];
-    auto text = core::readFile(specPath);
-    if (!text) {
-        std::fprintf(stderr, "facet_golden_compare: %s\n", text.error().toString().c_str());
-        return 2;
-    }
-    const auto spec = nlohmann::json::parse(*text, nullptr, false);
-    if (spec.is_discarded() || !spec.contains("driver") || !spec.contains("tolerance")) {
-        std::fprintf(stderr, "facet_golden_compare: %s: expected \"driver\" and \"tolerance\"\n", specPath.c_str());
+    const std::filesystem::path actualPath = argv[1];
+    auto check = test::loadGoldenCheck(argv[2]);
+    if (!check) {
+        std::fprintf(stderr, "facet_golden_compare: %s\n", check.error().toString().c_str());
         return 2;
     }
     const char* renderer = std::getenv("FACET_GL_RENDERER");
-    const std::string driver = spec["driver"].get<std::string>();
-    if (!renderer || std::string(renderer).find(driver) == std::string::npos) {
-        std::printf("facet_golden_compare: skipped: the golden was made on %s, this driver is %s\n", driver.c_str(),
+    if (!renderer || std::string(renderer).find(check->driver) == std::string::npos) {
+        std::printf("facet_golden_compare: skipped: the golden was made on %s, this driver is %s\n", check->driver.c_str(),
                     renderer ? renderer : "(unknown: set FACET_GL_RENDERER)");
         return 77;
     }
-    test::CompareTolerance tolerance;
-    const auto& t = spec["tolerance"];
-    tolerance.channelThreshold = t.value("channel", 5.0) / 255.0;
-    tolerance.maxFailingPercent = t.value("maxFailingPercent", 0.1);
-    tolerance.maxChannelError = t.value("maxError", 16.0) / 255.0;
-    const std::filesystem::path goldenPath = std::filesystem::path(specPath).replace_extension(".png");
     auto actual = content::readImageRgba8(actualPath);
-    auto golden = content::readImageRgba8(goldenPath);
+    auto golden = content::readImageRgba8(check->image);
     if (!actual || !golden) {
         std::fprintf(stderr, "facet_golden_compare: %s\n", (!actual ? actual : golden).error().toString().c_str());
         return 2;
     }
-    const test::CompareResult r = test::compareImages(*actual, *golden, tolerance);
-    std::printf("facet_golden_compare: %s against %s: %s\n", actualPath.c_str(), goldenPath.c_str(), r.message.c_str());
+    const test::CompareResult r = test::compareImages(*actual, *golden, check->tolerance);
+    std::printf("facet_golden_compare: %s against %s: %s\n", actualPath.c_str(), check->image.c_str(), r.message.c_str());
     if (!r.match) {
         const std::filesystem::path diff = std::filesystem::path(actualPath).replace_extension(".diff.png");
         test::writeDiffImage(*actual, *golden, diff);

@@ -9,7 +9,16 @@
 namespace facet::test {
 namespace {
 const std::filesystem::path kGoldenDir = std::filesystem::path(FACET_SOURCE_DIR) / "tests/golden";
+
+// "tolerance": channel and maxError in /255, maxFailingPercent in percent; throws on a missing field.
+CompareTolerance toleranceFrom(const nlohmann::json& t) {
+    CompareTolerance tolerance;
+    tolerance.channelThreshold = t.at("channel").get<double>() / 255.0;
+    tolerance.maxFailingPercent = t.at("maxFailingPercent").get<double>();
+    tolerance.maxChannelError = t.at("maxError").get<double>() / 255.0;
+    return tolerance;
 }
+}  // namespace
 
 std::vector<std::string> goldenNames() {
     std::vector<std::string> names;
@@ -38,10 +47,7 @@ core::Expected<GoldenSpec> loadGoldenSpec(const std::string& name) {
         s.tonemap = j.value("tonemap", std::string("aces"));
         s.paths = j.at("paths").get<std::vector<std::string>>();
         s.driver = j.at("driver").get<std::string>();
-        const auto& t = j.at("tolerance");
-        s.tolerance.channelThreshold = t.at("channel").get<double>() / 255.0;
-        s.tolerance.maxFailingPercent = t.at("maxFailingPercent").get<double>();
-        s.tolerance.maxChannelError = t.at("maxError").get<double>() / 255.0;
+        s.tolerance = toleranceFrom(j.at("tolerance"));
     } catch (const nlohmann::json::exception& e) {
         return core::fail(file.string(), "", e.what());
     }
@@ -53,6 +59,22 @@ core::Expected<GoldenSpec> loadGoldenSpec(const std::string& name) {
     if (s.tonemap != "aces" && s.tonemap != "neutral" && s.tonemap != "agx")
         return core::fail(file.string(), "/tonemap", "unknown tone curve '" + s.tonemap + "'");
     return s;
+}
+
+core::Expected<GoldenCheck> loadGoldenCheck(const std::filesystem::path& file) {
+    auto text = core::readFile(file);
+    if (!text) return std::unexpected(text.error());
+    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return core::fail(file.string(), "", "malformed JSON");
+    GoldenCheck check;
+    try {
+        check.driver = j.at("driver").get<std::string>();
+        check.tolerance = toleranceFrom(j.at("tolerance"));
+    } catch (const nlohmann::json::exception& e) {
+        return core::fail(file.string(), "", e.what());
+    }
+    check.image = std::filesystem::path(file).replace_extension(".png");
+    return check;
 }
 
 }  // namespace facet::test

@@ -41,4 +41,13 @@ std::vector<std::string> goldenNames();
 // Reads and checks tests/golden/<name>.json; an error names the file and the field.
 core::Expected<GoldenSpec> loadGoldenSpec(const std::string& name);
 
+// What every golden description holds, a capture's or a program's (tests/golden/examples/: a game's frame): the
+// driver it was made on, the tolerance, and the image beside it.
+struct GoldenCheck {
+    std::string driver;
+    CompareTolerance tolerance;
+    std::filesystem::path image;
+};
+core::Expected<GoldenCheck> loadGoldenCheck(const std::filesystem::path& file);
+
 }  // namespace facet::test

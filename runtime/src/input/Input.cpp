@@ -13,15 +13,6 @@ bool isTrigger(GamepadAxis a) { return a == GamepadAxis::LeftTrigger || a == Gam
 
 }  // namespace
 
-void Input::Edges::add(const Edges& other) {
-    for (std::size_t i = 0; i < kControlCount; ++i) {
-        pressed[i] = std::uint8_t(std::min(255, pressed[i] + other.pressed[i]));
-        released[i] = std::uint8_t(std::min(255, released[i] + other.released[i]));
-    }
-    mouseDelta += other.mouseDelta;
-    wheel += other.wheel;
-}
-
 void Input::apply(const InputEvent& e) {
     switch (e.kind) {
     case InputEvent::Kind::Press:

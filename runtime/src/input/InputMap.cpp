@@ -4,10 +4,10 @@
 #include <charconv>
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
 #include <facet/core/File.hpp>
 #include <facet/runtime/InputMap.hpp>
+
+#include "InputJson.hpp"
 
 namespace facet::runtime {
 namespace {
@@ -50,13 +50,6 @@ std::optional<std::pair<int, std::string_view>> splitGamepad(std::string_view na
 
 using Json = nlohmann::json;
 
-core::Expected<Control> parseControl(const Json& j, const std::string& file, const std::string& field) {
-    if (!j.is_string()) return core::fail(file, field, "expected a control name such as \"Space\" or \"Gamepad.A\"");
-    const std::string name = j.get<std::string>();
-    if (auto c = controlNamed(name)) return *c;
-    return core::fail(file, field, "unknown control '" + name + "'");
-}
-
 core::Expected<float> parseNumber(const Json& j, const std::string& file, const std::string& field, float lo, float hi) {
     if (!j.is_number()) return core::fail(file, field, "expected a number");
     const double v = j.get<double>();
@@ -71,7 +64,7 @@ core::Expected<AxisBinding> parseAxisBinding(const Json& j, const std::string& f
     for (const auto& [key, value] : j.items()) {
         const std::string at = field + "/" + key;
         if (key == "negative" || key == "positive") {
-            auto c = parseControl(value, file, at);
+            auto c = detail::parseControlField(value, file, at);
             if (!c) return std::unexpected(c.error());
             (key == "negative" ? b.negative : b.positive) = *c;
         } else if (key == "gamepadAxis") {
@@ -138,14 +131,24 @@ std::optional<GamepadAxis> gamepadAxisNamed(std::string_view name) {
     return std::nullopt;
 }
 
-std::string_view gamepadAxisName(GamepadAxis a) {
-    return std::size_t(a) < kGamepadAxisCount ? kPadAxisNames[std::size_t(a)] : std::string_view("(none)");
+core::Expected<Json> detail::parseJsonObject(std::string_view text, const std::string& file, const char* what) {
+    Json root = Json::parse(text, nullptr, false);
+    if (root.is_discarded()) return core::fail(file, "", "not valid JSON");
+    if (!root.is_object()) return core::fail(file, "", std::string("expected ") + what);
+    return root;
+}
+
+core::Expected<Control> detail::parseControlField(const Json& j, const std::string& file, const std::string& field) {
+    if (!j.is_string()) return core::fail(file, field, "expected a control name such as \"Space\" or \"Gamepad.A\"");
+    const std::string name = j.get<std::string>();
+    if (auto c = controlNamed(name)) return *c;
+    return core::fail(file, field, "unknown control '" + name + "' (facet/runtime/InputMap.hpp lists the names)");
 }
 
 core::Expected<InputMap> parseInputMap(std::string_view text, const std::string& file) {
-    const Json root = Json::parse(text, nullptr, false);
-    if (root.is_discarded()) return core::fail(file, "", "not valid JSON");
-    if (!root.is_object()) return core::fail(file, "", "expected an object with \"actions\" and \"axes\"");
+    auto parsed = detail::parseJsonObject(text, file, "an object with \"actions\" and \"axes\"");
+    if (!parsed) return std::unexpected(parsed.error());
+    const Json& root = *parsed;
     InputMap map;
     for (const auto& [key, value] : root.items()) {
         if (key != "actions" && key != "axes") return core::fail(file, "/" + key, "unknown field (actions, axes)");
@@ -157,7 +160,7 @@ core::Expected<InputMap> parseInputMap(std::string_view text, const std::string&
             if (!bindings.is_array()) return core::fail(file, field, "expected an array of control names");
             InputMap::Action action{name, {}};
             for (std::size_t i = 0; i < bindings.size(); ++i) {
-                auto c = parseControl(bindings[i], file, field + "/" + std::to_string(i));
+                auto c = detail::parseControlField(bindings[i], file, field + "/" + std::to_string(i));
                 if (!c) return std::unexpected(c.error());
                 action.bindings.push_back(*c);
             }

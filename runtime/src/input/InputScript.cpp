@@ -1,10 +1,10 @@
 // The input script's JSON form and its playback (facet/runtime/InputScript.hpp).
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
 #include <facet/core/File.hpp>
 #include <facet/runtime/InputScript.hpp>
+
+#include "InputJson.hpp"
 
 namespace facet::runtime {
 namespace {
@@ -20,12 +20,6 @@ core::Expected<vec2> parsePair(const Json& j, const std::string& file, const std
     return v;
 }
 
-core::Expected<Control> parseControl(const Json& j, const std::string& file, const std::string& field) {
-    const std::string name = j.is_string() ? j.get<std::string>() : std::string();
-    if (auto c = controlNamed(name)) return *c;
-    return core::fail(file, field, "unknown control '" + name + "' (see facet/runtime/InputMap.hpp for the names)");
-}
-
 // One event object; a tap becomes two events.
 core::Expected<void> parseEvent(const Json& j, const std::string& file, const std::string& field, double time,
                                 std::vector<InputScript::Timed>& out) {
@@ -35,7 +29,7 @@ core::Expected<void> parseEvent(const Json& j, const std::string& file, const st
         if (key == "time" || key == "value") continue;
         ++kinds;
         if (key == "press" || key == "release" || key == "tap") {
-            auto c = parseControl(value, file, at);
+            auto c = detail::parseControlField(value, file, at);
             if (!c) return std::unexpected(c.error());
             if (key != "release") out.push_back({time, InputEvent::press(*c)});
             if (key != "press") out.push_back({time, InputEvent::release(*c)});
@@ -62,9 +56,9 @@ core::Expected<void> parseEvent(const Json& j, const std::string& file, const st
 }  // namespace
 
 core::Expected<InputScript> parseInputScript(std::string_view text, const std::string& file) {
-    const Json root = Json::parse(text, nullptr, false);
-    if (root.is_discarded()) return core::fail(file, "", "not valid JSON");
-    if (!root.is_object()) return core::fail(file, "", "expected an object with \"events\"");
+    auto parsed = detail::parseJsonObject(text, file, "an object with \"events\"");
+    if (!parsed) return std::unexpected(parsed.error());
+    const Json& root = *parsed;
     InputScript script;
     for (const auto& [key, value] : root.items()) {
         if (key == "quitAt") {

@@ -117,12 +117,12 @@ struct Archetype {
         const int c = columnOf[id];
         return c >= 0 ? &columns[std::size_t(c)] : nullptr;
     }
-    // Makes room for `n` more rows (their slots uninitialised until written).
+    // Makes room in every column for `n` more rows (their slots uninitialised until written; the entity list
+    // grows as they are appended).
     void reserveRows(std::size_t n) {
         const std::size_t rows = entities.size();
         if (!columns.empty() && rows + n > columns.front().capacity())
             for (auto& c : columns) c.reserve(rows + n, rows);
-        entities.reserve(rows + n);
     }
     // Appends a row for `e` with every column slot uninitialised; returns the row.
     std::uint32_t pushRow(Entity e) {

@@ -201,11 +201,11 @@ private:
     detail::Archetype& archetypeFor(const ComponentMask& mask);
     std::uint32_t addEdge(detail::Archetype& from, ComponentId id);
     std::uint32_t removeEdge(detail::Archetype& from, ComponentId id);
-    // The cached row move from `from` along the add (remove) edge of `id`. The reference is valid until the next
-    // plan is made for the same archetype.
-    const detail::TransferPlan& addPlan(detail::Archetype& from, ComponentId id);
-    const detail::TransferPlan& removePlan(detail::Archetype& from, ComponentId id);
-    const detail::TransferPlan& makePlan(detail::Archetype& from, std::uint32_t to, ComponentId added);
+    // The cached row move from `from` along the add (remove) edge of `id`, made on first use. The reference is
+    // valid until the next plan is made for the same archetype.
+    const detail::TransferPlan& plan(detail::Archetype& from, ComponentId id, bool add);
+    const detail::TransferPlan& addPlan(detail::Archetype& from, ComponentId id) { return plan(from, id, true); }
+    const detail::TransferPlan& removePlan(detail::Archetype& from, ComponentId id) { return plan(from, id, false); }
     // Moves e's row along `plan`: shared columns relocate, dropped ones are destroyed, new ones are left
     // uninitialised. Returns the new row.
     std::uint32_t moveRow(Entity e, const detail::TransferPlan& plan);

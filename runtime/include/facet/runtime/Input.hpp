@@ -115,7 +115,6 @@ private:
         std::array<std::uint8_t, kControlCount> pressed{}, released{};
         vec2 mouseDelta{0.0f}, wheel{0.0f};
         void clear() { *this = Edges{}; }
-        void add(const Edges& other);
     };
     static bool valid(Control c) { return c.index < kControlCount; }
     const Edges& edges() const { return inFixedStep_ ? fixedStep_ : frame_; }

@@ -68,7 +68,6 @@ constexpr Control control(GamepadButton b, int pad = 0) {
 std::optional<Control> controlNamed(std::string_view name);
 std::string controlName(Control c);
 std::optional<GamepadAxis> gamepadAxisNamed(std::string_view name);
-std::string_view gamepadAxisName(GamepadAxis a);
 
 // One contribution to an axis: a pair of digital controls (positive minus negative, each 1 when down) or a
 // gamepad axis (dead zone removed and the rest rescaled to 0..1, then times scale).
