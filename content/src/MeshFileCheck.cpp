@@ -233,6 +233,16 @@ int plyTypeBytes(std::string_view t, bool& isSigned, bool& isFloat) {
     return 0;
 }
 
+// An ASCII PLY value of a scalar type: an integer in the type's range, or a finite number for float types.
+bool plyValue(std::string_view word, int bytes, bool isSigned, bool isFloat) {
+    if (isFloat) return number(word);
+    long long v = 0;
+    if (!integer(word, v)) return false;
+    const int bits = bytes * 8;
+    if (isSigned) return bits >= 64 || (v >= -(1LL << (bits - 1)) && v < (1LL << (bits - 1)));
+    return v >= 0 && (bits >= 63 || v < (1LL << bits));
+}
+
 class BinaryReader {
 public:
     BinaryReader(std::string_view bytes, std::size_t at, bool bigEndian) : bytes_(bytes), at_(at), bigEndian_(bigEndian) {}
@@ -335,6 +345,9 @@ core::Expected<void> checkPly(std::string_view bytes, const std::string& file) {
         return {};
     };
     if (format == "ascii") {
+        // One item per line holding exactly its values, each a number of its property's type: then reading the
+        // body line by line (here) and as a stream of words (OpenMesh) see the same items. A line-based check of
+        // a body whose items spilled across lines passed a count OpenMesh then read as -3 and looped on (fuzzing).
         for (const PlyElement& e : elements)
             for (long long item = 0; item < e.count; ++item) {
                 if (!lines.next(l)) return core::fail(file, "element " + e.name, "the file ends after " + std::to_string(item) + " of " + std::to_string(e.count));
@@ -343,19 +356,27 @@ core::Expected<void> checkPly(std::string_view bytes, const std::string& file) {
                 const std::string field = lineField(lines.line());
                 for (const PlyProperty& p : e.properties) {
                     if (!p.list) {
-                        if (at++ >= w.size()) return core::fail(file, field, "missing value of " + p.name);
+                        if (at >= w.size()) return core::fail(file, field, "missing value of " + p.name);
+                        if (!plyValue(w[at++], p.itemBytes, p.itemSigned, p.itemFloat))
+                            return core::fail(file, field, "value '" + std::string(w[at - 1]) + "' of " + p.name + " is not a number of its type");
                         continue;
                     }
                     long long n = 0;
-                    if (at >= w.size() || !integer(w[at++], n) || n < 0 || std::size_t(n) > w.size() - at)
+                    if (at >= w.size() || !plyValue(w[at], p.countBytes, p.countSigned, false) || !integer(w[at++], n) || n < 0 ||
+                        std::size_t(n) > w.size() - at)
                         return core::fail(file, field, "list " + p.name + " has a bad count");
                     for (long long k = 0; k < n; ++k, ++at) {
+                        if (!plyValue(w[at], p.itemBytes, p.itemSigned, p.itemFloat))
+                            return core::fail(file, field, "item '" + std::string(w[at]) + "' of list " + p.name + " is not a number of its type");
                         if (!isFaceIndices(e, p)) continue;
                         long long index = 0;
                         if (!integer(w[at], index)) return core::fail(file, field, "vertex index '" + std::string(w[at]) + "' is not an integer");
                         if (auto ok = checkIndex(double(index), field); !ok) return ok;
                     }
                 }
+                if (at != w.size())
+                    return core::fail(file, field, "element " + e.name + " item " + std::to_string(item) + " holds " + std::to_string(w.size()) +
+                                                       " values where its properties take " + std::to_string(at));
             }
         return {};
     }

@@ -145,6 +145,16 @@ TEST(HostileMeshTest, MalformedMeshFilesAreRefusedNamingTheLine) {
         {"index.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
          "vertex index 7"},
+        // Items spilled across lines: a stream reader (OpenMesh) reads the -3 as a count and looped (fuzzing).
+        {"spilled.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0 -3\n0 1 2\n",
+         "line 12: element vertex item 2 holds 4 values where its properties take 3"},
+        {"short.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nend_header\n0 0\n1\n0 1\n",
+         "line 8: missing value of y"},
+        {"word.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\nabc\n", "value 'abc' of x is not a number"},
+        {"count.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nelement face 1\nproperty list uchar int vertex_indices\n"
+                      "end_header\n0\n1\n2\n256 0 1 2\n",
+         "list vertex_indices has a bad count"},
         {"huge.stl", bigBinaryStl, "neither binary STL"},
     };
     for (const Case& c : cases) {
