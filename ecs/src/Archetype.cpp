@@ -3,12 +3,13 @@
 #include <cstdlib>
 
 #include <facet/ecs/Archetype.hpp>
+#include <facet/ecs/GrowableBlock.hpp>
 
 namespace facet::ecs::detail {
 
 
-// Memory: trivially copyable values with ordinary alignment (and the tick array) grow with realloc, which for
-// large blocks remaps pages instead of copying them (and so does not fault them in again). Other types get a
+// Memory: trivially copyable values with ordinary alignment (and the tick array) grow as GrowableBlocks, which
+// for large blocks remap pages instead of copying them and populate the new ones in one call. Other types get a
 // fresh aligned block and are relocated one by one.
 namespace {
 bool reallocatable(const ComponentType& t) { return t.trivial && t.align <= alignof(std::max_align_t); }
@@ -27,10 +28,10 @@ ComponentColumn::ComponentColumn(ComponentColumn&& o) noexcept
 ComponentColumn::~ComponentColumn() {
     // Values are destroyed by the owner (it knows how many are alive); only the memory is released here.
     if (reallocatable(*type_))
-        std::free(data_);
+        freeBlock(data_, capacity_ * std::max<std::size_t>(stride_, 1));
     else
         ::operator delete(data_, alignmentOf(*type_));
-    std::free(changed);
+    freeBlock(changed, capacity_ * sizeof(std::uint32_t));
 }
 
 void ComponentColumn::reserve(std::size_t n, std::size_t size) {
@@ -38,18 +39,14 @@ void ComponentColumn::reserve(std::size_t n, std::size_t size) {
     const std::size_t newCapacity = std::max({n, capacity_ * 2, std::size_t(16)});
     const std::size_t bytes = newCapacity * std::max<std::size_t>(stride_, 1);
     if (reallocatable(*type_)) {
-        void* grown = std::realloc(data_, bytes);
-        if (!grown) throw std::bad_alloc();
-        data_ = static_cast<std::byte*>(grown);
+        data_ = static_cast<std::byte*>(growBlock(data_, capacity_ * std::max<std::size_t>(stride_, 1), bytes));
     } else {
         auto* fresh = static_cast<std::byte*>(::operator new(bytes, alignmentOf(*type_)));
         for (std::size_t i = 0; i < size; ++i) type_->relocate(fresh + i * stride_, data_ + i * stride_);
         ::operator delete(data_, alignmentOf(*type_));
         data_ = fresh;
     }
-    void* ticks = std::realloc(changed, newCapacity * sizeof(std::uint32_t));
-    if (!ticks) throw std::bad_alloc();
-    changed = static_cast<std::uint32_t*>(ticks);
+    changed = static_cast<std::uint32_t*>(growBlock(changed, capacity_ * sizeof(std::uint32_t), newCapacity * sizeof(std::uint32_t)));
     capacity_ = newCapacity;
 }
 

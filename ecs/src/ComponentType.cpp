@@ -1,6 +1,7 @@
 // The process-wide component type table. Registration takes a lock (once per type); lookups by id read a
 // fixed-size array that never moves, so they need no lock.
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -24,6 +25,11 @@ ComponentId registerComponentType(ComponentType type) {
     type.id = gCount;
     gComponentTypes[gCount] = type;
     return gCount++;
+}
+
+std::uint32_t nextComponentListId() {
+    static std::atomic<std::uint32_t> next{0};
+    return next.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace facet::ecs::detail

@@ -41,6 +41,19 @@ Entity Registry::create() {
     return e;
 }
 
+const Registry::CreatePlan& Registry::makeCreatePlan(std::uint32_t listId, std::span<const ComponentId> ids) {
+    std::uint32_t target = 0;
+    for (ComponentId id : ids)
+        if (componentType(id).storage == Storage::Table) target = addEdge(*archetypes_[target], id);
+    auto plan = std::make_unique<CreatePlan>();
+    plan->archetype = archetypes_[target].get();
+    for (ComponentId id : ids)
+        plan->columns.push_back(componentType(id).storage == Storage::Table ? plan->archetype->column(id) : nullptr);
+    if (listId >= createPlans_.size()) createPlans_.resize(std::size_t(listId) + 1);
+    createPlans_[listId] = std::move(plan);
+    return *createPlans_[listId];
+}
+
 void Registry::reserve(std::size_t entities) { records_.reserve(entities); }
 
 Archetype& Registry::archetypeFor(const ComponentMask& mask) {
@@ -53,8 +66,8 @@ Archetype& Registry::archetypeFor(const ComponentMask& mask) {
     a->columnOf.assign(kMaxComponentTypes, -1);
     a->addEdge.assign(kMaxComponentTypes, kNone);
     a->removeEdge.assign(kMaxComponentTypes, kNone);
-    a->addPlan.assign(kMaxComponentTypes, kNone);
-    a->removePlan.assign(kMaxComponentTypes, kNone);
+    a->addPlan.assign(kMaxComponentTypes, nullptr);
+    a->removePlan.assign(kMaxComponentTypes, nullptr);
     mask.forEach([&](ComponentId id) {
         a->columnOf[id] = static_cast<std::int16_t>(a->ids.size());
         a->ids.push_back(id);
@@ -87,61 +100,37 @@ std::uint32_t Registry::removeEdge(Archetype& from, ComponentId id) {
     return from.removeEdge[id];
 }
 
-void Registry::fillHole(Archetype& a, std::uint32_t row) {
-    // The row's values are gone (relocated or destroyed): move the last row into it and drop the last slot.
-    const std::uint32_t last = static_cast<std::uint32_t>(a.entities.size() - 1);
-    if (row != last) {
-        for (auto& col : a.columns) col.relocateTo(last, col, row);
-        const Entity moved = a.entities[last];
-        a.entities[row] = moved;
-        records_[moved.index].row = row;
-    }
-    a.entities.pop_back();
-}
-
-const detail::TransferPlan& Registry::plan(Archetype& from, ComponentId id, bool add) {
-    std::uint32_t& cached = (add ? from.addPlan : from.removePlan)[id];
-    if (cached == kNone) {
+const detail::TransferPlan& Registry::makePlan(Archetype& from, ComponentId id, bool add) {
+    detail::TransferPlan*& cached = (add ? from.addPlan : from.removePlan)[id];
+    if (!cached) {
         const std::uint32_t to = add ? addEdge(from, id) : removeEdge(from, id);
-        const Archetype& dst = *archetypes_[to];
-        detail::TransferPlan p;
-        p.to = to;
+        Archetype& dst = *archetypes_[to];
+        auto p = std::make_unique<detail::TransferPlan>();
+        p->src = &from;
+        p->dst = &dst;
+        p->to = to;
         for (std::size_t c = 0; c < from.columns.size(); ++c) {
             const int d = dst.columnOf[from.ids[c]];
             if (d >= 0)
-                p.moves.emplace_back(std::uint16_t(c), std::uint16_t(d));
+                p->moves.emplace_back(&from.columns[c], &dst.columns[std::size_t(d)]);
             else
-                p.drops.push_back(std::uint16_t(c));
+                p->drops.push_back(&from.columns[c]);
         }
-        p.added = add ? dst.columnOf[id] : std::int16_t(-1);
+        p->added = add ? dst.column(id) : nullptr;
         from.plans.push_back(std::move(p));
-        cached = static_cast<std::uint32_t>(from.plans.size() - 1);
+        cached = from.plans.back().get();
     }
-    return from.plans[cached];
-}
-
-std::uint32_t Registry::moveRow(Entity e, const detail::TransferPlan& plan) {
-    Record& rec = records_[e.index];
-    Archetype& src = *archetypes_[rec.archetype];
-    Archetype& dst = *archetypes_[plan.to];
-    const std::uint32_t row = rec.row;
-    const std::uint32_t newRow = dst.pushRow(e);
-    for (const auto& [s, d] : plan.moves) src.columns[s].relocateTo(row, dst.columns[d], newRow);
-    for (std::uint16_t s : plan.drops) src.columns[s].destroyAt(row);
-    fillHole(src, row);
-    rec.archetype = plan.to;
-    rec.row = newRow;
-    return newRow;
+    return *cached;
 }
 
 std::uint32_t Registry::moveAllRows(Archetype& src, const detail::TransferPlan& plan) {
-    Archetype& dst = *archetypes_[plan.to];
+    Archetype& dst = *plan.dst;
     const std::size_t n = src.size();
     const auto base = static_cast<std::uint32_t>(dst.size());
     dst.reserveRows(n);
-    for (const auto& [s, d] : plan.moves) src.columns[s].relocateRange(0, n, dst.columns[d], base);
-    for (std::uint16_t s : plan.drops)
-        for (std::size_t row = 0; row < n; ++row) src.columns[s].destroyAt(row);
+    for (const auto& [s, d] : plan.moves) s->relocateRange(0, n, *d, base);
+    for (ComponentColumn* s : plan.drops)
+        for (std::size_t row = 0; row < n; ++row) s->destroyAt(row);
     dst.entities.append(src.entities.data(), n);
     for (std::size_t i = 0; i < n; ++i) {
         Record& rec = records_[src.entities[i].index];
@@ -174,9 +163,8 @@ void* Registry::insertUninitialised(Entity e, ComponentId id) {
     if (componentType(id).storage == Storage::Sparse) return sparse(id).insert(e, tick_);
     const detail::TransferPlan& plan = addPlan(*archetypes_[records_[e.index].archetype], id);
     const std::uint32_t row = moveRow(e, plan);
-    ComponentColumn& col = archetypes_[plan.to]->columns[std::size_t(plan.added)];
-    col.changed[row] = tick_;
-    return col.at(row);
+    plan.added->changed[row] = tick_;
+    return plan.added->at(row);
 }
 
 void Registry::afterAdd(Entity e, ComponentId id) {
@@ -257,7 +245,7 @@ std::size_t Registry::emplaceAllRaw(std::span<const Entity> entities, ComponentI
         moved.insert(moved.end(), src.entities.begin(), src.entities.end());
         const detail::TransferPlan& plan = addPlan(src, id);
         const std::uint32_t first = moveAllRows(src, plan);
-        ComponentColumn& col = archetypes_[plan.to]->columns[std::size_t(plan.added)];
+        ComponentColumn& col = *plan.added;
         if (type.trivial && type.size > 0) {
             // One value, then doubling block copies of what is already written.
             std::memcpy(col.at(first), value, type.size);

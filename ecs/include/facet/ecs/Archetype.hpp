@@ -89,14 +89,19 @@ private:
     std::size_t capacity_ = 0;
 };
 
+struct Archetype;
+
 // A row move along one edge between two archetypes, worked out once: which source column goes to which
 // destination column, and which source columns are destroyed (the removed component's). Cached per archetype
-// and component id, so a move reads no per-column lookup tables.
+// and component id and holding the columns themselves (an archetype's columns never move once it exists), so a
+// move reads no lookup table and no archetype list.
 struct TransferPlan {
-    std::uint32_t to = kNone;
-    std::vector<std::pair<std::uint16_t, std::uint16_t>> moves;  // (source column, destination column)
-    std::vector<std::uint16_t> drops;                            // source columns the destination lacks
-    std::int16_t added = -1;                                     // destination column of the added component
+    Archetype* src = nullptr;
+    Archetype* dst = nullptr;
+    std::uint32_t to = kNone;                                         // dst's index
+    std::vector<std::pair<ComponentColumn*, ComponentColumn*>> moves;  // (source column, destination column)
+    std::vector<ComponentColumn*> drops;                              // source columns the destination lacks
+    ComponentColumn* added = nullptr;                                 // destination column of the added component
 };
 
 struct Archetype {
@@ -108,9 +113,9 @@ struct Archetype {
     PodVector<Entity> entities;            // row -> entity
     std::vector<std::uint32_t> addEdge;    // component id -> archetype with it added (kNone: not computed yet)
     std::vector<std::uint32_t> removeEdge;
-    std::vector<std::uint32_t> addPlan;     // component id -> index in plans (kNone: not computed yet)
-    std::vector<std::uint32_t> removePlan;
-    std::vector<TransferPlan> plans;
+    std::vector<TransferPlan*> addPlan;     // component id -> its plan in plans (null: not made yet)
+    std::vector<TransferPlan*> removePlan;
+    std::vector<std::unique_ptr<TransferPlan>> plans;
 
     std::size_t size() const { return entities.size(); }
     ComponentColumn* column(ComponentId id) {
@@ -121,17 +126,20 @@ struct Archetype {
     // grows as they are appended).
     void reserveRows(std::size_t n) {
         const std::size_t rows = entities.size();
-        if (!columns.empty() && rows + n > columns.front().capacity())
-            for (auto& c : columns) c.reserve(rows + n, rows);
+        if (rows + n > rowCapacity && !columns.empty()) growColumns(rows + n);
     }
     // Appends a row for `e` with every column slot uninitialised; returns the row.
     std::uint32_t pushRow(Entity e) {
         const std::size_t row = entities.size();
-        if (!columns.empty() && row >= columns.front().capacity())
-            for (auto& c : columns) c.reserve(row + 1, row);
+        if (row >= rowCapacity && !columns.empty()) growColumns(row + 1);
         entities.push_back(e);
         return static_cast<std::uint32_t>(row);
     }
+    void growColumns(std::size_t rows) {
+        for (auto& c : columns) c.reserve(rows, entities.size());
+        rowCapacity = columns.front().capacity();  // every column grows by the same rule
+    }
+    std::size_t rowCapacity = 0;  // the columns' common capacity, kept here so a push reads no column
 };
 
 class SparseSet {

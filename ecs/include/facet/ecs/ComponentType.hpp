@@ -82,4 +82,14 @@ ComponentId componentId() {
 
 inline const ComponentType& componentType(ComponentId id) { return detail::gComponentTypes[id]; }
 
+namespace detail {
+std::uint32_t nextComponentListId();
+// A process-wide id per distinct list of component types, as componentId is per type (create's cached plans).
+template <class... Ts>
+std::uint32_t componentListId() {
+    static const std::uint32_t id = nextComponentListId();
+    return id;
+}
+}  // namespace detail
+
 }  // namespace facet::ecs

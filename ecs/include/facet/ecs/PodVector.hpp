@@ -1,12 +1,14 @@
 #pragma once
-// PodVector<T>: a vector for trivially copyable T that grows with realloc, which for large arrays remaps pages
-// instead of copying them. Used for the entity records and archetype entity lists, which grow to millions.
+// PodVector<T>: a vector for trivially copyable T whose storage grows as a GrowableBlock (realloc when small;
+// remapped, not copied, and populated in one call when large). Used for the entity records and archetype entity lists, which grow to millions.
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <new>
 #include <type_traits>
 #include <utility>
+
+#include <facet/ecs/GrowableBlock.hpp>
 
 namespace facet::ecs::detail {
 
@@ -26,7 +28,7 @@ public:
         std::swap(capacity_, o.capacity_);
         return *this;
     }
-    ~PodVector() { std::free(data_); }
+    ~PodVector() { freeBlock(data_, capacity_ * sizeof(T)); }
 
     std::size_t size() const { return size_; }
     bool empty() const { return size_ == 0; }
@@ -43,9 +45,7 @@ public:
 
     void reserve(std::size_t n) {
         if (n <= capacity_) return;
-        void* grown = std::realloc(static_cast<void*>(data_), n * sizeof(T));
-        if (!grown) throw std::bad_alloc();
-        data_ = static_cast<T*>(grown);
+        data_ = static_cast<T*>(growBlock(static_cast<void*>(data_), capacity_ * sizeof(T), n * sizeof(T)));
         capacity_ = n;
     }
     void append(const T* values, std::size_t n) {

@@ -197,17 +197,31 @@ private:
         ~IterationGuard() { r.iterating_.fetch_sub(1, std::memory_order_relaxed); }
     };
 
+    // create<Ts...>'s destination and columns, per distinct component list, made on first use: a create reads
+    // one cached pointer instead of walking the add edges and looking up each column.
+    struct CreatePlan {
+        detail::Archetype* archetype = nullptr;
+        std::vector<detail::ComponentColumn*> columns;  // per listed component, in order; null for Sparse ones
+    };
+    const CreatePlan& makeCreatePlan(std::uint32_t listId, std::span<const ComponentId> ids);
+
     Entity allocateEntity();
     detail::Archetype& archetypeFor(const ComponentMask& mask);
     std::uint32_t addEdge(detail::Archetype& from, ComponentId id);
     std::uint32_t removeEdge(detail::Archetype& from, ComponentId id);
-    // The cached row move from `from` along the add (remove) edge of `id`, made on first use. The reference is
-    // valid until the next plan is made for the same archetype.
-    const detail::TransferPlan& plan(detail::Archetype& from, ComponentId id, bool add);
-    const detail::TransferPlan& addPlan(detail::Archetype& from, ComponentId id) { return plan(from, id, true); }
-    const detail::TransferPlan& removePlan(detail::Archetype& from, ComponentId id) { return plan(from, id, false); }
-    // Moves e's row along `plan`: shared columns relocate, dropped ones are destroyed, new ones are left
-    // uninitialised. Returns the new row.
+    // The cached row move from `from` along the add (remove) edge of `id`, made on first use (makePlan); plans
+    // live as long as the registry.
+    const detail::TransferPlan& makePlan(detail::Archetype& from, ComponentId id, bool add);
+    const detail::TransferPlan& addPlan(detail::Archetype& from, ComponentId id) {
+        const detail::TransferPlan* p = from.addPlan[id];
+        return p ? *p : makePlan(from, id, true);
+    }
+    const detail::TransferPlan& removePlan(detail::Archetype& from, ComponentId id) {
+        const detail::TransferPlan* p = from.removePlan[id];
+        return p ? *p : makePlan(from, id, false);
+    }
+    // Moves e's row along `plan` (whose source is e's archetype): shared columns relocate, dropped ones are
+    // destroyed, new ones are left uninitialised. Returns the new row. Inline: it is most of emplace and remove.
     std::uint32_t moveRow(Entity e, const detail::TransferPlan& plan);
     // The bulk toggles' first pass: per archetype, the distinct listed valid entities that have (having) or lack
     // `id`.
@@ -238,11 +252,36 @@ private:
     std::vector<std::shared_ptr<void>> contexts_;           // by type id
     std::uint32_t tick_ = 1;
     std::atomic<int> iterating_{0};
+    std::vector<std::unique_ptr<CreatePlan>> createPlans_;  // by component-list id
     std::vector<std::uint32_t> batchMarks_;  // by entity slot: the bulk toggle call that last listed it
     std::uint32_t batchStamp_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------- templates
+
+inline void Registry::fillHole(detail::Archetype& a, std::uint32_t row) {
+    // The row's values are gone (relocated or destroyed): move the last row into it and drop the last slot.
+    const std::uint32_t last = static_cast<std::uint32_t>(a.entities.size() - 1);
+    if (row != last) {
+        for (auto& col : a.columns) col.relocateTo(last, col, row);
+        const Entity moved = a.entities[last];
+        a.entities[row] = moved;
+        records_[moved.index].row = row;
+    }
+    a.entities.pop_back();
+}
+
+inline std::uint32_t Registry::moveRow(Entity e, const detail::TransferPlan& plan) {
+    Record& rec = records_[e.index];
+    const std::uint32_t row = rec.row;
+    const std::uint32_t newRow = plan.dst->pushRow(e);
+    for (const auto& [s, d] : plan.moves) s->relocateTo(row, *d, newRow);
+    for (detail::ComponentColumn* s : plan.drops) s->destroyAt(row);
+    fillHole(*plan.src, row);
+    rec.archetype = plan.to;
+    rec.row = newRow;
+    return newRow;
+}
 
 template <class T, class... Args>
 T& Registry::emplace(Entity e, Args&&... args) {
@@ -252,18 +291,21 @@ T& Registry::emplace(Entity e, Args&&... args) {
         // The common case inline: one cached plan, one row move, the new value constructed in its column.
         const Record& rec = records_[e.index];
         detail::Archetype& a = *archetypes_[rec.archetype];
-        if (const int column = a.columnOf[id]; column >= 0) {
-            T& c = *static_cast<T*>(a.columns[std::size_t(column)].at(rec.row));
-            c = T{std::forward<Args>(args)...};
-            markChanged(e, id);
-            return c;
+        // An add plan from this archetype exists only if it lacks T: the usual case reads no column index.
+        const detail::TransferPlan* cached = a.addPlan[id];
+        if (!cached) {
+            if (const int column = a.columnOf[id]; column >= 0) {
+                T& c = *static_cast<T*>(a.columns[std::size_t(column)].at(rec.row));
+                c = T{std::forward<Args>(args)...};
+                markChanged(e, id);
+                return c;
+            }
         }
         assertNotIterating();
-        const detail::TransferPlan& plan = addPlan(a, id);
+        const detail::TransferPlan& plan = cached ? *cached : makePlan(a, id, true);
         const std::uint32_t row = moveRow(e, plan);
-        detail::ComponentColumn& col = archetypes_[plan.to]->columns[std::size_t(plan.added)];
-        col.changed[row] = tick_;
-        T* c = ::new (col.at(row)) T{std::forward<Args>(args)...};
+        plan.added->changed[row] = tick_;
+        T* c = ::new (plan.added->at(row)) T{std::forward<Args>(args)...};
         if (tracked_.test(id) || observed_.test(id)) afterAdd(e, id);
         return *c;
     } else {
@@ -286,10 +328,12 @@ bool Registry::remove(Entity e) {
         if (!valid(e)) return false;
         const ComponentId id = componentId<T>();
         detail::Archetype& a = *archetypes_[records_[e.index].archetype];
-        if (a.columnOf[id] < 0) return false;
+        // A remove plan from this archetype exists only if it has T: the usual case reads no column index.
+        const detail::TransferPlan* cached = a.removePlan[id];
+        if (!cached && a.columnOf[id] < 0) return false;
         assertNotIterating();
         if (observed_.test(id)) notify(observers_[id].removed, e);
-        moveRow(e, removePlan(a, id));
+        moveRow(e, cached ? *cached : makePlan(a, id, false));
         return true;
     } else {
         return valid(e) && removeRaw(e, componentId<T>());
@@ -302,28 +346,29 @@ Entity Registry::create(Ts&&... components) {
     if constexpr (sizeof...(Ts) == 0) {
         return create();
     } else {
+        const std::uint32_t listId = detail::componentListId<std::remove_cvref_t<Ts>...>();
+        const CreatePlan* cp = listId < createPlans_.size() ? createPlans_[listId].get() : nullptr;
+        if (!cp) {
+            const ComponentId ids[] = {componentId<Ts>()...};
+            cp = &makeCreatePlan(listId, ids);
+        }
         const Entity e = allocateEntity();
-        // Walk the cached add-edges from the empty archetype: a few array loads, no hashing.
-        std::uint32_t target = 0;
-        ((detail::storageOf<std::remove_cvref_t<Ts>>() == Storage::Table
-              ? void(target = addEdge(*archetypes_[target], componentId<Ts>()))
-              : void()),
-         ...);
-        detail::Archetype& a = *archetypes_[target];
+        detail::Archetype& a = *cp->archetype;
         Record& rec = records_[e.index];
         rec.archetype = a.index;
         rec.row = a.pushRow(e);
+        detail::ComponentColumn* const* column = cp->columns.data();
         auto place = [&](auto&& value) {
             using T = std::remove_cvref_t<decltype(value)>;
-            const ComponentId id = componentId<T>();
             void* slot;
             if constexpr (detail::storageOf<T>() == Storage::Table) {
-                detail::ComponentColumn& col = *a.column(id);
+                detail::ComponentColumn& col = **column;
                 slot = col.at(rec.row);
                 col.changed[rec.row] = tick_;
             } else {
-                slot = sparse(id).insert(e, tick_);
+                slot = sparse(componentId<T>()).insert(e, tick_);
             }
+            ++column;
             ::new (slot) T(std::forward<decltype(value)>(value));
         };
         (place(std::forward<Ts>(components)), ...);
