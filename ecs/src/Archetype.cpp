@@ -78,4 +78,9 @@ bool SparseSet::erase(Entity e) {
     return true;
 }
 
+void SparseSet::forgetRelocated() {
+    for (Entity e : dense_) pages_[e.index >> kPageBits][e.index & kPageMask] = 0;
+    dense_.clear();
+}
+
 }  // namespace facet::ecs::detail

@@ -44,11 +44,11 @@ Entity Registry::create() {
 const Registry::CreatePlan& Registry::makeCreatePlan(std::uint32_t listId, std::span<const ComponentId> ids) {
     std::uint32_t target = 0;
     for (ComponentId id : ids)
-        if (componentType(id).storage == Storage::Table) target = addEdge(*archetypes_[target], id);
+        if (!sparseNow(id)) target = addEdge(*archetypes_[target], id);
     auto plan = std::make_unique<CreatePlan>();
     plan->archetype = archetypes_[target].get();
     for (ComponentId id : ids)
-        plan->columns.push_back(componentType(id).storage == Storage::Table ? plan->archetype->column(id) : nullptr);
+        plan->columns.push_back(sparseNow(id) ? nullptr : plan->archetype->column(id));
     if (listId >= createPlans_.size()) createPlans_.resize(std::size_t(listId) + 1);
     createPlans_[listId] = std::move(plan);
     return *createPlans_[listId];
@@ -123,14 +123,15 @@ const detail::TransferPlan& Registry::makePlan(Archetype& from, ComponentId id, 
     return *cached;
 }
 
-std::uint32_t Registry::moveAllRows(Archetype& src, const detail::TransferPlan& plan) {
+std::uint32_t Registry::moveAllRows(Archetype& src, const detail::TransferPlan& plan, bool destroyDrops) {
     Archetype& dst = *plan.dst;
     const std::size_t n = src.size();
     const auto base = static_cast<std::uint32_t>(dst.size());
     dst.reserveRows(n);
     for (const auto& [s, d] : plan.moves) s->relocateRange(0, n, *d, base);
-    for (ComponentColumn* s : plan.drops)
-        for (std::size_t row = 0; row < n; ++row) s->destroyAt(row);
+    if (destroyDrops)
+        for (ComponentColumn* s : plan.drops)
+            for (std::size_t row = 0; row < n; ++row) s->destroyAt(row);
     dst.entities.append(src.entities.data(), n);
     for (std::size_t i = 0; i < n; ++i) {
         Record& rec = records_[src.entities[i].index];
@@ -148,19 +149,19 @@ detail::SparseSet& Registry::sparse(ComponentId id) {
 }
 
 bool Registry::hasUnchecked(Entity e, ComponentId id) const {
-    if (componentType(id).storage == Storage::Sparse) return id < sparse_.size() && sparse_[id] && sparse_[id]->contains(e);
+    if (sparseNow(id)) return id < sparse_.size() && sparse_[id] && sparse_[id]->contains(e);
     return archetypes_[records_[e.index].archetype]->columnOf[id] >= 0;
 }
 
 void* Registry::getUnchecked(Entity e, ComponentId id) {
-    if (componentType(id).storage == Storage::Sparse) return id < sparse_.size() && sparse_[id] ? sparse_[id]->get(e) : nullptr;
+    if (sparseNow(id)) return id < sparse_.size() && sparse_[id] ? sparse_[id]->get(e) : nullptr;
     const Record& rec = records_[e.index];
     ComponentColumn* col = archetypes_[rec.archetype]->column(id);
     return col ? col->at(rec.row) : nullptr;
 }
 
 void* Registry::insertUninitialised(Entity e, ComponentId id) {
-    if (componentType(id).storage == Storage::Sparse) return sparse(id).insert(e, tick_);
+    if (sparseNow(id)) return sparse(id).insert(e, tick_);
     const detail::TransferPlan& plan = addPlan(*archetypes_[records_[e.index].archetype], id);
     const std::uint32_t row = moveRow(e, plan);
     plan.added->changed[row] = tick_;
@@ -186,15 +187,78 @@ void* Registry::emplaceRaw(Entity e, ComponentId id) {
 
 bool Registry::removeRaw(Entity e, ComponentId id) {
     if (!valid(e)) return false;
-    const bool sparseStorage = componentType(id).storage == Storage::Sparse;
+    bool sparseStorage = sparseNow(id);
     if (sparseStorage ? !(id < sparse_.size() && sparse_[id] && sparse_[id]->contains(e))
                       : archetypes_[records_[e.index].archetype]->columnOf[id] < 0)
         return false;
     assertNotIterating();
+    if (componentType(id).automatic) {
+        if (sparseStorage)
+            ++removes_[id];
+        else if (++removes_[id] >= kRemovesPerDecision)
+            sparseStorage = countTableRemove(id);
+    }
     if (observed_.test(id)) notify(observers_[id].removed, e);
     if (sparseStorage) return sparse_[id]->erase(e);
     moveRow(e, removePlan(*archetypes_[records_[e.index].archetype], id));
     return true;
+}
+
+// Automatic storage (Registry.hpp has the rule and its numbers).
+bool Registry::countTableRemove(ComponentId id) {
+    const std::uint64_t rows = iteratedRows_[id].load(std::memory_order_relaxed);
+    const bool toSparse = double(rows) < kSparseBelowRowsPerRemove * double(removes_[id]);
+    forgetStorageUse(id);
+    if (toSparse) holdSparse(id);
+    return toSparse;
+}
+
+void Registry::rebalanceStorage() {
+    heldSparse_.forEach([&](ComponentId id) {
+        const std::uint64_t rows = iteratedRows_[id].load(std::memory_order_relaxed);
+        if (rows < kRowsPerDecision) return;
+        const bool toTables = double(rows) > kTablesAboveRowsPerRemove * double(removes_[id]);
+        forgetStorageUse(id);
+        if (toTables) holdInTables(id);
+    });
+}
+
+void Registry::holdSparse(ComponentId id) {
+    assertNotIterating();
+    detail::SparseSet& set = sparse(id);
+    // Table by table: each value (and its tick) relocates into the set, then the rows move, as blocks, to the
+    // table without the type. Archetypes made by the moves are appended after `count` and hold no such rows.
+    const std::size_t count = archetypes_.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        Archetype& a = *archetypes_[i];
+        ComponentColumn* col = a.column(id);
+        if (!col || a.size() == 0) continue;
+        for (std::size_t row = 0; row < a.size(); ++row) {
+            const Entity e = a.entities[row];
+            const std::uint32_t tick = col->changed[row];
+            set.insert(e, tick);
+            col->relocateTo(row, set.values(), set.position(e));
+        }
+        moveAllRows(a, removePlan(a, id), false);
+    }
+    heldSparse_.set(id);
+    ++storageEpoch_;
+    createPlans_.clear();
+}
+
+void Registry::holdInTables(ComponentId id) {
+    assertNotIterating();
+    detail::SparseSet& set = sparse(id);
+    heldSparse_.reset(id);
+    ++storageEpoch_;
+    createPlans_.clear();
+    for (std::uint32_t pos = 0; pos < set.size(); ++pos) {
+        const Entity e = set.entities()[pos];
+        const detail::TransferPlan& plan = addPlan(*archetypes_[records_[e.index].archetype], id);
+        const std::uint32_t row = moveRow(e, plan);
+        set.values().relocateTo(pos, *plan.added, row);
+    }
+    set.forgetRelocated();
 }
 
 // The bulk toggles. Entities are counted by archetype (each once, so duplicates cannot fake a full table); an
@@ -224,7 +288,7 @@ std::size_t Registry::emplaceAllRaw(std::span<const Entity> entities, ComponentI
     FACET_ASSERT(type.copy != nullptr);
     assertNotIterating();
     std::size_t added = 0;
-    if (type.storage == Storage::Sparse) {
+    if (sparseNow(id)) {
         for (Entity e : entities) {
             if (!valid(e) || hasUnchecked(e, id)) continue;
             type.copy(sparse(id).insert(e, tick_), value);
@@ -277,7 +341,7 @@ std::size_t Registry::emplaceAllRaw(std::span<const Entity> entities, ComponentI
 std::size_t Registry::removeAllRaw(std::span<const Entity> entities, ComponentId id) {
     assertNotIterating();
     std::size_t removed = 0;
-    if (componentType(id).storage == Storage::Sparse) {
+    if (sparseNow(id)) {
         for (Entity e : entities) removed += removeRaw(e, id) ? 1 : 0;
         return removed;
     }
@@ -306,7 +370,7 @@ std::size_t Registry::removeAllRaw(std::span<const Entity> entities, ComponentId
 
 void Registry::markChanged(Entity e, ComponentId id) {
     if (!valid(e)) return;
-    if (componentType(id).storage == Storage::Sparse) {
+    if (sparseNow(id)) {
         detail::SparseSet* s = id < sparse_.size() ? sparse_[id].get() : nullptr;
         if (!s || !s->contains(e)) return;
         s->values().changed[s->position(e)] = tick_;

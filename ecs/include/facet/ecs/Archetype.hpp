@@ -157,6 +157,8 @@ public:
     void* insert(Entity e, std::uint32_t tick);
     // Destroys e's value (if present), moving the last value into its slot.
     bool erase(Entity e);
+    // Empties the set whose values were all relocated elsewhere already (none is destroyed).
+    void forgetRelocated();
     std::size_t size() const { return dense_.size(); }
     const std::vector<Entity>& entities() const { return dense_; }
     ComponentColumn& values() { return values_; }

@@ -1,10 +1,13 @@
 #pragma once
 // Component type identity and the type-erased operations storage needs (relocate, copy, destroy, construct).
-// Each C++ type gets a process-wide ComponentId on first use. A type chooses its storage with a static member
-//   static constexpr facet::ecs::Storage kStorage = facet::ecs::Storage::Sparse;
-// Table (the default) keeps it in archetype tables: fastest iteration, add/remove moves the entity's row.
+// Each C++ type gets a process-wide ComponentId on first use. Storage:
+// Table keeps it in archetype tables: fastest iteration, add/remove moves the entity's row.
 // Sparse keeps it in a sparse set beside the tables: add/remove is O(1) and does not move the entity, at the cost
-// of an indirection when iterated together with table components. Use Sparse for tags and flags toggled often.
+// of an indirection when iterated together with table components.
+// A type that declares nothing is automatic: it starts in the tables, and each registry moves it into a sparse
+// set while it is removed far more often than it is iterated, and back when iteration dominates (Registry.hpp,
+// docs/ecs.md). A type pins its storage with a static member
+//   static constexpr facet::ecs::Storage kStorage = facet::ecs::Storage::Sparse;  // or Storage::Table
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -26,7 +29,8 @@ struct ComponentType {
     std::string_view typeName;  // mangled C++ name (reflection gives the readable name)
     std::size_t size = 0;
     std::size_t align = 1;
-    Storage storage = Storage::Table;
+    Storage storage = Storage::Table;  // the declared storage (Table for automatic types)
+    bool automatic = false;            // no kStorage declared: a registry may hold it sparse (see above)
     bool trivial = false;  // trivially copyable: relocation and copies are memcpy
     void (*relocate)(void* dst, void* src) = nullptr;  // move-construct dst from src, then destroy src
     void (*copy)(void* dst, const void* src) = nullptr;  // copy-construct dst from src
@@ -55,6 +59,7 @@ ComponentType makeComponentType() {
     t.size = sizeof(T);
     t.align = alignof(T);
     t.storage = storageOf<T>();
+    t.automatic = !requires { T::kStorage; };
     t.trivial = std::is_trivially_copyable_v<T>;
     t.relocate = [](void* dst, void* src) {
         T* s = static_cast<T*>(src);

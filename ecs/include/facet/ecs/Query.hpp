@@ -25,7 +25,10 @@ struct QueryArg<Optional<T>> {
     static constexpr bool optional = true;
 };
 
-// Per-argument access to one archetype's storage.
+// Per-argument access to one archetype's storage. fast(): the row loop may call fastGet (no presence test, no
+// filter); tableBound(): a Table-declared argument is in this table's columns, so presentBound / getBound read
+// it without a test (Sparse arguments test as usual); otherwise present() and get(). A Table-declared type can be held in a sparse set by the registry
+// (automatic storage), so its accessor binds to the table's column when there is one and to the set otherwise.
 template <class Arg, Storage S = storageOf<typename QueryArg<Arg>::Component>(), bool Opt = QueryArg<Arg>::optional>
 struct Accessor;
 
@@ -33,29 +36,50 @@ template <class Arg>
 struct Accessor<Arg, Storage::Table, false> {
     using T = typename QueryArg<Arg>::Component;
     T* base = nullptr;
-    void bind(Archetype& a, SparseSet*) { base = static_cast<T*>(static_cast<void*>(a.column(componentId<T>())->data())); }
-    static constexpr bool kAlwaysPresent = true;
-    bool present(std::size_t, Entity) const { return true; }
-    Arg& get(std::size_t row, Entity) const { return base[row]; }
+    SparseSet* set = nullptr;
+    void bind(Archetype& a, SparseSet* s) {
+        ComponentColumn* c = a.column(componentId<T>());
+        base = c ? static_cast<T*>(static_cast<void*>(c->data())) : nullptr;
+        set = c ? nullptr : s;
+    }
+    bool fast() const { return base != nullptr; }
+    Arg& fastGet(std::size_t row, Entity) const { return base[row]; }
+    bool tableBound() const { return fast(); }
+    bool presentBound(std::size_t, Entity) const { return true; }
+    Arg& getBound(std::size_t row, Entity e) const { return fastGet(row, e); }
+    bool present(std::size_t, Entity e) const { return base || (set && set->contains(e)); }
+    Arg& get(std::size_t row, Entity e) const {
+        return base ? base[row] : *static_cast<T*>(set->values().at(set->position(e)));
+    }
 };
 template <class Arg>
 struct Accessor<Arg, Storage::Table, true> {
     using T = typename QueryArg<Arg>::Component;
     T* base = nullptr;
-    void bind(Archetype& a, SparseSet*) {
+    SparseSet* set = nullptr;
+    void bind(Archetype& a, SparseSet* s) {
         ComponentColumn* c = a.column(componentId<T>());
         base = c ? static_cast<T*>(static_cast<void*>(c->data())) : nullptr;
+        set = s;  // non-null only while the registry holds T sparse
     }
-    static constexpr bool kAlwaysPresent = true;
+    bool fast() const { return set == nullptr; }
+    T* fastGet(std::size_t row, Entity) const { return base ? base + row : nullptr; }
+    bool tableBound() const { return fast(); }
+    bool presentBound(std::size_t, Entity) const { return true; }
+    T* getBound(std::size_t row, Entity e) const { return fastGet(row, e); }
     bool present(std::size_t, Entity) const { return true; }
-    T* get(std::size_t row, Entity) const { return base ? base + row : nullptr; }
+    T* get(std::size_t row, Entity e) const { return base ? base + row : set ? static_cast<T*>(set->get(e)) : nullptr; }
 };
 template <class Arg>
 struct Accessor<Arg, Storage::Sparse, false> {
     using T = typename QueryArg<Arg>::Component;
     SparseSet* set = nullptr;
     void bind(Archetype&, SparseSet* s) { set = s; }
-    static constexpr bool kAlwaysPresent = false;
+    bool fast() const { return false; }
+    Arg& fastGet(std::size_t row, Entity e) const { return get(row, e); }
+    bool tableBound() const { return true; }
+    bool presentBound(std::size_t row, Entity e) const { return present(row, e); }
+    Arg& getBound(std::size_t row, Entity e) const { return get(row, e); }
     bool present(std::size_t, Entity e) const { return set && set->contains(e); }
     Arg& get(std::size_t, Entity e) const { return *static_cast<T*>(set->values().at(set->position(e))); }
 };
@@ -64,7 +88,11 @@ struct Accessor<Arg, Storage::Sparse, true> {
     using T = typename QueryArg<Arg>::Component;
     SparseSet* set = nullptr;
     void bind(Archetype&, SparseSet* s) { set = s; }
-    static constexpr bool kAlwaysPresent = true;
+    bool fast() const { return true; }
+    T* fastGet(std::size_t row, Entity e) const { return get(row, e); }
+    bool tableBound() const { return true; }
+    bool presentBound(std::size_t row, Entity e) const { return present(row, e); }
+    T* getBound(std::size_t row, Entity e) const { return get(row, e); }
     bool present(std::size_t, Entity) const { return true; }
     T* get(std::size_t, Entity e) const { return set ? static_cast<T*>(set->get(e)) : nullptr; }
 };
@@ -76,6 +104,7 @@ class Query {
 public:
     explicit Query(Registry& registry) : r_(registry) {
         (require<Ts>(), ...);
+        rebuild();
     }
 
     template <class... Us>
@@ -91,7 +120,7 @@ public:
     // Only entities whose U was added or changed after `tick`.
     template <class U>
     Query& changedSince(std::uint32_t tick) {
-        tickFilter_ = {componentId<U>(), tick, detail::storageOf<U>() == Storage::Sparse};
+        tickFilter_ = {componentId<U>(), tick};
         return *this;
     }
 
@@ -99,39 +128,59 @@ public:
     void each(F&& f) {
         refresh();
         Registry::IterationGuard guard(r_);
+        const bool tickSparse = tickFilter_.id != detail::kNone && r_.sparseNow(tickFilter_.id);
+        std::tuple<detail::Accessor<Ts>...> acc;
+        const std::tuple<decltype(sparseFor<Ts>())...> sets{sparseFor<Ts>()...};
         for (std::uint32_t ai : matches_) {
             detail::Archetype& a = *r_.archetypes_[ai];
             const std::size_t n = a.size();
             if (n == 0) continue;
-            std::tuple<detail::Accessor<Ts>...> acc;
-            std::apply([&](auto&... x) { (x.bind(a, sparseFor<Ts>()), ...); }, acc);
+            for (ComponentId id : automatic_) r_.iteratedRows_[id].fetch_add(n, std::memory_order_relaxed);
+            std::apply([&](auto&... x) {
+                std::apply([&](auto... s) { (x.bind(a, s), ...); }, sets);
+            }, acc);
             const Entity* entities = a.entities.data();
-            const bool simple = (detail::Accessor<Ts>::kAlwaysPresent && ...) && sparseFilters_.empty() &&
-                                tickFilter_.id == detail::kNone;
+            const bool simple = std::apply([](const auto&... x) { return (x.fast() && ...); }, acc) &&
+                                sparseFilters_.empty() && tickFilter_.id == detail::kNone;
             if (simple) {
                 std::apply([&](auto&... x) {
-                    for (std::size_t row = 0; row < n; ++row) f(entities[row], x.get(row, entities[row])...);
+                    for (std::size_t row = 0; row < n; ++row) f(entities[row], x.fastGet(row, entities[row])...);
                 }, acc);
                 continue;
             }
             const std::uint32_t* ticks = nullptr;
             detail::SparseSet* tickSet = nullptr;
             if (tickFilter_.id != detail::kNone) {
-                if (tickFilter_.sparse) {
+                if (tickSparse) {
                     tickSet = r_.sparse_[tickFilter_.id].get();
                 } else if (detail::ComponentColumn* c = a.column(tickFilter_.id)) {
                     ticks = c->changed;
                 }
             }
-            std::apply([&](auto&... x) {
-                for (std::size_t row = 0; row < n; ++row) {
-                    const Entity e = entities[row];
-                    if (!(x.present(row, e) && ...)) continue;
-                    if (!passesSparseFilters(e)) continue;
-                    if (tickFilter_.id != detail::kNone && !passesTick(ticks, tickSet, row, e)) continue;
-                    f(e, x.get(row, e)...);
-                }
-            }, acc);
+            // Rows that need tests: when every Table-declared argument is in this table's columns (the usual
+            // case), those read their column directly and only the sparse ones are tested.
+            auto rows = [&]<bool kBound>(std::bool_constant<kBound>) {
+                std::apply([&](auto&... x) {
+                    for (std::size_t row = 0; row < n; ++row) {
+                        const Entity e = entities[row];
+                        if constexpr (kBound) {
+                            if (!(x.presentBound(row, e) && ...)) continue;
+                        } else {
+                            if (!(x.present(row, e) && ...)) continue;
+                        }
+                        if (!passesSparseFilters(e)) continue;
+                        if (tickFilter_.id != detail::kNone && !passesTick(ticks, tickSet, row, e)) continue;
+                        if constexpr (kBound)
+                            f(e, x.getBound(row, e)...);
+                        else
+                            f(e, x.get(row, e)...);
+                    }
+                }, acc);
+            };
+            if (std::apply([](const auto&... x) { return (x.tableBound() && ...); }, acc))
+                rows(std::true_type{});
+            else
+                rows(std::false_type{});
         }
     }
 
@@ -149,38 +198,50 @@ private:
     struct TickFilter {
         ComponentId id = detail::kNone;
         std::uint32_t tick = 0;
-        bool sparse = false;
+    };
+    enum class Role : std::uint8_t { Argument, With, Without };
+    struct Declared {
+        ComponentId id;
+        Role role;
     };
 
+    // What the query asks for, kept so the masks can be rebuilt when the registry moves an automatic type
+    // between tables and sparse sets (storage epochs).
     template <class Arg>
     void require() {
         using T = typename detail::QueryArg<Arg>::Component;
-        if constexpr (detail::QueryArg<Arg>::optional) {
-            (void)componentId<T>();
-        } else if constexpr (detail::storageOf<T>() == Storage::Table) {
-            required_.set(componentId<T>());
-        }
+        const ComponentId id = componentId<T>();
+        if (componentType(id).automatic) automatic_.push_back(id);
+        if constexpr (!detail::QueryArg<Arg>::optional) declared_.push_back({id, Role::Argument});
     }
     template <class U>
     void requireFilter(bool mustHave) {
-        const ComponentId id = componentId<U>();
-        if constexpr (detail::storageOf<U>() == Storage::Table) {
-            (mustHave ? required_ : excluded_).set(id);
-            matches_.clear();
-            scanned_ = 0;
-        } else {
-            sparseFilters_.push_back({id, mustHave});
+        declared_.push_back({componentId<U>(), mustHave ? Role::With : Role::Without});
+        epoch_ = ~r_.storageEpoch_;  // rebuild on the next run
+    }
+    void rebuild() {
+        required_ = {};
+        excluded_ = {};
+        sparseFilters_.clear();
+        for (const Declared& d : declared_) {
+            const bool sparse = r_.sparseNow(d.id);
+            if (d.role == Role::Argument) {
+                if (!sparse) required_.set(d.id);  // sparse arguments are tested per row by their accessor
+            } else if (sparse) {
+                sparseFilters_.push_back({d.id, d.role == Role::With});
+            } else {
+                (d.role == Role::With ? required_ : excluded_).set(d.id);
+            }
         }
+        matches_.clear();
+        scanned_ = 0;
+        epoch_ = r_.storageEpoch_;
     }
     template <class Arg>
     detail::SparseSet* sparseFor() {
         using T = typename detail::QueryArg<Arg>::Component;
-        if constexpr (detail::storageOf<T>() == Storage::Sparse) {
-            const ComponentId id = componentId<T>();
-            return id < r_.sparse_.size() ? r_.sparse_[id].get() : nullptr;
-        } else {
-            return nullptr;
-        }
+        const ComponentId id = componentId<T>();
+        return r_.sparseNow(id) && id < r_.sparse_.size() ? r_.sparse_[id].get() : nullptr;
     }
     bool passesSparseFilters(Entity e) const {
         for (const SparseFilter& s : sparseFilters_) {
@@ -198,6 +259,7 @@ private:
         return false;
     }
     void refresh() {
+        if (epoch_ != r_.storageEpoch_) rebuild();
         for (; scanned_ < r_.archetypes_.size(); ++scanned_) {
             const detail::Archetype& a = *r_.archetypes_[scanned_];
             if (a.mask.containsAll(required_) && !a.mask.intersects(excluded_)) matches_.push_back(a.index);
@@ -210,6 +272,9 @@ private:
     TickFilter tickFilter_;
     std::vector<std::uint32_t> matches_;
     std::size_t scanned_ = 0;
+    std::vector<Declared> declared_;
+    std::vector<ComponentId> automatic_;  // argument types whose storage the registry chooses: rows are counted
+    std::uint32_t epoch_ = 0;
 };
 
 }  // namespace facet::ecs

@@ -3,7 +3,11 @@
 //
 // Storage is hybrid, chosen per component type (see ComponentType.hpp): Table components live in archetype
 // tables (contiguous columns, linear iteration), Sparse components in sparse sets (O(1) add/remove without
-// moving the entity). Entity ids are index + version; every checked access (valid, tryGet, has) detects stale
+// moving the entity). Automatic types (no kStorage) start in the tables; this registry counts, per type, the
+// single-entity removes and the rows its queries visit, and holds a type in a sparse set while removes
+// dominate (decided every kRemovesPerDecision table removes) and back in the tables when iteration does
+// (decided at advanceTick). Moving a type changes no value, tick, observer or change list; it changes the
+// order in which queries visit entities. Entity ids are index + version; every checked access (valid, tryGet, has) detects stale
 // ids. get() is the unchecked fast path, asserted in debug builds.
 //
 // Structural changes (create, destroy, emplace, remove) are not allowed while a query iterates (asserted): record
@@ -14,6 +18,7 @@
 // Change detection: the registry has a change tick, advanced by advanceTick(). Every value records the tick it
 // was last added or changed at; queries can filter on it, and trackChanges<T>() additionally keeps a list of
 // the entities whose T changed (drained by takeChanged<T>()), so a system can visit only what changed.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -146,7 +151,10 @@ public:
 
     // ------------------------------------------------------------------ change detection and observers
     std::uint32_t tick() const { return tick_; }
-    std::uint32_t advanceTick() { return ++tick_; }
+    std::uint32_t advanceTick() {
+        if (!heldSparse_.empty()) rebalanceStorage();
+        return ++tick_;
+    }
     template <class T>
     void trackChanges() { trackChanges(componentId<T>()); }
     template <class T>
@@ -177,6 +185,19 @@ public:
 
     // Storage statistics (benchmarks, docs, tests).
     std::size_t archetypeCount() const { return archetypes_.size(); }
+    // Where this registry keeps the type now (automatic types move; see the top of this file).
+    Storage storage(ComponentId id) const { return sparseNow(id) ? Storage::Sparse : Storage::Table; }
+    template <class T>
+    Storage storage() const { return storage(componentId<T>()); }
+
+    // The automatic storage rule. A remove from the tables costs about 25 ns more than from a sparse set (an
+    // add+remove pair measured 53-58 ns against 27-29, docs/ecs.md) and a row iterated through a sparse set about
+    // 4 ns more than a table row (5 against ~1): break-even near 6 rows per remove. A type goes sparse below
+    // half that and back to the tables above twice that, so it does not flap near the break-even.
+    static constexpr std::uint32_t kRemovesPerDecision = 1024;
+    static constexpr std::uint64_t kRowsPerDecision = 4096;  // the least iteration a move back is decided on
+    static constexpr double kSparseBelowRowsPerRemove = 3.0;
+    static constexpr double kTablesAboveRowsPerRemove = 12.0;
 
 private:
     template <class... Ts>
@@ -205,6 +226,19 @@ private:
     };
     const CreatePlan& makeCreatePlan(std::uint32_t listId, std::span<const ComponentId> ids);
 
+    // Automatic storage: true while the registry holds id in a sparse set (declared Sparse, or moved there).
+    bool sparseNow(ComponentId id) const { return componentType(id).storage == Storage::Sparse || heldSparse_.test(id); }
+    // Counts a single-entity remove of an automatic type held in the tables; decides (and may move id into a
+    // sparse set) every kRemovesPerDecision. Returns true if id is now held sparse.
+    bool countTableRemove(ComponentId id);
+    void holdSparse(ComponentId id);    // every value of id out of the tables into its sparse set
+    void holdInTables(ComponentId id);  // and back
+    void rebalanceStorage();            // advanceTick's check of the types held sparse
+    void forgetStorageUse(ComponentId id) {
+        iteratedRows_[id].store(0, std::memory_order_relaxed);
+        removes_[id] = 0;
+    }
+
     Entity allocateEntity();
     detail::Archetype& archetypeFor(const ComponentMask& mask);
     std::uint32_t addEdge(detail::Archetype& from, ComponentId id);
@@ -226,8 +260,9 @@ private:
     // The bulk toggles' first pass: per archetype, the distinct listed valid entities that have (having) or lack
     // `id`.
     std::vector<std::uint32_t> countDistinctByArchetype(std::span<const Entity> entities, ComponentId id, bool having);
-    // Moves every row of `from` along `plan` as block copies (the bulk toggles); returns the first new row.
-    std::uint32_t moveAllRows(detail::Archetype& from, const detail::TransferPlan& plan);
+    // Moves every row of `from` along `plan` as block copies (the bulk toggles, storage moves); returns the first
+    // new row. destroyDrops false: the dropped columns' values were relocated elsewhere already.
+    std::uint32_t moveAllRows(detail::Archetype& from, const detail::TransferPlan& plan, bool destroyDrops = true);
     void fillHole(detail::Archetype& a, std::uint32_t row);
     detail::SparseSet& sparse(ComponentId id);
     bool hasUnchecked(Entity e, ComponentId id) const;
@@ -252,7 +287,13 @@ private:
     std::vector<std::shared_ptr<void>> contexts_;           // by type id
     std::uint32_t tick_ = 1;
     std::atomic<int> iterating_{0};
-    std::vector<std::unique_ptr<CreatePlan>> createPlans_;  // by component-list id
+    std::vector<std::unique_ptr<CreatePlan>> createPlans_;  // by component-list id (dropped when storage moves)
+    ComponentMask heldSparse_;                              // automatic types this registry holds sparse now
+    std::uint32_t storageEpoch_ = 0;                        // counts storage moves: queries rebuild their masks
+    // Use since the last decision, per automatic type: rows visited by queries (atomic: queries of one stage run
+    // on several threads) and single-entity removes.
+    std::array<std::atomic<std::uint64_t>, kMaxComponentTypes> iteratedRows_{};
+    std::array<std::uint32_t, kMaxComponentTypes> removes_{};
     std::vector<std::uint32_t> batchMarks_;  // by entity slot: the bulk toggle call that last listed it
     std::uint32_t batchStamp_ = 0;
 };
@@ -288,38 +329,40 @@ T& Registry::emplace(Entity e, Args&&... args) {
     FACET_ASSERT(valid(e));
     const ComponentId id = componentId<T>();
     if constexpr (detail::storageOf<T>() == Storage::Table) {
-        // The common case inline: one cached plan, one row move, the new value constructed in its column.
-        const Record& rec = records_[e.index];
-        detail::Archetype& a = *archetypes_[rec.archetype];
-        // An add plan from this archetype exists only if it lacks T: the usual case reads no column index.
-        const detail::TransferPlan* cached = a.addPlan[id];
-        if (!cached) {
-            if (const int column = a.columnOf[id]; column >= 0) {
-                T& c = *static_cast<T*>(a.columns[std::size_t(column)].at(rec.row));
-                c = T{std::forward<Args>(args)...};
-                markChanged(e, id);
-                return c;
+        if (!heldSparse_.test(id)) {
+            // The common case inline: one cached plan, one row move, the new value constructed in its column.
+            const Record& rec = records_[e.index];
+            detail::Archetype& a = *archetypes_[rec.archetype];
+            // An add plan from this archetype exists only if it lacks T: the usual case reads no column index.
+            const detail::TransferPlan* cached = a.addPlan[id];
+            if (!cached) {
+                if (const int column = a.columnOf[id]; column >= 0) {
+                    T& c = *static_cast<T*>(a.columns[std::size_t(column)].at(rec.row));
+                    c = T{std::forward<Args>(args)...};
+                    markChanged(e, id);
+                    return c;
+                }
             }
+            assertNotIterating();
+            const detail::TransferPlan& plan = cached ? *cached : makePlan(a, id, true);
+            const std::uint32_t row = moveRow(e, plan);
+            plan.added->changed[row] = tick_;
+            T* c = ::new (plan.added->at(row)) T{std::forward<Args>(args)...};
+            if (tracked_.test(id) || observed_.test(id)) afterAdd(e, id);
+            return *c;
         }
-        assertNotIterating();
-        const detail::TransferPlan& plan = cached ? *cached : makePlan(a, id, true);
-        const std::uint32_t row = moveRow(e, plan);
-        plan.added->changed[row] = tick_;
-        T* c = ::new (plan.added->at(row)) T{std::forward<Args>(args)...};
-        if (tracked_.test(id) || observed_.test(id)) afterAdd(e, id);
-        return *c;
-    } else {
-        if (void* existing = getUnchecked(e, id)) {
-            T& c = *static_cast<T*>(existing);
-            c = T{std::forward<Args>(args)...};
-            markChanged(e, id);
-            return c;
-        }
-        assertNotIterating();
-        T* c = ::new (insertUninitialised(e, id)) T{std::forward<Args>(args)...};
-        afterAdd(e, id);
-        return *c;
     }
+    // Sparse storage: declared, or an automatic type held sparse now.
+    if (void* existing = getUnchecked(e, id)) {
+        T& c = *static_cast<T*>(existing);
+        c = T{std::forward<Args>(args)...};
+        markChanged(e, id);
+        return c;
+    }
+    assertNotIterating();
+    T* c = ::new (insertUninitialised(e, id)) T{std::forward<Args>(args)...};
+    afterAdd(e, id);
+    return *c;
 }
 
 template <class T>
@@ -327,14 +370,19 @@ bool Registry::remove(Entity e) {
     if constexpr (detail::storageOf<T>() == Storage::Table) {
         if (!valid(e)) return false;
         const ComponentId id = componentId<T>();
-        detail::Archetype& a = *archetypes_[records_[e.index].archetype];
-        // A remove plan from this archetype exists only if it has T: the usual case reads no column index.
-        const detail::TransferPlan* cached = a.removePlan[id];
-        if (!cached && a.columnOf[id] < 0) return false;
-        assertNotIterating();
-        if (observed_.test(id)) notify(observers_[id].removed, e);
-        moveRow(e, cached ? *cached : makePlan(a, id, false));
-        return true;
+        if (!heldSparse_.test(id)) {
+            detail::Archetype& a = *archetypes_[records_[e.index].archetype];
+            // A remove plan from this archetype exists only if it has T: the usual case reads no column index.
+            const detail::TransferPlan* cached = a.removePlan[id];
+            if (!cached && a.columnOf[id] < 0) return false;
+            assertNotIterating();
+            if (!(componentType(id).automatic && ++removes_[id] >= kRemovesPerDecision && countTableRemove(id))) {
+                if (observed_.test(id)) notify(observers_[id].removed, e);
+                moveRow(e, cached ? *cached : makePlan(a, id, false));
+                return true;
+            }
+        }
+        return removeRaw(e, id);  // held sparse (perhaps since just now)
     } else {
         return valid(e) && removeRaw(e, componentId<T>());
     }
@@ -361,10 +409,9 @@ Entity Registry::create(Ts&&... components) {
         auto place = [&](auto&& value) {
             using T = std::remove_cvref_t<decltype(value)>;
             void* slot;
-            if constexpr (detail::storageOf<T>() == Storage::Table) {
-                detail::ComponentColumn& col = **column;
-                slot = col.at(rec.row);
-                col.changed[rec.row] = tick_;
+            if (detail::ComponentColumn* col = *column) {  // null: Sparse, declared or held
+                slot = col->at(rec.row);
+                col->changed[rec.row] = tick_;
             } else {
                 slot = sparse(componentId<T>()).insert(e, tick_);
             }
