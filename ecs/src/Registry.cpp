@@ -398,14 +398,15 @@ bool Registry::destroy(Entity e) {
     assertNotIterating();
     Record& rec = records_[e.index];
     Archetype& a = *archetypes_[rec.archetype];
+    // Every remove observer runs while all of e's components still exist, wherever each is stored (so an
+    // automatic type moving between tables and sparse sets changes nothing an observer sees); then they go.
     if (observed_.intersects(a.mask))
         for (ComponentId id : a.ids)
             if (observed_.test(id)) notify(observers_[id].removed, e);
-    for (std::size_t id = 0; id < sparse_.size(); ++id) {
-        if (!sparse_[id] || !sparse_[id]->contains(e)) continue;
-        if (observed_.test(ComponentId(id))) notify(observers_[id].removed, e);
-        sparse_[id]->erase(e);
-    }
+    for (std::size_t id = 0; id < sparse_.size(); ++id)
+        if (sparse_[id] && observed_.test(ComponentId(id)) && sparse_[id]->contains(e)) notify(observers_[id].removed, e);
+    for (auto& set : sparse_)
+        if (set) set->erase(e);
     for (auto& col : a.columns) col.destroyAt(rec.row);
     fillHole(a, rec.row);
     rec.alive = false;

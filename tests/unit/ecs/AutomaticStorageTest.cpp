@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <facet/ecs/Registry.hpp>
@@ -47,6 +48,9 @@ std::map<std::uint32_t, Row> observe(ecs::Registry& r, std::uint32_t sinceTick) 
         rows[e.index] = Row{p.x, v != nullptr, -1, 0};
     });
     r.each<const Position, const B>([&](Entity e, const Position&, const B& b) { rows[e.index].heat = b.heat; });
+    r.each<const Position, ecs::Optional<const B>>([&](Entity e, const Position&, const B* b) {
+        EXPECT_EQ(b ? b->heat : -1, rows[e.index].heat);
+    });
     // Filters: with / without, and the change filter.
     std::size_t with = 0, without = 0;
     r.query<const Position>().template with<B>().each([&](Entity e, const Position&) {
@@ -102,10 +106,12 @@ TEST(AutomaticStorageTest, ATypeRemovedFarMoreThanIteratedMovesToASparseSetAndBa
         return n;
     };
 
+    // Creation with the type while it is in the tables (a create plan is cached, and must be dropped on the move).
+    t.a.push_back(t.automatic.create(Position{-2}, Burning{5}));
+    t.p.push_back(t.pinned.create(Position{-2}, BurningPinned{5}));
     // Toggle Burning on and off with no iteration at all: the decision comes at the 1024th remove.
-    std::mt19937 rng(7);
     for (std::size_t i = 0; i < 3000; ++i) t.add(i, int(i));
-    EXPECT_EQ(countEarly(), 3000u);  // 3000 rows counted: fewer than 3 per remove of the 1024 to come
+    EXPECT_EQ(countEarly(), 3001u);  // 3001 rows counted: fewer than 3 per remove of the 1024 to come
     const std::uint32_t tickBefore = t.automatic.tick();
     t.automatic.advanceTick();
     t.pinned.advanceTick();
@@ -145,6 +151,82 @@ TEST(AutomaticStorageTest, ATypeRemovedFarMoreThanIteratedMovesToASparseSetAndBa
     EXPECT_EQ(t.automatic.storage<Burning>(), ecs::Storage::Table);
     t.expectSame(tickSparse - 1);
     EXPECT_EQ(countEarly(), pinnedCount);
+    t.a.push_back(t.automatic.create(Position{-3}, Burning{6}));
+    t.p.push_back(t.pinned.create(Position{-3}, BurningPinned{6}));
+    t.expectSame(tickSparse - 1);
+}
+
+namespace {
+// A value that owns memory and counts its live instances: a move that loses, duplicates or double-destroys
+// values shows in the count or the text.
+struct Label {
+    static inline int live = 0;
+    std::string text;
+    explicit Label(std::string t = {}) : text(std::move(t)) { ++live; }
+    Label(const Label& o) : text(o.text) { ++live; }
+    Label(Label&& o) noexcept : text(std::move(o.text)) { ++live; }
+    Label& operator=(const Label&) = default;
+    Label& operator=(Label&&) noexcept = default;
+    ~Label() { --live; }
+};
+}  // namespace
+
+TEST(AutomaticStorageTest, ValuesThatOwnMemoryMoveBothWaysIntactAndAreDestroyedOnce) {
+    Label::live = 0;
+    {
+        ecs::Registry r;
+        std::vector<Entity> es;
+        for (int i = 0; i < 2000; ++i) es.push_back(r.create(Position{float(i)}));
+        for (int i = 0; i < 2000; ++i) r.emplace<Label>(es[std::size_t(i)], "label number " + std::to_string(i));
+        for (std::size_t i = 0; i < ecs::Registry::kRemovesPerDecision; ++i) r.remove<Label>(es[i]);
+        ASSERT_EQ(r.storage<Label>(), ecs::Storage::Sparse);
+        EXPECT_EQ(Label::live, int(2000 - ecs::Registry::kRemovesPerDecision));
+        auto check = [&] {
+            for (std::size_t i = 0; i < es.size(); ++i) {
+                const Label* l = r.tryGet<Label>(es[i]);
+                if (i < ecs::Registry::kRemovesPerDecision) {
+                    ASSERT_EQ(l, nullptr) << i;
+                } else {
+                    ASSERT_NE(l, nullptr) << i;
+                    ASSERT_EQ(l->text, "label number " + std::to_string(i));
+                }
+            }
+        };
+        check();
+        auto q = r.query<const Position, const Label>();
+        for (int k = 0; k < 10; ++k) EXPECT_EQ(q.count(), 2000 - ecs::Registry::kRemovesPerDecision);
+        r.advanceTick();
+        ASSERT_EQ(r.storage<Label>(), ecs::Storage::Table);
+        EXPECT_EQ(Label::live, int(2000 - ecs::Registry::kRemovesPerDecision));
+        check();
+        r.destroy(es.back());
+        EXPECT_EQ(Label::live, int(2000 - ecs::Registry::kRemovesPerDecision) - 1);
+    }
+    EXPECT_EQ(Label::live, 0);
+}
+
+TEST(AutomaticStorageTest, RemoveObserversOnDestroySeeEveryComponentWhereverItIsHeld) {
+    ecs::Registry r;
+    std::vector<Entity> es;
+    for (int i = 0; i < 1500; ++i) es.push_back(r.create(Position{float(i)}, Burning{i}));
+    for (Entity e : es) r.emplace<Label>(e, "x");
+    // Both held sparse (the case where erasing one set before notifying the other's observers would show).
+    for (std::size_t i = 0; i < ecs::Registry::kRemovesPerDecision; ++i) {
+        r.remove<Burning>(es[i]);
+        r.remove<Label>(es[i]);
+    }
+    ASSERT_EQ(r.storage<Burning>(), ecs::Storage::Sparse);
+    ASSERT_EQ(r.storage<Label>(), ecs::Storage::Sparse);
+    for (std::size_t i = 0; i < 10; ++i) {
+        r.emplace<Burning>(es[i], Burning{-1});
+        r.emplace<Label>(es[i], "y");
+    }
+    int seen = 0;
+    // Each observer reads the other component: both must still exist, in either order of ids and storages.
+    r.onRemove<Label>([&](ecs::Registry& reg, Entity e) { seen += reg.has<Burning>(e) ? 1 : 100; });
+    r.onRemove<Burning>([&](ecs::Registry& reg, Entity e) { seen += reg.has<Label>(e) ? 1 : 100; });
+    for (std::size_t i = 0; i < 10; ++i) r.destroy(es[i]);
+    EXPECT_EQ(seen, 20);
 }
 
 TEST(AutomaticStorageTest, ATypeIteratedAsOftenAsItIsToggledStaysInTheTables) {

@@ -17,6 +17,10 @@ struct Slot {
     std::uint32_t index;
     float value;
 };
+struct Count {  // pinned, so every toggle below is a row move between two large tables
+    static constexpr ecs::Storage kStorage = ecs::Storage::Table;
+    int value;
+};
 
 TEST(GrowableBlockTest, GrowthKeepsContentsAcrossTheLargeBlockThreshold) {
     // 1 KiB, then sizes either side of the threshold, then three doublings above it.
@@ -43,16 +47,16 @@ TEST(GrowableBlockTest, ARegistryWhoseArraysOutgrowTheThresholdKeepsEveryValue) 
     std::vector<ecs::Entity> entities;
     constexpr std::uint32_t kCount = 300'000;
     for (std::uint32_t i = 0; i < kCount; ++i) entities.push_back(r.create(Slot{i, float(i) * 0.5f}));
-    for (std::uint32_t i = 0; i < kCount; i += 2) r.emplace<int>(entities[i], int(i));
-    for (std::uint32_t i = 0; i < kCount; i += 4) r.remove<int>(entities[i]);
+    for (std::uint32_t i = 0; i < kCount; i += 2) r.emplace<Count>(entities[i], Count{int(i)});
+    for (std::uint32_t i = 0; i < kCount; i += 4) r.remove<Count>(entities[i]);
     for (std::uint32_t i = 0; i < kCount; ++i) {
         const Slot& s = r.get<Slot>(entities[i]);
         ASSERT_EQ(s.index, i);
         ASSERT_EQ(s.value, float(i) * 0.5f);
-        const int* k = r.tryGet<int>(entities[i]);
+        const Count* k = r.tryGet<Count>(entities[i]);
         if (i % 4 == 2) {
             ASSERT_NE(k, nullptr) << i;
-            ASSERT_EQ(*k, int(i));
+            ASSERT_EQ(k->value, int(i));
         } else {
             ASSERT_EQ(k, nullptr) << i;
         }

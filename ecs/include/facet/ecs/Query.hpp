@@ -127,6 +127,7 @@ public:
     template <class F>
     void each(F&& f) {
         refresh();
+        countCandidateRows();
         Registry::IterationGuard guard(r_);
         const bool tickSparse = tickFilter_.id != detail::kNone && r_.sparseNow(tickFilter_.id);
         std::tuple<detail::Accessor<Ts>...> acc;
@@ -135,7 +136,6 @@ public:
             detail::Archetype& a = *r_.archetypes_[ai];
             const std::size_t n = a.size();
             if (n == 0) continue;
-            for (ComponentId id : automatic_) r_.iteratedRows_[id].fetch_add(n, std::memory_order_relaxed);
             std::apply([&](auto&... x) {
                 std::apply([&](auto... s) { (x.bind(a, s), ...); }, sets);
             }, acc);
@@ -152,7 +152,7 @@ public:
             detail::SparseSet* tickSet = nullptr;
             if (tickFilter_.id != detail::kNone) {
                 if (tickSparse) {
-                    tickSet = r_.sparse_[tickFilter_.id].get();
+                    tickSet = tickFilter_.id < r_.sparse_.size() ? r_.sparse_[tickFilter_.id].get() : nullptr;
                 } else if (detail::ComponentColumn* c = a.column(tickFilter_.id)) {
                     ticks = c->changed;
                 }
@@ -216,15 +216,25 @@ private:
     }
     template <class U>
     void requireFilter(bool mustHave) {
-        declared_.push_back({componentId<U>(), mustHave ? Role::With : Role::Without});
+        const ComponentId id = componentId<U>();
+        if (componentType(id).automatic) automatic_.push_back(id);
+        declared_.push_back({id, mustHave ? Role::With : Role::Without});
         epoch_ = ~r_.storageEpoch_;  // rebuild on the next run
     }
     void rebuild() {
         required_ = {};
         excluded_ = {};
         sparseFilters_.clear();
+        candidateRequired_ = {};
+        candidateExcluded_ = {};
         for (const Declared& d : declared_) {
             const bool sparse = r_.sparseNow(d.id);
+            if (!componentType(d.id).automatic && !sparse) {
+                if (d.role == Role::Without)
+                    candidateExcluded_.set(d.id);
+                else
+                    candidateRequired_.set(d.id);
+            }
             if (d.role == Role::Argument) {
                 if (!sparse) required_.set(d.id);  // sparse arguments are tested per row by their accessor
             } else if (sparse) {
@@ -234,6 +244,7 @@ private:
             }
         }
         matches_.clear();
+        candidates_.clear();
         scanned_ = 0;
         epoch_ = r_.storageEpoch_;
     }
@@ -263,7 +274,19 @@ private:
         for (; scanned_ < r_.archetypes_.size(); ++scanned_) {
             const detail::Archetype& a = *r_.archetypes_[scanned_];
             if (a.mask.containsAll(required_) && !a.mask.intersects(excluded_)) matches_.push_back(a.index);
+            if (!automatic_.empty() && a.mask.containsAll(candidateRequired_) && !a.mask.intersects(candidateExcluded_))
+                candidates_.push_back(a.index);
         }
+    }
+    // The automatic storage rule's measure of iteration, the same whether the registry holds the query's
+    // automatic types in tables or sparse sets: the rows of the tables the query would test if they were all
+    // sparse (its mask without them), which is what holding them sparse costs per run.
+    void countCandidateRows() {
+        if (automatic_.empty()) return;
+        std::uint64_t rows = 0;
+        for (std::uint32_t ai : candidates_) rows += r_.archetypes_[ai]->size();
+        if (rows == 0) return;
+        for (ComponentId id : automatic_) r_.iteratedRows_[id].fetch_add(rows, std::memory_order_relaxed);
     }
 
     Registry& r_;
@@ -273,7 +296,9 @@ private:
     std::vector<std::uint32_t> matches_;
     std::size_t scanned_ = 0;
     std::vector<Declared> declared_;
-    std::vector<ComponentId> automatic_;  // argument types whose storage the registry chooses: rows are counted
+    std::vector<ComponentId> automatic_;  // argument and filter types whose storage the registry chooses
+    ComponentMask candidateRequired_, candidateExcluded_;  // the masks without them (countCandidateRows)
+    std::vector<std::uint32_t> candidates_;
     std::uint32_t epoch_ = 0;
 };
 

@@ -4,11 +4,12 @@
 // Storage is hybrid, chosen per component type (see ComponentType.hpp): Table components live in archetype
 // tables (contiguous columns, linear iteration), Sparse components in sparse sets (O(1) add/remove without
 // moving the entity). Automatic types (no kStorage) start in the tables; this registry counts, per type, the
-// single-entity removes and the rows its queries visit, and holds a type in a sparse set while removes
-// dominate (decided every kRemovesPerDecision table removes) and back in the tables when iteration does
-// (decided at advanceTick). Moving a type changes no value, tick, observer or change list; it changes the
-// order in which queries visit entities. Entity ids are index + version; every checked access (valid, tryGet, has) detects stale
-// ids. get() is the unchecked fast path, asserted in debug builds.
+// single-entity removes and the rows its queries iterate (the same measure in either storage: Query.hpp's
+// countCandidateRows), and holds a type in a sparse set while removes dominate (decided every
+// kRemovesPerDecision table removes) and back in the tables when iteration does (decided at advanceTick).
+// Moving a type changes no value, tick, observer call or change list; it changes the order in which queries
+// visit entities. Entity ids are index + version; every checked access (valid, tryGet, has) detects stale ids.
+// get() is the unchecked fast path, asserted in debug builds.
 //
 // Structural changes (create, destroy, emplace, remove) are not allowed while a query iterates (asserted): record
 // them in a CommandBuffer and apply it at a sync point. Observers run synchronously on add (after the value
