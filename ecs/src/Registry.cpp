@@ -108,7 +108,6 @@ const detail::TransferPlan& Registry::makePlan(Archetype& from, ComponentId id, 
         auto p = std::make_unique<detail::TransferPlan>();
         p->src = &from;
         p->dst = &dst;
-        p->to = to;
         for (std::size_t c = 0; c < from.columns.size(); ++c) {
             const int d = dst.columnOf[from.ids[c]];
             if (d >= 0)
@@ -135,7 +134,7 @@ std::uint32_t Registry::moveAllRows(Archetype& src, const detail::TransferPlan& 
     dst.entities.append(src.entities.data(), n);
     for (std::size_t i = 0; i < n; ++i) {
         Record& rec = records_[src.entities[i].index];
-        rec.archetype = plan.to;
+        rec.archetype = plan.dst->index;
         rec.row = base + static_cast<std::uint32_t>(i);
     }
     src.entities.clear();
@@ -195,7 +194,7 @@ bool Registry::removeRaw(Entity e, ComponentId id) {
     if (componentType(id).automatic) {
         if (sparseStorage)
             ++removes_[id];
-        else if (++removes_[id] >= kRemovesPerDecision)
+        else
             sparseStorage = countTableRemove(id);
     }
     if (observed_.test(id)) notify(observers_[id].removed, e);
@@ -205,7 +204,7 @@ bool Registry::removeRaw(Entity e, ComponentId id) {
 }
 
 // Automatic storage (Registry.hpp has the rule and its numbers).
-bool Registry::countTableRemove(ComponentId id) {
+bool Registry::decideTableStorage(ComponentId id) {
     const std::uint64_t rows = iteratedRows_[id].load(std::memory_order_relaxed);
     const bool toSparse = double(rows) < kSparseBelowRowsPerRemove * double(removes_[id]);
     forgetStorageUse(id);

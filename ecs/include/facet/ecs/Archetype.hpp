@@ -98,7 +98,6 @@ struct Archetype;
 struct TransferPlan {
     Archetype* src = nullptr;
     Archetype* dst = nullptr;
-    std::uint32_t to = kNone;                                         // dst's index
     std::vector<std::pair<ComponentColumn*, ComponentColumn*>> moves;  // (source column, destination column)
     std::vector<ComponentColumn*> drops;                              // source columns the destination lacks
     ComponentColumn* added = nullptr;                                 // destination column of the added component

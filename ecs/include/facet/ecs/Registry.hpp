@@ -231,7 +231,8 @@ private:
     bool sparseNow(ComponentId id) const { return componentType(id).storage == Storage::Sparse || heldSparse_.test(id); }
     // Counts a single-entity remove of an automatic type held in the tables; decides (and may move id into a
     // sparse set) every kRemovesPerDecision. Returns true if id is now held sparse.
-    bool countTableRemove(ComponentId id);
+    bool countTableRemove(ComponentId id) { return ++removes_[id] >= kRemovesPerDecision && decideTableStorage(id); }
+    bool decideTableStorage(ComponentId id);
     void holdSparse(ComponentId id);    // every value of id out of the tables into its sparse set
     void holdInTables(ComponentId id);  // and back
     void rebalanceStorage();            // advanceTick's check of the types held sparse
@@ -320,7 +321,7 @@ inline std::uint32_t Registry::moveRow(Entity e, const detail::TransferPlan& pla
     for (const auto& [s, d] : plan.moves) s->relocateTo(row, *d, newRow);
     for (detail::ComponentColumn* s : plan.drops) s->destroyAt(row);
     fillHole(*plan.src, row);
-    rec.archetype = plan.to;
+    rec.archetype = plan.dst->index;
     rec.row = newRow;
     return newRow;
 }
@@ -377,7 +378,7 @@ bool Registry::remove(Entity e) {
             const detail::TransferPlan* cached = a.removePlan[id];
             if (!cached && a.columnOf[id] < 0) return false;
             assertNotIterating();
-            if (!(componentType(id).automatic && ++removes_[id] >= kRemovesPerDecision && countTableRemove(id))) {
+            if (!(componentType(id).automatic && countTableRemove(id))) {
                 if (observed_.test(id)) notify(observers_[id].removed, e);
                 moveRow(e, cached ? *cached : makePlan(a, id, false));
                 return true;
