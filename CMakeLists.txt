@@ -37,6 +37,9 @@ option(FACET_ASSERTIONS "Keep FACET_ASSERT checks in optimised builds" OFF)
 option(FACET_GPU_TESTS "With the tests: those that render in-process (render, capture, editor)" ON)
 option(FACET_FUZZ "Build only the libFuzzer targets (clang; tools/fuzz.sh sets this up)" OFF)
 
+if(FACET_BUILD_EDITOR AND NOT FACET_BUILD_TOOLS)
+  message(FATAL_ERROR "FACET_BUILD_EDITOR needs FACET_BUILD_TOOLS (the editor picks with the reference tracer's ray queries)")
+endif()
 if(FACET_BUILD_TESTS AND (NOT FACET_BUILD_TOOLS OR NOT FACET_BUILD_EXAMPLES))
   message(FATAL_ERROR "FACET_BUILD_TESTS needs FACET_BUILD_TOOLS and FACET_BUILD_EXAMPLES (the tests drive the "
                       "facet command line and play the sample game)")

@@ -124,6 +124,12 @@ if(FACET_GPU_TESTS)
   set_tests_properties(package.find_package PROPERTIES LABELS "package;gpu" TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
+# The editor driven through its UI, headless (EGL): clicks, drags, keys and text fed to Dear ImGui frame by frame.
+if(FACET_BUILD_EDITOR AND FACET_GPU_TESTS)
+  facet_test(facet_editor_tests SOURCES unit/editor/EditorTest.cpp LABELS "editor;gpu")
+  target_link_libraries(facet_editor_tests PRIVATE facet_editor)
+endif()
+
 # The editor end to end in a real (virtual) X window: opens the showcase, draws three frames with its UI and
 # writes a screenshot, failing on any GL error.
 # A missing xvfb-run is a configure error, not a test that silently disappears.

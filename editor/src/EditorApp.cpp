@@ -1,159 +1,336 @@
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 
+#include <facet/content/BuiltinScenes.hpp>
+#include <facet/content/GltfExporter.hpp>
+#include <facet/content/GltfImporter.hpp>
 #include <facet/content/SceneFormat.hpp>
 #include <facet/ecs/Hierarchy.hpp>
-#include <facet/render/extract/ExtractRenderWorld.hpp>
+#include <facet/ecs/Prefab.hpp>
 #include <facet/render/gl/Gl.hpp>
 
 #include "EditorApp.hpp"
-#include "Inspector.hpp"
+#include "SceneEdits.hpp"
 
 namespace facet::editor {
+namespace {
+
+std::filesystem::path recentFilesPath() {
+    const char* config = std::getenv("XDG_CONFIG_HOME");
+    const char* home = std::getenv("HOME");
+    if (config && *config) return std::filesystem::path(config) / "facet" / "editor-recent.txt";
+    if (home && *home) return std::filesystem::path(home) / ".config" / "facet" / "editor-recent.txt";
+    return {};
+}
+
+constexpr std::size_t kRecentFiles = 8;
+
+}  // namespace
 
 core::Expected<std::unique_ptr<EditorApp>> EditorApp::create(const EditorOptions& options) {
     std::unique_ptr<EditorApp> editor(new EditorApp());
     editor->options_ = options;
     runtime::AppSettings settings;
-    settings.context.kind = runtime::ContextKind::Window;
-    settings.context.width = 1280;
-    settings.context.height = 720;
+    settings.context.kind = options.headless ? runtime::ContextKind::Headless : runtime::ContextKind::Window;
+    settings.context.width = options.width;
+    settings.context.height = options.height;
     settings.context.title = "Facet editor";
+    settings.context.debug = options.debugContext;
     settings.scene = options.scene;
     settings.frames = options.frames;
-    settings.hotReload = false;  // the editor saves the file it shows: reloading it would drop the selection
+    settings.hotReload = false;  // the editor saves the file it shows: reloading it would drop the selection and history
+    settings.renderer.width = 320;
+    settings.renderer.height = 180;
     settings.renderer.gpuTimings = render::RendererSettings::GpuTimings::Pipelined;  // never stall the interactive loop
+    settings.configureEngine = options.configureEngine;
     auto app = runtime::App::create(settings);
     if (!app) return std::unexpected(app.error());
     editor->app_ = std::move(*app);
-    editor->sceneName_ = options.scene;
-    editor->app_->engine().registry().each<ecs::Name>([&](ecs::Entity e, const ecs::Name& n) {
-        if (n.value == options.select) editor->selected_ = e;
+    editor->history_ = std::make_unique<History>(editor->app_->engine().registry());
+    const bool builtin = content::isBuiltinScene(options.scene);
+    editor->scenePath_ = builtin ? std::string() : options.scene;
+    std::strncpy(editor->pathBuffer_, editor->scenePath_.c_str(), sizeof editor->pathBuffer_ - 1);
+    editor->registry().each<ecs::Name>([&](ecs::Entity e, const ecs::Name& n) {
+        if (!options.select.empty() && n.value == options.select && editor->selection_.empty()) editor->selection_.push_back(e);
     });
-    std::strncpy(editor->pathBuffer_, options.scene.c_str(), sizeof editor->pathBuffer_ - 1);
+    editor->camera_ = cameraFromScene(editor->registry());
+    if (!options.headless) {
+        if (const auto path = recentFilesPath(); !path.empty()) {
+            std::ifstream in(path);
+            for (std::string line; std::getline(in, line) && editor->recent_.size() < kRecentFiles;)
+                if (!line.empty()) editor->recent_.push_back(line);
+        }
+    }
 
     IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini littering the working directory
+    // Each editor its own ImGui context, made current with its GL context for its frames (two may be open).
+    editor->imgui_ = ImGui::CreateContext();
+    ImGui::SetCurrentContext(editor->imgui_);
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is computed from the window size; no imgui.ini in the working directory
     ImGui::StyleColorsDark();
-    // After the App's own GLFW callbacks: ImGui's back end chains to them, so the engine's Input still sees input.
-    ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(editor->app_->context().nativeWindow()), true);
+    if (options.headless) {
+        io.DisplaySize = ImVec2(float(options.width), float(options.height));
+        io.BackendPlatformName = "facet-editor-headless";
+        editor->uiColour_ = render::gl::Texture2D::create(options.width, options.height, render::gl::Format::Rgba8);
+        const render::gl::Texture2D* colours[] = {&editor->uiColour_};
+        auto target = render::gl::Framebuffer::create(colours, nullptr);
+        if (!target) return std::unexpected(target.error());
+        editor->uiTarget_ = std::move(*target);
+    } else {
+        // After the App's own GLFW callbacks: ImGui's back end chains to them, so the engine's Input still sees input.
+        ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(editor->app_->context().nativeWindow()), true);
+    }
     ImGui_ImplOpenGL3_Init("#version 450 core");
     EditorApp* self = editor.get();
-    editor->app_->setOverlay([self] { self->drawOverlay(); });
+    editor->app_->setFrameBody([self](double dt) { return self->drawFrame(dt); });
+    editor->app_->setCloseGuard([self] {
+        if (!self->history_->dirty() || self->quitting_) return true;
+        self->confirmQuit_ = true;  // asked in drawDialogs; the window stays open
+        return false;
+    });
     return editor;
 }
 
 EditorApp::~EditorApp() {
-    if (ImGui::GetCurrentContext()) {
+    if (imgui_) {
+        makeCurrent();
         ImGui_ImplOpenGL3_Shutdown();
-        ImGui_ImplGlfw_Shutdown();
-        ImGui::DestroyContext();
+        if (!options_.headless) ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext(imgui_);
     }
 }
 
-void EditorApp::loadScene(const std::string& path) {
+void EditorApp::makeCurrent() {
+    app_->context().makeCurrent();
+    render::gl::invalidateStateCache();  // the cache described the other context
+    ImGui::SetCurrentContext(imgui_);
+}
+
+std::vector<ecs::Entity> EditorApp::selection() const {
+    std::vector<ecs::Entity> live;
+    for (ecs::Entity id : selection_)
+        if (const ecs::Entity e = history_->resolve(id); !e.isNull()) live.push_back(e);
+    return live;
+}
+
+void EditorApp::select(ecs::Entity e, bool add) {
+    if (!add) selection_.clear();
+    if (e.isNull() || !registry().valid(e)) return;
+    const ecs::Entity id = history_->recordedId(e);
+    auto it = std::find(selection_.begin(), selection_.end(), id);
+    if (it != selection_.end() && add) selection_.erase(it);
+    else if (it == selection_.end()) selection_.push_back(id);
+}
+
+std::string EditorApp::title() const {
+    const std::string name = scenePath_.empty() ? (options_.scene.empty() ? "untitled" : options_.scene)
+                                                : std::filesystem::path(scenePath_).filename().string();
+    return "Facet editor - " + name + (history_->dirty() ? " *" : "") + (playing() ? " (playing)" : "");
+}
+
+std::optional<ItemRect> EditorApp::itemRect(const std::string& id) const {
+    auto it = items_.find(id);
+    if (it == items_.end()) return std::nullopt;
+    return it->second;
+}
+
+void EditorApp::remember(const std::string& id) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    itemsDrawing_[id] = ItemRect{{a.x, a.y}, {b.x, b.y}};
+}
+
+void EditorApp::showError(const std::string& message) {
+    error_ = message;
+    status_ = "error: " + message;
+}
+
+void EditorApp::addRecent(const std::string& path) {
+    const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+    recent_.erase(std::remove(recent_.begin(), recent_.end(), absolute), recent_.end());
+    recent_.insert(recent_.begin(), absolute);
+    if (recent_.size() > kRecentFiles) recent_.resize(kRecentFiles);
+    if (options_.headless) return;  // tests leave the user's settings alone
+    if (const auto file = recentFilesPath(); !file.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(file.parent_path(), ec);
+        std::ofstream out(file, std::ios::trunc);
+        for (const std::string& r : recent_) out << r << '\n';
+    }
+}
+
+bool EditorApp::openScene(const std::string& path) {
+    if (playing()) stop();
     // replaceScene loads into a scratch engine first: the current scene is replaced only when the new one loads.
     if (auto loaded = app_->engine().replaceScene(path); !loaded) {
-        status_ = "load failed: " + loaded.error().toString();
-        return;
+        showError("could not open " + path + ": " + loaded.error().toString());
+        return false;
     }
-    sceneName_ = path;
-    selected_ = ecs::kNullEntity;
-    status_ = "loaded " + path;
+    history_->clear();
+    selection_.clear();
+    scenePath_ = content::isBuiltinScene(path) ? std::string() : path;
+    options_.scene = path;
+    camera_ = cameraFromScene(registry());
+    if (!scenePath_.empty()) addRecent(path);
+    status_ = "opened " + path;
+    return true;
 }
 
-void EditorApp::saveScene(const std::string& path) {
-    auto saved = content::saveScene(path, app_->engine().registry(), app_->engine().assets());
-    status_ = saved ? "saved " + path : "save failed: " + saved.error().toString();
+bool EditorApp::saveScene(const std::string& path) {
+    if (path.empty()) {
+        showError("save: no file name (type one into the file field)");
+        return false;
+    }
+    // Atomic (content::saveScene writes a temporary file and renames it): a failed save leaves the old file.
+    if (auto saved = content::saveScene(path, registry(), assets()); !saved) {
+        showError("could not save " + path + ": " + saved.error().toString());
+        return false;
+    }
+    history_->markSaved();
+    scenePath_ = path;
+    addRecent(path);
+    status_ = "saved " + path;
+    return true;
 }
 
-void EditorApp::drawUi() {
-    ecs::Registry& registry = app_->engine().registry();
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300, 420), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Scene");
-    ImGui::InputText("file", pathBuffer_, sizeof pathBuffer_);
-    if (ImGui::Button("Load")) loadScene(pathBuffer_);
-    ImGui::SameLine();
-    if (ImGui::Button("Save")) saveScene(pathBuffer_);
-    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
-    ImGui::Separator();
-    if (ImGui::Button("New entity")) {
-        selected_ = registry.create();
-        registry.emplace<ecs::Name>(selected_, ecs::Name{"Entity"});
-        registry.emplace<ecs::Transform>(selected_);
+bool EditorApp::importGltf(const std::string& path, bool asReference) {
+    auto result = importModel(registry(), assets(), *history_, path, asReference, scenePath_);
+    if (!result) {
+        showError("could not import " + path + ": " + result.error().toString());
+        return false;
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Delete") && registry.valid(selected_)) {
-        ecs::destroyRecursive(registry, selected_);
-        selected_ = ecs::kNullEntity;
-    }
-    ImGui::BeginChild("entities");
-    registry.eachEntity([&](ecs::Entity e) {
-        const ecs::Name* n = registry.tryGet<ecs::Name>(e);
-        const std::string label = (n ? n->value : "entity") + "##" + std::to_string(e.packed());
-        if (ImGui::Selectable(label.c_str(), e == selected_)) selected_ = e;
-    });
-    ImGui::EndChild();
-    ImGui::End();
+    select(*result);
+    status_ = std::string(asReference ? "referenced " : "imported ") + path;
+    return true;
+}
 
-    ImGui::SetNextWindowPos(ImVec2(970, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300, 600), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Inspector");
-    if (registry.valid(selected_)) {
-        inspectEntity(registry, selected_, app_->engine().assets());
+bool EditorApp::exportGltf(const std::string& path, bool selectionOnly) {
+    ecs::updateWorldTransforms(registry());
+    core::Expected<void> written = selectionOnly ? exportSubtrees(path, registry(), assets(), selection())
+                                                 : content::exportGltf(path, registry(), assets());
+    if (!written) {
+        showError("could not export " + path + ": " + written.error().toString());
+        return false;
+    }
+    status_ = "exported " + path;
+    return true;
+}
+
+void EditorApp::play() {
+    if (playing()) return;
+    ecs::updateWorldTransforms(registry());
+    playSnapshot_ = captureWorld(registry(), *history_);
+    status_ = "playing";
+}
+
+void EditorApp::stop() {
+    if (!playing()) return;
+    restoreWorld(registry(), *history_, *playSnapshot_);
+    playSnapshot_.reset();
+    ecs::updateWorldTransforms(registry());
+    status_ = "stopped: the edited world is back";
+}
+
+void EditorApp::undo() {
+    if (playing()) return;
+    history_->undo();
+}
+
+void EditorApp::redo() {
+    if (playing()) return;
+    history_->redo();
+}
+
+void EditorApp::duplicateSelection() {
+    const auto copies = duplicateSubtrees(registry(), *history_, selection());
+    selection_.clear();
+    for (ecs::Entity c : copies) select(c, true);
+}
+
+void EditorApp::deleteSelection() {
+    // The selection keeps the deleted ids: undoing the delete brings them back selected.
+    deleteSubtrees(registry(), *history_, selection());
+}
+
+ecs::Entity EditorApp::createEntity(const std::string& name, ecs::Entity parent) {
+    const ecs::Entity e = editor::createEntity(registry(), *history_, name, parent);
+    select(e);
+    return e;
+}
+
+bool EditorApp::reparent(ecs::Entity child, ecs::Entity parent) {
+    return reparentKeepingWorld(registry(), *history_, child, parent);
+}
+
+void EditorApp::frameSelection() {
+    ecs::updateWorldTransforms(registry());
+    const auto sphere = boundingSphere(registry(), assets(), selection().empty() ? allEntities(registry()) : selection());
+    if (sphere) camera_.frame(sphere->first, sphere->second);
+}
+
+content::ImageRgba8 EditorApp::readUi() const {
+    const int w = options_.width, h = options_.height;
+    content::ImageRgba8 shot{w, h, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 4)};
+    std::vector<std::uint8_t> bottomUp(shot.pixels.size());
+    if (options_.headless) uiTarget_.readRgba8(0, w, h, bottomUp.data());
+    else render::gl::readDefaultFramebufferRgba8(w, h, bottomUp.data());
+    const std::size_t row = std::size_t(w) * 4;
+    for (int y = 0; y < h; ++y) std::copy_n(&bottomUp[std::size_t(h - 1 - y) * row], row, &shot.pixels[std::size_t(y) * row]);
+    return shot;
+}
+
+core::Expected<void> EditorApp::drawFrame(double dt) {
+    ImGuiIO& io = ImGui::GetIO();
+    int width = options_.width, height = options_.height;
+    if (options_.headless) {
+        io.DeltaTime = float(dt);
+        input_.apply(io);
     } else {
-        ImGui::TextUnformatted("Select an entity in the Scene panel.");
+        app_->context().framebufferSize(width, height);
+        ImGui_ImplGlfw_NewFrame();
     }
-    ImGui::End();
-
-    ImGui::SetNextWindowPos(ImVec2(10, 640), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Frame", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::Text("%s | %zu draws | %zu lights | %zu shader variants", sceneName_.c_str(), lastStats_.drawCount,
-                lastStats_.lightCount, lastStats_.shaderVariants);
-    ImGui::Text("cpu %.2f ms", lastStats_.cpuMs);
-    for (const auto& p : lastStats_.passes) {
-        ImGui::SameLine();
-        auto it = lastGpuMs_.find(p.name);
-        ImGui::Text("| %s %.2f ms", p.name.c_str(), it == lastGpuMs_.end() ? 0.0 : it->second);
-    }
-    ImGui::End();
-}
-
-void EditorApp::drawOverlay() {
-    const render::FrameStats& stats = app_->lastFrame().stats;
-    lastStats_ = stats;
-    for (const auto& p : stats.passes)
-        if (p.gpuMs >= 0.0) lastGpuMs_[p.name] = p.gpuMs;  // pipelined results arrive a few frames late
-    render::gl::bindDefaultFramebuffer();  // the UI draws over the presented frame
-    render::gl::invalidateStateCache();    // ImGui's back end changes GL state behind the cache
+    if (width <= 0 || height <= 0) return {};  // minimised
     ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    drawUi();
+    itemsDrawing_.clear();
+    // The engine's systems run only while playing; editing needs only the transforms propagated.
+    if (playing()) app_->engine().update(dt);
+    else ecs::updateWorldTransforms(registry());
+    drawUi(dt);
     ImGui::Render();
+    items_ = itemsDrawing_;
+
+    render::gl::invalidateStateCache();  // ImGui's back end changes GL state behind the cache
+    if (options_.headless) uiTarget_.bind();
+    else render::gl::bindDefaultFramebuffer();
+    glViewport(0, 0, width, height);
+    glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     render::gl::invalidateStateCache();
+    if (!options_.headless) glfwSetWindowTitle(static_cast<GLFWwindow*>(app_->context().nativeWindow()), title().c_str());
 
-    if (!options_.screenshot.empty() && options_.frames > 0 && app_->frameCount() == std::uint64_t(options_.frames)) {
-        int w = 0, h = 0;
-        app_->context().framebufferSize(w, h);
-        content::ImageRgba8 shot{w, h, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 4)};
-        std::vector<std::uint8_t> bottomUp(shot.pixels.size());
-        render::gl::readDefaultFramebufferRgba8(w, h, bottomUp.data());
-        const std::size_t row = std::size_t(w) * 4;
-        for (int y = 0; y < h; ++y)
-            std::copy_n(&bottomUp[std::size_t(h - 1 - y) * row], row, &shot.pixels[std::size_t(y) * row]);
-        if (auto ok = content::writeImage(options_.screenshot, shot); !ok) screenshotError_ = ok.error().toString();
-    }
+    if (!options_.screenshot.empty() && options_.frames > 0 && app_->frameCount() + 1 == std::uint64_t(options_.frames))
+        if (auto ok = content::writeImage(options_.screenshot, readUi()); !ok) screenshotError_ = ok.error().toString();
+    return {};
+}
+
+core::Expected<bool> EditorApp::frame() {
+    makeCurrent();
+    return app_->frame();
 }
 
 int EditorApp::run() {
+    makeCurrent();
     auto ran = app_->run();
     if (!ran) {
         std::fprintf(stderr, "facet-editor: error: %s\n", ran.error().toString().c_str());
@@ -163,7 +340,7 @@ int EditorApp::run() {
         std::fprintf(stderr, "facet-editor: error: %s\n", screenshotError_.c_str());
         return 1;
     }
-    return render::gl::takeErrorCount() == 0 ? 0 : 1;
+    return *ran;
 }
 
 }  // namespace facet::editor

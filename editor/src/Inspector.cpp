@@ -1,5 +1,6 @@
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -28,9 +29,11 @@ bool vectorWidget(const ecs::FieldInfo& f, float* v, int n) {
 
 }  // namespace
 
-bool inspectComponent(const ecs::ComponentInfo& info, void* c, const content::AssetCache& assets) {
-    bool changed = false;
+const char* inspectComponent(const ecs::ComponentInfo& info, void* c, const content::AssetCache& assets,
+                             const std::function<void(const std::string&)>& remember) {
+    const char* changedField = nullptr;
     for (const ecs::FieldInfo& f : info.fields) {
+        bool changed = false;
         ImGui::PushID(f.name.c_str());
         const std::string l = label(f);
         switch (f.kind) {
@@ -43,7 +46,14 @@ bool inspectComponent(const ecs::ComponentInfo& info, void* c, const content::As
                 break;
             }
             case ecs::FieldKind::Bool: changed |= ImGui::Checkbox(l.c_str(), &ecs::fieldRef<bool>(c, f)); break;
-            case ecs::FieldKind::Int: changed |= ImGui::DragInt(l.c_str(), &ecs::fieldRef<int>(c, f)); break;
+            case ecs::FieldKind::Int: {
+                // The hints' range, when bounded (ImGui clamps to it while dragging and typing).
+                const bool bounded = f.hints.max < 1e9f && f.hints.min > -1e9f;
+                const int lo = bounded ? int(f.hints.min) : 0, hi = bounded ? int(f.hints.max) : 0;
+                changed |= ImGui::DragInt(l.c_str(), &ecs::fieldRef<int>(c, f), bounded ? std::max((f.hints.max - f.hints.min) / 200.0f, 0.05f) : 0.2f,
+                                          lo, hi, "%d", bounded ? ImGuiSliderFlags_AlwaysClamp : 0);
+                break;
+            }
             case ecs::FieldKind::Vec3: changed |= vectorWidget(f, &ecs::fieldRef<vec3>(c, f).x, 3); break;
             case ecs::FieldKind::Vec4: changed |= vectorWidget(f, &ecs::fieldRef<vec4>(c, f).x, 4); break;
             case ecs::FieldKind::Quat: {
@@ -105,32 +115,53 @@ bool inspectComponent(const ecs::ComponentInfo& info, void* c, const content::As
                 break;
             }
         }
+        if (remember) remember("inspector." + info.name + "." + f.name);
         ImGui::PopID();
+        if (changed) changedField = f.name.c_str();
     }
-    return changed;
+    return changedField;
 }
 
-void inspectEntity(ecs::Registry& registry, ecs::Entity e, content::AssetCache& assets) {
+InspectorResult inspectEntity(ecs::Registry& registry, ecs::Entity e, content::AssetCache& assets,
+                              const std::function<void(const std::string&)>& remember) {
+    InspectorResult result;
+    // Adding first, at the top, where it is in reach however long the components below are.
+    std::string added;
+    if (ImGui::BeginCombo("##add", "Add component", ImGuiComboFlags_HeightLargest)) {
+        for (const ecs::ComponentInfo& info : ecs::reflectedComponents())
+            if (!registry.getRaw(e, info.id)) {
+                if (ImGui::Selectable(info.name.c_str())) {
+                    registry.emplaceRaw(e, info.id);
+                    added = "Add " + info.name;
+                }
+                remember("inspector.add." + info.name);
+            }
+        ImGui::EndCombo();
+    }
+    remember("inspector.add");
+    if (!added.empty()) return InspectorResult{true, added, {}};  // storage moved: draw the components next frame
     for (const ecs::ComponentInfo& info : ecs::reflectedComponents()) {
         void* c = registry.getRaw(e, info.id);
         if (!c) continue;
         ImGui::PushID(info.name.c_str());
         if (ImGui::CollapsingHeader(info.name.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
             if (!info.description.empty()) ImGui::TextDisabled("%s", info.description.c_str());
-            if (inspectComponent(info, c, assets)) registry.markChanged(e, info.id);
+            if (const char* field = inspectComponent(info, c, assets, remember)) {
+                registry.markChanged(e, info.id);
+                result.edited = true;
+                result.label = info.name + "." + field;
+                result.mergeKey = "field:" + std::to_string(e.packed()) + ":" + result.label;
+            }
             if (ImGui::SmallButton("Remove component")) {
                 registry.removeRaw(e, info.id);
                 ImGui::PopID();
-                return;  // storage moved: stop drawing this entity this frame
+                return InspectorResult{true, "Remove " + info.name, {}};  // storage moved: stop drawing this entity this frame
             }
+            remember("inspector." + info.name + ".remove");
         }
         ImGui::PopID();
     }
-    if (ImGui::BeginCombo("##add", "Add component")) {
-        for (const ecs::ComponentInfo& info : ecs::reflectedComponents())
-            if (!registry.getRaw(e, info.id) && ImGui::Selectable(info.name.c_str())) registry.emplaceRaw(e, info.id);
-        ImGui::EndCombo();
-    }
+    return result;
 }
 
 }  // namespace facet::editor

@@ -2,17 +2,31 @@
 // The inspector, generated from component reflection: every reflected component an entity has gets a panel
 // with a widget per field (ranges, units, colours and angles from the field hints), so a newly reflected
 // component appears here with no editor code.
+#include <functional>
+#include <string>
+
 #include <facet/content/AssetCache.hpp>
 #include <facet/ecs/Reflection.hpp>
 #include <facet/ecs/Registry.hpp>
 
 namespace facet::editor {
 
-// Draws one component's fields; returns true when the user changed a value.
-bool inspectComponent(const ecs::ComponentInfo& info, void* component, const content::AssetCache& assets);
+// Draws one component's fields; returns the name of the field the user changed, or null.
+const char* inspectComponent(const ecs::ComponentInfo& info, void* component, const content::AssetCache& assets,
+                             const std::function<void(const std::string&)>& remember = {});
+
+// What the inspector did this frame: an edit to record (merged while one field is being dragged or typed into).
+struct InspectorResult {
+    bool edited = false;
+    std::string label;     // for the history list: "Light.intensity", "Add Light", ...
+    std::string mergeKey;  // field edits: entity, component and field; empty for add and remove
+};
 
 // Panels for every reflected component of `e`, plus an "Add component" menu. Changes are reported to the
-// registry through markChanged, so change detection (and transform propagation) sees them.
-void inspectEntity(ecs::Registry& registry, ecs::Entity e, content::AssetCache& assets);
+// registry through markChanged, so change detection (and transform propagation) sees them. `remember` is called
+// after the widgets a test may drive ("inspector.<Component>.<field>", "inspector.add", "inspector.add.<Component>",
+// "inspector.<Component>.remove").
+InspectorResult inspectEntity(ecs::Registry& registry, ecs::Entity e, content::AssetCache& assets,
+                              const std::function<void(const std::string&)>& remember);
 
 }  // namespace facet::editor

@@ -1,4 +1,4 @@
-// facet-editor [SCENE] [--frames N --screenshot OUT.png]
+// facet-editor [SCENE] [--select NAME] [--headless] [--frames N --screenshot OUT.png]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -10,10 +10,11 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-h" || a == "--help") {
-            std::puts("usage: facet-editor [SCENE] [--select NAME] [--frames N] [--screenshot OUT.png]\n"
-                      "Opens SCENE (a built-in scene name or a .json file; default showcase) in the editor.\n"
-                      "--select NAME selects that entity; --frames N quits after N frames; --screenshot writes the last\n"
-                      "frame, UI included.");
+            std::puts("usage: facet-editor [SCENE] [--select NAME] [--headless] [--frames N] [--screenshot OUT.png]\n"
+                      "Opens SCENE (a built-in scene name, a .json scene or a glTF file; default showcase) in the editor.\n"
+                      "--select NAME selects that entity; --headless runs without a window (EGL; needs --frames);\n"
+                      "--frames N quits after N frames; --screenshot writes the last frame, UI included.\n"
+                      "Panels, shortcuts and mouse controls: docs/editor.md.");
             return 0;
         } else if (a == "--frames" && i + 1 < argc) {
             options.frames = std::atoi(argv[++i]);
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "facet-editor: error: --frames: expected a positive integer\n");
                 return 2;
             }
+        } else if (a == "--headless") {
+            options.headless = true;
         } else if (a == "--select" && i + 1 < argc) {
             options.select = argv[++i];
         } else if (a == "--screenshot" && i + 1 < argc) {
@@ -31,6 +34,10 @@ int main(int argc, char** argv) {
         } else {
             options.scene = a;
         }
+    }
+    if (options.headless && options.frames <= 0) {
+        std::fprintf(stderr, "facet-editor: error: --headless: needs --frames N (nothing could close it otherwise)\n");
+        return 2;
     }
     if (!options.screenshot.empty() && options.frames <= 0) {
         std::fprintf(stderr, "facet-editor: error: --screenshot: needs --frames N\n");

@@ -417,6 +417,8 @@ content::ImageRgbaF Renderer::readHdr() const {
 
 core::Expected<std::size_t> Renderer::reloadShaders() { return impl_->shaders.reload(); }
 
+std::uint32_t Renderer::displayTexture() const { return impl_->targets.display.name(); }
+
 void Renderer::presentToDefaultFramebuffer() const {
     gl::blitToDefault(impl_->targets.displayFramebuffer, impl_->targets.width, impl_->targets.height);
 }

@@ -176,7 +176,10 @@ core::Expected<bool> App::frame() {
     Input& in = input();
     in.beginFrame();
     context_->pollEvents();
-    if (context_->shouldClose()) return false;
+    if (context_->shouldClose()) {
+        if (!closeGuard_ || closeGuard_()) return false;
+        context_->cancelClose();
+    }
     const double dt = nextFrameSeconds();
     // Frame i covers [elapsed, elapsed + dt): its scripted events arrive before its update.
     if (script_) script_->playUntil(elapsed_ + dt, in);
@@ -188,6 +191,15 @@ core::Expected<bool> App::frame() {
         }
     }
 
+    if (frameBody_) {
+        auto body = frameBody_(dt);
+        elapsed_ += dt;
+        ++frames_;
+        if (!body) return std::unexpected(body.error());
+        if (context_->isWindow()) context_->swapBuffers();
+        if (control.quitRequested) return false;
+        return !(settings_.frames > 0 && frames_ >= std::uint64_t(settings_.frames));
+    }
     int width = 0, height = 0;
     context_->framebufferSize(width, height);
     const bool minimised = width <= 0 || height <= 0;

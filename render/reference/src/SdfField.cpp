@@ -279,6 +279,7 @@ bool SdfField::intersect(const dvec3& origin, const dvec3& direction, double max
     // below the step, and the curvature error (h^2) far below a pixel.
     const dvec3 n = gradient(bestRoot, hit.position, 100.0 * tolerance(hit.position));
     hit.frontFace = !bestInside;
+    hit.root = bestRoot;
     hit.normal = bestInside ? -n : n;
     if (glm::dot(hit.normal, direction) > 0.0 && !bestInside) hit.normal = -hit.normal;  // grazing: keep it facing the ray
     Material m;

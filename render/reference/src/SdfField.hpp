@@ -18,6 +18,7 @@ struct SdfSurface {
     glm::dvec3 position{0.0};
     glm::dvec3 normal{0.0, 0.0, 1.0};  // unit gradient, on the side the ray came from
     bool frontFace = true;             // false when the ray started inside the solid
+    std::size_t root = 0;              // which root (SdfScene::roots) the surface belongs to
     glm::dvec3 baseColor{1.0}, emissive{0.0};
     double alpha = 1.0, metallic = 0.0, roughness = 1.0;
 };

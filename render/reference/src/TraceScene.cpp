@@ -6,7 +6,7 @@
 
 namespace facet::reference {
 
-TraceScene::TraceScene(const render::RenderWorld& world, const content::AssetCache& assets) : sdf_(world.sdf) {
+TraceScene::TraceScene(const render::RenderWorld& world, const content::AssetCache& assets) : sdf_(world.sdf), sdfRootEntities_(world.sdf.rootEntities) {
     device_ = rtcNewDevice(nullptr);
     scene_ = rtcNewScene(device_);
     casters_ = rtcNewScene(device_);
@@ -19,6 +19,7 @@ TraceScene::TraceScene(const render::RenderWorld& world, const content::AssetCac
         Geometry g;
         g.material = &world.materials[draws.material[i]];
         g.mirrored = draws.mirrored[i] != 0;
+        g.entity = i < draws.entity.size() ? draws.entity[i] : 0;
         g.positions.resize(m.positions.size() * 3 + 1, 0.0f);
         for (std::size_t v = 0; v < m.positions.size(); ++v) {
             const glm::vec4 p = draws.model[i] * glm::vec4(m.positions[v], 1.0f);
@@ -116,6 +117,7 @@ bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double m
         hit.sdfMaterial.doubleSided = true;  // a camera inside a solid sees its inside, as the SDF march shows it
         hit.uv = hit.uv1 = dvec2(0.0);
         hit.tangent = glm::dvec4(0.0);
+        hit.entity = s.root < sdfRootEntities_.size() ? sdfRootEntities_[s.root] : 0;
         return true;
     }
     if (!meshHit) return false;
@@ -133,6 +135,7 @@ bool TraceScene::intersect(const dvec3& origin, const dvec3& direction, double m
     hit.frontFace = glm::dot(ng, direction) < 0.0;
     hit.extent = std::max({glm::length(p1 - p0), glm::length(p2 - p0), glm::length(p2 - p1)});
     hit.material = g.material;
+    hit.entity = g.entity;
     dvec3 ns = ng;
     hit.shadingPoint = hit.position;
     if (!g.normals.empty()) {

@@ -39,6 +39,7 @@ struct SurfaceHit {
     // Interpolated render-space tangent (xyz, not normalised) and bitangent sign (w, with the transform's
     // determinant folded in); w = 0 when the mesh has no tangents.
     glm::dvec4 tangent{0.0};
+    std::uint64_t entity = 0;  // the drawn entity or SDF root's (ecs::Entity::packed; 0: none recorded)
 };
 
 class TraceScene {
@@ -64,6 +65,7 @@ private:
         std::vector<glm::vec2> uvs, uvs1;
         const render::RenderMaterial* material = nullptr;
         bool mirrored = false;
+        std::uint64_t entity = 0;
     };
     void attach(RTCScene scene, const Geometry& g, unsigned id) const;
     RTCDevice device_ = nullptr;
@@ -71,6 +73,7 @@ private:
     std::vector<Geometry> geometries_;
     std::size_t triangles_ = 0;
     SdfField sdf_;
+    std::vector<std::uint64_t> sdfRootEntities_;
 };
 
 }  // namespace facet::reference

@@ -161,7 +161,12 @@ RenderWorld extractRenderWorld(const ecs::Registry& registry, const ExtractSetti
     const std::size_t skipped = extractDraws(registry, world) + extractLights(registry, world);
     extractEnvironment(registry, settings, world);
     mat4 cameraWorld(1.0f);
-    const ecs::Camera cam = activeCamera(registry, settings, world, cameraWorld);
+    ecs::Camera cam = activeCamera(registry, settings, world, cameraWorld);
+    if (settings.view) {
+        cameraWorld = settings.view->cameraWorld;
+        cam.verticalFov = settings.view->verticalFov;
+        cam.nearPlane = settings.view->nearPlane;
+    }
     // Re-base everything on the camera (see RenderWorld::origin).
     world.origin = vec3(cameraWorld[3]);
     for (mat4& m : world.draws.model) m[3] = vec4(vec3(m[3]) - world.origin, 1.0f);

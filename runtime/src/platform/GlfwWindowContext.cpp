@@ -77,6 +77,7 @@ public:
     std::string platform() const override { return "glfw"; }
     bool isWindow() const override { return true; }
     bool shouldClose() const override { return glfwWindowShouldClose(window_); }
+    void cancelClose() override { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
     void pollEvents() override {
         glfwPollEvents();
         pollGamepads();

@@ -99,6 +99,29 @@ TEST(ExtractTest, SceneWithoutCameraGetsOneThatSeesTheDraws) {
     EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);
 }
 
+TEST(ExtractTest, AViewOverrideRendersFromItsPoseWithTheSceneCamerasExposure) {
+    ecs::Registry r;
+    const auto camera = r.create();
+    r.emplace<ecs::Transform>(camera, ecs::Transform{vec3(0, 0, 5)});
+    r.emplace<ecs::Camera>(camera, ecs::Camera{});
+    r.get<ecs::Camera>(camera).exposureCompensation = 1.5f;
+    const auto mesh = r.create();
+    r.emplace<ecs::Transform>(mesh, ecs::Transform{vec3(10, 0, 0)});
+    r.emplace<ecs::MeshRenderer>(mesh, ecs::MeshRenderer{MeshHandle{0, 0}});
+    ecs::updateWorldTransforms(r);
+    render::ExtractSettings settings;
+    // An editor camera at (10, 2, 8) looking down -Z, narrower than the scene's.
+    settings.view = render::ExtractSettings::View{glm::translate(mat4(1.0f), vec3(10, 2, 8)), 0.5f, 0.1f};
+    const auto w = render::extractRenderWorld(r, settings);
+    EXPECT_EQ(w.origin, vec3(10, 2, 8)) << "render space is re-based on the view, not the scene camera";
+    EXPECT_EQ(vec3(w.draws.model[0][3]), vec3(0, -2, -8));
+    EXPECT_EQ(w.camera.verticalFov, 0.5f);
+    EXPECT_EQ(w.camera.nearPlane, 0.1f);
+    EXPECT_EQ(w.camera.exposureCompensation, 1.5f) << "exposure still comes from the scene camera";
+    const vec4 clip = w.camera.projection * w.camera.view * vec4(vec3(w.draws.model[0][3]), 1.0f);
+    EXPECT_NEAR(clip.x / clip.w, 0.0f, 1e-6f);
+}
+
 TEST(ExtractTest, AFrameLoopWarnsOncePerCauseNotEveryFrame) {
     ecs::Registry r;
     const auto mesh = r.create();

@@ -207,6 +207,9 @@ public:
 
     // Copies the last frame's display image to the default framebuffer (window presentation).
     void presentToDefaultFramebuffer() const;
+    // The GL name of the last frame's display image (RGBA8 holding sRGB-encoded values, bottom row first), for a
+    // UI that shows the frame in a panel; valid until the next resize.
+    std::uint32_t displayTexture() const;
 
     // Rebuilds every shader variant compiled so far from RendererSettings::shaderDirectory (ShaderLibrary.hpp):
     // how many were rebuilt, or the first compile error, those that failed keeping their last good program.

@@ -93,6 +93,14 @@ public:
 
     // Draws over the presented frame, before the swap (windows): an editor's or a game's UI.
     void setOverlay(std::function<void()> overlay) { overlay_ = std::move(overlay); }
+    // Replaces the update, render and overlay steps of every frame (window or headless): the editor, which runs
+    // the engine only while playing and renders the scene at its viewport panel's size. App still polls events,
+    // advances time, swaps and stops the run; the body's error stops it too.
+    using FrameBody = std::function<core::Expected<void>(double frameSeconds)>;
+    void setFrameBody(FrameBody body) { frameBody_ = std::move(body); }
+    // Asked when the window's close button is pressed: false keeps the window open (an editor asking about
+    // unsaved changes first). Without a guard a close ends the run.
+    void setCloseGuard(std::function<bool()> guard) { closeGuard_ = std::move(guard); }
 
     std::uint64_t frameCount() const { return frames_; }
     const AppFrame& lastFrame() const { return lastFrame_; }
@@ -119,6 +127,8 @@ private:
     std::unique_ptr<Watched> watched_;
     std::function<void(Engine&)> onSceneLoaded_;
     std::function<void()> overlay_;
+    FrameBody frameBody_;
+    std::function<bool()> closeGuard_;
     AppFrame lastFrame_;
     bool sceneAnnounced_ = false;
     bool hotReload_ = false;

@@ -39,6 +39,7 @@ public:
     virtual std::string platform() const = 0;  // "egl-device", "egl-surfaceless", "glfw"
     virtual bool isWindow() const = 0;
     virtual bool shouldClose() const { return false; }
+    virtual void cancelClose() {}  // a window whose close was refused (App::setCloseGuard) stays open
     virtual void pollEvents() {}
     virtual void swapBuffers() {}
     virtual void framebufferSize(int& width, int& height) const = 0;

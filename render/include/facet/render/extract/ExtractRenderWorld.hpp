@@ -16,6 +16,14 @@ struct ExtractSettings {
     // Reports each warning's cause once across the frames that share it (the caller's frame loop owns it and
     // resets it for a new scene); null: every extraction warns.
     core::OnceLog* warnings = nullptr;
+    // Renders from this pose instead of the active camera's (an editor's viewport camera, which is no scene
+    // entity); exposure and effects still come from the active camera, or the defaults without one.
+    struct View {
+        mat4 cameraWorld{1.0f};  // rigid: camera -> world, looking down -Z
+        float verticalFov = 0.87f;
+        float nearPlane = 0.05f;
+    };
+    std::optional<View> view = std::nullopt;
 };
 
 // The active camera is the Camera entity with the lowest index. A scene with no camera gets a default one that

@@ -1,0 +1,190 @@
+#include <algorithm>
+#include <new>
+
+#include <facet/ecs/Components.hpp>
+#include <facet/ecs/Hierarchy.hpp>
+
+#include "History.hpp"
+
+namespace facet::editor {
+namespace {
+
+bool snapshotted(ecs::ComponentId id) {
+    if (id == ecs::componentId<ecs::Hierarchy>() || id == ecs::componentId<ecs::WorldTransform>()) return false;
+    const ecs::ComponentType& type = ecs::componentType(id);
+    return type.copy && type.construct;  // what ecs::instantiate copies too
+}
+
+std::shared_ptr<void> copyValue(ecs::ComponentId id, const void* source) {
+    const ecs::ComponentType& type = ecs::componentType(id);
+    void* storage = ::operator new(std::max<std::size_t>(type.size, 1), std::align_val_t(type.align));
+    type.copy(storage, source);
+    return std::shared_ptr<void>(storage, [id](void* p) {
+        const ecs::ComponentType& t = ecs::componentType(id);
+        t.destroy(p);
+        ::operator delete(p, std::align_val_t(t.align));
+    });
+}
+
+}  // namespace
+
+ComponentValue captureComponent(const ecs::Registry& registry, ecs::Entity e, ecs::ComponentId id) {
+    const void* value = registry.getRaw(e, id);
+    if (!value || !snapshotted(id)) return {};
+    return ComponentValue{id, copyValue(id, value)};
+}
+
+EntityState captureEntity(const ecs::Registry& registry, ecs::Entity e) {
+    EntityState state;
+    for (ecs::ComponentId id : registry.componentsOf(e))
+        if (snapshotted(id)) state.components.push_back(ComponentValue{id, copyValue(id, registry.getRaw(e, id))});
+    state.parent = ecs::parentOf(registry, e);
+    return state;
+}
+
+ecs::Entity History::resolve(ecs::Entity recorded) const {
+    auto it = alias_.find(recorded.packed());
+    const ecs::Entity live = it == alias_.end() ? recorded : it->second;
+    return registry_->valid(live) ? live : ecs::kNullEntity;
+}
+
+ecs::Entity History::recordedId(ecs::Entity live) const {
+    auto it = recorded_.find(live.packed());
+    return it == recorded_.end() ? live : it->second;
+}
+
+void History::apply(const std::vector<EntityChange>& changes, bool after) {
+    ecs::Registry& r = *registry_;
+    // Entities first (so that parents exist), then components, then links, then the destroys (children first).
+    for (const EntityChange& c : changes) {
+        const auto& state = after ? c.after : c.before;
+        if (!state || resolve(c.entity) != ecs::kNullEntity) continue;
+        const ecs::Entity fresh = r.create();
+        auto old = alias_.find(c.entity.packed());
+        if (old != alias_.end()) recorded_.erase(old->second.packed());
+        if (fresh != c.entity) {
+            alias_[c.entity.packed()] = fresh;
+            recorded_[fresh.packed()] = c.entity;
+        } else {
+            alias_.erase(c.entity.packed());
+        }
+    }
+    for (const EntityChange& c : changes) {
+        const auto& state = after ? c.after : c.before;
+        if (!state) continue;
+        const ecs::Entity e = resolve(c.entity);
+        std::vector<ecs::ComponentId> stale;
+        for (ecs::ComponentId id : r.componentsOf(e)) {
+            const bool kept = std::any_of(state->components.begin(), state->components.end(),
+                                          [&](const ComponentValue& v) { return v.id == id; });
+            if (!kept && snapshotted(id)) stale.push_back(id);
+        }
+        for (ecs::ComponentId id : stale) r.removeRaw(e, id);
+        for (const ComponentValue& v : state->components) {
+            const ecs::ComponentType& type = ecs::componentType(v.id);
+            void* dst = r.getRaw(e, v.id);
+            if (!dst) dst = r.emplaceRaw(e, v.id);
+            type.destroy(dst);
+            type.copy(dst, v.value.get());
+            r.markChanged(e, v.id);
+        }
+    }
+    // setParent puts a child first among its siblings: linking in reverse keeps the recorded order of siblings
+    // that are linked together (a re-created subtree's). An entity moved back to its old parent goes first there.
+    for (auto c = changes.rbegin(); c != changes.rend(); ++c) {
+        const auto& state = after ? c->after : c->before;
+        if (!state) continue;
+        const ecs::Entity e = resolve(c->entity);
+        const ecs::Entity parent = state->parent.isNull() ? ecs::kNullEntity : resolve(state->parent);
+        if (ecs::parentOf(r, e) != parent) ecs::setParent(r, e, parent);
+    }
+    for (auto c = changes.rbegin(); c != changes.rend(); ++c) {
+        const auto& state = after ? c->after : c->before;
+        if (state) continue;
+        const ecs::Entity e = resolve(c->entity);
+        if (!e.isNull()) r.destroy(e);
+    }
+}
+
+void History::push(Edit edit, const std::string& mergeKey) {
+    edits_.resize(cursor_);  // a new edit ends the redo branch
+    if (!mergeKey.empty() && mergeKey == mergeKey_ && !edits_.empty()) {
+        Edit& last = edits_.back();
+        // Entities the merged edit adds keep their first before state.
+        for (EntityChange& c : edit.changes) {
+            auto same = std::find_if(last.changes.begin(), last.changes.end(),
+                                     [&](const EntityChange& o) { return o.entity == c.entity; });
+            if (same != last.changes.end()) same->after = std::move(c.after);
+            else last.changes.push_back(std::move(c));
+        }
+        last.serial = nextSerial_++;
+        return;
+    }
+    edit.serial = nextSerial_++;
+    edits_.push_back(std::move(edit));
+    cursor_ = edits_.size();
+    mergeKey_ = mergeKey;
+}
+
+void History::undo() {
+    if (!canUndo()) return;
+    closeMerge();
+    --cursor_;
+    apply(edits_[cursor_].changes, false);
+}
+
+void History::redo() {
+    if (!canRedo()) return;
+    closeMerge();
+    apply(edits_[cursor_].changes, true);
+    ++cursor_;
+}
+
+void History::jumpTo(std::size_t count) {
+    count = std::min(count, edits_.size());
+    while (cursor_ > count) undo();
+    while (cursor_ < count) redo();
+}
+
+void History::clear() {
+    edits_.clear();
+    cursor_ = 0;
+    savedSerial_ = 0;
+    mergeKey_.clear();
+    alias_.clear();
+    recorded_.clear();
+}
+
+void EditRecorder::touch(ecs::Entity e) {
+    if (!registry_.valid(e)) return;
+    const ecs::Entity id = history_.recordedId(e);
+    for (const EntityChange& c : changes_)
+        if (c.entity == id) return;
+    EntityState state = captureEntity(registry_, e);
+    if (!state.parent.isNull()) state.parent = history_.recordedId(state.parent);
+    changes_.push_back(EntityChange{id, std::move(state), std::nullopt});
+}
+
+void EditRecorder::touchSubtree(ecs::Entity root) {
+    ecs::forEachInSubtree(registry_, root, [&](ecs::Entity e) { touch(e); });
+}
+
+void EditRecorder::created(ecs::Entity e) {
+    const ecs::Entity id = history_.recordedId(e);
+    changes_.push_back(EntityChange{id, std::nullopt, std::nullopt});
+}
+
+void EditRecorder::commit() {
+    if (changes_.empty()) return;
+    for (EntityChange& c : changes_) {
+        const ecs::Entity live = history_.resolve(c.entity);
+        if (live.isNull()) continue;  // destroyed by the edit
+        EntityState state = captureEntity(registry_, live);
+        if (!state.parent.isNull()) state.parent = history_.recordedId(state.parent);
+        c.after = std::move(state);
+    }
+    history_.push(Edit{label_, std::move(changes_), 0}, mergeKey_);
+    changes_.clear();
+}
+
+}  // namespace facet::editor
