@@ -22,6 +22,7 @@ set(facet_package_dir "${CMAKE_INSTALL_LIBDIR}/cmake/Facet")
 install(EXPORT FacetTargets NAMESPACE Facet:: DESTINATION "${facet_package_dir}")
 # What FacetConfig.cmake must find again: every dependency that appears in the exported link interfaces.
 set(FACET_PACKAGE_HAS_REFERENCE ${FACET_BUILD_TOOLS})
+set(FACET_PACKAGE_HAS_EDITOR ${FACET_BUILD_EDITOR})
 configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/FacetConfig.cmake.in"
                               "${PROJECT_BINARY_DIR}/package/FacetConfig.cmake"
                               INSTALL_DESTINATION "${facet_package_dir}")

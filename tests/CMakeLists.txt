@@ -118,6 +118,13 @@ if(FACET_GPU_TESTS)
   add_test(NAME examples.hello
     COMMAND sh -c "$<TARGET_FILE:hello> '${PROJECT_SOURCE_DIR}/examples/hello/scene.json' --headless --frames 30 | grep -qx 'hello: 30 frames'")
   set_tests_properties(examples.hello PROPERTIES LABELS "examples;gpu" TIMEOUT 120)
+  # Lantern's own editor opens the level, which holds the game's components (the stock editor refuses them).
+  if(TARGET lantern-editor)
+    add_test(NAME examples.lantern_editor
+      COMMAND sh -c "$<TARGET_FILE:lantern-editor> --headless --frames 3 --select Player --screenshot lantern-editor.png && test -s lantern-editor.png"
+      WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+    set_tests_properties(examples.lantern_editor PROPERTIES LABELS "examples;editor;gpu" TIMEOUT 120)
+  endif()
   add_test(NAME package.find_package
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/package/find-package-consumer.sh" "${PROJECT_BINARY_DIR}"
             "${PROJECT_BINARY_DIR}/package-consumer" "${PROJECT_SOURCE_DIR}" $<TARGET_FILE:facet_golden_compare>)
@@ -127,7 +134,7 @@ endif()
 # The editor driven through its UI, headless (EGL): clicks, drags, keys and text fed to Dear ImGui frame by frame.
 if(FACET_BUILD_EDITOR AND FACET_GPU_TESTS)
   facet_test(facet_editor_tests SOURCES unit/editor/EditorTest.cpp LABELS "editor;gpu")
-  target_link_libraries(facet_editor_tests PRIVATE facet_editor)
+  target_link_libraries(facet_editor_tests PRIVATE facet::editor)
 endif()
 
 # The editor end to end in a real (virtual) X window: opens the showcase, draws three frames with its UI and

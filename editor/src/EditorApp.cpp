@@ -18,7 +18,7 @@
 #include <facet/ecs/Prefab.hpp>
 #include <facet/render/gl/Gl.hpp>
 
-#include "EditorApp.hpp"
+#include <facet/editor/EditorApp.hpp>
 #include "SceneEdits.hpp"
 
 namespace facet::editor {
@@ -52,6 +52,7 @@ core::Expected<std::unique_ptr<EditorApp>> EditorApp::create(const EditorOptions
     settings.renderer.height = 180;
     settings.renderer.gpuTimings = render::RendererSettings::GpuTimings::Pipelined;  // never stall the interactive loop
     settings.configureEngine = options.configureEngine;
+    settings.inputMap = options.inputMap;
     auto app = runtime::App::create(settings);
     if (!app) return std::unexpected(app.error());
     editor->app_ = std::move(*app);
@@ -229,6 +230,7 @@ void EditorApp::play() {
     if (playing()) return;
     ecs::updateWorldTransforms(registry());
     playSnapshot_ = captureWorld(registry(), *history_);
+    if (options_.onPlay) options_.onPlay(app_->engine());
     status_ = "playing";
 }
 
@@ -303,8 +305,19 @@ core::Expected<void> EditorApp::drawFrame(double dt) {
     ImGui::NewFrame();
     itemsDrawing_.clear();
     // The engine's systems run only while playing; editing needs only the transforms propagated.
-    if (playing()) app_->engine().update(dt);
-    else ecs::updateWorldTransforms(registry());
+    if (playing()) {
+        app_->engine().update(dt);
+        // A game that ends its run (AppControl::quit) ends the play session, not the editor.
+        runtime::AppControl& control = registry().context<runtime::AppControl>();
+        if (control.quitRequested && !quitting_) {
+            const int code = control.exitCode;
+            control = runtime::AppControl{};
+            stop();
+            status_ = "the game ended its run (exit code " + std::to_string(code) + "): stopped";
+        }
+    } else {
+        ecs::updateWorldTransforms(registry());
+    }
     drawUi(dt);
     ImGui::Render();
     items_ = itemsDrawing_;

@@ -3,7 +3,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "EditorCamera.hpp"
+#include <facet/editor/EditorCamera.hpp>
 
 namespace facet::editor {
 

@@ -8,7 +8,7 @@
 
 #include <facet/ecs/Hierarchy.hpp>
 
-#include "EditorApp.hpp"
+#include <facet/editor/EditorApp.hpp>
 #include "Inspector.hpp"
 #include "SceneEdits.hpp"
 

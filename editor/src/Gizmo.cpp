@@ -3,10 +3,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <imgui.h>
 
 #include <facet/ecs/Hierarchy.hpp>
 
-#include "Gizmo.hpp"
+#include <facet/editor/Gizmo.hpp>
 
 namespace facet::editor {
 namespace {

@@ -4,7 +4,7 @@
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 
-#include "History.hpp"
+#include <facet/editor/History.hpp>
 
 namespace facet::editor {
 namespace {

@@ -12,8 +12,8 @@
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Registry.hpp>
 
-#include "EditorCamera.hpp"
-#include "History.hpp"
+#include <facet/editor/EditorCamera.hpp>
+#include <facet/editor/History.hpp>
 
 namespace facet::editor {
 

@@ -1,7 +1,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "UiInput.hpp"
+#include <facet/editor/UiInput.hpp>
 
 namespace facet::editor {
 

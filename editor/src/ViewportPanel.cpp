@@ -12,7 +12,7 @@
 #include <facet/reference/RayQuery.hpp>
 #include <facet/render/extract/ExtractRenderWorld.hpp>
 
-#include "EditorApp.hpp"
+#include <facet/editor/EditorApp.hpp>
 #include "SceneEdits.hpp"
 
 namespace facet::editor {

@@ -18,7 +18,7 @@
 #include <facet/ecs/Reflection.hpp>
 #include <facet/render/gl/Gl.hpp>
 
-#include "EditorApp.hpp"
+#include <facet/editor/EditorApp.hpp>
 #include "GlTestContext.hpp"
 #include "GoldenSpec.hpp"
 #include "ImageCompare.hpp"

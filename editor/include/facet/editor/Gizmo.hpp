@@ -9,11 +9,12 @@
 #include <optional>
 
 #include <glm/glm.hpp>
-#include <imgui.h>
 
 #include <facet/ecs/Components.hpp>
 
-#include "EditorCamera.hpp"
+#include <facet/editor/EditorCamera.hpp>
+
+struct ImDrawList;  // Dear ImGui's, which the editor's headers do not include
 
 namespace facet::editor {
 

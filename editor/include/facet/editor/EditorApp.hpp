@@ -19,10 +19,12 @@
 #include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/App.hpp>
 
-#include "EditorCamera.hpp"
-#include "Gizmo.hpp"
-#include "History.hpp"
-#include "UiInput.hpp"
+#include <facet/editor/EditorCamera.hpp>
+#include <facet/editor/Gizmo.hpp>
+#include <facet/editor/History.hpp>
+#include <facet/editor/UiInput.hpp>
+
+struct ImGuiContext;  // Dear ImGui's (not included by the editor's headers)
 
 namespace facet::editor {
 
@@ -31,12 +33,15 @@ struct EditorOptions {
     int frames = 0;          // > 0: quit after this many frames (automated runs)
     std::string screenshot;  // with frames: write the final window contents (UI included) here
     std::string select;      // name of an entity to select at start
+    std::string inputMap;    // the game's input map (runtime/InputMap.hpp): what its systems read while playing
     bool headless = false;   // the EGL context and UiInput instead of a window (tests)
     int width = 1280, height = 720;
     bool debugContext = false;  // a GL debug context (tests)
     bool timings = true;        // CPU and GPU milliseconds in the viewport's overlay (off for golden screenshots)
     // A game's editor registers its systems (and anything else) here; its components are found by reflection.
     std::function<void(runtime::Engine&)> configureEngine;
+    // Runs as Play starts, on the world about to be played (a game resets its level state here).
+    std::function<void(runtime::Engine&)> onPlay;
 };
 
 struct ItemRect {
@@ -145,5 +150,9 @@ private:
     render::gl::Texture2D uiColour_;
     render::gl::Framebuffer uiTarget_;
 };
+
+// The editor's command line over `options` (facet-editor's main; a game's editor passes its scene, input map and
+// configureEngine): [SCENE] [--select NAME] [--headless] [--frames N] [--screenshot OUT.png]. The exit status.
+int runEditor(int argc, char** argv, EditorOptions options);
 
 }  // namespace facet::editor
