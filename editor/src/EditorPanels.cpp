@@ -291,6 +291,7 @@ void EditorApp::drawInspector() {
     // The state before this frame's widgets ran: an edit is recorded as it against the state after.
     EntityState before = captureEntity(r, e);
     const InspectorResult result = inspectEntity(r, e, assets(), [&](const std::string& id) { remember(id); });
+    if (!result.error.empty()) showError(result.error);
     if (result.edited && !playing()) {
         if (!before.parent.isNull()) before.parent = history_->recordedId(before.parent);
         EntityState after = captureEntity(r, e);

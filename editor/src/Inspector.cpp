@@ -1,7 +1,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cstring>
+#include <filesystem>
+#include <map>
 #include <string>
 
 #include "Inspector.hpp"
@@ -27,15 +30,105 @@ bool vectorWidget(const ecs::FieldInfo& f, float* v, int n) {
                   : ImGui::DragFloat4(l.c_str(), v, dragSpeed(f.hints), lo, hi);
 }
 
+
+constexpr const char* kBuiltinMeshes[] = {"sphere", "cube", "plane", "torus", "cylinder"};
+
+std::string meshLabel(const content::AssetCache& assets, MeshHandle h) {
+    const content::MeshAsset* m = assets.mesh(h);
+    if (!m) return "(none)";
+    const std::string name = !m->builtinName.empty() ? "builtin:" + m->builtinName
+                             : !m->file.empty()      ? m->file.filename().string()
+                                                     : "mesh " + std::to_string(h.index) + " (in memory)";
+    return name + " (" + std::to_string(m->data.triangleCount()) + " triangles)";
+}
+
+std::string textureLabel(const content::AssetCache& assets, TextureHandle h) {
+    const content::TextureAsset* t = assets.texture(h);
+    if (!t) return "(none)";
+    const std::string name = !t->file.empty() ? t->file.filename().string() : t->procedural ? "procedural" : "texture " + std::to_string(h.index);
+    return name + " (" + std::to_string(t->image.width) + "x" + std::to_string(t->image.height) + (t->placeholder ? ", missing)" : ")");
+}
+
+// A file path typed into the picker: loaded with its own directory as the content root (so any file the user
+// names can be read, as opening a scene can).
+template <class Handle, class Load>
+bool loadTyped(const char* id, const char* hint, Handle& h, std::string& error, Load load) {
+    static std::map<ImGuiID, std::array<char, 512>> buffers;  // per picker, kept between frames
+    auto& buffer = buffers[ImGui::GetID(id)];
+    ImGui::SetNextItemWidth(-1.0f);
+    if (!ImGui::InputTextWithHint(id, hint, buffer.data(), buffer.size(), ImGuiInputTextFlags_EnterReturnsTrue) || !buffer[0])
+        return false;
+    const std::filesystem::path path = std::filesystem::absolute(buffer.data());
+    auto loaded = load(path.filename().string(), path.parent_path());
+    if (!loaded) {
+        error = loaded.error().toString();
+        return false;
+    }
+    h = *loaded;
+    return true;
+}
+
+using Remember = std::function<void(const std::string&)>;
+
+bool meshPicker(const std::string& label, MeshHandle& h, content::AssetCache& assets, std::string& error,
+                const Remember& remember, const std::string& id) {
+    bool changed = false;
+    const bool open = ImGui::BeginCombo(label.c_str(), meshLabel(assets, h).c_str(), ImGuiComboFlags_HeightLarge);
+    if (remember) remember(id);
+    if (open) {
+        for (const char* name : kBuiltinMeshes) {
+            const std::string uri = std::string("builtin:") + name;
+            const bool picked = ImGui::Selectable(uri.c_str());
+            if (remember) remember(id + "." + uri);
+            if (picked) {
+                auto loaded = assets.loadMesh(uri, {});
+                if (loaded) h = *loaded, changed = true;
+                else error = loaded.error().toString();
+            }
+        }
+        ImGui::Separator();
+        for (std::size_t i = 0; i < assets.meshCount(); ++i) {
+            const MeshHandle m{std::uint32_t(i), 0};
+            if (!assets.mesh(m)->builtinName.empty()) continue;  // listed above
+            if (ImGui::Selectable((meshLabel(assets, m) + "##" + std::to_string(i)).c_str(), m == h)) h = m, changed = true;
+        }
+        ImGui::EndCombo();
+    }
+    changed |= loadTyped("##meshfile", "or a mesh file (.obj .ply .stl .off), Enter", h, error,
+                         [&](const std::string& uri, const std::filesystem::path& root) { return assets.loadMesh(uri, root); });
+    return changed;
+}
+
+bool texturePicker(const std::string& label, TextureHandle& h, bool srgb, content::AssetCache& assets, std::string& error,
+                   const Remember& remember, const std::string& id) {
+    bool changed = false;
+    const content::ColorSpace space = srgb ? content::ColorSpace::Srgb : content::ColorSpace::Linear;
+    const bool open = ImGui::BeginCombo(label.c_str(), textureLabel(assets, h).c_str(), ImGuiComboFlags_HeightLarge);
+    if (remember) remember(id);
+    if (open) {
+        if (ImGui::Selectable("(none)", h.isNull())) h = TextureHandle{}, changed = true;
+        for (std::size_t i = 0; i < assets.textureCount(); ++i) {
+            const TextureHandle t{std::uint32_t(i), 0};
+            if (assets.texture(t)->colorSpace != space) continue;  // a colour map is not a data map
+            if (ImGui::Selectable((textureLabel(assets, t) + "##" + std::to_string(i)).c_str(), t == h)) h = t, changed = true;
+        }
+        ImGui::EndCombo();
+    }
+    changed |= loadTyped("##texturefile", "or an image file (.png .jpg .hdr .exr), Enter", h, error,
+                         [&](const std::string& uri, const std::filesystem::path& root) { return assets.loadTexture(uri, root, space); });
+    return changed;
+}
+
 }  // namespace
 
-const char* inspectComponent(const ecs::ComponentInfo& info, void* c, const content::AssetCache& assets,
-                             const std::function<void(const std::string&)>& remember) {
+const char* inspectComponent(const ecs::ComponentInfo& info, void* c, content::AssetCache& assets,
+                             const std::function<void(const std::string&)>& remember, std::string& error) {
     const char* changedField = nullptr;
     for (const ecs::FieldInfo& f : info.fields) {
         bool changed = false;
         ImGui::PushID(f.name.c_str());
         const std::string l = label(f);
+        const std::string fieldId = "inspector." + info.name + "." + f.name;
         switch (f.kind) {
             case ecs::FieldKind::Float: {
                 float& v = ecs::fieldRef<float>(c, f);
@@ -88,21 +181,12 @@ const char* inspectComponent(const ecs::ComponentInfo& info, void* c, const cont
                 }
                 break;
             }
-            case ecs::FieldKind::Mesh: {
-                const content::MeshAsset* m = assets.mesh(ecs::fieldRef<MeshHandle>(c, f));
-                if (!m)
-                    ImGui::Text("%s: (none)", f.name.c_str());
-                else
-                    ImGui::Text("%s: %s (%zu triangles)", f.name.c_str(),
-                                m->builtinName.empty() ? m->file.filename().c_str() : ("builtin:" + m->builtinName).c_str(),
-                                m->data.triangleCount());
+            case ecs::FieldKind::Mesh:
+                changed |= meshPicker(l, ecs::fieldRef<MeshHandle>(c, f), assets, error, remember, fieldId + ".pick");
                 break;
-            }
-            case ecs::FieldKind::Texture: {
-                const content::TextureAsset* t = assets.texture(ecs::fieldRef<TextureHandle>(c, f));
-                ImGui::Text("%s: %s", f.name.c_str(), t ? t->file.filename().c_str() : "(none)");
+            case ecs::FieldKind::Texture:
+                changed |= texturePicker(l, ecs::fieldRef<TextureHandle>(c, f), f.hints.srgb, assets, error, remember, fieldId + ".pick");
                 break;
-            }
             case ecs::FieldKind::TextureTransform: {
                 ecs::TextureTransform& t = ecs::fieldRef<ecs::TextureTransform>(c, f);
                 if (ImGui::TreeNode(l.c_str())) {
@@ -115,7 +199,7 @@ const char* inspectComponent(const ecs::ComponentInfo& info, void* c, const cont
                 break;
             }
         }
-        if (remember) remember("inspector." + info.name + "." + f.name);
+        if (remember) remember(fieldId);
         ImGui::PopID();
         if (changed) changedField = f.name.c_str();
     }
@@ -139,14 +223,14 @@ InspectorResult inspectEntity(ecs::Registry& registry, ecs::Entity e, content::A
         ImGui::EndCombo();
     }
     remember("inspector.add");
-    if (!added.empty()) return InspectorResult{true, added, {}};  // storage moved: draw the components next frame
+    if (!added.empty()) return InspectorResult{true, added, {}, {}};  // storage moved: draw the components next frame
     for (const ecs::ComponentInfo& info : ecs::reflectedComponents()) {
         void* c = registry.getRaw(e, info.id);
         if (!c) continue;
         ImGui::PushID(info.name.c_str());
         if (ImGui::CollapsingHeader(info.name.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
             if (!info.description.empty()) ImGui::TextDisabled("%s", info.description.c_str());
-            if (const char* field = inspectComponent(info, c, assets, remember)) {
+            if (const char* field = inspectComponent(info, c, assets, remember, result.error)) {
                 registry.markChanged(e, info.id);
                 result.edited = true;
                 result.label = info.name + "." + field;
@@ -155,7 +239,7 @@ InspectorResult inspectEntity(ecs::Registry& registry, ecs::Entity e, content::A
             if (ImGui::SmallButton("Remove component")) {
                 registry.removeRaw(e, info.id);
                 ImGui::PopID();
-                return InspectorResult{true, "Remove " + info.name, {}};  // storage moved: stop drawing this entity this frame
+                return InspectorResult{true, "Remove " + info.name, {}, {}};  // storage moved: stop drawing this entity this frame
             }
             remember("inspector." + info.name + ".remove");
         }

@@ -59,6 +59,26 @@ std::string sceneText(EditorApp& editor) {
     return text ? *text : std::string();
 }
 
+// A glTF file imported into a registry of its own: its mesh entities and their world matrices.
+struct Reimport {
+    ecs::Registry registry;
+    content::AssetCache assets;
+    std::vector<ecs::Entity> meshes;
+};
+std::unique_ptr<Reimport> reimport(const std::string& file) {
+    auto out = std::make_unique<Reimport>();
+    auto imported = content::importGltf(file, out->registry, out->assets);
+    EXPECT_TRUE(imported) << (imported ? "" : imported.error().toString());
+    ecs::updateWorldTransforms(out->registry);
+    out->registry.each<ecs::MeshRenderer>([&](ecs::Entity e, const ecs::MeshRenderer&) { out->meshes.push_back(e); });
+    return out;
+}
+
+void expectNear(const glm::mat4& a, const glm::mat4& b, double tolerance) {
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(a[c][k], b[c][k], tolerance) << "column " << c << " row " << k;
+}
+
 // Drives one headless editor through UiInput, the way a user's hands would.
 class Driver {
 public:
@@ -141,6 +161,7 @@ public:
     void type(const std::string& id, const std::string& text) {
         click(at(id));
         press(GLFW_KEY_A, true);  // select all
+        press(GLFW_KEY_BACKSPACE);
         editor->input().text(text);
         press(GLFW_KEY_ENTER);
     }
@@ -153,6 +174,12 @@ public:
         frames();
         editor->input().text(text);
         press(GLFW_KEY_ENTER);
+    }
+
+    // Clicks the sphere at the origin in the viewport (it is then selected and has the gizmo) and returns it.
+    ecs::Entity clickSphere() {
+        click(onScreen({0.0f, 0.0f, 0.0f}));
+        return named(editor->registry(), "Sphere");
     }
 
     std::unique_ptr<EditorApp> editor;
@@ -235,9 +262,7 @@ TEST(EditorTest, ReparentingByDragAndDropKeepsTheWorldTransform) {
     const std::string before = sceneText(*d.editor);
     d.drag(d.at("hierarchy.Box"), d.at("hierarchy.Parent"), 8);
     ASSERT_EQ(ecs::parentOf(r, box), parent);
-    const glm::mat4 now = r.get<ecs::WorldTransform>(box).matrix;
-    for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 4; ++k) EXPECT_NEAR(now[c][k], world[c][k], 1e-5) << "column " << c << " row " << k;
+    expectNear(r.get<ecs::WorldTransform>(box).matrix, world, 1e-5);
     EXPECT_NE(r.get<ecs::Transform>(box).translation, glm::vec3(1.8f, 0.6f, 0.0f)) << "the local transform is re-expressed";
     d.press(GLFW_KEY_Z, true);
     EXPECT_TRUE(ecs::parentOf(r, box).isNull());
@@ -321,24 +346,16 @@ TEST(EditorTest, ImportedBoxTexturedExportsToGltfAndReimportsTheSame) {
     d.click(d.at("file.export"));
     ASSERT_TRUE(d.editor->errorShown().empty()) << d.editor->errorShown();
 
-    ecs::Registry again;
-    content::AssetCache assets;
-    auto imported = content::importGltf(exported, again, assets);
-    ASSERT_TRUE(imported) << imported.error().toString();
-    ecs::updateWorldTransforms(again);
-    std::vector<ecs::Entity> meshes2;
-    again.each<ecs::MeshRenderer>([&](ecs::Entity e, const ecs::MeshRenderer&) { meshes2.push_back(e); });
-    ASSERT_EQ(meshes2.size(), 1u);
-    const glm::mat4 world2 = again.get<ecs::WorldTransform>(meshes2[0]).matrix;
-    for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 4; ++k) EXPECT_NEAR(world2[c][k], world[c][k], 1e-6);
-    const ecs::Material m2 = again.get<ecs::Material>(meshes2[0]);
+    const auto again = reimport(exported);
+    ASSERT_EQ(again->meshes.size(), 1u);
+    expectNear(again->registry.get<ecs::WorldTransform>(again->meshes[0]).matrix, world, 1e-6);
+    const ecs::Material m2 = again->registry.get<ecs::Material>(again->meshes[0]);
     EXPECT_EQ(m2.baseColorFactor, material.baseColorFactor);
     EXPECT_EQ(m2.metallic, material.metallic);
     EXPECT_EQ(m2.roughness, material.roughness);
     EXPECT_FALSE(m2.baseColorTexture.isNull());
     const content::MeshAsset* a = d.editor->assets().mesh(r.get<ecs::MeshRenderer>(meshes[0]).mesh);
-    const content::MeshAsset* b = assets.mesh(again.get<ecs::MeshRenderer>(meshes2[0]).mesh);
+    const content::MeshAsset* b = again->assets.mesh(again->registry.get<ecs::MeshRenderer>(again->meshes[0]).mesh);
     ASSERT_TRUE(a && b);
     EXPECT_EQ(a->data.positions, b->data.positions);
     EXPECT_EQ(a->data.indices, b->data.indices);
@@ -453,6 +470,177 @@ TEST(EditorTest, QuittingWithUnsavedChangesAsksFirst) {
     bool running = true;
     for (int i = 0; i < 4 && running; ++i) running = d.step();
     EXPECT_FALSE(running) << "quit without saving ends the run";
+}
+
+TEST(EditorTest, DraggingTheZRingRotatesByTheAngleSweptOnScreen) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    const ecs::Entity sphere = d.clickSphere();
+    d.press(GLFW_KEY_E);
+    ASSERT_EQ(d.editor->gizmo().mode, GizmoMode::Rotate);
+    // The Z ring faces the camera: a circle of handlePixels on screen. Sweep it from 45 to 135 degrees
+    // (counter-clockwise on screen, which is about +Z, towards the viewer).
+    // ImGui floors the mouse to whole pixels, so the points are whole pixels and the expected angle is theirs.
+    const glm::vec2 c = d.onScreen({0.0f, 0.0f, 0.0f});
+    const float radius = d.editor->gizmo().handlePixels;
+    UiInput& in = d.editor->input();
+    auto onRing = [&](float degrees) {
+        return glm::floor(c + radius * glm::vec2(std::cos(glm::radians(degrees)), -std::sin(glm::radians(degrees))));
+    };
+    in.moveMouse(onRing(45.0f));
+    in.mouseButton(0, true);
+    for (int a = 50; a <= 135; a += 5) in.moveMouse(onRing(float(a)));
+    in.mouseButton(0, false);
+    d.frames();
+    const glm::vec2 from = onRing(45.0f) - c, to = onRing(135.0f) - c;  // screen y runs down: +Z turns are negative there
+    const float swept = std::atan2(-(from.x * to.y - from.y * to.x), glm::dot(from, to));
+    const glm::quat q = d.editor->registry().get<ecs::Transform>(sphere).rotation;
+    const glm::quat expected = glm::angleAxis(swept, glm::vec3(0, 0, 1));
+    EXPECT_NEAR(glm::degrees(swept), 90.0f, 1.0f);
+    EXPECT_NEAR(glm::degrees(2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(q, expected))))), 0.0f, 0.05f)
+        << "rotation off the angle swept on screen, about +Z";
+    EXPECT_EQ(d.editor->history().applied(), 1u);
+}
+
+TEST(EditorTest, DraggingTheScaleHandleScalesByTheDragOverTheHandleLength) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    const ecs::Entity sphere = d.clickSphere();
+    d.press(GLFW_KEY_R);
+    const glm::vec2 grab = d.onScreen({0.0f, 0.0f, 0.0f}) + glm::vec2(d.editor->gizmo().handlePixels * 0.7f, 0.0f);
+    d.drag(grab, grab + glm::vec2(d.editor->gizmo().handlePixels * 0.5f, 0.0f), 6);
+    const glm::vec3 scale = d.editor->registry().get<ecs::Transform>(sphere).scale;
+    EXPECT_NEAR(scale.x, 1.5f, 2e-3f) << "half a handle length more: 1.5x";
+    EXPECT_EQ(scale.y, 1.0f);
+    EXPECT_EQ(scale.z, 1.0f);
+}
+
+TEST(EditorTest, TheCameraOrbitsPansZoomsAndFramesTheSelection) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    ecs::Registry& r = d.editor->registry();
+    EditorCamera& cam = d.editor->camera();
+    const glm::vec2 middle = d.editor->viewport().origin + d.editor->viewport().size * 0.5f + glm::vec2(0.0f, 150.0f);
+    const EditorCamera start = cam;
+    d.drag(middle, middle + glm::vec2(100.0f, 0.0f), 5, 1);  // right drag: orbit
+    EXPECT_NEAR(cam.yaw, start.yaw - 0.5f, 1e-5f) << "0.005 rad per pixel";
+    EXPECT_EQ(cam.target, start.target);
+    EXPECT_EQ(cam.distance, start.distance);
+    d.editor->input().moveMouse(middle);
+    d.editor->input().wheel(1.0f);
+    d.frames();
+    EXPECT_NEAR(cam.distance, start.distance * 0.85f, 1e-4f);
+    // F frames the selection: the Box's bounding sphere fills the vertical field of view.
+    d.click(d.at("hierarchy.Box"));
+    d.editor->input().moveMouse(middle);
+    d.press(GLFW_KEY_F);
+    const content::Bounds b = d.editor->assets().mesh(r.get<ecs::MeshRenderer>(named(r, "Box")).mesh)->data.bounds();
+    const glm::vec3 half = (b.max - b.min) * 0.5f * 0.6f;  // the Box's scale
+    EXPECT_LT(glm::length(cam.target - glm::vec3(1.8f, 0.6f, 0.0f)), 1e-5f);
+    EXPECT_NEAR(cam.distance, glm::length(half) / std::sin(cam.verticalFov * 0.5f), 1e-4f);
+    // Middle drag pans: the point under the cursor at the target's depth stays under it.
+    const glm::vec3 before = cam.target;
+    d.drag(middle, middle + glm::vec2(40.0f, 0.0f), 4, 2);
+    const float metresPerPixel = 2.0f * cam.distance * std::tan(cam.verticalFov * 0.5f) / d.editor->viewport().size.y;
+    EXPECT_NEAR(glm::length(cam.target - before), 40.0f * metresPerPixel, 1e-4f);
+    EXPECT_LT(glm::dot(cam.target - before, cam.orientation() * glm::vec3(1, 0, 0)), 0.0f) << "the scene follows the mouse";
+}
+
+TEST(EditorTest, RenameFilterAndTheHistoryListWorkThroughTheHierarchy) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    ecs::Registry& r = d.editor->registry();
+    const ecs::Entity box = named(r, "Box");
+    UiInput& in = d.editor->input();
+    const glm::vec2 row = d.at("hierarchy.Box");
+    in.moveMouse(row);
+    for (int i = 0; i < 2; ++i) {  // a double click
+        in.mouseButton(0, true);
+        in.mouseButton(0, false);
+    }
+    d.frames(2);
+    ASSERT_TRUE(d.editor->itemRect("hierarchy.rename")) << "double-click starts renaming";
+    d.press(GLFW_KEY_A, true);
+    in.text("Crate");
+    d.press(GLFW_KEY_ENTER);
+    EXPECT_EQ(r.get<ecs::Name>(box).value, "Crate");
+    d.type("hierarchy.filter", "cra");
+    EXPECT_TRUE(d.editor->itemRect("hierarchy.Crate"));
+    EXPECT_FALSE(d.editor->itemRect("hierarchy.Sphere")) << "the filter hides entities that do not match";
+    d.type("hierarchy.filter", "");
+    // A second edit, then a click on the first in the history list undoes the second.
+    d.click(d.at("hierarchy.Sphere"));
+    d.press(GLFW_KEY_DELETE);
+    ASSERT_EQ(d.editor->history().applied(), 2u);
+    d.click(d.at("history.0"));
+    EXPECT_EQ(d.editor->history().applied(), 1u);
+    EXPECT_FALSE(named(r, "Sphere").isNull());
+    EXPECT_EQ(r.get<ecs::Name>(box).value, "Crate");
+}
+
+TEST(EditorTest, TheMeshPickerSwapsTheMeshUndoably) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    ecs::Registry& r = d.editor->registry();
+    const ecs::Entity sphere = named(r, "Sphere");
+    const MeshHandle original = r.get<ecs::MeshRenderer>(sphere).mesh;
+    d.click(d.at("hierarchy.Sphere"));
+    // MeshRenderer is below the Material's fields: scroll the inspector down to it, as a user would.
+    d.editor->input().moveMouse({kWidth - 100.0f, kHeight * 0.6f});
+    d.editor->input().wheel(-30.0f);
+    d.frames(2);
+    d.click(d.at("inspector.MeshRenderer.mesh.pick"));
+    d.click(d.at("inspector.MeshRenderer.mesh.pick.builtin:torus"));
+    const content::MeshAsset* mesh = d.editor->assets().mesh(r.get<ecs::MeshRenderer>(sphere).mesh);
+    ASSERT_TRUE(mesh);
+    EXPECT_EQ(mesh->builtinName, "torus");
+    d.press(GLFW_KEY_Z, true);
+    EXPECT_EQ(r.get<ecs::MeshRenderer>(sphere).mesh, original);
+}
+
+TEST(EditorTest, AReferencedGltfSavesAsItsReferenceAndComesBackOnLoad) {
+    test::TempDir dir;
+    std::filesystem::copy_file(kBoxTextured, dir / "BoxTextured.glb");
+    const std::string scene = (dir / "with-reference.json").string();
+    {
+        Driver d("");
+        ASSERT_TRUE(d.editor);
+        d.type("file.path", scene);
+        d.click(d.at("file.save"));  // the scene's directory is where the reference is relative to
+        d.type("file.path", (dir / "BoxTextured.glb").string());
+        d.click(d.at("file.reference"));
+        ASSERT_TRUE(d.editor->errorShown().empty()) << d.editor->errorShown();
+        const ecs::Entity root = named(d.editor->registry(), "BoxTextured");
+        ASSERT_TRUE(d.editor->registry().has<ecs::SceneInstance>(root));
+        EXPECT_EQ(d.editor->registry().get<ecs::SceneInstance>(root).source, "BoxTextured.glb");
+        d.type("file.path", scene);
+        d.click(d.at("file.save"));
+        ASSERT_TRUE(d.editor->errorShown().empty()) << d.editor->errorShown();
+    }
+    const std::string text = readBytes(scene);
+    EXPECT_NE(text.find("\"SceneInstance\""), std::string::npos);
+    EXPECT_EQ(text.find("MeshRenderer"), std::string::npos) << "the imported entities are not written";
+    Driver reopened(scene);
+    ASSERT_TRUE(reopened.editor);
+    std::size_t meshes = 0;
+    reopened.editor->registry().each<ecs::MeshRenderer>([&](ecs::Entity, const ecs::MeshRenderer&) { ++meshes; });
+    EXPECT_EQ(meshes, 1u) << "loading re-imports the reference";
+}
+
+TEST(EditorTest, ExportingTheSelectionWritesOnlyItsSubtreeAtItsWorldPose) {
+    test::TempDir dir;
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    ecs::Registry& r = d.editor->registry();
+    const glm::mat4 world = r.get<ecs::WorldTransform>(named(r, "Parent")).matrix;
+    d.click(d.at("hierarchy.Parent"));
+    const std::string out = (dir / "parent.glb").string();
+    d.type("file.path", out);
+    d.click(d.at("file.export_selection"));
+    ASSERT_TRUE(d.editor->errorShown().empty()) << d.editor->errorShown();
+    const auto again = reimport(out);
+    ASSERT_EQ(again->meshes.size(), 1u) << "only the selected subtree";
+    expectNear(again->registry.get<ecs::WorldTransform>(again->meshes[0]).matrix, world, 1e-5);
 }
 
 TEST(EditorTest, TheEditorMatchesItsGoldenScreenshot) {
