@@ -187,6 +187,11 @@ bool EditorApp::openScene(const std::string& path) {
 }
 
 bool EditorApp::saveScene(const std::string& path) {
+    if (playing()) {
+        // The world is the game's now; the edited one comes back on Stop.
+        showError("save: stop playing first (the file would hold the game's state, not the edited scene)");
+        return false;
+    }
     if (path.empty()) {
         showError("save: no file name (type one into the file field)");
         return false;
@@ -204,6 +209,10 @@ bool EditorApp::saveScene(const std::string& path) {
 }
 
 bool EditorApp::importGltf(const std::string& path, bool asReference) {
+    if (playing()) {
+        showError("import: stop playing first (Stop would drop what was imported)");
+        return false;
+    }
     auto result = importModel(registry(), assets(), *history_, path, asReference, scenePath_);
     if (!result) {
         showError("could not import " + path + ": " + result.error().toString());

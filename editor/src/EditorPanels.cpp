@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
+#include <unordered_set>
 
 #include <facet/ecs/Hierarchy.hpp>
 
@@ -33,13 +35,19 @@ bool contains(const std::string& text, const std::string& needle) {
     return lower(text).find(lower(needle)) != std::string::npos;
 }
 
-// Whether e or a descendant matches the filter (a match keeps its ancestors visible).
-bool subtreeMatches(const ecs::Registry& r, ecs::Entity e, const std::string& filter) {
-    if (filter.empty()) return true;
-    bool match = false;
-    ecs::forEachInSubtree(r, e, [&](ecs::Entity d) { match = match || contains(nameOf(r, d), filter); });
-    return match;
+// The entities the filter shows: those whose name matches and their ancestors (one pass per frame).
+std::unordered_set<std::uint64_t> filtered(const ecs::Registry& r, const std::string& filter) {
+    std::unordered_set<std::uint64_t> shown;
+    r.eachEntity([&](ecs::Entity e) {
+        if (!contains(nameOf(r, e), filter)) return;
+        for (ecs::Entity a = e; !a.isNull() && shown.insert(a.packed()).second; a = ecs::parentOf(r, a)) {
+        }
+    });
+    return shown;
 }
+
+// Levels opened by default; deeper ones open on a click (a 100,000-deep chain is not drawn, or recursed, at once).
+constexpr int kOpenLevels = 12;
 
 }  // namespace
 
@@ -115,11 +123,13 @@ void EditorApp::drawMenu() {
         if (ImGui::MenuItem("Open", nullptr, false, pathBuffer_[0] != 0)) openScene(pathBuffer_);
         if (ImGui::MenuItem("Save", "Ctrl+S")) saveScene(pathBuffer_);
         if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
+            std::optional<std::string> picked;  // opened after the loop: opening reorders the list
             for (const std::string& r : recent_)
-                if (ImGui::MenuItem(r.c_str())) {
-                    std::strncpy(pathBuffer_, r.c_str(), sizeof pathBuffer_ - 1);
-                    openScene(r);
-                }
+                if (ImGui::MenuItem(r.c_str())) picked = r;
+            if (picked) {
+                std::strncpy(pathBuffer_, picked->c_str(), sizeof pathBuffer_ - 1);
+                openScene(*picked);
+            }
             ImGui::EndMenu();
         }
         ImGui::Separator();
@@ -173,11 +183,12 @@ void EditorApp::drawHierarchy() {
     ImGui::Separator();
     ImGui::BeginChild("tree");
     const std::string filter = filterBuffer_;
+    const std::unordered_set<std::uint64_t> shown = filter.empty() ? std::unordered_set<std::uint64_t>{} : filtered(registry(), filter);
     std::vector<ecs::Entity> roots;
     registry().eachEntity([&](ecs::Entity e) {
         if (ecs::parentOf(registry(), e).isNull()) roots.push_back(e);
     });
-    for (ecs::Entity e : roots) drawHierarchyNode(e, filter);
+    for (ecs::Entity e : roots) drawHierarchyNode(e, filter.empty() ? nullptr : &shown, 0);
     // Dropping below the tree makes the dragged entity a root.
     ImGui::Dummy(ImVec2(ImGui::GetContentRegionAvail().x, std::max(ImGui::GetContentRegionAvail().y, 20.0f)));
     remember("hierarchy.root_drop");
@@ -192,13 +203,14 @@ void EditorApp::drawHierarchy() {
     ImGui::EndChild();
 }
 
-void EditorApp::drawHierarchyNode(ecs::Entity e, const std::string& filter) {
+void EditorApp::drawHierarchyNode(ecs::Entity e, const std::unordered_set<std::uint64_t>* shown, int depth) {
     ecs::Registry& r = registry();
-    if (!subtreeMatches(r, e, filter)) return;
+    if (shown && !shown->count(e.packed())) return;
     const std::vector<ecs::Entity> children = ecs::childrenOf(r, e);
     const std::vector<ecs::Entity> selected = selection();
     const bool isSelected = std::find(selected.begin(), selected.end(), e) != selected.end();
-    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth | ImGuiTreeNodeFlags_DefaultOpen;
+    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
+    if (depth < kOpenLevels) flags |= ImGuiTreeNodeFlags_DefaultOpen;
     if (children.empty()) flags |= ImGuiTreeNodeFlags_Leaf;
     if (isSelected) flags |= ImGuiTreeNodeFlags_Selected;
     const std::string name = nameOf(r, e);
@@ -207,7 +219,8 @@ void EditorApp::drawHierarchyNode(ecs::Entity e, const std::string& filter) {
     if (renaming_ == history_->recordedId(e)) {
         open = ImGui::TreeNodeEx(reinterpret_cast<void*>(std::uintptr_t(e.packed())), flags, "%s", "");
         ImGui::SameLine();
-        ImGui::SetKeyboardFocusHere();
+        if (renameFocus_) ImGui::SetKeyboardFocusHere();  // once: asked every frame it would never let go
+        renameFocus_ = false;
         if (ImGui::InputText("##rename", renameBuffer_, sizeof renameBuffer_,
                              ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll)) {
             EditRecorder rec(*history_, r, "Rename");
@@ -226,6 +239,7 @@ void EditorApp::drawHierarchyNode(ecs::Entity e, const std::string& filter) {
         if (ImGui::IsItemClicked(ImGuiMouseButton_Left) && !ImGui::IsItemToggledOpen()) select(e, ImGui::GetIO().KeyCtrl);
         if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !playing()) {
             renaming_ = history_->recordedId(e);
+            renameFocus_ = true;
             std::strncpy(renameBuffer_, name.c_str(), sizeof renameBuffer_ - 1);
         }
         if (ImGui::BeginDragDropSource()) {
@@ -250,7 +264,7 @@ void EditorApp::drawHierarchyNode(ecs::Entity e, const std::string& filter) {
         }
     }
     if (open) {
-        for (ecs::Entity c : children) drawHierarchyNode(c, filter);
+        for (ecs::Entity c : children) drawHierarchyNode(c, shown, depth + 1);
         ImGui::TreePop();
     }
 }
@@ -303,7 +317,7 @@ void EditorApp::drawInspector() {
 
 void EditorApp::drawHistory() {
     const auto& edits = history_->edits();
-    if (ImGui::Selectable("(opened)", history_->applied() == 0)) history_->jumpTo(0);
+    if (ImGui::Selectable("(opened)", history_->applied() == 0) && !playing()) history_->jumpTo(0);
     for (std::size_t i = 0; i < edits.size(); ++i) {
         ImGui::PushID(int(i));
         const bool applied = i < history_->applied();

@@ -52,7 +52,12 @@ float snapTo(float v, float step) { return step > 0.0f ? std::round(v / step) * 
 }  // namespace
 
 std::optional<ecs::Transform> Gizmo::update(const EditorCamera& camera, const ViewportRect& viewport, const glm::mat4& parentWorld,
-                                            const ecs::Transform& local, ImDrawList* draw) {
+                                            const ecs::Transform& local, ImDrawList* draw, bool viewportHovered) {
+    // A parent with a zero scale has no inverse: no drag could be expressed in its frame.
+    if (std::abs(glm::determinant(glm::mat3(parentWorld))) < 1e-12f) {
+        hoveredAxis_ = activeAxis_ = -1;
+        return std::nullopt;
+    }
     const glm::mat4 world = parentWorld * ecs::localMatrix(local);
     const glm::vec3 centre(world[3]);
     glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -105,7 +110,8 @@ std::optional<ecs::Transform> Gizmo::update(const EditorCamera& camera, const Vi
 
     std::optional<ecs::Transform> result;
     const glm::mat3 parentLinear(parentWorld);
-    if (activeAxis_ < 0 && hoveredAxis_ >= 0 && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    // A press starts a drag only on the viewport itself (not on a popup or widget drawn over a handle).
+    if (activeAxis_ < 0 && hoveredAxis_ >= 0 && viewportHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         const int axis = hoveredAxis_;
         bool grabbed = false;
         if (mode == GizmoMode::Rotate) {
@@ -142,11 +148,12 @@ std::optional<ecs::Transform> Gizmo::update(const EditorCamera& camera, const Vi
                 const glm::vec3 v = hit - startCentre;
                 float angle = std::atan2(glm::dot(glm::cross(startPoint_, v), axes[axis]), glm::dot(startPoint_, v));
                 if (snap.enabled) angle = glm::radians(snapTo(glm::degrees(angle), snap.angleDegrees));
-                // The world-space rotation expressed in the parent's frame, applied before the start rotation.
-                const glm::quat parentRotation = glm::quat_cast(glm::mat3(glm::normalize(parentLinear[0]), glm::normalize(parentLinear[1]),
-                                                                          glm::normalize(parentLinear[2])));
-                const glm::quat turn = glm::angleAxis(angle, axes[axis]);
-                next.rotation = glm::normalize(glm::inverse(parentRotation) * turn * parentRotation * start_.rotation);
+                // The world-space turn expressed in the parent's frame (P^-1 turn P, with P the parent's linear part
+                // with unit columns, mirrored or not: conjugating a rotation by a reflection is still a rotation),
+                // applied before the start rotation.
+                const glm::mat3 p(glm::normalize(parentLinear[0]), glm::normalize(parentLinear[1]), glm::normalize(parentLinear[2]));
+                const glm::mat3 turn = glm::mat3_cast(glm::angleAxis(angle, axes[axis]));
+                next.rotation = glm::normalize(glm::quat_cast(glm::inverse(p) * turn * p) * start_.rotation);
                 result = next;
             }
         } else {

@@ -28,6 +28,26 @@ std::shared_ptr<void> copyValue(ecs::ComponentId id, const void* source) {
 
 }  // namespace
 
+std::vector<ecs::Entity> subtreeInOrder(const ecs::Registry& registry, ecs::Entity root) {
+    std::vector<ecs::Entity> order;
+    if (!registry.valid(root)) return order;
+    std::vector<ecs::Entity> stack{root};
+    while (!stack.empty()) {
+        const ecs::Entity e = stack.back();
+        stack.pop_back();
+        order.push_back(e);
+        const std::vector<ecs::Entity> children = ecs::childrenOf(registry, e);
+        stack.insert(stack.end(), children.rbegin(), children.rend());  // the first child is popped first
+    }
+    return order;
+}
+
+glm::mat4 parentWorldOf(const ecs::Registry& registry, ecs::Entity e) {
+    for (ecs::Entity p = ecs::parentOf(registry, e); !p.isNull(); p = ecs::parentOf(registry, p))
+        if (const ecs::WorldTransform* w = registry.tryGet<ecs::WorldTransform>(p)) return w->matrix;
+    return glm::mat4(1.0f);
+}
+
 ComponentValue captureComponent(const ecs::Registry& registry, ecs::Entity e, ecs::ComponentId id) {
     const void* value = registry.getRaw(e, id);
     if (!value || !snapshotted(id)) return {};
@@ -89,8 +109,17 @@ void History::apply(const std::vector<EntityChange>& changes, bool after) {
             r.markChanged(e, v.id);
         }
     }
-    // setParent puts a child first among its siblings: linking in reverse keeps the recorded order of siblings
-    // that are linked together (a re-created subtree's). An entity moved back to its old parent goes first there.
+    // Entities whose parent changes are detached first, so that no link passes through a temporary cycle (the
+    // old and new hierarchies may nest the other way round). setParent puts a child first among its siblings:
+    // linking in reverse keeps the recorded order of siblings linked together (a re-created subtree's); an
+    // entity moved back to its old parent goes first there.
+    for (const EntityChange& c : changes) {
+        const auto& state = after ? c.after : c.before;
+        if (!state) continue;
+        const ecs::Entity e = resolve(c.entity);
+        const ecs::Entity parent = state->parent.isNull() ? ecs::kNullEntity : resolve(state->parent);
+        if (ecs::parentOf(r, e) != parent) ecs::setParent(r, e, ecs::kNullEntity);
+    }
     for (auto c = changes.rbegin(); c != changes.rend(); ++c) {
         const auto& state = after ? c->after : c->before;
         if (!state) continue;
@@ -166,7 +195,7 @@ void EditRecorder::touch(ecs::Entity e) {
 }
 
 void EditRecorder::touchSubtree(ecs::Entity root) {
-    ecs::forEachInSubtree(registry_, root, [&](ecs::Entity e) { touch(e); });
+    for (ecs::Entity e : subtreeInOrder(registry_, root)) touch(e);
 }
 
 void EditRecorder::created(ecs::Entity e) {

@@ -6,6 +6,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <facet/content/GltfExporter.hpp>
+#include <facet/core/Math.hpp>
 #include <facet/content/GltfImporter.hpp>
 #include <facet/ecs/Hierarchy.hpp>
 #include <facet/ecs/Prefab.hpp>
@@ -80,7 +81,7 @@ std::vector<ecs::Entity> duplicateSubtrees(ecs::Registry& registry, History& his
         const ecs::Entity copy = ecs::instantiate(registry, root, ecs::parentOf(registry, root));
         if (copy.isNull()) continue;
         if (ecs::Name* n = registry.tryGet<ecs::Name>(copy)) n->value += " copy";
-        ecs::forEachInSubtree(registry, copy, [&](ecs::Entity e) { rec.created(e); });
+        for (ecs::Entity e : subtreeInOrder(registry, copy)) rec.created(e);
         copies.push_back(copy);
     }
     rec.commit();
@@ -93,7 +94,11 @@ bool reparentKeepingWorld(ecs::Registry& registry, History& history, ecs::Entity
     if (ecs::parentOf(registry, child) == parent) return true;
     ecs::updateWorldTransforms(registry);
     const glm::mat4 world = worldOf(registry, child);
-    const glm::mat4 parentWorld = parent.isNull() ? glm::mat4(1.0f) : worldOf(registry, parent);
+    // The frame the child's transform will be relative to: the new parent's, or its nearest transformed ancestor's.
+    const glm::mat4 parentWorld = parent.isNull() ? glm::mat4(1.0f)
+                                  : registry.has<ecs::WorldTransform>(parent) ? worldOf(registry, parent)
+                                                                               : parentWorldOf(registry, parent);
+    if (std::abs(glm::determinant(glm::mat3(parentWorld))) < 1e-12f) return false;  // a zero-scale parent: no local transform keeps the pose
     EditRecorder rec(history, registry, "Reparent");
     rec.touch(child);
     if (!ecs::setParent(registry, child, parent)) return false;
@@ -130,7 +135,7 @@ core::Expected<ecs::Entity> importModel(ecs::Registry& registry, content::AssetC
         for (ecs::Entity e : imported->entities) registry.emplace<ecs::Instanced>(e, ecs::Instanced{root});
     }
     for (ecs::Entity r : imported->roots) ecs::setParent(registry, r, root);
-    ecs::forEachInSubtree(registry, root, [&](ecs::Entity e) { rec.created(e); });
+    for (ecs::Entity e : subtreeInOrder(registry, root)) rec.created(e);
     rec.commit();
     ecs::updateWorldTransforms(registry);
     return root;
@@ -250,7 +255,7 @@ std::optional<std::pair<glm::vec3, float>> boundingSphere(const ecs::Registry& r
                 any = true;
             }
         });
-    if (!any || !std::isfinite(lo.x) || !std::isfinite(hi.x)) return std::nullopt;
+    if (!any || !isFinite(lo) || !isFinite(hi)) return std::nullopt;
     return std::make_pair((lo + hi) * 0.5f, std::max(glm::length(hi - lo) * 0.5f, 0.05f));
 }
 
@@ -262,12 +267,13 @@ EditorCamera cameraFromScene(const ecs::Registry& registry) {
         best = e.index;
         const glm::vec3 eye(w.matrix[3]);
         const glm::vec3 forward = glm::normalize(-glm::vec3(w.matrix[2]));
+        if (!isFinite(eye) || !isFinite(forward)) return;  // extraction skips it too
         camera.yaw = std::atan2(-forward.x, -forward.z);
         camera.pitch = std::asin(std::clamp(forward.y, -1.0f, 1.0f));
-        camera.distance = std::clamp(c.focusDistance, 0.5f, 100.0f);
+        camera.distance = std::isfinite(c.focusDistance) ? std::clamp(c.focusDistance, 0.5f, 100.0f) : 8.0f;
         camera.target = eye + forward * camera.distance;
-        camera.verticalFov = c.verticalFov;
-        camera.nearPlane = c.nearPlane;
+        if (std::isfinite(c.verticalFov) && c.verticalFov > 0.0f && c.verticalFov < 3.1f) camera.verticalFov = c.verticalFov;
+        if (std::isfinite(c.nearPlane) && c.nearPlane > 0.0f) camera.nearPlane = c.nearPlane;
     });
     return camera;
 }

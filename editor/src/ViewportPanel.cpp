@@ -60,6 +60,15 @@ void EditorApp::pick(glm::vec2 pixel, bool add) {
 void EditorApp::drawViewport(double dt) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const int width = std::max(int(avail.x), 16), height = std::max(int(avail.y), 16);
+    if (pendingPath_) {
+        render::RendererSettings next = app_->settings().renderer;
+        next.path = *pendingPath_;
+        next.width = width;
+        next.height = height;
+        pendingPath_.reset();
+        if (auto made = app_->replaceRenderer(next); !made) showError("render path: " + made.error().toString());
+        lastGpuMs_.clear();
+    }
     if (auto rendered = renderViewport(width, height); !rendered) showError("render: " + rendered.error().toString());
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     viewport_ = ViewportRect{{origin.x, origin.y}, {float(width), float(height)}};
@@ -77,11 +86,9 @@ void EditorApp::drawViewport(double dt) {
     if (!selected.empty() && !playing()) {
         const ecs::Entity e = selected.front();
         if (const ecs::Transform* local = registry().tryGet<ecs::Transform>(e)) {
-            const ecs::Entity parent = ecs::parentOf(registry(), e);
-            const ecs::WorldTransform* pw = parent.isNull() ? nullptr : registry().tryGet<ecs::WorldTransform>(parent);
-            const glm::mat4 parentWorld = pw ? pw->matrix : glm::mat4(1.0f);
+            const glm::mat4 parentWorld = parentWorldOf(registry(), e);
             const bool wasDragging = gizmo_.dragging();
-            const auto moved = gizmo_.update(camera_, viewport_, parentWorld, *local, draw);
+            const auto moved = gizmo_.update(camera_, viewport_, parentWorld, *local, draw, viewportHovered_);
             if (moved) setTransform(registry(), *history_, e, *moved, "gizmo:" + std::to_string(history_->recordedId(e).packed()));
             gizmoBusy = gizmo_.hovered() || gizmo_.dragging() || wasDragging;
         }
@@ -92,10 +99,26 @@ void EditorApp::drawViewport(double dt) {
     ImGui::SetCursorScreenPos(ImVec2(origin.x + 6, origin.y + 4));
     ImGui::Text("%dx%d | %zu draws | %zu lights | %zu variants | %s%s", width, height, lastStats_.drawCount, lastStats_.lightCount,
                 lastStats_.shaderVariants, gizmo_.space == GizmoSpace::World ? "world" : "local", gizmo_.snap.enabled ? " snap" : "");
+    // The render path, over the image's top-right corner: a new renderer on the chosen path.
+    const float comboWidth = 110.0f;
+    ImGui::SetCursorScreenPos(ImVec2(origin.x + float(width) - comboWidth - 6, origin.y + 4));
+    ImGui::SetNextItemWidth(comboWidth);
+    const char* paths[] = {"Forward", "Forward+", "Deferred"};
+    const int path = int(app_->settings().renderer.path);
+    const bool open = ImGui::BeginCombo("##path", paths[path]);
+    remember("viewport.path");
+    if (open) {
+        for (int i = 0; i < 3; ++i) {
+            // Switched next frame: this frame's draw list still shows the current renderer's image.
+            if (ImGui::Selectable(paths[i], i == path) && i != path) pendingPath_ = render::RenderPath(i);
+            remember(std::string("viewport.path.") + paths[i]);
+        }
+        ImGui::EndCombo();
+    }
     if (options_.timings) {
+        ImGui::SetCursorScreenPos(ImVec2(origin.x + 6, origin.y + 4 + ImGui::GetTextLineHeightWithSpacing()));
         double gpu = 0.0;
         for (const auto& [name, ms] : lastGpuMs_) gpu += ms;
-        ImGui::SetCursorScreenPos(ImVec2(origin.x + 6, origin.y + 4 + ImGui::GetTextLineHeightWithSpacing()));
         ImGui::Text("cpu %.2f ms | gpu %.2f ms over %zu passes", lastStats_.cpuMs, gpu, lastGpuMs_.size());
     }
 }

@@ -68,10 +68,7 @@ core::Expected<std::unique_ptr<App>> App::create(AppSettings settings) {
     render::RendererSettings rendererSettings = settings.renderer;
     rendererSettings.width = std::max(width, 1);
     rendererSettings.height = std::max(height, 1);
-    if (!rendererSettings.jobs) rendererSettings.jobs = &app->engine_->jobs();  // the engine outlives the renderer
-    auto renderer = render::Renderer::create(rendererSettings);
-    if (!renderer) return std::unexpected(renderer.error());
-    app->renderer_ = std::move(*renderer);
+    if (auto made = app->replaceRenderer(rendererSettings); !made) return std::unexpected(made.error());
 
     if (!settings.inputMap.empty()) {
         auto map = loadInputMap(settings.inputMap);
@@ -164,6 +161,15 @@ double App::nextFrameSeconds() {
     const double dt = lastFrameClock_ < 0.0 ? settings_.frameSeconds : now - lastFrameClock_;
     lastFrameClock_ = now;
     return std::clamp(dt, 0.0, settings_.maxFrameSeconds);
+}
+
+core::Expected<void> App::replaceRenderer(render::RendererSettings settings) {
+    if (!settings.jobs) settings.jobs = &engine_->jobs();  // the engine outlives the renderer
+    auto renderer = render::Renderer::create(settings);
+    if (!renderer) return std::unexpected(renderer.error());
+    renderer_ = std::move(*renderer);
+    settings_.renderer = settings;
+    return {};
 }
 
 core::Expected<bool> App::frame() {

@@ -7,10 +7,13 @@
 #include <sys/fsuid.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include <facet/content/GltfImporter.hpp>
 #include <facet/content/SceneFormat.hpp>
@@ -52,11 +55,24 @@ std::size_t countNamed(ecs::Registry& r, const std::string& name) {
     return n;
 }
 
-// The scene as its file would hold it: equal text is an equal world (every entity, component and field).
+// The scene as its file would hold it, with the entities in a canonical order: equal text is an equal world
+// (every entity, component, field and parent). The file lists entities by registry slot and numbers them so;
+// an entity re-created by an undo may take another slot, which changes neither the world nor a load of it.
 std::string sceneText(EditorApp& editor) {
     auto text = content::sceneToText(editor.registry(), editor.assets(), std::filesystem::path(kScene).parent_path());
     EXPECT_TRUE(text) << (text ? "" : text.error().toString());
-    return text ? *text : std::string();
+    if (!text) return {};
+    nlohmann::json scene = nlohmann::json::parse(*text);
+    std::vector<std::string> entities;
+    for (nlohmann::json& e : scene["entities"]) {
+        EXPECT_FALSE(e.contains("parent") && e["parent"].is_number()) << "parents are written by name in these scenes";
+        e.erase("id");
+        entities.push_back(e.dump(2));
+    }
+    std::sort(entities.begin(), entities.end());
+    std::string out;
+    for (const std::string& e : entities) out += e + "\n";
+    return out;
 }
 
 // A glTF file imported into a registry of its own: its mesh entities and their world matrices.
@@ -176,6 +192,25 @@ public:
         press(GLFW_KEY_ENTER);
     }
 
+    // Drags the Z ring of the gizmo at the origin (it faces the camera: a circle of handlePixels on screen) from
+    // 45 to 135 degrees, counter-clockwise on screen, which is about +Z (towards the viewer). ImGui floors the
+    // mouse to whole pixels, so the points are whole pixels; returns the angle they sweep about the centre.
+    float sweepZRing() {
+        const glm::vec2 c = onScreen({0.0f, 0.0f, 0.0f});
+        const float radius = editor->gizmo().handlePixels;
+        auto onRing = [&](float degrees) {
+            return glm::floor(c + radius * glm::vec2(std::cos(glm::radians(degrees)), -std::sin(glm::radians(degrees))));
+        };
+        UiInput& in = editor->input();
+        in.moveMouse(onRing(45.0f));
+        in.mouseButton(0, true);
+        for (int a = 50; a <= 135; a += 5) in.moveMouse(onRing(float(a)));
+        in.mouseButton(0, false);
+        frames();
+        const glm::vec2 from = onRing(45.0f) - c, to = onRing(135.0f) - c;  // screen y runs down: negate the cross product
+        return std::atan2(-(from.x * to.y - from.y * to.x), glm::dot(from, to));
+    }
+
     // Clicks the sphere at the origin in the viewport (it is then selected and has the gizmo) and returns it.
     ecs::Entity clickSphere() {
         click(onScreen({0.0f, 0.0f, 0.0f}));
@@ -272,6 +307,27 @@ TEST(EditorTest, ReparentingByDragAndDropKeepsTheWorldTransform) {
     ASSERT_EQ(ecs::parentOf(r, box), parent);
     d.drag(d.at("hierarchy.Parent"), d.at("hierarchy.Box"), 8);
     EXPECT_TRUE(ecs::parentOf(r, parent).isNull());
+}
+
+TEST(EditorTest, UndoingADeleteBringsTheSubtreeBackInItsSiblingOrder) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    ecs::Registry& r = d.editor->registry();
+    d.drag(d.at("hierarchy.Box"), d.at("hierarchy.Parent"), 8);
+    d.drag(d.at("hierarchy.Blob"), d.at("hierarchy.Parent"), 8);
+    const ecs::Entity parent = named(r, "Parent");
+    std::vector<std::string> order;
+    for (ecs::Entity c : ecs::childrenOf(r, parent)) order.push_back(r.get<ecs::Name>(c).value);
+    ASSERT_EQ(order.size(), 2u);
+    const std::string before = sceneText(*d.editor);
+    d.click(d.at("hierarchy.Parent"));
+    d.press(GLFW_KEY_DELETE);
+    EXPECT_TRUE(named(r, "Box").isNull()) << "the subtree goes with its root";
+    d.press(GLFW_KEY_Z, true);
+    std::vector<std::string> again;
+    for (ecs::Entity c : ecs::childrenOf(r, named(r, "Parent"))) again.push_back(r.get<ecs::Name>(c).value);
+    EXPECT_EQ(again, order) << "the order decides an SDF subtraction's operands: it must come back as it was";
+    EXPECT_EQ(sceneText(*d.editor), before);
 }
 
 TEST(EditorTest, ALightAddedAndEditedInTheInspectorSavesAndReloadsEqual) {
@@ -478,28 +534,36 @@ TEST(EditorTest, DraggingTheZRingRotatesByTheAngleSweptOnScreen) {
     const ecs::Entity sphere = d.clickSphere();
     d.press(GLFW_KEY_E);
     ASSERT_EQ(d.editor->gizmo().mode, GizmoMode::Rotate);
-    // The Z ring faces the camera: a circle of handlePixels on screen. Sweep it from 45 to 135 degrees
-    // (counter-clockwise on screen, which is about +Z, towards the viewer).
-    // ImGui floors the mouse to whole pixels, so the points are whole pixels and the expected angle is theirs.
-    const glm::vec2 c = d.onScreen({0.0f, 0.0f, 0.0f});
-    const float radius = d.editor->gizmo().handlePixels;
-    UiInput& in = d.editor->input();
-    auto onRing = [&](float degrees) {
-        return glm::floor(c + radius * glm::vec2(std::cos(glm::radians(degrees)), -std::sin(glm::radians(degrees))));
-    };
-    in.moveMouse(onRing(45.0f));
-    in.mouseButton(0, true);
-    for (int a = 50; a <= 135; a += 5) in.moveMouse(onRing(float(a)));
-    in.mouseButton(0, false);
-    d.frames();
-    const glm::vec2 from = onRing(45.0f) - c, to = onRing(135.0f) - c;  // screen y runs down: +Z turns are negative there
-    const float swept = std::atan2(-(from.x * to.y - from.y * to.x), glm::dot(from, to));
+    const float swept = d.sweepZRing();
     const glm::quat q = d.editor->registry().get<ecs::Transform>(sphere).rotation;
     const glm::quat expected = glm::angleAxis(swept, glm::vec3(0, 0, 1));
     EXPECT_NEAR(glm::degrees(swept), 90.0f, 1.0f);
     EXPECT_NEAR(glm::degrees(2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(q, expected))))), 0.0f, 0.05f)
         << "rotation off the angle swept on screen, about +Z";
     EXPECT_EQ(d.editor->history().applied(), 1u);
+}
+
+TEST(EditorTest, RotatingUnderAMirroredParentTurnsTheWorldPoseByTheSweep) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    ecs::Registry& r = d.editor->registry();
+    // The sphere under a parent mirrored in X (and turned about Y), its world pose kept where it was.
+    const ecs::Entity mirror = r.create();
+    r.emplace<ecs::Name>(mirror, ecs::Name{"Mirror"});
+    r.emplace<ecs::Transform>(mirror, ecs::Transform{glm::vec3(0.0f), glm::angleAxis(0.4f, glm::vec3(0, 1, 0)), glm::vec3(-1, 1, 1)});
+    d.frames();
+    ASSERT_TRUE(d.editor->reparent(named(r, "Sphere"), mirror));
+    d.frames();
+    const ecs::Entity sphere = d.clickSphere();
+    ASSERT_EQ(d.editor->selection(), std::vector<ecs::Entity>{sphere});
+    const glm::mat3 before(r.get<ecs::WorldTransform>(sphere).matrix);
+    d.press(GLFW_KEY_E);
+    const float swept = d.sweepZRing();
+    d.frames();
+    const glm::mat3 after(r.get<ecs::WorldTransform>(sphere).matrix);
+    const glm::mat3 expected = glm::mat3_cast(glm::angleAxis(swept, glm::vec3(0, 0, 1))) * before;
+    for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(after[c][k], expected[c][k], 1e-4) << "column " << c << " row " << k;
 }
 
 TEST(EditorTest, DraggingTheScaleHandleScalesByTheDragOverTheHandleLength) {
@@ -641,6 +705,23 @@ TEST(EditorTest, ExportingTheSelectionWritesOnlyItsSubtreeAtItsWorldPose) {
     const auto again = reimport(out);
     ASSERT_EQ(again->meshes.size(), 1u) << "only the selected subtree";
     expectNear(again->registry.get<ecs::WorldTransform>(again->meshes[0]).matrix, world, 1e-5);
+}
+
+TEST(EditorTest, TheViewportSwitchesRenderPaths) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    const std::pair<const char*, render::RenderPath> paths[] = {
+        {"Deferred", render::RenderPath::Deferred}, {"Forward+", render::RenderPath::ForwardPlus}, {"Forward", render::RenderPath::Forward}};
+    for (const auto& [name, path] : paths) {
+        d.click(d.at("viewport.path"));
+        d.click(d.at(std::string("viewport.path.") + name));
+        d.frames(2);
+        ASSERT_TRUE(d.editor->errorShown().empty()) << d.editor->errorShown();
+        EXPECT_EQ(d.editor->app().settings().renderer.path, path);
+    }
+    // Picking still works on the new renderer.
+    const ecs::Entity sphere = d.clickSphere();
+    EXPECT_EQ(d.editor->selection(), std::vector<ecs::Entity>{sphere});
 }
 
 TEST(EditorTest, TheEditorMatchesItsGoldenScreenshot) {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <facet/render/Renderer.hpp>
@@ -68,6 +69,7 @@ public:
     // The viewport image's rectangle in UI pixels.
     const ViewportRect& viewport() const { return viewport_; }
 
+    runtime::App& app() { return *app_; }
     ecs::Registry& registry() { return app_->engine().registry(); }
     content::AssetCache& assets() { return app_->engine().assets(); }
     History& history() { return *history_; }
@@ -109,7 +111,8 @@ private:
     void drawMenu();
     void drawFileBar();
     void drawHierarchy();
-    void drawHierarchyNode(ecs::Entity e, const std::string& filter);
+    // One row and, when open, its children; `shown` (with a filter): the entities to draw.
+    void drawHierarchyNode(ecs::Entity e, const std::unordered_set<std::uint64_t>* shown, int depth);
     void drawViewport(double dt);
     void viewportInput(double dt);
     void drawSelectionOverlays(ImDrawList* draw);
@@ -138,6 +141,7 @@ private:
     char filterBuffer_[128] = {};
     ecs::Entity renaming_;                 // recorded id of the entity being renamed in the hierarchy
     char renameBuffer_[256] = {};
+    bool renameFocus_ = false;
     bool confirmQuit_ = false, quitting_ = false;
     std::optional<std::vector<EntityChange>> playSnapshot_;
     ViewportRect viewport_;
@@ -145,6 +149,7 @@ private:
     render::FrameStats lastStats_;
     std::map<std::string, double> lastGpuMs_;
     bool viewportHovered_ = false;
+    std::optional<render::RenderPath> pendingPath_;  // the path chosen in the viewport, applied next frame
     std::optional<ecs::Entity> dropOnRoot_;
     // Headless: the UI target the frame is drawn into (a window draws into its default framebuffer).
     render::gl::Texture2D uiColour_;

@@ -42,9 +42,10 @@ public:
     float handlePixels = 90.0f;  // handle length on screen
 
     // Draws the handles for an entity whose local transform is `local` under a parent world matrix, hit-tests
-    // the mouse and runs a drag. Returns the new local transform while a drag changes it.
+    // the mouse and runs a drag (begun only while the viewport image is hovered). Returns the new local transform
+    // while a drag changes it.
     std::optional<ecs::Transform> update(const EditorCamera& camera, const ViewportRect& viewport, const glm::mat4& parentWorld,
-                                         const ecs::Transform& local, ImDrawList* draw);
+                                         const ecs::Transform& local, ImDrawList* draw, bool viewportHovered);
     bool hovered() const { return hoveredAxis_ >= 0; }
     bool dragging() const { return activeAxis_ >= 0; }
 

@@ -29,6 +29,12 @@ struct EntityState {
     ecs::Entity parent;                      // as recorded (resolved through the aliases when applied)
 };
 
+// `root` and its descendants, parents first and siblings in their order (what re-linking in reverse restores).
+std::vector<ecs::Entity> subtreeInOrder(const ecs::Registry& registry, ecs::Entity root);
+// The world matrix e's transform is relative to: its nearest ancestor's that has one (propagation passes
+// Transform-less nodes through), else identity.
+glm::mat4 parentWorldOf(const ecs::Registry& registry, ecs::Entity e);
+
 // The state of `e` now (e must be valid).
 EntityState captureEntity(const ecs::Registry& registry, ecs::Entity e);
 // A copy of one component's value of `e`, or an empty value when it has none.

@@ -77,6 +77,8 @@ public:
 
     Engine& engine() { return *engine_; }
     render::Renderer& renderer() { return *renderer_; }
+    // A new renderer with other settings (the editor's render path switch); on failure the old one stays.
+    core::Expected<void> replaceRenderer(render::RendererSettings settings);
     GlContext& context() { return *context_; }
     Input& input() { return engine_->registry().context<Input>(); }
     const AppSettings& settings() const { return settings_; }
