@@ -172,3 +172,10 @@ target_compile_definitions(facet_content_bench PRIVATE FACET_TEST_ASSETS_DIR="${
 facet_warnings(facet_content_bench)
 add_test(NAME bench.content.smoke COMMAND facet_content_bench --benchmark_min_time=0.001 --benchmark_filter=256|Import)
 set_tests_properties(bench.content.smoke PROPERTIES LABELS "bench" TIMEOUT 300)
+
+# The editor's picking (a reference::RayQuery per click).
+add_executable(facet_pick_bench bench/PickBench.cpp bench/BenchMain.cpp)
+target_link_libraries(facet_pick_bench PRIVATE facet::reference facet::content benchmark::benchmark)
+facet_warnings(facet_pick_bench)
+add_test(NAME bench.pick.smoke COMMAND facet_pick_bench --benchmark_min_time=0.001 --benchmark_filter=Showcase|/10$)
+set_tests_properties(bench.pick.smoke PROPERTIES LABELS "bench" TIMEOUT 300)

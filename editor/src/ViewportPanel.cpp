@@ -26,6 +26,22 @@ render::ExtractSettings viewSettings(const EditorCamera& camera, float aspect, c
     return settings;
 }
 
+// What the ray query depends on: the draws (matrices, meshes, entities) and the SDF programs (FNV-1a).
+std::uint64_t pickSignature(const render::RenderWorld& w) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](const void* data, std::size_t bytes) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    };
+    mix(w.draws.model.data(), w.draws.model.size() * sizeof(mat4));
+    mix(w.draws.mesh.data(), w.draws.mesh.size() * sizeof(MeshHandle));
+    mix(w.draws.entity.data(), w.draws.entity.size() * sizeof(std::uint64_t));
+    mix(w.sdf.nodes.data(), w.sdf.nodes.size() * sizeof(w.sdf.nodes[0]));
+    mix(w.sdf.program.data(), w.sdf.program.size() * sizeof(w.sdf.program[0]));
+    mix(w.sdf.rootEntities.data(), w.sdf.rootEntities.size() * sizeof(std::uint64_t));
+    return h;
+}
+
 }  // namespace
 
 core::Expected<void> EditorApp::renderViewport(int width, int height) {
@@ -43,12 +59,23 @@ core::Expected<void> EditorApp::renderViewport(int width, int height) {
 }
 
 void EditorApp::pick(glm::vec2 pixel, bool add) {
-    // The render world the frame was drawn from, traced: what is seen is what is picked, meshes and SDFs alike.
-    const render::RenderWorld world = render::extractRenderWorld(
-        registry(), viewSettings(camera_, viewport_.size.x / viewport_.size.y, &app_->engine().frameWarnings()));
-    const reference::RayQuery query(world, assets());
+    // The render world the frame draws, traced: what is seen is what is picked, meshes and SDFs alike. It is
+    // extracted with its origin at the world's (a view at the identity), so that it does not change with the
+    // camera, and the ray query (a BVH over its triangles: about 0.45 s per million on the 2-core machine,
+    // facet_pick_bench) is built again only when the extracted draws or SDF trees differ from the last pick's.
+    EditorCamera atOrigin;
+    atOrigin.target = glm::vec3(0.0f, 0.0f, -atOrigin.distance);
+    atOrigin.yaw = atOrigin.pitch = 0.0f;
+    auto world = std::make_unique<render::RenderWorld>(render::extractRenderWorld(registry(), viewSettings(atOrigin, 1.0f, &app_->engine().frameWarnings())));
+    const std::uint64_t signature = pickSignature(*world) ^ assets().id();
+    if (!pickQuery_ || signature != pickSignature_) {
+        pickWorld_ = std::move(world);  // the query points into the world's materials: it lives as long
+        pickQuery_ = std::make_unique<reference::RayQuery>(*pickWorld_, assets());
+        pickSignature_ = signature;
+        ++pickBuilds_;
+    }
     const Ray ray = camera_.ray(pixel, viewport_.size);
-    const auto hit = query.cast(glm::dvec3(ray.origin - world.origin), glm::dvec3(ray.direction));
+    const auto hit = pickQuery_->cast(glm::dvec3(ray.origin - pickWorld_->origin), glm::dvec3(ray.direction));
     if (!hit || hit->entity == 0) {
         if (!add) selection_.clear();
         return;

@@ -242,6 +242,27 @@ TEST(EditorTest, ClickingAnObjectInTheViewportSelectsItMeshesAndSdfShapesAlike) 
     EXPECT_TRUE(d.editor->selection().empty());
 }
 
+TEST(EditorTest, PickingRebuildsItsRayQueryOnlyWhenTheSceneChanged) {
+    Driver d(kScene);
+    ASSERT_TRUE(d.editor);
+    ecs::Registry& r = d.editor->registry();
+    const ecs::Entity sphere = d.clickSphere();
+    d.click(d.onScreen({0.0f, -1.4f, 0.0f}));
+    EXPECT_EQ(d.editor->selection().front(), named(r, "Blob"));
+    d.drag(d.editor->viewport().origin + glm::vec2(40.0f, 300.0f), d.editor->viewport().origin + glm::vec2(90.0f, 300.0f), 5, 1);
+    d.click(d.onScreen({0.0f, 0.0f, 0.0f}));  // the camera moved: the query still stands
+    EXPECT_EQ(d.editor->selection().front(), sphere);
+    EXPECT_EQ(d.editor->pickQueriesBuilt(), 1u);
+    // Moving the sphere changes the draws: the next pick rebuilds and finds it where it is now.
+    r.patch<ecs::Transform>(sphere, [](ecs::Transform& t) { t.translation = glm::vec3(0.0f, 2.0f, 0.0f); });
+    d.frames();
+    d.click(d.editor->viewport().origin + glm::vec2(2.0f, 2.0f));  // empty space first
+    d.click(d.onScreen({0.0f, 2.0f, 0.0f}));
+    ASSERT_EQ(d.editor->selection().size(), 1u);
+    EXPECT_EQ(d.editor->selection().front(), sphere);
+    EXPECT_EQ(d.editor->pickQueriesBuilt(), 2u);
+}
+
 TEST(EditorTest, DraggingTheXArrowMovesByTheDistanceUnderTheCursorAndUndoRedoAreExact) {
     Driver d(kScene);
     ASSERT_TRUE(d.editor);

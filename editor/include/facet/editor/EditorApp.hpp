@@ -16,6 +16,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include <facet/reference/RayQuery.hpp>
 #include <facet/render/Renderer.hpp>
 #include <facet/render/gl/Gl.hpp>
 #include <facet/runtime/App.hpp>
@@ -84,6 +85,7 @@ public:
     std::string title() const;  // the window title: the scene's name, '*' when unsaved
     bool playing() const { return playSnapshot_.has_value(); }
     const std::vector<std::string>& recentFiles() const { return recent_; }
+    std::size_t pickQueriesBuilt() const { return pickBuilds_; }  // BVH builds for picking so far
     // The UI as last drawn (sRGB, top row first).
     content::ImageRgba8 readUi() const;
 
@@ -150,6 +152,11 @@ private:
     std::map<std::string, double> lastGpuMs_;
     bool viewportHovered_ = false;
     std::optional<render::RenderPath> pendingPath_;  // the path chosen in the viewport, applied next frame
+    // The last pick's world and ray query, kept while the scene's draws do not change (ViewportPanel.cpp).
+    std::unique_ptr<render::RenderWorld> pickWorld_;
+    std::unique_ptr<reference::RayQuery> pickQuery_;
+    std::uint64_t pickSignature_ = 0;
+    std::size_t pickBuilds_ = 0;
     std::optional<ecs::Entity> dropOnRoot_;
     // Headless: the UI target the frame is drawn into (a window draws into its default framebuffer).
     render::gl::Texture2D uiColour_;
