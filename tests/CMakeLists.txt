@@ -131,6 +131,14 @@ if(FACET_GPU_TESTS)
   set_tests_properties(package.find_package PROPERTIES LABELS "package;gpu" TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
+# The editor's undo machinery on a bare registry: no GL, so the sanitizer build runs it too. It reaches the
+# editor's scene operations (editor/src/SceneEdits.hpp), which are not part of the module's public headers.
+if(FACET_BUILD_EDITOR)
+  facet_test(facet_editor_unit_tests SOURCES unit/editor/HistoryTest.cpp LABELS "unit;editor")
+  target_link_libraries(facet_editor_unit_tests PRIVATE facet::editor)
+  target_include_directories(facet_editor_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/editor/src")
+endif()
+
 # The editor driven through its UI, headless (EGL): clicks, drags, keys and text fed to Dear ImGui frame by frame.
 if(FACET_BUILD_EDITOR AND FACET_GPU_TESTS)
   facet_test(facet_editor_tests SOURCES unit/editor/EditorTest.cpp LABELS "editor;gpu")
@@ -146,14 +154,18 @@ if(FACET_BUILD_EDITOR AND FACET_GPU_TESTS)
     facet_missing("xvfb-run for the editor's end-to-end test (or configure with -DFACET_BUILD_EDITOR=OFF)" "xvfb xauth")
   endif()
   add_test(NAME editor.smoke
-    COMMAND sh -c "rm -f editor-smoke.png && ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:facet-editor> showcase --select 'Spot light' --frames 3 --screenshot editor-smoke.png && test -s editor-smoke.png"
+    COMMAND sh -c "rm -f editor-smoke.png editor-smoke.status; ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' sh -c '$<TARGET_FILE:facet-editor> showcase --select \"Spot light\" --frames 3 --screenshot editor-smoke.png; echo $? > editor-smoke.status'; test \"$(cat editor-smoke.status)\" = 0 && test -s editor-smoke.png"
     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
-  set_tests_properties(editor.smoke PROPERTIES LABELS "editor;gpu" TIMEOUT 120)
+  # Under xvfb-run the tests judge their program's own exit status, written to a file: xvfb-run's clean-up can
+  # fail after the program passed ("problem while cleaning up temporary directory", exit 5: seen here once in
+  # six runs). And they never run at once: two `xvfb-run -a` starting together race for one display number.
+  set_tests_properties(editor.smoke PROPERTIES LABELS "editor;gpu" TIMEOUT 120 RESOURCE_LOCK xvfb)
   # The App's window path (GLFW context, input callbacks, real-time frames, present): Lantern for 20 frames in
   # a virtual X window, no input, so the run ends unwon (exit status 3) and without a GL error.
   add_test(NAME examples.lantern.window
-    COMMAND sh -c "${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' $<TARGET_FILE:lantern> --frames 20; test $? -eq 3")
-  set_tests_properties(examples.lantern.window PROPERTIES LABELS "examples;gpu" TIMEOUT 120)
+    COMMAND sh -c "rm -f lantern-window.status; ${FACET_XVFB_RUN} -a -s '-screen 0 1280x720x24' sh -c '$<TARGET_FILE:lantern> --frames 20; echo $? > lantern-window.status'; test \"$(cat lantern-window.status)\" = 3"
+    WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+  set_tests_properties(examples.lantern.window PROPERTIES LABELS "examples;gpu" TIMEOUT 120 RESOURCE_LOCK xvfb)
 endif()
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never timed in ctest.
