@@ -143,6 +143,14 @@ endif()
 if(FACET_BUILD_EDITOR AND FACET_GPU_TESTS)
   facet_test(facet_editor_tests SOURCES unit/editor/EditorTest.cpp LABELS "editor;gpu")
   target_link_libraries(facet_editor_tests PRIVATE facet::editor)
+  # The editor's golden screenshot is rewritten with the others (update-goldens): the test writes it instead of
+  # comparing when FACET_UPDATE_EDITOR_GOLDEN is set, which only this target does.
+  add_custom_target(update-editor-golden
+    COMMAND "${CMAKE_COMMAND}" -E env FACET_UPDATE_EDITOR_GOLDEN=1 $<TARGET_FILE:facet_editor_tests>
+            --gtest_filter=EditorTest.TheEditorMatchesItsGoldenScreenshot
+    DEPENDS facet_editor_tests
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  add_dependencies(update-goldens update-editor-golden)
 endif()
 
 # The editor end to end in a real (virtual) X window: opens the showcase, draws three frames with its UI and

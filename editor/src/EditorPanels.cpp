@@ -302,17 +302,13 @@ void EditorApp::drawInspector() {
     }
     ImGui::Separator();
     if (playing()) ImGui::TextDisabled("Playing: edits are discarded on Stop.");
-    // The state before this frame's widgets ran: an edit is recorded as it against the state after.
-    EntityState before = captureEntity(r, e);
+    // The widgets write into the components as they draw, so the state before them is taken every frame (one
+    // copy of the selected entity's components); it is recorded only when a widget changed something.
+    EditRecorder rec(*history_, r, "");
+    rec.touch(e);
     const InspectorResult result = inspectEntity(r, e, assets(), [&](const std::string& id) { remember(id); });
     if (!result.error.empty()) showError(result.error);
-    if (result.edited && !playing()) {
-        if (!before.parent.isNull()) before.parent = history_->recordedId(before.parent);
-        EntityState after = captureEntity(r, e);
-        if (!after.parent.isNull()) after.parent = history_->recordedId(after.parent);
-        Edit edit{result.label, {EntityChange{history_->recordedId(e), std::move(before), std::move(after)}}, 0};
-        history_->push(std::move(edit), result.mergeKey);
-    }
+    if (result.edited && !playing()) rec.commit(result.label, result.mergeKey);
 }
 
 void EditorApp::drawHistory() {

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -84,28 +86,28 @@ std::optional<ecs::Transform> Gizmo::update(const EditorCamera& camera, const Vi
         const glm::vec3 u = axes[(axis + 1) % 3], v = axes[(axis + 2) % 3];
         return centre + (u * std::cos(angle) + v * std::sin(angle)) * handle;
     };
+    // Each handle as screen segments, once: hit-tested below and drawn at the end (a ring, or centre to tip).
+    std::vector<std::pair<glm::vec2, glm::vec2>> segments[3];
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::vec2 a, b;
+        if (mode == GizmoMode::Rotate) {
+            for (int seg = 0; seg < kRingSegments; ++seg) {
+                const float a0 = float(seg) / kRingSegments * 6.2831853f, a1 = float(seg + 1) / kRingSegments * 6.2831853f;
+                if (toScreen(ringPoint(axis, a0), a) && toScreen(ringPoint(axis, a1), b)) segments[axis].emplace_back(a, b);
+            }
+        } else if (toScreen(centre, a) && toScreen(centre + axes[axis] * handle, b)) {
+            segments[axis].emplace_back(a, b);
+        }
+    }
 
     // Hit test (not while dragging: the grabbed handle stays active).
     if (activeAxis_ < 0) {
         hoveredAxis_ = -1;
         float best = kPickPixels;
         const glm::vec2 m = mouse + viewport.origin;
-        for (int axis = 0; axis < 3; ++axis) {
-            if (mode == GizmoMode::Rotate) {
-                glm::vec2 a, b;
-                for (int s = 0; s < kRingSegments; ++s) {
-                    const float a0 = float(s) / kRingSegments * 6.2831853f, a1 = float(s + 1) / kRingSegments * 6.2831853f;
-                    if (!toScreen(ringPoint(axis, a0), a) || !toScreen(ringPoint(axis, a1), b)) continue;
-                    const float d = distanceToSegment(m, a, b);
-                    if (d < best) best = d, hoveredAxis_ = axis;
-                }
-            } else {
-                glm::vec2 a, b;
-                if (!toScreen(centre, a) || !toScreen(centre + axes[axis] * handle, b)) continue;
-                const float d = distanceToSegment(m, a, b);
-                if (d < best) best = d, hoveredAxis_ = axis;
-            }
-        }
+        for (int axis = 0; axis < 3; ++axis)
+            for (const auto& [a, b] : segments[axis])
+                if (const float d = distanceToSegment(m, a, b); d < best) best = d, hoveredAxis_ = axis;
     }
 
     std::optional<ecs::Transform> result;
@@ -173,20 +175,12 @@ std::optional<ecs::Transform> Gizmo::update(const EditorCamera& camera, const Vi
         for (int axis = 0; axis < 3; ++axis) {
             const bool hot = axis == activeAxis_ || (activeAxis_ < 0 && axis == hoveredAxis_);
             const ImU32 colour = axisColour(axis, hot);
-            if (mode == GizmoMode::Rotate) {
-                glm::vec2 a, b;
-                for (int s = 0; s < kRingSegments; ++s) {
-                    const float a0 = float(s) / kRingSegments * 6.2831853f, a1 = float(s + 1) / kRingSegments * 6.2831853f;
-                    if (toScreen(ringPoint(axis, a0), a) && toScreen(ringPoint(axis, a1), b))
-                        draw->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), colour, hot ? 3.0f : 2.0f);
-                }
-            } else {
-                glm::vec2 a, b;
-                if (!toScreen(centre, a) || !toScreen(centre + axes[axis] * handle, b)) continue;
-                draw->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), colour, hot ? 4.0f : 2.5f);
-                if (mode == GizmoMode::Scale) draw->AddRectFilled(ImVec2(b.x - 4, b.y - 4), ImVec2(b.x + 4, b.y + 4), colour);
-                else draw->AddCircleFilled(ImVec2(b.x, b.y), 5.0f, colour);
-            }
+            for (const auto& [a, b] : segments[axis])
+                draw->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), colour, mode == GizmoMode::Rotate ? (hot ? 3.0f : 2.0f) : (hot ? 4.0f : 2.5f));
+            if (mode == GizmoMode::Rotate || segments[axis].empty()) continue;
+            const glm::vec2 tip = segments[axis].front().second;
+            if (mode == GizmoMode::Scale) draw->AddRectFilled(ImVec2(tip.x - 4, tip.y - 4), ImVec2(tip.x + 4, tip.y + 4), colour);
+            else draw->AddCircleFilled(ImVec2(tip.x, tip.y), 5.0f, colour);
         }
     }
     return result;

@@ -3,17 +3,13 @@
 
 #include <facet/ecs/Components.hpp>
 #include <facet/ecs/Hierarchy.hpp>
+#include <facet/ecs/Prefab.hpp>
 
 #include <facet/editor/History.hpp>
 
 namespace facet::editor {
 namespace {
 
-bool snapshotted(ecs::ComponentId id) {
-    if (id == ecs::componentId<ecs::Hierarchy>() || id == ecs::componentId<ecs::WorldTransform>()) return false;
-    const ecs::ComponentType& type = ecs::componentType(id);
-    return type.copy && type.construct;  // what ecs::instantiate copies too
-}
 
 std::shared_ptr<void> copyValue(ecs::ComponentId id, const void* source) {
     const ecs::ComponentType& type = ecs::componentType(id);
@@ -50,14 +46,14 @@ glm::mat4 parentWorldOf(const ecs::Registry& registry, ecs::Entity e) {
 
 ComponentValue captureComponent(const ecs::Registry& registry, ecs::Entity e, ecs::ComponentId id) {
     const void* value = registry.getRaw(e, id);
-    if (!value || !snapshotted(id)) return {};
+    if (!value || !ecs::copiedByInstancing(id)) return {};
     return ComponentValue{id, copyValue(id, value)};
 }
 
 EntityState captureEntity(const ecs::Registry& registry, ecs::Entity e) {
     EntityState state;
     for (ecs::ComponentId id : registry.componentsOf(e))
-        if (snapshotted(id)) state.components.push_back(ComponentValue{id, copyValue(id, registry.getRaw(e, id))});
+        if (ecs::copiedByInstancing(id)) state.components.push_back(ComponentValue{id, copyValue(id, registry.getRaw(e, id))});
     state.parent = ecs::parentOf(registry, e);
     return state;
 }
@@ -66,6 +62,12 @@ ecs::Entity History::resolve(ecs::Entity recorded) const {
     auto it = alias_.find(recorded.packed());
     const ecs::Entity live = it == alias_.end() ? recorded : it->second;
     return registry_->valid(live) ? live : ecs::kNullEntity;
+}
+
+EntityState History::capture(ecs::Entity live) const {
+    EntityState state = captureEntity(*registry_, live);
+    if (!state.parent.isNull()) state.parent = recordedId(state.parent);
+    return state;
 }
 
 ecs::Entity History::recordedId(ecs::Entity live) const {
@@ -97,7 +99,7 @@ void History::apply(const std::vector<EntityChange>& changes, bool after) {
         for (ecs::ComponentId id : r.componentsOf(e)) {
             const bool kept = std::any_of(state->components.begin(), state->components.end(),
                                           [&](const ComponentValue& v) { return v.id == id; });
-            if (!kept && snapshotted(id)) stale.push_back(id);
+            if (!kept && ecs::copiedByInstancing(id)) stale.push_back(id);
         }
         for (ecs::ComponentId id : stale) r.removeRaw(e, id);
         for (const ComponentValue& v : state->components) {
@@ -189,9 +191,7 @@ void EditRecorder::touch(ecs::Entity e) {
     const ecs::Entity id = history_.recordedId(e);
     for (const EntityChange& c : changes_)
         if (c.entity == id) return;
-    EntityState state = captureEntity(registry_, e);
-    if (!state.parent.isNull()) state.parent = history_.recordedId(state.parent);
-    changes_.push_back(EntityChange{id, std::move(state), std::nullopt});
+    changes_.push_back(EntityChange{id, history_.capture(e), std::nullopt});
 }
 
 void EditRecorder::touchSubtree(ecs::Entity root) {
@@ -208,9 +208,7 @@ void EditRecorder::commit() {
     for (EntityChange& c : changes_) {
         const ecs::Entity live = history_.resolve(c.entity);
         if (live.isNull()) continue;  // destroyed by the edit
-        EntityState state = captureEntity(registry_, live);
-        if (!state.parent.isNull()) state.parent = history_.recordedId(state.parent);
-        c.after = std::move(state);
+        c.after = history_.capture(live);
     }
     history_.push(Edit{label_, std::move(changes_), 0}, mergeKey_);
     changes_.clear();

@@ -147,19 +147,12 @@ core::Expected<void> exportSubtrees(const std::string& path, const ecs::Registry
     if (top.empty()) return core::fail(path, "", "nothing selected to export");
     // A scratch registry with copies of the subtrees (the same asset handles: one cache serves both).
     ecs::Registry scratch;
-    const ecs::ComponentId hierarchy = ecs::componentId<ecs::Hierarchy>(), worldId = ecs::componentId<ecs::WorldTransform>();
     for (ecs::Entity root : top) {
         std::unordered_map<std::uint64_t, ecs::Entity> copyOf;
         ecs::forEachInSubtree(registry, root, [&](ecs::Entity src) {
             const ecs::Entity copy = scratch.create();
             copyOf[src.packed()] = copy;
-            for (ecs::ComponentId id : registry.componentsOf(src)) {
-                const ecs::ComponentType& type = ecs::componentType(id);
-                if (id == hierarchy || id == worldId || !type.copy || !type.construct) continue;
-                void* dst = scratch.emplaceRaw(copy, id);
-                type.destroy(dst);
-                type.copy(dst, registry.getRaw(src, id));
-            }
+            ecs::copyComponents(registry, src, scratch, copy);
             if (src == root) {
                 const ecs::Transform t = decompose(worldOf(registry, root));
                 if (scratch.has<ecs::Transform>(copy)) scratch.get<ecs::Transform>(copy) = t;
@@ -183,18 +176,13 @@ std::vector<EntityChange> captureWorld(const ecs::Registry& registry, const Hist
     std::vector<EntityChange> world;
     // Parents before children, so re-created subtrees link in order.
     ecs::forEachByDepth(registry, [&](ecs::Entity e, std::uint32_t) {
-        EntityState s = captureEntity(registry, e);
-        if (!s.parent.isNull()) s.parent = history.recordedId(s.parent);
-        world.push_back(EntityChange{history.recordedId(e), std::move(s), std::nullopt});
+        world.push_back(EntityChange{history.recordedId(e), history.capture(e), std::nullopt});
     });
     std::unordered_set<std::uint64_t> seen;
     for (const EntityChange& c : world) seen.insert(c.entity.packed());
     registry.eachEntity([&](ecs::Entity e) {  // entities outside the hierarchy
         const ecs::Entity id = history.recordedId(e);
-        if (seen.insert(id.packed()).second) {
-            EntityState s = captureEntity(registry, e);
-            world.push_back(EntityChange{id, std::move(s), std::nullopt});
-        }
+        if (seen.insert(id.packed()).second) world.push_back(EntityChange{id, history.capture(e), std::nullopt});
     });
     return world;
 }

@@ -20,9 +20,8 @@ void UiInput::key(int glfwKey, bool down) {
 void UiInput::text(const std::string& utf8) {
     // Decoded by ImGui (AddInputCharactersUTF8) when applied: one event for the whole string.
     Event e{Event::Char};
-    e.code = 0;
-    events_.push_back(e);
-    pendingText_.push_back(utf8);
+    e.text = utf8;
+    events_.push_back(std::move(e));
 }
 
 void UiInput::apply(ImGuiIO& io) {
@@ -42,7 +41,7 @@ void UiInput::apply(ImGuiIO& io) {
     io.MouseWheel = 0.0f;
     // Everything up to and including the first state change of a button or key (ImGui samples state per frame).
     while (!events_.empty()) {
-        const Event e = events_.front();
+        const Event e = std::move(events_.front());
         events_.pop_front();
         bool change = false;
         switch (e.kind) {
@@ -50,10 +49,7 @@ void UiInput::apply(ImGuiIO& io) {
             case Event::Button: change = buttons_[e.code] != e.down; buttons_[e.code] = e.down; break;
             case Event::Wheel: io.MouseWheel += e.amount; break;
             case Event::Key: change = keys_[e.code] != e.down; keys_[e.code] = e.down; break;
-            case Event::Char:
-                io.AddInputCharactersUTF8(pendingText_.front().c_str());
-                pendingText_.pop_front();
-                break;
+            case Event::Char: io.AddInputCharactersUTF8(e.text.c_str()); break;
         }
         if (change) break;
     }

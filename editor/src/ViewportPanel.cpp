@@ -63,10 +63,10 @@ void EditorApp::pick(glm::vec2 pixel, bool add) {
     // extracted with its origin at the world's (a view at the identity), so that it does not change with the
     // camera, and the ray query (a BVH over its triangles: about 0.45 s per million on the 2-core machine,
     // facet_pick_bench) is built again only when the extracted draws or SDF trees differ from the last pick's.
-    EditorCamera atOrigin;
-    atOrigin.target = glm::vec3(0.0f, 0.0f, -atOrigin.distance);
-    atOrigin.yaw = atOrigin.pitch = 0.0f;
-    auto world = std::make_unique<render::RenderWorld>(render::extractRenderWorld(registry(), viewSettings(atOrigin, 1.0f, &app_->engine().frameWarnings())));
+    render::ExtractSettings atOrigin;
+    atOrigin.warnings = &app_->engine().frameWarnings();
+    atOrigin.view = render::ExtractSettings::View{glm::mat4(1.0f), camera_.verticalFov, camera_.nearPlane};
+    auto world = std::make_unique<render::RenderWorld>(render::extractRenderWorld(registry(), atOrigin));
     const std::uint64_t signature = pickSignature(*world) ^ assets().id();
     if (!pickQuery_ || signature != pickSignature_) {
         pickWorld_ = std::move(world);  // the query points into the world's materials: it lives as long

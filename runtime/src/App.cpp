@@ -172,6 +172,37 @@ core::Expected<void> App::replaceRenderer(render::RendererSettings settings) {
     return {};
 }
 
+core::Expected<void> App::updateAndRender(double dt) {
+    int width = 0, height = 0;
+    context_->framebufferSize(width, height);
+    const bool minimised = width <= 0 || height <= 0;
+    if (!minimised && (width != renderer_->width() || height != renderer_->height())) {
+        if (auto r = renderer_->resize(width, height); !r) return std::unexpected(r.error());
+    }
+    using Clock = std::chrono::steady_clock;
+    const auto updateStart = Clock::now();
+    engine_->update(dt);
+    lastFrame_ = AppFrame{};
+    lastFrame_.updateMs = std::chrono::duration<double, std::milli>(Clock::now() - updateStart).count();
+    elapsed_ += dt;
+    ++frames_;
+    if (minimised) {
+        context_->waitEvents(0.1);  // nothing to show: do not spin
+    } else {
+        auto rendered = renderScene(*engine_, *renderer_, dt, settings_.ev100Override);
+        if (!rendered) return std::unexpected(rendered.error());
+        lastFrame_.stats = rendered->stats;
+        lastFrame_.extractMs = rendered->extractMs;
+        lastFrame_.rendered = true;
+        if (context_->isWindow()) {
+            renderer_->presentToDefaultFramebuffer();
+            if (overlay_) overlay_();
+            context_->swapBuffers();
+        }
+    }
+    return {};
+}
+
 core::Expected<bool> App::frame() {
     AppControl& control = engine_->registry().context<AppControl>();
     if (control.quitRequested) return false;
@@ -203,35 +234,8 @@ core::Expected<bool> App::frame() {
         ++frames_;
         if (!body) return std::unexpected(body.error());
         if (context_->isWindow()) context_->swapBuffers();
-        if (control.quitRequested) return false;
-        return !(settings_.frames > 0 && frames_ >= std::uint64_t(settings_.frames));
-    }
-    int width = 0, height = 0;
-    context_->framebufferSize(width, height);
-    const bool minimised = width <= 0 || height <= 0;
-    if (!minimised && (width != renderer_->width() || height != renderer_->height())) {
-        if (auto r = renderer_->resize(width, height); !r) return std::unexpected(r.error());
-    }
-    using Clock = std::chrono::steady_clock;
-    const auto updateStart = Clock::now();
-    engine_->update(dt);
-    lastFrame_ = AppFrame{};
-    lastFrame_.updateMs = std::chrono::duration<double, std::milli>(Clock::now() - updateStart).count();
-    elapsed_ += dt;
-    ++frames_;
-    if (minimised) {
-        context_->waitEvents(0.1);  // nothing to show: do not spin
-    } else {
-        auto rendered = renderScene(*engine_, *renderer_, dt, settings_.ev100Override);
-        if (!rendered) return std::unexpected(rendered.error());
-        lastFrame_.stats = rendered->stats;
-        lastFrame_.extractMs = rendered->extractMs;
-        lastFrame_.rendered = true;
-        if (context_->isWindow()) {
-            renderer_->presentToDefaultFramebuffer();
-            if (overlay_) overlay_();
-            context_->swapBuffers();
-        }
+    } else if (auto done = updateAndRender(dt); !done) {
+        return std::unexpected(done.error());
     }
     if (in.mouseCaptured() != mouseCaptured_) {
         mouseCaptured_ = in.mouseCaptured();

@@ -760,6 +760,8 @@ TEST(EditorTest, TheEditorMatchesItsGoldenScreenshot) {
     ASSERT_TRUE(check) << check.error().toString();
     const std::filesystem::path out = std::filesystem::path(FACET_TEST_OUTPUT_DIR) / "editor";
     std::filesystem::create_directories(out);
+    // Rewrite mode (the update-goldens target alone sets it; never under ctest): the skip says the image was
+    // written, not compared.
     if (std::getenv("FACET_UPDATE_EDITOR_GOLDEN")) {
         ASSERT_TRUE(content::writeImage(check->image, shot));
         GTEST_SKIP() << "rewrote " << check->image;

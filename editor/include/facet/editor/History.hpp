@@ -81,6 +81,8 @@ public:
     // record for a live entity (its first id, when it was re-created). Selections hold recorded ids too.
     ecs::Entity resolve(ecs::Entity recorded) const;
     ecs::Entity recordedId(ecs::Entity live) const;
+    // captureEntity with the parent as a recorded id: the state an edit stores.
+    EntityState capture(ecs::Entity live) const;
     // Writes states into the registry: each change's after (or before) state.
     void apply(const std::vector<EntityChange>& changes, bool after);
 
@@ -107,6 +109,12 @@ public:
     void created(ecs::Entity e);
     bool empty() const { return changes_.empty(); }
     void commit();
+    // With the label and merge key known only once the edit is made (the inspector's).
+    void commit(std::string label, std::string mergeKey) {
+        label_ = std::move(label);
+        mergeKey_ = std::move(mergeKey);
+        commit();
+    }
 
 private:
     History& history_;

@@ -33,9 +33,9 @@ private:
         int code = 0;
         bool down = false;
         float amount = 0.0f;
+        std::string text = {};  // Char
     };
     std::deque<Event> events_;
-    std::deque<std::string> pendingText_;
     glm::vec2 mouse_{-1.0f};
     bool buttons_[5] = {};
     bool keys_[512] = {};

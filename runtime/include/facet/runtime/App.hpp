@@ -119,6 +119,7 @@ private:
     App() = default;
     struct Watched;
     double nextFrameSeconds();
+    core::Expected<void> updateAndRender(double dt);  // a frame's middle without a frame body: update, render, present
     void watch();
 
     AppSettings settings_;
